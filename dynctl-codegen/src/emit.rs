@@ -135,7 +135,7 @@ fn method(set: &FunctionSet, f: &TracedFunction, n: usize, body: &str) -> String
         })
         .collect();
     let ret = match f.name {
-        "forward_kinematics" => format!("{RT}::nalgebra::Isometry3<T>"),
+        "forward_kinematics" => format!("{RT}::nalgebra::IsometryMatrix3<T>"),
         "jacobian" => format!("{RT}::nalgebra::SMatrix<T, 6, {n}>"),
         "jacobian_dot_qdot" => format!("{RT}::nalgebra::SVector<T, 6>"),
         "mass_matrix" | "mass_matrix_inverse" | "coriolis_matrix" => {
@@ -478,11 +478,7 @@ fn assemble(set: &FunctionSet, f: &TracedFunction, places: &[Place]) -> String {
         );
         let _ = writeln!(
             out,
-            "let r = {RT}::nalgebra::UnitQuaternion::from_rotation_matrix(&r);"
-        );
-        let _ = writeln!(
-            out,
-            "let {var} = {RT}::nalgebra::Isometry3::from_parts(t.into(), r);"
+            "let {var} = {RT}::nalgebra::IsometryMatrix3::from_parts(t.into(), r);"
         );
     };
     let mut out = String::new();

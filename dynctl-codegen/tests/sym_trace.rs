@@ -56,7 +56,7 @@ fn generic_model_agrees_for_the_ur5() {
             svec::<6>(&x.tau),
         );
         let iso = gm.forward_kinematics(&q);
-        let r = iso.rotation.to_rotation_matrix();
+        let r = iso.rotation;
         let mut fk = iso.translation.vector.as_slice().to_vec();
         for i in 0..3 {
             for j in 0..3 {
@@ -97,10 +97,10 @@ fn generic_model_agrees_for_the_ur5() {
         for (name, w) in want {
             let f = set.get(name).unwrap();
             let got = set.eval(f, &x);
-            // The pose goes through a quaternion in the trait; M⁻¹ and q̈ may be computed by
-            // another algorithm than the trait's default: conditioning-level tolerance.
+            // M⁻¹ and q̈ may be computed by another algorithm than the trait's default:
+            // conditioning-level tolerance.
             let tol = match name {
-                "forward_kinematics" | "mass_matrix_inverse" | "forward_dynamics" => 1e-9,
+                "mass_matrix_inverse" | "forward_dynamics" => 1e-9,
                 _ => 1e-12,
             };
             let e = rel_err(&got, &w);

@@ -3,7 +3,7 @@
 use crate::algorithms;
 use crate::model::{Model, ModelError};
 use crate::nalgebra::{
-    Isometry3, Matrix3, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion, Vector3,
+    IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
 use crate::robot_model::RobotModel;
 use crate::spatial::Pose;
@@ -63,14 +63,16 @@ impl<const N: usize> GenericModel<N> {
     }
 }
 
-/// Converts a dynctl pose to an nalgebra isometry.
-pub(crate) fn pose_to_isometry<T: Float>(p: &Pose<T>) -> Isometry3<T> {
+/// Converts a dynctl pose to an nalgebra isometry (rotation matrix and translation).
+pub(crate) fn pose_to_isometry<T: Float>(p: &Pose<T>) -> IsometryMatrix3<T> {
     let r = p.rot.0;
     let m = Matrix3::new(
         r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
     );
-    let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m));
-    Isometry3::from_parts(Translation3::from(Vector3::from(p.trans.0)), rot)
+    IsometryMatrix3::from_parts(
+        Translation3::from(Vector3::from(p.trans.0)),
+        Rotation3::from_matrix_unchecked(m),
+    )
 }
 
 impl<const N: usize> RobotModel<N> for GenericModel<N> {
@@ -78,7 +80,7 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
         core::array::from_fn(|i| self.model.joints[i].name.as_str())
     }
 
-    fn forward_kinematics<T: Float>(&self, q: &SVector<T, N>) -> Isometry3<T> {
+    fn forward_kinematics<T: Float>(&self, q: &SVector<T, N>) -> IsometryMatrix3<T> {
         pose_to_isometry(&algorithms::frame_placement(
             &self.model,
             self.tip,

@@ -1,6 +1,6 @@
 //! The [`RobotModel`] trait: the interface generated code and the generic model share.
 
-use crate::nalgebra::{Isometry3, SMatrix, SVector};
+use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::Float;
 
 /// The dynamics of a fixed-base robot with `N` joints and one tip frame.
@@ -20,8 +20,11 @@ pub trait RobotModel<const N: usize> {
     /// The joint names, in the order of `q`.
     fn joint_names(&self) -> [&str; N];
 
-    /// Pose of the tip frame in the base frame.
-    fn forward_kinematics<T: Float>(&self, q: &SVector<T, N>) -> Isometry3<T>;
+    /// Pose of the tip frame in the base frame: rotation matrix (the tip's axes as columns, in
+    /// base coordinates) and the tip origin. Like Pinocchio's `SE3`, the rotation is kept as a
+    /// matrix, exactly as the kinematic chain produces it; convert with
+    /// `UnitQuaternion::from_rotation_matrix(&pose.rotation)` where a quaternion is wanted.
+    fn forward_kinematics<T: Float>(&self, q: &SVector<T, N>) -> IsometryMatrix3<T>;
 
     /// Geometric Jacobian of the tip, 6×N, rows `[v; ω]` in the base frame.
     fn jacobian<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N>;
@@ -87,7 +90,7 @@ pub trait RobotModel<const N: usize> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DynamicsTerms<T: Float, const N: usize> {
     /// Tip pose in the base frame.
-    pub tip_pose: Isometry3<T>,
+    pub tip_pose: IsometryMatrix3<T>,
     /// Tip Jacobian, 6×N.
     pub jacobian: SMatrix<T, 6, N>,
     /// `J̇ q̇`.

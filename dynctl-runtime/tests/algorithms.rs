@@ -387,7 +387,7 @@ fn generic_model_matches_algorithms() {
         (iso.translation.vector - dynctl_runtime::nalgebra::Vector3::from(p.trans.0)).norm()
             < 1e-14
     );
-    let r = iso.rotation.to_rotation_matrix();
+    let r = iso.rotation;
     for a in 0..3 {
         for b in 0..3 {
             assert!((r[(a, b)] - p.rot.0[a][b]).abs() < 1e-12);

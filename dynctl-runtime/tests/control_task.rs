@@ -11,16 +11,16 @@ use dynctl_runtime::control::{
     TaskPidGravity,
 };
 use dynctl_runtime::nalgebra::{
-    Isometry3, Matrix6, SMatrix, SVector, Translation3, UnitQuaternion, Vector3,
+    IsometryMatrix3, Matrix6, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
 use dynctl_runtime::sim::{ControlMode, Simulator};
 use dynctl_runtime::trajectory::{PoseTrajectory, Trajectory};
 use dynctl_runtime::{RobotModel, TaskReference};
 
 /// The target: 10 cm along a diagonal and 0.4 rad about a tilted axis from the start pose.
-fn target(start: &Isometry3<f64>) -> Isometry3<f64> {
-    let rot = UnitQuaternion::from_scaled_axis(Vector3::new(0.2, -0.3, 0.15));
-    Isometry3::from_parts(
+fn target(start: &IsometryMatrix3<f64>) -> IsometryMatrix3<f64> {
+    let rot = Rotation3::from_scaled_axis(Vector3::new(0.2, -0.3, 0.15));
+    IsometryMatrix3::from_parts(
         Translation3::from(start.translation.vector + Vector3::new(0.06, -0.05, 0.06)),
         rot * start.rotation,
     )
@@ -32,7 +32,7 @@ fn task_computed_torque_converges_in_position_and_orientation() {
     let q0 = q6_nominal();
     let start = robot.forward_kinematics(&q0);
     // The trajectory starts 3 cm and 0.1 rad away from where the tip is.
-    let offset = Isometry3::new(Vector3::new(0.03, 0.0, -0.01), Vector3::new(0.0, 0.1, 0.0));
+    let offset = IsometryMatrix3::new(Vector3::new(0.03, 0.0, -0.01), Vector3::new(0.0, 0.1, 0.0));
     let traj = PoseTrajectory::new(&(offset * start), &target(&start), 2.0).unwrap();
     let mut ct = TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(12.0));
     let rec = Simulator::new(robot, 1e-3)

@@ -5,7 +5,7 @@
 mod control_support;
 
 use control_support::Rng;
-use dynctl_runtime::nalgebra::{Isometry3, SVector, UnitQuaternion, Vector3};
+use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, UnitQuaternion, Vector3};
 use dynctl_runtime::trajectory::{
     Interpolation, JointState, LinearPath, Polynomial, PoseTrajectory, QuinticScaling, Slerp,
     Trajectory, ViaPoints,
@@ -182,8 +182,8 @@ fn slerp_endpoints_and_angular_velocity_by_finite_differences() {
 
 #[test]
 fn pose_trajectory_combines_line_and_slerp() {
-    let a = Isometry3::new(Vector3::new(0.4, 0.1, 0.3), Vector3::new(0.1, -0.2, 0.3));
-    let b = Isometry3::new(Vector3::new(0.2, 0.3, 0.5), Vector3::new(-0.5, 0.4, 1.0));
+    let a = IsometryMatrix3::new(Vector3::new(0.4, 0.1, 0.3), Vector3::new(0.1, -0.2, 0.3));
+    let b = IsometryMatrix3::new(Vector3::new(0.2, 0.3, 0.5), Vector3::new(-0.5, 0.4, 1.0));
     let traj = PoseTrajectory::new(&a, &b, 1.2).unwrap();
     let s0 = traj.sample(0.0);
     let s1 = traj.sample(1.2);

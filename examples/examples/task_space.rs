@@ -7,7 +7,7 @@
 
 use dynctl_examples::{generic, load_robot, output_path, panda_ready, panda_tip};
 use dynctl_runtime::control::{NullSpacePosture, PdGains, Saturated, TaskComputedTorque};
-use dynctl_runtime::nalgebra::{Isometry3, SVector, Translation3, UnitQuaternion, Vector3};
+use dynctl_runtime::nalgebra::{IsometryMatrix3, Rotation3, SVector, Translation3, Vector3};
 use dynctl_runtime::sim::{plot, Simulator};
 use dynctl_runtime::trajectory::{PoseTrajectory, Trajectory};
 use dynctl_runtime::{Model, RobotModel};
@@ -17,8 +17,8 @@ fn run<const N: usize>(model: Model) {
     let robot = generic::<N>(model.clone(), tip);
     let q0 = panda_ready::<N>();
     let start = robot.forward_kinematics(&q0);
-    let turn = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.3, 0.4)); // 0.5 rad
-    let end = Isometry3::from_parts(
+    let turn = Rotation3::from_scaled_axis(Vector3::new(0.0, 0.3, 0.4)); // 0.5 rad
+    let end = IsometryMatrix3::from_parts(
         Translation3::from(start.translation.vector + Vector3::new(0.08, 0.16, -0.08)),
         turn * start.rotation,
     );

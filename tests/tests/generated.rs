@@ -46,10 +46,7 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
             pa.translation.vector.as_slice(),
             pb.translation.vector.as_slice(),
         );
-        let (ra, rb) = (
-            pa.rotation.to_rotation_matrix(),
-            pb.rotation.to_rotation_matrix(),
-        );
+        let (ra, rb) = (pa.rotation, pb.rotation);
         check(
             "tip rotation",
             ra.matrix().as_slice(),

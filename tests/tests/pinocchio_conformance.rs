@@ -272,7 +272,7 @@ fn compare_robot<const N: usize, R: RobotModel<N>>(
 
         // Tip pose as [R | p], 3×4.
         let pose = robot.forward_kinematics(&q);
-        let r = pose.rotation.to_rotation_matrix();
+        let r = pose.rotation;
         let ours: Vec<f64> = (0..3)
             .flat_map(|i| (0..3).map(move |j| (i, j)))
             .map(|(i, j)| r[(i, j)])

@@ -5,7 +5,7 @@ use super::{
     integral_bound, Controller, DampedPseudoInverse, ErrorIntegral, PdGains, PidGains,
     TaskReference,
 };
-use crate::nalgebra::{Isometry3, SMatrix, SVector, UnitQuaternion, Vector3};
+use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector, UnitQuaternion, Vector3};
 use crate::RobotModel;
 
 /// The orientation error `log(R_d Rᵀ)`: the rotation vector (axis × angle, angle in
@@ -27,9 +27,12 @@ pub fn orientation_error(
 }
 
 /// The pose error `ẽ = [p_d − p; log(R_d Rᵀ)]` of the tip pose `tip` against `reference`.
-pub fn task_error(reference: &TaskReference, tip: &Isometry3<f64>) -> SVector<f64, 6> {
+pub fn task_error(reference: &TaskReference, tip: &IsometryMatrix3<f64>) -> SVector<f64, 6> {
     let ep = reference.position - tip.translation.vector;
-    let eo = orientation_error(&reference.orientation, &tip.rotation);
+    let eo = orientation_error(
+        &reference.orientation,
+        &UnitQuaternion::from_rotation_matrix(&tip.rotation),
+    );
     SVector::<f64, 6>::new(ep[0], ep[1], ep[2], eo[0], eo[1], eo[2])
 }
 
@@ -59,7 +62,7 @@ struct TaskState<const D: usize, const N: usize> {
 
 fn task_state<const D: usize, const N: usize>(
     r: &TaskReference,
-    tip: &Isometry3<f64>,
+    tip: &IsometryMatrix3<f64>,
     jacobian: &SMatrix<f64, 6, N>,
     qd: &SVector<f64, N>,
 ) -> TaskState<D, N> {

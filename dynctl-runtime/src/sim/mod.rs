@@ -36,7 +36,7 @@ pub use payload::PayloadExt;
 pub use record::Record;
 
 use crate::control::{task_error, Controller, JointReference, TaskReference};
-use crate::nalgebra::{Isometry3, SVector};
+use crate::nalgebra::{IsometryMatrix3, SVector};
 use crate::RobotModel;
 use alloc::string::String;
 use core::fmt;
@@ -87,7 +87,7 @@ pub trait TrackingReference<const N: usize> {
     fn tracking_error(
         &self,
         q: &SVector<f64, N>,
-        tip: impl FnOnce() -> Isometry3<f64>,
+        tip: impl FnOnce() -> IsometryMatrix3<f64>,
         out: &mut [f64],
     );
 
@@ -104,7 +104,7 @@ impl<const N: usize> TrackingReference<N> for JointReference<N> {
     fn tracking_error(
         &self,
         q: &SVector<f64, N>,
-        _tip: impl FnOnce() -> Isometry3<f64>,
+        _tip: impl FnOnce() -> IsometryMatrix3<f64>,
         out: &mut [f64],
     ) {
         for (o, e) in out.iter_mut().zip((self.pos - q).iter()) {
@@ -124,7 +124,7 @@ impl<const N: usize> TrackingReference<N> for TaskReference {
     fn tracking_error(
         &self,
         _q: &SVector<f64, N>,
-        tip: impl FnOnce() -> Isometry3<f64>,
+        tip: impl FnOnce() -> IsometryMatrix3<f64>,
         out: &mut [f64],
     ) {
         out.copy_from_slice(task_error(self, &tip()).as_slice());

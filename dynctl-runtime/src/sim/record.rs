@@ -1,7 +1,7 @@
 //! The time series of a simulation run.
 
 use super::TrackingReference;
-use crate::nalgebra::{Isometry3, SVector};
+use crate::nalgebra::{IsometryMatrix3, SVector};
 use alloc::string::String;
 use alloc::vec::Vec;
 use core::fmt::Write;
@@ -45,7 +45,7 @@ impl<const N: usize> Record<N> {
         qd: &SVector<f64, N>,
         tau: &SVector<f64, N>,
         reference: &R,
-        tip: impl FnOnce() -> Isometry3<f64>,
+        tip: impl FnOnce() -> IsometryMatrix3<f64>,
     ) {
         self.t.push(t);
         self.q.push(*q);

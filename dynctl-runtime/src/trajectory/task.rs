@@ -1,7 +1,7 @@
 //! Task-space trajectories: straight lines for position, geodesics on SO(3) for orientation.
 
 use super::{QuinticScaling, Trajectory, TrajectoryError};
-use crate::nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use crate::nalgebra::{IsometryMatrix3, Translation3, UnitQuaternion, Vector3};
 
 /// A desired tip motion in the base frame: pose, twist and its derivative.
 ///
@@ -24,11 +24,11 @@ pub struct TaskReference {
 }
 
 impl TaskReference {
-    /// A set point: hold `pose` at rest.
-    pub fn hold(pose: &Isometry3<f64>) -> Self {
+    /// A set point: hold `pose` (e.g. the current tip pose) at rest.
+    pub fn hold(pose: &IsometryMatrix3<f64>) -> Self {
         TaskReference {
             position: pose.translation.vector,
-            orientation: pose.rotation,
+            orientation: UnitQuaternion::from_rotation_matrix(&pose.rotation),
             linear_velocity: Vector3::zeros(),
             angular_velocity: Vector3::zeros(),
             linear_acceleration: Vector3::zeros(),
@@ -36,9 +36,13 @@ impl TaskReference {
         }
     }
 
-    /// The desired pose as an isometry.
-    pub fn pose(&self) -> Isometry3<f64> {
-        Isometry3::from_parts(Translation3::from(self.position), self.orientation)
+    /// The desired pose, in the representation of
+    /// [`RobotModel::forward_kinematics`](crate::RobotModel::forward_kinematics).
+    pub fn pose(&self) -> IsometryMatrix3<f64> {
+        IsometryMatrix3::from_parts(
+            Translation3::from(self.position),
+            self.orientation.to_rotation_matrix(),
+        )
     }
 }
 
@@ -160,10 +164,10 @@ impl Trajectory for Slerp {
 /// orientation over the same duration, sampled as [`TaskReference`]s.
 ///
 /// ```
-/// use dynctl_runtime::nalgebra::{Isometry3, Vector3};
+/// use dynctl_runtime::nalgebra::{IsometryMatrix3, Vector3};
 /// use dynctl_runtime::trajectory::{PoseTrajectory, Trajectory};
-/// let a = Isometry3::translation(0.5, 0.0, 0.3);
-/// let b = Isometry3::new(Vector3::new(0.5, 0.2, 0.4), Vector3::new(0.0, 0.0, 0.5));
+/// let a = IsometryMatrix3::translation(0.5, 0.0, 0.3);
+/// let b = IsometryMatrix3::new(Vector3::new(0.5, 0.2, 0.4), Vector3::new(0.0, 0.0, 0.5));
 /// let traj = PoseTrajectory::new(&a, &b, 2.0).unwrap();
 /// assert_eq!(traj.sample(-1.0).pose(), a);
 /// assert!((traj.sample(2.0).position - b.translation.vector).norm() < 1e-15);
@@ -177,13 +181,17 @@ pub struct PoseTrajectory {
 impl PoseTrajectory {
     /// From tip pose `start` to `end` (base frame) in `duration` seconds.
     pub fn new(
-        start: &Isometry3<f64>,
-        end: &Isometry3<f64>,
+        start: &IsometryMatrix3<f64>,
+        end: &IsometryMatrix3<f64>,
         duration: f64,
     ) -> Result<Self, TrajectoryError> {
         Ok(PoseTrajectory {
             line: LinearPath::new(start.translation.vector, end.translation.vector, duration)?,
-            slerp: Slerp::new(start.rotation, end.rotation, duration)?,
+            slerp: Slerp::new(
+                UnitQuaternion::from_rotation_matrix(&start.rotation),
+                UnitQuaternion::from_rotation_matrix(&end.rotation),
+                duration,
+            )?,
         })
     }
 }
