@@ -1,5 +1,6 @@
 //! Forward kinematics, the geometric Jacobian of a frame and `J̇ q̇`.
 
+use super::rnea::{joint_step, BodyMotion, ParentMotion};
 use crate::model::Model;
 use crate::spatial::{Pose, Vec3};
 use crate::{JointKind, Real, Storage};
@@ -21,15 +22,44 @@ pub fn body_placements<T: Real, S: Storage>(model: &Model, q: &[T]) -> S::Array<
 /// along its support chain only.
 pub fn frame_placement<T: Real>(model: &Model, frame: usize, q: &[T]) -> Pose<T> {
     let f = &model.frames[frame];
-    // oM_frame = λMᵢ(qᵢ) ∘ … ∘ iM_frame, composed from the leaf towards the base.
-    let mut pose = Pose::from_f64(&f.placement);
-    let mut body = f.body;
-    while let Some(i) = body {
-        let joint = &model.joints[i];
-        pose = joint.body_pose(q[i]).compose(&pose);
-        body = joint.parent;
+    let placement = Pose::from_f64(&f.placement);
+    match f.body {
+        // oM_frame = oM_b ∘ bM_frame
+        Some(b) => body_placement(model, b, q).compose(&placement),
+        None => placement,
     }
-    pose
+}
+
+/// The placement `oM_b` of body `b`: `oMᵢ = oM_λ ∘ λMᵢ(qᵢ)` along its support chain, composed
+/// from the base towards the leaf — the products [`body_placements`] forms, so fused
+/// functions share them.
+fn body_placement<T: Real>(model: &Model, b: usize, q: &[T]) -> Pose<T> {
+    let mut o_m: Option<Pose<T>> = None;
+    for (i, joint) in model.joints.iter().enumerate().take(b + 1) {
+        if supports(model, i, b) {
+            let li_m = joint.body_pose(q[i]);
+            o_m = Some(match o_m {
+                Some(o_m) => o_m.compose(&li_m),
+                None => li_m,
+            });
+        }
+    }
+    o_m.unwrap_or_else(Pose::identity)
+}
+
+/// Whether joint `i` is on the support of body `b` (`b` itself included).
+fn supports(model: &Model, i: usize, b: usize) -> bool {
+    let mut k = Some(b);
+    while let Some(j) = k {
+        if j == i {
+            return true;
+        }
+        if j < i {
+            return false;
+        }
+        k = model.joints[j].parent;
+    }
+    false
 }
 
 /// Every body's placement `oMᵢ` and its origin's offset from its parent's,
@@ -96,51 +126,46 @@ pub fn frame_jacobian<T: Real, S: Storage>(model: &Model, frame: usize, q: &[T],
 /// `J̇ q̇` of frame `frame`: the tip's acceleration at `q̈ = 0`, `[a; α]` in the base frame,
 /// `a` the classical acceleration of the tip origin.
 ///
-/// One forward pass in base-frame axes at each body origin `pᵢ` (r = pᵢ − p_λ(i)):
-/// `ωᵢ = ω_λ + aᵢq̇ᵢ`, `αᵢ = α_λ + ω_λ × aᵢq̇ᵢ` (revolute);
-/// `ṗᵢ = ṗ_λ + ω_λ × r (+ aᵢq̇ᵢ)`, `p̈ᵢ = p̈_λ + α_λ × r + ω_λ × (ω_λ × r) (+ 2ω_λ × aᵢq̇ᵢ)`
-/// (prismatic terms in parentheses).
+/// The forward pass of RNEA in body coordinates without gravity (ωᵢ, αᵢ and the classical
+/// origin acceleration aᵢ at `q̈ = 0`, shared with RNEA in fused functions). At the frame's
+/// body b, with r the tip origin and (ω, α, a) the body's motion, all in one frame of
+/// orientation R in the base: `a_tip = R (a + α × r + ω × (ω × r))`, `α_tip = R α`. For a
+/// revolute b that frame is b's joint frame (the body frame before the joint rotation
+/// `R_J(q_b)`, which leaves the joint axis fixed), so a tip on the axis does not depend on q_b.
 pub fn frame_jacobian_dot_qdot<T: Real, S: Storage>(
     model: &Model,
     frame: usize,
     q: &[T],
     qd: &[T],
 ) -> [T; 6] {
-    let n = model.dof();
-    let (o_m, d) = placements_and_offsets::<T, S>(model, q);
-    let mut w = S::filled(n, Vec3::zero());
-    let mut alpha = S::filled(n, Vec3::zero());
-    let mut acc = S::filled(n, Vec3::zero());
-    for (i, joint) in model.joints.iter().enumerate() {
-        let (w_p, alpha_p, acc_p) = match joint.parent {
-            Some(p) => (w[p], alpha[p], acc[p]),
-            None => (Vec3::zero(), Vec3::zero(), Vec3::zero()),
-        };
-        let r = d[i];
-        let a_qd = (o_m[i].rot * Vec3::from_f64(joint.axis)).scale(qd[i]);
-        acc[i] = acc_p + alpha_p.cross(r) + w_p.cross(w_p.cross(r));
-        match joint.kind {
-            JointKind::Revolute => {
-                w[i] = w_p + a_qd;
-                alpha[i] = alpha_p + w_p.cross(a_qd);
-            }
-            JointKind::Prismatic => {
-                w[i] = w_p;
-                alpha[i] = alpha_p;
-                acc[i] += w_p.cross(a_qd).scale(T::from_f64(2.0));
-            }
-        }
-    }
     let f = &model.frames[frame];
-    let (lin, ang) = match f.body {
-        Some(b) => {
-            let r = o_m[b].rot * Vec3::from_f64(f.placement.trans.0);
-            (
-                acc[b] + alpha[b].cross(r) + w[b].cross(w[b].cross(r)),
-                alpha[b],
-            )
-        }
-        None => (Vec3::zero(), Vec3::zero()),
+    let Some(b) = f.body else {
+        return [T::zero(); 6];
     };
+    let motion = BodyMotion::<T, S>::new(model, q, qd, None, Vec3::zero());
+    let joint = &model.joints[b];
+    let local = Pose::<T>::from_f64(&f.placement);
+    let ((w, alpha, acc), o_r, r) = match joint.kind {
+        JointKind::Revolute => {
+            // The joint frame λX_T: (ω, α, a) = R_J (ω_b, α_b, a_b) ;  r = R_J · bp_tip
+            let x_t = Pose::<T>::from_f64(&joint.placement);
+            let parent = match joint.parent {
+                Some(l) => ParentMotion::Body(motion.w[l], motion.alpha[l], motion.acc[l]),
+                None => ParentMotion::Base(Vec3::zero()),
+            };
+            let o_r = match joint.parent {
+                Some(l) => body_placement(model, l, q).rot * x_t.rot,
+                None => x_t.rot,
+            };
+            let r = joint.joint_pose(q[b]).act_point(local.trans);
+            (joint_step(joint, &x_t, parent, qd[b], None), o_r, r)
+        }
+        JointKind::Prismatic => {
+            let motion_b = (motion.w[b], motion.alpha[b], motion.acc[b]);
+            (motion_b, body_placement(model, b, q).rot, local.trans)
+        }
+    };
+    let lin = o_r * (acc + alpha.cross(r) + w.cross(w.cross(r)));
+    let ang = o_r * alpha;
     [lin.0[0], lin.0[1], lin.0[2], ang.0[0], ang.0[1], ang.0[2]]
 }
