@@ -185,6 +185,11 @@ impl<T: Real> Sym3<T> {
             xz * x + yz * y + zz * z,
         ])
     }
+    /// Multiplies by a scalar.
+    #[inline(always)]
+    pub fn scale(self, s: T) -> Self {
+        Sym3(self.0.map(|x| x * s))
+    }
     /// `R · self · Rᵀ`.
     #[inline(always)]
     pub fn rotate(self, r: Mat3<T>) -> Self {
@@ -418,6 +423,44 @@ impl<T: Real> Inertia<T> {
             lin: v.lin.scale(self.mass) - self.h.cross(v.ang),
         }
     }
+    /// The rate `İ = v ×* I − I (v ×)` of an inertia `I` that is constant in a frame moving
+    /// with velocity `v = (ω, v_o)` (both in that frame): the time derivative of the body's
+    /// inertia in a fixed frame, pulled back to the moving frame.
+    ///
+    /// `İ` is symmetric and has the structure of an inertia with mass 0 (every `Inertia`
+    /// operation is linear in `(m, h, Ī)`), with `h' = ω × h + m v_o` and
+    /// `Ī' = ω×Ī − Īω× − (v_o× h× + h× v_o×) = N + Nᵀ`, `N = ω×Ī − h v_oᵀ + (h·v_o) 1`.
+    #[inline(always)]
+    pub fn rate(&self, v: Motion<T>) -> Inertia<T> {
+        let (w, vo, h) = (v.ang, v.lin, self.h);
+        let ibar = self.ibar.to_mat3();
+        // N = ω×Ī − h v_oᵀ + (h·v_o) 1, column by column (ω × Īⱼ), the diagonal's h·v_o
+        // entering as the two terms it does not cancel
+        let cols = [0, 1, 2].map(|j| w.cross(ibar.col(j)));
+        let hv = |r: usize, c: usize| h.0[r] * vo.0[c];
+        let n = |r: usize, c: usize| {
+            if r == c {
+                let (a, b) = ((r + 1) % 3, (r + 2) % 3);
+                cols[c].0[r] + hv(a, a) + hv(b, b)
+            } else {
+                cols[c].0[r] - hv(r, c)
+            }
+        };
+        // Ī' = N + Nᵀ (upper triangle)
+        let sym = |r: usize, c: usize| n(r, c) + n(c, r);
+        Inertia {
+            mass: T::zero(),
+            h: w.cross(h) + vo.scale(self.mass),
+            ibar: Sym3([
+                sym(0, 0),
+                sym(1, 1),
+                sym(2, 2),
+                sym(0, 1),
+                sym(0, 2),
+                sym(1, 2),
+            ]),
+        }
+    }
 }
 
 impl<T: Real> Add for Inertia<T> {
@@ -647,5 +690,55 @@ impl<T: Real> Force<T> {
     pub fn to_array(self) -> [T; 6] {
         let (a, l) = (self.ang.0, self.lin.0);
         [a[0], a[1], a[2], l[0], l[1], l[2]]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// SplitMix64 in [-1, 1).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^= z >> 31;
+            2.0 * (z >> 11) as f64 / (1u64 << 53) as f64 - 1.0
+        }
+        fn vec3(&mut self) -> Vec3<f64> {
+            Vec3([self.next(), self.next(), self.next()])
+        }
+        fn motion(&mut self) -> Motion<f64> {
+            Motion {
+                ang: self.vec3(),
+                lin: self.vec3(),
+            }
+        }
+    }
+
+    fn norm(f: Force<f64>) -> f64 {
+        f.to_array().iter().map(|x| x * x).sum::<f64>().sqrt()
+    }
+
+    #[test]
+    fn inertia_rate_is_v_cross_star_i_minus_i_v_cross() {
+        let mut rng = Rng(7);
+        for _ in 0..100 {
+            // Linear in (m, h, Ī): any values will do, physical or not.
+            let inertia = Inertia {
+                mass: 1.0 + rng.next(),
+                h: rng.vec3(),
+                ibar: Sym3([0; 6].map(|_| rng.next())),
+            };
+            let (v, x) = (rng.motion(), rng.motion());
+            // İ x = v ×* (I x) − I (v × x)
+            let expect =
+                v.cross_force(inertia.mul_motion(x)) - inertia.mul_motion(v.cross_motion(x));
+            let err = norm(inertia.rate(v).mul_motion(x) - expect);
+            assert!(err < 1e-14 * (1.0 + norm(expect)), "İ x off by {err}");
+        }
     }
 }

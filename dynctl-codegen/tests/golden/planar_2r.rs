@@ -5,7 +5,7 @@
 //   jacobian_dot_qdot: 7 add, 12 mul, 0 div, 2 sin_cos
 //   mass_matrix: 4 add, 2 mul, 0 div, 1 sin_cos
 //   mass_matrix_inverse: 7 add, 8 mul, 1 div, 1 sin_cos
-//   coriolis_matrix: 16 add, 25 mul, 0 div, 2 sin_cos
+//   coriolis_matrix: 7 add, 7 mul, 0 div, 1 sin_cos
 //   coriolis: 2 add, 6 mul, 0 div, 1 sin_cos
 //   gravity: 2 add, 6 mul, 0 div, 2 sin_cos
 //   nonlinear_effects: 5 add, 10 mul, 0 div, 2 sin_cos
@@ -179,20 +179,20 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x49 = k(0.3333333333333333) - x48;
         let x51 = k(1.3333333333333333) + x49 - x48;
         let x52 = k(0.3333333333333333) + c1 * k(0.5);
-        let x125 = x52 * k(3.0);
-        let x127 = x51 - x52 * x125;
-        let x128 = k(1.0) / x127;
-        let x130 = -(x125 * x128);
-        let x133 = x128 * x52 * k(-3.0);
-        let x135 = k(3.0) - x125 * x133;
+        let x106 = x52 * k(3.0);
+        let x108 = x51 - x52 * x106;
+        let x109 = k(1.0) / x108;
+        let x111 = -(x106 * x109);
+        let x114 = x109 * x52 * k(-3.0);
+        let x116 = k(3.0) - x106 * x114;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
-        out[0] = x128;
-        out[1] = x130;
-        out[2] = x130;
-        out[3] = x135;
+        out[0] = x109;
+        out[1] = x111;
+        out[2] = x111;
+        out[3] = x116;
         out
     }
-    /// 16 add, 25 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 7 add, 7 mul, 0 div, 0 sqrt, 1 sin_cos.
     #[inline]
     fn coriolis_matrix<T: ::dynctl_runtime::Float>(
         &self,
@@ -201,41 +201,25 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
     ) -> ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
         let z = <T as ::dynctl_runtime::Real>::zero();
-        let mut a = [z; 2];
-        a[0] = q[0];
-        a[1] = q[1];
+        let mut a = [z; 1];
+        a[0] = q[1];
         let (s, c) = <T as ::dynctl_runtime::Real>::sin_cos_array(a);
-        let s0 = s[0];
-        let c0 = c[0];
-        let s1 = s[1];
-        let c1 = c[1];
-        let x16 = c1 * c0 - s1 * s0;
+        let s1 = s[0];
+        let c1 = c[0];
         let x34 = qd[0] + qd[1];
-        let x53 = qd[1] * s0;
-        let x54 = qd[1] * c0;
-        let x59 = x16 * k(0.5);
-        let x60 = (s1 * c0 + c1 * s0) * k(0.5);
-        let x61 = x34 * x60;
-        let x63 = x54 * x60;
-        let x64 = x16 * k(-0.5);
-        let x66 = x63 + x53 * x64;
-        let x69 = x63 - x53 * x59;
-        let x70 = x66 + x69;
-        let x71 = x34 * x59 - x34 * x64;
-        let x73 = k(-0.5) * x70;
-        let x74 = k(-0.5) * (x61 + x61);
-        let x76 = (c0 * x34 - x54) * x60;
-        let x77 = (s0 * x34 - x53) * x59;
-        let x80 = k(0.5) * x70 + x76 - x77;
-        let x81 = -x80;
-        let x84 = s0 * k(-0.5) * x71 - c0 * x74;
-        let x85 = x84 - x80;
-        let x86 = x73 + x84;
+        let x53 = qd[0] * s1;
+        let x57 = x34 * k(-0.25);
+        let x58 = x53 * k(0.25);
+        let x59 = x58 + x58;
+        let x61 = x59 + k(-0.5) * x53;
+        let x64 = x61 + s1 * (x57 + x57);
+        let x65 = s1 * x34 * k(0.25);
+        let x67 = x59 - x65 - x65;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
-        out[0] = x73;
-        out[1] = x86;
-        out[2] = x81;
-        out[3] = x85;
+        out[0] = x67;
+        out[1] = x59;
+        out[2] = x64;
+        out[3] = x61;
         out
     }
     /// 2 add, 6 mul, 0 div, 0 sqrt, 1 sin_cos.
@@ -253,12 +237,12 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let s1 = s[0];
         let c1 = c[0];
         let x34 = qd[0] + qd[1];
-        let x89 = k(0.5) * s1 * qd[0] * qd[0];
-        let x91 = x34 * x34 * k(-0.5);
-        let x93 = x89 + s1 * x91;
+        let x70 = k(0.5) * s1 * qd[0] * qd[0];
+        let x72 = x34 * x34 * k(-0.5);
+        let x74 = x70 + s1 * x72;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x93;
-        out[1] = x89;
+        out[0] = x74;
+        out[1] = x70;
         out
     }
     /// 2 add, 6 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -277,12 +261,12 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c0 = c[0];
         let s1 = s[1];
         let c1 = c[1];
-        let x101 = c1 * c0 * k(9.81) - s1 * s0 * k(9.81);
-        let x102 = k(0.5) * x101;
-        let x103 = c0 * k(14.715) + x102;
+        let x82 = c1 * c0 * k(9.81) - s1 * s0 * k(9.81);
+        let x83 = k(0.5) * x82;
+        let x84 = c0 * k(14.715) + x83;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x103;
-        out[1] = x102;
+        out[0] = x84;
+        out[1] = x83;
         out
     }
     /// 5 add, 10 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -303,14 +287,14 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let s1 = s[1];
         let c1 = c[1];
         let x34 = qd[0] + qd[1];
-        let x91 = x34 * x34 * k(-0.5);
-        let x104 = s0 * k(9.81) - qd[0] * qd[0];
-        let x106 = c1 * c0 * k(9.81) - s1 * x104;
-        let x107 = k(0.5) * x106;
-        let x109 = c0 * k(14.715) + s1 * x91 + x107;
+        let x72 = x34 * x34 * k(-0.5);
+        let x85 = s0 * k(9.81) - qd[0] * qd[0];
+        let x87 = c1 * c0 * k(9.81) - s1 * x85;
+        let x88 = k(0.5) * x87;
+        let x90 = c0 * k(14.715) + s1 * x72 + x88;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x109;
-        out[1] = x107;
+        out[0] = x90;
+        out[1] = x88;
         out
     }
     /// 10 add, 14 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -332,20 +316,20 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let s1 = s[1];
         let c1 = c[1];
         let x34 = qd[0] + qd[1];
-        let x91 = x34 * x34 * k(-0.5);
-        let x104 = s0 * k(9.81) - qd[0] * qd[0];
-        let x110 = qdd[0] * k(1.3333333333333333);
-        let x111 = c0 * k(14.715) + x110;
-        let x113 = c1 * (qdd[0] + c0 * k(9.81));
-        let x115 = qdd[0] + qdd[1];
-        let x116 = k(0.3333333333333333) * x115;
-        let x117 = k(0.5) * (x113 - s1 * x104);
-        let x118 = x116 + x117;
-        let x121 = s1 * x91 + c1 * k(0.5) * x115;
-        let x123 = x111 + x118 + x121;
+        let x72 = x34 * x34 * k(-0.5);
+        let x85 = s0 * k(9.81) - qd[0] * qd[0];
+        let x91 = qdd[0] * k(1.3333333333333333);
+        let x92 = c0 * k(14.715) + x91;
+        let x94 = c1 * (qdd[0] + c0 * k(9.81));
+        let x96 = qdd[0] + qdd[1];
+        let x97 = k(0.3333333333333333) * x96;
+        let x98 = k(0.5) * (x94 - s1 * x85);
+        let x99 = x97 + x98;
+        let x102 = s1 * x72 + c1 * k(0.5) * x96;
+        let x104 = x92 + x99 + x102;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x123;
-        out[1] = x118;
+        out[0] = x104;
+        out[1] = x99;
         out
     }
     /// 14 add, 18 mul, 1 div, 0 sqrt, 2 sin_cos.
@@ -371,20 +355,20 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x49 = k(0.3333333333333333) - x48;
         let x51 = k(1.3333333333333333) + x49 - x48;
         let x52 = k(0.3333333333333333) + c1 * k(0.5);
-        let x91 = x34 * x34 * k(-0.5);
-        let x104 = s0 * k(9.81) - qd[0] * qd[0];
-        let x106 = c1 * c0 * k(9.81) - s1 * x104;
-        let x107 = k(0.5) * x106;
-        let x109 = c0 * k(14.715) + s1 * x91 + x107;
-        let x125 = x52 * k(3.0);
-        let x127 = x51 - x52 * x125;
-        let x137 = tau[1] - x107;
-        let x139 = tau[0] - x109 - x125 * x137;
-        let x140 = k(1.0) / x127 * x139;
-        let x143 = k(3.0) * x137 - x125 * x140;
+        let x72 = x34 * x34 * k(-0.5);
+        let x85 = s0 * k(9.81) - qd[0] * qd[0];
+        let x87 = c1 * c0 * k(9.81) - s1 * x85;
+        let x88 = k(0.5) * x87;
+        let x90 = c0 * k(14.715) + s1 * x72 + x88;
+        let x106 = x52 * k(3.0);
+        let x108 = x51 - x52 * x106;
+        let x118 = tau[1] - x88;
+        let x120 = tau[0] - x90 - x106 * x118;
+        let x121 = k(1.0) / x108 * x120;
+        let x124 = k(3.0) * x118 - x106 * x121;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x140;
-        out[1] = x143;
+        out[0] = x121;
+        out[1] = x124;
         out
     }
     /// 24 add, 26 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -428,11 +412,11 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x49 = k(0.3333333333333333) - x48;
         let x51 = k(1.3333333333333333) + x49 - x48;
         let x52 = k(0.3333333333333333) + c1 * k(0.5);
-        let x91 = x34 * x34 * k(-0.5);
-        let x104 = s0 * k(9.81) - qd[0] * qd[0];
-        let x106 = c1 * c0 * k(9.81) - s1 * x104;
-        let x107 = k(0.5) * x106;
-        let x109 = c0 * k(14.715) + s1 * x91 + x107;
+        let x72 = x34 * x34 * k(-0.5);
+        let x85 = s0 * k(9.81) - qd[0] * qd[0];
+        let x87 = c1 * c0 * k(9.81) - s1 * x85;
+        let x88 = k(0.5) * x87;
+        let x90 = c0 * k(14.715) + s1 * x72 + x88;
         let mut t = ::dynctl_runtime::nalgebra::Vector3::<T>::zeros();
         t[0] = x22;
         t[2] = x24;
@@ -461,8 +445,8 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         m[2] = x52;
         m[3] = k(0.3333333333333333);
         let mut nl = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        nl[0] = x109;
-        nl[1] = x107;
+        nl[0] = x90;
+        nl[1] = x88;
         ::dynctl_runtime::DynamicsTerms {
             tip_pose: p,
             jacobian: j,
