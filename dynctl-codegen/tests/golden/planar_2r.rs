@@ -5,7 +5,7 @@
 //   jacobian_dot_qdot: 5 add, 9 mul, 0 div, 2 sin_cos
 //   mass_matrix: 4 add, 2 mul, 0 div, 1 sin_cos
 //   mass_matrix_inverse: 7 add, 8 mul, 1 div, 1 sin_cos
-//   coriolis_matrix: 16 add, 25 mul, 0 div, 2 sin_cos
+//   coriolis_matrix: 7 add, 7 mul, 0 div, 1 sin_cos
 //   coriolis: 2 add, 6 mul, 0 div, 1 sin_cos
 //   gravity: 2 add, 6 mul, 0 div, 2 sin_cos
 //   nonlinear_effects: 5 add, 10 mul, 0 div, 2 sin_cos
@@ -174,20 +174,20 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x44 = k(0.3333333333333333) - x43;
         let x46 = k(1.3333333333333333) + x44 - x43;
         let x47 = k(0.3333333333333333) + c1 * k(0.5);
-        let x118 = x47 * k(3.0);
-        let x120 = x46 - x47 * x118;
-        let x121 = k(1.0) / x120;
-        let x123 = -(x118 * x121);
-        let x126 = x121 * x47 * k(-3.0);
-        let x128 = k(3.0) - x118 * x126;
+        let x99 = x47 * k(3.0);
+        let x101 = x46 - x47 * x99;
+        let x102 = k(1.0) / x101;
+        let x104 = -(x99 * x102);
+        let x107 = x102 * x47 * k(-3.0);
+        let x109 = k(3.0) - x99 * x107;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
-        out[0] = x121;
-        out[1] = x123;
-        out[2] = x123;
-        out[3] = x128;
+        out[0] = x102;
+        out[1] = x104;
+        out[2] = x104;
+        out[3] = x109;
         out
     }
-    /// 16 add, 25 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 7 add, 7 mul, 0 div, 0 sqrt, 1 sin_cos.
     #[inline]
     fn coriolis_matrix<T: ::dynctl_runtime::Float>(
         &self,
@@ -196,41 +196,25 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
     ) -> ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
         let z = <T as ::dynctl_runtime::Real>::zero();
-        let mut a = [z; 2];
-        a[0] = q[0];
-        a[1] = q[1];
+        let mut a = [z; 1];
+        a[0] = q[1];
         let (s, c) = <T as ::dynctl_runtime::Real>::sin_cos_array(a);
-        let s0 = s[0];
-        let c0 = c[0];
-        let s1 = s[1];
-        let c1 = c[1];
-        let x15 = c0 * c1 - s0 * s1;
+        let s1 = s[0];
+        let c1 = c[0];
         let x25 = qd[0] + qd[1];
-        let x48 = qd[1] * s0;
-        let x49 = qd[1] * c0;
-        let x54 = x15 * k(0.5);
-        let x55 = (c0 * s1 + s0 * c1) * k(0.5);
-        let x56 = x25 * x55;
-        let x58 = x49 * x55;
-        let x59 = x15 * k(-0.5);
-        let x61 = x58 + x48 * x59;
-        let x64 = x58 - x48 * x54;
-        let x65 = x61 + x64;
-        let x66 = x25 * x54 - x25 * x59;
-        let x68 = k(-0.5) * x65;
-        let x69 = k(-0.5) * (x56 + x56);
-        let x71 = (c0 * x25 - x49) * x55;
-        let x72 = (s0 * x25 - x48) * x54;
-        let x75 = k(0.5) * x65 + x71 - x72;
-        let x76 = -x75;
-        let x79 = s0 * k(-0.5) * x66 - c0 * x69;
-        let x80 = x79 - x75;
-        let x81 = x68 + x79;
+        let x48 = qd[0] * s1;
+        let x52 = x25 * k(-0.25);
+        let x53 = x48 * k(0.25);
+        let x54 = x53 + x53;
+        let x56 = x54 + k(-0.5) * x48;
+        let x59 = x56 + s1 * (x52 + x52);
+        let x60 = s1 * x25 * k(0.25);
+        let x62 = x54 - x60 - x60;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
-        out[0] = x68;
-        out[1] = x81;
-        out[2] = x76;
-        out[3] = x80;
+        out[0] = x62;
+        out[1] = x54;
+        out[2] = x59;
+        out[3] = x56;
         out
     }
     /// 2 add, 6 mul, 0 div, 0 sqrt, 1 sin_cos.
@@ -248,12 +232,12 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let s1 = s[0];
         let c1 = c[0];
         let x25 = qd[0] + qd[1];
-        let x82 = s1 * qd[0] * qd[0] * k(0.5);
-        let x84 = x25 * x25 * k(-0.5);
-        let x86 = x82 + s1 * x84;
+        let x63 = s1 * qd[0] * qd[0] * k(0.5);
+        let x65 = x25 * x25 * k(-0.5);
+        let x67 = x63 + s1 * x65;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x86;
-        out[1] = x82;
+        out[0] = x67;
+        out[1] = x63;
         out
     }
     /// 2 add, 6 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -272,12 +256,12 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c0 = c[0];
         let s1 = s[1];
         let c1 = c[1];
-        let x92 = c1 * c0 * k(9.81) - s1 * s0 * k(9.81);
-        let x95 = k(0.5) * x92;
-        let x96 = c0 * k(14.715) + x95;
+        let x73 = c1 * c0 * k(9.81) - s1 * s0 * k(9.81);
+        let x76 = k(0.5) * x73;
+        let x77 = c0 * k(14.715) + x76;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x96;
-        out[1] = x95;
+        out[0] = x77;
+        out[1] = x76;
         out
     }
     /// 5 add, 10 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -298,14 +282,14 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let s1 = s[1];
         let c1 = c[1];
         let x25 = qd[0] + qd[1];
-        let x84 = x25 * x25 * k(-0.5);
-        let x97 = s0 * k(9.81) - qd[0] * qd[0];
-        let x99 = c1 * c0 * k(9.81) - s1 * x97;
-        let x100 = k(0.5) * x99;
-        let x102 = c0 * k(14.715) + s1 * x84 + x100;
+        let x65 = x25 * x25 * k(-0.5);
+        let x78 = s0 * k(9.81) - qd[0] * qd[0];
+        let x80 = c1 * c0 * k(9.81) - s1 * x78;
+        let x81 = k(0.5) * x80;
+        let x83 = c0 * k(14.715) + s1 * x65 + x81;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x102;
-        out[1] = x100;
+        out[0] = x83;
+        out[1] = x81;
         out
     }
     /// 10 add, 14 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -327,20 +311,20 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let s1 = s[1];
         let c1 = c[1];
         let x25 = qd[0] + qd[1];
-        let x84 = x25 * x25 * k(-0.5);
-        let x97 = s0 * k(9.81) - qd[0] * qd[0];
-        let x104 = c1 * (qdd[0] + c0 * k(9.81));
-        let x106 = qdd[0] + qdd[1];
-        let x107 = qdd[0] * k(1.3333333333333333);
-        let x108 = c0 * k(14.715) + x107;
-        let x109 = k(0.3333333333333333) * x106;
-        let x110 = k(0.5) * (x104 - s1 * x97);
-        let x111 = x109 + x110;
-        let x114 = s1 * x84 + c1 * k(0.5) * x106;
-        let x116 = x108 + x111 + x114;
+        let x65 = x25 * x25 * k(-0.5);
+        let x78 = s0 * k(9.81) - qd[0] * qd[0];
+        let x85 = c1 * (qdd[0] + c0 * k(9.81));
+        let x87 = qdd[0] + qdd[1];
+        let x88 = qdd[0] * k(1.3333333333333333);
+        let x89 = c0 * k(14.715) + x88;
+        let x90 = k(0.3333333333333333) * x87;
+        let x91 = k(0.5) * (x85 - s1 * x78);
+        let x92 = x90 + x91;
+        let x95 = s1 * x65 + c1 * k(0.5) * x87;
+        let x97 = x89 + x92 + x95;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x116;
-        out[1] = x111;
+        out[0] = x97;
+        out[1] = x92;
         out
     }
     /// 14 add, 18 mul, 1 div, 0 sqrt, 2 sin_cos.
@@ -366,20 +350,20 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x44 = k(0.3333333333333333) - x43;
         let x46 = k(1.3333333333333333) + x44 - x43;
         let x47 = k(0.3333333333333333) + c1 * k(0.5);
-        let x84 = x25 * x25 * k(-0.5);
-        let x97 = s0 * k(9.81) - qd[0] * qd[0];
-        let x99 = c1 * c0 * k(9.81) - s1 * x97;
-        let x100 = k(0.5) * x99;
-        let x102 = c0 * k(14.715) + s1 * x84 + x100;
-        let x118 = x47 * k(3.0);
-        let x120 = x46 - x47 * x118;
-        let x130 = tau[1] - x100;
-        let x132 = tau[0] - x102 - x118 * x130;
-        let x133 = k(1.0) / x120 * x132;
-        let x136 = k(3.0) * x130 - x118 * x133;
+        let x65 = x25 * x25 * k(-0.5);
+        let x78 = s0 * k(9.81) - qd[0] * qd[0];
+        let x80 = c1 * c0 * k(9.81) - s1 * x78;
+        let x81 = k(0.5) * x80;
+        let x83 = c0 * k(14.715) + s1 * x65 + x81;
+        let x99 = x47 * k(3.0);
+        let x101 = x46 - x47 * x99;
+        let x111 = tau[1] - x81;
+        let x113 = tau[0] - x83 - x99 * x111;
+        let x114 = k(1.0) / x101 * x113;
+        let x117 = k(3.0) * x111 - x99 * x114;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        out[0] = x133;
-        out[1] = x136;
+        out[0] = x114;
+        out[1] = x117;
         out
     }
     /// 19 add, 24 mul, 0 div, 0 sqrt, 2 sin_cos.
@@ -416,11 +400,11 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x44 = k(0.3333333333333333) - x43;
         let x46 = k(1.3333333333333333) + x44 - x43;
         let x47 = k(0.3333333333333333) + c1 * k(0.5);
-        let x84 = x25 * x25 * k(-0.5);
-        let x98 = s1 * (s0 * k(9.81) - x23);
-        let x99 = c1 * c0 * k(9.81) - x98;
-        let x100 = k(0.5) * x99;
-        let x102 = c0 * k(14.715) + s1 * x84 + x100;
+        let x65 = x25 * x25 * k(-0.5);
+        let x79 = s1 * (s0 * k(9.81) - x23);
+        let x80 = c1 * c0 * k(9.81) - x79;
+        let x81 = k(0.5) * x80;
+        let x83 = c0 * k(14.715) + s1 * x65 + x81;
         let mut t = ::dynctl_runtime::nalgebra::Vector3::<T>::zeros();
         t[0] = x20;
         t[2] = x21;
@@ -448,8 +432,8 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         m[2] = x47;
         m[3] = k(0.3333333333333333);
         let mut nl = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        nl[0] = x102;
-        nl[1] = x100;
+        nl[0] = x83;
+        nl[1] = x81;
         ::dynctl_runtime::DynamicsTerms {
             tip_pose: p,
             jacobian: j,
