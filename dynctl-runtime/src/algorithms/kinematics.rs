@@ -7,15 +7,7 @@ use crate::{JointKind, Real, Storage};
 
 /// The placement of every body in the base frame: `oMᵢ = oM_λ(i) ∘ λ(i)Mᵢ(qᵢ)`.
 pub fn body_placements<T: Real, S: Storage>(model: &Model, q: &[T]) -> S::Array<Pose<T>> {
-    let mut o_m = S::filled(model.dof(), Pose::identity());
-    for (i, joint) in model.joints.iter().enumerate() {
-        let li_m = joint.body_pose(q[i]);
-        o_m[i] = match joint.parent {
-            Some(p) => o_m[p].compose(&li_m),
-            None => li_m,
-        };
-    }
-    o_m
+    placements_and_offsets::<T, S>(model, q).0
 }
 
 /// The placement of frame `frame` (an index into `model.frames`) in the base frame, computed
@@ -25,24 +17,24 @@ pub fn frame_placement<T: Real>(model: &Model, frame: usize, q: &[T]) -> Pose<T>
     let placement = Pose::from_f64(&f.placement);
     match f.body {
         // oM_frame = oM_b ∘ bM_frame
-        Some(b) => body_placement(model, b, q).compose(&placement),
+        Some(b) => {
+            chain_placement(model, b, |i| model.joints[i].body_pose(q[i])).compose(&placement)
+        }
         None => placement,
     }
 }
 
-/// The placement `oM_b` of body `b`: `oMᵢ = oM_λ ∘ λMᵢ(qᵢ)` along its support chain, composed
-/// from the base towards the leaf — the products [`body_placements`] forms, so fused
-/// functions share them.
-fn body_placement<T: Real>(model: &Model, b: usize, q: &[T]) -> Pose<T> {
+/// The placement `oM_b` of body `b` from the placements `λMᵢ` of the bodies on its support
+/// chain (`x_up(i)`): `oMᵢ = oM_λ ∘ λMᵢ`, composed from the base towards the leaf — the
+/// products [`body_placements`] forms, so fused functions share them.
+fn chain_placement<T: Real>(model: &Model, b: usize, x_up: impl Fn(usize) -> Pose<T>) -> Pose<T> {
     let mut o_m: Option<Pose<T>> = None;
-    for (i, joint) in model.joints.iter().enumerate().take(b + 1) {
-        if supports(model, i, b) {
-            let li_m = joint.body_pose(q[i]);
-            o_m = Some(match o_m {
-                Some(o_m) => o_m.compose(&li_m),
-                None => li_m,
-            });
-        }
+    for i in (0..=b).filter(|&i| supports(model, i, b)) {
+        let li_m = x_up(i);
+        o_m = Some(match o_m {
+            Some(o_m) => o_m.compose(&li_m),
+            None => li_m,
+        });
     }
     o_m.unwrap_or_else(Pose::identity)
 }
@@ -154,7 +146,7 @@ pub fn frame_jacobian_dot_qdot<T: Real, S: Storage>(
                 None => ParentMotion::Base(Vec3::zero()),
             };
             let o_r = match joint.parent {
-                Some(l) => body_placement(model, l, q).rot * x_t.rot,
+                Some(l) => chain_placement(model, l, |i| motion.x_up[i]).rot * x_t.rot,
                 None => x_t.rot,
             };
             let r = joint.joint_pose(q[b]).act_point(local.trans);
@@ -162,7 +154,8 @@ pub fn frame_jacobian_dot_qdot<T: Real, S: Storage>(
         }
         JointKind::Prismatic => {
             let motion_b = (motion.w[b], motion.alpha[b], motion.acc[b]);
-            (motion_b, body_placement(model, b, q).rot, local.trans)
+            let o_r = chain_placement(model, b, |i| motion.x_up[i]).rot;
+            (motion_b, o_r, local.trans)
         }
     };
     let lin = o_r * (acc + alpha.cross(r) + w.cross(w.cross(r)));
