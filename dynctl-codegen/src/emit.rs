@@ -7,6 +7,9 @@
 //! into `#[inline(never)]` pieces that pass values through a fixed-size workspace array, which
 //! keeps rustc and LLVM fast and avoids the debuginfo blow-up of huge functions.
 //!
+//! A sum using a single-use product is printed as `fma(a, b, c)` (`Real::mul_add`): one
+//! fused multiply-add instruction where the target has FMA, exactly `a * b + c` elsewhere.
+//!
 //! The text uses only fully qualified `::dynctl_runtime::` paths and no inner attributes, so
 //! it works with `include!` and as a `#[path]` module; it is formatted with prettyplease and
 //! is byte-identical for the same input.
@@ -225,6 +228,7 @@ fn function_body(
     let mut places = vec![Place::Inline; g.len()];
     let mut out = String::new();
     let _ = writeln!(out, "let k = <T as {RT}::Real>::from_f64;");
+    let _ = writeln!(out, "let fma = <T as {RT}::Real>::mul_add;");
     let _ = writeln!(out, "let z = <T as {RT}::Real>::zero();");
     let split = named.len() > PIECE_STATEMENTS;
     if !split {
@@ -283,6 +287,7 @@ fn function_body(
         for (p, chunk) in chunks.iter().enumerate() {
             let mut body = String::new();
             let _ = writeln!(body, "let k = <T as {RT}::Real>::from_f64;");
+            let _ = writeln!(body, "let fma = <T as {RT}::Real>::mul_add;");
             let piece_sincos: BTreeSet<u32> = chunk
                 .iter()
                 .flat_map(|&id| leaves_of(g, id, &piece_of))
@@ -412,11 +417,34 @@ fn expr(g: &Graph, id: NodeId, places: &[Place], top: bool) -> String {
         Node::SinOf(a) => format!("<T as {RT}::Real>::sin({})", operand(a, 0)),
         Node::CosOf(a) => format!("<T as {RT}::Real>::cos({})", operand(a, 0)),
         Node::Sqrt(a) => format!("<T as {RT}::Real>::sqrt({})", operand(a, 0)),
-        Node::Add(a, b) => format!("{} + {}", operand(a, 1), operand(b, 1)),
-        Node::Sub(a, b) => format!("{} - {}", operand(a, 1), operand(b, 2)),
+        // a·b ± c with an inlined (single-use) product: one fused multiply-add.
+        Node::Add(a, b) | Node::Sub(a, b) => {
+            let sub = matches!(node, Node::Sub(..));
+            let negated = |op: NodeId| format!("-{}", operand(op, 4));
+            if let Some((x, y)) = inline_product(g, places, a) {
+                let c = if sub { negated(b) } else { operand(b, 0) };
+                format!("fma({}, {}, {c})", operand(x, 0), operand(y, 0))
+            } else if let Some((x, y)) = inline_product(g, places, b) {
+                let x = if sub { negated(x) } else { operand(x, 0) };
+                format!("fma({x}, {}, {})", operand(y, 0), operand(a, 0))
+            } else if sub {
+                format!("{} - {}", operand(a, 1), operand(b, 2))
+            } else {
+                format!("{} + {}", operand(a, 1), operand(b, 1))
+            }
+        }
         Node::Mul(a, b) => format!("{} * {}", operand(a, 2), operand(b, 2)),
         Node::Div(a, b) => format!("{} / {}", operand(a, 2), operand(b, 3)),
         Node::Neg(a) => format!("-{}", operand(a, 4)),
+    }
+}
+
+/// The factors of `id` when it is a product printed inline at its single use (so it can be
+/// fused into the sum that uses it).
+fn inline_product(g: &Graph, places: &[Place], id: NodeId) -> Option<(NodeId, NodeId)> {
+    match (g.node(id), &places[id.index()]) {
+        (Node::Mul(x, y), Place::Inline) => Some((x, y)),
+        _ => None,
     }
 }
 

@@ -43,6 +43,22 @@ pub trait Real:
     }
     /// Square root.
     fn sqrt(self) -> Self;
+    /// `self · a + b`. Generated code writes every sum of a single-use product with it, and
+    /// the runtime's vector primitives (dot and cross products, matrix–vector products) use it:
+    /// `f64` and `f32` fuse it into one FMA instruction (one rounding) when the target has FMA
+    /// and `std` is on (x86-64 built with `-C target-cpu=x86-64-v3` or newer, every aarch64),
+    /// and compute `self * a + b` otherwise. A symbolic implementation records the sum
+    /// `b + self · a`.
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+    /// `self · a − b`, fused like [`mul_add`](Self::mul_add). A symbolic implementation
+    /// records the difference `self · a − b`.
+    #[inline(always)]
+    fn mul_sub(self, a: Self, b: Self) -> Self {
+        self.mul_add(a, -b)
+    }
     /// The sines and cosines of every element, `(sin x, cos x)` as two arrays. Generated code
     /// evaluates all joint angles with one call; `f64` uses a branch-free kernel that
     /// vectorises, other types call [`sin_cos`](Self::sin_cos) per element.
@@ -58,6 +74,17 @@ pub trait Real:
 }
 
 impl Real for f64 {
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        #[cfg(all(feature = "std", any(target_feature = "fma", target_arch = "aarch64")))]
+        {
+            f64::mul_add(self, a, b)
+        }
+        #[cfg(not(all(feature = "std", any(target_feature = "fma", target_arch = "aarch64"))))]
+        {
+            self * a + b
+        }
+    }
     #[inline(always)]
     fn sin_cos_array<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
         crate::trig::sin_cos_array_f64(x)
@@ -129,6 +156,17 @@ impl Real for f64 {
 }
 
 impl Real for f32 {
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        #[cfg(all(feature = "std", any(target_feature = "fma", target_arch = "aarch64")))]
+        {
+            f32::mul_add(self, a, b)
+        }
+        #[cfg(not(all(feature = "std", any(target_feature = "fma", target_arch = "aarch64"))))]
+        {
+            self * a + b
+        }
+    }
     #[inline(always)]
     fn zero() -> Self {
         0.0

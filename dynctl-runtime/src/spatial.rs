@@ -29,15 +29,15 @@ impl<T: Real> Vec3<T> {
         let a = self.0;
         let b = b.0;
         Vec3([
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
+            a[1].mul_sub(b[2], a[2] * b[1]),
+            a[2].mul_sub(b[0], a[0] * b[2]),
+            a[0].mul_sub(b[1], a[1] * b[0]),
         ])
     }
     /// Dot product.
     #[inline(always)]
     pub fn dot(self, b: Self) -> T {
-        self.0[0] * b.0[0] + self.0[1] * b.0[1] + self.0[2] * b.0[2]
+        self.0[2].mul_add(b.0[2], self.0[1].mul_add(b.0[1], self.0[0] * b.0[0]))
     }
     /// Multiplies by a scalar.
     #[inline(always)]
@@ -106,9 +106,9 @@ impl<T: Real> Mat3<T> {
         let m = self.0;
         let v = v.0;
         Vec3([
-            m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
-            m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
-            m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2],
+            m[2][0].mul_add(v[2], m[1][0].mul_add(v[1], m[0][0] * v[0])),
+            m[2][1].mul_add(v[2], m[1][1].mul_add(v[1], m[0][1] * v[0])),
+            m[2][2].mul_add(v[2], m[1][2].mul_add(v[1], m[0][2] * v[0])),
         ])
     }
     /// Column `j`.
@@ -125,9 +125,9 @@ impl<T: Real> Mul<Vec3<T>> for Mat3<T> {
         let m = self.0;
         let v = v.0;
         Vec3([
-            m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-            m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-            m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
+            m[0][2].mul_add(v[2], m[0][1].mul_add(v[1], m[0][0] * v[0])),
+            m[1][2].mul_add(v[2], m[1][1].mul_add(v[1], m[1][0] * v[0])),
+            m[2][2].mul_add(v[2], m[2][1].mul_add(v[1], m[2][0] * v[0])),
         ])
     }
 }
@@ -180,9 +180,9 @@ impl<T: Real> Sym3<T> {
         let [xx, yy, zz, xy, xz, yz] = self.0;
         let [x, y, z] = v.0;
         Vec3([
-            xx * x + xy * y + xz * z,
-            xy * x + yy * y + yz * z,
-            xz * x + yz * y + zz * z,
+            xz.mul_add(z, xy.mul_add(y, xx * x)),
+            yz.mul_add(z, yy.mul_add(y, xy * x)),
+            zz.mul_add(z, yz.mul_add(y, xz * x)),
         ])
     }
     /// Multiplies by a scalar.

@@ -271,4 +271,14 @@ impl Real for Sym {
     fn sqrt(self) -> Self {
         record(&[self], |g| g.sqrt(self.node))
     }
+    /// Records `b + self · a` (the operand order of the unfused sum the primitives wrote).
+    #[inline]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        b + self * a
+    }
+    /// Records `self · a − b`.
+    #[inline]
+    fn mul_sub(self, a: Self, b: Self) -> Self {
+        self * a - b
+    }
 }

@@ -48,6 +48,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         q: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::IsometryMatrix3<T> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -57,8 +58,8 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c0 = c[0];
         let s1 = s[1];
         let c1 = c[1];
-        let x15 = c0 * c1 - s0 * s1;
-        let x18 = c0 * s1 + s0 * c1;
+        let x15 = fma(c0, c1, -(s0 * s1));
+        let x18 = fma(c0, s1, s0 * c1);
         let x19 = -x18;
         let x20 = c0 + x15;
         let x21 = s0 + x18;
@@ -82,6 +83,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         q: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SMatrix<T, 6, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -91,8 +93,8 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c0 = c[0];
         let s1 = s[1];
         let c1 = c[1];
-        let x15 = c0 * c1 - s0 * s1;
-        let x18 = c0 * s1 + s0 * c1;
+        let x15 = fma(c0, c1, -(s0 * s1));
+        let x18 = fma(c0, s1, s0 * c1);
         let x19 = -x18;
         let x20 = c0 + x15;
         let x22 = -(s0 + x18);
@@ -113,6 +115,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         qd: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SVector<T, 6> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -124,9 +127,9 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c1 = c[1];
         let x25 = qd[0] + qd[1];
         let x29 = x25 * s1 * x25;
-        let x30 = qd[0] * qd[0] + x25 * c1 * x25;
-        let x33 = s0 * x29 - c0 * x30;
-        let x36 = s0 * x30 + c0 * x29;
+        let x30 = fma(qd[0], qd[0], x25 * c1 * x25);
+        let x33 = fma(s0, x29, -(c0 * x30));
+        let x36 = fma(s0, x30, c0 * x29);
         let x37 = -x36;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 1>::zeros();
         out[0] = x33;
@@ -140,6 +143,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         q: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 1];
         a[0] = q[1];
@@ -149,7 +153,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x43 = c1 * k(-0.5);
         let x44 = k(0.3333333333333333) - x43;
         let x46 = k(1.3333333333333333) + x44 - x43;
-        let x47 = k(0.3333333333333333) + c1 * k(0.5);
+        let x47 = fma(c1, k(0.5), k(0.3333333333333333));
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
         out[0] = x46;
         out[1] = x47;
@@ -164,6 +168,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         q: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 1];
         a[0] = q[1];
@@ -173,13 +178,13 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x43 = c1 * k(-0.5);
         let x44 = k(0.3333333333333333) - x43;
         let x46 = k(1.3333333333333333) + x44 - x43;
-        let x47 = k(0.3333333333333333) + c1 * k(0.5);
+        let x47 = fma(c1, k(0.5), k(0.3333333333333333));
         let x99 = x47 * k(3.0);
-        let x101 = x46 - x47 * x99;
+        let x101 = fma(-x47, x99, x46);
         let x102 = k(1.0) / x101;
         let x104 = -(x99 * x102);
         let x107 = x102 * x47 * k(-3.0);
-        let x109 = k(3.0) - x99 * x107;
+        let x109 = fma(-x99, x107, k(3.0));
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
         out[0] = x102;
         out[1] = x104;
@@ -195,6 +200,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         qd: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 1];
         a[0] = q[1];
@@ -206,8 +212,8 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x52 = x25 * k(-0.25);
         let x53 = x48 * k(0.25);
         let x54 = x53 + x53;
-        let x56 = x54 + k(-0.5) * x48;
-        let x59 = x56 + s1 * (x52 + x52);
+        let x56 = fma(k(-0.5), x48, x54);
+        let x59 = fma(s1, x52 + x52, x56);
         let x60 = s1 * x25 * k(0.25);
         let x62 = x54 - x60 - x60;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
@@ -225,6 +231,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         qd: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SVector<T, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 1];
         a[0] = q[1];
@@ -234,7 +241,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x25 = qd[0] + qd[1];
         let x63 = s1 * qd[0] * qd[0] * k(0.5);
         let x65 = x25 * x25 * k(-0.5);
-        let x67 = x63 + s1 * x65;
+        let x67 = fma(s1, x65, x63);
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
         out[0] = x67;
         out[1] = x63;
@@ -247,6 +254,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         q: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SVector<T, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -256,9 +264,9 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c0 = c[0];
         let s1 = s[1];
         let c1 = c[1];
-        let x73 = c1 * c0 * k(9.81) - s1 * s0 * k(9.81);
+        let x73 = fma(c1, c0 * k(9.81), -(s1 * s0 * k(9.81)));
         let x76 = k(0.5) * x73;
-        let x77 = c0 * k(14.715) + x76;
+        let x77 = fma(c0, k(14.715), x76);
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
         out[0] = x77;
         out[1] = x76;
@@ -272,6 +280,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         qd: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SVector<T, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -283,10 +292,10 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c1 = c[1];
         let x25 = qd[0] + qd[1];
         let x65 = x25 * x25 * k(-0.5);
-        let x78 = s0 * k(9.81) - qd[0] * qd[0];
-        let x80 = c1 * c0 * k(9.81) - s1 * x78;
+        let x78 = fma(s0, k(9.81), -(qd[0] * qd[0]));
+        let x80 = fma(c1, c0 * k(9.81), -(s1 * x78));
         let x81 = k(0.5) * x80;
-        let x83 = c0 * k(14.715) + s1 * x65 + x81;
+        let x83 = fma(c0, k(14.715), fma(s1, x65, x81));
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
         out[0] = x83;
         out[1] = x81;
@@ -301,6 +310,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         qdd: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SVector<T, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -312,15 +322,15 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c1 = c[1];
         let x25 = qd[0] + qd[1];
         let x65 = x25 * x25 * k(-0.5);
-        let x78 = s0 * k(9.81) - qd[0] * qd[0];
-        let x85 = c1 * (qdd[0] + c0 * k(9.81));
+        let x78 = fma(s0, k(9.81), -(qd[0] * qd[0]));
+        let x85 = c1 * (fma(c0, k(9.81), qdd[0]));
         let x87 = qdd[0] + qdd[1];
         let x88 = qdd[0] * k(1.3333333333333333);
-        let x89 = c0 * k(14.715) + x88;
+        let x89 = fma(c0, k(14.715), x88);
         let x90 = k(0.3333333333333333) * x87;
-        let x91 = k(0.5) * (x85 - s1 * x78);
+        let x91 = k(0.5) * (fma(-s1, x78, x85));
         let x92 = x90 + x91;
-        let x95 = s1 * x65 + c1 * k(0.5) * x87;
+        let x95 = fma(s1, x65, c1 * k(0.5) * x87);
         let x97 = x89 + x92 + x95;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
         out[0] = x97;
@@ -336,6 +346,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         tau: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::nalgebra::SVector<T, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -349,18 +360,18 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x43 = c1 * k(-0.5);
         let x44 = k(0.3333333333333333) - x43;
         let x46 = k(1.3333333333333333) + x44 - x43;
-        let x47 = k(0.3333333333333333) + c1 * k(0.5);
+        let x47 = fma(c1, k(0.5), k(0.3333333333333333));
         let x65 = x25 * x25 * k(-0.5);
-        let x78 = s0 * k(9.81) - qd[0] * qd[0];
-        let x80 = c1 * c0 * k(9.81) - s1 * x78;
+        let x78 = fma(s0, k(9.81), -(qd[0] * qd[0]));
+        let x80 = fma(c1, c0 * k(9.81), -(s1 * x78));
         let x81 = k(0.5) * x80;
-        let x83 = c0 * k(14.715) + s1 * x65 + x81;
+        let x83 = fma(c0, k(14.715), fma(s1, x65, x81));
         let x99 = x47 * k(3.0);
-        let x101 = x46 - x47 * x99;
+        let x101 = fma(-x47, x99, x46);
         let x111 = tau[1] - x81;
-        let x113 = tau[0] - x83 - x99 * x111;
+        let x113 = fma(-x99, x111, tau[0] - x83);
         let x114 = k(1.0) / x101 * x113;
-        let x117 = k(3.0) * x111 - x99 * x114;
+        let x117 = fma(k(3.0), x111, -(x99 * x114));
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
         out[0] = x114;
         out[1] = x117;
@@ -374,6 +385,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         qd: &::dynctl_runtime::nalgebra::SVector<T, 2>,
     ) -> ::dynctl_runtime::DynamicsTerms<T, 2> {
         let k = <T as ::dynctl_runtime::Real>::from_f64;
+        let fma = <T as ::dynctl_runtime::Real>::mul_add;
         let z = <T as ::dynctl_runtime::Real>::zero();
         let mut a = [z; 2];
         a[0] = q[0];
@@ -383,8 +395,8 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let c0 = c[0];
         let s1 = s[1];
         let c1 = c[1];
-        let x15 = c0 * c1 - s0 * s1;
-        let x18 = c0 * s1 + s0 * c1;
+        let x15 = fma(c0, c1, -(s0 * s1));
+        let x18 = fma(c0, s1, s0 * c1);
         let x19 = -x18;
         let x20 = c0 + x15;
         let x21 = s0 + x18;
@@ -392,19 +404,19 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x23 = qd[0] * qd[0];
         let x25 = qd[0] + qd[1];
         let x29 = x25 * s1 * x25;
-        let x30 = x23 + x25 * c1 * x25;
-        let x33 = s0 * x29 - c0 * x30;
-        let x36 = s0 * x30 + c0 * x29;
+        let x30 = fma(x25, c1 * x25, x23);
+        let x33 = fma(s0, x29, -(c0 * x30));
+        let x36 = fma(s0, x30, c0 * x29);
         let x37 = -x36;
         let x43 = c1 * k(-0.5);
         let x44 = k(0.3333333333333333) - x43;
         let x46 = k(1.3333333333333333) + x44 - x43;
-        let x47 = k(0.3333333333333333) + c1 * k(0.5);
+        let x47 = fma(c1, k(0.5), k(0.3333333333333333));
         let x65 = x25 * x25 * k(-0.5);
-        let x79 = s1 * (s0 * k(9.81) - x23);
-        let x80 = c1 * c0 * k(9.81) - x79;
+        let x79 = s1 * (fma(s0, k(9.81), -x23));
+        let x80 = fma(c1, c0 * k(9.81), -x79);
         let x81 = k(0.5) * x80;
-        let x83 = c0 * k(14.715) + s1 * x65 + x81;
+        let x83 = fma(c0, k(14.715), fma(s1, x65, x81));
         let mut t = ::dynctl_runtime::nalgebra::Vector3::<T>::zeros();
         t[0] = x20;
         t[2] = x21;
