@@ -89,24 +89,18 @@ const fn sin_k(k: usize) -> f64 {
     }
 }
 
-/// sin(kπ/32) and cos(kπ/32) for k = 0..64: 1 KiB, aligned to cache lines. Two arrays rather
-/// than pairs, so that the index scales by 8 in the address and each lane needs one load per
-/// array.
+/// `[sin(kπ/32), cos(kπ/32)]` for k = 0..64: 1 KiB, aligned to cache lines. Pairs, so that a
+/// lane's two entries are one 16-byte load: with split arrays LLVM turns the lookups into
+/// gather instructions on AVX-512 targets (`-C target-cpu=native` on such CPUs), which made the
+/// kernel, and a generated Panda inverse dynamics with it, about 1.5× slower there.
 #[repr(C, align(64))]
-struct Table {
-    sin: [f64; 64],
-    cos: [f64; 64],
-}
+struct Table([[f64; 2]; 64]);
 
 static TABLE: Table = {
-    let mut t = Table {
-        sin: [0.0; 64],
-        cos: [0.0; 64],
-    };
+    let mut t = Table([[0.0; 2]; 64]);
     let mut k = 0;
     while k < 64 {
-        t.sin[k] = sin_k(k);
-        t.cos[k] = sin_k(k + 16);
+        t.0[k] = [sin_k(k), sin_k(k + 16)];
         k += 1;
     }
     t
@@ -138,8 +132,7 @@ pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64;
     each_lane::<K>(|l| {
         let t = x[l] * INV_STEP + ROUND;
         let i = (t.to_bits() & 63) as usize;
-        s[l] = TABLE.sin[i];
-        c[l] = TABLE.cos[i];
+        [s[l], c[l]] = TABLE.0[i];
         let n = t - ROUND;
         r[l] = ((x[l] - n * STEP_1) - n * STEP_2) - n * STEP_3;
     });
@@ -292,7 +285,7 @@ mod tests {
         // π as a double-double: f64 π and sin(f64 π) = π − f64 π to double precision.
         let pi = Dd(core::f64::consts::PI, 1.224_646_799_147_353_2e-16);
         for k in 0..64 {
-            let (s, c) = (TABLE.sin[k], TABLE.cos[k]);
+            let [s, c] = TABLE.0[k];
             match k {
                 0 => assert_eq!((s, c), (0.0, 1.0)),
                 16 => assert_eq!((s, c), (1.0, 0.0)),
