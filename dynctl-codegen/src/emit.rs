@@ -163,6 +163,10 @@ fn method(set: &FunctionSet, f: &TracedFunction, n: usize, body: &str) -> String
 /// The longest expression inlined into its single user.
 const INLINE_CHARS: usize = 30;
 
+/// The longest product inlined into the sum that fuses it (`fma(a, b, c)`, `c` at most
+/// [`INLINE_CHARS`]: the statement stays within 100 columns).
+const FUSED_CHARS: usize = 38;
+
 /// The printed length of a leaf (`None` for operations).
 fn leaf_len(node: &Node) -> Option<usize> {
     match node {
@@ -196,9 +200,21 @@ fn function_body(
     let order = g.topo_order(&f.outputs);
     let uses = g.use_counts(&f.outputs);
     let is_output: BTreeSet<NodeId> = f.outputs.iter().copied().collect();
+    // The product each sum fuses (`fma`): its first operand that is a single-use product.
+    let single_product = |id: NodeId| {
+        matches!(g.node(id), Node::Mul(..)) && uses[id.index()] == 1 && !is_output.contains(&id)
+    };
+    let mut fused = vec![false; g.len()];
+    for &id in &order {
+        if let Node::Add(a, b) | Node::Sub(a, b) = g.node(id) {
+            if let Some(p) = [a, b].into_iter().find(|&op| single_product(op)) {
+                fused[p.index()] = true;
+            }
+        }
+    }
     // Nodes that need a name: not leaves, and used twice or more, an output, or too long to
     // inline (every statement then fits on one line, which rustfmt and prettyplease print
-    // alike).
+    // alike). A fused product may be longer: its sum's statement still fits.
     let mut inline_len = vec![0usize; g.len()];
     let mut named = Vec::new();
     for &id in &order {
@@ -209,9 +225,12 @@ fn function_body(
                 .map(|op| inline_len[op.index()] + 2)
                 .sum::<usize>()
         });
-        if !node.is_leaf()
-            && (uses[id.index()] > 1 || is_output.contains(&id) || len > INLINE_CHARS)
-        {
+        let limit = if fused[id.index()] {
+            FUSED_CHARS
+        } else {
+            INLINE_CHARS
+        };
+        if !node.is_leaf() && (uses[id.index()] > 1 || is_output.contains(&id) || len > limit) {
             named.push(id);
             inline_len[id.index()] = 6;
         } else {

@@ -63,6 +63,7 @@ fn output_is_rustfmt_clean() {
     for (robot, name) in [
         ("robots/planar_2r.urdf", "Planar2r"),
         ("robots/ur5.urdf", "Ur5"),
+        ("robots/panda.urdf", "Panda"),
     ] {
         let code = generated(robot, name, None);
         let path =

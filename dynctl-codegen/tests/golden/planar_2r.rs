@@ -323,13 +323,11 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x25 = qd[0] + qd[1];
         let x65 = x25 * x25 * k(-0.5);
         let x78 = fma(s0, k(9.81), -(qd[0] * qd[0]));
-        let x85 = c1 * (fma(c0, k(9.81), qdd[0]));
+        let x86 = fma(c1, fma(c0, k(9.81), qdd[0]), -(s1 * x78));
         let x87 = qdd[0] + qdd[1];
         let x88 = qdd[0] * k(1.3333333333333333);
         let x89 = fma(c0, k(14.715), x88);
-        let x90 = k(0.3333333333333333) * x87;
-        let x91 = k(0.5) * (fma(-s1, x78, x85));
-        let x92 = x90 + x91;
+        let x92 = fma(k(0.3333333333333333), x87, k(0.5) * x86);
         let x95 = fma(s1, x65, c1 * k(0.5) * x87);
         let x97 = x89 + x92 + x95;
         let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
