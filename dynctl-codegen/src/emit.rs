@@ -7,8 +7,9 @@
 //! into `#[inline(never)]` pieces that pass values through a fixed-size workspace array, which
 //! keeps rustc and LLVM fast and avoids the debuginfo blow-up of huge functions.
 //!
-//! A sum using a single-use product is printed as `fma(a, b, c)` (`Real::mul_add`): one
-//! fused multiply-add instruction where the target has FMA, exactly `a * b + c` elsewhere.
+//! A sum of a product and another term is printed as `fma(a, b, c)` (`Real::mul_add`): one
+//! fused multiply-add instruction where the target has FMA, exactly `a * b + c` elsewhere. A
+//! product used only as a term of sums, each of which fuses it, is never computed on its own.
 //!
 //! The text uses only fully qualified `::dynctl_runtime::` paths and no inner attributes, so
 //! it works with `include!` and as a `#[path]` module; it is formatted with prettyplease and
@@ -163,7 +164,7 @@ fn method(set: &FunctionSet, f: &TracedFunction, n: usize, body: &str) -> String
 /// The longest expression inlined into its single user.
 const INLINE_CHARS: usize = 30;
 
-/// The longest product inlined into the sum that fuses it (`fma(a, b, c)`, `c` at most
+/// The longest product inlined into the sums that fuse it (`fma(a, b, c)`, `c` at most
 /// [`INLINE_CHARS`]: the statement stays within 100 columns).
 const FUSED_CHARS: usize = 38;
 
@@ -200,21 +201,42 @@ fn function_body(
     let order = g.topo_order(&f.outputs);
     let uses = g.use_counts(&f.outputs);
     let is_output: BTreeSet<NodeId> = f.outputs.iter().copied().collect();
-    // The product each sum fuses (`fma`): its first operand that is a single-use product.
-    let single_product = |id: NodeId| {
-        matches!(g.node(id), Node::Mul(..)) && uses[id.index()] == 1 && !is_output.contains(&id)
-    };
-    let mut fused = vec![false; g.len()];
+    // The product each sum fuses (`fma`), among its operands whose every use is as a term of a
+    // sum: preferably one used more often. A product that every user fuses is never computed
+    // on its own ("dissolved": each user multiplies again inside its FMA, for free).
+    let mut term_uses = vec![0u32; g.len()];
     for &id in &order {
         if let Node::Add(a, b) | Node::Sub(a, b) = g.node(id) {
-            if let Some(p) = [a, b].into_iter().find(|&op| single_product(op)) {
-                fused[p.index()] = true;
-            }
+            term_uses[a.index()] += 1;
+            term_uses[b.index()] += 1;
         }
     }
-    // Nodes that need a name: not leaves, and used twice or more, an output, or too long to
-    // inline (every statement then fits on one line, which rustfmt and prettyplease print
-    // alike). A fused product may be longer: its sum's statement still fits.
+    let candidate = |id: NodeId| {
+        matches!(g.node(id), Node::Mul(..))
+            && !is_output.contains(&id)
+            && term_uses[id.index()] == uses[id.index()]
+    };
+    let mut fuse: Vec<Option<NodeId>> = vec![None; g.len()];
+    let mut chosen = vec![0u32; g.len()];
+    for &id in &order {
+        if let Node::Add(a, b) | Node::Sub(a, b) = g.node(id) {
+            let pick = match (candidate(a), candidate(b)) {
+                (true, true) if uses[b.index()] > uses[a.index()] => Some(b),
+                (true, _) => Some(a),
+                (false, true) => Some(b),
+                (false, false) => None,
+            };
+            if let Some(p) = pick {
+                chosen[p.index()] += 1;
+            }
+            fuse[id.index()] = pick;
+        }
+    }
+    let dissolved = |id: NodeId| candidate(id) && chosen[id.index()] == uses[id.index()];
+    // Nodes that need a name: not leaves, and used twice or more (unless dissolved), an output,
+    // or too long to inline (every statement then fits on one line, which rustfmt and
+    // prettyplease print alike). A dissolved product may be longer: its sums' statements still
+    // fit.
     let mut inline_len = vec![0usize; g.len()];
     let mut named = Vec::new();
     for &id in &order {
@@ -225,12 +247,12 @@ fn function_body(
                 .map(|op| inline_len[op.index()] + 2)
                 .sum::<usize>()
         });
-        let limit = if fused[id.index()] {
-            FUSED_CHARS
+        let (shared, limit) = if dissolved(id) {
+            (false, FUSED_CHARS)
         } else {
-            INLINE_CHARS
+            (uses[id.index()] > 1, INLINE_CHARS)
         };
-        if !node.is_leaf() && (uses[id.index()] > 1 || is_output.contains(&id) || len > limit) {
+        if !node.is_leaf() && (shared || is_output.contains(&id) || len > limit) {
             named.push(id);
             inline_len[id.index()] = 6;
         } else {
@@ -255,7 +277,7 @@ fn function_body(
             let _ = writeln!(out, "let s{i} = s[{j}];\nlet c{i} = c[{j}];");
         }
         for &id in &named {
-            let e = expr(g, id, &places, true);
+            let e = expr(g, id, &places, &fuse, true);
             let _ = writeln!(out, "let x{} = {e};", id.0);
             places[id.index()] = Place::Local(format!("x{}", id.0));
         }
@@ -315,7 +337,7 @@ fn function_body(
                 let _ = writeln!(body, "let (s{i}, c{i}) = sc[{i}];");
             }
             for &id in *chunk {
-                let e = expr(g, id, &places, true);
+                let e = expr(g, id, &places, &fuse, true);
                 if needs_slot[id.index()] {
                     let _ = writeln!(
                         body,
@@ -354,7 +376,7 @@ fn function_body(
             }
         }
     }
-    out.push_str(&assemble(set, f, &places));
+    out.push_str(&assemble(set, f, &places, &fuse));
     out
 }
 
@@ -410,7 +432,7 @@ fn precedence(node: &Node) -> u8 {
 }
 
 /// The expression of node `id`; `top` prints the node itself even when it has a name.
-fn expr(g: &Graph, id: NodeId, places: &[Place], top: bool) -> String {
+fn expr(g: &Graph, id: NodeId, places: &[Place], fuse: &[Option<NodeId>], top: bool) -> String {
     let node = g.node(id);
     if !top {
         match &places[id.index()] {
@@ -420,7 +442,7 @@ fn expr(g: &Graph, id: NodeId, places: &[Place], top: bool) -> String {
         }
     }
     let operand = |op: NodeId, min_prec: u8| {
-        let s = expr(g, op, places, false);
+        let s = expr(g, op, places, fuse, false);
         let inline = matches!(places[op.index()], Place::Inline);
         if inline && precedence(&g.node(op)) < min_prec {
             format!("({s})")
@@ -436,34 +458,35 @@ fn expr(g: &Graph, id: NodeId, places: &[Place], top: bool) -> String {
         Node::SinOf(a) => format!("<T as {RT}::Real>::sin({})", operand(a, 0)),
         Node::CosOf(a) => format!("<T as {RT}::Real>::cos({})", operand(a, 0)),
         Node::Sqrt(a) => format!("<T as {RT}::Real>::sqrt({})", operand(a, 0)),
-        // a·b ± c with an inlined (single-use) product: one fused multiply-add.
+        // a·b ± c with an inlined product (the sum's chosen one, else any): one fused
+        // multiply-add.
         Node::Add(a, b) | Node::Sub(a, b) => {
             let sub = matches!(node, Node::Sub(..));
+            let inline_product = |p: NodeId| match (g.node(p), &places[p.index()]) {
+                (Node::Mul(x, y), Place::Inline) => Some((p, x, y)),
+                _ => None,
+            };
+            let pick = fuse[id.index()]
+                .and_then(inline_product)
+                .or_else(|| inline_product(a))
+                .or_else(|| inline_product(b));
             let negated = |op: NodeId| format!("-{}", operand(op, 4));
-            if let Some((x, y)) = inline_product(g, places, a) {
-                let c = if sub { negated(b) } else { operand(b, 0) };
-                format!("fma({}, {}, {c})", operand(x, 0), operand(y, 0))
-            } else if let Some((x, y)) = inline_product(g, places, b) {
-                let x = if sub { negated(x) } else { operand(x, 0) };
-                format!("fma({x}, {}, {})", operand(y, 0), operand(a, 0))
-            } else if sub {
-                format!("{} - {}", operand(a, 1), operand(b, 2))
-            } else {
-                format!("{} + {}", operand(a, 1), operand(b, 1))
+            match pick {
+                Some((p, x, y)) if p == a => {
+                    let c = if sub { negated(b) } else { operand(b, 0) };
+                    format!("fma({}, {}, {c})", operand(x, 0), operand(y, 0))
+                }
+                Some((_, x, y)) => {
+                    let x = if sub { negated(x) } else { operand(x, 0) };
+                    format!("fma({x}, {}, {})", operand(y, 0), operand(a, 0))
+                }
+                None if sub => format!("{} - {}", operand(a, 1), operand(b, 2)),
+                None => format!("{} + {}", operand(a, 1), operand(b, 1)),
             }
         }
         Node::Mul(a, b) => format!("{} * {}", operand(a, 2), operand(b, 2)),
         Node::Div(a, b) => format!("{} / {}", operand(a, 2), operand(b, 3)),
         Node::Neg(a) => format!("-{}", operand(a, 4)),
-    }
-}
-
-/// The factors of `id` when it is a product printed inline at its single use (so it can be
-/// fused into the sum that uses it).
-fn inline_product(g: &Graph, places: &[Place], id: NodeId) -> Option<(NodeId, NodeId)> {
-    match (g.node(id), &places[id.index()]) {
-        (Node::Mul(x, y), Place::Inline) => Some((x, y)),
-        _ => None,
     }
 }
 
@@ -478,14 +501,19 @@ fn float(x: f64) -> String {
 }
 
 /// Builds the method's return value from the outputs.
-fn assemble(set: &FunctionSet, f: &TracedFunction, places: &[Place]) -> String {
+fn assemble(
+    set: &FunctionSet,
+    f: &TracedFunction,
+    places: &[Place],
+    fuse: &[Option<NodeId>],
+) -> String {
     let g = &set.graph;
     let n = set.dof;
     let val = |id: NodeId| {
         if g.is_zero(id) {
             "z".to_string()
         } else {
-            expr(g, id, places, false)
+            expr(g, id, places, fuse, false)
         }
     };
     // `let mut NAME = zeros();` then one line per nonzero entry.
