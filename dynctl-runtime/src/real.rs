@@ -237,3 +237,29 @@ impl Real for f32 {
 /// also knows as a `RealField` (`f64`, `f32`).
 pub trait Float: Real + nalgebra::RealField {}
 impl<T: Real + nalgebra::RealField> Float for T {}
+
+#[cfg(test)]
+mod tests {
+    use super::Real;
+
+    /// Whether `mul_add` compiles to one FMA instruction in this build.
+    const FUSED: bool = cfg!(all(
+        feature = "std",
+        any(target_feature = "fma", target_arch = "aarch64")
+    ));
+
+    #[test]
+    fn mul_add_rounds_once_exactly_when_fused() {
+        // (1 + ε)(1 − ε) − 1 = −ε² exactly; unfused, the product rounds to 1 first.
+        let e = 1.0 / (1u64 << 30) as f64;
+        let r = Real::mul_add(1.0 + e, 1.0 - e, -1.0);
+        assert_eq!(r, if FUSED { -e * e } else { 0.0 });
+        assert_eq!(Real::mul_sub(1.0 + e, 1.0 - e, 1.0), r);
+        let e = 1.0 / (1u32 << 13) as f32;
+        let r = Real::mul_add(1.0 + e, 1.0 - e, -1.0f32);
+        assert_eq!(r, if FUSED { -e * e } else { 0.0 });
+        // Ordinary values either way.
+        assert_eq!(Real::mul_add(3.0, 4.0, 5.0f64), 17.0);
+        assert_eq!(Real::mul_sub(3.0, 4.0, 5.0f64), 7.0);
+    }
+}
