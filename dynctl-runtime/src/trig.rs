@@ -132,11 +132,11 @@ pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64;
     let mut r = [0.0; K];
     // n = round(x · 32/π), the table entry for n mod 64, and r = x − n·π/32, |r| ≤ π/64
     each_lane::<K>(|l| {
-        let t = x[l].mul_add(INV_STEP, ROUND);
+        let t = fma(x[l], INV_STEP, ROUND);
         let i = (t.to_bits() & 63) as usize;
         [s[l], c[l]] = TABLE.0[i];
         let n = t - ROUND;
-        r[l] = (-n).mul_add(STEP_3, (-n).mul_add(STEP_2, (-n).mul_add(STEP_1, x[l])));
+        r[l] = fma(-n, STEP_3, fma(-n, STEP_2, fma(-n, STEP_1, x[l])));
     });
     let mut sin = [0.0; K];
     let mut cos = [0.0; K];
@@ -145,11 +145,11 @@ pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64;
         let z = r * r;
         // z² splits each polynomial in two halves evaluated side by side: a shorter chain.
         let z2 = z * z;
-        let sin_r = (r * z).mul_add(z2.mul_add(S3, z.mul_add(S2, S1)), r);
-        let cos_r_m1 = z * z2.mul_add(z.mul_add(C3, C2), z.mul_add(C1, -0.5));
+        let sin_r = fma(r * z, fma(z2, S3, fma(z, S2, S1)), r);
+        let cos_r_m1 = z * fma(z2, fma(z, C3, C2), fma(z, C1, -0.5));
         // sin(a + r) = sin a + (sin a (cos r − 1) + cos a sin r), cos likewise.
-        sin[l] = s[l] + s[l].mul_add(cos_r_m1, c[l] * sin_r);
-        cos[l] = c[l] + c[l].mul_add(cos_r_m1, -(s[l] * sin_r));
+        sin[l] = s[l] + fma(s[l], cos_r_m1, c[l] * sin_r);
+        cos[l] = c[l] + fma(c[l], cos_r_m1, -(s[l] * sin_r));
     });
     // Rare: a huge or non-finite angle gets the scalar library function. `|` rather than
     // `any`: vector compares instead of a branch per element.
@@ -163,6 +163,13 @@ pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64;
         }
     }
     (sin, cos)
+}
+
+/// `a · b + c` through [`Real::mul_add`] (not the inherent `f64::mul_add`, which is a slow
+/// library call on targets without FMA).
+#[inline(always)]
+fn fma(a: f64, b: f64, c: f64) -> f64 {
+    Real::mul_add(a, b, c)
 }
 
 /// Whether the kernel covers `x`: |x| < 2¹⁹, not NaN.
