@@ -77,6 +77,7 @@ impl Real for f64 {
     #[inline(always)]
     fn mul_add(self, a: Self, b: Self) -> Self {
         #[cfg(all(feature = "std", any(target_feature = "fma", target_arch = "aarch64")))]
+        #[allow(clippy::disallowed_methods)] // the one place: the target has FMA
         {
             f64::mul_add(self, a, b)
         }
@@ -159,6 +160,7 @@ impl Real for f32 {
     #[inline(always)]
     fn mul_add(self, a: Self, b: Self) -> Self {
         #[cfg(all(feature = "std", any(target_feature = "fma", target_arch = "aarch64")))]
+        #[allow(clippy::disallowed_methods)] // the one place: the target has FMA
         {
             f32::mul_add(self, a, b)
         }
