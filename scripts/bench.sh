@@ -40,8 +40,7 @@ done
 
 if [[ "$CPU_LEVEL" == auto ]]; then
   CPU_LEVEL=portable
-  if [[ "$(uname -m)" == x86_64 ]] && grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo \
-    && grep -qw bmi2 /proc/cpuinfo; then
+  if bash scripts/has-x86-64-v3.sh; then
     CPU_LEVEL=x86-64-v3
   fi
 fi
@@ -81,6 +80,6 @@ CPU="$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | sed 's/^
 {
   "$TARGET/release/bench-table" --criterion "$TARGET/criterion" --pinocchio "$PIN_OUT"
   echo
-    echo "Machine: ${CPU:-unknown CPU}, $(nproc) cores; load average before/after: $LOAD_BEFORE / $LOAD_AFTER."
+  echo "Machine: ${CPU:-unknown CPU}, $(nproc) cores; load average before/after: $LOAD_BEFORE / $LOAD_AFTER."
   echo "Rust: $RUST_TARGET."
 } | tee "$TARGET/bench-table.md"

@@ -9,8 +9,7 @@ cargo fmt --all -- --check
 cargo test --workspace
 # Built for x86-64-v3, generated code's `fma(..)` and the runtime's primitives are FMA
 # instructions (one rounding): generated still equals generic to 1e-12 (own target directory).
-if [[ "$(uname -m)" == x86_64 ]] && grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo \
-  && grep -qw bmi2 /proc/cpuinfo; then
+if bash scripts/has-x86-64-v3.sh; then
   RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}/test-x86-64-v3" \
     cargo test -p dynctl-runtime --lib -p dynctl-tests --test generated
 fi

@@ -43,8 +43,8 @@ pub trait Real:
     }
     /// Square root.
     fn sqrt(self) -> Self;
-    /// `self · a + b`. Generated code writes every sum of a single-use product with it, and
-    /// the runtime's vector primitives (dot and cross products, matrix–vector products) use it:
+    /// `self · a + b`. Generated code writes every sum of a product and another term with
+    /// it, and the runtime's vector primitives (dot, cross and matrix–vector products) use it:
     /// `f64` and `f32` fuse it into one FMA instruction (one rounding) when the target has FMA
     /// and `std` is on (x86-64 built with `-C target-cpu=x86-64-v3` or newer, every aarch64),
     /// and compute `self * a + b` otherwise. A symbolic implementation records the sum

@@ -182,6 +182,14 @@ fn in_range(x: f64) -> bool {
 mod tests {
     use super::*;
 
+    /// The next value of a 64-bit LCG, as a uniform number in [0, 1).
+    fn uniform(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
     #[test]
     fn matches_the_library_sin_cos() {
         let mut state = 0x1234_5678_u64;
@@ -189,10 +197,7 @@ mod tests {
         let mut xs = [0.0; 64];
         for round in 0..2000 {
             for x in xs.iter_mut() {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+                let u = uniform(&mut state);
                 let scale = [1.0, 4.0, 100.0, 1e4][round % 4];
                 *x = (2.0 * u - 1.0) * scale;
             }
@@ -331,10 +336,7 @@ mod tests {
         let mut xs = [0.0; 16];
         for round in 0..4000 {
             for x in xs.iter_mut() {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+                let u = uniform(&mut state);
                 // Alternately uniform in (−10⁻³, 10⁻³) and log-uniform down to 10⁻³⁰⁰.
                 *x = if round % 2 == 0 {
                     (2.0 * u - 1.0) * 1e-3
