@@ -426,20 +426,20 @@ int main(int argc, char** argv) {
     const State& s = states[k];
     do_not_optimize(pin::aba(model, data, s.q, s.v, s.tau, pin::Convention::WORLD));
   });
-  add("gravity", "computeGeneralizedGravity(model, data, q)", [&](int k) {
+  add("computeGeneralizedGravity", "computeGeneralizedGravity(model, data, q)", [&](int k) {
     do_not_optimize(pin::computeGeneralizedGravity(model, data, states[k].q));
   });
   add("nle", "nonLinearEffects(model, data, q, v) [C(q,v) v + g(q)]", [&](int k) {
     const State& s = states[k];
     do_not_optimize(pin::nonLinearEffects(model, data, s.q, s.v));
   });
-  add("coriolis", "computeCoriolisMatrix(model, data, q, v)", [&](int k) {
+  add("computeCoriolisMatrix", "computeCoriolisMatrix(model, data, q, v)", [&](int k) {
     const State& s = states[k];
     do_not_optimize(pin::computeCoriolisMatrix(model, data, s.q, s.v));
   });
-  add("minverse", "computeMinverse(model, data, q) [upper triangle only]",
+  add("computeMinverse", "computeMinverse(model, data, q) [upper triangle only]",
       [&](int k) { do_not_optimize(pin::computeMinverse(model, data, states[k].q)); });
-  add("jacobian", "computeFrameJacobian(model, data, q, tip, LOCAL_WORLD_ALIGNED, J)",
+  add("computeFrameJacobian", "computeFrameJacobian(model, data, q, tip, LOCAL_WORLD_ALIGNED, J)",
       [&](int k) {
         pin::computeFrameJacobian(model, data, states[k].q, tip, pin::LOCAL_WORLD_ALIGNED, J);
         do_not_optimize(J);

@@ -15,7 +15,8 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{GenericModel, RobotModel};
+use dynctl_runtime::registry::Arguments;
+use dynctl_runtime::{Function, GenericModel, RobotModel};
 use dynctl_tests::{workspace_path, Rng};
 
 robot_model!("../robots/ur5.urdf", name = Ur5, tip = "tool0");
@@ -27,12 +28,7 @@ const STATES: usize = 64;
 
 /// One random state: joint positions within the limits, normal velocities, accelerations
 /// and efforts.
-struct State<const N: usize> {
-    q: SVector<f64, N>,
-    qd: SVector<f64, N>,
-    qdd: SVector<f64, N>,
-    tau: SVector<f64, N>,
-}
+type State<const N: usize> = Arguments<f64, N>;
 
 fn states<const N: usize>(model: &dynctl_runtime::Model, seed: u64) -> Vec<State<N>> {
     let mut rng = Rng::new(seed);
@@ -49,9 +45,7 @@ fn states<const N: usize>(model: &dynctl_runtime::Model, seed: u64) -> Vec<State
 /// Benchmarks `f(model, state)` under `ROBOT/IMPL/FUNCTION`, cycling over `states`.
 fn bench_one<const N: usize, M, R>(
     c: &mut Criterion,
-    robot: &str,
-    implementation: &str,
-    function: &str,
+    (robot, implementation, function): (&str, &str, &str),
     model: &M,
     states: &[State<N>],
     f: impl Fn(&M, &State<N>) -> R,
@@ -71,7 +65,8 @@ fn bench_one<const N: usize, M, R>(
     group.finish();
 }
 
-/// Every trait function of `model`, plus (`fused`) the five calls `dynamics_terms` replaces.
+/// Every registry function of `model`, plus (`fused`) the five calls `dynamics_terms`
+/// replaces.
 fn bench_model<const N: usize, M: RobotModel<N>>(
     c: &mut Criterion,
     robot: &str,
@@ -80,37 +75,15 @@ fn bench_model<const N: usize, M: RobotModel<N>>(
     states: &[State<N>],
     fused: bool,
 ) {
-    macro_rules! b {
-        ($name:literal, |$m:ident, $s:ident| $e:expr) => {
-            bench_one(
-                c,
-                robot,
-                implementation,
-                $name,
-                model,
-                states,
-                |$m: &M, $s: &State<N>| $e,
-            )
-        };
+    for f in Function::ALL {
+        let id = (robot, implementation, f.name());
+        bench_one(c, id, model, states, |m: &M, s: &State<N>| f.invoke(m, s));
     }
-    b!("forward_kinematics", |m, s| m.forward_kinematics(&s.q));
-    b!("jacobian", |m, s| m.jacobian(&s.q));
-    b!("jacobian_dot_qdot", |m, s| m.jacobian_dot_qdot(&s.q, &s.qd));
-    b!("mass_matrix", |m, s| m.mass_matrix(&s.q));
-    b!("mass_matrix_inverse", |m, s| m.mass_matrix_inverse(&s.q));
-    b!("coriolis_matrix", |m, s| m.coriolis_matrix(&s.q, &s.qd));
-    b!("coriolis", |m, s| m.coriolis(&s.q, &s.qd));
-    b!("gravity", |m, s| m.gravity(&s.q));
-    b!("nonlinear_effects", |m, s| m.nonlinear_effects(&s.q, &s.qd));
-    b!("inverse_dynamics", |m, s| m
-        .inverse_dynamics(&s.q, &s.qd, &s.qdd));
-    b!("forward_dynamics", |m, s| m
-        .forward_dynamics(&s.q, &s.qd, &s.tau));
-    b!("dynamics_terms", |m, s| m.dynamics_terms(&s.q, &s.qd));
     if fused {
         // What a controller pays without the fused call: each output through black_box so
         // that nothing is shared between the calls.
-        b!("separate_terms", |m, s| {
+        let id = (robot, implementation, "separate_terms");
+        bench_one(c, id, model, states, |m: &M, s: &State<N>| {
             black_box(m.forward_kinematics(&s.q));
             black_box(m.jacobian(&s.q));
             black_box(m.jacobian_dot_qdot(&s.q, &s.qd));
@@ -138,7 +111,6 @@ fn bench_robot<const N: usize, G: RobotModel<N>>(
     );
     let states = states::<N>(&model, seed);
     bench_model(c, robot, "generated", generated, &states, true);
-    // The generic `dynamics_terms` is the trait's default: the separate calls.
     bench_model(c, robot, "generic", &generic, &states, false);
 }
 

@@ -19,8 +19,10 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// The trait functions, in table order: the order the tracer holds them in.
-use dynctl_codegen::trace::FUNCTION_NAMES as FUNCTIONS;
+use dynctl_runtime::Function;
+
+/// The trait functions, in table order: the registry's.
+const FUNCTIONS: [Function; 12] = Function::ALL;
 
 /// The robots, in table order: criterion group and description file.
 const ROBOTS: [(&str, &str); 3] = [
@@ -30,15 +32,15 @@ const ROBOTS: [(&str, &str); 3] = [
 ];
 
 /// Pinocchio harness function for a trait function.
-fn pinocchio_name(function: &str) -> Option<&'static str> {
+fn pinocchio_name(function: Function) -> Option<&'static str> {
     Some(match function {
-        "inverse_dynamics" => "rnea",
-        "mass_matrix" => "crba",
-        "forward_dynamics" => "aba",
-        "gravity" => "gravity",
-        "coriolis_matrix" => "coriolis",
-        "mass_matrix_inverse" => "minverse",
-        "jacobian" => "jacobian",
+        Function::InverseDynamics => "rnea",
+        Function::MassMatrix => "crba",
+        Function::ForwardDynamics => "aba",
+        Function::Gravity => "computeGeneralizedGravity",
+        Function::CoriolisMatrix => "computeCoriolisMatrix",
+        Function::MassMatrixInverse => "computeMinverse",
+        Function::Jacobian => "computeFrameJacobian",
         _ => return None,
     })
 }
@@ -194,15 +196,16 @@ fn run() -> Result<String, String> {
     );
     let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|");
     for (robot, _) in ROBOTS {
-        for f in FUNCTIONS {
+        for function in FUNCTIONS {
+            let f = function.name();
             let g = get(robot, "generated", f);
             let b = get(robot, "generic", f);
-            let p = pinocchio_name(f).and_then(|n| pin.get(robot)?.get(n));
+            let p = pinocchio_name(function).and_then(|n| pin.get(robot)?.get(n));
             let p_ns = p.map(|(v, _)| *v);
             let p_txt = p.map_or("–".into(), |(v, var)| {
                 format!("{} {}", ns(Some(*v)), &var[..1.min(var.len())])
             });
-            let name = match pinocchio_name(f) {
+            let name = match pinocchio_name(function) {
                 Some(n) if p.is_some() => format!("{f} ({n})"),
                 _ => f.to_string(),
             };
@@ -227,17 +230,20 @@ fn run() -> Result<String, String> {
     );
     let _ = writeln!(o, "|---|---:|---:|---:|---:|");
     let parts = [
-        "forward_kinematics",
-        "jacobian",
-        "jacobian_dot_qdot",
-        "mass_matrix",
-        "nonlinear_effects",
+        Function::ForwardKinematics,
+        Function::Jacobian,
+        Function::JacobianDotQdot,
+        Function::MassMatrix,
+        Function::NonlinearEffects,
     ];
     let mut fused_ok = BTreeMap::new();
     for (robot, _) in ROBOTS {
-        let fused = get(robot, "generated", "dynamics_terms");
+        let fused = get(robot, "generated", Function::DynamicsTerms.name());
         let seq = get(robot, "generated", "separate_terms");
-        let sum: Option<f64> = parts.iter().map(|f| get(robot, "generated", f)).sum();
+        let sum: Option<f64> = parts
+            .iter()
+            .map(|f| get(robot, "generated", f.name()))
+            .sum();
         let _ = writeln!(
             o,
             "| {robot} | {} | {} | {} | {} |",
@@ -267,7 +273,10 @@ fn run() -> Result<String, String> {
     for (robot, _) in ROBOTS {
         let worst = FUNCTIONS
             .iter()
-            .filter_map(|f| Some((get(robot, "generic", f)? / get(robot, "generated", f)?, *f)))
+            .filter_map(|f| {
+                let f = f.name();
+                Some((get(robot, "generic", f)? / get(robot, "generated", f)?, f))
+            })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         if let Some((r, f)) = worst {
             let _ = writeln!(
@@ -283,11 +292,12 @@ fn run() -> Result<String, String> {
                 mark(*r >= 1.5)
             );
         }
-        for (f, p, want) in [
-            ("inverse_dynamics", "rnea", 3.0),
-            ("mass_matrix", "crba", 3.0),
-            ("forward_dynamics", "aba", 2.0),
+        for (f, want) in [
+            (Function::InverseDynamics, 3.0),
+            (Function::MassMatrix, 3.0),
+            (Function::ForwardDynamics, 2.0),
         ] {
+            let (p, f) = (pinocchio_name(f).unwrap_or_default(), f.name());
             let Some((pv, _)) = pin.get(robot).and_then(|m| m.get(p)) else {
                 continue;
             };

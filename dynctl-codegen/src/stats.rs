@@ -27,7 +27,7 @@ pub struct OpTable {
     pub tip: String,
     /// Nodes in the shared graph after dead-node removal.
     pub graph_nodes: usize,
-    /// One row per function, in [`FUNCTION_NAMES`](crate::trace::FUNCTION_NAMES) order.
+    /// One row per function, in [`Function::ALL`](dynctl_runtime::Function::ALL) order.
     pub rows: Vec<OpRow>,
 }
 
@@ -51,33 +51,33 @@ pub fn table_of(set: &FunctionSet) -> OpTable {
             .map(|f| OpRow {
                 function: f.name,
                 counts: set.op_counts(f),
-                method: f.method,
+                method: f.method.map(|m| m.name()),
             })
             .collect(),
     }
 }
 
 impl OpTable {
-    /// A plain-text table, one line per function.
+    /// A plain-text table, one line per function. `add` counts additions, subtractions and
+    /// negations (as the `@generated` stamp does); `neg` is how many of them are negations.
     pub fn render_text(&self) -> String {
         let mut s = String::new();
         let _ = writeln!(s, "{} ({} DoF, tip `{}`)", self.robot, self.dof, self.tip);
         let _ = writeln!(
             s,
-            "{:<20} {:>8} {:>8} {:>6} {:>6} {:>5} {:>7}  method",
-            "function", "add", "mul", "div", "neg", "sqrt", "sin_cos"
+            "{:<20} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
+            "function", "add", "mul", "div", "neg", "sin_cos"
         );
         for r in &self.rows {
             let c = r.counts;
             let _ = writeln!(
                 s,
-                "{:<20} {:>8} {:>8} {:>6} {:>6} {:>5} {:>7}  {}",
+                "{:<20} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
                 r.function,
-                c.add,
+                c.adds(),
                 c.mul,
                 c.div,
                 c.neg,
-                c.sqrt,
                 c.sin_cos,
                 r.method.unwrap_or("")
             );
@@ -86,8 +86,9 @@ impl OpTable {
     }
 
     /// A JSON object keyed by function name:
-    /// `{"inverse_dynamics": {"add": …, "mul": …, "div": …, "neg": …, "sqrt": …,
-    /// "sin_cos": …}, …}` (functions with candidate algorithms also carry `"method"`).
+    /// `{NAME: {"add": …, "mul": …, "div": …, "neg": …, "sin_cos": …}, …}`
+    /// (`add` as in [`render_text`](Self::render_text); functions with candidate algorithms
+    /// also carry `"method"`).
     pub fn render_json(&self) -> String {
         let mut s = String::from("{");
         for (k, r) in self.rows.iter().enumerate() {
@@ -97,9 +98,14 @@ impl OpTable {
             }
             let _ = write!(
                 s,
-                "\n  \"{}\": {{\"add\": {}, \"mul\": {}, \"div\": {}, \"neg\": {}, \"sqrt\": {}, \
+                "\n  \"{}\": {{\"add\": {}, \"mul\": {}, \"div\": {}, \"neg\": {}, \
                  \"sin_cos\": {}",
-                r.function, c.add, c.mul, c.div, c.neg, c.sqrt, c.sin_cos
+                r.function,
+                c.adds(),
+                c.mul,
+                c.div,
+                c.neg,
+                c.sin_cos
             );
             if let Some(m) = r.method {
                 let _ = write!(s, ", \"method\": \"{m}\"");

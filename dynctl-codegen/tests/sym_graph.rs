@@ -19,13 +19,13 @@ fn constants_fold() {
         (
             rec.node(two * three + two),
             rec.node(three / two - two),
-            rec.node(Sym::from_f64(4.0).sqrt()),
+            rec.node(Sym::from_f64(0.0).sin_cos().1),
             rec.node(-(-three)),
         )
     });
     assert_eq!(g.const_value(a), Some(8.0));
     assert_eq!(g.const_value(b), Some(-0.5));
-    assert_eq!(g.const_value(c), Some(2.0));
+    assert_eq!(g.const_value(c), Some(1.0));
     assert_eq!(g.const_value(d), Some(3.0));
     // Only 0, 1 and the constants used: no operation nodes.
     assert_eq!(g.op_counts(&[a, b, c, d]).total(), 0);
@@ -126,8 +126,7 @@ fn commutative_operands_are_canonical() {
 fn sin_cos_are_shared_leaves_and_pythagoras_folds() {
     let ((s, c, one, one_rev, not_one), g) = with_q(2, |rec, q| {
         let (s0, c0) = q[0].sin_cos();
-        let (s0b, c0b) = (q[0].sin(), q[0].cos());
-        assert_eq!((s0, c0), (s0b, c0b));
+        assert_eq!((s0, c0), q[0].sin_cos());
         let (s1, c1) = q[1].sin_cos();
         (
             rec.node(s0),
@@ -151,7 +150,7 @@ fn dead_nodes_are_removed() {
         let (a, b) = (q[0], q[1]);
         let shared = a * b;
         let keep = shared + a;
-        let drop = (shared - b) * (a.sin() + b);
+        let drop = (shared - b) * (a.sin_cos().0 + b);
         (rec.node(keep), rec.node(drop))
     });
     let before = g.len();
@@ -159,10 +158,7 @@ fn dead_nodes_are_removed() {
     // 0, 1, q0, q1, q0·q1, q0·q1 + q0.
     assert_eq!(h.len(), 6, "{:?}", h.nodes());
     assert!(h.len() < before);
-    let x = InputValues {
-        q: vec![0.7, -1.3],
-        ..Default::default()
-    };
+    let x = InputValues::new().with(InputKind::Q, vec![0.7, -1.3]);
     assert_eq!(h.eval(&out, &x), g.eval(&[keep], &x));
     assert_eq!(h.eval(&out, &x)[0], 0.7 * -1.3 + 0.7);
     // Topological order: every operand comes before its user.
@@ -193,19 +189,17 @@ impl InputId for Graph {
 
 #[test]
 fn derivatives_match_finite_differences() {
-    // f = sin(q0)·q1² / (2 + cos q0) − √(1 + q1²)·q0 + qd0·q1
+    // f = sin(q0)·q1² / (2 + cos q0) − q0 / (1 + q1²) + qd0·q1
     let (f, mut g) = with_q(2, |rec, q| {
         let (s, c) = q[0].sin_cos();
         let two = Sym::from_f64(2.0);
         let qd0 = rec.input(InputKind::Qd, 0);
-        let v = s * q[1] * q[1] / (two + c) - (Sym::one() + q[1] * q[1]).sqrt() * q[0] + qd0 * q[1];
+        let v = s * q[1] * q[1] / (two + c) - q[0] / (Sym::one() + q[1] * q[1]) + qd0 * q[1];
         rec.node(v)
     });
-    let x = InputValues {
-        q: vec![0.4, -0.9],
-        qd: vec![1.7],
-        ..Default::default()
-    };
+    let x = InputValues::new()
+        .with(InputKind::Q, vec![0.4, -0.9])
+        .with(InputKind::Qd, vec![1.7]);
     for (kind, i) in [
         (InputKind::Q, 0),
         (InputKind::Q, 1),
@@ -217,21 +211,11 @@ fn derivatives_match_finite_differences() {
         let h = 1e-6;
         let mut xp = x.clone();
         let mut xm = x.clone();
-        let slot = |v: &mut InputValues| -> *mut f64 {
-            match kind {
-                InputKind::Q => &mut v.q[i],
-                InputKind::Qd => &mut v.qd[i],
-                _ => std::ptr::null_mut(),
-            }
-        };
         let fd = if matches!(kind, InputKind::Tau) {
             0.0
         } else {
-            // SAFETY: the pointers point into live vectors.
-            unsafe {
-                *slot(&mut xp) += h;
-                *slot(&mut xm) -= h;
-            }
+            xp.vector_mut(kind)[i] += h;
+            xm.vector_mut(kind)[i] -= h;
             (g.eval(&[f], &xp)[0] - g.eval(&[f], &xm)[0]) / (2.0 * h)
         };
         assert!(
@@ -246,7 +230,7 @@ fn derivatives_match_finite_differences() {
 fn derivative_memoises_shared_nodes() {
     // A chain x_{k+1} = x_k · x_k: the derivative must stay linear in the chain length.
     let (top, mut g) = with_q(1, |rec, q| {
-        let mut x = q[0].sin();
+        let mut x = q[0].sin_cos().0;
         for _ in 0..200 {
             x = x * x + q[0];
         }
@@ -295,9 +279,6 @@ fn sessions_nest_and_resume() {
     let s = rec.sym(id).expect("node exists");
     let id2 = rec.node(s * Sym::from_f64(2.0));
     let g = rec.finish();
-    let x = InputValues {
-        q: vec![3.0],
-        ..Default::default()
-    };
+    let x = InputValues::new().with(InputKind::Q, vec![3.0]);
     assert_eq!(g.eval(&[id, id2], &x), vec![12.0, 24.0]);
 }

@@ -111,7 +111,10 @@ proptest! {
         // Relative to the largest entry of each function's output.
         check_against_numeric(&model, &set, seed, 3, 1e-12);
         // Regrouping never changes the values.
-        let plain = trace_with(&model, tip, TraceOptions { regroup: false }).expect("traces");
+        let plain = trace_with(&model, tip, TraceOptions {
+                regroup: false,
+                ..TraceOptions::default()
+            }).expect("traces");
         check_against_numeric(&model, &plain, seed ^ 1, 1, 1e-12);
     }
 }

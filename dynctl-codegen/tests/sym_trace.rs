@@ -5,9 +5,10 @@ mod sym_support;
 
 use dynctl_codegen::stats::table_of;
 use dynctl_codegen::sym::{Graph, InputKind, InputValues, NodeId};
-use dynctl_codegen::trace::{trace, FunctionSet, FUNCTION_NAMES};
+use dynctl_codegen::trace::{trace, FunctionSet};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{GenericModel, Model, RobotModel};
+use dynctl_runtime::registry::{Arguments, Function as F};
+use dynctl_runtime::{GenericModel, Model};
 use std::time::Instant;
 use sym_support::*;
 
@@ -30,8 +31,8 @@ fn hand_built_models_match_the_numeric_algorithms() {
     let models = [planar_2r(), ur5(), puma560(), panda_like(7), small_tree(11)];
     for (model, tip) in &models {
         let set = traced(model, *tip);
-        let names: Vec<_> = set.functions.iter().map(|f| f.name).collect();
-        assert_eq!(names, FUNCTION_NAMES);
+        let names: Vec<_> = set.functions.iter().map(|f| f.function).collect();
+        assert_eq!(names, F::ALL);
         let worst = check_against_numeric(model, &set, 42, 20, 1e-12);
         eprintln!("{}: worst relative error {worst:e}", model.name);
     }
@@ -49,62 +50,23 @@ fn generic_model_agrees_for_the_ur5() {
     let mut rng = Rng(5);
     for _ in 0..10 {
         let x = random_inputs(&mut rng, 6);
-        let (q, qd, qdd, tau) = (
-            svec::<6>(&x.q),
-            svec::<6>(&x.qd),
-            svec::<6>(&x.qdd),
-            svec::<6>(&x.tau),
-        );
-        let iso = gm.forward_kinematics(&q);
-        let r = iso.rotation;
-        let mut fk = iso.translation.vector.as_slice().to_vec();
-        for i in 0..3 {
-            for j in 0..3 {
-                fk.push(r[(i, j)]);
-            }
-        }
-        let want: Vec<(&str, Vec<f64>)> = vec![
-            ("forward_kinematics", fk),
-            ("jacobian", gm.jacobian(&q).as_slice().to_vec()),
-            (
-                "jacobian_dot_qdot",
-                gm.jacobian_dot_qdot(&q, &qd).as_slice().to_vec(),
-            ),
-            ("mass_matrix", gm.mass_matrix(&q).as_slice().to_vec()),
-            (
-                "mass_matrix_inverse",
-                gm.mass_matrix_inverse(&q).as_slice().to_vec(),
-            ),
-            (
-                "coriolis_matrix",
-                gm.coriolis_matrix(&q, &qd).as_slice().to_vec(),
-            ),
-            ("coriolis", gm.coriolis(&q, &qd).as_slice().to_vec()),
-            ("gravity", gm.gravity(&q).as_slice().to_vec()),
-            (
-                "nonlinear_effects",
-                gm.nonlinear_effects(&q, &qd).as_slice().to_vec(),
-            ),
-            (
-                "inverse_dynamics",
-                gm.inverse_dynamics(&q, &qd, &qdd).as_slice().to_vec(),
-            ),
-            (
-                "forward_dynamics",
-                gm.forward_dynamics(&q, &qd, &tau).as_slice().to_vec(),
-            ),
-        ];
-        for (name, w) in want {
-            let f = set.get(name).unwrap();
+        let args = Arguments {
+            q: svec::<6>(x.vector(InputKind::Q)),
+            qd: svec::<6>(x.vector(InputKind::Qd)),
+            qdd: svec::<6>(x.vector(InputKind::Qdd)),
+            tau: svec::<6>(x.vector(InputKind::Tau)),
+        };
+        for f in &set.functions {
+            let want = f.function.invoke(&gm, &args).to_vec();
             let got = set.eval(f, &x);
-            // M⁻¹ and q̈ may be computed by another algorithm than the trait's default:
+            // M⁻¹ and q̈ may be computed by another algorithm than GenericModel's:
             // conditioning-level tolerance.
-            let tol = match name {
-                "mass_matrix_inverse" | "forward_dynamics" => 1e-9,
+            let tol = match f.method {
+                Some(m) if m != f.function.spec().methods[0] => 1e-9,
                 _ => 1e-12,
             };
-            let e = rel_err(&got, &w);
-            assert!(e < tol, "{name}: relative error {e:e}");
+            let e = rel_err(&got, &want);
+            assert!(e < tol, "{}: relative error {e:e}", f.name);
         }
     }
 }
@@ -119,8 +81,8 @@ fn mass_matrix_derivative_is_c_plus_c_transpose() {
         let set = trace(&model, tip).unwrap();
         let n = model.dof();
         let mut g = set.graph.clone();
-        let m = set.get("mass_matrix").unwrap().outputs.clone();
-        let c = set.get("coriolis_matrix").unwrap().outputs.clone();
+        let m = set.get(F::MassMatrix).unwrap().outputs.clone();
+        let c = set.get(F::CoriolisMatrix).unwrap().outputs.clone();
         let dm: Vec<Vec<NodeId>> = (0..n).map(|k| g.derivative(&m, InputKind::Q, k)).collect();
         let mut rng = Rng(17);
         for _ in 0..5 {
@@ -129,7 +91,7 @@ fn mass_matrix_derivative_is_c_plus_c_transpose() {
             let mut mdot = vec![0.0; n * n];
             for (k, d) in dm.iter().enumerate() {
                 for (acc, v) in mdot.iter_mut().zip(eval_at(&g, d, &x)) {
-                    *acc += v * x.qd[k];
+                    *acc += v * x.vector(InputKind::Qd)[k];
                 }
             }
             let mut ctc = vec![0.0; n * n];
@@ -150,8 +112,8 @@ fn jacobian_is_the_derivative_of_forward_kinematics() {
         let set = trace(&model, tip).unwrap();
         let n = model.dof();
         let mut g = set.graph.clone();
-        let fk = set.get("forward_kinematics").unwrap().outputs.clone();
-        let j = set.get("jacobian").unwrap().outputs.clone();
+        let fk = set.get(F::ForwardKinematics).unwrap().outputs.clone();
+        let j = set.get(F::Jacobian).unwrap().outputs.clone();
         let dfk: Vec<Vec<NodeId>> = (0..n).map(|k| g.derivative(&fk, InputKind::Q, k)).collect();
         let mut rng = Rng(23);
         for _ in 0..5 {
@@ -182,8 +144,8 @@ fn structural_zeros_and_symmetry_carry_no_code() {
     let (model, tip) = small_tree(2);
     let set = trace(&model, tip).unwrap();
     let n = model.dof();
-    let m = &set.get("mass_matrix").unwrap().outputs;
-    let minv = &set.get("mass_matrix_inverse").unwrap().outputs;
+    let m = &set.get(F::MassMatrix).unwrap().outputs;
+    let minv = &set.get(F::MassMatrixInverse).unwrap().outputs;
     for i in 0..n {
         for j in 0..n {
             assert_eq!(m[j * n + i], m[i * n + j], "M({i},{j})");
@@ -192,34 +154,34 @@ fn structural_zeros_and_symmetry_carry_no_code() {
     }
     // Joints 2 (branch 1) and 4 (branch 2) share only the root: M(2, 4) = 0 structurally.
     assert!(set.graph.is_zero(m[4 * n + 2]));
-    let c = &set.get("coriolis_matrix").unwrap().outputs;
+    let c = &set.get(F::CoriolisMatrix).unwrap().outputs;
     assert!(set.graph.is_zero(c[4 * n + 2]) && set.graph.is_zero(c[2 * n + 4]));
     // The tip is on branch 2: the Jacobian columns of joints 1, 2 are zero.
-    let jac = &set.get("jacobian").unwrap().outputs;
+    let jac = &set.get(F::Jacobian).unwrap().outputs;
     assert!(jac[6..18].iter().all(|&o| set.graph.is_zero(o)));
     // gravity reads only q; forward dynamics reads q, q̇ and τ.
-    let used = |name: &str| set.graph.inputs_used(&set.get(name).unwrap().outputs);
+    let used = |f: F| set.graph.inputs_used(&set.get(f).unwrap().outputs);
     assert_eq!(
-        used("gravity").into_iter().collect::<Vec<_>>(),
+        used(F::Gravity).into_iter().collect::<Vec<_>>(),
         vec![InputKind::Q]
     );
     assert_eq!(
-        used("forward_dynamics").into_iter().collect::<Vec<_>>(),
+        used(F::ForwardDynamics).into_iter().collect::<Vec<_>>(),
         vec![InputKind::Q, InputKind::Qd, InputKind::Tau]
     );
     // The fused function shares everything: it costs less than its parts added up.
-    let cost = |name: &str| set.op_counts(set.get(name).unwrap()).total();
+    let cost = |f: F| set.op_counts(set.get(f).unwrap()).total();
     let parts: usize = [
-        "forward_kinematics",
-        "jacobian",
-        "jacobian_dot_qdot",
-        "mass_matrix",
-        "nonlinear_effects",
+        F::ForwardKinematics,
+        F::Jacobian,
+        F::JacobianDotQdot,
+        F::MassMatrix,
+        F::NonlinearEffects,
     ]
-    .iter()
-    .map(|n| cost(n))
+    .into_iter()
+    .map(cost)
     .sum();
-    assert!(cost("dynamics_terms") < parts);
+    assert!(cost(F::DynamicsTerms) < parts);
     // Every output node is in the (pruned) graph, and nothing dead is left.
     let all: Vec<NodeId> = set
         .functions
@@ -233,7 +195,7 @@ fn structural_zeros_and_symmetry_carry_no_code() {
 fn six_dof_inverse_dynamics_is_under_250_multiplications() {
     for (model, tip) in [ur5(), puma560()] {
         let set = trace(&model, tip).unwrap();
-        let c = set.op_counts(set.get("inverse_dynamics").unwrap());
+        let c = set.op_counts(set.get(F::InverseDynamics).unwrap());
         eprintln!("{}: inverse dynamics {c:?}", model.name);
         assert!(c.mul < 250, "{}: {} multiplications", model.name, c.mul);
         assert!(c.sin_cos <= 6);
@@ -245,7 +207,7 @@ fn a_31_dof_tree_traces_and_matches() {
     let (model, tip) = big_tree(99);
     assert!(model.dof() >= 30);
     let set = traced(&model, tip);
-    let c = set.op_counts(set.get("coriolis_matrix").unwrap());
+    let c = set.op_counts(set.get(F::CoriolisMatrix).unwrap());
     eprintln!("big_tree coriolis_matrix {c:?}");
     check_against_numeric(&model, &set, 8, 2, 1e-12);
 }
@@ -259,14 +221,19 @@ fn op_table_json_lists_every_function_with_its_counts() {
     for f in &set.functions {
         let c = set.op_counts(f);
         let want = format!(
-            "\"{}\": {{\"add\": {}, \"mul\": {}, \"div\": {}, \"neg\": {}, \"sqrt\": {}, \"sin_cos\": {}",
-            f.name, c.add, c.mul, c.div, c.neg, c.sqrt, c.sin_cos
+            "\"{}\": {{\"add\": {}, \"mul\": {}, \"div\": {}, \"neg\": {}, \"sin_cos\": {}",
+            f.name,
+            c.add + c.neg,
+            c.mul,
+            c.div,
+            c.neg,
+            c.sin_cos
         );
         assert!(json.contains(&want), "{want} not in {json}");
     }
     assert!(json.contains("\"method\": \"crba+ltdl\"") || json.contains("\"method\": \"aba\""));
     let text = table.render_text();
-    assert_eq!(text.lines().count(), 2 + FUNCTION_NAMES.len());
+    assert_eq!(text.lines().count(), 2 + F::ALL.len());
     // Unknown tips are errors, not panics.
     assert!(trace(&model, model.frames.len()).is_err());
 }
@@ -280,9 +247,9 @@ fn a_model_without_joints_traces() {
         placement: dynctl_runtime::spatial::Pose::identity(),
     });
     let set = trace(&model, 1).unwrap();
-    let fk = set.get("forward_kinematics").unwrap();
+    let fk = set.get(F::ForwardKinematics).unwrap();
     assert_eq!(fk.outputs.len(), 12);
-    assert!(set.get("mass_matrix").unwrap().outputs.is_empty());
+    assert!(set.get(F::MassMatrix).unwrap().outputs.is_empty());
     let x = InputValues::default();
     assert_eq!(
         set.eval(fk, &x),

@@ -1,12 +1,11 @@
 //! [`GenericModel`]: the run-time algorithms behind the [`RobotModel`] trait.
 
-use crate::algorithms;
 use crate::model::{Model, ModelError};
 use crate::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
-use crate::robot_model::RobotModel;
-use crate::spatial::Pose;
+use crate::registry::{Context, Function};
+use crate::robot_model::{DynamicsTerms, RobotModel};
 use crate::{Fixed, Float};
 use alloc::format;
 
@@ -58,19 +57,34 @@ impl<const N: usize> GenericModel<N> {
         self.tip
     }
 
-    fn gravity_vec<T: Float>(&self) -> [T; 3] {
-        self.model.gravity.map(<T as crate::Real>::from_f64)
+    /// Evaluates `f` by its first method (the registry's composition, on the stack).
+    #[inline(always)]
+    fn eval<T: Float>(&self, f: Function, inputs: &[&[T]], out: &mut [&mut [T]]) {
+        let cx = Context {
+            model: &self.model,
+            tip: self.tip,
+        };
+        f.evaluate::<T, Fixed<N>>(f.spec().methods[0], &cx, inputs, out);
+    }
+
+    /// `f`'s one N×N (or 6×N, N-vector, 6-vector) result.
+    #[inline(always)]
+    fn matrix<T: Float, const R: usize, const C: usize>(
+        &self,
+        f: Function,
+        inputs: &[&[T]],
+    ) -> SMatrix<T, R, C> {
+        let mut m = SMatrix::<T, R, C>::zeros();
+        self.eval(f, inputs, &mut [m.as_mut_slice()]);
+        m
     }
 }
 
-/// Converts a dynctl pose to an nalgebra isometry (rotation matrix and translation).
-pub(crate) fn pose_to_isometry<T: Float>(p: &Pose<T>) -> IsometryMatrix3<T> {
-    let r = p.rot.0;
-    let m = Matrix3::new(
-        r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
-    );
+/// The isometry of the two blocks of a pose: translation and row-major rotation.
+fn isometry<T: Float>(t: [T; 3], r: &[T]) -> IsometryMatrix3<T> {
+    let m = Matrix3::from_row_slice(r);
     IsometryMatrix3::from_parts(
-        Translation3::from(Vector3::from(p.trans.0)),
+        Translation3::from(Vector3::from(t)),
         Rotation3::from_matrix_unchecked(m),
     )
 }
@@ -81,93 +95,46 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
     }
 
     fn forward_kinematics<T: Float>(&self, q: &SVector<T, N>) -> IsometryMatrix3<T> {
-        pose_to_isometry(&algorithms::frame_placement(
-            &self.model,
-            self.tip,
-            q.as_slice(),
-        ))
+        let zero = <T as crate::Real>::zero();
+        let (mut t, mut r) = ([zero; 3], [zero; 9]);
+        self.eval(
+            Function::ForwardKinematics,
+            &[q.as_slice()],
+            &mut [&mut t, &mut r],
+        );
+        isometry(t, &r)
     }
 
     fn jacobian<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
-        let mut j = SMatrix::<T, 6, N>::zeros();
-        algorithms::frame_jacobian::<T, Fixed<N>>(
-            &self.model,
-            self.tip,
-            q.as_slice(),
-            j.as_mut_slice(),
-        );
-        j
+        self.matrix(Function::Jacobian, &[q.as_slice()])
     }
 
     fn jacobian_dot_qdot<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, 6> {
-        SVector::from(algorithms::frame_jacobian_dot_qdot::<T, Fixed<N>>(
-            &self.model,
-            self.tip,
-            q.as_slice(),
-            qd.as_slice(),
-        ))
+        self.matrix(Function::JacobianDotQdot, &[q.as_slice(), qd.as_slice()])
     }
 
     fn mass_matrix<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
-        let mut m = SMatrix::<T, N, N>::zeros();
-        algorithms::crba::<T, Fixed<N>>(&self.model, q.as_slice(), m.as_mut_slice());
-        m
+        self.matrix(Function::MassMatrix, &[q.as_slice()])
     }
 
     fn mass_matrix_inverse<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
-        let mut h = SMatrix::<T, N, N>::zeros();
-        let mut out = SMatrix::<T, N, N>::zeros();
-        algorithms::mass_matrix_inverse::<T, Fixed<N>>(
-            &self.model,
-            q.as_slice(),
-            h.as_mut_slice(),
-            out.as_mut_slice(),
-        );
-        out
+        self.matrix(Function::MassMatrixInverse, &[q.as_slice()])
     }
 
     fn coriolis_matrix<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
-        let mut c = SMatrix::<T, N, N>::zeros();
-        algorithms::coriolis_matrix::<T, Fixed<N>>(
-            &self.model,
-            q.as_slice(),
-            qd.as_slice(),
-            c.as_mut_slice(),
-        );
-        c
+        self.matrix(Function::CoriolisMatrix, &[q.as_slice(), qd.as_slice()])
     }
 
     fn coriolis<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N> {
-        let mut tau = SVector::<T, N>::zeros();
-        let zero = SVector::<T, N>::zeros();
-        algorithms::rnea::<T, Fixed<N>>(
-            &self.model,
-            q.as_slice(),
-            qd.as_slice(),
-            zero.as_slice(),
-            [<T as crate::Real>::zero(); 3],
-            tau.as_mut_slice(),
-        );
-        tau
+        self.matrix(Function::Coriolis, &[q.as_slice(), qd.as_slice()])
     }
 
     fn gravity<T: Float>(&self, q: &SVector<T, N>) -> SVector<T, N> {
-        let mut tau = SVector::<T, N>::zeros();
-        let zero = SVector::<T, N>::zeros();
-        algorithms::rnea::<T, Fixed<N>>(
-            &self.model,
-            q.as_slice(),
-            zero.as_slice(),
-            zero.as_slice(),
-            self.gravity_vec(),
-            tau.as_mut_slice(),
-        );
-        tau
+        self.matrix(Function::Gravity, &[q.as_slice()])
     }
 
     fn nonlinear_effects<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N> {
-        let zero = SVector::<T, N>::zeros();
-        self.inverse_dynamics(q, qd, &zero)
+        self.matrix(Function::NonlinearEffects, &[q.as_slice(), qd.as_slice()])
     }
 
     fn inverse_dynamics<T: Float>(
@@ -176,16 +143,8 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
         qd: &SVector<T, N>,
         qdd: &SVector<T, N>,
     ) -> SVector<T, N> {
-        let mut tau = SVector::<T, N>::zeros();
-        algorithms::rnea::<T, Fixed<N>>(
-            &self.model,
-            q.as_slice(),
-            qd.as_slice(),
-            qdd.as_slice(),
-            self.gravity_vec(),
-            tau.as_mut_slice(),
-        );
-        tau
+        let x = [q.as_slice(), qd.as_slice(), qdd.as_slice()];
+        self.matrix(Function::InverseDynamics, &x)
     }
 
     fn forward_dynamics<T: Float>(
@@ -194,15 +153,40 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
         qd: &SVector<T, N>,
         tau: &SVector<T, N>,
     ) -> SVector<T, N> {
-        let mut qdd = SVector::<T, N>::zeros();
-        algorithms::aba::<T, Fixed<N>>(
-            &self.model,
-            q.as_slice(),
-            qd.as_slice(),
-            tau.as_slice(),
-            self.gravity_vec(),
-            qdd.as_mut_slice(),
+        let x = [q.as_slice(), qd.as_slice(), tau.as_slice()];
+        self.matrix(Function::ForwardDynamics, &x)
+    }
+
+    fn dynamics_terms<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+    ) -> DynamicsTerms<T, N> {
+        let zero = <T as crate::Real>::zero();
+        let (mut t, mut r) = ([zero; 3], [zero; 9]);
+        let mut jacobian = SMatrix::<T, 6, N>::zeros();
+        let mut jacobian_dot_qdot = SVector::<T, 6>::zeros();
+        let mut mass_matrix = SMatrix::<T, N, N>::zeros();
+        let mut nonlinear_effects = SVector::<T, N>::zeros();
+        let mut out: [&mut [T]; 6] = [
+            &mut t,
+            &mut r,
+            jacobian.as_mut_slice(),
+            jacobian_dot_qdot.as_mut_slice(),
+            mass_matrix.as_mut_slice(),
+            nonlinear_effects.as_mut_slice(),
+        ];
+        self.eval(
+            Function::DynamicsTerms,
+            &[q.as_slice(), qd.as_slice()],
+            &mut out,
         );
-        qdd
+        DynamicsTerms {
+            tip_pose: isometry(t, &r),
+            jacobian,
+            jacobian_dot_qdot,
+            mass_matrix,
+            nonlinear_effects,
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! The scalar every algorithm is written over.
 //!
-//! [`Real`] is deliberately small: the field operations, `sin`, `cos`, `sqrt` and conversion
-//! from `f64`. It is implemented for `f64` and `f32`, and by the symbolic scalar of
+//! [`Real`] is deliberately small: the field operations, the sine and cosine of a joint
+//! coordinate, fused multiply-adds and conversion from `f64`. It is implemented for `f64` and `f32`, and by the symbolic scalar of
 //! `dynctl-codegen`, whose operations record an expression graph instead of computing. Because
 //! the algorithms never branch on a scalar's value, running them on the symbolic scalar traces
 //! exactly the arithmetic they perform on numbers.
@@ -11,8 +11,9 @@ use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A real number type the dynamics algorithms can run on.
 ///
-/// Implementations must behave like a field with `sin`, `cos` and `sqrt`; the algorithms never
-/// compare values, so a symbolic implementation sees every operation they perform.
+/// Implementations must behave like a field with `sin` and `cos`; the algorithms never
+/// compare values, so a symbolic implementation sees every operation they perform. The only
+/// transcendental they take is `sin_cos` of a joint coordinate.
 pub trait Real:
     Copy
     + Debug
@@ -33,16 +34,8 @@ pub trait Real:
     fn one() -> Self;
     /// Converts a model constant.
     fn from_f64(x: f64) -> Self;
-    /// Sine.
-    fn sin(self) -> Self;
-    /// Cosine.
-    fn cos(self) -> Self;
-    /// `(sin x, cos x)`, computed together where the type can.
-    fn sin_cos(self) -> (Self, Self) {
-        (self.sin(), self.cos())
-    }
-    /// Square root.
-    fn sqrt(self) -> Self;
+    /// `(sin x, cos x)`.
+    fn sin_cos(self) -> (Self, Self);
     /// `self · a + b`. Generated code writes every sum of a product and another term with
     /// it, and the runtime's vector primitives (dot, cross and matrix–vector products) use it:
     /// `f64` and `f32` fuse it into one FMA instruction (one rounding) when the target has FMA
@@ -103,32 +96,6 @@ impl Real for f64 {
         x
     }
     #[inline(always)]
-    fn sin(self) -> Self {
-        {
-            #[cfg(feature = "std")]
-            {
-                f64::sin(self)
-            }
-            #[cfg(not(feature = "std"))]
-            {
-                libm::sin(self)
-            }
-        }
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        {
-            #[cfg(feature = "std")]
-            {
-                f64::cos(self)
-            }
-            #[cfg(not(feature = "std"))]
-            {
-                libm::cos(self)
-            }
-        }
-    }
-    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         {
             #[cfg(feature = "std")]
@@ -138,19 +105,6 @@ impl Real for f64 {
             #[cfg(not(feature = "std"))]
             {
                 libm::sincos(self)
-            }
-        }
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        {
-            #[cfg(feature = "std")]
-            {
-                f64::sqrt(self)
-            }
-            #[cfg(not(feature = "std"))]
-            {
-                libm::sqrt(self)
             }
         }
     }
@@ -182,32 +136,6 @@ impl Real for f32 {
         x as f32
     }
     #[inline(always)]
-    fn sin(self) -> Self {
-        {
-            #[cfg(feature = "std")]
-            {
-                f32::sin(self)
-            }
-            #[cfg(not(feature = "std"))]
-            {
-                libm::sinf(self)
-            }
-        }
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        {
-            #[cfg(feature = "std")]
-            {
-                f32::cos(self)
-            }
-            #[cfg(not(feature = "std"))]
-            {
-                libm::cosf(self)
-            }
-        }
-    }
-    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         {
             #[cfg(feature = "std")]
@@ -217,19 +145,6 @@ impl Real for f32 {
             #[cfg(not(feature = "std"))]
             {
                 libm::sincosf(self)
-            }
-        }
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        {
-            #[cfg(feature = "std")]
-            {
-                f32::sqrt(self)
-            }
-            #[cfg(not(feature = "std"))]
-            {
-                libm::sqrtf(self)
             }
         }
     }

@@ -17,6 +17,33 @@ pub trait Storage {
     /// # Panics
     /// [`Fixed<N>`] panics when `n != N`; the model types check this once at construction.
     fn filled<E: Copy>(n: usize, value: E) -> Self::Array<E>;
+    /// An `n × n` matrix of `E`, column-major as one slice (per-call matrix workspaces such
+    /// as the factor of `M` in `M⁻¹`).
+    type Square<E: Copy>: AsRef<[E]> + AsMut<[E]>;
+    /// An `n × n` matrix filled with `value`.
+    ///
+    /// # Panics
+    /// [`Fixed<N>`] panics when `n != N`, like [`filled`](Self::filled).
+    fn square<E: Copy>(n: usize, value: E) -> Self::Square<E>;
+}
+
+/// `N × N` values on the stack, seen as one column-major slice of `N²` (the
+/// [`Storage::Square`] of [`Fixed<N>`]).
+#[derive(Clone, Copy, Debug)]
+pub struct SquareArray<E, const N: usize>(pub [[E; N]; N]);
+
+impl<E, const N: usize> AsRef<[E]> for SquareArray<E, N> {
+    #[inline(always)]
+    fn as_ref(&self) -> &[E] {
+        self.0.as_flattened()
+    }
+}
+
+impl<E, const N: usize> AsMut<[E]> for SquareArray<E, N> {
+    #[inline(always)]
+    fn as_mut(&mut self) -> &mut [E] {
+        self.0.as_flattened_mut()
+    }
 }
 
 /// Stack arrays of exactly `N` elements.
@@ -30,6 +57,12 @@ impl<const N: usize> Storage for Fixed<N> {
         assert_eq!(n, N, "model has {n} joints, storage was sized for {N}");
         [value; N]
     }
+    type Square<E: Copy> = SquareArray<E, N>;
+    #[inline(always)]
+    fn square<E: Copy>(n: usize, value: E) -> SquareArray<E, N> {
+        assert_eq!(n, N, "model has {n} joints, storage was sized for {N}");
+        SquareArray([[value; N]; N])
+    }
 }
 
 /// Heap arrays sized at run time.
@@ -40,5 +73,9 @@ impl Storage for Dynamic {
     type Array<E: Copy> = Vec<E>;
     fn filled<E: Copy>(n: usize, value: E) -> Vec<E> {
         alloc::vec![value; n]
+    }
+    type Square<E: Copy> = Vec<E>;
+    fn square<E: Copy>(n: usize, value: E) -> Vec<E> {
+        alloc::vec![value; n * n]
     }
 }

@@ -212,7 +212,7 @@ mod tests {
         let (s, c) = sin_cos_array_f64([0.0, core::f64::consts::FRAC_PI_2, 1e7, f64::NAN]);
         assert_eq!((s[0], c[0]), (0.0, 1.0));
         assert!((s[1] - 1.0).abs() < 1e-16 && c[1].abs() < 1e-16);
-        assert_eq!(s[2], Real::sin(1e7));
+        assert_eq!(s[2], Real::sin_cos(1e7).0);
         assert!(s[3].is_nan() && c[3].is_nan());
     }
 

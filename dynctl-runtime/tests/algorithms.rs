@@ -292,11 +292,28 @@ fn check_properties(m: &Model, rng: &mut Rng) {
     let ke = 0.5 * qdv.dot(&(&mm * &qdv));
     let ke_bodies = alg::kinetic_energy::<f64, Dynamic>(m, &q, &qd);
     assert!((ke - ke_bodies).abs() < 1e-12 * (1.0 + ke));
-    // M⁻¹ by LTDL
-    let mut h_buf = vec![0.0; n * n];
+    // M⁻¹ by LTDL and by ABA columns
     let mut minv = DMatrix::zeros(n, n);
-    alg::mass_matrix_inverse::<f64, Dynamic>(m, &q, &mut h_buf, minv.as_mut_slice());
+    alg::mass_matrix_inverse::<f64, Dynamic>(m, &q, minv.as_mut_slice());
     assert!(rel(&(&minv * &mm), &DMatrix::identity(n, n)) < 1e-10);
+    let mut minv_aba = DMatrix::zeros(n, n);
+    alg::mass_matrix_inverse_aba::<f64, Dynamic>(m, &q, minv_aba.as_mut_slice());
+    assert!(rel(&(&minv_aba * &mm), &DMatrix::identity(n, n)) < 1e-10);
+    // q̈ by LTDL equals q̈ by ABA
+    let mut qdd_ltdl = vec![0.0; n];
+    alg::forward_dynamics_ltdl::<f64, Dynamic>(
+        m,
+        &q,
+        &qd,
+        tau.as_slice(),
+        m.gravity,
+        &mut qdd_ltdl,
+    );
+    let err = add(&qdd_ltdl, &qdd_back, -1.0)
+        .iter()
+        .map(|x| x.abs())
+        .fold(0.0, f64::max);
+    assert!(err < 1e-9, "LᵀDL forward dynamics off ABA by {err}");
     // J against finite differences of the tip pose along q̇
     let j = jacobian(m, tip, &q);
     let p_plus = alg::frame_placement(m, tip, &add(&q, &qd, h));

@@ -1,10 +1,11 @@
 //! Every robot in robots/ through `robot_model!`, compared with the generic algorithms
-//! (`GenericModel`) at seeded random states: every trait function to 1e-12 relative.
+//! (`GenericModel`) at seeded random states: every registry function to 1e-12 relative.
 
 use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{GenericModel, RobotModel};
+use dynctl_runtime::registry::Arguments;
+use dynctl_runtime::{Function, GenericModel, RobotModel};
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
@@ -28,105 +29,18 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
         "{file}: joint order"
     );
     let mut rng = Rng::new(seed);
-    let check = |what: &str, a: &[f64], b: &[f64]| {
-        let e = rel_err(a, b, 1.0);
-        assert!(e < TOL, "{file}: {what}: relative error {e:e}");
-    };
     for _ in 0..20 {
-        let q = SVector::<f64, N>::from_column_slice(&rng.configuration(&model));
-        let qd = SVector::<f64, N>::from_column_slice(&rng.normal_vec(N));
-        let qdd = SVector::<f64, N>::from_column_slice(&rng.normal_vec(N));
-        let tau = SVector::<f64, N>::from_column_slice(&rng.normal_vec(N));
-        let (pa, pb) = (
-            generated.forward_kinematics(&q),
-            generic.forward_kinematics(&q),
-        );
-        check(
-            "tip position",
-            pa.translation.vector.as_slice(),
-            pb.translation.vector.as_slice(),
-        );
-        let (ra, rb) = (pa.rotation, pb.rotation);
-        check(
-            "tip rotation",
-            ra.matrix().as_slice(),
-            rb.matrix().as_slice(),
-        );
-        check(
-            "J",
-            generated.jacobian(&q).as_slice(),
-            generic.jacobian(&q).as_slice(),
-        );
-        check(
-            "J̇q̇",
-            generated.jacobian_dot_qdot(&q, &qd).as_slice(),
-            generic.jacobian_dot_qdot(&q, &qd).as_slice(),
-        );
-        check(
-            "M",
-            generated.mass_matrix(&q).as_slice(),
-            generic.mass_matrix(&q).as_slice(),
-        );
-        check(
-            "M⁻¹",
-            generated.mass_matrix_inverse(&q).as_slice(),
-            generic.mass_matrix_inverse(&q).as_slice(),
-        );
-        check(
-            "C",
-            generated.coriolis_matrix(&q, &qd).as_slice(),
-            generic.coriolis_matrix(&q, &qd).as_slice(),
-        );
-        check(
-            "V",
-            generated.coriolis(&q, &qd).as_slice(),
-            generic.coriolis(&q, &qd).as_slice(),
-        );
-        check(
-            "g",
-            generated.gravity(&q).as_slice(),
-            generic.gravity(&q).as_slice(),
-        );
-        check(
-            "n",
-            generated.nonlinear_effects(&q, &qd).as_slice(),
-            generic.nonlinear_effects(&q, &qd).as_slice(),
-        );
-        check(
-            "τ",
-            generated.inverse_dynamics(&q, &qd, &qdd).as_slice(),
-            generic.inverse_dynamics(&q, &qd, &qdd).as_slice(),
-        );
-        check(
-            "q̈",
-            generated.forward_dynamics(&q, &qd, &tau).as_slice(),
-            generic.forward_dynamics(&q, &qd, &tau).as_slice(),
-        );
-        let (ta, tb) = (
-            generated.dynamics_terms(&q, &qd),
-            generic.dynamics_terms(&q, &qd),
-        );
-        check(
-            "fused M",
-            ta.mass_matrix.as_slice(),
-            tb.mass_matrix.as_slice(),
-        );
-        check("fused J", ta.jacobian.as_slice(), tb.jacobian.as_slice());
-        check(
-            "fused J̇q̇",
-            ta.jacobian_dot_qdot.as_slice(),
-            tb.jacobian_dot_qdot.as_slice(),
-        );
-        check(
-            "fused n",
-            ta.nonlinear_effects.as_slice(),
-            tb.nonlinear_effects.as_slice(),
-        );
-        check(
-            "fused pose",
-            ta.tip_pose.translation.vector.as_slice(),
-            tb.tip_pose.translation.vector.as_slice(),
-        );
+        let args = Arguments {
+            q: SVector::<f64, N>::from_column_slice(&rng.configuration(&model)),
+            qd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
+            qdd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
+            tau: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
+        };
+        for f in Function::ALL {
+            let (a, b) = (f.invoke(generated, &args), f.invoke(&generic, &args));
+            let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+            assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
+        }
     }
 }
 

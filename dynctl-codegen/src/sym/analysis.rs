@@ -3,7 +3,11 @@
 
 use super::graph::Graph;
 use super::node::{InputKind, Node, NodeId};
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// What a division costs in [`OpCounts::cost`], in additions: a double-precision division has
+/// about four times the latency of a multiply-add on current x86-64 and aarch64 cores.
+pub const DIV_COST: usize = 4;
 
 /// Operation counts of the live part of a graph.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -16,51 +20,68 @@ pub struct OpCounts {
     pub div: usize,
     /// Negations (kept separate; usually folded into a subtraction by the compiler).
     pub neg: usize,
-    /// Square roots.
-    pub sqrt: usize,
-    /// `sin_cos` evaluations: one per distinct joint (or other argument) whose sine or
-    /// cosine is used.
+    /// `sin_cos` evaluations: one per distinct joint whose sine or cosine is used.
     pub sin_cos: usize,
 }
 
 impl OpCounts {
-    /// A scalar cost used to choose between algorithms: one per add, mul and neg, four per
-    /// division and square root (`sin_cos` is the same for every algorithm of a function and
+    /// A scalar cost used to choose between algorithms: one per add, mul and neg,
+    /// [`DIV_COST`] per division (`sin_cos` is the same for every algorithm of a function and
     /// is ignored).
     pub fn cost(&self) -> usize {
-        self.add + self.mul + self.neg + 4 * (self.div + self.sqrt)
+        self.add + self.mul + self.neg + DIV_COST * self.div
+    }
+
+    /// Additions, subtractions and negations: the "add" of the `@generated` stamp, the
+    /// method docs and `stats` (a negation folds into a subtraction or a negated
+    /// multiply-add, so it is counted as one).
+    pub fn adds(&self) -> usize {
+        self.add + self.neg
     }
 
     /// All arithmetic operations, `sin_cos` counted once each.
     pub fn total(&self) -> usize {
-        self.add + self.mul + self.div + self.neg + self.sqrt + self.sin_cos
+        self.add + self.mul + self.div + self.neg + self.sin_cos
     }
 }
 
-/// Numeric values for the inputs of a graph: `q`, `q̇`, `q̈`, `τ` (an input whose vector is
-/// too short reads as 0).
+/// Numeric values for the inputs of a graph, one vector per [`InputKind`] (an input whose
+/// vector is absent or too short reads as 0).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct InputValues {
-    /// Joint positions.
-    pub q: Vec<f64>,
-    /// Joint velocities.
-    pub qd: Vec<f64>,
-    /// Joint accelerations.
-    pub qdd: Vec<f64>,
-    /// Joint efforts.
-    pub tau: Vec<f64>,
+    values: BTreeMap<InputKind, Vec<f64>>,
 }
 
 impl InputValues {
+    /// No values (every input reads as 0).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// These values with vector `kind` set to `values`.
+    pub fn with(mut self, kind: InputKind, values: Vec<f64>) -> Self {
+        self.set(kind, values);
+        self
+    }
+
+    /// Sets vector `kind`.
+    pub fn set(&mut self, kind: InputKind, values: Vec<f64>) {
+        self.values.insert(kind, values);
+    }
+
+    /// Vector `kind` (empty when not set).
+    pub fn vector(&self, kind: InputKind) -> &[f64] {
+        self.values.get(&kind).map_or(&[], Vec::as_slice)
+    }
+
+    /// Vector `kind`, mutably (created empty when not set).
+    pub fn vector_mut(&mut self, kind: InputKind) -> &mut Vec<f64> {
+        self.values.entry(kind).or_default()
+    }
+
     /// The value of input `kind[index]`.
     pub fn get(&self, kind: InputKind, index: usize) -> f64 {
-        let v = match kind {
-            InputKind::Q => &self.q,
-            InputKind::Qd => &self.qd,
-            InputKind::Qdd => &self.qdd,
-            InputKind::Tau => &self.tau,
-        };
-        v.get(index).copied().unwrap_or(0.0)
+        self.vector(kind).get(index).copied().unwrap_or(0.0)
     }
 }
 
@@ -143,16 +164,12 @@ impl Graph {
             match *node {
                 Node::Const(_) | Node::Input(..) => {}
                 Node::Sin(i) | Node::Cos(i) => {
-                    trig.insert((true, i));
-                }
-                Node::SinOf(a) | Node::CosOf(a) => {
-                    trig.insert((false, a.0));
+                    trig.insert(i);
                 }
                 Node::Add(..) | Node::Sub(..) => c.add += 1,
                 Node::Mul(..) => c.mul += 1,
                 Node::Div(..) => c.div += 1,
                 Node::Neg(_) => c.neg += 1,
-                Node::Sqrt(_) => c.sqrt += 1,
             }
         }
         c.sin_cos = trig.len();
@@ -188,14 +205,11 @@ impl Graph {
                 Node::Input(k, i) => inputs.get(k, i as usize),
                 Node::Sin(i) => inputs.get(InputKind::Q, i as usize).sin(),
                 Node::Cos(i) => inputs.get(InputKind::Q, i as usize).cos(),
-                Node::SinOf(a) => v(a).sin(),
-                Node::CosOf(a) => v(a).cos(),
                 Node::Add(a, b) => v(a) + v(b),
                 Node::Sub(a, b) => v(a) - v(b),
                 Node::Mul(a, b) => v(a) * v(b),
                 Node::Div(a, b) => v(a) / v(b),
                 Node::Neg(a) => -v(a),
-                Node::Sqrt(a) => v(a).sqrt(),
             };
         }
         outputs.iter().map(|o| val[o.index()]).collect()
@@ -237,15 +251,6 @@ impl Graph {
                         Graph::ZERO
                     }
                 }
-                Node::SinOf(a) => {
-                    let c = self.cos(a);
-                    self.mul(c, da(a))
-                }
-                Node::CosOf(a) => {
-                    let s = self.sin(a);
-                    let p = self.mul(s, da(a));
-                    self.neg(p)
-                }
                 Node::Add(a, b) => self.add(da(a), da(b)),
                 Node::Sub(a, b) => self.sub(da(a), da(b)),
                 Node::Mul(a, b) => {
@@ -261,13 +266,6 @@ impl Graph {
                     self.div(num, b)
                 }
                 Node::Neg(a) => self.neg(da(a)),
-                Node::Sqrt(a) => {
-                    // (√a)' = a' / (2√a)
-                    let two = self.constant(2.0);
-                    let r = NodeId(id as u32);
-                    let den = self.mul(two, r);
-                    self.div(da(a), den)
-                }
             };
         }
         outputs.iter().map(|o| d[o.index()]).collect()

@@ -271,34 +271,19 @@ impl Graph {
         }
     }
 
-    /// `√a`, simplified.
-    pub fn sqrt(&mut self, a: NodeId) -> NodeId {
-        match self.const_value(a) {
-            Some(x) => self.constant(x.sqrt()),
-            None => self.intern(Node::Sqrt(a)),
-        }
-    }
-
-    /// `sin a`: the leaf [`Node::Sin`] for a joint position.
-    pub fn sin(&mut self, a: NodeId) -> NodeId {
+    /// `(sin a, cos a)` for a constant or a joint position (the leaves [`Node::Sin`] and
+    /// [`Node::Cos`]); `None` for any other expression, which the algorithms never take the
+    /// sine of.
+    pub fn sin_cos(&mut self, a: NodeId) -> Option<(NodeId, NodeId)> {
         match self.node(a) {
-            Node::Const(x) => self.constant(x.sin()),
-            Node::Input(InputKind::Q, i) => self.intern(Node::Sin(i)),
-            Node::Neg(x) => {
-                let s = self.sin(x);
-                self.neg(s)
+            Node::Const(x) => {
+                let (s, c) = x.sin_cos();
+                Some((self.constant(s), self.constant(c)))
             }
-            _ => self.intern(Node::SinOf(a)),
-        }
-    }
-
-    /// `cos a`: the leaf [`Node::Cos`] for a joint position.
-    pub fn cos(&mut self, a: NodeId) -> NodeId {
-        match self.node(a) {
-            Node::Const(x) => self.constant(x.cos()),
-            Node::Input(InputKind::Q, i) => self.intern(Node::Cos(i)),
-            Node::Neg(x) => self.cos(x),
-            _ => self.intern(Node::CosOf(a)),
+            Node::Input(InputKind::Q, i) => {
+                Some((self.intern(Node::Sin(i)), self.intern(Node::Cos(i))))
+            }
+            _ => None,
         }
     }
 
@@ -324,8 +309,6 @@ impl Graph {
             (Some(Node::Sin(i)), Some(Node::Cos(j))) | (Some(Node::Cos(j)), Some(Node::Sin(i))) => {
                 i == j
             }
-            (Some(Node::SinOf(x)), Some(Node::CosOf(y)))
-            | (Some(Node::CosOf(y)), Some(Node::SinOf(x))) => x == y,
             _ => false,
         }
     }
@@ -338,14 +321,11 @@ impl Graph {
             Node::Input(k, i) => self.input(k, i as usize),
             Node::Sin(i) => self.sin_q(i as usize),
             Node::Cos(i) => self.cos_q(i as usize),
-            Node::SinOf(a) => self.sin(map(a)),
-            Node::CosOf(a) => self.cos(map(a)),
             Node::Add(a, b) => self.add(map(a), map(b)),
             Node::Sub(a, b) => self.sub(map(a), map(b)),
             Node::Mul(a, b) => self.mul(map(a), map(b)),
             Node::Div(a, b) => self.div(map(a), map(b)),
             Node::Neg(a) => self.neg(map(a)),
-            Node::Sqrt(a) => self.sqrt(map(a)),
         }
     }
 }

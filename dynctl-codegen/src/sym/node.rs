@@ -17,33 +17,8 @@ impl NodeId {
     }
 }
 
-/// Which argument vector of a dynamics function an input belongs to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum InputKind {
-    /// Joint positions `q`.
-    Q,
-    /// Joint velocities `q̇`.
-    Qd,
-    /// Joint accelerations `q̈`.
-    Qdd,
-    /// Joint efforts `τ`.
-    Tau,
-}
-
-impl InputKind {
-    /// All kinds, in argument order.
-    pub const ALL: [InputKind; 4] = [InputKind::Q, InputKind::Qd, InputKind::Qdd, InputKind::Tau];
-
-    /// The argument's name as in the `RobotModel` trait (`q`, `qd`, `qdd`, `tau`).
-    pub fn name(self) -> &'static str {
-        match self {
-            InputKind::Q => "q",
-            InputKind::Qd => "qd",
-            InputKind::Qdd => "qdd",
-            InputKind::Tau => "tau",
-        }
-    }
-}
+/// Which argument vector of a dynamics function an input belongs to (the registry's).
+pub use dynctl_runtime::registry::InputKind;
 
 /// One node of the expression graph. Operands are [`NodeId`]s of earlier nodes.
 ///
@@ -58,10 +33,6 @@ pub enum Node {
     Sin(u32),
     /// `cos q[i]`: a leaf, computed once per joint together with [`Node::Sin`].
     Cos(u32),
-    /// `sin x` of an expression other than a joint position (the algorithms never make one).
-    SinOf(NodeId),
-    /// `cos x` of an expression other than a joint position (the algorithms never make one).
-    CosOf(NodeId),
     /// `a + b`.
     Add(NodeId, NodeId),
     /// `a − b`.
@@ -72,8 +43,6 @@ pub enum Node {
     Div(NodeId, NodeId),
     /// `−a`.
     Neg(NodeId),
-    /// `√a`.
-    Sqrt(NodeId),
 }
 
 impl Node {
@@ -81,7 +50,7 @@ impl Node {
     pub fn operands(&self) -> impl Iterator<Item = NodeId> {
         let (a, b) = match *self {
             Node::Const(_) | Node::Input(..) | Node::Sin(_) | Node::Cos(_) => (None, None),
-            Node::SinOf(a) | Node::CosOf(a) | Node::Neg(a) | Node::Sqrt(a) => (Some(a), None),
+            Node::Neg(a) => (Some(a), None),
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
                 (Some(a), Some(b))
             }
@@ -111,7 +80,7 @@ impl Hash for Node {
                 i.hash(state);
             }
             Node::Sin(i) | Node::Cos(i) => i.hash(state),
-            Node::SinOf(a) | Node::CosOf(a) | Node::Neg(a) | Node::Sqrt(a) => a.hash(state),
+            Node::Neg(a) => a.hash(state),
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
                 a.hash(state);
                 b.hash(state);

@@ -259,17 +259,18 @@ impl Real for Sym {
     fn from_f64(x: f64) -> Self {
         record(&[], |g| g.constant(x))
     }
+    /// The leaves `sin q[i]`, `cos q[i]` of a joint position (or folded constants).
+    ///
+    /// # Panics
+    /// For any other expression: the algorithms take the sine and cosine of joint
+    /// coordinates only, so anything else is a bug in an algorithm, not a user error.
     #[inline]
-    fn sin(self) -> Self {
-        record(&[self], |g| g.sin(self.node))
-    }
-    #[inline]
-    fn cos(self) -> Self {
-        record(&[self], |g| g.cos(self.node))
-    }
-    #[inline]
-    fn sqrt(self) -> Self {
-        record(&[self], |g| g.sqrt(self.node))
+    fn sin_cos(self) -> (Self, Self) {
+        let (session, pair) = with_top(&[self], |g| g.sin_cos(self.node));
+        let Some((s, c)) = pair else {
+            panic!("dynctl Sym: sin_cos of an expression that is not a joint position");
+        };
+        (Sym { node: s, session }, Sym { node: c, session })
     }
     /// Records `b + self · a` (the operand order of the unfused sum the primitives wrote).
     #[inline]

@@ -41,7 +41,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
     fn joint_names(&self) -> [&str; 2] {
         Self::JOINT_NAMES
     }
-    /// 5 add, 4 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 5 add, 4 mul, 0 div, 2 sin_cos.
     #[inline]
     fn forward_kinematics<T: ::dynctl_runtime::Float>(
         &self,
@@ -76,7 +76,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let pose = ::dynctl_runtime::nalgebra::IsometryMatrix3::from_parts(t.into(), r);
         pose
     }
-    /// 6 add, 4 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 6 add, 4 mul, 0 div, 2 sin_cos.
     #[inline]
     fn jacobian<T: ::dynctl_runtime::Float>(
         &self,
@@ -107,7 +107,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[10] = k(-1.0);
         out
     }
-    /// 5 add, 9 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 5 add, 9 mul, 0 div, 2 sin_cos.
     #[inline]
     fn jacobian_dot_qdot<T: ::dynctl_runtime::Float>(
         &self,
@@ -136,7 +136,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[2] = x37;
         out
     }
-    /// 4 add, 2 mul, 0 div, 0 sqrt, 1 sin_cos.
+    /// 4 add, 2 mul, 0 div, 1 sin_cos.
     #[inline]
     fn mass_matrix<T: ::dynctl_runtime::Float>(
         &self,
@@ -160,7 +160,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[3] = k(0.3333333333333333);
         out
     }
-    /// 7 add, 8 mul, 1 div, 0 sqrt, 1 sin_cos.
+    /// 7 add, 8 mul, 1 div, 1 sin_cos.
     #[inline]
     fn mass_matrix_inverse<T: ::dynctl_runtime::Float>(
         &self,
@@ -190,7 +190,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[3] = x109;
         out
     }
-    /// 7 add, 7 mul, 0 div, 0 sqrt, 1 sin_cos.
+    /// 7 add, 7 mul, 0 div, 1 sin_cos.
     #[inline]
     fn coriolis_matrix<T: ::dynctl_runtime::Float>(
         &self,
@@ -221,7 +221,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[3] = x56;
         out
     }
-    /// 2 add, 6 mul, 0 div, 0 sqrt, 1 sin_cos.
+    /// 2 add, 6 mul, 0 div, 1 sin_cos.
     #[inline]
     fn coriolis<T: ::dynctl_runtime::Float>(
         &self,
@@ -245,7 +245,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[1] = x63;
         out
     }
-    /// 2 add, 6 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 2 add, 6 mul, 0 div, 2 sin_cos.
     #[inline]
     fn gravity<T: ::dynctl_runtime::Float>(
         &self,
@@ -270,7 +270,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[1] = x76;
         out
     }
-    /// 5 add, 10 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 5 add, 10 mul, 0 div, 2 sin_cos.
     #[inline]
     fn nonlinear_effects<T: ::dynctl_runtime::Float>(
         &self,
@@ -299,7 +299,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[1] = x81;
         out
     }
-    /// 10 add, 14 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 10 add, 14 mul, 0 div, 2 sin_cos.
     #[inline]
     fn inverse_dynamics<T: ::dynctl_runtime::Float>(
         &self,
@@ -333,7 +333,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[1] = x92;
         out
     }
-    /// 14 add, 18 mul, 1 div, 0 sqrt, 2 sin_cos.
+    /// 14 add, 18 mul, 1 div, 2 sin_cos.
     #[inline]
     fn forward_dynamics<T: ::dynctl_runtime::Float>(
         &self,
@@ -372,7 +372,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         out[1] = x117;
         out
     }
-    /// 19 add, 24 mul, 0 div, 0 sqrt, 2 sin_cos.
+    /// 19 add, 24 mul, 0 div, 2 sin_cos.
     #[inline]
     fn dynamics_terms<T: ::dynctl_runtime::Float>(
         &self,
@@ -420,31 +420,31 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         r[(2, 0)] = x18;
         r[(2, 1)] = x15;
         let r = ::dynctl_runtime::nalgebra::Rotation3::from_matrix_unchecked(r);
-        let p = ::dynctl_runtime::nalgebra::IsometryMatrix3::from_parts(t.into(), r);
-        let mut j = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 2>::zeros();
-        j[0] = x22;
-        j[2] = x20;
-        j[4] = k(-1.0);
-        j[6] = x19;
-        j[8] = x15;
-        j[10] = k(-1.0);
-        let mut jd = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 1>::zeros();
-        jd[0] = x33;
-        jd[2] = x37;
-        let mut m = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
-        m[0] = x46;
-        m[1] = x47;
-        m[2] = x47;
-        m[3] = k(0.3333333333333333);
-        let mut nl = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
-        nl[0] = x83;
-        nl[1] = x81;
+        let v0 = ::dynctl_runtime::nalgebra::IsometryMatrix3::from_parts(t.into(), r);
+        let mut v1 = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 2>::zeros();
+        v1[0] = x22;
+        v1[2] = x20;
+        v1[4] = k(-1.0);
+        v1[6] = x19;
+        v1[8] = x15;
+        v1[10] = k(-1.0);
+        let mut v2 = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 1>::zeros();
+        v2[0] = x33;
+        v2[2] = x37;
+        let mut v3 = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::zeros();
+        v3[0] = x46;
+        v3[1] = x47;
+        v3[2] = x47;
+        v3[3] = k(0.3333333333333333);
+        let mut v4 = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::zeros();
+        v4[0] = x83;
+        v4[1] = x81;
         ::dynctl_runtime::DynamicsTerms {
-            tip_pose: p,
-            jacobian: j,
-            jacobian_dot_qdot: jd,
-            mass_matrix: m,
-            nonlinear_effects: nl,
+            tip_pose: v0,
+            jacobian: v1,
+            jacobian_dot_qdot: v2,
+            mass_matrix: v3,
+            nonlinear_effects: v4,
         }
     }
 }

@@ -5,8 +5,9 @@
 use dynctl_codegen::sym::InputValues;
 use dynctl_codegen::trace::FunctionSet;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
+use dynctl_runtime::registry::{Context, Dims, Function, InputKind::*, Method};
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
-use dynctl_runtime::{algorithms, Dynamic, Frame, Joint, JointKind, Model, DEFAULT_GRAVITY};
+use dynctl_runtime::{Dynamic, Frame, Joint, JointKind, Model, DEFAULT_GRAVITY};
 use std::f64::consts::FRAC_PI_2;
 
 /// SplitMix64: a small seeded generator.
@@ -34,12 +35,11 @@ impl Rng {
 
 /// A random state: q in [−π, π], q̇, q̈ in [−2, 2], τ in [−5, 5].
 pub fn random_inputs(rng: &mut Rng, n: usize) -> InputValues {
-    InputValues {
-        q: rng.vec(n, -std::f64::consts::PI, std::f64::consts::PI),
-        qd: rng.vec(n, -2.0, 2.0),
-        qdd: rng.vec(n, -2.0, 2.0),
-        tau: rng.vec(n, -5.0, 5.0),
-    }
+    InputValues::new()
+        .with(Q, rng.vec(n, -std::f64::consts::PI, std::f64::consts::PI))
+        .with(Qd, rng.vec(n, -2.0, 2.0))
+        .with(Qdd, rng.vec(n, -2.0, 2.0))
+        .with(Tau, rng.vec(n, -5.0, 5.0))
 }
 
 /// The inertia of a solid box of mass `m` and sides `dims` centred at `com`, its axes rotated
@@ -412,100 +412,21 @@ pub fn big_tree(seed: u64) -> (Model, usize) {
     (m, tip)
 }
 
-/// The numeric value of traced function `name` computed by the generic algorithms on f64
-/// (for `mass_matrix_inverse` and `forward_dynamics`, by the method `method`).
+/// The numeric value of function `f` by `method`: the registry's composition on f64, on the
+/// model as given (the tracer traces it on the regrouped model).
 pub fn reference(
     model: &Model,
     tip: usize,
-    name: &str,
-    method: Option<&str>,
+    f: Function,
+    method: Method,
     x: &InputValues,
 ) -> Vec<f64> {
-    let n = model.dof();
-    let (q, qd, qdd, tau) = (&x.q[..], &x.qd[..], &x.qdd[..], &x.tau[..]);
-    let zero = vec![0.0; n];
-    let g = model.gravity;
-    let rnea = |qd: &[f64], qdd: &[f64], g: [f64; 3]| {
-        let mut out = vec![0.0; n];
-        algorithms::rnea::<f64, Dynamic>(model, q, qd, qdd, g, &mut out);
-        out
-    };
-    let fk = || {
-        let p = algorithms::frame_placement(model, tip, q);
-        let mut v = p.trans.0.to_vec();
-        v.extend(p.rot.0.iter().flatten());
-        v
-    };
-    let jac = || {
-        let mut j = vec![0.0; 6 * n];
-        algorithms::frame_jacobian::<f64, Dynamic>(model, tip, q, &mut j);
-        j
-    };
-    let jdqd = || algorithms::frame_jacobian_dot_qdot::<f64, Dynamic>(model, tip, q, qd).to_vec();
-    let mass = || {
-        let mut m = vec![0.0; n * n];
-        algorithms::crba::<f64, Dynamic>(model, q, &mut m);
-        m
-    };
-    match name {
-        "forward_kinematics" => fk(),
-        "jacobian" => jac(),
-        "jacobian_dot_qdot" => jdqd(),
-        "mass_matrix" => mass(),
-        "mass_matrix_inverse" => {
-            let mut out = vec![0.0; n * n];
-            if method == Some("aba") {
-                for k in 0..n {
-                    let mut e = zero.clone();
-                    e[k] = 1.0;
-                    algorithms::aba::<f64, Dynamic>(
-                        model,
-                        q,
-                        &zero,
-                        &e,
-                        [0.0; 3],
-                        &mut out[k * n..(k + 1) * n],
-                    );
-                }
-            } else {
-                let mut h = vec![0.0; n * n];
-                algorithms::mass_matrix_inverse::<f64, Dynamic>(model, q, &mut h, &mut out);
-            }
-            out
-        }
-        "coriolis_matrix" => {
-            let mut c = vec![0.0; n * n];
-            algorithms::coriolis_matrix::<f64, Dynamic>(model, q, qd, &mut c);
-            c
-        }
-        "coriolis" => rnea(qd, &zero, [0.0; 3]),
-        "gravity" => rnea(&zero, &zero, g),
-        "nonlinear_effects" => rnea(qd, &zero, g),
-        "inverse_dynamics" => rnea(qd, qdd, g),
-        "forward_dynamics" => {
-            if method == Some("aba") {
-                let mut out = vec![0.0; n];
-                algorithms::aba::<f64, Dynamic>(model, q, qd, tau, g, &mut out);
-                out
-            } else {
-                let mut h = mass();
-                algorithms::ltdl_factor(model, &mut h);
-                let nle = rnea(qd, &zero, g);
-                let mut b: Vec<f64> = tau.iter().zip(&nle).map(|(t, e)| t - e).collect();
-                algorithms::ltdl_solve(model, &h, &mut b);
-                b
-            }
-        }
-        "dynamics_terms" => {
-            let mut v = fk();
-            v.extend(jac());
-            v.extend(jdqd());
-            v.extend(mass());
-            v.extend(rnea(qd, &zero, g));
-            v
-        }
-        other => panic!("unknown function {other}"),
-    }
+    let dims = Dims::of(model);
+    let args: Vec<&[f64]> = f.spec().inputs.iter().map(|&k| x.vector(k)).collect();
+    let mut blocks: Vec<Vec<f64>> = f.blocks(&dims).iter().map(|b| vec![0.0; b.len()]).collect();
+    let mut out: Vec<&mut [f64]> = blocks.iter_mut().map(|b| b.as_mut_slice()).collect();
+    f.evaluate::<f64, Dynamic>(method, &Context { model, tip }, &args, &mut out);
+    blocks.concat()
 }
 
 /// The largest error of `got` against `want`, relative to max(1, max |want|).
@@ -533,7 +454,8 @@ pub fn check_against_numeric(
         let x = random_inputs(&mut rng, model.dof());
         for f in &set.functions {
             let got = set.eval(f, &x);
-            let want = reference(model, set.tip, f.name, f.method, &x);
+            let method = f.method.unwrap_or(Method::Direct);
+            let want = reference(model, set.tip, f.function, method, &x);
             let e = rel_err(&got, &want);
             assert!(
                 e <= tol,

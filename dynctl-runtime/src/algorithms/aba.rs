@@ -78,3 +78,26 @@ pub fn aba<T: Real, S: Storage>(
         a[i] = a_i + joint.motion_subspace::<T>().scale(qdd[i]);
     }
 }
+
+/// `M(q)⁻¹` column by column with [`aba`]: column k is `q̈` for `τ = e_k` at `q̇ = 0` without
+/// gravity (the passes share the articulated inertias). Written column-major into `out`
+/// (n×n); the lower triangle is kept and mirrored, so the result is exactly symmetric. The
+/// alternative to [`mass_matrix_inverse`](super::mass_matrix_inverse).
+pub fn mass_matrix_inverse_aba<T: Real, S: Storage>(model: &Model, q: &[T], out: &mut [T]) {
+    let n = model.dof();
+    let zero = S::filled(n, T::zero());
+    let mut e = S::filled(n, T::zero());
+    for k in 0..n {
+        e[k] = T::one();
+        aba::<T, S>(
+            model,
+            q,
+            zero.as_ref(),
+            e.as_ref(),
+            [T::zero(); 3],
+            &mut out[k * n..(k + 1) * n],
+        );
+        e[k] = T::zero();
+    }
+    super::mirror_lower(n, out);
+}

@@ -58,14 +58,14 @@ pub fn ltdl_solve<T: Real>(model: &Model, h: &[T], b: &mut [T]) {
     }
 }
 
-/// `M(q)⁻¹` through the tree-sparse `LᵀDL` of `M`, written column-major into `out` (n×n).
-pub fn mass_matrix_inverse<T: Real, S: Storage>(
-    model: &Model,
-    q: &[T],
-    h: &mut [T],
-    out: &mut [T],
-) {
+/// `M(q)⁻¹` through the tree-sparse `LᵀDL` of `M`, written column-major into `out` (n×n):
+/// `M` by [`crba`](super::crba) into a per-call workspace, [`ltdl_factor`], then one
+/// [`ltdl_solve`] per unit column; the lower triangle is kept and mirrored, so the result is
+/// exactly symmetric.
+pub fn mass_matrix_inverse<T: Real, S: Storage>(model: &Model, q: &[T], out: &mut [T]) {
     let n = model.dof();
+    let mut h = S::square(n, T::zero());
+    let h = h.as_mut();
     super::crba::<T, S>(model, q, h);
     ltdl_factor(model, h);
     for col in 0..n {
@@ -74,4 +74,30 @@ pub fn mass_matrix_inverse<T: Real, S: Storage>(
         x[col] = T::one();
         ltdl_solve(model, h, x);
     }
+    super::mirror_lower(n, out);
+}
+
+/// Forward dynamics `q̈ = M(q)⁻¹ (τ − n(q, q̇))` through the tree-sparse `LᵀDL` of `M`:
+/// [`crba`](super::crba), [`ltdl_factor`], `n` by [`rnea`](super::rnea) at `q̈ = 0`, and one
+/// [`ltdl_solve`]. The alternative to [`aba`](super::aba); `qdd` receives n accelerations.
+pub fn forward_dynamics_ltdl<T: Real, S: Storage>(
+    model: &Model,
+    q: &[T],
+    qd: &[T],
+    tau: &[T],
+    gravity: [T; 3],
+    qdd: &mut [T],
+) {
+    let n = model.dof();
+    let mut h = S::square(n, T::zero());
+    let h = h.as_mut();
+    super::crba::<T, S>(model, q, h);
+    ltdl_factor(model, h);
+    // b = τ − n(q, q̇) ;  q̈ = H⁻¹ b
+    let zero = S::filled(n, T::zero());
+    super::rnea::<T, S>(model, q, qd, zero.as_ref(), gravity, qdd);
+    for (b, &t) in qdd.iter_mut().zip(tau) {
+        *b = t - *b;
+    }
+    ltdl_solve(model, h, qdd);
 }

@@ -14,16 +14,26 @@ mod kinematics;
 mod ltdl;
 mod rnea;
 
-pub use aba::aba;
+pub use aba::{aba, mass_matrix_inverse_aba};
 pub use coriolis::coriolis_matrix;
 pub use crba::crba;
 pub use energy::{kinetic_energy, potential_energy};
 pub use kinematics::{body_placements, frame_jacobian, frame_jacobian_dot_qdot, frame_placement};
-pub use ltdl::{ltdl_factor, ltdl_solve, mass_matrix_inverse};
+pub use ltdl::{forward_dynamics_ltdl, ltdl_factor, ltdl_solve, mass_matrix_inverse};
 pub use rnea::rnea;
 
 /// Column-major index of entry `(row, col)` of a matrix with `rows` rows.
 #[inline(always)]
 pub(crate) fn at(rows: usize, row: usize, col: usize) -> usize {
     col * rows + row
+}
+
+/// Copies the lower triangle of the column-major n×n `m` into its upper triangle.
+pub(crate) fn mirror_lower<T: Copy>(n: usize, m: &mut [T]) {
+    for j in 0..n {
+        for i in 0..j {
+            // (i, j) above the diagonal takes (j, i) below it.
+            m[at(n, i, j)] = m[at(n, j, i)];
+        }
+    }
 }

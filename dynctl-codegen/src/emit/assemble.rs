@@ -1,0 +1,109 @@
+//! The return value of a generated method, built from its output nodes as the registry's
+//! [`Returns`] describes it.
+
+use super::print::{expr, Place};
+use super::RT;
+use crate::sym::{Graph, NodeId};
+use crate::trace::TracedFunction;
+use dynctl_runtime::registry::{Returns, Value};
+use std::fmt::Write;
+
+/// Prints the statements that build `f`'s result, ending with the result expression.
+pub(super) fn assemble(
+    g: &Graph,
+    f: &TracedFunction,
+    places: &[Place],
+    fuse: &[Option<NodeId>],
+) -> String {
+    let mut a = Assembler {
+        g,
+        outputs: &f.outputs,
+        places,
+        fuse,
+        out: String::new(),
+    };
+    let mut parts = f.parts.iter();
+    let mut value = |a: &mut Assembler<'_>, var: &str, v: Value| {
+        let p = parts.next().expect("one part per matrix, two per pose");
+        match v {
+            Value::Pose => {
+                parts.next();
+                a.pose(var, p.offset);
+            }
+            Value::Matrix(..) => a.matrix(var, p.offset, p.rows, p.cols),
+        }
+    };
+    match f.function.spec().returns {
+        Returns::One(v) => {
+            let var = if v == Value::Pose { "pose" } else { "out" };
+            value(&mut a, var, v);
+            a.out.push_str(var);
+        }
+        Returns::Struct(name, fields) => {
+            // Short locals `v0, v1, …` keep every statement on one line.
+            let mut inits = Vec::new();
+            for (k, &(field, v)) in fields.iter().enumerate() {
+                value(&mut a, &format!("v{k}"), v);
+                inits.push(format!("{field}: v{k}"));
+            }
+            let _ = write!(a.out, "{RT}::{name} {{ {} }}", inits.join(", "));
+        }
+    }
+    a.out
+}
+
+/// Prints `let` statements for the blocks of a result.
+struct Assembler<'a> {
+    g: &'a Graph,
+    outputs: &'a [NodeId],
+    places: &'a [Place],
+    fuse: &'a [Option<NodeId>],
+    out: String,
+}
+
+impl Assembler<'_> {
+    /// The value of output node `id` (`z` for a structural zero).
+    fn val(&self, id: NodeId) -> String {
+        if self.g.is_zero(id) {
+            "z".to_string()
+        } else {
+            expr(self.g, id, self.places, self.fuse, false)
+        }
+    }
+
+    /// `let mut VAR = zeros();` and one assignment per nonzero entry of the block at `off`
+    /// (indexed as `VAR[i]`, or `VAR[(row, col)]` when `rows_of` is given).
+    fn fill(&mut self, var: &str, ty: &str, off: usize, len: usize, rows_of: Option<usize>) {
+        let _ = writeln!(self.out, "let mut {var} = {RT}::nalgebra::{ty}::zeros();");
+        for (i, &id) in self.outputs[off..off + len].iter().enumerate() {
+            if !self.g.is_zero(id) {
+                let index = match rows_of {
+                    Some(c) => format!("({}, {})", i / c, i % c),
+                    None => i.to_string(),
+                };
+                let v = self.val(id);
+                let _ = writeln!(self.out, "{var}[{index}] = {v};");
+            }
+        }
+    }
+
+    /// An `SMatrix` from the column-major block at `off`.
+    fn matrix(&mut self, var: &str, off: usize, rows: usize, cols: usize) {
+        let ty = format!("SMatrix::<T, {rows}, {cols}>");
+        self.fill(var, &ty, off, rows * cols, None);
+    }
+
+    /// An `IsometryMatrix3` from the translation and row-major rotation blocks at `off`.
+    fn pose(&mut self, var: &str, off: usize) {
+        self.fill("t", "Vector3::<T>", off, 3, None);
+        self.fill("r", "Matrix3::<T>", off + 3, 9, Some(3));
+        let _ = writeln!(
+            self.out,
+            "let r = {RT}::nalgebra::Rotation3::from_matrix_unchecked(r);"
+        );
+        let _ = writeln!(
+            self.out,
+            "let {var} = {RT}::nalgebra::IsometryMatrix3::from_parts(t.into(), r);"
+        );
+    }
+}

@@ -1,0 +1,554 @@
+//! The registry of dynamics functions: one description of every function dynctl generates.
+//!
+//! Each [`Function`] has a [`Spec`] (its name, argument vectors, return value, doc line and
+//! the trait it belongs to) and a run-time composition, [`Function::evaluate`], written once
+//! over the scalar and the storage policy. The same composition is what
+//! [`GenericModel`](crate::GenericModel) evaluates on `f64` and what `dynctl-codegen` traces on
+//! its symbolic scalar to generate code, so generated and generic agree by construction. The
+//! tracer, the emitter, `stats`, the tests and the benchmarks iterate [`Function::ALL`].
+//!
+//! Adding a function: write its algorithm once in [`algorithms`], add a
+//! variant here with its [`Spec`] and its arm of [`Function::evaluate`], and the trait method
+//! (plus its arm of [`Function::invoke`] for the tests and benchmarks).
+
+use crate::algorithms;
+use crate::model::Model;
+use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
+use crate::robot_model::{DynamicsTerms, RobotModel};
+use crate::spatial::Pose;
+use crate::{Float, Real, Storage};
+
+/// An argument vector of a dynamics function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum InputKind {
+    /// Joint positions `q`.
+    Q,
+    /// Joint velocities `q̇`.
+    Qd,
+    /// Joint accelerations `q̈`.
+    Qdd,
+    /// Joint efforts `τ`.
+    Tau,
+}
+
+impl InputKind {
+    /// All kinds, in argument order.
+    pub const ALL: [InputKind; 4] = [InputKind::Q, InputKind::Qd, InputKind::Qdd, InputKind::Tau];
+
+    /// The argument's name in the generated signatures (`q`, `qd`, `qdd`, `tau`).
+    pub fn name(self) -> &'static str {
+        match self {
+            InputKind::Q => "q",
+            InputKind::Qd => "qd",
+            InputKind::Qdd => "qdd",
+            InputKind::Tau => "tau",
+        }
+    }
+
+    /// The vector's length for a model of `dims`.
+    pub fn len(self, dims: &Dims) -> usize {
+        match self {
+            InputKind::Q | InputKind::Qd | InputKind::Qdd | InputKind::Tau => dims.dof,
+        }
+    }
+}
+
+/// The sizes a function's arguments and results depend on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Dims {
+    /// Degrees of freedom N.
+    pub dof: usize,
+}
+
+impl Dims {
+    /// The sizes of `model`.
+    pub fn of(model: &Model) -> Self {
+        Dims { dof: model.dof() }
+    }
+}
+
+/// A dimension of a result: a constant or a size of the model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dim {
+    /// A fixed size (the 6 rows of a Jacobian).
+    Fixed(usize),
+    /// The degrees of freedom N.
+    Dof,
+}
+
+impl Dim {
+    /// Its value for a model of `dims`.
+    pub fn eval(self, dims: &Dims) -> usize {
+        match self {
+            Dim::Fixed(k) => k,
+            Dim::Dof => dims.dof,
+        }
+    }
+}
+
+/// A value a function returns, as the Rust type the trait method has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Value {
+    /// A rigid pose, `nalgebra::IsometryMatrix3`: two blocks, the translation (3) and the
+    /// rotation matrix (3×3, row-major).
+    Pose,
+    /// An `nalgebra::SMatrix` (an `SVector` when it has one column): one column-major block.
+    Matrix(Dim, Dim),
+}
+
+/// How a function's values form its result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Returns {
+    /// One value.
+    One(Value),
+    /// A struct of the runtime crate (its path below the crate root) with these fields.
+    Struct(&'static str, &'static [(&'static str, Value)]),
+}
+
+/// How the output of a function is laid out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// Column-major (nalgebra's layout; vectors are `rows × 1`).
+    ColMajor,
+    /// Row-major (only the rotation matrix of a pose).
+    RowMajor,
+}
+
+/// A block of a function's output: one slice of [`Function::evaluate`]'s `out`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Block {
+    /// What the block is: the function's or the field's name, or `translation` / `rotation`
+    /// for the halves of a pose.
+    pub name: &'static str,
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub cols: usize,
+    /// Element order.
+    pub layout: Layout,
+}
+
+impl Block {
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.rows * self.cols
+    }
+
+    /// Whether the block has no elements (a 0-DoF model's matrices).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// The group of functions a trait (and an opt-in generation flag) covers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Group {
+    /// The [`RobotModel`] trait: always generated.
+    Robot,
+}
+
+impl Group {
+    /// The trait's name in the runtime crate and its generic arguments for a model of `dims`.
+    pub fn trait_path(self, dims: &Dims) -> alloc::string::String {
+        match self {
+            Group::Robot => alloc::format!("RobotModel<{}>", dims.dof),
+        }
+    }
+}
+
+/// An algorithm that computes a function; most functions have one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// The function's one composition.
+    Direct,
+    /// The articulated-body algorithm.
+    Aba,
+    /// The composite-rigid-body algorithm and the tree-sparse `LᵀDL` of `M`.
+    CrbaLtdl,
+}
+
+impl Method {
+    /// Its name in `stats` and the generated code's notes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Direct => "direct",
+            Method::Aba => "aba",
+            Method::CrbaLtdl => "crba+ltdl",
+        }
+    }
+}
+
+/// The description of a [`Function`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spec {
+    /// The trait method's name.
+    pub name: &'static str,
+    /// Its one-line doc.
+    pub doc: &'static str,
+    /// Its argument vectors, in signature order.
+    pub inputs: &'static [InputKind],
+    /// Its result.
+    pub returns: Returns,
+    /// The algorithms that compute it: the first is what [`GenericModel`](crate::GenericModel)
+    /// runs; the generator traces all and keeps the cheapest.
+    pub methods: &'static [Method],
+    /// The trait it belongs to.
+    pub group: Group,
+}
+
+/// Every generated dynamics function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Function {
+    /// [`RobotModel::forward_kinematics`].
+    ForwardKinematics,
+    /// [`RobotModel::jacobian`].
+    Jacobian,
+    /// [`RobotModel::jacobian_dot_qdot`].
+    JacobianDotQdot,
+    /// [`RobotModel::mass_matrix`].
+    MassMatrix,
+    /// [`RobotModel::mass_matrix_inverse`].
+    MassMatrixInverse,
+    /// [`RobotModel::coriolis_matrix`].
+    CoriolisMatrix,
+    /// [`RobotModel::coriolis`].
+    Coriolis,
+    /// [`RobotModel::gravity`].
+    Gravity,
+    /// [`RobotModel::nonlinear_effects`].
+    NonlinearEffects,
+    /// [`RobotModel::inverse_dynamics`].
+    InverseDynamics,
+    /// [`RobotModel::forward_dynamics`].
+    ForwardDynamics,
+    /// [`RobotModel::dynamics_terms`].
+    DynamicsTerms,
+}
+
+use InputKind::{Qd, Qdd, Tau, Q};
+
+const N_BY_N: Value = Value::Matrix(Dim::Dof, Dim::Dof);
+const N_VEC: Value = Value::Matrix(Dim::Dof, Dim::Fixed(1));
+const JACOBIAN: Value = Value::Matrix(Dim::Fixed(6), Dim::Dof);
+const SIX_VEC: Value = Value::Matrix(Dim::Fixed(6), Dim::Fixed(1));
+
+/// One [`Spec`] of the [`RobotModel`] group with the direct method.
+const fn robot(
+    name: &'static str,
+    doc: &'static str,
+    inputs: &'static [InputKind],
+    value: Value,
+) -> Spec {
+    Spec {
+        name,
+        doc,
+        inputs,
+        returns: Returns::One(value),
+        methods: &[Method::Direct],
+        group: Group::Robot,
+    }
+}
+
+const SPECS: [Spec; 12] = [
+    robot(
+        "forward_kinematics",
+        "Pose of the tip frame in the base frame.",
+        &[Q],
+        Value::Pose,
+    ),
+    robot(
+        "jacobian",
+        "Geometric Jacobian of the tip, rows `[v; ω]` in the base frame.",
+        &[Q],
+        JACOBIAN,
+    ),
+    robot(
+        "jacobian_dot_qdot",
+        "`J̇ q̇` of the tip, classical linear acceleration.",
+        &[Q, Qd],
+        SIX_VEC,
+    ),
+    robot(
+        "mass_matrix",
+        "Joint-space mass matrix `M(q)`.",
+        &[Q],
+        N_BY_N,
+    ),
+    Spec {
+        methods: &[Method::CrbaLtdl, Method::Aba],
+        ..robot("mass_matrix_inverse", "`M(q)⁻¹`.", &[Q], N_BY_N)
+    },
+    robot(
+        "coriolis_matrix",
+        "Christoffel-consistent Coriolis matrix `C(q, q̇)`.",
+        &[Q, Qd],
+        N_BY_N,
+    ),
+    robot(
+        "coriolis",
+        "Coriolis and centrifugal effort `C(q, q̇) q̇`.",
+        &[Q, Qd],
+        N_VEC,
+    ),
+    robot("gravity", "Gravity effort `g(q)`.", &[Q], N_VEC),
+    robot(
+        "nonlinear_effects",
+        "Nonlinear effects `n = C(q, q̇) q̇ + g(q)`.",
+        &[Q, Qd],
+        N_VEC,
+    ),
+    robot(
+        "inverse_dynamics",
+        "Inverse dynamics `τ = M(q) q̈ + n(q, q̇)`.",
+        &[Q, Qd, Qdd],
+        N_VEC,
+    ),
+    Spec {
+        methods: &[Method::Aba, Method::CrbaLtdl],
+        ..robot(
+            "forward_dynamics",
+            "Forward dynamics `q̈ = M(q)⁻¹ (τ − n(q, q̇))`.",
+            &[Q, Qd, Tau],
+            N_VEC,
+        )
+    },
+    Spec {
+        returns: Returns::Struct(
+            "DynamicsTerms",
+            &[
+                ("tip_pose", Value::Pose),
+                ("jacobian", JACOBIAN),
+                ("jacobian_dot_qdot", SIX_VEC),
+                ("mass_matrix", N_BY_N),
+                ("nonlinear_effects", N_VEC),
+            ],
+        ),
+        ..robot(
+            "dynamics_terms",
+            "Pose, J, J̇q̇, M and n at one `(q, q̇)`, fused.",
+            &[Q, Qd],
+            Value::Pose,
+        )
+    },
+];
+
+/// Where a function is evaluated: the model and its tip frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Context<'a> {
+    /// The model.
+    pub model: &'a Model,
+    /// The tip frame (an index into `model.frames`).
+    pub tip: usize,
+}
+
+impl Function {
+    /// Every function, in the order the generated code lists them.
+    pub const ALL: [Function; 12] = [
+        Function::ForwardKinematics,
+        Function::Jacobian,
+        Function::JacobianDotQdot,
+        Function::MassMatrix,
+        Function::MassMatrixInverse,
+        Function::CoriolisMatrix,
+        Function::Coriolis,
+        Function::Gravity,
+        Function::NonlinearEffects,
+        Function::InverseDynamics,
+        Function::ForwardDynamics,
+        Function::DynamicsTerms,
+    ];
+
+    /// Its description.
+    pub fn spec(self) -> &'static Spec {
+        &SPECS[self as usize]
+    }
+
+    /// The trait method's name.
+    pub fn name(self) -> &'static str {
+        self.spec().name
+    }
+
+    /// The function called `name`.
+    pub fn from_name(name: &str) -> Option<Function> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+
+    /// The output blocks, in the order of [`evaluate`](Self::evaluate)'s `out`, for a model of
+    /// `dims`.
+    pub fn blocks(self, dims: &Dims) -> alloc::vec::Vec<Block> {
+        let spec = self.spec();
+        let mut out = alloc::vec::Vec::new();
+        let mut push = |name: &'static str, value: Value| match value {
+            Value::Pose => {
+                let block = |name, rows, cols, layout| Block {
+                    name,
+                    rows,
+                    cols,
+                    layout,
+                };
+                out.push(block("translation", 3, 1, Layout::ColMajor));
+                out.push(block("rotation", 3, 3, Layout::RowMajor));
+            }
+            Value::Matrix(r, c) => out.push(Block {
+                name,
+                rows: r.eval(dims),
+                cols: c.eval(dims),
+                layout: Layout::ColMajor,
+            }),
+        };
+        match spec.returns {
+            Returns::One(value) => push(spec.name, value),
+            Returns::Struct(_, fields) => fields.iter().for_each(|&(f, v)| push(f, v)),
+        }
+        out
+    }
+
+    /// Evaluates the function by `method` (one of its [`Spec::methods`]): `inputs` are its
+    /// argument vectors in [`Spec::inputs`] order, `out` its [`blocks`](Self::blocks), each
+    /// slice of the block's length.
+    ///
+    /// This is the one composition of the runtime's algorithms behind the function:
+    /// [`GenericModel`](crate::GenericModel) runs it on numbers and `dynctl-codegen` traces it.
+    #[inline]
+    pub fn evaluate<T: Real, S: Storage>(
+        self,
+        method: Method,
+        cx: &Context<'_>,
+        inputs: &[&[T]],
+        out: &mut [&mut [T]],
+    ) {
+        let (model, tip) = (cx.model, cx.tip);
+        let n = model.dof();
+        let g = model.gravity.map(T::from_f64);
+        let zero = S::filled(n, T::zero());
+        let zero = zero.as_ref();
+        let x = inputs;
+        let rnea = |qd: &[T], qdd: &[T], g: [T; 3], tau: &mut [T]| {
+            algorithms::rnea::<T, S>(model, x[0], qd, qdd, g, tau)
+        };
+        match self {
+            Function::ForwardKinematics => {
+                pose_out(&algorithms::frame_placement(model, tip, x[0]), out)
+            }
+            Function::Jacobian => algorithms::frame_jacobian::<T, S>(model, tip, x[0], out[0]),
+            Function::JacobianDotQdot => out[0].copy_from_slice(
+                &algorithms::frame_jacobian_dot_qdot::<T, S>(model, tip, x[0], x[1]),
+            ),
+            Function::MassMatrix => algorithms::crba::<T, S>(model, x[0], out[0]),
+            Function::MassMatrixInverse => match method {
+                Method::Aba => algorithms::mass_matrix_inverse_aba::<T, S>(model, x[0], out[0]),
+                _ => algorithms::mass_matrix_inverse::<T, S>(model, x[0], out[0]),
+            },
+            Function::CoriolisMatrix => {
+                algorithms::coriolis_matrix::<T, S>(model, x[0], x[1], out[0])
+            }
+            Function::Coriolis => rnea(x[1], zero, [T::zero(); 3], out[0]),
+            Function::Gravity => rnea(zero, zero, g, out[0]),
+            Function::NonlinearEffects => rnea(x[1], zero, g, out[0]),
+            Function::InverseDynamics => rnea(x[1], x[2], g, out[0]),
+            Function::ForwardDynamics => match method {
+                Method::CrbaLtdl => {
+                    algorithms::forward_dynamics_ltdl::<T, S>(model, x[0], x[1], x[2], g, out[0])
+                }
+                _ => algorithms::aba::<T, S>(model, x[0], x[1], x[2], g, out[0]),
+            },
+            Function::DynamicsTerms => {
+                let (pose, rest) = out.split_at_mut(2);
+                Function::ForwardKinematics.evaluate::<T, S>(Method::Direct, cx, &x[..1], pose);
+                Function::Jacobian.evaluate::<T, S>(Method::Direct, cx, &x[..1], &mut rest[..1]);
+                Function::JacobianDotQdot.evaluate::<T, S>(Method::Direct, cx, x, &mut rest[1..2]);
+                Function::MassMatrix.evaluate::<T, S>(Method::Direct, cx, &x[..1], &mut rest[2..3]);
+                Function::NonlinearEffects.evaluate::<T, S>(Method::Direct, cx, x, &mut rest[3..]);
+            }
+        }
+    }
+}
+
+/// Writes a pose as the two blocks of [`Value::Pose`]: translation, rotation row-major.
+fn pose_out<T: Real>(p: &Pose<T>, out: &mut [&mut [T]]) {
+    out[0].copy_from_slice(&p.trans.0);
+    out[1].copy_from_slice(p.rot.0.as_flattened());
+}
+
+/// The numeric arguments of [`Function::invoke`]: one vector per [`InputKind`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arguments<T: Float, const N: usize> {
+    /// Joint positions.
+    pub q: SVector<T, N>,
+    /// Joint velocities.
+    pub qd: SVector<T, N>,
+    /// Joint accelerations.
+    pub qdd: SVector<T, N>,
+    /// Joint efforts.
+    pub tau: SVector<T, N>,
+}
+
+/// What [`Function::invoke`] returns: the trait method's result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Output<T: Float, const N: usize> {
+    /// A pose.
+    Pose(IsometryMatrix3<T>),
+    /// A 6-vector.
+    Six(SVector<T, 6>),
+    /// An N-vector.
+    Vector(SVector<T, N>),
+    /// A 6×N matrix.
+    Jacobian(SMatrix<T, 6, N>),
+    /// An N×N matrix.
+    Square(SMatrix<T, N, N>),
+    /// The fused terms.
+    Terms(DynamicsTerms<T, N>),
+}
+
+impl<T: Float, const N: usize> Output<T, N> {
+    /// The values in the layout of [`Function::blocks`], concatenated.
+    pub fn to_vec(&self) -> alloc::vec::Vec<T> {
+        let pose = |p: &IsometryMatrix3<T>| {
+            let mut v = p.translation.vector.as_slice().to_vec();
+            v.extend(p.rotation.matrix().transpose().as_slice());
+            v
+        };
+        match self {
+            Output::Pose(p) => pose(p),
+            Output::Six(v) => v.as_slice().to_vec(),
+            Output::Vector(v) => v.as_slice().to_vec(),
+            Output::Jacobian(j) => j.as_slice().to_vec(),
+            Output::Square(m) => m.as_slice().to_vec(),
+            Output::Terms(t) => {
+                let mut v = pose(&t.tip_pose);
+                v.extend(t.jacobian.as_slice());
+                v.extend(t.jacobian_dot_qdot.as_slice());
+                v.extend(t.mass_matrix.as_slice());
+                v.extend(t.nonlinear_effects.as_slice());
+                v
+            }
+        }
+    }
+}
+
+impl Function {
+    /// Calls the trait method this function is on `model` (for tests, benchmarks and tools
+    /// that iterate the registry; a caller that knows the function calls the method).
+    #[inline(always)]
+    pub fn invoke<T: Float, const N: usize, R: RobotModel<N>>(
+        self,
+        model: &R,
+        x: &Arguments<T, N>,
+    ) -> Output<T, N> {
+        let (q, qd) = (&x.q, &x.qd);
+        match self {
+            Function::ForwardKinematics => Output::Pose(model.forward_kinematics(q)),
+            Function::Jacobian => Output::Jacobian(model.jacobian(q)),
+            Function::JacobianDotQdot => Output::Six(model.jacobian_dot_qdot(q, qd)),
+            Function::MassMatrix => Output::Square(model.mass_matrix(q)),
+            Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
+            Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, qd)),
+            Function::Coriolis => Output::Vector(model.coriolis(q, qd)),
+            Function::Gravity => Output::Vector(model.gravity(q)),
+            Function::NonlinearEffects => Output::Vector(model.nonlinear_effects(q, qd)),
+            Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, qd, &x.qdd)),
+            Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, qd, &x.tau)),
+            Function::DynamicsTerms => Output::Terms(model.dynamics_terms(q, qd)),
+        }
+    }
+}
