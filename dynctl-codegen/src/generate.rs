@@ -2,7 +2,9 @@
 //! build-script [`Builder`].
 
 use crate::emit::{emit, EmitOptions};
-use crate::{load_model, trace, Error, ErrorKind, Model};
+use crate::trace::{self, TraceOptions};
+use crate::{load_model, Error, ErrorKind, Model};
+use dynctl_runtime::registry::Group;
 use std::path::{Path, PathBuf};
 
 /// What to generate: the tip frame, the type name and gravity.
@@ -15,6 +17,10 @@ pub struct Options {
     /// Gravity in the base frame (m/s²); the description's (default `(0, 0, −9.81)`) when
     /// `None`.
     pub gravity: Option<[f64; 3]>,
+    /// Opt-in function groups generated in addition to the always-generated
+    /// [`Group::Robot`] (each with its own trait impl); empty by default, so the default
+    /// compile cost does not grow.
+    pub groups: Vec<Group>,
 }
 
 /// Generated code and what went into it.
@@ -93,7 +99,17 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         }
         None => type_name_for(&model.name),
     };
-    let set = trace::trace(&model, tip).map_err(|e| err(source, e.to_string()))?;
+    let mut groups = vec![Group::Robot];
+    for &g in &opts.groups {
+        if !groups.contains(&g) {
+            groups.push(g);
+        }
+    }
+    let trace_opts = TraceOptions {
+        groups,
+        ..TraceOptions::default()
+    };
+    let set = trace::trace_with(&model, tip, trace_opts).map_err(|e| err(source, e.to_string()))?;
     let code = emit(
         &set,
         &EmitOptions {
@@ -159,6 +175,15 @@ impl Builder {
     /// Gravity in the base frame (m/s²).
     pub fn gravity(&mut self, gravity: [f64; 3]) -> &mut Self {
         self.opts.gravity = Some(gravity);
+        self
+    }
+    /// Whether to generate the opt-in function group `group` (default: no; see
+    /// [`Options::groups`]).
+    pub fn group(&mut self, group: Group, on: bool) -> &mut Self {
+        self.opts.groups.retain(|&g| g != group);
+        if on {
+            self.opts.groups.push(group);
+        }
         self
     }
     /// Where to write (default: the `OUT_DIR` environment variable).

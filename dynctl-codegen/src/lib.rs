@@ -25,5 +25,6 @@ pub mod sym;
 pub mod trace;
 
 pub use description::{load_model, parse, parse_urdf, parse_yaml, Error, ErrorKind, Format};
+pub use dynctl_runtime::registry::{Function, Group};
 pub use dynctl_runtime::Model;
 pub use generate::{generate, Builder, Generated, Options};

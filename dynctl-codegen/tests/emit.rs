@@ -17,6 +17,7 @@ fn generated(robot: &str, name: &str, tip: Option<&str>) -> String {
         tip: tip.map(String::from),
         name: Some(name.into()),
         gravity: None,
+        ..Options::default()
     };
     generate(&model, robot, &opts).unwrap().code
 }

@@ -43,6 +43,8 @@ struct Args {
     name: Option<Ident>,
     tip: Option<LitStr>,
     gravity: Option<([f64; 3], Span)>,
+    /// Opt-in function groups (`NAME = true`).
+    groups: Vec<dynctl_codegen::Group>,
 }
 
 impl Parse for Args {
@@ -68,6 +70,7 @@ impl Parse for Args {
             name: None,
             tip: None,
             gravity: None,
+            groups: Vec::new(),
         };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
@@ -91,16 +94,33 @@ impl Parse for Args {
                     };
                     args.gravity = Some(([x, y, z], span));
                 }
-                other => {
-                    return Err(syn::Error::new(
-                        key.span(),
-                        format!("unknown option `{other}`; expected `name`, `tip` or `gravity`"),
-                    ))
-                }
+                other => match dynctl_codegen::Group::from_option(other) {
+                    Some(group) => {
+                        let on: syn::LitBool = input.parse()?;
+                        args.groups.retain(|&g| g != group);
+                        if on.value {
+                            args.groups.push(group);
+                        }
+                    }
+                    None => return Err(unknown_option(&key)),
+                },
             }
         }
         Ok(args)
     }
+}
+
+/// The error for an option key the macro does not know, listing those it does.
+fn unknown_option(key: &Ident) -> syn::Error {
+    let mut known = vec!["name", "tip", "gravity"];
+    known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));
+    syn::Error::new(
+        key.span(),
+        format!(
+            "unknown option `{key}`; expected one of: {}",
+            known.join(", ")
+        ),
+    )
 }
 
 /// A numeric literal, possibly negated.
@@ -139,6 +159,7 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
         tip: args.tip.as_ref().map(LitStr::value),
         name: args.name.as_ref().map(Ident::to_string),
         gravity: args.gravity.map(|(g, _)| g),
+        groups: args.groups.clone(),
     };
     let generated = dynctl_codegen::generate(&model, &rel, &opts).map_err(|e| {
         // Point at the option the error is about when there is one.

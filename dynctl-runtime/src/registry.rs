@@ -148,6 +148,23 @@ pub enum Group {
 }
 
 impl Group {
+    /// Every group.
+    pub const ALL: [Group; 1] = [Group::Robot];
+
+    /// The name of the opt-in flag that generates the group (`dynctl-codegen generate
+    /// --NAME`, `robot_model!(…, NAME = true)`, `Builder::NAME(true)`); `None` for the
+    /// always-generated [`Group::Robot`].
+    pub fn option(self) -> Option<&'static str> {
+        match self {
+            Group::Robot => None,
+        }
+    }
+
+    /// The group whose opt-in flag is `name`.
+    pub fn from_option(name: &str) -> Option<Group> {
+        Self::ALL.into_iter().find(|g| g.option() == Some(name))
+    }
+
     /// The trait's name in the runtime crate and its generic arguments for a model of `dims`.
     pub fn trait_path(self, dims: &Dims) -> alloc::string::String {
         match self {

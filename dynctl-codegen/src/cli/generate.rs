@@ -42,6 +42,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         tip: args.tip.clone(),
         name: args.name.clone(),
         gravity: args.gravity,
+        ..Options::default()
     };
     let source = args.robot.display().to_string();
     let generated = generate(&model, &source, &opts)?;
