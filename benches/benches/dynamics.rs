@@ -16,11 +16,19 @@ use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Arguments;
-use dynctl_runtime::{Function, GenericModel, RobotModel};
+use dynctl_runtime::registry::Group;
+use dynctl_runtime::{
+    BaseRegressorModel, Function, GenericBaseModel, GenericModel, RegressorModel, RobotModel,
+};
 use dynctl_tests::{workspace_path, Rng};
 
-robot_model!("../robots/ur5.urdf", name = Ur5, tip = "tool0");
-robot_model!("../robots/panda.urdf", name = Panda);
+robot_model!(
+    "../robots/ur5.urdf",
+    name = Ur5,
+    tip = "tool0",
+    regressor = true
+);
+robot_model!("../robots/panda.urdf", name = Panda, regressor = true);
 robot_model!("../robots/puma560.yaml", name = Puma560);
 
 /// Number of random states each benchmark cycles over.
@@ -75,7 +83,10 @@ fn bench_model<const N: usize, M: RobotModel<N>>(
     states: &[State<N>],
     fused: bool,
 ) {
-    for f in Function::ALL {
+    let robot_group = Function::ALL
+        .into_iter()
+        .filter(|f| f.spec().group == Group::Robot);
+    for f in robot_group {
         let id = (robot, implementation, f.name());
         bench_one(c, id, model, states, |m: &M, s: &State<N>| f.invoke(m, s));
     }
@@ -91,6 +102,46 @@ fn bench_model<const N: usize, M: RobotModel<N>>(
             m.nonlinear_effects(&s.q, &s.qd)
         });
     }
+}
+
+/// The regressor functions of `model` (`regressor`, `regressor_reference`, `base_regressor`,
+/// `base_regressor_reference`), `q̇_r = q̇`, `q̈_r = q̈`.
+fn bench_regressors<const N: usize, const P: usize, const B: usize, M>(
+    c: &mut Criterion,
+    robot: &str,
+    implementation: &str,
+    model: &M,
+    states: &[State<N>],
+) where
+    M: RegressorModel<N, P> + BaseRegressorModel<N, B>,
+{
+    let regressors = Function::ALL
+        .into_iter()
+        .filter(|f| f.spec().group != Group::Robot);
+    for f in regressors {
+        let id = (robot, implementation, f.name());
+        bench_one(c, id, model, states, |m: &M, s: &State<N>| {
+            f.invoke_regressor::<f64, M, N, P, B>(m, &[s.q, s.qd, s.qdd, s.qd, s.qdd])
+        });
+    }
+}
+
+/// Generated vs generic regressors for one robot description.
+fn bench_robot_regressors<const N: usize, const P: usize, const B: usize, G>(
+    c: &mut Criterion,
+    (robot, file, tip): (&str, &str, &str),
+    generated: &G,
+    seed: u64,
+) where
+    G: RegressorModel<N, P> + BaseRegressorModel<N, B>,
+{
+    let model = load_model(workspace_path(file)).expect("robot description loads");
+    let generic: GenericBaseModel<N, B> = GenericModel::<N>::new(model.clone(), Some(tip))
+        .and_then(GenericModel::with_base_parameters)
+        .expect("generic model");
+    let states = states::<N>(&model, seed);
+    bench_regressors::<N, P, B, _>(c, robot, "generated", generated, &states);
+    bench_regressors::<N, P, B, _>(c, robot, "generic", &generic, &states);
 }
 
 /// Generated vs generic for one robot description.
@@ -139,6 +190,9 @@ fn benches(c: &mut Criterion) {
     bench_reference(c);
     bench_robot(c, "ur5", "robots/ur5.urdf", "tool0", &Ur5, 5);
     bench_robot(c, "panda", "robots/panda.urdf", Panda::TIP, &Panda, 6);
+    bench_robot_regressors::<6, 60, 36, _>(c, ("ur5", "robots/ur5.urdf", "tool0"), &Ur5, 5);
+    let panda = ("panda", "robots/panda.urdf", Panda::TIP);
+    bench_robot_regressors::<9, 90, { Panda::BASE_PARAMETERS.len() }, _>(c, panda, &Panda, 6);
     bench_robot(
         c,
         "puma560",

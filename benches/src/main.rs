@@ -22,7 +22,7 @@ use std::process::ExitCode;
 use dynctl_runtime::Function;
 
 /// The trait functions, in table order: the registry's.
-const FUNCTIONS: [Function; 12] = Function::ALL;
+const FUNCTIONS: &[Function] = &Function::ALL;
 
 /// The robots, in table order: criterion group and description file.
 const ROBOTS: [(&str, &str); 3] = [
@@ -200,12 +200,15 @@ fn run() -> Result<String, String> {
             let f = function.name();
             let g = get(robot, "generated", f);
             let b = get(robot, "generic", f);
-            let p = pinocchio_name(function).and_then(|n| pin.get(robot)?.get(n));
+            if g.is_none() && b.is_none() {
+                continue;
+            }
+            let p = pinocchio_name(*function).and_then(|n| pin.get(robot)?.get(n));
             let p_ns = p.map(|(v, _)| *v);
             let p_txt = p.map_or("–".into(), |(v, var)| {
                 format!("{} {}", ns(Some(*v)), &var[..1.min(var.len())])
             });
-            let name = match pinocchio_name(function) {
+            let name = match pinocchio_name(*function) {
                 Some(n) if p.is_some() => format!("{f} ({n})"),
                 _ => f.to_string(),
             };

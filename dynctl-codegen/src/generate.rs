@@ -101,8 +101,10 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
     };
     let mut groups = vec![Group::Robot];
     for &g in &opts.groups {
-        if !groups.contains(&g) {
-            groups.push(g);
+        for &g in std::iter::once(&g).chain(g.companions()) {
+            if !groups.contains(&g) {
+                groups.push(g);
+            }
         }
     }
     let trace_opts = TraceOptions {
@@ -185,6 +187,11 @@ impl Builder {
             self.opts.groups.push(group);
         }
         self
+    }
+    /// Whether to generate the regressor groups ([`Group::Regressor`]: `RegressorModel`, and
+    /// `BaseRegressorModel` with it; default: no).
+    pub fn regressor(&mut self, on: bool) -> &mut Self {
+        self.group(Group::Regressor, on)
     }
     /// Where to write (default: the `OUT_DIR` environment variable).
     pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {

@@ -19,9 +19,10 @@
 //! ([`TracedFunction::method`]).
 
 use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym};
+use dynctl_runtime::algorithms::{model_parameters, BODY_PARAMETERS};
 use dynctl_runtime::model::transform::regroup_inertias;
 use dynctl_runtime::registry::{Context, Dims, Function, Group, Layout, Method};
-use dynctl_runtime::{Dynamic, Model, Real};
+use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Model, Real};
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -93,6 +94,33 @@ pub struct FunctionSet {
     pub functions: Vec<TracedFunction>,
     /// Whether the functions were traced on the [`regroup_inertias`] model.
     pub regrouped: bool,
+    /// The inertial parameters, base parameters and actuators of the model as described, when
+    /// a regressor group was traced.
+    pub parameters: Option<ParameterData>,
+}
+
+/// What the regressor groups' generated code needs besides the traced functions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterData {
+    /// The nominal π (Pinocchio's layout per body; the physical parameters).
+    pub pi: Vec<f64>,
+    /// The base parameters.
+    pub base: BaseParameters,
+    /// Each joint's armature and friction.
+    pub actuators: Vec<Actuator>,
+}
+
+impl ParameterData {
+    /// The data of `model`.
+    pub fn of(model: &Model) -> Self {
+        let mut pi = vec![0.0; BODY_PARAMETERS * model.dof()];
+        model_parameters(model, &mut pi);
+        ParameterData {
+            pi,
+            base: BaseParameters::of(model),
+            actuators: model.joints.iter().map(|j| j.actuator).collect(),
+        }
+    }
 }
 
 impl FunctionSet {
@@ -167,11 +195,19 @@ pub fn trace_with(
         true => regroup_inertias(model),
         false => model.clone(),
     };
+    let regressor = [Group::Regressor, Group::BaseRegressor];
+    let parameters = regressor
+        .iter()
+        .any(|g| options.groups.contains(g))
+        .then(|| ParameterData::of(model));
+    let columns = parameters
+        .as_ref()
+        .map_or(&[][..], |p| p.base.independent());
     let cx = Context {
-        model: &traced_model,
-        tip,
+        base: columns,
+        ..Context::new(&traced_model, tip)
     };
-    let dims = Dims::of(model);
+    let dims = Dims::of(model).with_base(columns.len());
     let functions: Vec<Function> = Function::ALL
         .into_iter()
         .filter(|f| options.groups.contains(&f.spec().group))
@@ -206,6 +242,7 @@ pub fn trace_with(
         graph,
         functions: fns,
         regrouped: options.regroup,
+        parameters,
     })
 }
 
@@ -231,7 +268,7 @@ fn trace_function(
     cx: &Context<'_>,
     inputs: &BTreeMap<InputKind, Vec<Sym>>,
 ) -> Vec<Sym> {
-    let dims = Dims::of(cx.model);
+    let dims = Dims::of(cx.model).with_base(cx.base.len());
     let args: Vec<&[Sym]> = f.spec().inputs.iter().map(|k| &inputs[k][..]).collect();
     let mut blocks: Vec<Vec<Sym>> = f
         .blocks(&dims)

@@ -26,13 +26,21 @@ fn traced(model: &Model, tip: usize) -> FunctionSet {
     set
 }
 
+/// The functions traced by default: the `RobotModel` group's.
+fn robot_functions() -> Vec<F> {
+    F::ALL
+        .into_iter()
+        .filter(|f| f.spec().group == dynctl_runtime::registry::Group::Robot)
+        .collect()
+}
+
 #[test]
 fn hand_built_models_match_the_numeric_algorithms() {
     let models = [planar_2r(), ur5(), puma560(), panda_like(7), small_tree(11)];
     for (model, tip) in &models {
         let set = traced(model, *tip);
         let names: Vec<_> = set.functions.iter().map(|f| f.function).collect();
-        assert_eq!(names, F::ALL);
+        assert_eq!(names, robot_functions());
         let worst = check_against_numeric(model, &set, 42, 20, 1e-12);
         eprintln!("{}: worst relative error {worst:e}", model.name);
     }
@@ -233,7 +241,7 @@ fn op_table_json_lists_every_function_with_its_counts() {
     }
     assert!(json.contains("\"method\": \"crba+ltdl\"") || json.contains("\"method\": \"aba\""));
     let text = table.render_text();
-    assert_eq!(text.lines().count(), 2 + F::ALL.len());
+    assert_eq!(text.lines().count(), 2 + robot_functions().len());
     // Unknown tips are errors, not panics.
     assert!(trace(&model, model.frames.len()).is_err());
 }

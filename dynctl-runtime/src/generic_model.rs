@@ -1,10 +1,14 @@
 //! [`GenericModel`]: the run-time algorithms behind the [`RobotModel`] trait.
 
+use crate::algorithms::{self, BODY_PARAMETERS};
+use crate::base_parameters::BaseParameters;
+use crate::model::Actuator;
 use crate::model::{Model, ModelError};
 use crate::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
-use crate::registry::{Context, Function};
+use crate::registry::{Context, Function, Method};
+use crate::regressor_model::{BaseRegressorModel, RegressorModel};
 use crate::robot_model::{DynamicsTerms, RobotModel};
 use crate::{Fixed, Float};
 use alloc::format;
@@ -60,10 +64,7 @@ impl<const N: usize> GenericModel<N> {
     /// Evaluates `f` by its first method (the registry's composition, on the stack).
     #[inline(always)]
     fn eval<T: Float>(&self, f: Function, inputs: &[&[T]], out: &mut [&mut [T]]) {
-        let cx = Context {
-            model: &self.model,
-            tip: self.tip,
-        };
+        let cx = Context::new(&self.model, self.tip);
         f.evaluate::<T, Fixed<N>>(f.spec().methods[0], &cx, inputs, out);
     }
 
@@ -188,5 +189,204 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
             mass_matrix,
             nonlinear_effects,
         }
+    }
+}
+
+impl<const N: usize, const P: usize> RegressorModel<N, P> for GenericModel<N> {
+    fn parameters(&self) -> SVector<f64, P> {
+        const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
+        let mut pi = SVector::<f64, P>::zeros();
+        algorithms::model_parameters(&self.model, pi.as_mut_slice());
+        pi
+    }
+
+    fn regressor<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qdd: &SVector<T, N>,
+    ) -> SMatrix<T, N, P> {
+        const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
+        let x = [q.as_slice(), qd.as_slice(), qdd.as_slice()];
+        self.matrix(Function::Regressor, &x)
+    }
+
+    fn regressor_reference<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qd_r: &SVector<T, N>,
+        qdd_r: &SVector<T, N>,
+    ) -> SMatrix<T, N, P> {
+        const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
+        let x = [
+            q.as_slice(),
+            qd.as_slice(),
+            qd_r.as_slice(),
+            qdd_r.as_slice(),
+        ];
+        self.matrix(Function::RegressorReference, &x)
+    }
+
+    fn actuators(&self) -> [Actuator; N] {
+        core::array::from_fn(|i| self.model.joints[i].actuator)
+    }
+}
+
+/// A [`GenericModel`] with its [`BaseParameters`]: the run-time [`BaseRegressorModel`] with
+/// `B` base parameters (checked against the model's when it is made:
+/// [`GenericModel::with_base_parameters`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GenericBaseModel<const N: usize, const B: usize> {
+    generic: GenericModel<N>,
+    base: BaseParameters,
+    nominal: SVector<f64, B>,
+}
+
+impl<const N: usize> GenericModel<N> {
+    /// This model with its base parameters computed ([`BaseParameters::of`]); fails when the
+    /// model has not exactly `B` (say which B it has: [`BaseParameters::count`]).
+    pub fn with_base_parameters<const B: usize>(
+        self,
+    ) -> Result<GenericBaseModel<N, B>, ModelError> {
+        let base = BaseParameters::of(&self.model);
+        if base.count() != B {
+            return Err(ModelError(format!(
+                "model `{}` has {} base parameters, GenericBaseModel was instantiated with \
+                 B = {B}",
+                self.model.name,
+                base.count()
+            )));
+        }
+        let mut pi = alloc::vec![0.0; BODY_PARAMETERS * N];
+        algorithms::model_parameters(&self.model, &mut pi);
+        let nominal = SVector::from_column_slice(&base.apply(&pi));
+        Ok(GenericBaseModel {
+            generic: self,
+            base,
+            nominal,
+        })
+    }
+}
+
+impl<const N: usize, const B: usize> GenericBaseModel<N, B> {
+    /// The generic model.
+    pub fn generic(&self) -> &GenericModel<N> {
+        &self.generic
+    }
+
+    /// The base parameters.
+    pub fn base(&self) -> &BaseParameters {
+        &self.base
+    }
+
+    /// `f`'s N × B result.
+    fn base_matrix<T: Float>(&self, f: Function, inputs: &[&[T]]) -> SMatrix<T, N, B> {
+        let g = &self.generic;
+        let cx = Context {
+            base: self.base.independent(),
+            ..Context::new(&g.model, g.tip)
+        };
+        let mut m = SMatrix::<T, N, B>::zeros();
+        f.evaluate::<T, Fixed<N>>(Method::Direct, &cx, inputs, &mut [m.as_mut_slice()]);
+        m
+    }
+}
+
+impl<const N: usize, const B: usize> core::ops::Deref for GenericBaseModel<N, B> {
+    type Target = GenericModel<N>;
+    fn deref(&self) -> &GenericModel<N> {
+        &self.generic
+    }
+}
+
+impl<const N: usize, const B: usize> BaseRegressorModel<N, B> for GenericBaseModel<N, B> {
+    fn base_parameters(&self) -> SVector<f64, B> {
+        self.nominal
+    }
+
+    fn base_regressor<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qdd: &SVector<T, N>,
+    ) -> SMatrix<T, N, B> {
+        let x = [q.as_slice(), qd.as_slice(), qdd.as_slice()];
+        self.base_matrix(Function::BaseRegressor, &x)
+    }
+
+    fn base_regressor_reference<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qd_r: &SVector<T, N>,
+        qdd_r: &SVector<T, N>,
+    ) -> SMatrix<T, N, B> {
+        let x = [
+            q.as_slice(),
+            qd.as_slice(),
+            qd_r.as_slice(),
+            qdd_r.as_slice(),
+        ];
+        self.base_matrix(Function::BaseRegressorReference, &x)
+    }
+
+    fn base_parameter_names(&self) -> [&str; B] {
+        core::array::from_fn(|b| self.base.names()[b].as_str())
+    }
+
+    fn base_parameter_indices(&self) -> [usize; B] {
+        core::array::from_fn(|b| self.base.independent()[b])
+    }
+
+    fn base_parameter_map<const P: usize>(&self) -> SMatrix<f64, B, P> {
+        const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
+        SMatrix::from_fn(|b, k| self.base.coefficient(b, k))
+    }
+}
+
+/// Delegates the [`RobotModel`] and [`RegressorModel`] methods to the generic model.
+macro_rules! delegate {
+    ($($name:ident($($arg:ident),*) -> $ret:ty;)*) => {
+        $(
+            fn $name<T: Float>(&self, $($arg: &SVector<T, N>),*) -> $ret {
+                self.generic.$name($($arg),*)
+            }
+        )*
+    };
+}
+
+impl<const N: usize, const B: usize> RobotModel<N> for GenericBaseModel<N, B> {
+    fn joint_names(&self) -> [&str; N] {
+        self.generic.joint_names()
+    }
+    delegate! {
+        forward_kinematics(q) -> IsometryMatrix3<T>;
+        jacobian(q) -> SMatrix<T, 6, N>;
+        jacobian_dot_qdot(q, qd) -> SVector<T, 6>;
+        mass_matrix(q) -> SMatrix<T, N, N>;
+        mass_matrix_inverse(q) -> SMatrix<T, N, N>;
+        coriolis_matrix(q, qd) -> SMatrix<T, N, N>;
+        coriolis(q, qd) -> SVector<T, N>;
+        gravity(q) -> SVector<T, N>;
+        nonlinear_effects(q, qd) -> SVector<T, N>;
+        inverse_dynamics(q, qd, qdd) -> SVector<T, N>;
+        forward_dynamics(q, qd, tau) -> SVector<T, N>;
+        dynamics_terms(q, qd) -> DynamicsTerms<T, N>;
+    }
+}
+
+impl<const N: usize, const B: usize, const P: usize> RegressorModel<N, P>
+    for GenericBaseModel<N, B>
+{
+    fn parameters(&self) -> SVector<f64, P> {
+        RegressorModel::<N, P>::parameters(&self.generic)
+    }
+    delegate! {
+        regressor(q, qd, qdd) -> SMatrix<T, N, P>;
+        regressor_reference(q, qd, qd_r, qdd_r) -> SMatrix<T, N, P>;
+    }
+    fn actuators(&self) -> [Actuator; N] {
+        RegressorModel::<N, P>::actuators(&self.generic)
     }
 }

@@ -19,11 +19,14 @@ extern crate alloc;
 pub use nalgebra;
 
 pub mod algorithms;
+pub mod base_parameters;
 pub mod control;
+pub mod friction;
 mod generic_model;
 pub mod model;
 mod real;
 pub mod registry;
+mod regressor_model;
 mod robot_model;
 pub mod sim;
 pub mod spatial;
@@ -31,11 +34,15 @@ pub mod storage;
 pub mod trajectory;
 mod trig;
 
+pub use base_parameters::BaseParameters;
 pub use control::Controller;
-pub use generic_model::GenericModel;
-pub use model::{Frame, Joint, JointKind, JointLimits, Mimic, Model, ModelError, DEFAULT_GRAVITY};
+pub use generic_model::{GenericBaseModel, GenericModel};
+pub use model::{
+    Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, ModelError, DEFAULT_GRAVITY,
+};
 pub use real::{Float, Real};
 pub use registry::Function;
+pub use regressor_model::{BaseRegressorModel, RegressorModel};
 pub use robot_model::{DynamicsTerms, RobotModel};
 pub use sim::{Record, Simulator};
 pub use storage::{Dynamic, Fixed, SquareArray, Storage};

@@ -47,6 +47,34 @@ pub struct Mimic {
     pub offset: f64,
 }
 
+/// The drive of a joint: rotor inertia and friction, parameters of the actuator rather than of
+/// the rigid body. The rigid-body functions (`M`, `C`, `g`, `τ`, `q̈`) include the armature only,
+/// as Pinocchio does with `model.armature` (0 by default, so they are Pinocchio's rigid-body
+/// dynamics); the friction effort is its own function ([`crate::friction`]).
+///
+/// Sign convention: the friction effort `τ_f = F_v q̇ + F_c sign(q̇) + τ_o` is what the
+/// actuator must supply on top of the rigid-body effort, `τ = M q̈ + C q̇ + g + τ_f`, so `F_v`
+/// and `F_c` are non-negative for a dissipative joint.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Actuator {
+    /// Armature `I_a`: rotor inertia reflected through the transmission (kg·m² or kg), added
+    /// to `M`'s diagonal.
+    pub armature: f64,
+    /// Viscous friction coefficient `F_v` (N·m·s/rad or N·s/m): URDF `<dynamics damping>`.
+    pub viscous: f64,
+    /// Coulomb friction `F_c` (N·m or N): URDF `<dynamics friction>`.
+    pub coulomb: f64,
+    /// Constant offset `τ_o` (N·m or N), e.g. an unmodelled spring preload or sensor bias.
+    pub offset: f64,
+}
+
+impl Actuator {
+    /// Whether every coefficient is 0.
+    pub fn is_zero(&self) -> bool {
+        *self == Actuator::default()
+    }
+}
+
 /// One joint and the body it moves.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
@@ -69,6 +97,8 @@ pub struct Joint {
     pub limits: Option<JointLimits>,
     /// Mimic relation, when the description gives one (not enforced).
     pub mimic: Option<Mimic>,
+    /// Armature and friction of the joint's drive (all 0 unless the description gives them).
+    pub actuator: Actuator,
 }
 
 /// A named frame rigidly attached to a body or to the base: a candidate tip.
@@ -189,6 +219,15 @@ impl Model {
                     "joint `{}`: axis {:?} is not a unit vector",
                     j.name,
                     j.axis
+                )));
+            }
+            let a = j.actuator;
+            let nonneg = [a.armature, a.viscous, a.coulomb];
+            if nonneg.iter().any(|x| !(x.is_finite() && *x >= 0.0)) || !a.offset.is_finite() {
+                return Err(ModelError(alloc::format!(
+                    "joint `{}`: actuator {a:?} must have finite, non-negative armature, viscous \
+                     and Coulomb coefficients and a finite offset",
+                    j.name
                 )));
             }
             let m = j.inertia.mass;

@@ -14,6 +14,7 @@
 use crate::algorithms;
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
+use crate::regressor_model::{BaseRegressorModel, RegressorModel};
 use crate::robot_model::{DynamicsTerms, RobotModel};
 use crate::spatial::Pose;
 use crate::{Float, Real, Storage};
@@ -29,11 +30,22 @@ pub enum InputKind {
     Qdd,
     /// Joint efforts `τ`.
     Tau,
+    /// Reference velocities `q̇_r` (Slotine–Li).
+    QdR,
+    /// Reference accelerations `q̈_r` (Slotine–Li).
+    QddR,
 }
 
 impl InputKind {
     /// All kinds, in argument order.
-    pub const ALL: [InputKind; 4] = [InputKind::Q, InputKind::Qd, InputKind::Qdd, InputKind::Tau];
+    pub const ALL: [InputKind; 6] = [
+        InputKind::Q,
+        InputKind::Qd,
+        InputKind::Qdd,
+        InputKind::Tau,
+        InputKind::QdR,
+        InputKind::QddR,
+    ];
 
     /// The argument's name in the generated signatures (`q`, `qd`, `qdd`, `tau`).
     pub fn name(self) -> &'static str {
@@ -42,13 +54,20 @@ impl InputKind {
             InputKind::Qd => "qd",
             InputKind::Qdd => "qdd",
             InputKind::Tau => "tau",
+            InputKind::QdR => "qd_r",
+            InputKind::QddR => "qdd_r",
         }
     }
 
     /// The vector's length for a model of `dims`.
     pub fn len(self, dims: &Dims) -> usize {
         match self {
-            InputKind::Q | InputKind::Qd | InputKind::Qdd | InputKind::Tau => dims.dof,
+            InputKind::Q
+            | InputKind::Qd
+            | InputKind::Qdd
+            | InputKind::Tau
+            | InputKind::QdR
+            | InputKind::QddR => dims.dof,
         }
     }
 }
@@ -58,12 +77,25 @@ impl InputKind {
 pub struct Dims {
     /// Degrees of freedom N.
     pub dof: usize,
+    /// Inertial parameters P = 10 N.
+    pub params: usize,
+    /// Base parameters B (0 until they are computed: [`Dims::with_base`]).
+    pub base: usize,
 }
 
 impl Dims {
-    /// The sizes of `model`.
+    /// The sizes of `model` (no base parameters counted).
     pub fn of(model: &Model) -> Self {
-        Dims { dof: model.dof() }
+        Dims {
+            dof: model.dof(),
+            params: algorithms::BODY_PARAMETERS * model.dof(),
+            base: 0,
+        }
+    }
+
+    /// These sizes with `base` base parameters.
+    pub fn with_base(self, base: usize) -> Self {
+        Dims { base, ..self }
     }
 }
 
@@ -74,6 +106,10 @@ pub enum Dim {
     Fixed(usize),
     /// The degrees of freedom N.
     Dof,
+    /// The inertial parameters P = 10 N.
+    Params,
+    /// The base parameters B.
+    Base,
 }
 
 impl Dim {
@@ -82,6 +118,8 @@ impl Dim {
         match self {
             Dim::Fixed(k) => k,
             Dim::Dof => dims.dof,
+            Dim::Params => dims.params,
+            Dim::Base => dims.base,
         }
     }
 }
@@ -145,18 +183,33 @@ impl Block {
 pub enum Group {
     /// The [`RobotModel`] trait: always generated.
     Robot,
+    /// The [`RegressorModel`](crate::RegressorModel) trait (opt-in: `regressor`).
+    Regressor,
+    /// The [`BaseRegressorModel`](crate::BaseRegressorModel) trait, generated with
+    /// [`Group::Regressor`].
+    BaseRegressor,
 }
 
 impl Group {
     /// Every group.
-    pub const ALL: [Group; 1] = [Group::Robot];
+    pub const ALL: [Group; 3] = [Group::Robot, Group::Regressor, Group::BaseRegressor];
 
     /// The name of the opt-in flag that generates the group (`dynctl-codegen generate
     /// --NAME`, `robot_model!(…, NAME = true)`, `Builder::NAME(true)`); `None` for the
-    /// always-generated [`Group::Robot`].
+    /// always-generated [`Group::Robot`] and for groups that come with another
+    /// ([`companions`](Self::companions)).
     pub fn option(self) -> Option<&'static str> {
         match self {
-            Group::Robot => None,
+            Group::Robot | Group::BaseRegressor => None,
+            Group::Regressor => Some("regressor"),
+        }
+    }
+
+    /// The groups generated together with this one (its flag turns them on too).
+    pub fn companions(self) -> &'static [Group] {
+        match self {
+            Group::Regressor => &[Group::BaseRegressor],
+            Group::Robot | Group::BaseRegressor => &[],
         }
     }
 
@@ -169,6 +222,10 @@ impl Group {
     pub fn trait_path(self, dims: &Dims) -> alloc::string::String {
         match self {
             Group::Robot => alloc::format!("RobotModel<{}>", dims.dof),
+            Group::Regressor => alloc::format!("RegressorModel<{}, {}>", dims.dof, dims.params),
+            Group::BaseRegressor => {
+                alloc::format!("BaseRegressorModel<{}, {}>", dims.dof, dims.base)
+            }
         }
     }
 }
@@ -240,9 +297,17 @@ pub enum Function {
     ForwardDynamics,
     /// [`RobotModel::dynamics_terms`].
     DynamicsTerms,
+    /// [`RegressorModel::regressor`](crate::RegressorModel::regressor).
+    Regressor,
+    /// [`RegressorModel::regressor_reference`](crate::RegressorModel::regressor_reference).
+    RegressorReference,
+    /// [`BaseRegressorModel::base_regressor`](crate::BaseRegressorModel::base_regressor).
+    BaseRegressor,
+    /// [`BaseRegressorModel::base_regressor_reference`](crate::BaseRegressorModel::base_regressor_reference).
+    BaseRegressorReference,
 }
 
-use InputKind::{Qd, Qdd, Tau, Q};
+use InputKind::{Qd, QdR, Qdd, QddR, Tau, Q};
 
 const N_BY_N: Value = Value::Matrix(Dim::Dof, Dim::Dof);
 const N_VEC: Value = Value::Matrix(Dim::Dof, Dim::Fixed(1));
@@ -266,7 +331,24 @@ const fn robot(
     }
 }
 
-const SPECS: [Spec; 12] = [
+/// One [`Spec`] of group `group` with the direct method.
+const fn in_group(
+    group: Group,
+    name: &'static str,
+    doc: &'static str,
+    inputs: &'static [InputKind],
+    value: Value,
+) -> Spec {
+    Spec {
+        group,
+        ..robot(name, doc, inputs, value)
+    }
+}
+
+const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
+const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
+
+const SPECS: [Spec; 16] = [
     robot(
         "forward_kinematics",
         "Pose of the tip frame in the base frame.",
@@ -347,6 +429,34 @@ const SPECS: [Spec; 12] = [
             Value::Pose,
         )
     },
+    in_group(
+        Group::Regressor,
+        "regressor",
+        "Joint-torque regressor `Y(q, q̇, q̈)`, `Y π = τ` (rigid body, no armature).",
+        &[Q, Qd, Qdd],
+        REGRESSOR,
+    ),
+    in_group(
+        Group::Regressor,
+        "regressor_reference",
+        "Slotine–Li regressor `Y_r`, `Y_r π = M q̈_r + C(q, q̇) q̇_r + g`.",
+        &[Q, Qd, QdR, QddR],
+        REGRESSOR,
+    ),
+    in_group(
+        Group::BaseRegressor,
+        "base_regressor",
+        "Base-parameter regressor `Y_b(q, q̇, q̈)`, `Y_b π_b = τ`.",
+        &[Q, Qd, Qdd],
+        BASE_REGRESSOR,
+    ),
+    in_group(
+        Group::BaseRegressor,
+        "base_regressor_reference",
+        "Slotine–Li base regressor, `Y_rb π_b = M q̈_r + C(q, q̇) q̇_r + g`.",
+        &[Q, Qd, QdR, QddR],
+        BASE_REGRESSOR,
+    ),
 ];
 
 /// Where a function is evaluated: the model and its tip frame.
@@ -356,11 +466,26 @@ pub struct Context<'a> {
     pub model: &'a Model,
     /// The tip frame (an index into `model.frames`).
     pub tip: usize,
+    /// The parameter indices of the base parameters, ascending (the independent columns of the
+    /// regressor, [`BaseParameters::independent`](crate::BaseParameters::independent)); empty
+    /// when the base functions are not evaluated.
+    pub base: &'a [usize],
+}
+
+impl<'a> Context<'a> {
+    /// A context without base parameters.
+    pub fn new(model: &'a Model, tip: usize) -> Self {
+        Context {
+            model,
+            tip,
+            base: &[],
+        }
+    }
 }
 
 impl Function {
     /// Every function, in the order the generated code lists them.
-    pub const ALL: [Function; 12] = [
+    pub const ALL: [Function; 16] = [
         Function::ForwardKinematics,
         Function::Jacobian,
         Function::JacobianDotQdot,
@@ -373,6 +498,10 @@ impl Function {
         Function::InverseDynamics,
         Function::ForwardDynamics,
         Function::DynamicsTerms,
+        Function::Regressor,
+        Function::RegressorReference,
+        Function::BaseRegressor,
+        Function::BaseRegressorReference,
     ];
 
     /// Its description.
@@ -477,6 +606,27 @@ impl Function {
                 Function::MassMatrix.evaluate::<T, S>(Method::Direct, cx, &x[..1], &mut rest[2..3]);
                 Function::NonlinearEffects.evaluate::<T, S>(Method::Direct, cx, x, &mut rest[3..]);
             }
+            Function::Regressor | Function::BaseRegressor => {
+                let columns = self.columns(cx);
+                algorithms::joint_torque_regressor::<T, S>(
+                    model, x[0], x[1], x[2], g, columns, out[0],
+                )
+            }
+            Function::RegressorReference | Function::BaseRegressorReference => {
+                let columns = self.columns(cx);
+                let x = [x[0], x[1], x[2], x[3]];
+                algorithms::reference_regressor::<T, S>(model, x, g, columns, out[0])
+            }
+        }
+    }
+
+    /// The regressor columns a function writes: all, or the base ones.
+    fn columns<'a>(self, cx: &Context<'a>) -> algorithms::Columns<'a> {
+        match self {
+            Function::BaseRegressor | Function::BaseRegressorReference => {
+                algorithms::Columns::Only(cx.base)
+            }
+            _ => algorithms::Columns::All,
         }
     }
 }
@@ -515,6 +665,8 @@ pub enum Output<T: Float, const N: usize> {
     Square(SMatrix<T, N, N>),
     /// The fused terms.
     Terms(DynamicsTerms<T, N>),
+    /// The function is not a [`RobotModel`] method (see [`Function::invoke_regressor`]).
+    Elsewhere,
 }
 
 impl<T: Float, const N: usize> Output<T, N> {
@@ -539,6 +691,7 @@ impl<T: Float, const N: usize> Output<T, N> {
                 v.extend(t.nonlinear_effects.as_slice());
                 v
             }
+            Output::Elsewhere => alloc::vec::Vec::new(),
         }
     }
 }
@@ -566,6 +719,56 @@ impl Function {
             Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, qd, &x.qdd)),
             Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, qd, &x.tau)),
             Function::DynamicsTerms => Output::Terms(model.dynamics_terms(q, qd)),
+            Function::Regressor
+            | Function::RegressorReference
+            | Function::BaseRegressor
+            | Function::BaseRegressorReference => Output::Elsewhere,
+        }
+    }
+
+    /// Calls the [`RegressorModel`] or [`BaseRegressorModel`] method this function is on
+    /// `model` (`None` for the [`RobotModel`] functions): the tests' and benchmarks'
+    /// dispatcher for the regressor groups. `x` holds `[q, q̇, q̈, q̇_r, q̈_r]`.
+    #[inline(always)]
+    pub fn invoke_regressor<T, R, const N: usize, const P: usize, const B: usize>(
+        self,
+        model: &R,
+        x: &[SVector<T, N>; 5],
+    ) -> Option<RegressorOutput<T, N, P, B>>
+    where
+        T: Float,
+        R: RegressorModel<N, P> + BaseRegressorModel<N, B>,
+    {
+        let [q, qd, qdd, qd_r, qdd_r] = x;
+        Some(match self {
+            Function::Regressor => RegressorOutput::Full(model.regressor(q, qd, qdd)),
+            Function::RegressorReference => {
+                RegressorOutput::Full(model.regressor_reference(q, qd, qd_r, qdd_r))
+            }
+            Function::BaseRegressor => RegressorOutput::Base(model.base_regressor(q, qd, qdd)),
+            Function::BaseRegressorReference => {
+                RegressorOutput::Base(model.base_regressor_reference(q, qd, qd_r, qdd_r))
+            }
+            _ => return None,
+        })
+    }
+}
+
+/// What [`Function::invoke_regressor`] returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RegressorOutput<T: Float, const N: usize, const P: usize, const B: usize> {
+    /// An N × P regressor.
+    Full(SMatrix<T, N, P>),
+    /// An N × B base regressor.
+    Base(SMatrix<T, N, B>),
+}
+
+impl<T: Float, const N: usize, const P: usize, const B: usize> RegressorOutput<T, N, P, B> {
+    /// The entries, column-major.
+    pub fn to_vec(&self) -> alloc::vec::Vec<T> {
+        match self {
+            RegressorOutput::Full(m) => m.as_slice().to_vec(),
+            RegressorOutput::Base(m) => m.as_slice().to_vec(),
         }
     }
 }

@@ -410,6 +410,34 @@ impl<T: Real> Inertia<T> {
             ibar: Sym3::from_f64(i.ibar.0),
         }
     }
+    /// From the ten dynamic parameters in Pinocchio's layout
+    /// `[m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]`, the rotational inertia
+    /// about the frame origin (`p` has at least 10 entries; the first 10 are read).
+    #[inline(always)]
+    pub fn from_parameters(p: &[T]) -> Self {
+        Inertia {
+            mass: p[0],
+            h: Vec3([p[1], p[2], p[3]]),
+            // Sym3 is [xx, yy, zz, xy, xz, yz]
+            ibar: Sym3([p[4], p[6], p[9], p[5], p[7], p[8]]),
+        }
+    }
+    /// The ten dynamic parameters in Pinocchio's layout (see
+    /// [`from_parameters`](Self::from_parameters)).
+    #[inline(always)]
+    pub fn to_parameters(&self) -> [T; 10] {
+        let [xx, yy, zz, xy, xz, yz] = self.ibar.0;
+        let [hx, hy, hz] = self.h.0;
+        [self.mass, hx, hy, hz, xx, xy, yy, xz, yz, zz]
+    }
+    /// The inertia whose parameter `k` (Pinocchio's layout) is 1 and the others 0: the
+    /// regressor's column basis.
+    #[inline(always)]
+    pub fn unit_parameter(k: usize) -> Self {
+        let mut p = [T::zero(); 10];
+        p[k] = T::one();
+        Self::from_parameters(&p)
+    }
     /// Centre of mass `h / m` (undefined for a massless body).
     pub fn com(&self) -> Vec3<T> {
         self.h.scale(T::one() / self.mass)

@@ -54,6 +54,7 @@ fn joint(
         inertia,
         limits: None,
         mimic: None,
+        actuator: Default::default(),
     }
 }
 

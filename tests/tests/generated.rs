@@ -4,15 +4,22 @@
 use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::Arguments;
-use dynctl_runtime::{Function, GenericModel, RobotModel};
+use dynctl_runtime::registry::{Arguments, Group};
+use dynctl_runtime::{
+    BaseRegressorModel, Function, GenericBaseModel, GenericModel, RegressorModel, RobotModel,
+};
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
 robot_model!("../robots/planar_2r.yaml", name = Planar2rDh);
-robot_model!("../robots/puma560.yaml", name = Puma560);
-robot_model!("../robots/scara.urdf", name = Scara);
-robot_model!("../robots/ur5.urdf", name = Ur5, tip = "tool0");
+robot_model!("../robots/puma560.yaml", name = Puma560, regressor = true);
+robot_model!("../robots/scara.urdf", name = Scara, regressor = true);
+robot_model!(
+    "../robots/ur5.urdf",
+    name = Ur5,
+    tip = "tool0",
+    regressor = true
+);
 robot_model!("../robots/panda.urdf", name = Panda);
 // 32 joints: the long functions are split into pieces over a workspace array.
 robot_model!("../robots/quad_panda.urdf", name = QuadPanda);
@@ -36,12 +43,85 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
             qdd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
             tau: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
         };
-        for f in Function::ALL {
+        let robot_group = Function::ALL
+            .into_iter()
+            .filter(|f| f.spec().group == Group::Robot);
+        for f in robot_group {
             let (a, b) = (f.invoke(generated, &args), f.invoke(&generic, &args));
             let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
             assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
         }
     }
+}
+
+/// Compares the regressor traits of `generated` with the generic model's: every regressor
+/// function at seeded random states to 1e-12, and the parameters, base parameters, their
+/// names and map, and the actuators exactly.
+fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
+    generated: &R,
+    file: &str,
+    seed: u64,
+) where
+    R: RegressorModel<N, P> + BaseRegressorModel<N, B>,
+{
+    let model = load_model(workspace_path(file)).unwrap();
+    let generic: GenericBaseModel<N, B> = GenericModel::<N>::new(model.clone(), None)
+        .and_then(GenericModel::with_base_parameters)
+        .unwrap();
+    let pi = RegressorModel::<N, P>::parameters(&generic);
+    assert_eq!(generated.parameters(), pi, "{file}: π");
+    assert_eq!(
+        generated.base_parameters(),
+        generic.base_parameters(),
+        "{file}: π_b"
+    );
+    assert_eq!(
+        generated.base_parameter_names(),
+        generic.base_parameter_names()
+    );
+    assert_eq!(
+        generated.base_parameter_indices(),
+        generic.base_parameter_indices()
+    );
+    assert_eq!(
+        generated.base_parameter_map::<P>(),
+        generic.base_parameter_map::<P>()
+    );
+    assert_eq!(
+        RegressorModel::<N, P>::actuators(generated),
+        RegressorModel::<N, P>::actuators(&generic)
+    );
+    let mut rng = Rng::new(seed);
+    for _ in 0..5 {
+        let mut v = || SVector::<f64, N>::from_column_slice(&rng.normal_vec(N));
+        let x = [v(), v(), v(), v(), v()];
+        let x = [
+            SVector::from_column_slice(&rng.configuration(&model)),
+            x[1],
+            x[2],
+            x[3],
+            x[4],
+        ];
+        for f in Function::ALL {
+            let (Some(a), Some(b)) = (
+                f.invoke_regressor::<f64, R, N, P, B>(generated, &x),
+                f.invoke_regressor::<f64, GenericBaseModel<N, B>, N, P, B>(&generic, &x),
+            ) else {
+                continue;
+            };
+            let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+            assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
+        }
+    }
+}
+
+#[test]
+fn regressors_ur5_puma560_scara() {
+    compare_regressors::<6, 60, { Ur5::BASE_PARAMETERS.len() }, _>(&Ur5, "robots/ur5.urdf", 8);
+    let puma = "robots/puma560.yaml";
+    compare_regressors::<6, 60, { Puma560::BASE_PARAMETERS.len() }, _>(&Puma560, puma, 9);
+    let scara = "robots/scara.urdf";
+    compare_regressors::<4, 40, { Scara::BASE_PARAMETERS.len() }, _>(&Scara, scara, 10);
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! `dynctl-codegen generate ROBOT [--tip LINK] [--name TypeName] [--gravity X,Y,Z] [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
-use dynctl_codegen::{generate, load_model, Options};
+use dynctl_codegen::{generate, load_model, Group, Options};
 use std::path::PathBuf;
 
 /// Arguments of `generate`.
@@ -18,9 +18,24 @@ pub struct Args {
     /// Gravity in the base frame, m/s², as `X,Y,Z`; default: the description's.
     #[arg(long, value_parser = parse_gravity, allow_hyphen_values = true)]
     pub gravity: Option<[f64; 3]>,
+    /// Also generate the regressor traits: `RegressorModel` (Y, Slotine–Li Y_r, friction) and
+    /// `BaseRegressorModel` (base parameters).
+    #[arg(long)]
+    pub regressor: bool,
     /// Output file; stdout when absent.
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
+}
+
+impl Args {
+    /// The opt-in groups the flags ask for.
+    fn groups(&self) -> Vec<Group> {
+        let mut groups = Vec::new();
+        if self.regressor {
+            groups.push(Group::Regressor);
+        }
+        groups
+    }
 }
 
 fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
@@ -42,7 +57,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         tip: args.tip.clone(),
         name: args.name.clone(),
         gravity: args.gravity,
-        ..Options::default()
+        groups: args.groups(),
     };
     let source = args.robot.display().to_string();
     let generated = generate(&model, &source, &opts)?;

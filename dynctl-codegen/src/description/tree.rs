@@ -4,7 +4,7 @@
 use super::error::{Ctx, Error, ErrorKind};
 use dynctl_runtime::model::body_inertia;
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose};
-use dynctl_runtime::{Frame, Joint, JointKind, JointLimits, Mimic, Model};
+use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model};
 use std::collections::HashMap;
 
 /// Mass data of a link as written in a description.
@@ -44,6 +44,8 @@ pub(crate) struct RawJoint {
     pub(crate) axis: [f64; 3],
     pub(crate) limits: Option<JointLimits>,
     pub(crate) mimic: Option<Mimic>,
+    /// Armature and friction (URDF `<dynamics>`, YAML keys).
+    pub(crate) actuator: Actuator,
 }
 
 /// A whole description before validation.
@@ -321,6 +323,7 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
                             inertia: link_inertia[l],
                             limits: j.limits,
                             mimic: j.mimic.clone(),
+                            actuator: j.actuator,
                         });
                         (Some(i), Pose::identity())
                     }
@@ -364,6 +367,10 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
                 ));
             }
         }
+    }
+
+    for j in &joints {
+        check_actuator(ctx, j)?;
     }
 
     let model = Model {
@@ -423,4 +430,37 @@ fn cycle_error(
             names.join("` → `")
         ),
     )
+}
+
+/// A joint's damping, friction and armature are finite and non-negative, its offset finite.
+fn check_actuator(ctx: Ctx<'_>, j: &RawJoint) -> Result<(), Error> {
+    let a = j.actuator;
+    let named = [
+        ("armature", a.armature),
+        ("damping", a.viscous),
+        ("friction", a.coulomb),
+    ];
+    for (what, x) in named {
+        if !(x.is_finite() && x >= 0.0) {
+            return Err(ctx.err(
+                ErrorKind::InvalidNumber,
+                j.line,
+                format!(
+                    "joint `{}`: dynamics {what} {x} is not a finite non-negative number",
+                    j.name
+                ),
+            ));
+        }
+    }
+    if !a.offset.is_finite() {
+        return Err(ctx.err(
+            ErrorKind::InvalidNumber,
+            j.line,
+            format!(
+                "joint `{}`: dynamics offset {} is not finite",
+                j.name, a.offset
+            ),
+        ));
+    }
+    Ok(())
 }

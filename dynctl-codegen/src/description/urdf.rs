@@ -5,7 +5,7 @@ use super::error::{Ctx, Error, ErrorKind};
 use super::tree::{self, RawInertial, RawJoint, RawLink, RawRobot};
 use dynctl_runtime::model::rpy_matrix;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
-use dynctl_runtime::{JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
+use dynctl_runtime::{Actuator, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
 use roxmltree::{Document, Node};
 
 /// Numeric attributes checked strictly: element, attribute, number of components.
@@ -197,6 +197,12 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
             axis: j.axis.xyz.0,
             limits,
             mimic,
+            // damping → F_v, friction → F_c (URDF has no armature: a YAML key or an option)
+            actuator: Actuator {
+                viscous: j.dynamics.as_ref().map_or(0.0, |d| d.damping),
+                coulomb: j.dynamics.as_ref().map_or(0.0, |d| d.friction),
+                ..Actuator::default()
+            },
         });
     }
 

@@ -6,7 +6,7 @@ use super::error::{Ctx, Error, ErrorKind};
 use super::tree::{self, RawInertial, RawJoint, RawLink, RawRobot};
 use super::urdf::pose;
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
-use dynctl_runtime::{Frame, Joint, JointKind, JointLimits, Model, DEFAULT_GRAVITY};
+use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Model, DEFAULT_GRAVITY};
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 use std::fmt;
 
@@ -314,6 +314,7 @@ struct Row<'a> {
     origin: Pose<f64>,
     axis: [f64; 3],
     limits: Option<JointLimits>,
+    actuator: Actuator,
     link_name: String,
     link_line: usize,
     inertial: RawInertial,
@@ -442,6 +443,7 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
                     axis: r.axis,
                     limits: r.limits,
                     mimic: None,
+                    actuator: r.actuator,
                 });
             }
             let last = rows.last().map(|r| r.link_name.clone()).unwrap_or_default();
@@ -460,6 +462,7 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
                 axis: [1.0, 0.0, 0.0],
                 limits: None,
                 mimic: None,
+                actuator: Actuator::default(),
             });
             tree::build(
                 ctx,
@@ -490,8 +493,12 @@ fn read_row<'a>(
     k: usize,
     item: &'a Node,
 ) -> Result<Row<'a>, Error> {
-    let dh_fields = ["name", "type", "a", "alpha", "d", "theta", "limits", "link"];
-    let joint_fields = ["name", "type", "parent", "origin", "axis", "limits", "link"];
+    let dh_fields = [
+        "name", "type", "a", "alpha", "d", "theta", "limits", "dynamics", "link",
+    ];
+    let joint_fields = [
+        "name", "type", "parent", "origin", "axis", "limits", "dynamics", "link",
+    ];
     let allowed: &[&str] = if convention == Convention::Joints {
         &joint_fields
     } else {
@@ -557,6 +564,7 @@ fn read_row<'a>(
         }),
         None => None,
     };
+    let actuator = read_dynamics(&m)?;
     let default_link = format!("link{}", k + 1);
     let (link_name, link_line, inertial) =
         match m.nested("link", &["name", "mass", "com", "inertia"])? {
@@ -595,9 +603,36 @@ fn read_row<'a>(
         origin,
         axis,
         limits,
+        actuator,
         link_name,
         link_line,
         inertial,
+    })
+}
+
+/// The optional `dynamics: {armature, damping, friction, offset}` of a joint row (URDF's
+/// `<dynamics damping friction>` names, plus the armature and a constant offset).
+fn read_dynamics(m: &Map<'_>) -> Result<Actuator, Error> {
+    let keys = ["armature", "damping", "friction", "offset"];
+    let Some(d) = m.nested("dynamics", &keys)? else {
+        return Ok(Actuator::default());
+    };
+    let mut v = [0.0; 4];
+    for (x, key) in v.iter_mut().zip(keys) {
+        *x = d.num(key)?.unwrap_or(0.0);
+        if key != "offset" && *x < 0.0 {
+            return Err(d.ctx.err(
+                ErrorKind::InvalidNumber,
+                Some(d.line),
+                format!("{}field `dynamics.{key}`: {x} is negative", d.owner),
+            ));
+        }
+    }
+    Ok(Actuator {
+        armature: v[0],
+        viscous: v[1],
+        coulomb: v[2],
+        offset: v[3],
     })
 }
 
@@ -702,6 +737,7 @@ fn build_dh(
             inertia,
             limits: r.limits,
             mimic: None,
+            actuator: r.actuator,
         });
         frames.push(Frame {
             name: r.link_name.clone(),

@@ -16,6 +16,7 @@
 //! is byte-identical for the same input.
 
 mod assemble;
+mod parameters;
 mod plan;
 mod print;
 mod split;
@@ -77,9 +78,10 @@ pub fn emit(set: &FunctionSet, opts: &EmitOptions) -> String {
             let body = function_body(set, f, &opts.type_name, &mut pieces);
             methods.push_str(&method(set, f, &body));
         }
-        impls.push_str(&trait_impl(group, &set.dims, &opts.type_name, &methods));
+        impls.push_str(&trait_impl(group, set, &opts.type_name, &methods));
     }
-    let items = type_item(set, opts, &pieces) + &impls;
+    let consts = parameters::constants(set, &opts.type_name);
+    let items = type_item(set, opts, &pieces) + &consts + &impls;
     let file = syn::parse_file(&items).unwrap_or_else(|e| {
         // The printer only produces valid Rust; a failure here is a bug in this module.
         panic!("dynctl-codegen emitted invalid Rust ({e}); please report it")
@@ -143,12 +145,14 @@ impl {name} {{
 
 /// The `impl` of `group`'s trait with these methods (and, for [`Group::Robot`], the joint
 /// names).
-fn trait_impl(group: Group, dims: &Dims, name: &str, methods: &str) -> String {
+fn trait_impl(group: Group, set: &FunctionSet, name: &str, methods: &str) -> String {
+    let dims = &set.dims;
     let extra = match group {
         Group::Robot => format!(
             "fn joint_names(&self) -> [&str; {}] {{\n    Self::JOINT_NAMES\n}}\n",
             dims.dof
         ),
+        Group::Regressor | Group::BaseRegressor => parameters::trait_items(group, dims),
     };
     format!(
         r#"

@@ -40,6 +40,8 @@ pub fn random_inputs(rng: &mut Rng, n: usize) -> InputValues {
         .with(Qd, rng.vec(n, -2.0, 2.0))
         .with(Qdd, rng.vec(n, -2.0, 2.0))
         .with(Tau, rng.vec(n, -5.0, 5.0))
+        .with(QdR, rng.vec(n, -2.0, 2.0))
+        .with(QddR, rng.vec(n, -2.0, 2.0))
 }
 
 /// The inertia of a solid box of mass `m` and sides `dims` centred at `com`, its axes rotated
@@ -126,6 +128,7 @@ pub fn add_joint(
         inertia,
         limits: None,
         mimic: None,
+        actuator: Default::default(),
     });
     m.frames.push(Frame {
         name: body,
@@ -421,11 +424,19 @@ pub fn reference(
     method: Method,
     x: &InputValues,
 ) -> Vec<f64> {
-    let dims = Dims::of(model);
+    // The base columns only for the base functions (finding them stacks many regressors).
+    let base = (f.spec().group == dynctl_runtime::registry::Group::BaseRegressor)
+        .then(|| dynctl_runtime::BaseParameters::of(model));
+    let columns = base.as_ref().map_or(&[][..], |b| b.independent());
+    let dims = Dims::of(model).with_base(columns.len());
     let args: Vec<&[f64]> = f.spec().inputs.iter().map(|&k| x.vector(k)).collect();
     let mut blocks: Vec<Vec<f64>> = f.blocks(&dims).iter().map(|b| vec![0.0; b.len()]).collect();
     let mut out: Vec<&mut [f64]> = blocks.iter_mut().map(|b| b.as_mut_slice()).collect();
-    f.evaluate::<f64, Dynamic>(method, &Context { model, tip }, &args, &mut out);
+    let cx = Context {
+        base: columns,
+        ..Context::new(model, tip)
+    };
+    f.evaluate::<f64, Dynamic>(method, &cx, &args, &mut out);
     blocks.concat()
 }
 

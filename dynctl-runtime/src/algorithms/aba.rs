@@ -41,7 +41,8 @@ pub fn aba<T: Real, S: Storage>(
         let s = joint.motion_subspace::<T>();
         // U = I^A S ;  d = Sᵀ U (kept as 1/d) ;  u = τ − Sᵀ p^A
         u_vec[i] = i_a[i].mul_motion(s);
-        d_inv[i] = T::one() / s.dot(u_vec[i]);
+        // D = Sᵀ U + I_a (the armature, as Pinocchio's ABA)
+        d_inv[i] = T::one() / (s.dot(u_vec[i]) + super::crba::armature(joint));
         u[i] = tau[i] - s.dot(p_a[i]);
         if let Some(p) = joint.parent {
             // I^a = I^A − U Uᵀ / d ;  p^a = p^A + I^a c + U u / d

@@ -10,17 +10,24 @@ mod aba;
 mod coriolis;
 mod crba;
 mod energy;
+mod inertias;
 mod kinematics;
 mod ltdl;
+mod regressor;
 mod rnea;
 
 pub use aba::{aba, mass_matrix_inverse_aba};
 pub use coriolis::coriolis_matrix;
-pub use crba::crba;
+pub use crba::{crba, crba_with};
 pub use energy::{kinetic_energy, potential_energy};
+pub use inertias::{model_parameters, Inertias, ModelInertias, Parameters, BODY_PARAMETERS};
 pub use kinematics::{body_placements, frame_jacobian, frame_jacobian_dot_qdot, frame_placement};
 pub use ltdl::{forward_dynamics_ltdl, ltdl_factor, ltdl_solve, mass_matrix_inverse};
-pub use rnea::rnea;
+pub use regressor::{
+    joint_torque_regressor, reference_regressor, reference_torques, reference_torques_model,
+    Columns,
+};
+pub use rnea::{rnea, rnea_with};
 
 /// Column-major index of entry `(row, col)` of a matrix with `rows` rows.
 #[inline(always)]

@@ -1,5 +1,6 @@
 //! Recursive Newton–Euler inverse dynamics.
 
+use super::inertias::{Inertias, ModelInertias};
 use crate::model::{Joint, Model};
 use crate::spatial::{Force, Inertia, Pose, Vec3};
 use crate::{JointKind, Real, Storage};
@@ -23,26 +24,63 @@ pub fn rnea<T: Real, S: Storage>(
     gravity: [T; 3],
     tau: &mut [T],
 ) {
+    rnea_with::<T, S>(model, &ModelInertias, q, qd, qdd, gravity, tau)
+}
+
+/// [`rnea`] with the body inertias taken from `inertias` (the model's, or a parameter vector
+/// π: [`Parameters`]). The model's armature (rotor inertia) adds `I_a q̈` to each joint's
+/// effort, as Pinocchio's `rnea` does with `model.armature`.
+pub fn rnea_with<T: Real, S: Storage>(
+    model: &Model,
+    inertias: &impl Inertias<T>,
+    q: &[T],
+    qd: &[T],
+    qdd: &[T],
+    gravity: [T; 3],
+    tau: &mut [T],
+) {
     let n = model.dof();
     let motion = BodyMotion::<T, S>::new(model, q, qd, Some(qdd), -Vec3(gravity));
     let mut f = S::filled(n, Force::zero());
-    for (i, joint) in model.joints.iter().enumerate() {
-        // fᵢ = (Ī α + h × a + ω × Ī ω,  m a − h × α − ω × (h × ω))
-        let inertia = Inertia::<T>::from_f64(&joint.inertia);
-        let (wi, ai, acci) = (motion.w[i], motion.alpha[i], motion.acc[i]);
-        let (h, ibar) = (inertia.h, inertia.ibar);
-        f[i] = Force {
-            ang: ibar.mul_vec(ai) + h.cross(acci) + wi.cross(ibar.mul_vec(wi)),
-            lin: acci.scale(inertia.mass) - h.cross(ai) - wi.cross(h.cross(wi)),
-        };
+    for i in 0..n {
+        let inertia = inertias.inertia(model, i);
+        f[i] = body_force(&inertia, motion.w[i], motion.alpha[i], motion.acc[i]);
     }
     for (i, joint) in model.joints.iter().enumerate().rev() {
         // τᵢ = Sᵀ fᵢ ;  f_λ += λXᵢ* fᵢ
-        tau[i] = joint.motion_subspace::<T>().dot(f[i]);
+        tau[i] = joint.motion_subspace::<T>().dot(f[i]) + armature_effort(joint, qdd[i]);
         if let Some(p) = joint.parent {
             let f_i = motion.x_up[i].act_force(f[i]);
             f[p] += f_i;
         }
+    }
+}
+
+/// The Newton–Euler force of one body with inertia `inertia`, angular velocity ω, angular
+/// acceleration α and classical origin acceleration a (all in body coordinates):
+/// `f = (Ī α + h × a + ω × Ī ω,  m a − h × α − ω × (h × ω))`. Linear in the inertia, so the
+/// regressor evaluates it at unit parameters.
+#[inline(always)]
+pub(crate) fn body_force<T: Real>(
+    inertia: &Inertia<T>,
+    w: Vec3<T>,
+    alpha: Vec3<T>,
+    acc: Vec3<T>,
+) -> Force<T> {
+    let (h, ibar) = (inertia.h, inertia.ibar);
+    Force {
+        ang: ibar.mul_vec(alpha) + h.cross(acc) + w.cross(ibar.mul_vec(w)),
+        lin: acc.scale(inertia.mass) - h.cross(alpha) - w.cross(h.cross(w)),
+    }
+}
+
+/// The armature's effort `I_a q̈` of a joint (nothing when the joint has no armature, so
+/// models without one trace exactly as before).
+#[inline(always)]
+pub(crate) fn armature_effort<T: Real>(joint: &Joint, qdd: T) -> T {
+    match joint.actuator.armature {
+        0.0 => T::zero(),
+        a => T::from_f64(a) * qdd,
     }
 }
 

@@ -17,6 +17,7 @@ fn joint(name: &str, parent: Option<usize>, placement: Pose<f64>, inertia: Inert
         inertia,
         limits: None,
         mimic: None,
+        actuator: Default::default(),
     }
 }
 

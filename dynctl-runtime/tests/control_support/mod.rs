@@ -55,6 +55,7 @@ fn joint(
         inertia,
         limits: None,
         mimic: None,
+        actuator: Default::default(),
     }
 }
 

@@ -1,0 +1,210 @@
+//! The regressors: `Y π = τ` and `Y_r π = M q̈_r + C q̇_r + g` to 1e-12 on the shipped robots and
+//! random trees, the base parameters (B = the numerical rank by SVD, `Y_b π_b = τ`), and
+//! traced = numeric for the regressor groups.
+
+mod sym_support;
+
+use dynctl_codegen::load_model;
+use dynctl_codegen::trace::{trace_with, TraceOptions};
+use dynctl_runtime::algorithms::{
+    coriolis_matrix, crba, joint_torque_regressor, model_parameters, reference_regressor,
+    reference_torques_model, rnea, Columns,
+};
+use dynctl_runtime::nalgebra::DMatrix;
+use dynctl_runtime::registry::{Function, Group, InputKind::*, Method};
+use dynctl_runtime::{BaseParameters, Dynamic, Model};
+use sym_support::*;
+
+const TOL: f64 = 1e-12;
+
+/// Every shipped robot and the hand-built and random models of `sym_support`.
+fn models() -> Vec<(String, Model)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut out: Vec<(String, Model)> = [
+        "planar_2r.urdf",
+        "planar_2r.yaml",
+        "puma560.yaml",
+        "scara.urdf",
+        "ur5.urdf",
+        "panda.urdf",
+    ]
+    .iter()
+    .map(|f| {
+        (
+            f.to_string(),
+            load_model(root.join("robots").join(f)).unwrap(),
+        )
+    })
+    .collect();
+    out.push(("small_tree".into(), small_tree(3).0));
+    out.push(("panda_like".into(), panda_like(4).0));
+    out.push(("big_tree".into(), big_tree(5).0));
+    out
+}
+
+/// `a · x` for the column-major `rows × (x.len())` matrix `a`.
+fn mul(a: &[f64], rows: usize, x: &[f64]) -> Vec<f64> {
+    (0..rows)
+        .map(|r| x.iter().enumerate().map(|(c, v)| a[c * rows + r] * v).sum())
+        .collect()
+}
+
+/// The model's nominal π.
+fn parameters(m: &Model) -> Vec<f64> {
+    let mut pi = vec![0.0; 10 * m.dof()];
+    model_parameters(m, &mut pi);
+    pi
+}
+
+#[test]
+fn regressor_times_parameters_is_inverse_dynamics() {
+    for (name, m) in models() {
+        let (n, pi) = (m.dof(), parameters(&m));
+        let mut rng = Rng(11);
+        for _ in 0..3 {
+            let x = random_inputs(&mut rng, n);
+            let (q, qd, qdd) = (x.vector(Q), x.vector(Qd), x.vector(Qdd));
+            let mut y = vec![0.0; n * pi.len()];
+            joint_torque_regressor::<f64, Dynamic>(&m, q, qd, qdd, m.gravity, Columns::All, &mut y);
+            let mut tau = vec![0.0; n];
+            rnea::<f64, Dynamic>(&m, q, qd, qdd, m.gravity, &mut tau);
+            let e = rel_err(&mul(&y, n, &pi), &tau);
+            assert!(e < TOL, "{name}: Y π vs τ: {e:e}");
+        }
+    }
+}
+
+#[test]
+fn reference_regressor_is_slotine_li() {
+    for (name, m) in models() {
+        let (n, pi) = (m.dof(), parameters(&m));
+        let mut rng = Rng(12);
+        for _ in 0..3 {
+            let x = random_inputs(&mut rng, n);
+            let [q, qd, qd_r, qdd_r] = [Q, Qd, QdR, QddR].map(|k| x.vector(k));
+            let mut y = vec![0.0; n * pi.len()];
+            reference_regressor::<f64, Dynamic>(
+                &m,
+                [q, qd, qd_r, qdd_r],
+                m.gravity,
+                Columns::All,
+                &mut y,
+            );
+            // M q̈_r + C(q, q̇) q̇_r + g
+            let (mut mm, mut c, mut g) = (vec![0.0; n * n], vec![0.0; n * n], vec![0.0; n]);
+            crba::<f64, Dynamic>(&m, q, &mut mm);
+            coriolis_matrix::<f64, Dynamic>(&m, q, qd, &mut c);
+            let zero = vec![0.0; n];
+            rnea::<f64, Dynamic>(&m, q, &zero, &zero, m.gravity, &mut g);
+            let want: Vec<f64> = (0..n)
+                .map(|i| mul(&mm, n, qdd_r)[i] + mul(&c, n, qd_r)[i] + g[i])
+                .collect();
+            let e = rel_err(&mul(&y, n, &pi), &want);
+            assert!(e < TOL, "{name}: Y_r π vs M q̈_r + C q̇_r + g: {e:e}");
+            let mut tau = vec![0.0; n];
+            reference_torques_model::<f64, Dynamic>(&m, [q, qd, qd_r, qdd_r], m.gravity, &mut tau);
+            let e = rel_err(&tau, &want);
+            assert!(e < TOL, "{name}: reference_torques: {e:e}");
+        }
+    }
+}
+
+/// The regressor stacked over `states` random states (a different generator from the base
+/// parameters' own).
+fn stacked(m: &Model, states: usize, seed: u64) -> DMatrix<f64> {
+    let n = m.dof();
+    let p = 10 * n;
+    let mut rng = Rng(seed);
+    let mut w = DMatrix::<f64>::zeros(states * n, p);
+    let mut y = vec![0.0; n * p];
+    for s in 0..states {
+        let x = random_inputs(&mut rng, n);
+        let (q, qd, qdd) = (x.vector(Q), x.vector(Qd), x.vector(Qdd));
+        joint_torque_regressor::<f64, Dynamic>(m, q, qd, qdd, m.gravity, Columns::All, &mut y);
+        for k in 0..p {
+            for i in 0..n {
+                w[(s * n + i, k)] = y[k * n + i];
+            }
+        }
+    }
+    w
+}
+
+#[test]
+fn base_parameters_are_the_rank_and_reproduce_the_efforts() {
+    for (name, m) in models() {
+        let (n, pi) = (m.dof(), parameters(&m));
+        let base = BaseParameters::of(&m);
+        // B = numerical rank (SVD, singular values above 1e-9 of the largest)
+        let w = stacked(&m, 4 * n + 20, 13);
+        let sv = w.singular_values();
+        let top = sv.max();
+        let rank = sv.iter().filter(|s| **s > 1e-9 * top).count();
+        assert_eq!(base.count(), rank, "{name}: B vs SVD rank");
+        let (gap_indep, gap_dep) = base.rank_gap();
+        assert!(
+            gap_indep > 1e-6 && gap_dep < 1e-12,
+            "{name}: rank gap {gap_indep:e} / {gap_dep:e}"
+        );
+        // Y_b π_b = τ at other states
+        let pi_b = base.apply(&pi);
+        let mut rng = Rng(14);
+        for _ in 0..3 {
+            let x = random_inputs(&mut rng, n);
+            let (q, qd, qdd) = (x.vector(Q), x.vector(Qd), x.vector(Qdd));
+            let cols = Columns::Only(base.independent());
+            let mut y = vec![0.0; n * base.count()];
+            joint_torque_regressor::<f64, Dynamic>(&m, q, qd, qdd, m.gravity, cols, &mut y);
+            let mut tau = vec![0.0; n];
+            rnea::<f64, Dynamic>(&m, q, qd, qdd, m.gravity, &mut tau);
+            let e = rel_err(&mul(&y, n, &pi_b), &tau);
+            assert!(e < TOL, "{name}: Y_b π_b vs τ: {e:e}");
+        }
+        assert_eq!(base.names().len(), base.count());
+    }
+}
+
+#[test]
+fn ur5_base_parameter_names_regroup_the_distal_masses() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let m = load_model(root.join("robots/ur5.urdf")).unwrap();
+    let base = BaseParameters::of(&m);
+    assert_eq!(base.count(), 36);
+    // The shoulder-lift link's ZZ absorbs the distal masses at the upper arm's 0.425 m.
+    let zz2 = base.names().iter().find(|s| s.starts_with("ZZ2")).unwrap();
+    assert_eq!(
+        zz2,
+        "ZZ2 + 0.180625·m3 + 0.180625·m4 + 0.180625·m5 + 0.180625·m6"
+    );
+}
+
+#[test]
+fn traced_regressors_equal_the_numeric_ones() {
+    for (name, m, tip) in [
+        ("ur5", ur5().0, ur5().1),
+        ("small_tree", small_tree(21).0, small_tree(21).1),
+    ] {
+        let groups = vec![Group::Robot, Group::Regressor, Group::BaseRegressor];
+        let opts = TraceOptions {
+            groups,
+            ..TraceOptions::default()
+        };
+        let set = trace_with(&m, tip, opts).unwrap();
+        assert!(set.regrouped);
+        let mut rng = Rng(15);
+        for _ in 0..3 {
+            let x = random_inputs(&mut rng, m.dof());
+            for f in [
+                Function::Regressor,
+                Function::RegressorReference,
+                Function::BaseRegressor,
+                Function::BaseRegressorReference,
+            ] {
+                let traced = set.eval(set.get(f).unwrap(), &x);
+                let want = reference(&m, tip, f, Method::Direct, &x);
+                let e = rel_err(&traced, &want);
+                assert!(e < TOL, "{name}: {}: {e:e}", f.name());
+            }
+        }
+    }
+}

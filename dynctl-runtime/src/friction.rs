@@ -1,0 +1,76 @@
+//! Joint friction: viscous, Coulomb and a constant offset, per joint (the [`Actuator`]).
+//!
+//! Sign convention: `τ_f = F_v q̇ + F_c sign(q̇) + τ_o` is the effort the actuator spends on
+//! friction, so the measured effort is `τ = M q̈ + C q̇ + g + τ_f` and the plant moves by
+//! `M q̈ = τ − C q̇ − g − τ_f`. Friction is kept out of the rigid-body functions (they stay
+//! Pinocchio's); it has its own effort and regressor columns here and in
+//! [`RegressorModel`](crate::RegressorModel).
+//!
+//! `sign` is discontinuous at `q̇ = 0`; [`Coulomb::Smooth`] replaces it by `tanh(q̇ / v_s)`
+//! (within 1 % of `sign` for `|q̇| > 2.65 v_s`), which keeps a fixed-step integrator from
+//! chattering around rest.
+
+use crate::model::Actuator;
+use crate::nalgebra::{SMatrix, SVector};
+use crate::{Float, Real};
+
+/// The friction parameters of one joint, in this order: `[F_v, F_c, τ_o]`.
+pub const FRICTION_PARAMETERS: usize = 3;
+
+/// How the Coulomb term depends on the velocity.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Coulomb {
+    /// `sign(q̇)`, with `sign(0) = 0` (and 0 for a NaN velocity).
+    #[default]
+    Sign,
+    /// `tanh(q̇ / v_s)` with the transition velocity `v_s > 0` (rad/s or m/s).
+    Smooth {
+        /// The transition velocity `v_s`.
+        velocity: f64,
+    },
+}
+
+impl Coulomb {
+    /// The Coulomb factor at velocity `qd`: `sign(qd)` or `tanh(qd / v_s)`.
+    pub fn factor<T: Float>(self, qd: T) -> T {
+        match self {
+            Coulomb::Smooth { velocity } if velocity > 0.0 => {
+                (qd / nalgebra::convert::<f64, T>(velocity)).tanh()
+            }
+            _ if qd > <T as Real>::zero() => <T as Real>::one(),
+            _ if qd < <T as Real>::zero() => -<T as Real>::one(),
+            _ => <T as Real>::zero(),
+        }
+    }
+}
+
+/// The friction effort `τ_f,i = F_v,i q̇ᵢ + F_c,i c(q̇ᵢ) + τ_o,i` of every joint (`c` the
+/// Coulomb factor).
+pub fn effort<T: Float, const N: usize>(
+    actuators: &[Actuator; N],
+    qd: &SVector<T, N>,
+    coulomb: Coulomb,
+) -> SVector<T, N> {
+    let c = |x: f64| nalgebra::convert::<f64, T>(x);
+    SVector::from_fn(|i, _| {
+        let a = &actuators[i];
+        c(a.viscous) * qd[i] + c(a.coulomb) * coulomb.factor(qd[i]) + c(a.offset)
+    })
+}
+
+/// The friction regressor, N × F with `F = 3 N` (a compile error otherwise): row `i` holds
+/// `[q̇ᵢ, c(q̇ᵢ), 1]` in columns `3 i .. 3 i + 3`, the rest 0.
+pub fn regressor<T: Float, const N: usize, const F: usize>(
+    qd: &SVector<T, N>,
+    coulomb: Coulomb,
+) -> SMatrix<T, N, F> {
+    const { assert!(F == FRICTION_PARAMETERS * N, "F must be 3 N") };
+    let mut y = SMatrix::<T, N, F>::zeros();
+    for i in 0..N {
+        let k = FRICTION_PARAMETERS * i;
+        y[(i, k)] = qd[i];
+        y[(i, k + 1)] = coulomb.factor(qd[i]);
+        y[(i, k + 2)] = <T as Real>::one();
+    }
+    y
+}
