@@ -1,7 +1,8 @@
 //! Operation counts of the traced functions (`dynctl-codegen stats`).
 
 use crate::sym::OpCounts;
-use crate::trace::{trace, FunctionSet, TraceError};
+use crate::trace::{trace, trace_with, FunctionSet, TraceError, TraceOptions};
+use dynctl_runtime::registry::Group;
 use dynctl_runtime::Model;
 use std::fmt::Write;
 
@@ -38,6 +39,53 @@ pub fn op_table(model: &Model, tip: Option<usize>) -> Result<OpTable, TraceError
     Ok(table_of(&set))
 }
 
+/// [`op_table`] with the opt-in `groups` traced too (and their companions).
+pub fn op_table_with(
+    model: &Model,
+    tip: Option<usize>,
+    groups: &[Group],
+) -> Result<(OpTable, FunctionSet), TraceError> {
+    let mut all = vec![Group::Robot];
+    for g in groups
+        .iter()
+        .flat_map(|g| std::iter::once(g).chain(g.companions()))
+    {
+        if !all.contains(g) {
+            all.push(*g);
+        }
+    }
+    let opts = TraceOptions {
+        groups: all,
+        ..TraceOptions::default()
+    };
+    let set = trace_with(model, tip.unwrap_or_else(|| model.default_tip()), opts)?;
+    Ok((table_of(&set), set))
+}
+
+/// The base parameters of a traced set (when a regressor group was traced): B, the rank
+/// decision's gap and one line per base parameter, its combination of standard parameters
+/// and nominal value.
+pub fn base_parameters_text(set: &FunctionSet) -> String {
+    let Some(data) = &set.parameters else {
+        return String::new();
+    };
+    let base = &data.base;
+    let nominal = base.apply(&data.pi);
+    let (indep, dep) = base.rank_gap();
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "base parameters: B = {} of P = {} (smallest independent residual {indep:.1e}, \
+         largest dependent {dep:.1e})",
+        base.count(),
+        data.pi.len()
+    );
+    for (k, name) in base.names().iter().enumerate() {
+        let _ = writeln!(s, "{k:>4}  {:>14.6e}  {name}", nominal[k]);
+    }
+    s
+}
+
 /// The operation counts of an already traced [`FunctionSet`].
 pub fn table_of(set: &FunctionSet) -> OpTable {
     OpTable {
@@ -65,14 +113,14 @@ impl OpTable {
         let _ = writeln!(s, "{} ({} DoF, tip `{}`)", self.robot, self.dof, self.tip);
         let _ = writeln!(
             s,
-            "{:<20} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
+            "{:<24} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
             "function", "add", "mul", "div", "neg", "sin_cos"
         );
         for r in &self.rows {
             let c = r.counts;
             let _ = writeln!(
                 s,
-                "{:<20} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
+                "{:<24} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
                 r.function,
                 c.adds(),
                 c.mul,

@@ -28,6 +28,9 @@ Prints one JSON object on stdout:
         gravity_torque    computeGeneralizedGravity (n)
         rnea              rnea(q, qd, qdd) (n)
         aba               aba(q, qd, tau) (n), null when M is numerically singular
+        regressor         computeJointTorqueRegressor(q, qd, qdd) (n x 10 n, row-major; per
+                          joint the 10 columns of Inertia.toDynamicParameters)
+    parameters    per joint Inertia.toDynamicParameters(), concatenated (10 n)
 
 Pinocchio represents a continuous joint by (cos q, sin q) (nq = 2, nv = 1); the script converts,
 so every vector above has one entry per joint. Mimic joints are loaded as independent joints.
@@ -147,6 +150,7 @@ def main(argv):
         tau_id = pin.rnea(model, data, q, qd, qdd).copy()
         singular = np.linalg.cond(m) > 1e12
         qdd_fd = None if singular else pin.aba(model, data, q, qd, tau).copy().tolist()
+        y = pin.computeJointTorqueRegressor(model, data, q, qd, qdd).copy()
 
         states.append(
             {
@@ -163,6 +167,7 @@ def main(argv):
                 "gravity_torque": g.tolist(),
                 "rnea": tau_id.tolist(),
                 "aba": qdd_fd,
+                "regressor": rows(y),
             }
         )
 
@@ -172,6 +177,9 @@ def main(argv):
             "joint_names": names,
             "joint_kinds": kinds,
             "gravity": model.gravity.linear.tolist(),
+            "parameters": np.concatenate(
+                [model.inertias[j].toDynamicParameters() for j in range(1, model.njoints)]
+            ).tolist(),
             "states": states,
         },
         sys.stdout,

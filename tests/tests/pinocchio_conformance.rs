@@ -19,8 +19,11 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use dynctl_runtime::algorithms::{
+    joint_torque_regressor, model_parameters, Columns, BODY_PARAMETERS,
+};
 use dynctl_runtime::nalgebra::{DMatrix, DVector, SMatrix, SVector};
-use dynctl_runtime::{GenericModel, Model, RobotModel};
+use dynctl_runtime::{Dynamic, GenericModel, Model, RobotModel};
 use dynctl_tests::{python, rel_err, workspace_path, WorstTable};
 use serde::Deserialize;
 
@@ -141,6 +144,7 @@ struct Reference {
     urdf: String,
     joint_names: Vec<String>,
     gravity: [f64; 3],
+    parameters: Vec<f64>,
     states: Vec<RefState>,
 }
 
@@ -159,6 +163,7 @@ struct RefState {
     gravity_torque: Vec<f64>,
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
+    regressor: Vec<Vec<f64>>,
 }
 
 fn run_python(python: &Path, args: &[&str]) -> Result<String, String> {
@@ -250,7 +255,54 @@ fn compare<const N: usize>(
         ));
     }
     let robot = GenericModel::<N>::new(model, Some(tip)).map_err(|e| e.to_string())?;
+    compare_regressor(label, &robot, reference, table)?;
     compare_robot(label, &robot, reference, table)
+}
+
+/// The regressor (the runtime's `joint_torque_regressor`, which `GenericModel` and the
+/// generated code evaluate) and the nominal π against Pinocchio's
+/// `computeJointTorqueRegressor` and `toDynamicParameters`: joint blocks of 10 columns put in
+/// dynctl's order.
+fn compare_regressor<const N: usize>(
+    label: &str,
+    robot: &GenericModel<N>,
+    reference: &Reference,
+    table: &mut WorstTable,
+) -> Result<(), String> {
+    let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
+    let model = robot.model();
+    let p = BODY_PARAMETERS * N;
+    // Column k of Pinocchio (joint k / 10, parameter k % 10) is ours at this index.
+    let col = |k: usize| BODY_PARAMETERS * perm[k / BODY_PARAMETERS] + k % BODY_PARAMETERS;
+    let mut pi = vec![0.0; p];
+    model_parameters(model, &mut pi);
+    let mut pi_ref = vec![0.0; p];
+    for (k, x) in reference.parameters.iter().enumerate() {
+        pi_ref[col(k)] = *x;
+    }
+    table.record(label, "pi", rel_err(&pi, &pi_ref, FLOOR));
+    let mut y = vec![0.0; N * p];
+    for s in &reference.states {
+        let [q, qd, qdd] = [&s.q, &s.qd, &s.qdd].map(|v| vec_ours::<N>(v, &perm));
+        let (q, qd, qdd) = (q.as_slice(), qd.as_slice(), qdd.as_slice());
+        joint_torque_regressor::<f64, Dynamic>(
+            model,
+            q,
+            qd,
+            qdd,
+            model.gravity,
+            Columns::All,
+            &mut y,
+        );
+        let mut y_ref = vec![0.0; N * p];
+        for (r, row) in s.regressor.iter().enumerate() {
+            for (k, x) in row.iter().enumerate() {
+                y_ref[col(k) * N + perm[r]] = *x;
+            }
+        }
+        table.record(label, "Y", rel_err(&y, &y_ref, FLOOR));
+    }
+    Ok(())
 }
 
 /// Compares any `RobotModel` (generic or generated) with Pinocchio's reference values.

@@ -1,7 +1,7 @@
 //! `dynctl-codegen stats ROBOT [--tip LINK] [--json]`: operation counts of every traced
 //! function.
 
-use dynctl_codegen::{load_model, stats};
+use dynctl_codegen::{load_model, stats, Group};
 use std::path::PathBuf;
 
 /// Arguments of `stats`.
@@ -15,6 +15,10 @@ pub struct Args {
     /// Print a JSON object keyed by function name instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Also trace the regressor functions and list the base parameters (B, each as its
+    /// combination of standard parameters, and its nominal value).
+    #[arg(long)]
+    pub regressor: bool,
 }
 
 /// Traces the model and prints the operation counts on stdout.
@@ -27,11 +31,17 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             })?),
             None => None,
         };
-    let table = stats::op_table(&model, tip)?;
+    let groups = if args.regressor {
+        vec![Group::Regressor]
+    } else {
+        Vec::new()
+    };
+    let (table, set) = stats::op_table_with(&model, tip, &groups)?;
     if args.json {
         print!("{}", table.render_json());
     } else {
         print!("{}", table.render_text());
+        print!("{}", stats::base_parameters_text(&set));
     }
     Ok(())
 }

@@ -36,6 +36,8 @@ pub use payload::PayloadExt;
 pub use record::Record;
 
 use crate::control::{task_error, Controller, JointReference, TaskReference};
+use crate::friction::{self, Coulomb};
+use crate::model::Actuator;
 use crate::nalgebra::{IsometryMatrix3, SVector};
 use crate::RobotModel;
 use alloc::string::String;
@@ -142,6 +144,20 @@ pub struct Simulator<P, const N: usize> {
     pub integrator: Integrator,
     /// When the controller runs.
     pub control: ControlMode,
+    /// Joint friction of the plant, when it has some ([`with_friction`](Self::with_friction)).
+    pub friction: Option<PlantFriction<N>>,
+}
+
+/// Friction in the simulated plant: the joint torque that moves it is the controller's (and
+/// the disturbance's) minus the friction effort of [`crate::friction::effort`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantFriction<const N: usize> {
+    /// Each joint's coefficients (the armature is not used here: it belongs in the plant's
+    /// mass matrix).
+    pub actuators: [Actuator; N],
+    /// The Coulomb term's shape ([`Coulomb::Smooth`] keeps a fixed-step integrator from
+    /// chattering at rest).
+    pub coulomb: Coulomb,
 }
 
 impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
@@ -152,7 +168,15 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
             dt,
             integrator: Integrator::Rk4,
             control: ControlMode::ZeroOrderHold { period: dt },
+            friction: None,
         }
+    }
+
+    /// The same simulator with joint friction in the plant: `M q̈ = τ − C q̇ − g − τ_f(q̇)`
+    /// (e.g. the description's, `RegressorModel::actuators`).
+    pub fn with_friction(mut self, actuators: [Actuator; N], coulomb: Coulomb) -> Self {
+        self.friction = Some(PlantFriction { actuators, coulomb });
+        self
     }
 
     /// The same simulator with the controller sampled every `period` seconds (zero-order
@@ -186,8 +210,14 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         effort: &mut impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>) -> SVector<f64, N>,
     ) -> (SVector<f64, N>, SVector<f64, N>) {
         let h = self.dt;
-        let fd = |q: &SVector<f64, N>, v: &SVector<f64, N>, tau: &SVector<f64, N>| {
-            self.plant.forward_dynamics(q, v, tau)
+        let fd = |q: &SVector<f64, N>, v: &SVector<f64, N>, tau: &SVector<f64, N>| match &self
+            .friction
+        {
+            Some(f) => {
+                let tau = tau - friction::effort(&f.actuators, v, f.coulomb);
+                self.plant.forward_dynamics(q, v, &tau)
+            }
+            None => self.plant.forward_dynamics(q, v, tau),
         };
         match self.integrator {
             Integrator::SemiImplicitEuler => {
