@@ -193,6 +193,11 @@ impl Builder {
     pub fn regressor(&mut self, on: bool) -> &mut Self {
         self.group(Group::Regressor, on)
     }
+    /// Whether to generate [`Group::Parameters`] (`ParameterModel`: the dynamics with π as an
+    /// input; default: no).
+    pub fn parameters(&mut self, on: bool) -> &mut Self {
+        self.group(Group::Parameters, on)
+    }
     /// Where to write (default: the `OUT_DIR` environment variable).
     pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
         self.out_dir = Some(dir.as_ref().to_path_buf());

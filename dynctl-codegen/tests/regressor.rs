@@ -184,7 +184,12 @@ fn traced_regressors_equal_the_numeric_ones() {
         ("ur5", ur5().0, ur5().1),
         ("small_tree", small_tree(21).0, small_tree(21).1),
     ] {
-        let groups = vec![Group::Robot, Group::Regressor, Group::BaseRegressor];
+        let groups = vec![
+            Group::Robot,
+            Group::Regressor,
+            Group::BaseRegressor,
+            Group::Parameters,
+        ];
         let opts = TraceOptions {
             groups,
             ..TraceOptions::default()
@@ -193,12 +198,15 @@ fn traced_regressors_equal_the_numeric_ones() {
         assert!(set.regrouped);
         let mut rng = Rng(15);
         for _ in 0..3 {
-            let x = random_inputs(&mut rng, m.dof());
+            let x = random_inputs(&mut rng, m.dof()).with(Params, parameters(&m));
             for f in [
                 Function::Regressor,
                 Function::RegressorReference,
                 Function::BaseRegressor,
                 Function::BaseRegressorReference,
+                Function::MassMatrixWith,
+                Function::NonlinearEffectsWith,
+                Function::InverseDynamicsWith,
             ] {
                 let traced = set.eval(set.get(f).unwrap(), &x);
                 let want = reference(&m, tip, f, Method::Direct, &x);
@@ -206,5 +214,33 @@ fn traced_regressors_equal_the_numeric_ones() {
                 assert!(e < TOL, "{name}: {}: {e:e}", f.name());
             }
         }
+    }
+}
+
+#[test]
+fn dynamics_with_the_nominal_parameters_are_the_constant_dynamics() {
+    for (name, m) in models() {
+        let mut rng = Rng(16);
+        let mut x = random_inputs(&mut rng, m.dof());
+        // A different π too: the run-time dynamics are Y π for any π.
+        let pi: Vec<f64> = parameters(&m).iter().map(|p| p * 1.3).collect();
+        x.set(Params, parameters(&m));
+        let pairs = [
+            (Function::MassMatrixWith, Function::MassMatrix),
+            (Function::NonlinearEffectsWith, Function::NonlinearEffects),
+            (Function::InverseDynamicsWith, Function::InverseDynamics),
+        ];
+        for (with, constant) in pairs {
+            let a = reference(&m, 0, with, Method::Direct, &x);
+            let b = reference(&m, 0, constant, Method::Direct, &x);
+            assert!(rel_err(&a, &b) < TOL, "{name}: {}", with.name());
+        }
+        x.set(Params, pi.clone());
+        let tau = reference(&m, 0, Function::InverseDynamicsWith, Method::Direct, &x);
+        let y = reference(&m, 0, Function::Regressor, Method::Direct, &x);
+        assert!(
+            rel_err(&tau, &mul(&y, m.dof(), &pi)) < TOL,
+            "{name}: τ(1.3 π) vs Y · 1.3 π"
+        );
     }
 }

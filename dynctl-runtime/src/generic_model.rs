@@ -8,7 +8,7 @@ use crate::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
 use crate::registry::{Context, Function, Method};
-use crate::regressor_model::{BaseRegressorModel, RegressorModel};
+use crate::regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::robot_model::{DynamicsTerms, RobotModel};
 use crate::{Fixed, Float};
 use alloc::format;
@@ -388,5 +388,39 @@ impl<const N: usize, const B: usize, const P: usize> RegressorModel<N, P>
     }
     fn actuators(&self) -> [Actuator; N] {
         RegressorModel::<N, P>::actuators(&self.generic)
+    }
+}
+
+impl<const N: usize, const P: usize> ParameterModel<N, P> for GenericModel<N> {
+    fn mass_matrix_with<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        pi: &SVector<T, P>,
+    ) -> SMatrix<T, N, N> {
+        const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
+        self.matrix(Function::MassMatrixWith, &[q.as_slice(), pi.as_slice()])
+    }
+
+    fn nonlinear_effects_with<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        pi: &SVector<T, P>,
+    ) -> SVector<T, N> {
+        const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
+        let x = [q.as_slice(), qd.as_slice(), pi.as_slice()];
+        self.matrix(Function::NonlinearEffectsWith, &x)
+    }
+
+    fn inverse_dynamics_with<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qdd: &SVector<T, N>,
+        pi: &SVector<T, P>,
+    ) -> SVector<T, N> {
+        const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
+        let x = [q.as_slice(), qd.as_slice(), qdd.as_slice(), pi.as_slice()];
+        self.matrix(Function::InverseDynamicsWith, &x)
     }
 }

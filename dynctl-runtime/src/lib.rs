@@ -42,7 +42,7 @@ pub use model::{
 };
 pub use real::{Float, Real};
 pub use registry::Function;
-pub use regressor_model::{BaseRegressorModel, RegressorModel};
+pub use regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 pub use robot_model::{DynamicsTerms, RobotModel};
 pub use sim::{Record, Simulator};
 pub use storage::{Dynamic, Fixed, SquareArray, Storage};

@@ -11,7 +11,7 @@
 //! variant here with its [`Spec`] and its arm of [`Function::evaluate`], and the trait method
 //! (plus its arm of [`Function::invoke`] for the tests and benchmarks).
 
-use crate::algorithms;
+use crate::algorithms::{self, Parameters};
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::regressor_model::{BaseRegressorModel, RegressorModel};
@@ -34,17 +34,21 @@ pub enum InputKind {
     QdR,
     /// Reference accelerations `q̈_r` (Slotine–Li).
     QddR,
+    /// Inertial parameters π (10 per body, Pinocchio's layout), for the run-time-parameter
+    /// functions.
+    Params,
 }
 
 impl InputKind {
     /// All kinds, in argument order.
-    pub const ALL: [InputKind; 6] = [
+    pub const ALL: [InputKind; 7] = [
         InputKind::Q,
         InputKind::Qd,
         InputKind::Qdd,
         InputKind::Tau,
         InputKind::QdR,
         InputKind::QddR,
+        InputKind::Params,
     ];
 
     /// The argument's name in the generated signatures (`q`, `qd`, `qdd`, `tau`).
@@ -56,6 +60,7 @@ impl InputKind {
             InputKind::Tau => "tau",
             InputKind::QdR => "qd_r",
             InputKind::QddR => "qdd_r",
+            InputKind::Params => "pi",
         }
     }
 
@@ -68,6 +73,7 @@ impl InputKind {
             | InputKind::Tau
             | InputKind::QdR
             | InputKind::QddR => dims.dof,
+            InputKind::Params => dims.params,
         }
     }
 }
@@ -188,11 +194,19 @@ pub enum Group {
     /// The [`BaseRegressorModel`](crate::BaseRegressorModel) trait, generated with
     /// [`Group::Regressor`].
     BaseRegressor,
+    /// The [`ParameterModel`](crate::ParameterModel) trait: dynamics with the inertial
+    /// parameters as an input (opt-in: `parameters`).
+    Parameters,
 }
 
 impl Group {
     /// Every group.
-    pub const ALL: [Group; 3] = [Group::Robot, Group::Regressor, Group::BaseRegressor];
+    pub const ALL: [Group; 4] = [
+        Group::Robot,
+        Group::Regressor,
+        Group::BaseRegressor,
+        Group::Parameters,
+    ];
 
     /// The name of the opt-in flag that generates the group (`dynctl-codegen generate
     /// --NAME`, `robot_model!(…, NAME = true)`, `Builder::NAME(true)`); `None` for the
@@ -202,6 +216,7 @@ impl Group {
         match self {
             Group::Robot | Group::BaseRegressor => None,
             Group::Regressor => Some("regressor"),
+            Group::Parameters => Some("parameters"),
         }
     }
 
@@ -209,7 +224,7 @@ impl Group {
     pub fn companions(self) -> &'static [Group] {
         match self {
             Group::Regressor => &[Group::BaseRegressor],
-            Group::Robot | Group::BaseRegressor => &[],
+            Group::Robot | Group::BaseRegressor | Group::Parameters => &[],
         }
     }
 
@@ -226,6 +241,7 @@ impl Group {
             Group::BaseRegressor => {
                 alloc::format!("BaseRegressorModel<{}, {}>", dims.dof, dims.base)
             }
+            Group::Parameters => alloc::format!("ParameterModel<{}, {}>", dims.dof, dims.params),
         }
     }
 }
@@ -305,9 +321,15 @@ pub enum Function {
     BaseRegressor,
     /// [`BaseRegressorModel::base_regressor_reference`](crate::BaseRegressorModel::base_regressor_reference).
     BaseRegressorReference,
+    /// [`ParameterModel::mass_matrix_with`](crate::ParameterModel::mass_matrix_with).
+    MassMatrixWith,
+    /// [`ParameterModel::nonlinear_effects_with`](crate::ParameterModel::nonlinear_effects_with).
+    NonlinearEffectsWith,
+    /// [`ParameterModel::inverse_dynamics_with`](crate::ParameterModel::inverse_dynamics_with).
+    InverseDynamicsWith,
 }
 
-use InputKind::{Qd, QdR, Qdd, QddR, Tau, Q};
+use InputKind::{Params, Qd, QdR, Qdd, QddR, Tau, Q};
 
 const N_BY_N: Value = Value::Matrix(Dim::Dof, Dim::Dof);
 const N_VEC: Value = Value::Matrix(Dim::Dof, Dim::Fixed(1));
@@ -348,7 +370,7 @@ const fn in_group(
 const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
 const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
 
-const SPECS: [Spec; 16] = [
+const SPECS: [Spec; 19] = [
     robot(
         "forward_kinematics",
         "Pose of the tip frame in the base frame.",
@@ -457,6 +479,27 @@ const SPECS: [Spec; 16] = [
         &[Q, Qd, QdR, QddR],
         BASE_REGRESSOR,
     ),
+    in_group(
+        Group::Parameters,
+        "mass_matrix_with",
+        "`M(q)` with the inertial parameters π.",
+        &[Q, Params],
+        N_BY_N,
+    ),
+    in_group(
+        Group::Parameters,
+        "nonlinear_effects_with",
+        "`n(q, q̇) = C q̇ + g` with the inertial parameters π.",
+        &[Q, Qd, Params],
+        N_VEC,
+    ),
+    in_group(
+        Group::Parameters,
+        "inverse_dynamics_with",
+        "`τ = M q̈ + n` with the inertial parameters π (`= Y π` plus the armature).",
+        &[Q, Qd, Qdd, Params],
+        N_VEC,
+    ),
 ];
 
 /// Where a function is evaluated: the model and its tip frame.
@@ -485,7 +528,7 @@ impl<'a> Context<'a> {
 
 impl Function {
     /// Every function, in the order the generated code lists them.
-    pub const ALL: [Function; 16] = [
+    pub const ALL: [Function; 19] = [
         Function::ForwardKinematics,
         Function::Jacobian,
         Function::JacobianDotQdot,
@@ -502,6 +545,9 @@ impl Function {
         Function::RegressorReference,
         Function::BaseRegressor,
         Function::BaseRegressorReference,
+        Function::MassMatrixWith,
+        Function::NonlinearEffectsWith,
+        Function::InverseDynamicsWith,
     ];
 
     /// Its description.
@@ -611,6 +657,17 @@ impl Function {
                 algorithms::joint_torque_regressor::<T, S>(
                     model, x[0], x[1], x[2], g, columns, out[0],
                 )
+            }
+            Function::MassMatrixWith => {
+                algorithms::crba_with::<T, S>(model, &Parameters(x[1]), x[0], out[0])
+            }
+            Function::NonlinearEffectsWith => {
+                let pi = Parameters(x[2]);
+                algorithms::rnea_with::<T, S>(model, &pi, x[0], x[1], zero, g, out[0])
+            }
+            Function::InverseDynamicsWith => {
+                let pi = Parameters(x[3]);
+                algorithms::rnea_with::<T, S>(model, &pi, x[0], x[1], x[2], g, out[0])
             }
             Function::RegressorReference | Function::BaseRegressorReference => {
                 let columns = self.columns(cx);
@@ -722,7 +779,10 @@ impl Function {
             Function::Regressor
             | Function::RegressorReference
             | Function::BaseRegressor
-            | Function::BaseRegressorReference => Output::Elsewhere,
+            | Function::BaseRegressorReference
+            | Function::MassMatrixWith
+            | Function::NonlinearEffectsWith
+            | Function::InverseDynamicsWith => Output::Elsewhere,
         }
     }
 

@@ -110,3 +110,30 @@ pub trait BaseRegressorModel<const N: usize, const B: usize>: RobotModel<N> {
         self.base_parameter_map::<P>() * pi
     }
 }
+
+/// Dynamics with the inertial parameters π as an input (`P = 10 N`, layout as in
+/// [`RegressorModel`]): for adaptive control, payload changes and identification without
+/// regenerating code. The kinematics and the armature stay the description's. With
+/// π = the nominal parameters they equal the [`RobotModel`] functions.
+pub trait ParameterModel<const N: usize, const P: usize>: RobotModel<N> {
+    /// `M(q)` with parameters π.
+    fn mass_matrix_with<T: Float>(&self, q: &SVector<T, N>, pi: &SVector<T, P>)
+        -> SMatrix<T, N, N>;
+
+    /// `n(q, q̇) = C(q, q̇) q̇ + g(q)` with parameters π.
+    fn nonlinear_effects_with<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        pi: &SVector<T, P>,
+    ) -> SVector<T, N>;
+
+    /// `τ = M(q) q̈ + n(q, q̇)` with parameters π.
+    fn inverse_dynamics_with<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qdd: &SVector<T, N>,
+        pi: &SVector<T, P>,
+    ) -> SVector<T, N>;
+}

@@ -6,7 +6,8 @@ use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::{Arguments, Group};
 use dynctl_runtime::{
-    BaseRegressorModel, Function, GenericBaseModel, GenericModel, RegressorModel, RobotModel,
+    BaseRegressorModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
+    RobotModel,
 };
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
@@ -18,7 +19,8 @@ robot_model!(
     "../robots/ur5.urdf",
     name = Ur5,
     tip = "tool0",
-    regressor = true
+    regressor = true,
+    parameters = true
 );
 robot_model!("../robots/panda.urdf", name = Panda);
 // 32 joints: the long functions are split into pieces over a workspace array.
@@ -122,6 +124,53 @@ fn regressors_ur5_puma560_scara() {
     compare_regressors::<6, 60, { Puma560::BASE_PARAMETERS.len() }, _>(&Puma560, puma, 9);
     let scara = "robots/scara.urdf";
     compare_regressors::<4, 40, { Scara::BASE_PARAMETERS.len() }, _>(&Scara, scara, 10);
+}
+
+#[test]
+fn ur5_parameters_as_input() {
+    let model = load_model(workspace_path("robots/ur5.urdf")).unwrap();
+    let generic = GenericModel::<6>::new(model.clone(), Some("tool0")).unwrap();
+    let mut rng = Rng::new(11);
+    for _ in 0..5 {
+        let q = SVector::<f64, 6>::from_column_slice(&rng.configuration(&model));
+        let mut v = || SVector::<f64, 6>::from_column_slice(&rng.normal_vec(6));
+        let (qd, qdd) = (v(), v());
+        let pi = SVector::<f64, 60>::from_fn(|k, _| Ur5::PARAMETERS[k] * (1.0 + 0.01 * k as f64));
+        let pairs = [
+            (
+                Ur5.mass_matrix_with(&q, &pi).as_slice().to_vec(),
+                generic.mass_matrix_with(&q, &pi).as_slice().to_vec(),
+            ),
+            (
+                Ur5.nonlinear_effects_with(&q, &qd, &pi).as_slice().to_vec(),
+                generic
+                    .nonlinear_effects_with(&q, &qd, &pi)
+                    .as_slice()
+                    .to_vec(),
+            ),
+            (
+                Ur5.inverse_dynamics_with(&q, &qd, &qdd, &pi)
+                    .as_slice()
+                    .to_vec(),
+                generic
+                    .inverse_dynamics_with(&q, &qd, &qdd, &pi)
+                    .as_slice()
+                    .to_vec(),
+            ),
+        ];
+        for (a, b) in pairs {
+            assert!(rel_err(&a, &b, 1.0) < TOL);
+        }
+        let nominal = SVector::<f64, 60>::from_column_slice(&Ur5::PARAMETERS);
+        let tau = Ur5.inverse_dynamics_with(&q, &qd, &qdd, &nominal);
+        assert!(
+            rel_err(
+                tau.as_slice(),
+                Ur5.inverse_dynamics(&q, &qd, &qdd).as_slice(),
+                1.0
+            ) < TOL
+        );
+    }
 }
 
 #[test]

@@ -22,6 +22,9 @@ pub struct Args {
     /// `BaseRegressorModel` (base parameters).
     #[arg(long)]
     pub regressor: bool,
+    /// Also generate `ParameterModel` (M, n and τ with the inertial parameters π as an input).
+    #[arg(long)]
+    pub parameters: bool,
     /// Output file; stdout when absent.
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
@@ -33,6 +36,9 @@ impl Args {
         let mut groups = Vec::new();
         if self.regressor {
             groups.push(Group::Regressor);
+        }
+        if self.parameters {
+            groups.push(Group::Parameters);
         }
         groups
     }

@@ -152,7 +152,9 @@ fn trait_impl(group: Group, set: &FunctionSet, name: &str, methods: &str) -> Str
             "fn joint_names(&self) -> [&str; {}] {{\n    Self::JOINT_NAMES\n}}\n",
             dims.dof
         ),
-        Group::Regressor | Group::BaseRegressor => parameters::trait_items(group, dims),
+        Group::Regressor | Group::BaseRegressor | Group::Parameters => {
+            parameters::trait_items(group, dims)
+        }
     };
     format!(
         r#"
