@@ -950,3 +950,55 @@ fn truncated_and_mangled_files_give_errors_not_panics() {
         }
     }
 }
+
+#[test]
+fn urdf_dynamics_and_yaml_keys_give_the_actuators() {
+    let urdf = std::fs::read_to_string(fixture("two_link.urdf")).unwrap();
+    let with = urdf.replace(
+        "<axis xyz=\"0 0 2\"/>",
+        "<axis xyz=\"0 0 2\"/>\n    <dynamics damping=\"0.5\" friction=\"1.25\"/>",
+    );
+    let m = parse_urdf(&with, "two_link.urdf").unwrap();
+    let a = m.joints[1].actuator;
+    assert_eq!(
+        (a.viscous, a.coulomb, a.armature, a.offset),
+        (0.5, 1.25, 0.0, 0.0)
+    );
+    assert!(m.joints[0].actuator.is_zero());
+    let bad = urdf.replace(
+        "<axis xyz=\"0 0 2\"/>",
+        "<axis xyz=\"0 0 2\"/>\n    <dynamics damping=\"-0.5\"/>",
+    );
+    let e = parse_urdf(&bad, "two_link.urdf").unwrap_err().to_string();
+    assert!(
+        e.contains("two_link.urdf") && e.contains("`elbow`") && e.contains("damping"),
+        "{e}"
+    );
+
+    let yaml = std::fs::read_to_string(fixture("tree_joints.yaml")).unwrap();
+    let with = yaml.replace(
+        "    axis: [1, 0, 0]",
+        "    axis: [1, 0, 0]\n    dynamics: {armature: 0.1, damping: 0.3, friction: 0.2, offset: -0.05}",
+    );
+    let m = parse_yaml(&with, "tree.yaml").unwrap();
+    let a = m.joints.iter().find(|j| j.name == "j2").unwrap().actuator;
+    assert_eq!(
+        (a.armature, a.viscous, a.coulomb, a.offset),
+        (0.1, 0.3, 0.2, -0.05)
+    );
+    let bad = yaml.replace(
+        "    axis: [1, 0, 0]",
+        "    axis: [1, 0, 0]\n    dynamics: {armature: -0.1}",
+    );
+    let e = parse_yaml(&bad, "tree.yaml").unwrap_err().to_string();
+    assert!(
+        e.contains("tree.yaml") && e.contains("dynamics.armature"),
+        "{e}"
+    );
+    let unknown = yaml.replace(
+        "    axis: [1, 0, 0]",
+        "    axis: [1, 0, 0]\n    dynamics: {stiction: 1}",
+    );
+    let e = parse_yaml(&unknown, "tree.yaml").unwrap_err().to_string();
+    assert!(e.contains("stiction"), "{e}");
+}

@@ -244,3 +244,40 @@ fn dynamics_with_the_nominal_parameters_are_the_constant_dynamics() {
         );
     }
 }
+
+#[test]
+fn armature_is_on_the_mass_matrix_diagonal_everywhere() {
+    use dynctl_runtime::algorithms::aba;
+    let (mut m, _) = panda_like(8);
+    let plain = m.clone();
+    for (i, j) in m.joints.iter_mut().enumerate() {
+        j.actuator.armature = 0.05 * (i + 1) as f64;
+    }
+    let (n, pi) = (m.dof(), parameters(&m));
+    let mut rng = Rng(17);
+    let x = random_inputs(&mut rng, n);
+    let (q, qd, qdd) = (x.vector(Q), x.vector(Qd), x.vector(Qdd));
+    let (mut ma, mut mp) = (vec![0.0; n * n], vec![0.0; n * n]);
+    crba::<f64, Dynamic>(&m, q, &mut ma);
+    crba::<f64, Dynamic>(&plain, q, &mut mp);
+    for i in 0..n {
+        mp[i * n + i] += m.joints[i].actuator.armature;
+    }
+    assert!(rel_err(&ma, &mp) < TOL, "M + diag(I_a)");
+    // τ = Y π + I_a q̈, and ABA inverts it.
+    let mut tau = vec![0.0; n];
+    rnea::<f64, Dynamic>(&m, q, qd, qdd, m.gravity, &mut tau);
+    let mut y = vec![0.0; n * pi.len()];
+    joint_torque_regressor::<f64, Dynamic>(&m, q, qd, qdd, m.gravity, Columns::All, &mut y);
+    let y_pi = mul(&y, n, &pi);
+    let want: Vec<f64> = (0..n)
+        .map(|i| y_pi[i] + m.joints[i].actuator.armature * qdd[i])
+        .collect();
+    assert!(rel_err(&tau, &want) < TOL, "τ = Y π + I_a q̈");
+    let mut back = vec![0.0; n];
+    aba::<f64, Dynamic>(&m, q, qd, &tau, m.gravity, &mut back);
+    assert!(
+        rel_err(&back, qdd) < 1e-10,
+        "ABA(RNEA(q̈)) = q̈ with armature"
+    );
+}
