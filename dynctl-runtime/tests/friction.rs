@@ -2,7 +2,7 @@
 //! exactly the energy viscous friction dissipates.
 
 use dynctl_runtime::algorithms::{kinetic_energy, potential_energy};
-use dynctl_runtime::friction::{self, Coulomb};
+use dynctl_runtime::friction::Coulomb;
 use dynctl_runtime::nalgebra::{SMatrix, SVector, Vector2};
 use dynctl_runtime::sim::{models, Integrator, Simulator};
 use dynctl_runtime::{Actuator, Dynamic, GenericModel, RegressorModel};
