@@ -51,8 +51,8 @@ pub fn type_name_for(robot: &str) -> String {
 }
 
 /// An error about generation (not about the description's content) in `file`.
-fn err(file: &str, detail: impl Into<String>) -> Error {
-    Error::new(ErrorKind::InvalidModel, file, None, detail)
+fn err(kind: ErrorKind, file: &str, detail: impl Into<String>) -> Error {
+    Error::new(kind, file, None, detail)
 }
 
 fn valid_ident(s: &str) -> bool {
@@ -68,7 +68,8 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
     let mut model = model.clone();
     if let Some(g) = opts.gravity {
         if g.iter().any(|x| !x.is_finite()) {
-            return Err(err(source, format!("gravity {g:?} is not finite")));
+            let detail = format!("gravity {g:?} is not finite");
+            return Err(err(ErrorKind::InvalidOption, source, detail));
         }
         model.gravity = g;
     }
@@ -76,6 +77,7 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         Some(t) => model.frame_index(t).ok_or_else(|| {
             let names: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
             err(
+                ErrorKind::UnknownTip,
                 source,
                 format!(
                     "unknown tip `{t}`; the frames of `{}` are: {}",
@@ -89,11 +91,14 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
     let type_name = match &opts.name {
         Some(n) if valid_ident(n) => n.clone(),
         Some(n) => {
-            return Err(err(source, format!("`{n}` is not a valid Rust type name")));
+            let detail = format!("`{n}` is not a valid Rust type name");
+            return Err(err(ErrorKind::InvalidName, source, detail));
         }
         None => type_name_for(&model.name),
     };
-    let set = trace::trace(&model, tip).map_err(|e| err(source, e.to_string()))?;
+    // The tip is a frame of the model: tracing fails only when the model does not validate.
+    let set = trace::trace(&model, tip)
+        .map_err(|e| err(ErrorKind::InvalidModel, source, e.to_string()))?;
     let code = emit(
         &set,
         &EmitOptions {
@@ -191,6 +196,7 @@ impl Builder {
                 .map(PathBuf::from)
                 .ok_or_else(|| {
                     err(
+                        ErrorKind::OutDirNotSet,
                         &source,
                         "OUT_DIR is not set: call Builder::out_dir outside build scripts",
                     )
@@ -208,8 +214,13 @@ impl Builder {
             }
         };
         let out = dir.join(file);
-        std::fs::write(&out, generated.code)
-            .map_err(|e| err(&out.display().to_string(), format!("cannot write: {e}")))?;
+        std::fs::write(&out, generated.code).map_err(|e| {
+            err(
+                ErrorKind::Write,
+                &out.display().to_string(),
+                format!("cannot write: {e}"),
+            )
+        })?;
         Ok(out)
     }
 }

@@ -1,6 +1,10 @@
-//! Parsing and validation of robot descriptions (URDF and YAML) and the `check` CLI.
+//! Parsing and validation of robot descriptions (URDF and YAML), the errors of generating code
+//! from them and the `check` CLI.
 
-use dynctl_codegen::{load_model, parse_urdf, parse_yaml, ErrorKind, Model};
+use dynctl_codegen::{
+    generate, load_model, parse_urdf, parse_yaml, Builder, Error, ErrorKind, Generated, Model,
+    Options,
+};
 use dynctl_runtime::algorithms::frame_placement;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
@@ -851,6 +855,132 @@ fn error_yaml_duplicate_link_names() {
         ErrorKind::Duplicate,
         Some(10),
         &["link `tool`", "clashes with the tip frame"],
+    );
+}
+
+// ---------------------------------------------------------------- generation errors
+
+/// Asserts a generation error: its kind, that it has no line and names `file`, and that the
+/// message contains each of `parts`.
+fn expect_gen_err(
+    result: Result<impl std::fmt::Debug, Error>,
+    kind: ErrorKind,
+    file: &str,
+    parts: &[&str],
+) {
+    let e = result.expect_err("expected a generation error");
+    let msg = e.to_string();
+    assert_eq!((e.kind(), e.line(), e.file()), (kind, None, file), "{msg}");
+    for p in parts {
+        assert!(msg.contains(p), "{msg:?} lacks {p:?}");
+    }
+}
+
+fn generate_2r(opts: Options) -> Result<Generated, Error> {
+    generate(&load("two_link.urdf"), "two_link.urdf", &opts)
+}
+
+#[test]
+fn generate_ok_baseline() {
+    let g = generate_2r(Options {
+        tip: Some("link2".into()),
+        name: Some("TwoLink".into()),
+        gravity: Some([0.0, -9.81, 0.0]),
+    })
+    .expect("valid options");
+    assert_eq!(
+        (g.type_name.as_str(), g.tip.as_str(), g.dof),
+        ("TwoLink", "link2", 2)
+    );
+}
+
+#[test]
+fn error_unknown_tip() {
+    let opts = Options {
+        tip: Some("nowhere".into()),
+        ..Options::default()
+    };
+    expect_gen_err(
+        generate_2r(opts),
+        ErrorKind::UnknownTip,
+        "two_link.urdf",
+        &["unknown tip `nowhere`", "link2"],
+    );
+}
+
+#[test]
+fn error_invalid_type_name() {
+    for bad in ["2link", "two-link", "r#match", "fn", ""] {
+        let opts = Options {
+            name: Some(bad.into()),
+            ..Options::default()
+        };
+        expect_gen_err(
+            generate_2r(opts),
+            ErrorKind::InvalidName,
+            "two_link.urdf",
+            &[&format!("`{bad}` is not a valid Rust type name")],
+        );
+    }
+}
+
+#[test]
+fn error_non_finite_gravity() {
+    for g in [[0.0, 0.0, f64::NAN], [f64::INFINITY, 0.0, -9.81]] {
+        let opts = Options {
+            gravity: Some(g),
+            ..Options::default()
+        };
+        expect_gen_err(
+            generate_2r(opts),
+            ErrorKind::InvalidOption,
+            "two_link.urdf",
+            &["gravity", "is not finite"],
+        );
+    }
+}
+
+#[test]
+fn error_model_that_does_not_validate() {
+    // Hand-assembled: joint 0 names itself as parent (parents must come first).
+    let mut model = load("two_link.urdf");
+    model.joints[0].parent = Some(0);
+    expect_gen_err(
+        generate(&model, "hand-made", &Options::default()),
+        ErrorKind::InvalidModel,
+        "hand-made",
+        &["parent index 0 is not before its own index 0"],
+    );
+}
+
+#[test]
+fn error_builder_without_out_dir() {
+    // Test binaries of this crate get no OUT_DIR (it has no build script).
+    assert!(std::env::var_os("OUT_DIR").is_none());
+    let mut builder = Builder::new(fixture("two_link.urdf"));
+    builder.emit_rerun_if_changed(false);
+    let path = fixture("two_link.urdf").display().to_string();
+    expect_gen_err(
+        builder.generate(),
+        ErrorKind::OutDirNotSet,
+        &path,
+        &["OUT_DIR is not set", "Builder::out_dir"],
+    );
+}
+
+#[test]
+fn error_builder_cannot_write() {
+    let missing = std::env::temp_dir()
+        .join("dynctl-no-such-dir")
+        .join("deeper");
+    let mut builder = Builder::new(fixture("two_link.urdf"));
+    builder.emit_rerun_if_changed(false).out_dir(&missing);
+    let out = missing.join("two_link.rs").display().to_string();
+    expect_gen_err(
+        builder.generate(),
+        ErrorKind::Write,
+        &out,
+        &["cannot write"],
     );
 }
 

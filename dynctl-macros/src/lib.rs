@@ -142,8 +142,11 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
     };
     let generated = dynctl_codegen::generate(&model, &rel, &opts).map_err(|e| {
         // Point at the option the error is about when there is one.
-        let span = match (&args.tip, e.to_string().contains("unknown tip")) {
-            (Some(t), true) => t.span(),
+        use dynctl_codegen::ErrorKind;
+        let span = match (e.kind(), &args.tip, &args.name, &args.gravity) {
+            (ErrorKind::UnknownTip, Some(tip), _, _) => tip.span(),
+            (ErrorKind::InvalidName, _, Some(name), _) => name.span(),
+            (ErrorKind::InvalidOption, _, _, Some((_, gravity))) => *gravity,
             _ => args.path.span(),
         };
         syn::Error::new(span, e.to_string())

@@ -1,5 +1,6 @@
-//! `robot_model!` turns bad input into compile errors at the string literal: a missing file,
-//! a malformed description and an unknown tip.
+//! `robot_model!` turns bad input into compile errors: a missing file and a malformed
+//! description at the path literal, an unknown tip, an invalid type name and non-finite
+//! gravity at the option they are about.
 
 #[test]
 fn robot_model_compile_errors() {

@@ -1,8 +1,10 @@
-//! The error type of description parsing: a located, human-readable message and its class.
+//! The error type of description parsing and code generation: a located, human-readable
+//! message and its class.
 
 use std::fmt;
 
-/// What went wrong reading a robot description (for tests and tools that branch on it).
+/// What went wrong reading a robot description or generating code from it (for tests and
+/// tools that branch on it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum ErrorKind {
@@ -39,9 +41,20 @@ pub enum ErrorKind {
     UnsupportedJoint,
     /// The assembled model failed [`Model::validate`](dynctl_runtime::Model::validate).
     InvalidModel,
+    /// The requested tip is not a frame of the model ([`Options::tip`](crate::Options::tip)).
+    UnknownTip,
+    /// The requested type name is not a Rust identifier ([`Options::name`](crate::Options::name)).
+    InvalidName,
+    /// An option has an invalid value (a non-finite [`Options::gravity`](crate::Options::gravity)).
+    InvalidOption,
+    /// [`Builder::generate`](crate::Builder::generate) has no output directory: `OUT_DIR` is
+    /// not set (outside a build script) and none was given.
+    OutDirNotSet,
+    /// The generated file could not be written.
+    Write,
 }
 
-/// An error reading or validating a robot description.
+/// An error reading or validating a robot description, or generating code from it.
 ///
 /// Displays as `FILE:LINE: ELEMENT: PROBLEM` (or `FILE: ...` when no line is known), e.g.
 /// ``robots/arm.urdf:42: joint `elbow`: axis is zero``.

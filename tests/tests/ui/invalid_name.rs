@@ -1,0 +1,3 @@
+dynctl_macros::robot_model!("../robots/planar_2r.urdf", name = r#match);
+
+fn main() {}
