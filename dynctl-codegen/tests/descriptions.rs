@@ -821,7 +821,7 @@ fn error_yaml_zero_axis_and_bad_inertia() {
         &text,
         ErrorKind::InvalidInertia,
         Some(11),
-        &["joint `j1`: link `link1`", "triangle inequality"],
+        &["link `link1`", "triangle inequality"],
     );
 }
 
@@ -856,6 +856,45 @@ fn error_yaml_duplicate_link_names() {
         Some(10),
         &["link `tool`", "clashes with the tip frame"],
     );
+    // The base link is on the document's first line.
+    for conv in ["dh", "modified_dh"] {
+        let text = YAML_OK.replace("convention: dh", &format!("convention: {conv}"));
+        yaml_err(
+            &format!("{text}    link: {{name: base}}\n"),
+            ErrorKind::Duplicate,
+            Some(10),
+            &["link `base`", "duplicate link name (first at line 1)"],
+        );
+        yaml_err(
+            &format!("{text}tip: {{name: base}}\n"),
+            ErrorKind::Duplicate,
+            Some(10),
+            &["link `base`", "clashes with the tip frame"],
+        );
+    }
+    let text = YAML_OK.replace(
+        "joints:",
+        "joints:\n  - {name: j0, type: revolute, a: 0, alpha: 0, d: 0, theta: 0, link: {name: l}}",
+    );
+    yaml_err(
+        &format!("{text}    link: {{name: l}}\n"),
+        ErrorKind::Duplicate,
+        Some(11),
+        &["link `l`", "duplicate link name (first at line 4)"],
+    );
+}
+
+#[test]
+fn yaml_joint_may_be_named_like_the_tip_joint() {
+    // The tip's fixed joint is merged away: its name must not clash with a row's.
+    for conv in ["dh", "modified_dh"] {
+        let text = YAML_OK
+            .replace("convention: dh", &format!("convention: {conv}"))
+            .replace("name: j1", "name: tool_fixed");
+        let m = parse_yaml(&text, "t.yaml").expect("valid");
+        assert_eq!(m.joints[0].name, "tool_fixed");
+        assert_eq!(m.frames.last().map(|f| f.name.as_str()), Some("tool"));
+    }
 }
 
 // ---------------------------------------------------------------- generation errors

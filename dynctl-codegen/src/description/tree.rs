@@ -25,8 +25,13 @@ pub(crate) struct RawInertial {
 pub(crate) struct RawLink {
     pub(crate) name: String,
     pub(crate) line: Option<usize>,
-    /// `None`: massless.
+    /// `None`: massless. In the link's frame.
     pub(crate) inertial: Option<RawInertial>,
+    /// The placement of the link's frame in the frame its parent joint places (for a moving
+    /// joint, the joint frame, which the body frame is); `None`: the same frame, as in URDF and
+    /// the YAML joint list. Standard DH puts link `i`'s frame at row `i`'s transform from joint
+    /// `i`'s frame. Child joints' origins are in the link's frame.
+    pub(crate) offset: Option<Pose<f64>>,
 }
 
 /// A joint as written in a description.
@@ -188,94 +193,10 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
             format!("robot `{name}` has no links"),
         ));
     }
-    let mut link_index: HashMap<&str, usize> = HashMap::new();
-    for (k, l) in links.iter().enumerate() {
-        if let Some(&first) = link_index.get(l.name.as_str()) {
-            let at = links[first]
-                .line
-                .map(|n| format!(" (first at line {n})"))
-                .unwrap_or_default();
-            return Err(ctx.err(
-                ErrorKind::Duplicate,
-                l.line,
-                format!("link `{}`: duplicate link name{at}", l.name),
-            ));
-        }
-        link_index.insert(&l.name, k);
-    }
-    let mut joint_index: HashMap<&str, usize> = HashMap::new();
-    for (k, j) in joints.iter().enumerate() {
-        if let Some(&first) = joint_index.get(j.name.as_str()) {
-            let at = joints[first]
-                .line
-                .map(|n| format!(" (first at line {n})"))
-                .unwrap_or_default();
-            return Err(ctx.err(
-                ErrorKind::Duplicate,
-                j.line,
-                format!("joint `{}`: duplicate joint name{at}", j.name),
-            ));
-        }
-        joint_index.insert(&j.name, k);
-    }
-
-    // Parent joint of each link and child joints of each link, in document order.
-    let mut parent_of: Vec<Option<usize>> = vec![None; links.len()];
-    let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
-    let mut ends = Vec::with_capacity(joints.len());
-    for (k, j) in joints.iter().enumerate() {
-        let find = |role: &str, link: &str| {
-            link_index.get(link).copied().ok_or_else(|| {
-                ctx.err(
-                    ErrorKind::UnknownLink,
-                    j.line,
-                    format!("joint `{}`: {role} link `{link}` does not exist", j.name),
-                )
-            })
-        };
-        let p = find("parent", &j.parent)?;
-        let c = find("child", &j.child)?;
-        if p == c {
-            return Err(ctx.err(
-                ErrorKind::Cycle,
-                j.line,
-                format!("joint `{}`: link `{}` is its own parent", j.name, j.child),
-            ));
-        }
-        if let Some(other) = parent_of[c] {
-            return Err(ctx.err(
-                ErrorKind::MultipleParents,
-                j.line,
-                format!(
-                    "joint `{}`: link `{}` already has parent joint `{}` (a link has one parent)",
-                    j.name, j.child, joints[other].name
-                ),
-            ));
-        }
-        parent_of[c] = Some(k);
-        children[p].push(k);
-        ends.push((p, c));
-    }
-
-    let roots: Vec<usize> = (0..links.len())
-        .filter(|&l| parent_of[l].is_none())
-        .collect();
-    let root = match roots.as_slice() {
-        [] => return Err(cycle_error(ctx, &links, &joints, &parent_of, &ends, 0)),
-        [r] => *r,
-        [a, b, ..] => {
-            return Err(ctx.err(
-                ErrorKind::MultipleRoots,
-                links[*b].line,
-                format!(
-                "link `{}`: a second root link (besides `{}`): no joint has it as child, so the \
-                     links do not form one tree",
-                links[*b].name, links[*a].name
-            ),
-            ))
-        }
-    };
-
+    let link_index = unique_names(ctx, "link", links.iter().map(|l| (&*l.name, l.line)))?;
+    let joint_index = unique_names(ctx, "joint", joints.iter().map(|j| (&*j.name, j.line)))?;
+    let topology = Topology::connect(ctx, &links, &joints, &link_index)?;
+    let root = topology.root(ctx, &links, &joints)?;
     // Inertias of the links about their own frames, validated.
     let mut link_inertia = Vec::with_capacity(links.len());
     for l in &links {
@@ -284,88 +205,15 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
             None => Inertia::zero(),
         });
     }
-
-    // Depth-first pre-order walk; `state[l]` = (body carrying link l, its placement there).
-    let mut state: Vec<Option<(Option<usize>, Pose<f64>)>> = vec![None; links.len()];
-    let mut model_joints: Vec<Joint> = Vec::new();
-    let mut frames: Vec<Frame> = Vec::with_capacity(links.len());
-    let mut moving_index: HashMap<&str, usize> = HashMap::new();
-    let mut stack = vec![root];
-    while let Some(l) = stack.pop() {
-        let here = match parent_of[l] {
-            None => (None, Pose::identity()),
-            Some(k) => {
-                let j = &joints[k];
-                let (p, _) = ends[k];
-                let Some((body, at)) = state[p] else {
-                    return Err(ctx.err(
-                        ErrorKind::Cycle,
-                        j.line,
-                        format!("joint `{}`: internal ordering error", j.name),
-                    ));
-                };
-                check_pose(ctx, j.line, &format!("joint `{}`", j.name), &j.origin)?;
-                let placement = at.compose(&j.origin);
-                match j.kind {
-                    Some(kind) => {
-                        let axis = unit_axis(ctx, j.line, &j.name, j.axis)?;
-                        let i = model_joints.len();
-                        moving_index.insert(&j.name, i);
-                        model_joints.push(Joint {
-                            name: j.name.clone(),
-                            body: links[l].name.clone(),
-                            parent: body,
-                            kind,
-                            axis,
-                            placement,
-                            inertia: link_inertia[l],
-                            limits: j.limits,
-                            mimic: j.mimic.clone(),
-                        });
-                        (Some(i), Pose::identity())
-                    }
-                    None => {
-                        // Fixed joint: lump the link's inertia into the carrying body.
-                        if let Some(b) = body {
-                            model_joints[b].inertia += placement.act_inertia(&link_inertia[l]);
-                        }
-                        (body, placement)
-                    }
-                }
-            }
-        };
-        state[l] = Some(here);
-        frames.push(Frame {
-            name: links[l].name.clone(),
-            body: here.0,
-            placement: here.1,
-        });
-        stack.extend(children[l].iter().rev().map(|&k| ends[k].1));
-    }
-    if let Some(unreached) = state.iter().position(Option::is_none) {
-        return Err(cycle_error(
-            ctx, &links, &joints, &parent_of, &ends, unreached,
-        ));
-    }
-
-    // Mimic relations must name a moving joint.
-    for j in &joints {
-        if let Some(m) = &j.mimic {
-            if !moving_index.contains_key(m.joint.as_str()) {
-                let why = if joint_index.contains_key(m.joint.as_str()) {
-                    "is a fixed joint"
-                } else {
-                    "does not exist"
-                };
-                return Err(ctx.err(
-                    ErrorKind::UnknownJoint,
-                    j.line,
-                    format!("joint `{}`: mimicked joint `{}` {why}", j.name, m.joint),
-                ));
-            }
-        }
-    }
-
+    let walk = Walk {
+        ctx,
+        links: &links,
+        joints: &joints,
+        topology: &topology,
+        link_inertia: &link_inertia,
+    };
+    let (model_joints, frames) = walk.run(root)?;
+    check_mimics(ctx, &joints, &model_joints, &joint_index)?;
     let model = Model {
         name,
         base: links[root].name.clone(),
@@ -379,15 +227,252 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
     Ok(model)
 }
 
+/// The index of each name, rejecting a name given twice; `what` is `link` or `joint`.
+fn unique_names<'a>(
+    ctx: Ctx<'_>,
+    what: &str,
+    names: impl Iterator<Item = (&'a str, Option<usize>)>,
+) -> Result<HashMap<&'a str, usize>, Error> {
+    let mut index: HashMap<&str, usize> = HashMap::new();
+    let mut lines: Vec<Option<usize>> = Vec::new();
+    for (k, (name, line)) in names.enumerate() {
+        if let Some(&first) = index.get(name) {
+            let at = lines[first]
+                .map(|n| format!(" (first at line {n})"))
+                .unwrap_or_default();
+            return Err(ctx.err(
+                ErrorKind::Duplicate,
+                line,
+                format!("{what} `{name}`: duplicate {what} name{at}"),
+            ));
+        }
+        index.insert(name, k);
+        lines.push(line);
+    }
+    Ok(index)
+}
+
+/// How the joints connect the links, in document order.
+struct Topology {
+    /// The joint whose child each link is.
+    parent_of: Vec<Option<usize>>,
+    /// The joints whose parent each link is.
+    children: Vec<Vec<usize>>,
+    /// (parent link, child link) of each joint.
+    ends: Vec<(usize, usize)>,
+}
+
+impl Topology {
+    /// Resolves the joints' link names, rejecting unknown links, self-loops and links with two
+    /// parents.
+    fn connect(
+        ctx: Ctx<'_>,
+        links: &[RawLink],
+        joints: &[RawJoint],
+        link_index: &HashMap<&str, usize>,
+    ) -> Result<Self, Error> {
+        let mut parent_of: Vec<Option<usize>> = vec![None; links.len()];
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
+        let mut ends = Vec::with_capacity(joints.len());
+        for (k, j) in joints.iter().enumerate() {
+            let find = |role: &str, link: &str| {
+                link_index.get(link).copied().ok_or_else(|| {
+                    ctx.err(
+                        ErrorKind::UnknownLink,
+                        j.line,
+                        format!("joint `{}`: {role} link `{link}` does not exist", j.name),
+                    )
+                })
+            };
+            let p = find("parent", &j.parent)?;
+            let c = find("child", &j.child)?;
+            if p == c {
+                return Err(ctx.err(
+                    ErrorKind::Cycle,
+                    j.line,
+                    format!("joint `{}`: link `{}` is its own parent", j.name, j.child),
+                ));
+            }
+            if let Some(other) = parent_of[c] {
+                return Err(ctx.err(
+                    ErrorKind::MultipleParents,
+                    j.line,
+                    format!(
+                        "joint `{}`: link `{}` already has parent joint `{}` (a link has one \
+                         parent)",
+                        j.name, j.child, joints[other].name
+                    ),
+                ));
+            }
+            parent_of[c] = Some(k);
+            children[p].push(k);
+            ends.push((p, c));
+        }
+        Ok(Topology {
+            parent_of,
+            children,
+            ends,
+        })
+    }
+
+    /// The one link without a parent joint.
+    fn root(&self, ctx: Ctx<'_>, links: &[RawLink], joints: &[RawJoint]) -> Result<usize, Error> {
+        let roots: Vec<usize> = (0..links.len())
+            .filter(|&l| self.parent_of[l].is_none())
+            .collect();
+        match roots.as_slice() {
+            [] => Err(cycle_error(ctx, links, joints, self, 0)),
+            [r] => Ok(*r),
+            [a, b, ..] => Err(ctx.err(
+                ErrorKind::MultipleRoots,
+                links[*b].line,
+                format!(
+                    "link `{}`: a second root link (besides `{}`): no joint has it as child, so \
+                     the links do not form one tree",
+                    links[*b].name, links[*a].name
+                ),
+            )),
+        }
+    }
+}
+
+/// The depth-first walk from the root that numbers the moving joints and lumps fixed ones.
+struct Walk<'a> {
+    ctx: Ctx<'a>,
+    links: &'a [RawLink],
+    joints: &'a [RawJoint],
+    topology: &'a Topology,
+    /// Each link's inertia about its own frame.
+    link_inertia: &'a [Inertia<f64>],
+}
+
+impl Walk<'_> {
+    /// Depth-first pre-order from `root`: the model's joints and its frames (one per link).
+    fn run(&self, root: usize) -> Result<(Vec<Joint>, Vec<Frame>), Error> {
+        let links = self.links;
+        // `state[l]` = (body carrying link l, the placement of its frame there).
+        let mut state: Vec<Option<(Option<usize>, Pose<f64>)>> = vec![None; links.len()];
+        let mut model_joints: Vec<Joint> = Vec::new();
+        let mut frames: Vec<Frame> = Vec::with_capacity(links.len());
+        let mut stack = vec![root];
+        while let Some(l) = stack.pop() {
+            let here = match self.topology.parent_of[l] {
+                None => (None, links[l].offset.unwrap_or_else(Pose::identity)),
+                Some(k) => self.attach(k, &state, &mut model_joints)?,
+            };
+            state[l] = Some(here);
+            frames.push(Frame {
+                name: links[l].name.clone(),
+                body: here.0,
+                placement: here.1,
+            });
+            let topology = self.topology;
+            stack.extend(
+                topology.children[l]
+                    .iter()
+                    .rev()
+                    .map(|&k| topology.ends[k].1),
+            );
+        }
+        if let Some(unreached) = state.iter().position(Option::is_none) {
+            return Err(cycle_error(
+                self.ctx,
+                links,
+                self.joints,
+                self.topology,
+                unreached,
+            ));
+        }
+        Ok((model_joints, frames))
+    }
+
+    /// Attaches the child link of joint `k` (its parent link already placed in `state`): a
+    /// moving joint adds a body, a fixed one lumps the link into the carrying body. Returns the
+    /// body carrying the child link and the placement of the link's frame there.
+    fn attach(
+        &self,
+        k: usize,
+        state: &[Option<(Option<usize>, Pose<f64>)>],
+        model_joints: &mut Vec<Joint>,
+    ) -> Result<(Option<usize>, Pose<f64>), Error> {
+        let ctx = self.ctx;
+        let j = &self.joints[k];
+        let (p, l) = self.topology.ends[k];
+        let link = &self.links[l];
+        let Some((body, at)) = state[p] else {
+            return Err(ctx.err(
+                ErrorKind::Cycle,
+                j.line,
+                format!("joint `{}`: internal ordering error", j.name),
+            ));
+        };
+        check_pose(ctx, j.line, &format!("joint `{}`", j.name), &j.origin)?;
+        let placement = at.compose(&j.origin);
+        let Some(kind) = j.kind else {
+            // Fixed joint: lump the link's inertia into the carrying body.
+            let frame = match &link.offset {
+                Some(offset) => placement.compose(offset),
+                None => placement,
+            };
+            if let Some(b) = body {
+                model_joints[b].inertia += frame.act_inertia(&self.link_inertia[l]);
+            }
+            return Ok((body, frame));
+        };
+        let axis = unit_axis(ctx, j.line, &j.name, j.axis)?;
+        let (inertia, frame) = match &link.offset {
+            Some(offset) => (offset.act_inertia(&self.link_inertia[l]), *offset),
+            None => (self.link_inertia[l], Pose::identity()),
+        };
+        model_joints.push(Joint {
+            name: j.name.clone(),
+            body: link.name.clone(),
+            parent: body,
+            kind,
+            axis,
+            placement,
+            inertia,
+            limits: j.limits,
+            mimic: j.mimic.clone(),
+        });
+        Ok((Some(model_joints.len() - 1), frame))
+    }
+}
+
+/// Mimic relations must name a moving joint.
+fn check_mimics(
+    ctx: Ctx<'_>,
+    joints: &[RawJoint],
+    moving: &[Joint],
+    joint_index: &HashMap<&str, usize>,
+) -> Result<(), Error> {
+    for j in joints {
+        let Some(m) = &j.mimic else { continue };
+        if !moving.iter().any(|mj| mj.name == m.joint) {
+            let why = if joint_index.contains_key(m.joint.as_str()) {
+                "is a fixed joint"
+            } else {
+                "does not exist"
+            };
+            return Err(ctx.err(
+                ErrorKind::UnknownJoint,
+                j.line,
+                format!("joint `{}`: mimicked joint `{}` {why}", j.name, m.joint),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The error for a cycle through link `start` (every link on it has a parent joint).
 fn cycle_error(
     ctx: Ctx<'_>,
     links: &[RawLink],
     joints: &[RawJoint],
-    parent_of: &[Option<usize>],
-    ends: &[(usize, usize)],
+    topology: &Topology,
     start: usize,
 ) -> Error {
+    let (parent_of, ends) = (&topology.parent_of, &topology.ends);
     // Follow parents until a link repeats; the repeated link is on the cycle.
     let mut seen = vec![false; links.len()];
     let mut l = start;

@@ -121,6 +121,7 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
             name: l.name.clone(),
             line: line_of(n),
             inertial,
+            offset: None,
         });
     }
 

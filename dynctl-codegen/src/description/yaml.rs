@@ -5,8 +5,8 @@
 use super::error::{Ctx, Error, ErrorKind};
 use super::tree::{self, RawInertial, RawJoint, RawLink, RawRobot};
 use super::urdf::pose;
-use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
-use dynctl_runtime::{Frame, Joint, JointKind, JointLimits, Model, DEFAULT_GRAVITY};
+use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
+use dynctl_runtime::{JointKind, JointLimits, Model, DEFAULT_GRAVITY};
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 use std::fmt;
 
@@ -304,40 +304,35 @@ enum Convention {
     Joints,
 }
 
-/// One joint row, read.
+/// One joint row, read, and the link it moves, as the links and joints of [`tree::build`].
 struct Row<'a> {
     name: String,
     line: usize,
     kind: JointKind,
-    dh: [f64; 4],
+    /// The `parent` field of a joint list (the joint named, and the field's line).
     parent: Option<(&'a str, usize)>,
+    /// The joint frame in the parent link's frame.
     origin: Pose<f64>,
     axis: [f64; 3],
     limits: Option<JointLimits>,
     link_name: String,
     link_line: usize,
     inertial: RawInertial,
+    /// The link's frame in the joint frame ([`RawLink::offset`]).
+    offset: Option<Pose<f64>>,
+}
+
+/// The tip frame of the `tip` field (or its default): fixed to the last row's link.
+struct Tip {
+    name: String,
+    pose: Pose<f64>,
+    line: Option<usize>,
 }
 
 /// Parses YAML text; `file` names it in errors.
 pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
     let ctx = Ctx { file };
-    let doc: Node = serde_saphyr::from_str(text).map_err(|e| {
-        use serde_saphyr::MessageFormatter;
-        let mut msg = serde_saphyr::DefaultMessageFormatter
-            .format_message(e.without_snippet())
-            .into_owned();
-        // Drop advice meant for programmers using serde-saphyr.
-        if let Some(cut) = msg.find(", set DuplicateKeyPolicy") {
-            msg.truncate(cut);
-        }
-        let line = e
-            .location()
-            .map(|l| l.line())
-            .filter(|&l| l > 0)
-            .and_then(|l| usize::try_from(l).ok());
-        ctx.err(ErrorKind::Syntax, line, format!("malformed YAML: {msg}"))
-    })?;
+    let doc = read_document(ctx, text)?;
     let top = Map::new(
         ctx,
         &doc,
@@ -363,16 +358,20 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
     };
     let base = top.str("base")?.unwrap_or("base").to_owned();
     let gravity = top.vec3("gravity")?.unwrap_or(DEFAULT_GRAVITY);
-    let (tip_name, tip_pose, tip_line) = match top.nested("tip", &["name", "xyz", "rpy"])? {
-        Some(t) => (
-            t.str("name")?.unwrap_or("tool").to_owned(),
-            pose(
+    let tip = match top.nested("tip", &["name", "xyz", "rpy"])? {
+        Some(t) => Tip {
+            name: t.str("name")?.unwrap_or("tool").to_owned(),
+            pose: pose(
                 t.vec3("xyz")?.unwrap_or([0.0; 3]),
                 t.vec3("rpy")?.unwrap_or([0.0; 3]),
             ),
-            Some(t.line),
-        ),
-        None => ("tool".to_owned(), Pose::identity(), None),
+            line: Some(t.line),
+        },
+        None => Tip {
+            name: "tool".to_owned(),
+            pose: Pose::identity(),
+            line: None,
+        },
     };
     let joints_node = top.get("joints").ok_or_else(|| top.missing("joints"))?;
     let Value::Seq(items) = &joints_node.value else {
@@ -385,101 +384,148 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
             "field `joints`: the list is empty",
         ));
     }
-
     let mut rows = Vec::with_capacity(items.len());
     for (k, item) in items.iter().enumerate() {
         rows.push(read_row(ctx, convention, k, item)?);
     }
-
-    match convention {
-        Convention::Joints => {
-            let mut links = vec![RawLink {
-                name: base.clone(),
-                line: Some(top.line),
-                inertial: None,
-            }];
-            let mut joints = Vec::with_capacity(rows.len());
-            for (k, r) in rows.iter().enumerate() {
-                let parent = match r.parent {
-                    None if k == 0 => base.clone(),
-                    None => rows[k - 1].link_name.clone(),
-                    Some((p, line)) => match rows.iter().position(|o| o.name == p) {
-                        Some(pi) if pi == k => {
-                            return Err(ctx.err(
-                                ErrorKind::Cycle,
-                                Some(line),
-                                format!(
-                                    "joint `{}`: field `parent`: a joint cannot be its own parent",
-                                    r.name
-                                ),
-                            ))
-                        }
-                        Some(pi) => rows[pi].link_name.clone(),
-                        None => {
-                            return Err(ctx.err(
-                                ErrorKind::UnknownJoint,
-                                Some(line),
-                                format!(
-                                    "joint `{}`: field `parent`: no joint is named `{p}`",
-                                    r.name
-                                ),
-                            ))
-                        }
-                    },
-                };
-                links.push(RawLink {
-                    name: r.link_name.clone(),
-                    line: Some(r.link_line),
-                    inertial: Some(r.inertial.clone()),
-                });
-                joints.push(RawJoint {
-                    name: r.name.clone(),
-                    line: Some(r.line),
-                    kind: Some(r.kind),
-                    parent,
-                    child: r.link_name.clone(),
-                    origin: r.origin,
-                    axis: r.axis,
-                    limits: r.limits,
-                    mimic: None,
-                });
-            }
-            let last = rows.last().map(|r| r.link_name.clone()).unwrap_or_default();
-            links.push(RawLink {
-                name: tip_name.clone(),
-                line: tip_line,
-                inertial: None,
-            });
-            joints.push(RawJoint {
-                name: format!("{tip_name}_fixed"),
-                line: tip_line,
-                kind: None,
-                parent: last,
-                child: tip_name,
-                origin: tip_pose,
-                axis: [1.0, 0.0, 0.0],
-                limits: None,
-                mimic: None,
-            });
-            tree::build(
-                ctx,
-                RawRobot {
-                    name,
-                    links,
-                    joints,
-                    gravity,
-                },
-            )
-        }
-        Convention::Dh | Convention::ModifiedDh => build_dh(
-            ctx,
-            convention,
+    let base_link = RawLink {
+        name: base,
+        line: Some(top.line),
+        inertial: None,
+        offset: None,
+    };
+    let (links, joints) = raw_tree(ctx, base_link, &rows, tip)?;
+    tree::build(
+        ctx,
+        RawRobot {
             name,
-            base,
+            links,
+            joints,
             gravity,
-            rows,
-            (tip_name, tip_pose),
-        ),
+        },
+    )
+}
+
+/// Parses the text into spanned nodes.
+fn read_document(ctx: Ctx<'_>, text: &str) -> Result<Node, Error> {
+    serde_saphyr::from_str(text).map_err(|e| {
+        use serde_saphyr::MessageFormatter;
+        let mut msg = serde_saphyr::DefaultMessageFormatter
+            .format_message(e.without_snippet())
+            .into_owned();
+        // Drop advice meant for programmers using serde-saphyr.
+        if let Some(cut) = msg.find(", set DuplicateKeyPolicy") {
+            msg.truncate(cut);
+        }
+        let line = e
+            .location()
+            .map(|l| l.line())
+            .filter(|&l| l > 0)
+            .and_then(|l| usize::try_from(l).ok());
+        ctx.err(ErrorKind::Syntax, line, format!("malformed YAML: {msg}"))
+    })
+}
+
+/// The links and joints of the rows: the base, one link per row moved by the row's joint (its
+/// parent is the `parent` joint's link, else the previous row's, else the base), and the tip
+/// fixed to the last row's link.
+fn raw_tree(
+    ctx: Ctx<'_>,
+    base: RawLink,
+    rows: &[Row<'_>],
+    tip: Tip,
+) -> Result<(Vec<RawLink>, Vec<RawJoint>), Error> {
+    let clash = |line| {
+        ctx.err(
+            ErrorKind::Duplicate,
+            line,
+            format!("link `{}`: the name clashes with the tip frame (rename one; the tip is set by `tip: {{name: ...}}`)", tip.name),
+        )
+    };
+    if let Some(r) = rows.iter().find(|r| r.link_name == tip.name) {
+        return Err(clash(Some(r.link_line)));
+    }
+    if base.name == tip.name {
+        return Err(clash(tip.line.or(base.line)));
+    }
+    let mut links = Vec::with_capacity(rows.len() + 2);
+    let mut joints = Vec::with_capacity(rows.len() + 1);
+    let last = rows
+        .last()
+        .map_or(base.name.clone(), |r| r.link_name.clone());
+    links.push(base);
+    for (k, r) in rows.iter().enumerate() {
+        links.push(RawLink {
+            name: r.link_name.clone(),
+            line: Some(r.link_line),
+            inertial: Some(r.inertial.clone()),
+            offset: r.offset,
+        });
+        joints.push(RawJoint {
+            name: r.name.clone(),
+            line: Some(r.line),
+            kind: Some(r.kind),
+            parent: parent_link(ctx, rows, k, &links[0].name)?,
+            child: r.link_name.clone(),
+            origin: r.origin,
+            axis: r.axis,
+            limits: r.limits,
+            mimic: None,
+        });
+    }
+    // Fixed joints leave no trace in the model: any name no row has will do.
+    let mut fixed = format!("{}_fixed", tip.name);
+    while rows.iter().any(|r| r.name == fixed) {
+        fixed.push('_');
+    }
+    links.push(RawLink {
+        name: tip.name.clone(),
+        line: tip.line,
+        inertial: None,
+        offset: None,
+    });
+    joints.push(RawJoint {
+        name: fixed,
+        line: tip.line,
+        kind: None,
+        parent: last,
+        child: tip.name,
+        origin: tip.pose,
+        axis: [1.0, 0.0, 0.0],
+        limits: None,
+        mimic: None,
+    });
+    Ok((links, joints))
+}
+
+/// The parent link of row `k`'s joint: the link of the joint its `parent` field names, else
+/// the previous row's link, else the base.
+fn parent_link(ctx: Ctx<'_>, rows: &[Row<'_>], k: usize, base: &str) -> Result<String, Error> {
+    let r = &rows[k];
+    let Some((p, line)) = r.parent else {
+        return Ok(match k {
+            0 => base.to_owned(),
+            _ => rows[k - 1].link_name.clone(),
+        });
+    };
+    match rows.iter().position(|o| o.name == p) {
+        Some(pi) if pi == k => Err(ctx.err(
+            ErrorKind::Cycle,
+            Some(line),
+            format!(
+                "joint `{}`: field `parent`: a joint cannot be its own parent",
+                r.name
+            ),
+        )),
+        Some(pi) => Ok(rows[pi].link_name.clone()),
+        None => Err(ctx.err(
+            ErrorKind::UnknownJoint,
+            Some(line),
+            format!(
+                "joint `{}`: field `parent`: no joint is named `{p}`",
+                r.name
+            ),
+        )),
     }
 }
 
@@ -526,28 +572,7 @@ fn read_row<'a>(
             ))
         }
     };
-    let mut dh = [0.0; 4];
-    let mut origin = Pose::identity();
-    let mut axis = [0.0, 0.0, 1.0];
-    let mut parent = None;
-    if convention == Convention::Joints {
-        if let Some(o) = m.nested("origin", &["xyz", "rpy"])? {
-            origin = pose(
-                o.vec3("xyz")?.unwrap_or([0.0; 3]),
-                o.vec3("rpy")?.unwrap_or([0.0; 3]),
-            );
-        }
-        let axis_node = m.get("axis").ok_or_else(|| m.missing("axis"))?;
-        axis = m.vec3("axis")?.unwrap_or(axis);
-        axis = tree::unit_axis(ctx, Some(axis_node.line), &name, axis)?;
-        if let (Some(p), Some(n)) = (m.str("parent")?, m.get("parent")) {
-            parent = Some((p, n.line));
-        }
-    } else {
-        for (x, key) in dh.iter_mut().zip(["a", "alpha", "d", "theta"]) {
-            *x = m.req_num(key)?;
-        }
-    }
+    let placement = read_placement(ctx, convention, &m, &name)?;
     let limits = match m.nested("limits", &["lower", "upper", "velocity", "effort"])? {
         Some(l) => Some(JointLimits {
             lower: l.num("lower")?.unwrap_or(f64::NEG_INFINITY),
@@ -557,48 +582,115 @@ fn read_row<'a>(
         }),
         None => None,
     };
-    let default_link = format!("link{}", k + 1);
-    let (link_name, link_line, inertial) =
-        match m.nested("link", &["name", "mass", "com", "inertia"])? {
-            None => (default_link, m.line, zero_inertial()),
-            Some(l) => {
-                let i = match l.nested("inertia", &["ixx", "iyy", "izz", "ixy", "ixz", "iyz"])? {
-                    Some(i) => [
-                        i.num("ixx")?.unwrap_or(0.0),
-                        i.num("iyy")?.unwrap_or(0.0),
-                        i.num("izz")?.unwrap_or(0.0),
-                        i.num("ixy")?.unwrap_or(0.0),
-                        i.num("ixz")?.unwrap_or(0.0),
-                        i.num("iyz")?.unwrap_or(0.0),
-                    ],
-                    None => [0.0; 6],
-                };
-                let inertial = RawInertial {
-                    mass: l.num("mass")?.unwrap_or(0.0),
-                    com: l.vec3("com")?.unwrap_or([0.0; 3]),
-                    rot: Mat3::identity(),
-                    i,
-                };
-                (
-                    l.str("name")?.map_or(default_link, str::to_owned),
-                    l.line,
-                    inertial,
-                )
-            }
-        };
+    let (link_name, link_line, inertial) = read_link(&m, k)?;
     Ok(Row {
         name,
         line: m.line,
         kind,
-        dh,
-        parent,
-        origin,
-        axis,
+        parent: placement.parent,
+        origin: placement.origin,
+        axis: placement.axis,
         limits,
         link_name,
         link_line,
         inertial,
+        offset: placement.offset,
     })
+}
+
+/// Where a row puts its joint and link (see [`Row`]).
+struct Placement<'a> {
+    parent: Option<(&'a str, usize)>,
+    origin: Pose<f64>,
+    axis: [f64; 3],
+    offset: Option<Pose<f64>>,
+}
+
+/// Reads a row's `parent`, `origin` and `axis` (joint list) or its DH parameters. Standard DH:
+/// joint `i` moves about `z` of DH frame `i−1` (its joint frame, which is link `i−1`'s frame),
+/// and link `i`'s frame, DH frame `i`, is `Rz(θ) Tz(d) Tx(a) Rx(α)` in it. Modified DH: the
+/// joint frame is `Rx(α) Tx(a) Rz(θ) Tz(d)` in DH frame `i−1`, and DH frame `i` is link `i`'s
+/// frame.
+fn read_placement<'a>(
+    ctx: Ctx<'a>,
+    convention: Convention,
+    m: &Map<'a>,
+    name: &str,
+) -> Result<Placement<'a>, Error> {
+    const Z: [f64; 3] = [0.0, 0.0, 1.0];
+    if convention != Convention::Joints {
+        let mut dh = [0.0; 4];
+        for (x, key) in dh.iter_mut().zip(["a", "alpha", "d", "theta"]) {
+            *x = m.req_num(key)?;
+        }
+        let [a, alpha, d, theta] = dh;
+        let (origin, offset) = match convention {
+            Convention::ModifiedDh => (
+                rx(alpha)
+                    .compose(&trans([a, 0.0, 0.0]))
+                    .compose(&rz(theta))
+                    .compose(&trans([0.0, 0.0, d])),
+                None,
+            ),
+            _ => (Pose::identity(), Some(dh_full(a, alpha, d, theta))),
+        };
+        return Ok(Placement {
+            parent: None,
+            origin,
+            axis: Z,
+            offset,
+        });
+    }
+    let mut origin = Pose::identity();
+    if let Some(o) = m.nested("origin", &["xyz", "rpy"])? {
+        origin = pose(
+            o.vec3("xyz")?.unwrap_or([0.0; 3]),
+            o.vec3("rpy")?.unwrap_or([0.0; 3]),
+        );
+    }
+    let axis_node = m.get("axis").ok_or_else(|| m.missing("axis"))?;
+    let axis = m.vec3("axis")?.unwrap_or(Z);
+    let axis = tree::unit_axis(ctx, Some(axis_node.line), name, axis)?;
+    let mut parent = None;
+    if let (Some(p), Some(n)) = (m.str("parent")?, m.get("parent")) {
+        parent = Some((p, n.line));
+    }
+    Ok(Placement {
+        parent,
+        origin,
+        axis,
+        offset: None,
+    })
+}
+
+/// Reads a row's `link` (name, line, mass data); row `k`'s default name is `link{k+1}`.
+fn read_link(m: &Map<'_>, k: usize) -> Result<(String, usize, RawInertial), Error> {
+    let default_link = format!("link{}", k + 1);
+    let Some(l) = m.nested("link", &["name", "mass", "com", "inertia"])? else {
+        return Ok((default_link, m.line, zero_inertial()));
+    };
+    let i = match l.nested("inertia", &["ixx", "iyy", "izz", "ixy", "ixz", "iyz"])? {
+        Some(i) => [
+            i.num("ixx")?.unwrap_or(0.0),
+            i.num("iyy")?.unwrap_or(0.0),
+            i.num("izz")?.unwrap_or(0.0),
+            i.num("ixy")?.unwrap_or(0.0),
+            i.num("ixz")?.unwrap_or(0.0),
+            i.num("iyz")?.unwrap_or(0.0),
+        ],
+        None => [0.0; 6],
+    };
+    let inertial = RawInertial {
+        mass: l.num("mass")?.unwrap_or(0.0),
+        com: l.vec3("com")?.unwrap_or([0.0; 3]),
+        rot: Mat3::identity(),
+        i,
+    };
+    Ok((
+        l.str("name")?.map_or(default_link, str::to_owned),
+        l.line,
+        inertial,
+    ))
 }
 
 fn zero_inertial() -> RawInertial {
@@ -629,108 +721,4 @@ fn rz(t: f64) -> Pose<f64> {
 
 fn rx(t: f64) -> Pose<f64> {
     pose([0.0; 3], [t, 0.0, 0.0])
-}
-
-/// Builds the chain of a DH table. Standard DH: joint `i` moves about `z` of DH frame `i−1`,
-/// which is its joint frame (on body `i−1`, placement `Rz(θ) Tz(d) Tx(a) Rx(α)` of the previous
-/// row); DH frame `i` sits on body `i` at that row's transform. Modified DH: the joint frame
-/// is `Rx(α) Tx(a) Rz(θ) Tz(d)` in DH frame `i−1`, and DH frame `i` is body `i`'s frame.
-fn build_dh(
-    ctx: Ctx<'_>,
-    convention: Convention,
-    name: String,
-    base: String,
-    gravity: [f64; 3],
-    rows: Vec<Row<'_>>,
-    (tip_name, tip_pose): (String, Pose<f64>),
-) -> Result<Model, Error> {
-    let mut joints: Vec<Joint> = Vec::with_capacity(rows.len());
-    let mut frames = vec![Frame {
-        name: base.clone(),
-        body: None,
-        placement: Pose::identity(),
-    }];
-    let mut names: Vec<(String, usize)> = vec![(base.clone(), 0)];
-    let mut dup = |n: &str, line: usize, what: &str| -> Result<(), Error> {
-        if let Some((_, first)) = names.iter().find(|(o, _)| o == n) {
-            return Err(ctx.err(
-                ErrorKind::Duplicate,
-                Some(line),
-                format!("{what} `{n}`: duplicate name (first at line {first})"),
-            ));
-        }
-        names.push((n.to_owned(), line));
-        Ok(())
-    };
-    let mut joint_names: Vec<(String, usize)> = Vec::new();
-    // The DH frame i−1 in the frame of body i−1 (standard) / DH frame i−1 is body i−1 (modified).
-    let mut prev_tail = Pose::identity();
-    for (i, r) in rows.iter().enumerate() {
-        if let Some((_, first)) = joint_names.iter().find(|(o, _)| *o == r.name) {
-            return Err(ctx.err(
-                ErrorKind::Duplicate,
-                Some(r.line),
-                format!(
-                    "joint `{}`: duplicate joint name (first at line {first})",
-                    r.name
-                ),
-            ));
-        }
-        joint_names.push((r.name.clone(), r.line));
-        dup(&r.link_name, r.link_line, "link")?;
-        let [a, alpha, d, theta] = r.dh;
-        let owner = format!("joint `{}`: link `{}`", r.name, r.link_name);
-        let inertia_dh = tree::inertia(ctx, Some(r.link_line), &owner, &r.inertial)?;
-        let (placement, frame_in_body) = match convention {
-            Convention::ModifiedDh => (
-                rx(alpha)
-                    .compose(&trans([a, 0.0, 0.0]))
-                    .compose(&rz(theta))
-                    .compose(&trans([0.0, 0.0, d])),
-                Pose::identity(),
-            ),
-            _ => (prev_tail, dh_full(a, alpha, d, theta)),
-        };
-        let inertia: Inertia<f64> = frame_in_body.act_inertia(&inertia_dh);
-        joints.push(Joint {
-            name: r.name.clone(),
-            body: r.link_name.clone(),
-            parent: i.checked_sub(1),
-            kind: r.kind,
-            axis: [0.0, 0.0, 1.0],
-            placement,
-            inertia,
-            limits: r.limits,
-            mimic: None,
-        });
-        frames.push(Frame {
-            name: r.link_name.clone(),
-            body: Some(i),
-            placement: frame_in_body,
-        });
-        prev_tail = frame_in_body;
-    }
-    if let Some((_, line)) = names.iter().find(|(o, _)| *o == tip_name) {
-        return Err(ctx.err(
-            ErrorKind::Duplicate,
-            Some(*line),
-            format!("link `{tip_name}`: the name clashes with the tip frame (rename one; the tip is set by `tip: {{name: ...}}`)"),
-        ));
-    }
-    frames.push(Frame {
-        name: tip_name,
-        body: rows.len().checked_sub(1),
-        placement: prev_tail.compose(&tip_pose),
-    });
-    let model = Model {
-        name,
-        base,
-        joints,
-        frames,
-        gravity,
-    };
-    model
-        .validate()
-        .map_err(|e| ctx.err(ErrorKind::InvalidModel, None, e.0))?;
-    Ok(model)
 }
