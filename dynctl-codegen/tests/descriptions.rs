@@ -9,6 +9,7 @@ use dynctl_runtime::algorithms::frame_placement;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
 use dynctl_runtime::JointKind;
+use dynctl_test_rng::Rng;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -59,17 +60,6 @@ fn frame(m: &Model, name: &str) -> usize {
         .unwrap_or_else(|| panic!("no frame `{name}`"))
 }
 
-/// A small deterministic generator (xorshift) for seeded random configurations.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
-    }
-}
-
 // ---------------------------------------------------------------- URDF, positive
 
 #[test]
@@ -109,9 +99,9 @@ fn two_link_urdf_fk_and_inertia() {
     assert_eq!(m.frames[tool].body, Some(1));
     assert_eq!(m.frames[frame(&m, "base_link")].body, None);
     // FK against the hand computation p = (0,0,0.1) + Rz(q1) [(1,0,0) + Rz(q2) (0.5,0,0)].
-    let mut rng = Rng(0x9e3779b97f4a7c15);
+    let mut rng = Rng::new(0x9e3779b97f4a7c15);
     for _ in 0..20 {
-        let q = [rng.next(), rng.next()];
+        let q = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
         let p = frame_placement(&m, tool, &q);
         let (s1, c1) = q[0].sin_cos();
         let (s12, c12) = (q[0] + q[1]).sin_cos();
@@ -346,9 +336,9 @@ fn dh_and_modified_dh_match_the_dh_product() {
             [0.01, 0.02, 0.025, 0.001, 0.0, 0.0],
         ),
     ];
-    let mut rng = Rng(42);
+    let mut rng = Rng::new(42);
     for _ in 0..20 {
-        let q = [rng.next(), rng.next()];
+        let q = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
         let (frames, tip) = dh_chain(&q);
         for m in [&dh, &mdh] {
             assert_eq!(m.default_tip(), frame(m, "tool"));

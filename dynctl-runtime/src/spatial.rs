@@ -697,25 +697,16 @@ impl<T: Real> Force<T> {
 mod tests {
     use super::*;
 
-    /// SplitMix64 in [-1, 1).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^= z >> 31;
-            2.0 * (z >> 11) as f64 / (1u64 << 53) as f64 - 1.0
-        }
-        fn vec3(&mut self) -> Vec3<f64> {
-            Vec3([self.next(), self.next(), self.next()])
-        }
-        fn motion(&mut self) -> Motion<f64> {
-            Motion {
-                ang: self.vec3(),
-                lin: self.vec3(),
-            }
+    use dynctl_test_rng::Rng;
+
+    fn vec3(rng: &mut Rng) -> Vec3<f64> {
+        Vec3([0; 3].map(|_| rng.uniform(-1.0, 1.0)))
+    }
+
+    fn motion(rng: &mut Rng) -> Motion<f64> {
+        Motion {
+            ang: vec3(rng),
+            lin: vec3(rng),
         }
     }
 
@@ -725,15 +716,15 @@ mod tests {
 
     #[test]
     fn inertia_rate_is_v_cross_star_i_minus_i_v_cross() {
-        let mut rng = Rng(7);
+        let mut rng = Rng::new(7);
         for _ in 0..100 {
             // Linear in (m, h, Ī): any values will do, physical or not.
             let inertia = Inertia {
-                mass: 1.0 + rng.next(),
-                h: rng.vec3(),
-                ibar: Sym3([0; 6].map(|_| rng.next())),
+                mass: rng.uniform(0.0, 2.0),
+                h: vec3(&mut rng),
+                ibar: Sym3([0; 6].map(|_| rng.uniform(-1.0, 1.0))),
             };
-            let (v, x) = (rng.motion(), rng.motion());
+            let (v, x) = (motion(&mut rng), motion(&mut rng));
             // İ x = v ×* (I x) − I (v × x)
             let expect =
                 v.cross_force(inertia.mul_motion(x)) - inertia.mul_motion(v.cross_motion(x));

@@ -8,25 +8,7 @@ use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::nalgebra::{DMatrix, DVector, SVector};
 use dynctl_runtime::spatial::{Pose, Vec3};
 use dynctl_runtime::{Dynamic, Frame, GenericModel, Joint, JointKind, Model, RobotModel};
-
-/// SplitMix64: a tiny seeded generator, so the tests need no dependency.
-struct Rng(u64);
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn vec(&mut self, n: usize, s: f64) -> Vec<f64> {
-        (0..n).map(|_| self.uniform(-s, s)).collect()
-    }
-}
+use dynctl_test_rng::Rng;
 
 fn frame(name: &str, body: Option<usize>, placement: Pose<f64>) -> Frame {
     Frame {
@@ -119,7 +101,7 @@ fn random_tree(rng: &mut Rng, n: usize) -> Model {
         let parent = if i == 0 {
             None
         } else {
-            let k = (rng.next_u64() % (i as u64 + 1)) as usize;
+            let k = rng.below(i + 1);
             if k == i {
                 None
             } else {
@@ -228,10 +210,10 @@ fn rel(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
 #[test]
 fn planar_2r_matches_closed_form() {
     let m = planar_2r();
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     for _ in 0..20 {
-        let q = rng.vec(2, 3.0);
-        let qd = rng.vec(2, 2.0);
+        let q = rng.vec(2, -3.0, 3.0);
+        let qd = rng.vec(2, -2.0, 2.0);
         let (c2, s2) = (q[1].cos(), q[1].sin());
         let m11 = M1 * LC1 * LC1 + M2 * (L1 * L1 + LC2 * LC2 + 2.0 * L1 * LC2 * c2) + I1 + I2;
         let m12 = M2 * (LC2 * LC2 + L1 * LC2 * c2) + I2;
@@ -255,9 +237,9 @@ fn planar_2r_matches_closed_form() {
 fn check_properties(m: &Model, rng: &mut Rng) {
     let n = m.dof();
     let tip = m.frame_index("tip").unwrap();
-    let q = rng.vec(n, 3.0);
-    let qd = rng.vec(n, 2.0);
-    let qdd = rng.vec(n, 2.0);
+    let q = rng.vec(n, -3.0, 3.0);
+    let qd = rng.vec(n, -2.0, 2.0);
+    let qdd = rng.vec(n, -2.0, 2.0);
     let mm = mass_matrix(m, &q);
     // M symmetric positive definite
     assert!(rel(&mm, &mm.transpose()) < 1e-14);
@@ -342,7 +324,7 @@ fn check_properties(m: &Model, rng: &mut Rng) {
 #[test]
 fn planar_2r_properties() {
     let m = planar_2r();
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     for _ in 0..10 {
         check_properties(&m, &mut rng);
     }
@@ -350,7 +332,7 @@ fn planar_2r_properties() {
 
 #[test]
 fn random_trees_properties() {
-    let mut rng = Rng(2026);
+    let mut rng = Rng::new(2026);
     for n in 1..=12 {
         for _ in 0..4 {
             let m = random_tree(&mut rng, n);
@@ -362,12 +344,12 @@ fn random_trees_properties() {
 
 #[test]
 fn generic_model_matches_algorithms() {
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     let m = random_tree(&mut rng, 5);
     let gm = GenericModel::<5>::new(m.clone(), Some("tip")).unwrap();
-    let q = SVector::<f64, 5>::from_column_slice(&rng.vec(5, 3.0));
-    let qd = SVector::<f64, 5>::from_column_slice(&rng.vec(5, 2.0));
-    let qdd = SVector::<f64, 5>::from_column_slice(&rng.vec(5, 2.0));
+    let q = SVector::<f64, 5>::from_column_slice(&rng.vec(5, -3.0, 3.0));
+    let qd = SVector::<f64, 5>::from_column_slice(&rng.vec(5, -2.0, 2.0));
+    let qdd = SVector::<f64, 5>::from_column_slice(&rng.vec(5, -2.0, 2.0));
     let tau = gm.inverse_dynamics(&q, &qd, &qdd);
     let n = gm.nonlinear_effects(&q, &qd);
     let mm = gm.mass_matrix(&q);

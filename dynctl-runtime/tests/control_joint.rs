@@ -5,7 +5,7 @@
 
 mod control_support;
 
-use control_support::{q6_nominal, robot_2r, robot_6, Rng};
+use control_support::{q6_nominal, robot_2r, robot_6, vector, Rng};
 use dynctl_runtime::control::{
     ComputedTorque, Controller, InverseDynamicsFeedforward, PdGains, PdGravity, PidGains,
     PidGravity, Saturated,
@@ -31,8 +31,8 @@ fn computed_torque_follows_error_law<const N: usize>(
 ) -> f64 {
     let traj = Polynomial::quintic(&JointState::rest(q_a), &JointState::rest(q_b), 1.5).unwrap();
     let mut ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped_per_axis(&omega));
-    let e0: SVector<f64, N> = rng.vector(0.1);
-    let ed0: SVector<f64, N> = rng.vector(0.3);
+    let e0: SVector<f64, N> = vector(rng, 0.1);
+    let ed0: SVector<f64, N> = vector(rng, 0.3);
     let r0 = traj.sample(0.0);
     let sim = Simulator::new(robot, 1e-3).with_control(ControlMode::Continuous);
     let rec = sim
@@ -62,7 +62,7 @@ fn computed_torque_follows_error_law<const N: usize>(
 
 #[test]
 fn computed_torque_error_is_critically_damped_2r() {
-    let mut rng = Rng(10);
+    let mut rng = Rng::new(10);
     let worst = computed_torque_follows_error_law(
         robot_2r(),
         Vector2::new(-0.3, 0.4),
@@ -78,7 +78,7 @@ fn computed_torque_error_is_critically_damped_2r() {
 
 #[test]
 fn computed_torque_error_is_critically_damped_6dof() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     let q_a = q6_nominal();
     let q_b = q_a + SVector::from([0.5, 0.4, -0.6, 0.3, -0.5, 0.8]);
     let omega = SVector::from([6.0, 7.0, 8.0, 9.0, 10.0, 11.0]);

@@ -4,7 +4,7 @@
 
 mod control_support;
 
-use control_support::{arm6, planar_2r, Rng};
+use control_support::{arm6, planar_2r, vector, Rng};
 use dynctl_runtime::algorithms::{kinetic_energy, potential_energy};
 use dynctl_runtime::control::{Controller, PdGains, PdGravity};
 use dynctl_runtime::nalgebra::{SVector, Vector2};
@@ -60,10 +60,10 @@ fn rk4_conserves_energy_of_the_unforced_2r() {
 
 #[test]
 fn rk4_conserves_energy_of_the_unforced_6dof() {
-    let mut rng = Rng(30);
+    let mut rng = Rng::new(30);
     for _ in 0..3 {
-        let q: SVector<f64, 6> = rng.vector(2.0);
-        let qd: SVector<f64, 6> = rng.vector(2.0);
+        let q: SVector<f64, 6> = vector(&mut rng, 2.0);
+        let qd: SVector<f64, 6> = vector(&mut rng, 2.0);
         let drift = energy_drift(arm6(), Integrator::Rk4, 1e-3, 5.0, q, qd);
         eprintln!("6-DoF RK4 h=1ms 5s: relative energy drift {drift:e}");
         assert!(drift < 1e-7, "{drift:e}");

@@ -184,7 +184,7 @@ fn task_pid_removes_the_steady_error_of_a_constant_disturbance() {
 
 #[test]
 fn damped_pseudo_inverse() {
-    let mut rng = Rng(20);
+    let mut rng = Rng::new(20);
     let dls = DampedPseudoInverse::default();
     for _ in 0..20 {
         let j = SMatrix::<f64, 6, 7>::from_fn(|_, _| rng.uniform(-1.0, 1.0));

@@ -4,7 +4,7 @@
 
 mod control_support;
 
-use control_support::Rng;
+use control_support::{vector, Rng};
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, UnitQuaternion, Vector3};
 use dynctl_runtime::trajectory::{
     Interpolation, JointState, LinearPath, Polynomial, PoseTrajectory, QuinticScaling, Slerp,
@@ -13,9 +13,9 @@ use dynctl_runtime::trajectory::{
 
 fn state<const N: usize>(rng: &mut Rng) -> JointState<N> {
     JointState {
-        pos: rng.vector(2.0),
-        vel: rng.vector(1.0),
-        acc: rng.vector(3.0),
+        pos: vector(rng, 2.0),
+        vel: vector(rng, 1.0),
+        acc: vector(rng, 3.0),
     }
 }
 
@@ -25,7 +25,7 @@ fn close<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>, tol: f64) -> 
 
 #[test]
 fn quintic_meets_positions_velocities_and_accelerations_at_both_ends() {
-    let mut rng = Rng(1);
+    let mut rng = Rng::new(1);
     for _ in 0..50 {
         let (a, b) = (state::<4>(&mut rng), state::<4>(&mut rng));
         let t = rng.uniform(0.2, 5.0);
@@ -50,7 +50,7 @@ fn quintic_meets_positions_velocities_and_accelerations_at_both_ends() {
 
 #[test]
 fn cubic_meets_positions_and_velocities_at_both_ends() {
-    let mut rng = Rng(2);
+    let mut rng = Rng::new(2);
     for _ in 0..50 {
         let (a, b) = (state::<3>(&mut rng), state::<3>(&mut rng));
         let t = rng.uniform(0.2, 5.0);
@@ -86,8 +86,8 @@ fn bad_durations_are_errors() {
 #[test]
 #[allow(clippy::needless_range_loop)]
 fn via_points_follow_the_velocity_heuristic_and_are_continuous() {
-    let mut rng = Rng(3);
-    let pts: Vec<SVector<f64, 2>> = (0..6).map(|_| rng.vector(1.5)).collect();
+    let mut rng = Rng::new(3);
+    let pts: Vec<SVector<f64, 2>> = (0..6).map(|_| vector(&mut rng, 1.5)).collect();
     let durs: Vec<f64> = (0..5).map(|_| rng.uniform(0.3, 1.5)).collect();
     for interp in [Interpolation::Cubic, Interpolation::Quintic] {
         let traj = ViaPoints::new(&pts, &durs, interp).unwrap();
@@ -149,10 +149,10 @@ fn quintic_scaling_and_line() {
 /// the sampled rotations: `ω ≈ log(R(t+h) R(t−h)ᵀ) / 2h`.
 #[test]
 fn slerp_endpoints_and_angular_velocity_by_finite_differences() {
-    let mut rng = Rng(4);
+    let mut rng = Rng::new(4);
     for _ in 0..30 {
-        let r0 = UnitQuaternion::from_scaled_axis(rng.vector::<3>(3.0));
-        let r1 = UnitQuaternion::from_scaled_axis(rng.vector::<3>(3.0));
+        let r0 = UnitQuaternion::from_scaled_axis(vector::<3>(&mut rng, 3.0));
+        let r1 = UnitQuaternion::from_scaled_axis(vector::<3>(&mut rng, 3.0));
         let t = rng.uniform(0.5, 3.0);
         let slerp = Slerp::new(r0, r1, t).unwrap();
         assert!(slerp.rotation_vector().norm() <= std::f64::consts::PI + 1e-12);

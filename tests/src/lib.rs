@@ -14,81 +14,54 @@
 
 use std::collections::BTreeMap;
 use std::fmt;
+use std::ops::{Deref, DerefMut};
 use std::path::{Path, PathBuf};
 
 use dynctl_runtime::Model;
 
-/// A small, fast, seeded pseudo-random generator (SplitMix64): the same seed gives the same
-/// sequence on every platform, so a failing random state can be reproduced from its seed.
-/// Not for cryptography.
+/// The tests' seeded generator ([`dynctl_test_rng::Rng`], whose methods it has through
+/// `Deref`) with one more draw that needs dynctl's types: [`configuration`](Self::configuration).
 #[derive(Clone, Debug)]
-pub struct Rng {
-    state: u64,
-    /// The second normal deviate of the last Box–Muller pair, if not used yet.
-    spare: Option<f64>,
-}
+pub struct Rng(dynctl_test_rng::Rng);
 
 impl Rng {
-    /// A generator seeded with `seed`.
+    /// A generator seeded with `seed` (the same sequence as `dynctl_test_rng::Rng::new(seed)`).
     pub fn new(seed: u64) -> Self {
-        Rng {
-            state: seed ^ 0x853C_49E6_748F_EA9B,
-            spare: None,
-        }
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`, 53 random bits.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Uniform in `[lo, hi)`.
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Standard normal (Box–Muller).
-    pub fn normal(&mut self) -> f64 {
-        if let Some(z) = self.spare.take() {
-            return z;
-        }
-        // u1 in (0, 1] so that ln(u1) is finite.
-        let u1 = 1.0 - self.unit();
-        let u2 = self.unit();
-        let r = (-2.0 * u1.ln()).sqrt();
-        let (s, c) = (std::f64::consts::TAU * u2).sin_cos();
-        self.spare = Some(r * s);
-        r * c
-    }
-
-    /// `n` standard normal numbers.
-    pub fn normal_vec(&mut self, n: usize) -> Vec<f64> {
-        (0..n).map(|_| self.normal()).collect()
+        Rng(dynctl_test_rng::Rng::new(seed))
     }
 
     /// A random configuration of `model`: each joint uniform within its position limits when
     /// the model gives finite ones, otherwise uniform in `[−π, π]` (rad or m).
     pub fn configuration(&mut self, model: &Model) -> Vec<f64> {
-        model
-            .joints
-            .iter()
-            .map(|j| match j.limits {
-                Some(l) if l.lower.is_finite() && l.upper.is_finite() && l.upper > l.lower => {
-                    self.uniform(l.lower, l.upper)
-                }
-                _ => self.uniform(-std::f64::consts::PI, std::f64::consts::PI),
-            })
-            .collect()
+        configuration(&mut self.0, model)
     }
+}
+
+impl Deref for Rng {
+    type Target = dynctl_test_rng::Rng;
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+impl DerefMut for Rng {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.0
+    }
+}
+
+/// A random configuration of `model` drawn from `rng` (see [`Rng::configuration`]).
+pub fn configuration(rng: &mut dynctl_test_rng::Rng, model: &Model) -> Vec<f64> {
+    model
+        .joints
+        .iter()
+        .map(|j| match j.limits {
+            Some(l) if l.lower.is_finite() && l.upper.is_finite() && l.upper > l.lower => {
+                rng.uniform(l.lower, l.upper)
+            }
+            _ => rng.uniform(-std::f64::consts::PI, std::f64::consts::PI),
+        })
+        .collect()
 }
 
 /// Frobenius (Euclidean) norm of a slice of matrix or vector entries.
@@ -250,24 +223,25 @@ mod tests {
     use super::*;
 
     #[test]
-    fn normal_has_unit_variance_and_is_reproducible() {
-        let mut rng = Rng::new(42);
-        let x = rng.normal_vec(20_000);
-        let mean = x.iter().sum::<f64>() / x.len() as f64;
-        let var = x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / x.len() as f64;
-        assert!(mean.abs() < 0.03, "mean {mean}");
-        assert!((var - 1.0).abs() < 0.05, "variance {var}");
-        assert_eq!(Rng::new(42).normal_vec(5), x[..5]);
-        assert_ne!(Rng::new(43).normal_vec(5), x[..5]);
-    }
-
-    #[test]
-    fn uniform_stays_in_range() {
-        let mut rng = Rng::new(1);
-        for _ in 0..10_000 {
-            let u = rng.uniform(-2.0, 3.0);
-            assert!((-2.0..3.0).contains(&u));
-        }
+    fn configuration_respects_the_limits() {
+        use dynctl_runtime::JointLimits;
+        let mut model = dynctl_runtime::sim::models::planar_2r();
+        model.joints[0].limits = Some(JointLimits {
+            lower: 0.5,
+            upper: 0.6,
+            velocity: f64::INFINITY,
+            effort: f64::INFINITY,
+        });
+        model.joints[1].limits = None;
+        let mut rng = Rng::new(9);
+        let draws: Vec<Vec<f64>> = (0..1000).map(|_| rng.configuration(&model)).collect();
+        assert!(draws
+            .iter()
+            .all(|q| q.len() == 2 && (0.5..0.6).contains(&q[0])));
+        let pi = std::f64::consts::PI;
+        assert!(draws.iter().all(|q| (-pi..pi).contains(&q[1])));
+        assert!(draws.iter().any(|q| q[1] < -3.0) && draws.iter().any(|q| q[1] > 3.0));
+        assert_eq!(Rng::new(9).configuration(&model), draws[0]);
     }
 
     #[test]

@@ -9,27 +9,12 @@ use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{algorithms, Dynamic, Frame, Joint, JointKind, Model, DEFAULT_GRAVITY};
 use std::f64::consts::FRAC_PI_2;
 
-/// SplitMix64: a small seeded generator.
-pub struct Rng(pub u64);
+pub use dynctl_test_rng::Rng;
 
-impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    pub fn vec(&mut self, n: usize, lo: f64, hi: f64) -> Vec<f64> {
-        (0..n).map(|_| self.uniform(lo, hi)).collect()
-    }
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
+/// `Rng(seed)`: the constructor the `sym_*` tests call, until they call `Rng::new(seed)`.
+#[allow(non_snake_case)]
+pub fn Rng(seed: u64) -> Rng {
+    Rng::new(seed)
 }
 
 /// A random state: q in [−π, π], q̇, q̈ in [−2, 2], τ in [−5, 5].

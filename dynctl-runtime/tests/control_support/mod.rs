@@ -8,23 +8,11 @@ use dynctl_runtime::{Frame, GenericModel, Joint, JointKind, Model, DEFAULT_GRAVI
 
 pub use dynctl_runtime::sim::models::planar_2r;
 
-/// SplitMix64: a tiny seeded generator, so the tests need no dependency.
-pub struct Rng(pub u64);
-impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    pub fn vector<const N: usize>(&mut self, s: f64) -> SVector<f64, N> {
-        SVector::from_fn(|_, _| self.uniform(-s, s))
-    }
+pub use dynctl_test_rng::Rng;
+
+/// A vector with entries uniform in `[−s, s)`.
+pub fn vector<const N: usize>(rng: &mut Rng, s: f64) -> SVector<f64, N> {
+    SVector::from_fn(|_, _| rng.uniform(-s, s))
 }
 
 fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose<f64> {
