@@ -1,12 +1,13 @@
 //! [`GenericModel`]: the run-time algorithms behind the [`RobotModel`] trait.
 
 use crate::algorithms;
-use crate::model::{Model, ModelError};
+use crate::model::Model;
 use crate::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
 use crate::robot_model::RobotModel;
 use crate::spatial::Pose;
+use crate::{Error, ErrorKind};
 use crate::{Fixed, Float};
 use alloc::format;
 
@@ -22,21 +23,24 @@ pub struct GenericModel<const N: usize> {
 
 impl<const N: usize> GenericModel<N> {
     /// Wraps `model` with tip frame `tip` (a frame name; `None` for the model's default tip).
-    pub fn new(model: Model, tip: Option<&str>) -> Result<Self, ModelError> {
+    pub fn new(model: Model, tip: Option<&str>) -> Result<Self, Error> {
         model.validate()?;
         if model.dof() != N {
-            return Err(ModelError(format!(
-                "model `{}` has {} joints, GenericModel was instantiated with N = {N}",
-                model.name,
-                model.dof()
-            )));
+            return Err(Error::new(
+                ErrorKind::Model,
+                format!(
+                    "model `{}` has {} joints, GenericModel was instantiated with N = {N}",
+                    model.name,
+                    model.dof()
+                ),
+            ));
         }
         let tip = match tip {
             Some(name) => model.frame_index(name).ok_or_else(|| {
-                ModelError(format!(
-                    "model `{}` has no frame `{name}` to use as tip",
-                    model.name
-                ))
+                Error::new(
+                    ErrorKind::Model,
+                    format!("model `{}` has no frame `{name}` to use as tip", model.name),
+                )
             })?,
             None => model.default_tip(),
         };

@@ -6,10 +6,9 @@
 //! addressable as [`Frame`]s.
 
 use crate::spatial::{Inertia, Mat3, Pose, Sym3, Vec3};
-use crate::Real;
+use crate::{Error, ErrorKind, Real};
 use alloc::string::String;
 use alloc::vec::Vec;
-use core::fmt;
 
 /// How a joint moves its body relative to the joint frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -99,19 +98,6 @@ pub struct Model {
 /// The default gravity, `(0, 0, −9.81)` m/s² in the base frame.
 pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
 
-/// A problem with a model assembled by hand (parsers report their own, richer errors).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ModelError(pub String);
-
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-#[cfg(feature = "std")]
-impl std::error::Error for ModelError {}
-
 impl Model {
     /// Number of degrees of freedom.
     pub fn dof(&self) -> usize {
@@ -171,40 +157,44 @@ impl Model {
     /// Checks the invariants the algorithms rely on: parents numbered before children, unit
     /// axes, finite non-negative masses, physically valid inertias and frames on existing
     /// bodies.
-    pub fn validate(&self) -> Result<(), ModelError> {
+    pub fn validate(&self) -> Result<(), Error> {
         for (i, j) in self.joints.iter().enumerate() {
             if let Some(p) = j.parent {
                 if p >= i {
-                    return Err(ModelError(alloc::format!(
-                        "joint `{}`: parent index {p} is not before its own index {i}",
-                        j.name
-                    )));
+                    return Err(Error::new(
+                        ErrorKind::Model,
+                        alloc::format!(
+                            "joint `{}`: parent index {p} is not before its own index {i}",
+                            j.name
+                        ),
+                    ));
                 }
             }
             let n = j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2];
             if n.is_nan() || (n - 1.0).abs() >= 1e-9 {
-                return Err(ModelError(alloc::format!(
-                    "joint `{}`: axis {:?} is not a unit vector",
-                    j.name,
-                    j.axis
-                )));
+                return Err(Error::new(
+                    ErrorKind::Model,
+                    alloc::format!("joint `{}`: axis {:?} is not a unit vector", j.name, j.axis),
+                ));
             }
             let m = j.inertia.mass;
             if !(m.is_finite() && m >= 0.0) {
-                return Err(ModelError(alloc::format!(
-                    "joint `{}`: body `{}` has invalid mass {m}",
-                    j.name,
-                    j.body
-                )));
+                return Err(Error::new(
+                    ErrorKind::Model,
+                    alloc::format!("joint `{}`: body `{}` has invalid mass {m}", j.name, j.body),
+                ));
             }
         }
         for f in &self.frames {
             if let Some(b) = f.body {
                 if b >= self.joints.len() {
-                    return Err(ModelError(alloc::format!(
-                        "frame `{}` is attached to body index {b}, which does not exist",
-                        f.name
-                    )));
+                    return Err(Error::new(
+                        ErrorKind::Model,
+                        alloc::format!(
+                            "frame `{}` is attached to body index {b}, which does not exist",
+                            f.name
+                        ),
+                    ));
                 }
             }
         }

@@ -9,7 +9,7 @@ use dynctl_runtime::algorithms::{kinetic_energy, potential_energy};
 use dynctl_runtime::control::{Controller, PdGains, PdGravity};
 use dynctl_runtime::nalgebra::{SVector, Vector2};
 use dynctl_runtime::sim::{ControlMode, Integrator, PayloadExt, Simulator};
-use dynctl_runtime::{Fixed, GenericModel, JointReference, Model, RobotModel};
+use dynctl_runtime::{ErrorKind, Fixed, GenericModel, JointReference, Model, RobotModel};
 
 fn energy<const N: usize>(model: &Model, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
     kinetic_energy::<f64, Fixed<N>>(model, q.as_slice(), qd.as_slice())
@@ -116,13 +116,16 @@ fn bad_settings_are_errors() {
         .with_control_period(1.5e-3)
         .run(&mut pd, r, &z, &z, 1.0)
         .unwrap_err();
-    assert!(e.0.contains("whole number"), "{e}");
-    assert!(Simulator::new(robot.clone(), 0.0)
+    assert!(e.message().contains("whole number"), "{e}");
+    assert_eq!(e.kind(), ErrorKind::Sim);
+    let e = Simulator::new(robot.clone(), 0.0)
         .run(&mut pd, r, &z, &z, 1.0)
-        .is_err());
-    assert!(Simulator::new(robot, 1e-3)
+        .unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Sim, "{e}");
+    let e = Simulator::new(robot, 1e-3)
         .run(&mut pd, r, &z, &z, f64::NAN)
-        .is_err());
+        .unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Sim, "{e}");
 }
 
 /// A controller that counts its calls and returns a constant.
@@ -221,11 +224,9 @@ fn payload_is_a_point_mass_on_the_tip_body() {
         (dg - Vector2::new(0.5 * 9.81 * 2.0, 0.5 * 9.81 * 1.0)).norm() < 1e-9,
         "{dg}"
     );
-    assert!(model
-        .with_payload("nowhere", 1.0, [0.0; 3])
-        .unwrap_err()
-        .0
-        .contains("nowhere"));
+    let e = model.with_payload("nowhere", 1.0, [0.0; 3]).unwrap_err();
+    assert!(e.message().contains("nowhere"), "{e}");
+    assert_eq!(e.kind(), ErrorKind::Model);
     assert!(model.with_payload("base", 1.0, [0.0; 3]).is_err());
     assert!(model.with_tip_payload(-1.0).is_err());
 }

@@ -10,6 +10,7 @@ use dynctl_runtime::trajectory::{
     Interpolation, JointState, LinearPath, Polynomial, PoseTrajectory, QuinticScaling, Slerp,
     Trajectory, ViaPoints,
 };
+use dynctl_runtime::ErrorKind;
 
 fn state<const N: usize>(rng: &mut Rng) -> JointState<N> {
     JointState {
@@ -70,13 +71,13 @@ fn bad_durations_are_errors() {
     let a = JointState::rest(SVector::<f64, 1>::zeros());
     for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let e = Polynomial::quintic(&a, &a, t).unwrap_err();
-        assert!(e.0.contains("duration"), "{e}");
+        assert!(e.message().contains("duration"), "{e}");
+        assert_eq!(e.kind(), ErrorKind::Trajectory);
     }
     let pts = [SVector::<f64, 1>::zeros(); 3];
-    assert!(ViaPoints::new(&pts, &[1.0], Interpolation::Cubic)
-        .unwrap_err()
-        .0
-        .contains("3 via"));
+    let e = ViaPoints::new(&pts, &[1.0], Interpolation::Cubic).unwrap_err();
+    assert!(e.message().contains("3 via"), "{e}");
+    assert_eq!(e.kind(), ErrorKind::Trajectory);
     assert!(ViaPoints::new(&pts[..1], &[], Interpolation::Cubic).is_err());
     assert!(ViaPoints::new(&pts, &[1.0, 0.0], Interpolation::Cubic).is_err());
 }

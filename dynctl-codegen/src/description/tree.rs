@@ -223,7 +223,7 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
     };
     model
         .validate()
-        .map_err(|e| ctx.err(ErrorKind::InvalidModel, None, e.0))?;
+        .map_err(|e| ctx.err(ErrorKind::InvalidModel, None, e.message()))?;
     Ok(model)
 }
 

@@ -38,8 +38,7 @@ pub use record::Record;
 use crate::control::{task_error, Controller, JointReference, TaskReference};
 use crate::nalgebra::{IsometryMatrix3, SVector};
 use crate::RobotModel;
-use alloc::string::String;
-use core::fmt;
+use crate::{Error, ErrorKind};
 
 /// How the simulator integrates `q̈ = FD(q, q̇, τ)` over one step `h`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -63,19 +62,6 @@ pub enum ControlMode {
     /// checking a law against its theory; stateful laws then see the stage times).
     Continuous,
 }
-
-/// Bad simulation settings.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SimError(pub String);
-
-impl fmt::Display for SimError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-#[cfg(feature = "std")]
-impl std::error::Error for SimError {}
 
 /// A reference whose tracking error the simulator can record.
 pub trait TrackingReference<const N: usize> {
@@ -230,7 +216,7 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         q0: &SVector<f64, N>,
         qd0: &SVector<f64, N>,
         duration: f64,
-    ) -> Result<Record<N>, SimError>
+    ) -> Result<Record<N>, Error>
     where
         C: Controller<N>,
         C::Reference: TrackingReference<N>,
@@ -262,7 +248,7 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         q0: &SVector<f64, N>,
         qd0: &SVector<f64, N>,
         duration: f64,
-    ) -> Result<Record<N>, SimError>
+    ) -> Result<Record<N>, Error>
     where
         C: Controller<N>,
         C::Reference: TrackingReference<N>,
@@ -271,23 +257,30 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
     {
         let h = self.dt;
         if !(h.is_finite() && h > 0.0) {
-            return Err(SimError(alloc::format!(
-                "simulation step must be positive, got {h}"
-            )));
+            return Err(Error::new(
+                ErrorKind::Sim,
+                alloc::format!("simulation step must be positive, got {h}"),
+            ));
         }
         if !(duration.is_finite() && duration >= 0.0) {
-            return Err(SimError(alloc::format!(
-                "simulation duration must be finite and non-negative, got {duration}"
-            )));
+            return Err(Error::new(
+                ErrorKind::Sim,
+                alloc::format!(
+                    "simulation duration must be finite and non-negative, got {duration}"
+                ),
+            ));
         }
         let every = match self.control {
             ControlMode::Continuous => None,
             ControlMode::ZeroOrderHold { period } => {
                 let k = libm::round(period / h);
                 if !(k >= 1.0 && (k * h - period).abs() <= 1e-9 * period) {
-                    return Err(SimError(alloc::format!(
-                        "control period {period} s is not a whole number of {h} s steps"
-                    )));
+                    return Err(Error::new(
+                        ErrorKind::Sim,
+                        alloc::format!(
+                            "control period {period} s is not a whole number of {h} s steps"
+                        ),
+                    ));
                 }
                 Some(k as usize)
             }

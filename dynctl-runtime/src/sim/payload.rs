@@ -1,7 +1,8 @@
 //! Model mismatch: a payload lumped into a body.
 
-use crate::model::{Model, ModelError};
+use crate::model::Model;
 use crate::spatial::{Inertia, Pose, Sym3, Vec3};
+use crate::{Error, ErrorKind};
 
 /// Adds payloads to a [`Model`] (an extension of the shared model type).
 ///
@@ -15,52 +16,50 @@ use crate::spatial::{Inertia, Pose, Sym3, Vec3};
 pub trait PayloadExt: Sized {
     /// A copy with a point mass `mass` (kg) at `com` (m, in frame `frame`'s coordinates)
     /// lumped into the inertia of the body carrying `frame`.
-    fn with_payload(&self, frame: &str, mass: f64, com: [f64; 3]) -> Result<Self, ModelError>;
+    fn with_payload(&self, frame: &str, mass: f64, com: [f64; 3]) -> Result<Self, Error>;
 
     /// A copy with a point mass `mass` (kg) at the origin of the default tip frame
     /// ([`Model::default_tip`]).
-    fn with_tip_payload(&self, mass: f64) -> Result<Self, ModelError>;
+    fn with_tip_payload(&self, mass: f64) -> Result<Self, Error>;
 }
 
 impl PayloadExt for Model {
-    fn with_payload(&self, frame: &str, mass: f64, com: [f64; 3]) -> Result<Self, ModelError> {
+    fn with_payload(&self, frame: &str, mass: f64, com: [f64; 3]) -> Result<Self, Error> {
         let f = self.frame_index(frame).ok_or_else(|| {
-            ModelError(alloc::format!(
-                "model `{}` has no frame `{frame}`",
-                self.name
-            ))
+            Error::new(
+                ErrorKind::Model,
+                alloc::format!("model `{}` has no frame `{frame}`", self.name),
+            )
         })?;
         add_point_mass(self, f, mass, com)
     }
 
-    fn with_tip_payload(&self, mass: f64) -> Result<Self, ModelError> {
+    fn with_tip_payload(&self, mass: f64) -> Result<Self, Error> {
         add_point_mass(self, self.default_tip(), mass, [0.0; 3])
     }
 }
 
-fn add_point_mass(
-    model: &Model,
-    frame: usize,
-    mass: f64,
-    com: [f64; 3],
-) -> Result<Model, ModelError> {
+fn add_point_mass(model: &Model, frame: usize, mass: f64, com: [f64; 3]) -> Result<Model, Error> {
     let f = model.frames.get(frame).ok_or_else(|| {
-        ModelError(alloc::format!(
-            "model `{}` has no frame number {frame}",
-            model.name
-        ))
+        Error::new(
+            ErrorKind::Model,
+            alloc::format!("model `{}` has no frame number {frame}", model.name),
+        )
     })?;
     if !(mass.is_finite() && mass >= 0.0) {
-        return Err(ModelError(alloc::format!(
-            "payload on frame `{}`: invalid mass {mass}",
-            f.name
-        )));
+        return Err(Error::new(
+            ErrorKind::Model,
+            alloc::format!("payload on frame `{}`: invalid mass {mass}", f.name),
+        ));
     }
     let Some(body) = f.body else {
-        return Err(ModelError(alloc::format!(
-            "payload on frame `{}`: the frame is fixed to the base, which does not move",
-            f.name
-        )));
+        return Err(Error::new(
+            ErrorKind::Model,
+            alloc::format!(
+                "payload on frame `{}`: the frame is fixed to the base, which does not move",
+                f.name
+            ),
+        ));
     };
     let placement: Pose<f64> = f.placement;
     let c = placement.act_point(Vec3(com));

@@ -4,22 +4,11 @@
 //! fonts are needed, the viewer renders the labels.
 
 use super::Record;
+use crate::{Error, ErrorKind};
 use alloc::string::{String, ToString};
 use core::fmt;
 use plotters::prelude::*;
 use std::path::Path;
-
-/// A plot that could not be drawn or written.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PlotError(pub String);
-
-impl fmt::Display for PlotError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for PlotError {}
 
 /// A `[lo, hi]` range covering `values`, padded by 5 % (and never empty).
 fn value_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -43,11 +32,11 @@ fn panel<const N: usize, DB: DrawingBackend>(
     y_label: &str,
     names: &[String],
     series: impl Fn(usize, usize) -> f64,
-) -> Result<(), PlotError>
+) -> Result<(), Error>
 where
     DB::ErrorType: 'static,
 {
-    let err = |e: &dyn fmt::Display| PlotError(e.to_string());
+    let err = |e: &dyn fmt::Display| Error::new(ErrorKind::Plot, e.to_string());
     let count = names.len();
     let (t0, t1) = match (record.t.first(), record.t.last()) {
         (Some(&a), Some(&b)) if b > a => (a, b),
@@ -113,14 +102,16 @@ pub fn write_svg<const N: usize>(
     record: &Record<N>,
     path: impl AsRef<Path>,
     title: &str,
-) -> Result<(), PlotError> {
+) -> Result<(), Error> {
     let path = path.as_ref();
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
-            .map_err(|e| PlotError(alloc::format!("{}: {e}", dir.display())))?;
+            .map_err(|e| Error::new(ErrorKind::Plot, alloc::format!("{}: {e}", dir.display())))?;
     }
     let root = SVGBackend::new(path, (1000, 800)).into_drawing_area();
-    let err = |e: &dyn fmt::Display| PlotError(alloc::format!("{}: {e}", path.display()));
+    let err = |e: &dyn fmt::Display| {
+        Error::new(ErrorKind::Plot, alloc::format!("{}: {e}", path.display()))
+    };
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let root = root
         .titled(title, ("sans-serif", 26))

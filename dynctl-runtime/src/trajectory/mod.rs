@@ -19,8 +19,7 @@ pub use task::{LinearPath, PoseTrajectory, Slerp, TaskReference};
 pub use via_points::{Interpolation, ViaPoints};
 
 use crate::nalgebra::SVector;
-use alloc::string::String;
-use core::fmt;
+use crate::{Error, ErrorKind};
 
 /// A desired motion, sampled at any time.
 pub trait Trajectory {
@@ -57,27 +56,14 @@ impl<const N: usize> JointReference<N> {
     }
 }
 
-/// A trajectory that cannot be built from the data given (times not increasing, too few
-/// points, a non-positive duration, …).
-#[derive(Clone, Debug, PartialEq)]
-pub struct TrajectoryError(pub String);
-
-impl fmt::Display for TrajectoryError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-#[cfg(feature = "std")]
-impl std::error::Error for TrajectoryError {}
-
 /// Checks a segment duration: finite and positive.
-pub(crate) fn check_duration(duration: f64) -> Result<(), TrajectoryError> {
+pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
     if duration.is_finite() && duration > 0.0 {
         Ok(())
     } else {
-        Err(TrajectoryError(alloc::format!(
-            "trajectory duration must be finite and positive, got {duration}"
-        )))
+        Err(Error::new(
+            ErrorKind::Trajectory,
+            alloc::format!("trajectory duration must be finite and positive, got {duration}"),
+        ))
     }
 }

@@ -1,7 +1,8 @@
 //! Cubic and quintic polynomials between two joint states, and the quintic time scaling.
 
-use super::{check_duration, JointReference, Trajectory, TrajectoryError};
+use super::{check_duration, JointReference, Trajectory};
 use crate::nalgebra::SVector;
+use crate::Error;
 
 /// A boundary state of a joint-space polynomial: position, velocity and acceleration.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,11 +58,7 @@ impl<const N: usize> Polynomial<N> {
     /// The cubic from `start` to `end` in `duration` seconds (positions and velocities;
     /// accelerations ignored):
     /// `c₀ = p₀, c₁ = v₀, c₂ = (3h − (2v₀ + v₁)T)/T², c₃ = (−2h + (v₀ + v₁)T)/T³`, `h = p₁ − p₀`.
-    pub fn cubic(
-        start: &JointState<N>,
-        end: &JointState<N>,
-        duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    pub fn cubic(start: &JointState<N>, end: &JointState<N>, duration: f64) -> Result<Self, Error> {
         check_duration(duration)?;
         let t = duration;
         let h = end.pos - start.pos;
@@ -89,7 +86,7 @@ impl<const N: usize> Polynomial<N> {
         start: &JointState<N>,
         end: &JointState<N>,
         duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    ) -> Result<Self, Error> {
         check_duration(duration)?;
         let t = duration;
         let (t2, t3) = (t * t, t * t * t);
@@ -156,7 +153,7 @@ pub struct QuinticScaling {
 
 impl QuinticScaling {
     /// The scaling over `duration` seconds.
-    pub fn new(duration: f64) -> Result<Self, TrajectoryError> {
+    pub fn new(duration: f64) -> Result<Self, Error> {
         check_duration(duration)?;
         Ok(QuinticScaling { duration })
     }

@@ -1,7 +1,8 @@
 //! Task-space trajectories: straight lines for position, geodesics on SO(3) for orientation.
 
-use super::{QuinticScaling, Trajectory, TrajectoryError};
+use super::{QuinticScaling, Trajectory};
 use crate::nalgebra::{IsometryMatrix3, Translation3, UnitQuaternion, Vector3};
+use crate::Error;
 
 /// A desired tip motion in the base frame: pose, twist and its derivative.
 ///
@@ -66,11 +67,7 @@ pub struct LinearPath {
 
 impl LinearPath {
     /// The line from `start` to `end` (m, base frame) in `duration` seconds.
-    pub fn new(
-        start: Vector3<f64>,
-        end: Vector3<f64>,
-        duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    pub fn new(start: Vector3<f64>, end: Vector3<f64>, duration: f64) -> Result<Self, Error> {
         Ok(LinearPath {
             start,
             end,
@@ -124,7 +121,7 @@ impl Slerp {
         start: UnitQuaternion<f64>,
         end: UnitQuaternion<f64>,
         duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    ) -> Result<Self, Error> {
         // θa = log(R₁ R₀ᵀ); nalgebra returns the angle in [0, π] (the shortest way).
         let rotation = (end * start.inverse()).scaled_axis();
         Ok(Slerp {
@@ -184,7 +181,7 @@ impl PoseTrajectory {
         start: &IsometryMatrix3<f64>,
         end: &IsometryMatrix3<f64>,
         duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    ) -> Result<Self, Error> {
         Ok(PoseTrajectory {
             line: LinearPath::new(start.translation.vector, end.translation.vector, duration)?,
             slerp: Slerp::new(

@@ -1,7 +1,8 @@
 //! Multi-point joint trajectories: piecewise polynomials through via points.
 
-use super::{check_duration, JointReference, JointState, Polynomial, Trajectory, TrajectoryError};
+use super::{check_duration, JointReference, JointState, Polynomial, Trajectory};
 use crate::nalgebra::SVector;
+use crate::{Error, ErrorKind};
 use alloc::vec::Vec;
 
 /// The polynomial used for each segment of a [`ViaPoints`] trajectory.
@@ -59,19 +60,23 @@ impl<const N: usize> ViaPoints<N> {
         points: &[SVector<f64, N>],
         durations: &[f64],
         interpolation: Interpolation,
-    ) -> Result<Self, TrajectoryError> {
+    ) -> Result<Self, Error> {
         let m = points.len();
         if m < 2 {
-            return Err(TrajectoryError(alloc::format!(
-                "a via-point trajectory needs at least 2 points, got {m}"
-            )));
+            return Err(Error::new(
+                ErrorKind::Trajectory,
+                alloc::format!("a via-point trajectory needs at least 2 points, got {m}"),
+            ));
         }
         if durations.len() != m - 1 {
-            return Err(TrajectoryError(alloc::format!(
-                "{m} via points need {} segment durations, got {}",
-                m - 1,
-                durations.len()
-            )));
+            return Err(Error::new(
+                ErrorKind::Trajectory,
+                alloc::format!(
+                    "{m} via points need {} segment durations, got {}",
+                    m - 1,
+                    durations.len()
+                ),
+            ));
         }
         for &h in durations {
             check_duration(h)?;
