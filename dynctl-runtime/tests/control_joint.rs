@@ -12,7 +12,7 @@ use dynctl_runtime::control::{
 };
 use dynctl_runtime::nalgebra::{Matrix4, SMatrix, SVector, Vector2};
 use dynctl_runtime::sim::{models, ControlMode, PayloadExt, Simulator};
-use dynctl_runtime::trajectory::{JointState, Polynomial, Trajectory};
+use dynctl_runtime::trajectory::{Polynomial, Trajectory};
 use dynctl_runtime::{GenericModel, JointReference, RobotModel};
 
 /// `e(t) = (e₀ + (ė₀ + ωe₀)t)e^{−ωt}`, per joint.
@@ -29,7 +29,8 @@ fn computed_torque_follows_error_law<const N: usize>(
     omega: SVector<f64, N>,
     rng: &mut Rng,
 ) -> f64 {
-    let traj = Polynomial::quintic(&JointState::rest(q_a), &JointState::rest(q_b), 1.5).unwrap();
+    let traj =
+        Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 1.5).unwrap();
     let mut ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped_per_axis(&omega));
     let e0: SVector<f64, N> = vector(rng, 0.1);
     let ed0: SVector<f64, N> = vector(rng, 0.3);
@@ -92,8 +93,8 @@ fn computed_torque_error_is_critically_damped_6dof() {
 fn zero_order_hold_deviation_is_first_order_in_the_period() {
     let robot = robot_2r();
     let traj = Polynomial::quintic(
-        &JointState::rest(Vector2::new(0.0, 0.0)),
-        &JointState::rest(Vector2::new(1.0, 0.5)),
+        &JointReference::hold(Vector2::new(0.0, 0.0)),
+        &JointReference::hold(Vector2::new(1.0, 0.5)),
         1.0,
     )
     .unwrap();
@@ -226,8 +227,8 @@ fn feedforward_is_exact_on_the_trajectory() {
     let robot = robot_6();
     let q_a = q6_nominal();
     let traj = Polynomial::quintic(
-        &JointState::rest(q_a),
-        &JointState::rest(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
+        &JointReference::hold(q_a),
+        &JointReference::hold(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
         1.5,
     )
     .unwrap();
@@ -299,7 +300,8 @@ fn payload_mismatch_bounded_for_computed_torque_and_removed_by_pid() {
     let plant = GenericModel::<2>::new(nominal.with_tip_payload(0.2).unwrap(), None).unwrap();
     let model = GenericModel::<2>::new(nominal, None).unwrap();
     let (q_a, q_b) = (Vector2::new(-0.2, 0.3), Vector2::new(0.9, -0.6));
-    let traj = Polynomial::quintic(&JointState::rest(q_a), &JointState::rest(q_b), 1.5).unwrap();
+    let traj =
+        Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 1.5).unwrap();
     let sim = Simulator::new(plant.clone(), 1e-3);
 
     let gains = PdGains::critically_damped(15.0);

@@ -7,13 +7,13 @@ mod control_support;
 use control_support::{vector, Rng};
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, UnitQuaternion, Vector3};
 use dynctl_runtime::trajectory::{
-    Interpolation, JointState, LinearPath, Polynomial, PoseTrajectory, QuinticScaling, Slerp,
-    Trajectory, ViaPoints,
+    Interpolation, LinearPath, Polynomial, PoseTrajectory, QuinticScaling, Slerp, Trajectory,
+    ViaPoints,
 };
-use dynctl_runtime::ErrorKind;
+use dynctl_runtime::{ErrorKind, JointReference};
 
-fn state<const N: usize>(rng: &mut Rng) -> JointState<N> {
-    JointState {
+fn state<const N: usize>(rng: &mut Rng) -> JointReference<N> {
+    JointReference {
         pos: vector(rng, 2.0),
         vel: vector(rng, 1.0),
         acc: vector(rng, 3.0),
@@ -68,7 +68,7 @@ fn cubic_meets_positions_and_velocities_at_both_ends() {
 
 #[test]
 fn bad_durations_are_errors() {
-    let a = JointState::rest(SVector::<f64, 1>::zeros());
+    let a = JointReference::hold(SVector::<f64, 1>::zeros());
     for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let e = Polynomial::quintic(&a, &a, t).unwrap_err();
         assert!(e.message().contains("duration"), "{e}");

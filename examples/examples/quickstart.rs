@@ -11,15 +11,15 @@ use dynctl_examples::{arm_offset, load_robot, output_path, panda_ready};
 use dynctl_runtime::control::{ComputedTorque, PdGains, Saturated};
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::sim::{plot, Simulator};
-use dynctl_runtime::trajectory::{JointState, Polynomial, Trajectory};
-use dynctl_runtime::{Model, RobotModel};
+use dynctl_runtime::trajectory::{Polynomial, Trajectory};
+use dynctl_runtime::{JointReference, Model, RobotModel};
 
 dynctl_macros::robot_model!("../robots/panda.urdf", name = Panda, tip = "panda_hand_tcp");
 
 fn run<const N: usize, R: RobotModel<N> + Clone>(robot: R, model: Model) {
     let q_a = panda_ready::<N>();
     let q_b = q_a + arm_offset::<N>([0.6, 0.3, -0.4, 0.5, 0.4, -0.3, 0.8]);
-    let traj = Polynomial::quintic(&JointState::rest(q_a), &JointState::rest(q_b), 2.0)
+    let traj = Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 2.0)
         .expect("valid duration");
     // Computed torque, critically damped at 20 rad/s, within the Panda's effort limits.
     let ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0));

@@ -8,13 +8,13 @@
 //! use dynctl_runtime::control::{ComputedTorque, PdGains};
 //! use dynctl_runtime::nalgebra::Vector2;
 //! use dynctl_runtime::sim::{models, Simulator};
-//! use dynctl_runtime::trajectory::{JointState, Polynomial, Trajectory};
-//! use dynctl_runtime::GenericModel;
+//! use dynctl_runtime::trajectory::{Polynomial, Trajectory};
+//! use dynctl_runtime::{GenericModel, JointReference};
 //!
 //! let robot = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
 //! let traj = Polynomial::quintic(
-//!     &JointState::rest(Vector2::new(0.0, 0.0)),
-//!     &JointState::rest(Vector2::new(1.0, -0.5)),
+//!     &JointReference::hold(Vector2::new(0.0, 0.0)),
+//!     &JointReference::hold(Vector2::new(1.0, -0.5)),
 //!     1.0,
 //! )
 //! .unwrap();

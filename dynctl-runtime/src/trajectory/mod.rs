@@ -5,7 +5,7 @@
 //! [`duration`](Trajectory::duration).
 //!
 //! - Joint space ([`JointReference`]): [`Polynomial`] (cubic or quintic between two
-//!   [`JointState`]s) and [`ViaPoints`] (piecewise cubic or quintic through via points).
+//!   [`JointReference`]s) and [`ViaPoints`] (piecewise cubic or quintic through via points).
 //! - Task space ([`TaskReference`]): [`LinearPath`] (a straight line with quintic time
 //!   scaling), [`Slerp`] (the geodesic on SO(3) with quintic time scaling) and [`PoseTrajectory`]
 //!   (both together).
@@ -14,7 +14,7 @@ mod polynomial;
 mod task;
 mod via_points;
 
-pub use polynomial::{JointState, Polynomial, QuinticScaling};
+pub use polynomial::{Polynomial, QuinticScaling};
 pub use task::{LinearPath, PoseTrajectory, Slerp, TaskReference};
 pub use via_points::{Interpolation, ViaPoints};
 
@@ -34,19 +34,20 @@ pub trait Trajectory {
     fn duration(&self) -> f64;
 }
 
-/// A desired joint-space state: position, velocity and acceleration of every joint.
+/// A desired joint-space state: position, velocity and acceleration of every joint. Also the
+/// boundary states of a [`Polynomial`] and what joint-space trajectories sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointReference<const N: usize> {
     /// Desired positions `q_d` (rad or m).
     pub pos: SVector<f64, N>,
     /// Desired velocities `q̇_d`.
     pub vel: SVector<f64, N>,
-    /// Desired accelerations `q̈_d`.
+    /// Desired accelerations `q̈_d` (a cubic's boundary ignores them).
     pub acc: SVector<f64, N>,
 }
 
 impl<const N: usize> JointReference<N> {
-    /// A set point: `q_d = pos`, zero velocity and acceleration.
+    /// A set point, or a state at rest: `q_d = pos`, zero velocity and acceleration.
     pub fn hold(pos: SVector<f64, N>) -> Self {
         JointReference {
             pos,

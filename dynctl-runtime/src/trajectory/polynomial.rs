@@ -4,28 +4,6 @@ use super::{check_duration, JointReference, Trajectory};
 use crate::nalgebra::SVector;
 use crate::Error;
 
-/// A boundary state of a joint-space polynomial: position, velocity and acceleration.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JointState<const N: usize> {
-    /// Positions (rad or m).
-    pub pos: SVector<f64, N>,
-    /// Velocities.
-    pub vel: SVector<f64, N>,
-    /// Accelerations (imposed by quintics only).
-    pub acc: SVector<f64, N>,
-}
-
-impl<const N: usize> JointState<N> {
-    /// A state at rest at `pos`.
-    pub fn rest(pos: SVector<f64, N>) -> Self {
-        JointState {
-            pos,
-            vel: SVector::zeros(),
-            acc: SVector::zeros(),
-        }
-    }
-}
-
 /// A polynomial `p(t) = Σₖ cₖ tᵏ` (degree ≤ 5, one per joint) on `[0, T]`.
 ///
 /// - [`cubic`](Self::cubic) meets the positions and velocities of both ends (the accelerations
@@ -37,10 +15,10 @@ impl<const N: usize> JointState<N> {
 ///
 /// ```
 /// use dynctl_runtime::nalgebra::Vector2;
-/// use dynctl_runtime::trajectory::{JointState, Polynomial, Trajectory};
+/// use dynctl_runtime::trajectory::{JointReference, Polynomial, Trajectory};
 ///
-/// let a = JointState::rest(Vector2::new(0.0, 1.0));
-/// let b = JointState::rest(Vector2::new(1.0, -1.0));
+/// let a = JointReference::hold(Vector2::new(0.0, 1.0));
+/// let b = JointReference::hold(Vector2::new(1.0, -1.0));
 /// let p = Polynomial::quintic(&a, &b, 2.0).unwrap();
 /// let mid = p.sample(1.0);
 /// assert!((mid.pos - Vector2::new(0.5, 0.0)).norm() < 1e-12); // symmetric profile
@@ -58,7 +36,11 @@ impl<const N: usize> Polynomial<N> {
     /// The cubic from `start` to `end` in `duration` seconds (positions and velocities;
     /// accelerations ignored):
     /// `c₀ = p₀, c₁ = v₀, c₂ = (3h − (2v₀ + v₁)T)/T², c₃ = (−2h + (v₀ + v₁)T)/T³`, `h = p₁ − p₀`.
-    pub fn cubic(start: &JointState<N>, end: &JointState<N>, duration: f64) -> Result<Self, Error> {
+    pub fn cubic(
+        start: &JointReference<N>,
+        end: &JointReference<N>,
+        duration: f64,
+    ) -> Result<Self, Error> {
         check_duration(duration)?;
         let t = duration;
         let h = end.pos - start.pos;
@@ -83,8 +65,8 @@ impl<const N: usize> Polynomial<N> {
     /// `c₄ = (−30h + (14v₁ + 16v₀)T + (3a₀ − 2a₁)T²) / 2T⁴`,
     /// `c₅ = (12h − 6(v₁ + v₀)T + (a₁ − a₀)T²) / 2T⁵`.
     pub fn quintic(
-        start: &JointState<N>,
-        end: &JointState<N>,
+        start: &JointReference<N>,
+        end: &JointReference<N>,
         duration: f64,
     ) -> Result<Self, Error> {
         check_duration(duration)?;

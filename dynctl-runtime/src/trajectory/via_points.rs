@@ -1,6 +1,6 @@
 //! Multi-point joint trajectories: piecewise polynomials through via points.
 
-use super::{check_duration, JointReference, JointState, Polynomial, Trajectory};
+use super::{check_duration, JointReference, Polynomial, Trajectory};
 use crate::nalgebra::SVector;
 use crate::{Error, ErrorKind};
 use alloc::vec::Vec;
@@ -98,7 +98,7 @@ impl<const N: usize> ViaPoints<N> {
             Interpolation::Cubic => alloc::vec![SVector::zeros(); m],
             Interpolation::Quintic => interior(&slopes(&vel)),
         };
-        let state = |k: usize| JointState {
+        let state = |k: usize| JointReference {
             pos: points[k],
             vel: vel[k],
             acc: acc[k],
