@@ -200,19 +200,6 @@ impl Model {
         }
         Ok(())
     }
-
-    /// The chain of joints from the base to joint `i` inclusive, root first, as a bit set of
-    /// joint indices (the support `κ(i)`).
-    pub fn support(&self, body: Option<usize>) -> Vec<usize> {
-        let mut chain = Vec::new();
-        let mut b = body;
-        while let Some(i) = b {
-            chain.push(i);
-            b = self.joints[i].parent;
-        }
-        chain.reverse();
-        chain
-    }
 }
 
 /// The rotation matrix of a rotation by `angle` about the unit `axis`, as the linear
