@@ -99,108 +99,16 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
         ));
     }
 
-    let mut links = Vec::with_capacity(data.links.len());
-    for (l, &n) in data.links.iter().zip(&x_links) {
-        let inertial = child(n, "inertial").map(|_| {
-            let i = &l.inertial;
-            RawInertial {
-                mass: i.mass.value,
-                com: i.origin.xyz.0,
-                rot: rpy_matrix(i.origin.rpy.0),
-                i: [
-                    i.inertia.ixx,
-                    i.inertia.iyy,
-                    i.inertia.izz,
-                    i.inertia.ixy,
-                    i.inertia.ixz,
-                    i.inertia.iyz,
-                ],
-            }
-        });
-        links.push(RawLink {
-            name: l.name.clone(),
-            line: line_of(n),
-            inertial,
-            offset: None,
-        });
-    }
-
+    let links = data
+        .links
+        .iter()
+        .zip(&x_links)
+        .map(|(l, &n)| raw_link(l, n, line_of(n)))
+        .collect();
     let mut joints = Vec::with_capacity(data.joints.len());
     for (j, &n) in data.joints.iter().zip(&x_joints) {
-        let line = line_of(n);
-        let kind = match j.joint_type {
-            urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
-                Some(JointKind::Revolute)
-            }
-            urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
-            urdf_rs::JointType::Fixed => None,
-            ref other => {
-                return Err(ctx.err(
-                    ErrorKind::UnsupportedJoint,
-                    line,
-                    format!("joint `{}`: type {other:?} is not supported", j.name),
-                ))
-            }
-        };
-        let continuous = j.joint_type == urdf_rs::JointType::Continuous;
-        let limits = match child(n, "limit") {
-            _ if kind.is_none() => None,
-            Some(x) => {
-                let lim = &j.limit;
-                let (lower, upper) = if continuous {
-                    (f64::NEG_INFINITY, f64::INFINITY)
-                } else {
-                    (
-                        if x.has_attribute("lower") {
-                            lim.lower
-                        } else {
-                            0.0
-                        },
-                        if x.has_attribute("upper") {
-                            lim.upper
-                        } else {
-                            0.0
-                        },
-                    )
-                };
-                Some(JointLimits {
-                    lower,
-                    upper,
-                    velocity: lim.velocity,
-                    effort: if x.has_attribute("effort") {
-                        lim.effort
-                    } else {
-                        f64::INFINITY
-                    },
-                })
-            }
-            None if continuous => Some(JointLimits {
-                lower: f64::NEG_INFINITY,
-                upper: f64::INFINITY,
-                velocity: f64::INFINITY,
-                effort: f64::INFINITY,
-            }),
-            None => None,
-        };
-        let mimic = j.mimic.as_ref().map(|m| Mimic {
-            joint: m.joint.clone(),
-            multiplier: m.multiplier.unwrap_or(1.0),
-            offset: m.offset.unwrap_or(0.0),
-        });
-        joints.push(RawJoint {
-            name: j.name.clone(),
-            line,
-            kind,
-            parent: j.parent.link.clone(),
-            child: j.child.link.clone(),
-            origin: pose(j.origin.xyz.0, j.origin.rpy.0),
-            // urdf-rs defaults a missing <axis> to (1, 0, 0), as the URDF specification says.
-            axis: j.axis.xyz.0,
-            limits,
-            mimic,
-        });
+        joints.push(raw_joint(ctx, j, n, line_of(n))?);
     }
-
     tree::build(
         ctx,
         RawRobot {
@@ -210,6 +118,106 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
             gravity: DEFAULT_GRAVITY,
         },
     )
+}
+
+/// A link as urdf-rs read it (`n`: its element, for what urdf-rs does not say).
+fn raw_link(l: &urdf_rs::Link, n: Node<'_, '_>, line: Option<usize>) -> RawLink {
+    let inertial = child(n, "inertial").map(|_| {
+        let i = &l.inertial;
+        RawInertial {
+            mass: i.mass.value,
+            com: i.origin.xyz.0,
+            rot: rpy_matrix(i.origin.rpy.0),
+            i: [
+                i.inertia.ixx,
+                i.inertia.iyy,
+                i.inertia.izz,
+                i.inertia.ixy,
+                i.inertia.ixz,
+                i.inertia.iyz,
+            ],
+        }
+    });
+    RawLink {
+        name: l.name.clone(),
+        line,
+        inertial,
+        offset: None,
+    }
+}
+
+/// A joint as urdf-rs read it (`n`: its element, for which attributes were given).
+fn raw_joint(
+    ctx: Ctx<'_>,
+    j: &urdf_rs::Joint,
+    n: Node<'_, '_>,
+    line: Option<usize>,
+) -> Result<RawJoint, Error> {
+    let kind = match j.joint_type {
+        urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => Some(JointKind::Revolute),
+        urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
+        urdf_rs::JointType::Fixed => None,
+        ref other => {
+            return Err(ctx.err(
+                ErrorKind::UnsupportedJoint,
+                line,
+                format!("joint `{}`: type {other:?} is not supported", j.name),
+            ))
+        }
+    };
+    let mimic = j.mimic.as_ref().map(|m| Mimic {
+        joint: m.joint.clone(),
+        multiplier: m.multiplier.unwrap_or(1.0),
+        offset: m.offset.unwrap_or(0.0),
+    });
+    Ok(RawJoint {
+        name: j.name.clone(),
+        line,
+        kind,
+        parent: j.parent.link.clone(),
+        child: j.child.link.clone(),
+        origin: pose(j.origin.xyz.0, j.origin.rpy.0),
+        // urdf-rs defaults a missing <axis> to (1, 0, 0), as the URDF specification says.
+        axis: j.axis.xyz.0,
+        limits: kind.and_then(|_| joint_limits(j, n)),
+        mimic,
+    })
+}
+
+/// The limits of a moving joint: a continuous joint's positions are unbounded; attributes
+/// urdf-rs defaults are taken as given only when present (a missing effort is unbounded).
+fn joint_limits(j: &urdf_rs::Joint, n: Node<'_, '_>) -> Option<JointLimits> {
+    let continuous = j.joint_type == urdf_rs::JointType::Continuous;
+    let Some(x) = child(n, "limit") else {
+        return continuous.then_some(JointLimits {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            velocity: f64::INFINITY,
+            effort: f64::INFINITY,
+        });
+    };
+    let lim = &j.limit;
+    let given = |attr: &str, value: f64, default: f64| {
+        if x.has_attribute(attr) {
+            value
+        } else {
+            default
+        }
+    };
+    let (lower, upper) = if continuous {
+        (f64::NEG_INFINITY, f64::INFINITY)
+    } else {
+        (
+            given("lower", lim.lower, 0.0),
+            given("upper", lim.upper, 0.0),
+        )
+    };
+    Some(JointLimits {
+        lower,
+        upper,
+        velocity: lim.velocity,
+        effort: given("effort", lim.effort, f64::INFINITY),
+    })
 }
 
 /// A placement from URDF `xyz` and `rpy`.
