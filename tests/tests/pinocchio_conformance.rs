@@ -513,7 +513,12 @@ fn generated_code_agrees_with_pinocchio() {
     println!("generated code vs Pinocchio, worst relative error:\n{table}");
     let above = table.above(TOL);
     assert!(
-        failed.is_empty() && above.is_empty() && table.worst(ERD_GENERATED[0], "M").is_some(),
+        failed.is_empty()
+            && above.is_empty()
+            // `first`, not `[0]`: without the venv the array is empty and `[0]` does not compile.
+            && ERD_GENERATED
+                .first()
+                .is_some_and(|label| table.worst(label, "M").is_some()),
         "generated code disagrees with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
     );
 }
