@@ -21,9 +21,8 @@
 use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym};
 use dynctl_runtime::model::transform::regroup_inertias;
 use dynctl_runtime::registry::{Context, Dims, Function, Group, Layout, Method};
-use dynctl_runtime::{Dynamic, Model, Real};
+use dynctl_runtime::{Dynamic, Error, ErrorKind, Model, Real};
 use std::collections::BTreeMap;
-use std::fmt;
 
 /// A named block of consecutive outputs of a [`TracedFunction`].
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -117,18 +116,6 @@ impl FunctionSet {
     }
 }
 
-/// An error tracing a model.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct TraceError(pub String);
-
-impl fmt::Display for TraceError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for TraceError {}
-
 /// Options of [`trace_with`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct TraceOptions {
@@ -152,16 +139,12 @@ impl Default for TraceOptions {
 /// with the default [`TraceOptions`].
 ///
 /// Fails when the model does not validate or `tip` is not a frame of it.
-pub fn trace(model: &Model, tip: usize) -> Result<FunctionSet, TraceError> {
+pub fn trace(model: &Model, tip: usize) -> Result<FunctionSet, Error> {
     trace_with(model, tip, TraceOptions::default())
 }
 
 /// Traces the functions of `options.groups` of `model` for the tip frame `tip`.
-pub fn trace_with(
-    model: &Model,
-    tip: usize,
-    options: TraceOptions,
-) -> Result<FunctionSet, TraceError> {
+pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<FunctionSet, Error> {
     check(model, tip)?;
     let traced_model = match options.regroup {
         true => regroup_inertias(model),
@@ -210,16 +193,19 @@ pub fn trace_with(
 }
 
 /// The model validates and `tip` is one of its frames.
-fn check(model: &Model, tip: usize) -> Result<(), TraceError> {
+fn check(model: &Model, tip: usize) -> Result<(), Error> {
     model
         .validate()
-        .map_err(|e| TraceError(format!("model `{}`: {e}", model.name)))?;
+        .map_err(|e| Error::new(ErrorKind::Model, format!("model `{}`: {e}", model.name)))?;
     if tip >= model.frames.len() {
-        return Err(TraceError(format!(
-            "model `{}` has {} frames; tip index {tip} does not exist",
-            model.name,
-            model.frames.len()
-        )));
+        return Err(Error::new(
+            ErrorKind::Model,
+            format!(
+                "model `{}` has {} frames; tip index {tip} does not exist",
+                model.name,
+                model.frames.len()
+            ),
+        ));
     }
     Ok(())
 }

@@ -1,10 +1,15 @@
-//! Parsing and validation of robot descriptions (URDF and YAML) and the `check` CLI.
+//! Parsing and validation of robot descriptions (URDF and YAML), the errors of generating code
+//! from them and the `check` CLI.
 
-use dynctl_codegen::{load_model, parse_urdf, parse_yaml, ErrorKind, Model};
+use dynctl_codegen::{
+    generate, load_model, parse_urdf, parse_yaml, Builder, Error, ErrorKind, Generated, Model,
+    Options,
+};
 use dynctl_runtime::algorithms::frame_placement;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
 use dynctl_runtime::JointKind;
+use dynctl_test_rng::Rng;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -55,17 +60,6 @@ fn frame(m: &Model, name: &str) -> usize {
         .unwrap_or_else(|| panic!("no frame `{name}`"))
 }
 
-/// A small deterministic generator (xorshift) for seeded random configurations.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
-    }
-}
-
 // ---------------------------------------------------------------- URDF, positive
 
 #[test]
@@ -105,9 +99,9 @@ fn two_link_urdf_fk_and_inertia() {
     assert_eq!(m.frames[tool].body, Some(1));
     assert_eq!(m.frames[frame(&m, "base_link")].body, None);
     // FK against the hand computation p = (0,0,0.1) + Rz(q1) [(1,0,0) + Rz(q2) (0.5,0,0)].
-    let mut rng = Rng(0x9e3779b97f4a7c15);
+    let mut rng = Rng::new(0x9e3779b97f4a7c15);
     for _ in 0..20 {
-        let q = [rng.next(), rng.next()];
+        let q = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
         let p = frame_placement(&m, tool, &q);
         let (s1, c1) = q[0].sin_cos();
         let (s12, c12) = (q[0] + q[1]).sin_cos();
@@ -342,9 +336,9 @@ fn dh_and_modified_dh_match_the_dh_product() {
             [0.01, 0.02, 0.025, 0.001, 0.0, 0.0],
         ),
     ];
-    let mut rng = Rng(42);
+    let mut rng = Rng::new(42);
     for _ in 0..20 {
-        let q = [rng.next(), rng.next()];
+        let q = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
         let (frames, tip) = dh_chain(&q);
         for m in [&dh, &mdh] {
             assert_eq!(m.default_tip(), frame(m, "tool"));
@@ -817,7 +811,7 @@ fn error_yaml_zero_axis_and_bad_inertia() {
         &text,
         ErrorKind::InvalidInertia,
         Some(11),
-        &["joint `j1`: link `link1`", "triangle inequality"],
+        &["link `link1`", "triangle inequality"],
     );
 }
 
@@ -851,6 +845,172 @@ fn error_yaml_duplicate_link_names() {
         ErrorKind::Duplicate,
         Some(10),
         &["link `tool`", "clashes with the tip frame"],
+    );
+    // The base link is on the document's first line.
+    for conv in ["dh", "modified_dh"] {
+        let text = YAML_OK.replace("convention: dh", &format!("convention: {conv}"));
+        yaml_err(
+            &format!("{text}    link: {{name: base}}\n"),
+            ErrorKind::Duplicate,
+            Some(10),
+            &["link `base`", "duplicate link name (first at line 1)"],
+        );
+        yaml_err(
+            &format!("{text}tip: {{name: base}}\n"),
+            ErrorKind::Duplicate,
+            Some(10),
+            &["link `base`", "clashes with the tip frame"],
+        );
+    }
+    let text = YAML_OK.replace(
+        "joints:",
+        "joints:\n  - {name: j0, type: revolute, a: 0, alpha: 0, d: 0, theta: 0, link: {name: l}}",
+    );
+    yaml_err(
+        &format!("{text}    link: {{name: l}}\n"),
+        ErrorKind::Duplicate,
+        Some(11),
+        &["link `l`", "duplicate link name (first at line 4)"],
+    );
+}
+
+#[test]
+fn yaml_joint_may_be_named_like_the_tip_joint() {
+    // The tip's fixed joint is merged away: its name must not clash with a row's.
+    for conv in ["dh", "modified_dh"] {
+        let text = YAML_OK
+            .replace("convention: dh", &format!("convention: {conv}"))
+            .replace("name: j1", "name: tool_fixed");
+        let m = parse_yaml(&text, "t.yaml").expect("valid");
+        assert_eq!(m.joints[0].name, "tool_fixed");
+        assert_eq!(m.frames.last().map(|f| f.name.as_str()), Some("tool"));
+    }
+}
+
+// ---------------------------------------------------------------- generation errors
+
+/// Asserts a generation error: its kind, that it has no line and names `file`, and that the
+/// message contains each of `parts`.
+fn expect_gen_err(
+    result: Result<impl std::fmt::Debug, Error>,
+    kind: ErrorKind,
+    file: &str,
+    parts: &[&str],
+) {
+    let e = result.expect_err("expected a generation error");
+    let msg = e.to_string();
+    assert_eq!((e.kind(), e.line(), e.file()), (kind, None, file), "{msg}");
+    for p in parts {
+        assert!(msg.contains(p), "{msg:?} lacks {p:?}");
+    }
+}
+
+fn generate_2r(opts: Options) -> Result<Generated, Error> {
+    generate(&load("two_link.urdf"), "two_link.urdf", &opts)
+}
+
+#[test]
+fn generate_ok_baseline() {
+    let g = generate_2r(Options {
+        tip: Some("link2".into()),
+        name: Some("TwoLink".into()),
+        gravity: Some([0.0, -9.81, 0.0]),
+        ..Options::default()
+    })
+    .expect("valid options");
+    assert_eq!(
+        (g.type_name.as_str(), g.tip.as_str(), g.dof),
+        ("TwoLink", "link2", 2)
+    );
+}
+
+#[test]
+fn error_unknown_tip() {
+    let opts = Options {
+        tip: Some("nowhere".into()),
+        ..Options::default()
+    };
+    expect_gen_err(
+        generate_2r(opts),
+        ErrorKind::UnknownTip,
+        "two_link.urdf",
+        &["unknown tip `nowhere`", "link2"],
+    );
+}
+
+#[test]
+fn error_invalid_type_name() {
+    for bad in ["2link", "two-link", "r#match", "fn", ""] {
+        let opts = Options {
+            name: Some(bad.into()),
+            ..Options::default()
+        };
+        expect_gen_err(
+            generate_2r(opts),
+            ErrorKind::InvalidName,
+            "two_link.urdf",
+            &[&format!("`{bad}` is not a valid Rust type name")],
+        );
+    }
+}
+
+#[test]
+fn error_non_finite_gravity() {
+    for g in [[0.0, 0.0, f64::NAN], [f64::INFINITY, 0.0, -9.81]] {
+        let opts = Options {
+            gravity: Some(g),
+            ..Options::default()
+        };
+        expect_gen_err(
+            generate_2r(opts),
+            ErrorKind::InvalidOption,
+            "two_link.urdf",
+            &["gravity", "is not finite"],
+        );
+    }
+}
+
+#[test]
+fn error_model_that_does_not_validate() {
+    // Hand-assembled: joint 0 names itself as parent (parents must come first).
+    let mut model = load("two_link.urdf");
+    model.joints[0].parent = Some(0);
+    expect_gen_err(
+        generate(&model, "hand-made", &Options::default()),
+        ErrorKind::InvalidModel,
+        "hand-made",
+        &["parent index 0 is not before its own index 0"],
+    );
+}
+
+#[test]
+fn error_builder_without_out_dir() {
+    // Test binaries of this crate get no OUT_DIR (it has no build script).
+    assert!(std::env::var_os("OUT_DIR").is_none());
+    let mut builder = Builder::new(fixture("two_link.urdf"));
+    builder.emit_rerun_if_changed(false);
+    let path = fixture("two_link.urdf").display().to_string();
+    expect_gen_err(
+        builder.generate(),
+        ErrorKind::OutDirNotSet,
+        &path,
+        &["OUT_DIR is not set", "Builder::out_dir"],
+    );
+}
+
+#[test]
+fn error_builder_cannot_write() {
+    let missing = std::env::temp_dir()
+        .join("dynctl-no-such-dir")
+        .join("deeper");
+    let mut builder = Builder::new(fixture("two_link.urdf"));
+    builder.emit_rerun_if_changed(false).out_dir(&missing);
+    let out = missing.join("two_link.rs").display().to_string();
+    expect_gen_err(
+        builder.generate(),
+        ErrorKind::Write,
+        &out,
+        &["cannot write"],
     );
 }
 

@@ -79,7 +79,7 @@ fn build(specs: &[JointSpec], tip_choice: f64) -> (dynctl_runtime::Model, usize)
             rot: rpy_matrix(s.rpy),
             trans: Vec3(s.trans),
         };
-        let inertia = random_inertia(&mut Rng(s.inertia_seed));
+        let inertia = random_inertia(&mut sym_support::Rng::new(s.inertia_seed));
         add_joint(&mut m, parent, kind, axis, placement, inertia);
     }
     let last = specs.len() - 1;

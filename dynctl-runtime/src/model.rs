@@ -6,10 +6,9 @@
 //! addressable as [`Frame`]s.
 
 use crate::spatial::{Inertia, Mat3, Pose, Sym3, Vec3};
-use crate::Real;
+use crate::{Error, ErrorKind, Real};
 use alloc::string::String;
 use alloc::vec::Vec;
-use core::fmt;
 
 pub mod transform;
 
@@ -98,21 +97,17 @@ pub struct Model {
     pub gravity: [f64; 3],
 }
 
+/// How far from 1 the squared norm of a joint axis may be: parsers normalise axes, so only
+/// a hand-built model that forgot to is off by more than rounding.
+const UNIT_AXIS_TOLERANCE: f64 = 1e-9;
+
+/// Distance from 0 or ±1 within which [`snap`] rounds a rotation entry: a few thousand ulps
+/// of 1, far below any rotation a description means, far above the rounding of
+/// `sin(π/2)`-style evaluations.
+const SNAP_TOLERANCE: f64 = 1e-12;
+
 /// The default gravity, `(0, 0, −9.81)` m/s² in the base frame.
 pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
-
-/// A problem with a model assembled by hand (parsers report their own, richer errors).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ModelError(pub String);
-
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-#[cfg(feature = "std")]
-impl std::error::Error for ModelError {}
 
 impl Model {
     /// Number of degrees of freedom.
@@ -173,57 +168,48 @@ impl Model {
     /// Checks the invariants the algorithms rely on: parents numbered before children, unit
     /// axes, finite non-negative masses, physically valid inertias and frames on existing
     /// bodies.
-    pub fn validate(&self) -> Result<(), ModelError> {
+    pub fn validate(&self) -> Result<(), Error> {
         for (i, j) in self.joints.iter().enumerate() {
             if let Some(p) = j.parent {
                 if p >= i {
-                    return Err(ModelError(alloc::format!(
-                        "joint `{}`: parent index {p} is not before its own index {i}",
-                        j.name
-                    )));
+                    return Err(Error::new(
+                        ErrorKind::Model,
+                        alloc::format!(
+                            "joint `{}`: parent index {p} is not before its own index {i}",
+                            j.name
+                        ),
+                    ));
                 }
             }
             let n = j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2];
-            if n.is_nan() || (n - 1.0).abs() >= 1e-9 {
-                return Err(ModelError(alloc::format!(
-                    "joint `{}`: axis {:?} is not a unit vector",
-                    j.name,
-                    j.axis
-                )));
+            if n.is_nan() || (n - 1.0).abs() >= UNIT_AXIS_TOLERANCE {
+                return Err(Error::new(
+                    ErrorKind::Model,
+                    alloc::format!("joint `{}`: axis {:?} is not a unit vector", j.name, j.axis),
+                ));
             }
             let m = j.inertia.mass;
             if !(m.is_finite() && m >= 0.0) {
-                return Err(ModelError(alloc::format!(
-                    "joint `{}`: body `{}` has invalid mass {m}",
-                    j.name,
-                    j.body
-                )));
+                return Err(Error::new(
+                    ErrorKind::Model,
+                    alloc::format!("joint `{}`: body `{}` has invalid mass {m}", j.name, j.body),
+                ));
             }
         }
         for f in &self.frames {
             if let Some(b) = f.body {
                 if b >= self.joints.len() {
-                    return Err(ModelError(alloc::format!(
-                        "frame `{}` is attached to body index {b}, which does not exist",
-                        f.name
-                    )));
+                    return Err(Error::new(
+                        ErrorKind::Model,
+                        alloc::format!(
+                            "frame `{}` is attached to body index {b}, which does not exist",
+                            f.name
+                        ),
+                    ));
                 }
             }
         }
         Ok(())
-    }
-
-    /// The chain of joints from the base to joint `i` inclusive, root first, as a bit set of
-    /// joint indices (the support `κ(i)`).
-    pub fn support(&self, body: Option<usize>) -> Vec<usize> {
-        let mut chain = Vec::new();
-        let mut b = body;
-        while let Some(i) = b {
-            chain.push(i);
-            b = self.joints[i].parent;
-        }
-        chain.reverse();
-        chain
     }
 }
 
@@ -310,7 +296,7 @@ pub fn rpy_matrix(rpy: [f64; 3]) -> Mat3<f64> {
 /// Rounds a rotation entry within 1e-12 of 0, 1 or −1 to that exact value.
 pub fn snap(x: f64) -> f64 {
     for t in [0.0, 1.0, -1.0] {
-        if (x - t).abs() < 1e-12 {
+        if (x - t).abs() < SNAP_TOLERANCE {
             return t;
         }
     }

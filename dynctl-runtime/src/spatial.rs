@@ -284,12 +284,6 @@ impl<T: Real> Motion<T> {
             lin: self.lin.scale(s),
         }
     }
-    /// As a `[lin; ang]` 6-array (the Jacobian row order).
-    #[inline(always)]
-    pub fn to_lin_ang(self) -> [T; 6] {
-        let (l, a) = (self.lin.0, self.ang.0);
-        [l[0], l[1], l[2], a[0], a[1], a[2]]
-    }
 }
 
 impl<T: Real> Add for Motion<T> {
@@ -299,16 +293,6 @@ impl<T: Real> Add for Motion<T> {
         Motion {
             ang: self.ang + m.ang,
             lin: self.lin + m.lin,
-        }
-    }
-}
-impl<T: Real> Sub for Motion<T> {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, m: Self) -> Self {
-        Motion {
-            ang: self.ang - m.ang,
-            lin: self.lin - m.lin,
         }
     }
 }
@@ -531,15 +515,6 @@ impl<T: Real> Pose<T> {
     pub fn act_point(&self, p: Vec3<T>) -> Vec3<T> {
         self.rot * p + self.trans
     }
-    /// Motion from child to parent coordinates: `ω = R ω'`, `v = R v' + p × ω`.
-    #[inline(always)]
-    pub fn act_motion(&self, m: Motion<T>) -> Motion<T> {
-        let ang = self.rot * m.ang;
-        Motion {
-            ang,
-            lin: self.rot * m.lin + self.trans.cross(ang),
-        }
-    }
     /// Motion from parent to child coordinates: `ω' = Rᵀ ω`, `v' = Rᵀ (v − p × ω)`.
     #[inline(always)]
     pub fn inv_act_motion(&self, m: Motion<T>) -> Motion<T> {
@@ -555,14 +530,6 @@ impl<T: Real> Pose<T> {
         Force {
             ang: self.rot * f.ang + self.trans.cross(lin),
             lin,
-        }
-    }
-    /// Force from parent to child coordinates: `f' = Rᵀ f`, `n' = Rᵀ (n − p × f)`.
-    #[inline(always)]
-    pub fn inv_act_force(&self, f: Force<T>) -> Force<T> {
-        Force {
-            ang: self.rot.tr_mul(f.ang - self.trans.cross(f.lin)),
-            lin: self.rot.tr_mul(f.lin),
         }
     }
     /// Inertia from child to parent coordinates:
@@ -697,25 +664,16 @@ impl<T: Real> Force<T> {
 mod tests {
     use super::*;
 
-    /// SplitMix64 in [-1, 1).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^= z >> 31;
-            2.0 * (z >> 11) as f64 / (1u64 << 53) as f64 - 1.0
-        }
-        fn vec3(&mut self) -> Vec3<f64> {
-            Vec3([self.next(), self.next(), self.next()])
-        }
-        fn motion(&mut self) -> Motion<f64> {
-            Motion {
-                ang: self.vec3(),
-                lin: self.vec3(),
-            }
+    use dynctl_test_rng::Rng;
+
+    fn vec3(rng: &mut Rng) -> Vec3<f64> {
+        Vec3([0; 3].map(|_| rng.uniform(-1.0, 1.0)))
+    }
+
+    fn motion(rng: &mut Rng) -> Motion<f64> {
+        Motion {
+            ang: vec3(rng),
+            lin: vec3(rng),
         }
     }
 
@@ -725,15 +683,15 @@ mod tests {
 
     #[test]
     fn inertia_rate_is_v_cross_star_i_minus_i_v_cross() {
-        let mut rng = Rng(7);
+        let mut rng = Rng::new(7);
         for _ in 0..100 {
             // Linear in (m, h, Ī): any values will do, physical or not.
             let inertia = Inertia {
-                mass: 1.0 + rng.next(),
-                h: rng.vec3(),
-                ibar: Sym3([0; 6].map(|_| rng.next())),
+                mass: rng.uniform(0.0, 2.0),
+                h: vec3(&mut rng),
+                ibar: Sym3([0; 6].map(|_| rng.uniform(-1.0, 1.0))),
             };
-            let (v, x) = (rng.motion(), rng.motion());
+            let (v, x) = (motion(&mut rng), motion(&mut rng));
             // İ x = v ×* (I x) − I (v × x)
             let expect =
                 v.cross_force(inertia.mul_motion(x)) - inertia.mul_motion(v.cross_motion(x));
