@@ -1,10 +1,17 @@
 #!/usr/bin/env bash
 # The compile-cost table: for each robot, generation time and size of the generated file, and
 # the debug and release compile time of a crate holding only that file (dependencies prebuilt).
-# Usage: scripts/compile-cost.sh [ROBOT[:TIP] ...]   (default: UR5, Panda, PUMA 560, quad_panda)
+# Usage: scripts/compile-cost.sh [--regressor] [ROBOT[:TIP] ...]
+#   (default: UR5, Panda, PUMA 560, quad_panda; --regressor also generates and instantiates the
+#   regressor traits: RegressorModel, BaseRegressorModel)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
+regressor=""
+if [ "${1:-}" = "--regressor" ]; then
+  regressor="--regressor"
+  shift
+fi
 robots=("$@")
 [ ${#robots[@]} -gt 0 ] || robots=(robots/ur5.urdf:tool0 robots/panda.urdf robots/puma560.yaml robots/quad_panda.urdf)
 work=$root/target/compile-cost
@@ -50,6 +57,23 @@ pub fn run(x: &[f64]) -> f64 {
     all::<{ Robot::DOF }, _>(&Robot, x)
 }
 RS
+if [ -n "$regressor" ]; then
+  cat >> "$work/src/lib.rs" <<'RS'
+
+/// The regressor functions once.
+pub fn run_regressors(x: &[f64]) -> f64 {
+    use dynctl_runtime::{BaseRegressorModel, RegressorModel};
+    const N: usize = Robot::DOF;
+    const P: usize = Robot::PARAMETERS.len();
+    const B: usize = Robot::BASE_PARAMETERS.len();
+    let q = SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]);
+    RegressorModel::<N, P>::regressor(&Robot, &q, &q, &q).sum()
+        + RegressorModel::<N, P>::regressor_reference(&Robot, &q, &q, &q, &q).sum()
+        + BaseRegressorModel::<N, B>::base_regressor(&Robot, &q, &q, &q).sum()
+        + BaseRegressorModel::<N, B>::base_regressor_reference(&Robot, &q, &q, &q, &q).sum()
+}
+RS
+fi
 printf '| robot | DoF | generate (s) | size (KiB) | lines | debug build (s) | release build (s) |\n|---|---|---|---|---|---|---|\n'
 for spec in "${robots[@]}"; do
   file=${spec%%:*}
@@ -57,7 +81,7 @@ for spec in "${robots[@]}"; do
   [[ $spec == *:* ]] && tip="--tip ${spec#*:}"
   t0=$(date +%s.%N)
   # shellcheck disable=SC2086
-  "$gen" generate "$file" $tip --name Robot -o "$work/src/robot.rs"
+  "$gen" generate "$file" $tip $regressor --name Robot -o "$work/src/robot.rs"
   t1=$(date +%s.%N)
   dof=$(grep -m1 -o 'RobotModel<[0-9]*>' "$work/src/robot.rs" | tr -dc 0-9)
   size=$(( $(stat -c %s "$work/src/robot.rs") / 1024 ))

@@ -4,10 +4,17 @@
 A torso (waist yaw, vertical lift) carries a 2-DoF pan-tilt head and four Panda arms (7 DoF
 each, hand fixed, no fingers), each arm copied from robots/panda.urdf (Franka kinematics, Gaz et
 al. 2019 inertias) with its joint and link names prefixed. Run from the repository root.
+
+`make_quad_panda.py ARMS OUT` writes a tree with ARMS arms (2 + 2 + 7 ARMS joints, e.g. 6 arms:
+46 DoF) to OUT instead, for the compile-cost measurements of larger trees.
 """
 import math
 import re
+import sys
 import xml.etree.ElementTree as ET
+
+arms = int(sys.argv[1]) if len(sys.argv) > 1 else 4
+path = sys.argv[2] if len(sys.argv) > 2 else "robots/quad_panda.urdf"
 
 src = ET.parse("robots/panda.urdf").getroot()
 keep_links = [f"panda_link{i}" for i in range(1, 9)] + ["panda_hand", "panda_hand_tcp"]
@@ -45,8 +52,8 @@ out = ['<?xml version="1.0"?>',
        '<limit lower="-1" upper="1" effort="20" velocity="2"/></joint>',
        '  <link name="head"><inertial><origin xyz="0.02 0 0.08" rpy="0 0 0"/><mass value="2"/>'
        '<inertia ixx="0.01" iyy="0.01" izz="0.008" ixy="0" ixz="0" iyz="0"/></inertial></link>']
-for k in range(4):
-    yaw = k * math.pi / 2
+for k in range(arms):
+    yaw = k * 2 * math.pi / arms
     pre = f"arm{k}_"
     out.append(f'  <joint name="{pre}mount" type="fixed"><parent link="torso"/>'
                f'<child link="{pre}panda_link0"/>'
@@ -59,4 +66,4 @@ for k in range(4):
             s = re.sub(r'(name|link)="(panda_[a-z0-9_]+)"', lambda m: f'{m.group(1)}="{pre}{m.group(2)}"', s)
             out.append("  " + s)
 out.append("</robot>")
-open("robots/quad_panda.urdf", "w").write("\n".join(out) + "\n")
+open(path, "w").write("\n".join(out) + "\n")

@@ -21,6 +21,9 @@ pub struct Options {
     /// [`Group::Robot`] (each with its own trait impl); empty by default, so the default
     /// compile cost does not grow.
     pub groups: Vec<Group>,
+    /// Each joint's armature `I_a` (kg·m² or kg), in joint order, replacing the description's
+    /// (URDF has no tag for it); `None` keeps the description's.
+    pub armature: Option<Vec<f64>>,
 }
 
 /// Generated code and what went into it.
@@ -57,8 +60,8 @@ pub fn type_name_for(robot: &str) -> String {
 }
 
 /// An error about generation (not about the description's content) in `file`.
-fn err(file: &str, detail: impl Into<String>) -> Error {
-    Error::new(ErrorKind::InvalidModel, file, None, detail)
+fn err(kind: ErrorKind, file: &str, detail: impl Into<String>) -> Error {
+    Error::new(kind, file, None, detail)
 }
 
 fn valid_ident(s: &str) -> bool {
@@ -74,14 +77,19 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
     let mut model = model.clone();
     if let Some(g) = opts.gravity {
         if g.iter().any(|x| !x.is_finite()) {
-            return Err(err(source, format!("gravity {g:?} is not finite")));
+            let detail = format!("gravity {g:?} is not finite");
+            return Err(err(ErrorKind::InvalidOption, source, detail));
         }
         model.gravity = g;
+    }
+    if let Some(a) = &opts.armature {
+        set_armature(&mut model, a, source)?;
     }
     let tip = match &opts.tip {
         Some(t) => model.frame_index(t).ok_or_else(|| {
             let names: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
             err(
+                ErrorKind::UnknownTip,
                 source,
                 format!(
                     "unknown tip `{t}`; the frames of `{}` are: {}",
@@ -95,7 +103,8 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
     let type_name = match &opts.name {
         Some(n) if valid_ident(n) => n.clone(),
         Some(n) => {
-            return Err(err(source, format!("`{n}` is not a valid Rust type name")));
+            let detail = format!("`{n}` is not a valid Rust type name");
+            return Err(err(ErrorKind::InvalidName, source, detail));
         }
         None => type_name_for(&model.name),
     };
@@ -111,7 +120,9 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         groups,
         ..TraceOptions::default()
     };
-    let set = trace::trace_with(&model, tip, trace_opts).map_err(|e| err(source, e.to_string()))?;
+    // The tip is a frame of the model: tracing fails only when the model does not validate.
+    let set = trace::trace_with(&model, tip, trace_opts)
+        .map_err(|e| err(ErrorKind::InvalidModel, source, e.to_string()))?;
     let code = emit(
         &set,
         &EmitOptions {
@@ -127,6 +138,37 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         tip: set.tip_name,
         dof: model.dof(),
     })
+}
+
+/// Sets every joint's armature from the `armature` option: one finite, non-negative value per
+/// joint.
+fn set_armature(model: &mut Model, armature: &[f64], source: &str) -> Result<(), Error> {
+    if armature.len() != model.dof() {
+        let detail = format!(
+            "armature has {} values; `{}` has {} joints ({})",
+            armature.len(),
+            model.name,
+            model.dof(),
+            model
+                .joints
+                .iter()
+                .map(|j| j.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        return Err(err(ErrorKind::InvalidOption, source, detail));
+    }
+    for (j, &a) in model.joints.iter_mut().zip(armature) {
+        if !(a.is_finite() && a >= 0.0) {
+            let detail = format!(
+                "armature of joint `{}`: {a} is not finite and non-negative",
+                j.name
+            );
+            return Err(err(ErrorKind::InvalidOption, source, detail));
+        }
+        j.actuator.armature = a;
+    }
+    Ok(())
 }
 
 /// Generates code from a description file in a build script, like `prost-build`:
@@ -198,6 +240,12 @@ impl Builder {
     pub fn parameters(&mut self, on: bool) -> &mut Self {
         self.group(Group::Parameters, on)
     }
+    /// Each joint's armature (rotor inertia, kg·m² or kg), in joint order (default: the
+    /// description's; URDF has no tag for it).
+    pub fn armature(&mut self, armature: impl Into<Vec<f64>>) -> &mut Self {
+        self.opts.armature = Some(armature.into());
+        self
+    }
     /// Where to write (default: the `OUT_DIR` environment variable).
     pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
         self.out_dir = Some(dir.as_ref().to_path_buf());
@@ -228,6 +276,7 @@ impl Builder {
                 .map(PathBuf::from)
                 .ok_or_else(|| {
                     err(
+                        ErrorKind::OutDirNotSet,
                         &source,
                         "OUT_DIR is not set: call Builder::out_dir outside build scripts",
                     )
@@ -245,8 +294,13 @@ impl Builder {
             }
         };
         let out = dir.join(file);
-        std::fs::write(&out, generated.code)
-            .map_err(|e| err(&out.display().to_string(), format!("cannot write: {e}")))?;
+        std::fs::write(&out, generated.code).map_err(|e| {
+            err(
+                ErrorKind::Write,
+                &out.display().to_string(),
+                format!("cannot write: {e}"),
+            )
+        })?;
         Ok(out)
     }
 }

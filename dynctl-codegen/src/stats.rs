@@ -1,8 +1,9 @@
 //! Operation counts of the traced functions (`dynctl-codegen stats`).
 
 use crate::sym::OpCounts;
-use crate::trace::{trace, trace_with, FunctionSet, TraceError, TraceOptions};
+use crate::trace::{trace, trace_with, FunctionSet, TraceOptions};
 use dynctl_runtime::registry::Group;
+use dynctl_runtime::Error;
 use dynctl_runtime::Model;
 use std::fmt::Write;
 
@@ -34,7 +35,7 @@ pub struct OpTable {
 
 /// Traces `model` for the tip frame `tip` (`None`: the model's default tip) and counts the
 /// operations of every function.
-pub fn op_table(model: &Model, tip: Option<usize>) -> Result<OpTable, TraceError> {
+pub fn op_table(model: &Model, tip: Option<usize>) -> Result<OpTable, Error> {
     let set = trace(model, tip.unwrap_or_else(|| model.default_tip()))?;
     Ok(table_of(&set))
 }
@@ -44,7 +45,7 @@ pub fn op_table_with(
     model: &Model,
     tip: Option<usize>,
     groups: &[Group],
-) -> Result<(OpTable, FunctionSet), TraceError> {
+) -> Result<(OpTable, FunctionSet), Error> {
     let mut all = vec![Group::Robot];
     for g in groups
         .iter()

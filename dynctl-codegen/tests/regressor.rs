@@ -60,7 +60,7 @@ fn parameters(m: &Model) -> Vec<f64> {
 fn regressor_times_parameters_is_inverse_dynamics() {
     for (name, m) in models() {
         let (n, pi) = (m.dof(), parameters(&m));
-        let mut rng = Rng(11);
+        let mut rng = Rng::new(11);
         for _ in 0..3 {
             let x = random_inputs(&mut rng, n);
             let (q, qd, qdd) = (x.vector(Q), x.vector(Qd), x.vector(Qdd));
@@ -78,7 +78,7 @@ fn regressor_times_parameters_is_inverse_dynamics() {
 fn reference_regressor_is_slotine_li() {
     for (name, m) in models() {
         let (n, pi) = (m.dof(), parameters(&m));
-        let mut rng = Rng(12);
+        let mut rng = Rng::new(12);
         for _ in 0..3 {
             let x = random_inputs(&mut rng, n);
             let [q, qd, qd_r, qdd_r] = [Q, Qd, QdR, QddR].map(|k| x.vector(k));
@@ -114,7 +114,7 @@ fn reference_regressor_is_slotine_li() {
 fn stacked(m: &Model, states: usize, seed: u64) -> DMatrix<f64> {
     let n = m.dof();
     let p = 10 * n;
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut w = DMatrix::<f64>::zeros(states * n, p);
     let mut y = vec![0.0; n * p];
     for s in 0..states {
@@ -148,7 +148,7 @@ fn base_parameters_are_the_rank_and_reproduce_the_efforts() {
         );
         // Y_b π_b = τ at other states
         let pi_b = base.apply(&pi);
-        let mut rng = Rng(14);
+        let mut rng = Rng::new(14);
         for _ in 0..3 {
             let x = random_inputs(&mut rng, n);
             let (q, qd, qdd) = (x.vector(Q), x.vector(Qd), x.vector(Qdd));
@@ -196,7 +196,7 @@ fn traced_regressors_equal_the_numeric_ones() {
         };
         let set = trace_with(&m, tip, opts).unwrap();
         assert!(set.regrouped);
-        let mut rng = Rng(15);
+        let mut rng = Rng::new(15);
         for _ in 0..3 {
             let x = random_inputs(&mut rng, m.dof()).with(Params, parameters(&m));
             for f in [
@@ -220,7 +220,7 @@ fn traced_regressors_equal_the_numeric_ones() {
 #[test]
 fn dynamics_with_the_nominal_parameters_are_the_constant_dynamics() {
     for (name, m) in models() {
-        let mut rng = Rng(16);
+        let mut rng = Rng::new(16);
         let mut x = random_inputs(&mut rng, m.dof());
         // A different π too: the run-time dynamics are Y π for any π.
         let pi: Vec<f64> = parameters(&m).iter().map(|p| p * 1.3).collect();
@@ -254,7 +254,7 @@ fn armature_is_on_the_mass_matrix_diagonal_everywhere() {
         j.actuator.armature = 0.05 * (i + 1) as f64;
     }
     let (n, pi) = (m.dof(), parameters(&m));
-    let mut rng = Rng(17);
+    let mut rng = Rng::new(17);
     let x = random_inputs(&mut rng, n);
     let (q, qd, qdd) = (x.vector(Q), x.vector(Qd), x.vector(Qdd));
     let (mut ma, mut mp) = (vec![0.0; n * n], vec![0.0; n * n]);
@@ -280,4 +280,43 @@ fn armature_is_on_the_mass_matrix_diagonal_everywhere() {
         rel_err(&back, qdd) < 1e-10,
         "ABA(RNEA(q̈)) = q̈ with armature"
     );
+}
+
+#[test]
+fn traced_dynamics_with_armature_equal_the_numeric_ones() {
+    let (mut m, tip) = small_tree(22);
+    for (i, j) in m.joints.iter_mut().enumerate() {
+        j.actuator.armature = 0.1 + 0.02 * i as f64;
+    }
+    let set = dynctl_codegen::trace::trace(&m, tip).unwrap();
+    let mut rng = Rng::new(23);
+    let x = random_inputs(&mut rng, m.dof());
+    for f in [
+        Function::MassMatrix,
+        Function::MassMatrixInverse,
+        Function::InverseDynamics,
+        Function::ForwardDynamics,
+    ] {
+        let traced = set.eval(set.get(f).unwrap(), &x);
+        let want = reference(&m, tip, f, Method::Direct, &x);
+        assert!(rel_err(&traced, &want) < TOL, "{}", f.name());
+    }
+}
+
+#[test]
+fn the_armature_option_sets_every_joint_and_rejects_a_wrong_count() {
+    use dynctl_codegen::{generate, ErrorKind, Options};
+    let (m, _) = ur5();
+    let opts = |a: Vec<f64>| Options {
+        armature: Some(a),
+        groups: vec![Group::Regressor],
+        ..Options::default()
+    };
+    let code = generate(&m, "ur5", &opts(vec![0.5; 6])).unwrap().code;
+    assert_eq!(code.matches("armature: 0.5,").count(), 6);
+    let e = generate(&m, "ur5", &opts(vec![0.5; 5])).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::InvalidOption);
+    assert!(e.to_string().contains("armature has 5 values"), "{e}");
+    let e = generate(&m, "ur5", &opts(vec![-1.0; 6])).unwrap_err();
+    assert!(e.to_string().contains("not finite and non-negative"), "{e}");
 }

@@ -55,7 +55,7 @@ fn generic_model_agrees_for_the_ur5() {
     let (model, tip) = ur5();
     let set = trace(&model, tip).unwrap();
     let gm = GenericModel::<6>::new(model.clone(), Some("tool")).unwrap();
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     for _ in 0..10 {
         let x = random_inputs(&mut rng, 6);
         let args = Arguments {
@@ -92,7 +92,7 @@ fn mass_matrix_derivative_is_c_plus_c_transpose() {
         let m = set.get(F::MassMatrix).unwrap().outputs.clone();
         let c = set.get(F::CoriolisMatrix).unwrap().outputs.clone();
         let dm: Vec<Vec<NodeId>> = (0..n).map(|k| g.derivative(&m, InputKind::Q, k)).collect();
-        let mut rng = Rng(17);
+        let mut rng = Rng::new(17);
         for _ in 0..5 {
             let x = random_inputs(&mut rng, n);
             let cv = eval_at(&g, &c, &x);
@@ -123,7 +123,7 @@ fn jacobian_is_the_derivative_of_forward_kinematics() {
         let fk = set.get(F::ForwardKinematics).unwrap().outputs.clone();
         let j = set.get(F::Jacobian).unwrap().outputs.clone();
         let dfk: Vec<Vec<NodeId>> = (0..n).map(|k| g.derivative(&fk, InputKind::Q, k)).collect();
-        let mut rng = Rng(23);
+        let mut rng = Rng::new(23);
         for _ in 0..5 {
             let x = random_inputs(&mut rng, n);
             let jv = eval_at(&g, &j, &x);

@@ -43,6 +43,8 @@ struct Args {
     name: Option<Ident>,
     tip: Option<LitStr>,
     gravity: Option<([f64; 3], Span)>,
+    /// `armature = [I_a1, …]`, one per joint.
+    armature: Option<(Vec<f64>, Span)>,
     /// Opt-in function groups (`NAME = true`).
     groups: Vec<dynctl_codegen::Group>,
 }
@@ -70,6 +72,7 @@ impl Parse for Args {
             name: None,
             tip: None,
             gravity: None,
+            armature: None,
             groups: Vec::new(),
         };
         while !input.is_empty() {
@@ -94,6 +97,12 @@ impl Parse for Args {
                     };
                     args.gravity = Some(([x, y, z], span));
                 }
+                "armature" => {
+                    let e: syn::ExprArray = input.parse()?;
+                    let span = syn::spanned::Spanned::span(&e);
+                    let vals: Vec<f64> = e.elems.iter().map(number).collect::<syn::Result<_>>()?;
+                    args.armature = Some((vals, span));
+                }
                 other => match dynctl_codegen::Group::from_option(other) {
                     Some(group) => {
                         let on: syn::LitBool = input.parse()?;
@@ -112,7 +121,7 @@ impl Parse for Args {
 
 /// The error for an option key the macro does not know, listing those it does.
 fn unknown_option(key: &Ident) -> syn::Error {
-    let mut known = vec!["name", "tip", "gravity"];
+    let mut known = vec!["name", "tip", "gravity", "armature"];
     known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));
     syn::Error::new(
         key.span(),
@@ -160,11 +169,18 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
         name: args.name.as_ref().map(Ident::to_string),
         gravity: args.gravity.map(|(g, _)| g),
         groups: args.groups.clone(),
+        armature: args.armature.as_ref().map(|(a, _)| a.clone()),
     };
     let generated = dynctl_codegen::generate(&model, &rel, &opts).map_err(|e| {
         // Point at the option the error is about when there is one.
-        let span = match (&args.tip, e.to_string().contains("unknown tip")) {
-            (Some(t), true) => t.span(),
+        use dynctl_codegen::ErrorKind;
+        let span = match (e.kind(), &args.tip, &args.name, &args.gravity) {
+            (ErrorKind::UnknownTip, Some(tip), _, _) => tip.span(),
+            (ErrorKind::InvalidName, _, Some(name), _) => name.span(),
+            (ErrorKind::InvalidOption, ..) if e.to_string().contains("armature") => {
+                args.armature.as_ref().map_or(args.path.span(), |(_, s)| *s)
+            }
+            (ErrorKind::InvalidOption, _, _, Some((_, gravity))) => *gravity,
             _ => args.path.span(),
         };
         syn::Error::new(span, e.to_string())

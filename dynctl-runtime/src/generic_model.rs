@@ -2,14 +2,14 @@
 
 use crate::algorithms::{self, BODY_PARAMETERS};
 use crate::base_parameters::BaseParameters;
-use crate::model::Actuator;
-use crate::model::{Model, ModelError};
+use crate::model::{Actuator, Model};
 use crate::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
 use crate::registry::{Context, Function, Method};
 use crate::regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::robot_model::{DynamicsTerms, RobotModel};
+use crate::{Error, ErrorKind};
 use crate::{Fixed, Float};
 use alloc::format;
 
@@ -25,21 +25,24 @@ pub struct GenericModel<const N: usize> {
 
 impl<const N: usize> GenericModel<N> {
     /// Wraps `model` with tip frame `tip` (a frame name; `None` for the model's default tip).
-    pub fn new(model: Model, tip: Option<&str>) -> Result<Self, ModelError> {
+    pub fn new(model: Model, tip: Option<&str>) -> Result<Self, Error> {
         model.validate()?;
         if model.dof() != N {
-            return Err(ModelError(format!(
-                "model `{}` has {} joints, GenericModel was instantiated with N = {N}",
-                model.name,
-                model.dof()
-            )));
+            return Err(Error::new(
+                ErrorKind::Model,
+                format!(
+                    "model `{}` has {} joints, GenericModel was instantiated with N = {N}",
+                    model.name,
+                    model.dof()
+                ),
+            ));
         }
         let tip = match tip {
             Some(name) => model.frame_index(name).ok_or_else(|| {
-                ModelError(format!(
-                    "model `{}` has no frame `{name}` to use as tip",
-                    model.name
-                ))
+                Error::new(
+                    ErrorKind::Model,
+                    format!("model `{}` has no frame `{name}` to use as tip", model.name),
+                )
             })?,
             None => model.default_tip(),
         };
@@ -246,17 +249,18 @@ pub struct GenericBaseModel<const N: usize, const B: usize> {
 impl<const N: usize> GenericModel<N> {
     /// This model with its base parameters computed ([`BaseParameters::of`]); fails when the
     /// model has not exactly `B` (say which B it has: [`BaseParameters::count`]).
-    pub fn with_base_parameters<const B: usize>(
-        self,
-    ) -> Result<GenericBaseModel<N, B>, ModelError> {
+    pub fn with_base_parameters<const B: usize>(self) -> Result<GenericBaseModel<N, B>, Error> {
         let base = BaseParameters::of(&self.model);
         if base.count() != B {
-            return Err(ModelError(format!(
-                "model `{}` has {} base parameters, GenericBaseModel was instantiated with \
-                 B = {B}",
-                self.model.name,
-                base.count()
-            )));
+            return Err(Error::new(
+                ErrorKind::Model,
+                format!(
+                    "model `{}` has {} base parameters, GenericBaseModel was instantiated with \
+                     B = {B}",
+                    self.model.name,
+                    base.count()
+                ),
+            ));
         }
         let mut pi = alloc::vec![0.0; BODY_PARAMETERS * N];
         algorithms::model_parameters(&self.model, &mut pi);

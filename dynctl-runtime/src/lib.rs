@@ -21,6 +21,7 @@ pub use nalgebra;
 pub mod algorithms;
 pub mod base_parameters;
 pub mod control;
+mod error;
 pub mod friction;
 mod generic_model;
 pub mod model;
@@ -36,10 +37,9 @@ mod trig;
 
 pub use base_parameters::BaseParameters;
 pub use control::Controller;
+pub use error::{Error, ErrorKind};
 pub use generic_model::{GenericBaseModel, GenericModel};
-pub use model::{
-    Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, ModelError, DEFAULT_GRAVITY,
-};
+pub use model::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
 pub use real::{Float, Real};
 pub use registry::Function;
 pub use regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};

@@ -25,6 +25,10 @@ pub struct Args {
     /// Also generate `ParameterModel` (M, n and τ with the inertial parameters π as an input).
     #[arg(long)]
     pub parameters: bool,
+    /// Each joint's armature (rotor inertia), in joint order, as `A1,A2,…` (default: the
+    /// description's).
+    #[arg(long, value_delimiter = ',')]
+    pub armature: Option<Vec<f64>>,
     /// Output file; stdout when absent.
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
@@ -64,6 +68,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         name: args.name.clone(),
         gravity: args.gravity,
         groups: args.groups(),
+        armature: args.armature.clone(),
     };
     let source = args.robot.display().to_string();
     let generated = generate(&model, &source, &opts)?;

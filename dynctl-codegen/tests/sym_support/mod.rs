@@ -10,28 +10,7 @@ use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Dynamic, Frame, Joint, JointKind, Model, DEFAULT_GRAVITY};
 use std::f64::consts::FRAC_PI_2;
 
-/// SplitMix64: a small seeded generator.
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    pub fn vec(&mut self, n: usize, lo: f64, hi: f64) -> Vec<f64> {
-        (0..n).map(|_| self.uniform(lo, hi)).collect()
-    }
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-}
+pub use dynctl_test_rng::Rng;
 
 /// A random state: q in [−π, π], q̇, q̈ in [−2, 2], τ in [−5, 5].
 pub fn random_inputs(rng: &mut Rng, n: usize) -> InputValues {
@@ -269,7 +248,7 @@ pub fn puma560() -> (Model, usize) {
 
 /// A 7-DoF arm with the Franka Panda's modified-DH kinematics and random full inertias.
 pub fn panda_like(seed: u64) -> (Model, usize) {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     // (a, d, α) of Craig's convention: placement_i = Rx(α) Tx(a) Tz(d), then Rz(q_i).
     let mdh = [
         (0.0, 0.333, 0.0),
@@ -306,7 +285,7 @@ pub fn panda_like(seed: u64) -> (Model, usize) {
 
 /// A small tree: a revolute root, two branches (one with a prismatic joint), off-axis joints.
 pub fn small_tree(seed: u64) -> (Model, usize) {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut m = empty_model("small_tree");
     let r = |rng: &mut Rng| {
         pose(
@@ -366,7 +345,7 @@ pub fn small_tree(seed: u64) -> (Model, usize) {
 
 /// A humanoid-like tree: a 3-DoF torso carrying four 7-DoF Panda-like arms (31 DoF).
 pub fn big_tree(seed: u64) -> (Model, usize) {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut m = empty_model("big_tree");
     let mut parent = None;
     for axis in [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]] {
@@ -459,7 +438,7 @@ pub fn check_against_numeric(
     states: usize,
     tol: f64,
 ) -> f64 {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut worst = 0.0f64;
     for _ in 0..states {
         let x = random_inputs(&mut rng, model.dof());

@@ -151,7 +151,7 @@ fn reference_force<T: Real>(
     a_r: Motion<T>,
 ) -> Force<T> {
     let half = T::from_f64(0.5);
-    let a = a_r - v.cross_motion(v_r).scale(half);
+    let a = a_r + v.cross_motion(v_r).scale(-half);
     let b = v.cross_force(inertia.mul_motion(v_r)) + v_r.cross_force(inertia.mul_motion(v));
     inertia.mul_motion(a) + b.scale(half)
 }
