@@ -18,7 +18,8 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Arguments;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
-    BaseRegressorModel, Function, GenericBaseModel, GenericModel, RegressorModel, RobotModel,
+    BaseRegressorModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
+    RobotModel,
 };
 use dynctl_tests::{workspace_path, Rng};
 
@@ -26,9 +27,15 @@ robot_model!(
     "../robots/ur5.urdf",
     name = Ur5,
     tip = "tool0",
-    regressor = true
+    regressor = true,
+    parameters = true
 );
-robot_model!("../robots/panda.urdf", name = Panda, regressor = true);
+robot_model!(
+    "../robots/panda.urdf",
+    name = Panda,
+    regressor = true,
+    parameters = true
+);
 robot_model!("../robots/puma560.yaml", name = Puma560);
 
 /// Number of random states each benchmark cycles over.
@@ -117,7 +124,7 @@ fn bench_regressors<const N: usize, const P: usize, const B: usize, M>(
 {
     let regressors = Function::ALL
         .into_iter()
-        .filter(|f| f.spec().group != Group::Robot);
+        .filter(|f| matches!(f.spec().group, Group::Regressor | Group::BaseRegressor));
     for f in regressors {
         let id = (robot, implementation, f.name());
         bench_one(c, id, model, states, |m: &M, s: &State<N>| {
@@ -142,6 +149,34 @@ fn bench_robot_regressors<const N: usize, const P: usize, const B: usize, G>(
     let states = states::<N>(&model, seed);
     bench_regressors::<N, P, B, _>(c, robot, "generated", generated, &states);
     bench_regressors::<N, P, B, _>(c, robot, "generic", &generic, &states);
+}
+
+/// Inverse dynamics with π as an input (`ParameterModel`), generated and generic, at the
+/// nominal π (the constant-parameter `inverse_dynamics` is in the main table).
+fn bench_parameters<const N: usize, const P: usize, G: ParameterModel<N, P>>(
+    c: &mut Criterion,
+    (robot, file, tip): (&str, &str, &str),
+    generated: &G,
+    pi: SVector<f64, P>,
+    seed: u64,
+) {
+    let model = load_model(workspace_path(file)).expect("robot description loads");
+    let generic = GenericModel::<N>::new(model.clone(), Some(tip)).expect("generic model");
+    let states = states::<N>(&model, seed);
+    let id = (robot, "generated", "inverse_dynamics_with");
+    bench_one(c, id, generated, &states, |m: &G, s: &State<N>| {
+        m.inverse_dynamics_with(&s.q, &s.qd, &s.qdd, black_box(&pi))
+    });
+    let id = (robot, "generic", "inverse_dynamics_with");
+    bench_one(
+        c,
+        id,
+        &generic,
+        &states,
+        |m: &GenericModel<N>, s: &State<N>| {
+            m.inverse_dynamics_with(&s.q, &s.qd, &s.qdd, black_box(&pi))
+        },
+    );
 }
 
 /// Generated vs generic for one robot description.
@@ -193,6 +228,21 @@ fn benches(c: &mut Criterion) {
     bench_robot_regressors::<6, 60, 36, _>(c, ("ur5", "robots/ur5.urdf", "tool0"), &Ur5, 5);
     let panda = ("panda", "robots/panda.urdf", Panda::TIP);
     bench_robot_regressors::<9, 90, { Panda::BASE_PARAMETERS.len() }, _>(c, panda, &Panda, 6);
+    let ur5 = ("ur5", "robots/ur5.urdf", "tool0");
+    bench_parameters(
+        c,
+        ur5,
+        &Ur5,
+        SVector::from_column_slice(&Ur5::PARAMETERS),
+        5,
+    );
+    bench_parameters(
+        c,
+        panda,
+        &Panda,
+        SVector::from_column_slice(&Panda::PARAMETERS),
+        6,
+    );
     bench_robot(
         c,
         "puma560",

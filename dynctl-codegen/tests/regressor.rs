@@ -17,6 +17,9 @@ use sym_support::*;
 
 const TOL: f64 = 1e-12;
 
+/// The largest model whose stacked regressor the test decomposes by SVD (debug builds).
+const MAX_SVD_DOF: usize = 12;
+
 /// Every shipped robot and the hand-built and random models of `sym_support`.
 fn models() -> Vec<(String, Model)> {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -27,6 +30,7 @@ fn models() -> Vec<(String, Model)> {
         "scara.urdf",
         "ur5.urdf",
         "panda.urdf",
+        "quad_panda.urdf",
     ]
     .iter()
     .map(|f| {
@@ -135,12 +139,15 @@ fn base_parameters_are_the_rank_and_reproduce_the_efforts() {
     for (name, m) in models() {
         let (n, pi) = (m.dof(), parameters(&m));
         let base = BaseParameters::of(&m);
-        // B = numerical rank (SVD, singular values above 1e-9 of the largest)
-        let w = stacked(&m, 4 * n + 20, 13);
-        let sv = w.singular_values();
-        let top = sv.max();
-        let rank = sv.iter().filter(|s| **s > 1e-9 * top).count();
-        assert_eq!(base.count(), rank, "{name}: B vs SVD rank");
+        // B = numerical rank (SVD, singular values above 1e-9 of the largest); the 32-DoF
+        // tree's SVD (4 700 × 320) is left to the release-mode campaign.
+        if n <= MAX_SVD_DOF {
+            let w = stacked(&m, 4 * n + 20, 13);
+            let sv = w.singular_values();
+            let top = sv.max();
+            let rank = sv.iter().filter(|s| **s > 1e-9 * top).count();
+            assert_eq!(base.count(), rank, "{name}: B vs SVD rank");
+        }
         let (gap_indep, gap_dep) = base.rank_gap();
         assert!(
             gap_indep > 1e-6 && gap_dep < 1e-12,
