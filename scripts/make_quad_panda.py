@@ -15,6 +15,7 @@ import xml.etree.ElementTree as ET
 
 arms = int(sys.argv[1]) if len(sys.argv) > 1 else 4
 path = sys.argv[2] if len(sys.argv) > 2 else "robots/quad_panda.urdf"
+name = "quad_panda" if arms == 4 else f"panda_tree_{arms}"
 
 src = ET.parse("robots/panda.urdf").getroot()
 keep_links = [f"panda_link{i}" for i in range(1, 9)] + ["panda_hand", "panda_hand_tcp"]
@@ -30,7 +31,7 @@ out = ['<?xml version="1.0"?>',
        "  robots/panda.urdf (Franka Control Interface kinematics; arm inertias from Gaz et al.,",
        "  IEEE RA-L 2019); torso and head masses and inertias are chosen here (uniform boxes).",
        "-->",
-       '<robot name="quad_panda">',
+       f'<robot name="{name}">',
        '  <link name="world"/>',
        '  <joint name="waist" type="revolute"><parent link="world"/><child link="pelvis"/>'
        '<origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/>'
