@@ -7,8 +7,8 @@ mod control_support;
 use control_support::Rng;
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, UnitQuaternion, Vector3};
 use dynctl_runtime::trajectory::{
-    Interpolation, JointState, LinearPath, Polynomial, PoseTrajectory, QuinticScaling, Slerp,
-    Trajectory, ViaPoints,
+    Interpolation, JointReference, JointState, LinearPath, Polynomial, PoseTrajectory,
+    QuinticScaling, Slerp, Trajectory, ViaPoints,
 };
 
 fn state<const N: usize>(rng: &mut Rng) -> JointState<N> {
@@ -35,9 +35,10 @@ fn quintic_meets_positions_velocities_and_accelerations_at_both_ends() {
         assert!(close(&s0.acc, &a.acc, 1e-12));
         assert!(close(&s1.pos, &b.pos, 1e-10), "{} vs {}", s1.pos, b.pos);
         assert!(close(&s1.vel, &b.vel, 1e-10) && close(&s1.acc, &b.acc, 1e-9));
-        // Holds the boundary states outside [0, T].
-        assert_eq!(p.sample(-1.0), s0);
-        assert_eq!(p.sample(t + 1.0), s1);
+        // Holds the boundary positions at rest outside [0, T] (the ends here move).
+        assert_eq!(p.sample(-1.0), JointReference::hold(a.pos));
+        assert_eq!(p.sample(t + 1e-9), JointReference::hold(b.pos));
+        assert!(s1.vel.norm() > 0.1 && s1.acc.norm() > 0.1);
         // Velocity and acceleration are the derivatives of position.
         let (tm, h) = (0.37 * t, 1e-5);
         let d = |f: fn(&dynctl_runtime::JointReference<4>) -> SVector<f64, 4>| {
@@ -62,6 +63,39 @@ fn cubic_meets_positions_and_velocities_at_both_ends() {
         let lin = (s0.acc + s1.acc) * 0.5;
         assert!(close(&p.sample(0.5 * t).acc, &lin, 1e-10));
         assert_eq!(p.coefficients()[4], SVector::<f64, 3>::zeros());
+    }
+}
+
+/// A cubic ends with its own acceleration `2c₂ + 6c₃T` (non-zero in general, even between
+/// rest states); held past its end it must be `(p, 0, 0)`, and so must a cubic via-point
+/// trajectory past its last point.
+#[test]
+fn held_cubic_end_is_at_rest() {
+    let mut rng = Rng(5);
+    let a = JointState::rest(rng.vector::<3>(1.0));
+    let b = JointState::rest(rng.vector::<3>(1.0));
+    let p = Polynomial::cubic(&a, &b, 1.3).unwrap();
+    let end = p.sample(1.3);
+    // p̈(T) = 2c₂ + 6c₃T = −6h/T² between rest states.
+    let h = b.pos - a.pos;
+    assert!(close(&end.acc, &(h * (-6.0 / (1.3 * 1.3))), 1e-12));
+    assert!(end.acc.norm() > 0.5);
+    for t in [1.3 + 1e-12, 1.5, 10.0, f64::INFINITY] {
+        assert_eq!(p.sample(t), JointReference::hold(b.pos), "t = {t}");
+    }
+    assert_eq!(p.sample(-0.1), JointReference::hold(a.pos));
+    let pts = [a.pos, rng.vector::<3>(1.0), b.pos];
+    let via = ViaPoints::new(&pts, &[0.7, 0.9], Interpolation::Cubic).unwrap();
+    let t_end = via.duration();
+    assert!(via.sample(t_end).acc.norm() > 0.1); // the last segment's own end acceleration
+    for t in [t_end + 1e-12, 2.0, 50.0] {
+        let s = via.sample(t);
+        assert!(close(&s.pos, &b.pos, 1e-12), "t = {t}");
+        assert_eq!(
+            (s.vel, s.acc),
+            (SVector::zeros(), SVector::zeros()),
+            "t = {t}"
+        );
     }
 }
 
@@ -124,6 +158,7 @@ fn via_points_follow_the_velocity_heuristic_and_are_continuous() {
         assert_eq!(traj.sample(-3.0).pos, pts[0]);
         assert!(close(&traj.sample(100.0).pos, &pts[5], 1e-10));
         assert_eq!(traj.sample(100.0).vel, SVector::<f64, 2>::zeros());
+        assert_eq!(traj.sample(100.0).acc, SVector::<f64, 2>::zeros());
     }
 }
 

@@ -1,8 +1,9 @@
 //! Trajectory planners: desired position, velocity and acceleration as functions of time.
 //!
 //! Every planner implements [`Trajectory`]: [`sample`](Trajectory::sample) gives the desired
-//! state at a time `t`, holding the start state before `t = 0` and the end state after
-//! [`duration`](Trajectory::duration).
+//! state at a time `t`, holding the start before `t = 0` and the end after
+//! [`duration`](Trajectory::duration): a held end is at rest (zero velocity and acceleration),
+//! whatever velocity or acceleration the motion had when it got there.
 //!
 //! - Joint space ([`JointReference`]): [`Polynomial`] (cubic or quintic between two
 //!   [`JointState`]s) and [`ViaPoints`] (piecewise cubic or quintic through via points).
@@ -27,8 +28,8 @@ pub trait Trajectory {
     /// What a sample gives: [`JointReference`], [`TaskReference`], …
     type Output;
 
-    /// The desired state at time `t` (s); the start state for `t < 0`, the end state for
-    /// `t > duration()`.
+    /// The desired state at time `t` (s); for `t < 0` the start and for `t > duration()` the
+    /// end, held at rest (zero velocity and acceleration).
     fn sample(&self, t: f64) -> Self::Output;
 
     /// The time (s) at which the motion ends.

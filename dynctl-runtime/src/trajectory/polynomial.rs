@@ -31,8 +31,11 @@ impl<const N: usize> JointState<N> {
 ///   are the cubic's own: `p̈(0) = 2c₂`, `p̈(T) = 2c₂ + 6c₃T`);
 /// - [`quintic`](Self::quintic) meets positions, velocities and accelerations of both ends.
 ///
-/// Sampling clamps `t` into `[0, T]`, so before 0 it gives the start and after `T` the end
-/// (a rest state when the boundary velocities and accelerations are zero).
+/// Inside `[0, T]` a sample is the polynomial's value and derivatives (at `t = T` exactly the
+/// end state, with the cubic's own end acceleration `2c₂ + 6c₃T`). Outside it the trajectory
+/// *holds* the nearer end: a held position has zero velocity and acceleration, so before 0 it
+/// gives `(p₀, 0, 0)` and after `T` it gives `(p₁, 0, 0)`, whatever the boundary velocities
+/// and accelerations were (a controller tracking it past its end is asked to stay still).
 ///
 /// ```
 /// use dynctl_runtime::nalgebra::Vector2;
@@ -44,12 +47,16 @@ impl<const N: usize> JointState<N> {
 /// let mid = p.sample(1.0);
 /// assert!((mid.pos - Vector2::new(0.5, 0.0)).norm() < 1e-12); // symmetric profile
 /// assert_eq!(p.sample(5.0).pos, b.pos); // holds the end
+/// // A cubic ends with its own acceleration, but holding the end asks for none.
+/// let c = Polynomial::cubic(&a, &b, 2.0).unwrap();
+/// assert!(c.sample(2.0).acc.norm() > 1.0);
+/// assert_eq!(c.sample(2.5), dynctl_runtime::JointReference::hold(b.pos));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Polynomial<const N: usize> {
     coeffs: [SVector<f64, N>; 6],
     duration: f64,
-    /// The exact end state, returned for `t ≥ T` (free of round-off).
+    /// The exact end state, returned at `t = T` (free of round-off).
     end: JointReference<N>,
 }
 
@@ -122,10 +129,16 @@ impl<const N: usize> Trajectory for Polynomial<N> {
     type Output = JointReference<N>;
 
     fn sample(&self, t: f64) -> JointReference<N> {
-        if t >= self.duration {
+        // Held ends: (p, 0, 0). NaN falls through to the polynomial (and stays NaN).
+        if t > self.duration {
+            return JointReference::hold(self.end.pos);
+        }
+        if t == self.duration {
             return self.end;
         }
-        let t = t.max(0.0);
+        if t < 0.0 {
+            return JointReference::hold(self.coeffs[0]);
+        }
         let c = &self.coeffs;
         // Horner: p = c0 + t(c1 + t(c2 + …)), p' and p'' likewise.
         let pos = c[0] + (c[1] + (c[2] + (c[3] + (c[4] + c[5] * t) * t) * t) * t) * t;

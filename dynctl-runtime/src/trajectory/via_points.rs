@@ -128,7 +128,16 @@ impl<const N: usize> Trajectory for ViaPoints<N> {
     fn sample(&self, t: f64) -> JointReference<N> {
         // The last segment starting at or before t (the first one for t < 0).
         let k = self.starts.partition_point(|&s| s <= t).saturating_sub(1);
-        self.segments[k].sample(t - self.starts[k])
+        let (seg, local) = (&self.segments[k], t - self.starts[k]);
+        // Up to the end time itself the local time stays inside the segment (the subtraction
+        // may round past its end); after it the last segment holds its end at rest.
+        if t <= self.duration() {
+            seg.sample(local.min(seg.duration()))
+        } else if t > self.duration() {
+            seg.sample(f64::INFINITY)
+        } else {
+            seg.sample(local) // NaN
+        }
     }
 
     fn duration(&self) -> f64 {
