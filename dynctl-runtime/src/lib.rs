@@ -20,6 +20,7 @@ pub use nalgebra;
 
 pub mod algorithms;
 pub mod control;
+mod error;
 mod generic_model;
 pub mod model;
 mod real;
@@ -32,6 +33,7 @@ pub mod trajectory;
 mod trig;
 
 pub use control::Controller;
+pub use error::{Error, ErrorKind};
 pub use generic_model::GenericModel;
 pub use model::{Frame, Joint, JointKind, JointLimits, Mimic, Model, ModelError, DEFAULT_GRAVITY};
 pub use real::{Float, Real};

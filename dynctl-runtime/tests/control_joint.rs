@@ -7,8 +7,8 @@ mod control_support;
 
 use control_support::{q6_nominal, robot_2r, robot_6, Rng};
 use dynctl_runtime::control::{
-    ComputedTorque, Controller, InverseDynamicsFeedforward, PdGains, PdGravity, PidGains,
-    PidGravity, Saturated,
+    Backstepping, ComputedTorque, Controller, DualLoopGains, InverseDynamicsFeedforward,
+    PdFeedforward, PdGains, PdGravity, PidGains, PidGravity, Saturated,
 };
 use dynctl_runtime::nalgebra::{Matrix4, SMatrix, SVector, Vector2};
 use dynctl_runtime::sim::{models, ControlMode, PayloadExt, Simulator};
@@ -202,7 +202,8 @@ fn pid_integral_is_clamped_and_reset() {
     let robot = robot_2r();
     let limit = Vector2::new(0.5, 2.0);
     let gains = PidGains::from_pd(&PdGains::critically_damped(1.0), &Vector2::new(2.0, 0.0))
-        .with_integral_limit(&limit);
+        .with_integral_limit(&limit)
+        .unwrap();
     let mut pid = PidGravity::new(robot, gains);
     let r = JointReference::hold(Vector2::new(1.0, 1.0));
     let q = Vector2::zeros();
@@ -385,7 +386,8 @@ fn saturation_limits_the_recorded_efforts() {
     let mut ct = Saturated::new(
         ComputedTorque::new(robot.clone(), PdGains::critically_damped(10.0)),
         limit,
-    );
+    )
+    .unwrap();
     let rec = Simulator::new(robot, 1e-3)
         .run(
             &mut ct,
@@ -401,4 +403,282 @@ fn saturation_limits_the_recorded_efforts() {
     // Gravity needs far less than the limits at the goal, so it still gets there.
     assert!(rec.final_error(0..2) < 1e-3, "{}", rec.final_error(0..2));
     let _ = models::pendulum();
+}
+
+/// A limiter that clamps without telling the law (no anti-windup), for comparison.
+struct ClampOnly<C>(C, Vector2<f64>);
+impl<C: Controller<2>> Controller<2> for ClampOnly<C> {
+    type Reference = C::Reference;
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &Vector2<f64>,
+        qd: &Vector2<f64>,
+        r: &C::Reference,
+    ) -> Vector2<f64> {
+        self.0
+            .torque(t, q, qd, r)
+            .zip_map(&self.1, |x, l| x.clamp(-l, l))
+    }
+}
+
+/// Limits that reach the law (`Saturated::new`) are validated: negative or NaN is an error,
+/// infinite is none; the description's limits are matched by joint name.
+#[test]
+fn saturation_limits_are_validated_and_matched_by_name() {
+    let robot = robot_2r();
+    let law = || PdGravity::new(robot.clone(), PdGains::<2>::critically_damped(1.0));
+    for bad in [-1.0, f64::NAN, f64::NEG_INFINITY] {
+        let e = Saturated::new(law(), Vector2::new(1.0, bad)).unwrap_err();
+        assert_eq!(e.kind(), dynctl_runtime::ErrorKind::Control);
+        assert!(e.to_string().contains("axis 1"), "{e}");
+    }
+    assert!(Saturated::new(law(), Vector2::new(0.0, f64::INFINITY)).is_ok());
+    // A description listing the joints in another order, with different limits.
+    let mut description = models::planar_2r();
+    description.joints.reverse();
+    let limit = |effort| {
+        Some(dynctl_runtime::JointLimits {
+            lower: -3.0,
+            upper: 3.0,
+            velocity: 2.0,
+            effort,
+        })
+    };
+    description.joints[0].limits = limit(7.0); // j2
+    description.joints[1].limits = limit(5.0); // j1
+    let sat = Saturated::from_effort_limits(law(), &robot, &description).unwrap();
+    assert_eq!(*sat.limit(), Vector2::new(5.0, 7.0));
+    description.joints[1].limits = None;
+    let sat = Saturated::from_effort_limits(law(), &robot, &description).unwrap();
+    assert_eq!(*sat.limit(), Vector2::new(f64::INFINITY, 7.0));
+    description.joints[0].limits = limit(f64::NAN);
+    let e = Saturated::from_effort_limits(law(), &robot, &description).unwrap_err();
+    assert!(e.to_string().contains("`j2`"), "{e}");
+    description.joints.remove(0);
+    let e = Saturated::from_effort_limits(law(), &robot, &description).unwrap_err();
+    assert!(e.to_string().contains("no joint `j2`"), "{e}");
+    let e = PidGains::<2>::critically_damped(1.0)
+        .with_integral_limit(&Vector2::new(f64::NAN, 1.0))
+        .unwrap_err();
+    assert!(e.to_string().contains("integral limit of axis 0"), "{e}");
+}
+
+/// A large step under tight effort limits: the error lasts while the output saturates, and
+/// an integral that is not told winds up and overshoots far; with `Saturated`'s report
+/// (back-calculation, and the integral clamped to the effort limit) the overshoot stays
+/// small and the integral's effort never exceeds the limit.
+#[test]
+fn saturated_pid_does_not_wind_up() {
+    let robot = robot_2r();
+    let (q0, q_set) = (Vector2::new(-0.6, 0.0), Vector2::new(0.6, 0.3));
+    let m = mass_diagonal(&robot, &q_set);
+    let gains = PidGains::critically_damped(6.0).scaled(&m);
+    // 1.5× the holding effort: the motion saturates, the goal is reachable.
+    let limit = robot.gravity(&q_set).abs() * 1.5 + Vector2::repeat(0.5);
+    let sim = Simulator::new(robot.clone(), 1e-3);
+    let hold = |_| JointReference::hold(q_set);
+    let overshoot = |rec: &dynctl_runtime::Record<2>| {
+        // Past the goal along joint 0's direction of travel.
+        (0..rec.len())
+            .map(|k| rec.q[k][0] - q_set[0])
+            .fold(0.0, f64::max)
+    };
+    let mut plain = ClampOnly(PidGravity::new(robot.clone(), gains), limit);
+    let a = sim
+        .run(&mut plain, hold, &q0, &Vector2::zeros(), 6.0)
+        .unwrap();
+    let mut aw = Saturated::new(PidGravity::new(robot.clone(), gains), limit).unwrap();
+    let b = sim.run(&mut aw, hold, &q0, &Vector2::zeros(), 6.0).unwrap();
+    let (oa, ob) = (overshoot(&a), overshoot(&b));
+    eprintln!("step under saturation: overshoot {oa:.3} rad without, {ob:.3} rad with anti-windup");
+    assert!(
+        a.max_torque()[0] >= limit[0] - 1e-12,
+        "the limit was reached"
+    );
+    assert!(oa > 0.2, "the plain integral winds up: overshoot {oa}");
+    assert!(ob < 0.25 * oa, "anti-windup overshoot {ob} vs {oa}");
+    assert!(b.final_error(0..2) < 1e-4, "{}", b.final_error(0..2));
+    // Unreachable: hold against a disturbance larger than the limit allows. The integral's
+    // effort is clamped at the limit (the plain one grows without bound).
+    let d = Vector2::new(-2.0 * limit[0], 0.0);
+    let mut aw = Saturated::new(PidGravity::new(robot.clone(), gains), limit).unwrap();
+    sim.run_with_disturbance(&mut aw, hold, |_, _, _| d, &q_set, &Vector2::zeros(), 3.0)
+        .unwrap();
+    let ki_z = gains.ki.component_mul(aw.inner.integral());
+    assert!(
+        ki_z[0].abs() <= limit[0] * (1.0 + 1e-12),
+        "{ki_z} vs {limit}"
+    );
+    let mut plain = ClampOnly(PidGravity::new(robot, gains), limit);
+    sim.run_with_disturbance(
+        &mut plain,
+        hold,
+        |_, _, _| d,
+        &q_set,
+        &Vector2::zeros(),
+        3.0,
+    )
+    .unwrap();
+    let ki_z = gains.ki.component_mul(plain.0.integral());
+    assert!(ki_z[0].abs() > 3.0 * limit[0], "{ki_z}");
+}
+
+/// PD + feed-forward at a set point: near it the error follows the linearisation
+/// `M(q_d) ë + K_d ė + (K_p + G) e = 0`, `G = ∂g/∂q (q_d)` (so the law compensates gravity
+/// at `q_d`, not at `q`, unlike PD + g), i.e. `[e; ė](t) = exp(A t)[e₀; 0]`.
+#[test]
+fn pd_feedforward_follows_its_linearisation() {
+    let robot = robot_2r();
+    let q_d = Vector2::new(0.4, -0.7);
+    let h = 1e-6;
+    let g_jac = SMatrix::<f64, 2, 2>::from_fn(|i, j| {
+        let mut dq = Vector2::zeros();
+        dq[j] = h;
+        (robot.gravity(&(q_d + dq))[i] - robot.gravity(&(q_d - dq))[i]) / (2.0 * h)
+    });
+    // Soft gains, so that G matters: K_p + G has eigenvalues well apart from K_p's.
+    let gains = PdGains {
+        kp: Vector2::new(30.0, 8.0),
+        kd: Vector2::new(6.0, 2.0),
+    };
+    let m_inv = robot.mass_matrix(&q_d).try_inverse().unwrap();
+    let mut a = Matrix4::zeros();
+    a.fixed_view_mut::<2, 2>(0, 2)
+        .copy_from(&SMatrix::<f64, 2, 2>::identity());
+    a.fixed_view_mut::<2, 2>(2, 0)
+        .copy_from(&(-m_inv * (SMatrix::from_diagonal(&gains.kp) + g_jac)));
+    a.fixed_view_mut::<2, 2>(2, 2)
+        .copy_from(&(-m_inv * SMatrix::from_diagonal(&gains.kd)));
+    let e0 = Vector2::new(2e-5, -1e-5);
+    let mut law = PdFeedforward::new(robot.clone(), gains);
+    let rec = Simulator::new(robot, 1e-3)
+        .with_control(ControlMode::Continuous)
+        .run(
+            &mut law,
+            |_| JointReference::hold(q_d),
+            &(q_d - e0),
+            &Vector2::zeros(),
+            1.5,
+        )
+        .unwrap();
+    let mut worst: f64 = 0.0;
+    for k in (0..rec.len()).step_by(50) {
+        let x =
+            (a * rec.t[k]).exp() * dynctl_runtime::nalgebra::Vector4::new(e0[0], e0[1], 0.0, 0.0);
+        let e = Vector2::from_column_slice(rec.error(k));
+        worst = worst.max((e - Vector2::new(x[0], x[1])).norm() / e0.norm());
+    }
+    eprintln!("PD + feed-forward vs linearisation: max relative deviation {worst:e}");
+    assert!(worst < 1e-3, "{worst:e}");
+    // Without G the prediction is visibly off: the test sees the gravity term.
+    let mut a_no_g = a;
+    a_no_g
+        .fixed_view_mut::<2, 2>(2, 0)
+        .copy_from(&(-m_inv * SMatrix::from_diagonal(&gains.kp)));
+    let k = rec.t.iter().position(|&t| (t - 0.5).abs() < 1e-9).unwrap();
+    let x = (a_no_g * 0.5).exp() * dynctl_runtime::nalgebra::Vector4::new(e0[0], e0[1], 0.0, 0.0);
+    let e = Vector2::from_column_slice(rec.error(k));
+    assert!((e - Vector2::new(x[0], x[1])).norm() > 0.05 * e0.norm());
+}
+
+/// PD + feed-forward while tracking, from an offset: the PD part removes the initial error
+/// that open-loop feed-forward keeps (and lets grow).
+#[test]
+fn pd_feedforward_removes_the_initial_error_feedforward_keeps() {
+    let robot = robot_6();
+    let q_a = q6_nominal();
+    let traj = Polynomial::quintic(
+        &JointState::rest(q_a),
+        &JointState::rest(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
+        1.5,
+    )
+    .unwrap();
+    let m = mass_diagonal(&robot, &q_a);
+    let sim = Simulator::new(robot.clone(), 1e-3);
+    let e0 = SVector::from([0.02, -0.02, 0.02, 0.0, 0.01, 0.0]);
+    let mut pdff = PdFeedforward::new(robot.clone(), PdGains::critically_damped(15.0).scaled(&m));
+    let a = sim
+        .run(
+            &mut pdff,
+            |t| traj.sample(t),
+            &(q_a - e0),
+            &SVector::zeros(),
+            2.5,
+        )
+        .unwrap();
+    let mut ff = InverseDynamicsFeedforward::new(robot);
+    let b = sim
+        .run(
+            &mut ff,
+            |t| traj.sample(t),
+            &(q_a - e0),
+            &SVector::zeros(),
+            2.5,
+        )
+        .unwrap();
+    eprintln!(
+        "from {:.3} rad: PD + ff final {:e}, feed-forward final {:e}",
+        e0.norm(),
+        a.final_error(0..6),
+        b.final_error(0..6)
+    );
+    assert!(a.final_error(0..6) < 1e-5, "{:e}", a.final_error(0..6));
+    assert!(b.final_error(0..6) > e0.norm());
+}
+
+/// Joint backstepping on a perfect model (continuous evaluation): per joint the error follows
+/// the cascade `ṡ = −k s`, `ė = −λ e + s`:
+/// `e(t) = e₀ e^{−λt} + s₀ (e^{−λt} − e^{−kt}) / (k − λ)`, `s₀ = ė₀ + λ e₀`.
+#[test]
+fn backstepping_error_follows_the_cascade() {
+    let mut rng = Rng(12);
+    let robot = robot_6();
+    let q_a = q6_nominal();
+    let traj = Polynomial::quintic(
+        &JointState::rest(q_a),
+        &JointState::rest(q_a + SVector::from([0.5, 0.4, -0.6, 0.3, -0.5, 0.8])),
+        1.5,
+    )
+    .unwrap();
+    let lambda = SVector::from([4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    let k = SVector::from([12.0, 10.0, 15.0, 9.0, 20.0, 9.0]); // k = λ on the last joint
+    let mut law = Backstepping::new(
+        robot.clone(),
+        DualLoopGains {
+            outer: lambda,
+            inner: k,
+        },
+    );
+    let e0: SVector<f64, 6> = rng.vector(0.1);
+    let ed0: SVector<f64, 6> = rng.vector(0.3);
+    let r0 = traj.sample(0.0);
+    let rec = Simulator::new(robot, 1e-3)
+        .with_control(ControlMode::Continuous)
+        .run(
+            &mut law,
+            |t| traj.sample(t),
+            &(r0.pos - e0),
+            &(r0.vel - ed0),
+            2.5,
+        )
+        .unwrap();
+    let theory = |i: usize, t: f64| {
+        let (l, k) = (lambda[i], k[i]);
+        let s0 = ed0[i] + l * e0[i];
+        if (k - l).abs() < 1e-12 {
+            (e0[i] + s0 * t) * (-l * t).exp()
+        } else {
+            e0[i] * (-l * t).exp() + s0 * ((-l * t).exp() - (-k * t).exp()) / (k - l)
+        }
+    };
+    let mut worst: f64 = 0.0;
+    for s in 0..rec.len() {
+        for i in 0..6 {
+            worst = worst.max((rec.error(s)[i] - theory(i, rec.t[s])).abs());
+        }
+    }
+    eprintln!("backstepping: max |e - e_theory| = {worst:e}");
+    assert!(rec.max_error(0..6) > 0.05);
+    assert!(worst < 1e-6, "{worst:e}");
 }

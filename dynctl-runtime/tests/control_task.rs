@@ -161,7 +161,7 @@ fn task_pid_removes_the_steady_error_of_a_constant_disturbance() {
         &pd_task_gains(),
         &SVector::from([2000.0, 2000.0, 2000.0, 60.0, 60.0, 60.0]),
     );
-    gains = gains.with_integral_limit(&SVector::repeat(50.0));
+    gains = gains.with_integral_limit(&SVector::repeat(50.0)).unwrap();
     let mut pid = TaskPidGravity::new(robot, gains);
     let b = sim
         .run_with_disturbance(

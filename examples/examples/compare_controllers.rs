@@ -64,7 +64,7 @@ fn run<const N: usize>(model: Model) {
     // computed torque at ω. Every law within the Panda's effort limits.
     let m = mass_diagonal(&nominal, &q_a);
     let omega = 20.0;
-    let sat = |c| Saturated::from_effort_limits(c, &model);
+    let sat = |c| Saturated::from_effort_limits(c, &nominal, &model).expect("effort limits");
     let pd = PdGains::critically_damped(omega).scaled(&m);
     let pid = PidGains::critically_damped(omega / 1.5).scaled(&m);
     let ct = PdGains::critically_damped(omega);
@@ -74,7 +74,11 @@ fn run<const N: usize>(model: Model) {
             "inverse-dynamics feed-forward",
             Box::new(|p| {
                 let law = InverseDynamicsFeedforward::new(nominal.clone());
-                evaluate(p, Saturated::from_effort_limits(law, &model), &traj)
+                evaluate(
+                    p,
+                    Saturated::from_effort_limits(law, &nominal, &model).expect("effort limits"),
+                    &traj,
+                )
             }),
         ),
         (
@@ -85,14 +89,22 @@ fn run<const N: usize>(model: Model) {
             "PID + gravity",
             Box::new(|p| {
                 let law = PidGravity::new(nominal.clone(), pid);
-                evaluate(p, Saturated::from_effort_limits(law, &model), &traj)
+                evaluate(
+                    p,
+                    Saturated::from_effort_limits(law, &nominal, &model).expect("effort limits"),
+                    &traj,
+                )
             }),
         ),
         (
             "computed torque",
             Box::new(|p| {
                 let law = ComputedTorque::new(nominal.clone(), ct);
-                evaluate(p, Saturated::from_effort_limits(law, &model), &traj)
+                evaluate(
+                    p,
+                    Saturated::from_effort_limits(law, &nominal, &model).expect("effort limits"),
+                    &traj,
+                )
             }),
         ),
     ];

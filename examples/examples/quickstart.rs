@@ -23,7 +23,8 @@ fn run<const N: usize, R: RobotModel<N> + Clone>(robot: R, model: Model) {
         .expect("valid duration");
     // Computed torque, critically damped at 20 rad/s, within the Panda's effort limits.
     let ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0));
-    let mut controller = Saturated::from_effort_limits(ct, &model);
+    let mut controller =
+        Saturated::from_effort_limits(ct, &robot, &model).expect("the model's effort limits");
     let sim = Simulator::new(robot, 1e-3);
     // Start 0.05 rad off on the shoulder joint.
     let q0 = q_a + arm_offset::<N>([0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0]);

@@ -29,7 +29,8 @@ fn run<const N: usize>(model: Model) {
     };
     let ct = TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(20.0))
         .with_posture(posture);
-    let mut controller = Saturated::from_effort_limits(ct, &model);
+    let mut controller =
+        Saturated::from_effort_limits(ct, &robot, &model).expect("the model's effort limits");
     // Start with the tool 1 cm off the path.
     let mut q_start = q0;
     q_start[0] += 0.02;

@@ -1,6 +1,7 @@
 //! Proportional–derivative(–integral) gains, per joint or per task axis.
 
 use crate::nalgebra::SVector;
+use crate::{Error, ErrorKind};
 
 /// The 10–90 % rise time of the critically damped step response `1 − (1 + ωt)e^{−ωt}`,
 /// times `ω`.
@@ -60,13 +61,23 @@ impl<const D: usize> PdGains<D> {
     }
 }
 
-/// Diagonal PID gains for `D` axes, with a clamp on the integral's contribution.
+/// Diagonal PID gains for `D` axes, with the integral's anti-windup settings.
+///
+/// Anti-windup (see [`PidGravity`](super::PidGravity)) has two parts: the integral's own
+/// effort is clamped to `|K_i ∫e| ≤ integral_limit` (and, under a limiter such as
+/// [`Saturated`](super::Saturated), to the actuator limit, which is the sensible default: the
+/// constructors leave `integral_limit` infinite), and while the output saturates the integral
+/// is pulled back by back-calculation with time constant `tracking_time` (Åström and
+/// Hägglund's `T_t = √(T_i T_d) = √(K_d / K_i)`, or `T_i = K_p / K_i` without derivative).
 ///
 /// ```
 /// use dynctl_runtime::control::PidGains;
+/// use dynctl_runtime::nalgebra::SVector;
 /// let g = PidGains::<1>::critically_damped(2.0);
 /// // (s + 2)³ = s³ + 6 s² + 12 s + 8
 /// assert_eq!((g.kd[0], g.kp[0], g.ki[0]), (6.0, 12.0, 8.0));
+/// assert!((g.tracking_time[0] - (6.0f64 / 8.0).sqrt()).abs() < 1e-15);
+/// assert!(g.with_integral_limit(&SVector::repeat(f64::NAN)).is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PidGains<const D: usize> {
@@ -76,47 +87,86 @@ pub struct PidGains<const D: usize> {
     pub ki: SVector<f64, D>,
     /// Damping `K_d`.
     pub kd: SVector<f64, D>,
-    /// Anti-windup: the largest effort (or wrench component) the integral term may
-    /// contribute, `|K_i ∫e| ≤ integral_limit` (the integral is clamped, not just its output).
+    /// The largest effort (or wrench component) the integral term may contribute,
+    /// `|K_i ∫e| ≤ integral_limit` (the integral is clamped, not just its output); infinite
+    /// from the constructors, so that only the actuator limit bounds it.
     pub integral_limit: SVector<f64, D>,
+    /// The back-calculation time constant `T_t` (s) with which a saturated output unwinds the
+    /// integral (0: at once; ∞: never).
+    pub tracking_time: SVector<f64, D>,
+}
+
+/// Åström and Hägglund's tracking time `T_t = √(T_i T_d)` of one axis (`T_i = K_p/K_i`,
+/// `T_d = K_d/K_p`), or `T_i` without derivative action; ∞ without integral action.
+fn default_tracking_time(kp: f64, ki: f64, kd: f64) -> f64 {
+    if ki == 0.0 {
+        f64::INFINITY
+    } else if kd != 0.0 {
+        libm::sqrt((kd / ki).abs())
+    } else {
+        (kp / ki).abs()
+    }
+}
+
+/// Checks that every entry of `v` is ≥ 0 or +∞ (no NaN), naming `what` otherwise.
+pub(crate) fn check_limits<const D: usize>(v: &SVector<f64, D>, what: &str) -> Result<(), Error> {
+    match v.iter().position(|x| x.is_nan() || *x < 0.0) {
+        None => Ok(()),
+        Some(i) => Err(Error::new(
+            ErrorKind::Control,
+            alloc::format!("{what} of axis {i} must be ≥ 0 (or infinite), got {}", v[i]),
+        )),
+    }
 }
 
 impl<const D: usize> PidGains<D> {
+    /// `K_p`, `K_i`, `K_d` per axis; no integral limit, the default tracking time.
+    pub fn new(kp: SVector<f64, D>, ki: SVector<f64, D>, kd: SVector<f64, D>) -> Self {
+        let tracking_time = SVector::from_fn(|i, _| default_tracking_time(kp[i], ki[i], kd[i]));
+        PidGains {
+            kp,
+            ki,
+            kd,
+            integral_limit: SVector::repeat(f64::INFINITY),
+            tracking_time,
+        }
+    }
+
     /// A triple pole at `−ω` on a unit mass: `s³ + K_d s² + K_p s + K_i = (s + ω)³`, i.e.
     /// `K_d = 3ω`, `K_p = 3ω²`, `K_i = ω³`; no integral limit.
     pub fn critically_damped(omega: f64) -> Self {
         let w = SVector::repeat(omega);
-        PidGains {
-            kp: w * (3.0 * omega),
-            ki: w * (omega * omega),
-            kd: w * 3.0,
-            integral_limit: SVector::repeat(f64::INFINITY),
-        }
+        Self::new(w * (3.0 * omega), w * (omega * omega), w * 3.0)
     }
 
     /// PD gains plus an integral gain `ki`; no integral limit.
     pub fn from_pd(pd: &PdGains<D>, ki: &SVector<f64, D>) -> Self {
-        PidGains {
-            kp: pd.kp,
-            ki: *ki,
-            kd: pd.kd,
-            integral_limit: SVector::repeat(f64::INFINITY),
-        }
+        Self::new(pd.kp, *ki, pd.kd)
     }
 
-    /// The same gains with the integral's contribution clamped to `±limit`.
-    pub fn with_integral_limit(mut self, limit: &SVector<f64, D>) -> Self {
-        self.integral_limit = limit.abs();
-        self
+    /// The same gains with the integral's contribution clamped to `±limit` (each ≥ 0 or ∞;
+    /// an error names a negative or NaN entry).
+    pub fn with_integral_limit(mut self, limit: &SVector<f64, D>) -> Result<Self, Error> {
+        check_limits(limit, "integral limit")?;
+        self.integral_limit = *limit;
+        Ok(self)
     }
 
-    /// All gains multiplied axis by axis by an effective inertia (see [`PdGains::scaled`]).
+    /// The same gains with another back-calculation time constant (s, each ≥ 0 or ∞).
+    pub fn with_tracking_time(mut self, tracking_time: &SVector<f64, D>) -> Result<Self, Error> {
+        check_limits(tracking_time, "tracking time")?;
+        self.tracking_time = *tracking_time;
+        Ok(self)
+    }
+
+    /// All gains multiplied axis by axis by an effective inertia (see [`PdGains::scaled`]);
+    /// the limits and time constants are unchanged.
     pub fn scaled(&self, inertia: &SVector<f64, D>) -> Self {
         PidGains {
             kp: self.kp.component_mul(inertia),
             ki: self.ki.component_mul(inertia),
             kd: self.kd.component_mul(inertia),
-            integral_limit: self.integral_limit,
+            ..*self
         }
     }
 

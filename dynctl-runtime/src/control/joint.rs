@@ -1,6 +1,7 @@
 //! Joint-space laws.
 
-use super::{integral_bound, Controller, ErrorIntegral, JointReference, PdGains, PidGains};
+use super::integral::ErrorIntegral;
+use super::{Controller, JointReference, PdGains, PidGains};
 use crate::nalgebra::SVector;
 use crate::RobotModel;
 
@@ -47,6 +48,52 @@ impl<R: RobotModel<N>, const N: usize> Controller<N> for InverseDynamicsFeedforw
     }
 }
 
+/// PD plus inverse-dynamics feed-forward:
+/// `τ = M(q_d) q̈_d + n(q_d, q̇_d) + K_p e + K_d ė`, `e = q_d − q`, `ė = q̇_d − q̇`.
+///
+/// The model terms depend on the desired motion only, so they can be computed along the
+/// trajectory ahead of time (or at a lower rate); the PD part corrects what the feed-forward
+/// leaves: initial errors, disturbances, model error.
+///
+/// Stability: near the trajectory the error obeys, to first order,
+/// `M(q_d) ë + (K_d + ∂τ/∂q̇) ė + (K_p + ∂τ/∂q) e = 0`, with the derivatives of the inverse
+/// dynamics `τ(q, q̇, q̈_d)` along the desired motion; at a set point this is
+/// `M(q_d) ë + K_d ė + (K_p + G) e = 0` with `G = ∂g/∂q (q_d)`: locally exponentially stable
+/// whenever `K_p + G` is positive definite. For a set point the law is PD with constant
+/// gravity compensation `g(q_d)`, globally asymptotically stable when `λ_min(K_p)` exceeds the
+/// Lipschitz constant of `g` (Tomei 1991). Unlike [`ComputedTorque`] the gains act on the
+/// real inertia, so scale them by it ([`PdGains::scaled`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PdFeedforward<R, const N: usize> {
+    /// The controller's model of the robot.
+    pub model: R,
+    /// The gains, per joint (stiffness N·m/rad, damping N·m·s/rad).
+    pub gains: PdGains<N>,
+}
+
+impl<R, const N: usize> PdFeedforward<R, N> {
+    /// The law on `model` with `gains`.
+    pub fn new(model: R, gains: PdGains<N>) -> Self {
+        PdFeedforward { model, gains }
+    }
+}
+
+impl<R: RobotModel<N>, const N: usize> Controller<N> for PdFeedforward<R, N> {
+    type Reference = JointReference<N>;
+
+    fn torque(
+        &mut self,
+        _t: f64,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        r: &JointReference<N>,
+    ) -> SVector<f64, N> {
+        self.model.inverse_dynamics(&r.pos, &r.vel, &r.acc)
+            + self.gains.kp.component_mul(&(r.pos - q))
+            + self.gains.kd.component_mul(&(r.vel - qd))
+    }
+}
+
 /// Joint PD with gravity compensation: `τ = K_p e + K_d ė + g(q)`, `e = q_d − q`,
 /// `ė = q̇_d − q̇`.
 ///
@@ -84,13 +131,24 @@ impl<R: RobotModel<N>, const N: usize> Controller<N> for PdGravity<R, N> {
 }
 
 /// Joint PID with gravity compensation: `τ = K_p e + K_i z + K_d ė + g(q)` with the integral
-/// `ż = e`, clamped so that `|K_i z| ≤` [`integral_limit`](PidGains::integral_limit)
-/// (anti-windup by clamping).
+/// `ż = e`.
 ///
 /// The integral is advanced by backward rectangles, `z ← z + e(t)(t − t_prev)`, at each call
 /// (nothing on the first call or after [`reset`](Controller::reset)). The integral removes
 /// the steady error that a constant disturbance or a gravity-model error leaves under
-/// [`PdGravity`].
+/// [`PdGravity`]: at rest, `K_i z` equals the missing effort.
+///
+/// Anti-windup, when wrapped in a limiter such as [`Saturated`](super::Saturated) (which
+/// reports every clamp through [`Controller::effort_limited`]):
+/// - *back-calculation*: while joint `i`'s output is clamped by `w_i = τ_applied − τ_cmd`,
+///   the integral is pulled back, `K_i ż = K_i e + w/T_t`, with the tracking time
+///   [`tracking_time`](PidGains::tracking_time) (`T_t = √(K_d/K_i)` by default), so the
+///   integral's effort settles where the output just reaches the limit instead of growing
+///   for as long as the error lasts;
+/// - *clamping*: `|K_i z| ≤ min(`[`integral_limit`](PidGains::integral_limit)`, τ_max)`.
+///
+/// Without a limiter the integral is clamped by `integral_limit` alone (infinite by default:
+/// an unlimited actuator cannot wind up).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PidGravity<R, const N: usize> {
     /// The controller's model (only `g(q)` is used).
@@ -129,8 +187,7 @@ impl<R: RobotModel<N>, const N: usize> Controller<N> for PidGravity<R, N> {
         let e = r.pos - q;
         let ed = r.vel - qd;
         let g = &self.gains;
-        self.integral
-            .update(t, &e, &integral_bound(&g.ki, &g.integral_limit));
+        self.integral.update(t, &e, g);
         g.kp.component_mul(&e)
             + g.ki.component_mul(&self.integral.value)
             + g.kd.component_mul(&ed)
@@ -139,6 +196,16 @@ impl<R: RobotModel<N>, const N: usize> Controller<N> for PidGravity<R, N> {
 
     fn reset(&mut self) {
         self.integral.reset();
+    }
+
+    fn effort_limited(
+        &mut self,
+        commanded: &SVector<f64, N>,
+        applied: &SVector<f64, N>,
+        limit: &SVector<f64, N>,
+    ) {
+        self.integral
+            .track(&(applied - commanded), limit, &self.gains);
     }
 }
 

@@ -41,8 +41,13 @@ impl Default for DampedPseudoInverse {
 impl DampedPseudoInverse {
     /// The damping `λ²` used for `J`.
     pub fn damping<const D: usize, const N: usize>(&self, j: &SMatrix<f64, D, N>) -> f64 {
-        let a = j * j.transpose();
-        let s2 = min_eigenvalue(&a).max(0.0);
+        self.gram_damping(&(j * j.transpose()))
+    }
+
+    /// The damping `λ²` for a Gram matrix `A = J Jᵀ` (symmetric positive semi-definite, its
+    /// eigenvalues the squared singular values of `J`).
+    pub(crate) fn gram_damping<const D: usize>(&self, a: &SMatrix<f64, D, D>) -> f64 {
+        let s2 = min_eigenvalue(a).max(0.0);
         let e2 = self.epsilon * self.epsilon;
         if s2 < e2 {
             (1.0 - s2 / e2) * self.lambda_max * self.lambda_max
@@ -51,16 +56,27 @@ impl DampedPseudoInverse {
         }
     }
 
+    /// `(A + λ² I)⁻¹` for a Gram matrix `A = J Jᵀ`, with `λ²` from [`gram_damping`]; `None`
+    /// if even the damped matrix cannot be factored (non-finite input, or `λ_max = 0` at a
+    /// singularity).
+    ///
+    /// [`gram_damping`]: Self::gram_damping
+    pub(crate) fn damped_gram_inverse<const D: usize>(
+        &self,
+        a: &SMatrix<f64, D, D>,
+    ) -> Option<SMatrix<f64, D, D>> {
+        let damped = a + SMatrix::<f64, D, D>::identity() * self.gram_damping(a);
+        damped.cholesky().map(|c| c.inverse())
+    }
+
     /// `J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹` (zero if even the damped matrix cannot be factored, which
     /// only happens for non-finite input or `λ_max = 0` at a singularity).
     pub fn inverse<const D: usize, const N: usize>(
         &self,
         j: &SMatrix<f64, D, N>,
     ) -> SMatrix<f64, N, D> {
-        let lambda2 = self.damping(j);
-        let a = j * j.transpose() + SMatrix::<f64, D, D>::identity() * lambda2;
-        match a.cholesky() {
-            Some(chol) => j.transpose() * chol.inverse(),
+        match self.damped_gram_inverse(&(j * j.transpose())) {
+            Some(inv) => j.transpose() * inv,
             None => SMatrix::zeros(),
         }
     }

@@ -7,12 +7,17 @@
 //! | law | type | reference |
 //! | --- | --- | --- |
 //! | `τ = M(q_d) q̈_d + n(q_d, q̇_d)` | [`InverseDynamicsFeedforward`] | [`JointReference`] |
+//! | `τ = M(q_d) q̈_d + n(q_d, q̇_d) + K_p e + K_d ė` | [`PdFeedforward`] | [`JointReference`] |
 //! | `τ = K_p e + K_d ė + g(q)` | [`PdGravity`] | [`JointReference`] |
 //! | `τ = K_p e + K_i ∫e + K_d ė + g(q)` | [`PidGravity`] | [`JointReference`] |
 //! | `τ = M(q)(q̈_d + K_d ė + K_p e) + n(q, q̇)` | [`ComputedTorque`] | [`JointReference`] |
+//! | `q̇_r = q̇_d + Λe`, `τ = M(q̈_r + K(q̇_r − q̇)) + n` | [`Backstepping`] | [`JointReference`] |
 //! | `τ = Jᵀ(K_p ẽ + K_d ė̃) + g(q)` | [`TaskPdGravity`] | [`TaskReference`] |
 //! | `τ = Jᵀ(K_p ẽ + K_i ∫ẽ + K_d ė̃) + g(q)` | [`TaskPidGravity`] | [`TaskReference`] |
 //! | `τ = M J⁺(ẍ_d − J̇q̇ + K_d ė̃ + K_p ẽ) + n` | [`TaskComputedTorque`] | [`TaskReference`] |
+//! | the same with `J`, `J̇q̇` at `(q_d, q̇_d)` | [`TaskComputedTorque::at_desired_state`] | [`TaskJointReference`] |
+//! | `F = M_μ(μ̈_d + Γ₁ė + Γ₂e) + n_μ`, `τ = JᵀF` | [`OperationalSpaceControl`] | [`TaskReference`] |
+//! | `q̇_r = J⁺(ẋ_d + Λẽ)`, `τ = M(q̈_r + K(q̇_r − q̇)) + n` | [`TaskBackstepping`] | [`TaskReference`] |
 //!
 //! Joint errors are `e = q_d − q`, `ė = q̇_d − q̇`. The task error is
 //! `ẽ = [p_d − p; log(R_d Rᵀ)]` (the orientation part is the rotation vector taking the
@@ -21,25 +26,42 @@
 //! as a parameter: `D = 3` controls the tip position only (the first three rows of `J`),
 //! `D = 6` the full pose.
 //!
-//! [`Saturated`] wraps any controller with symmetric torque limits; [`PdGains`] and
-//! [`PidGains`] build critically damped gains from a natural frequency or a rise time.
+//! Redundant arms: every task law takes an optional posture for the directions the task
+//! leaves free. Where it enters decides the inverse it needs:
+//! - at the acceleration level ([`TaskComputedTorque`], [`TaskBackstepping`]) through the
+//!   kinematic projector `I − J⁺J` of the [`DampedPseudoInverse`] — `J(I − J⁺J) = 0`, so the
+//!   task is untouched;
+//! - at the torque level ([`TaskPdGravity`], [`TaskPidGravity`], [`OperationalSpaceControl`])
+//!   through the dynamically consistent `Nᵀ = I − Jᵀ J̄ᵀ`, `J̄ = M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹`
+//!   ([`OperationalSpace`]): a torque `Nᵀτ₀` produces no task acceleration
+//!   (`J M⁻¹ Nᵀ = 0`), whereas the kinematic `I − Jᵀ J⁺ᵀ` would push the tip while the
+//!   posture moves.
+//!
+//! [`Saturated`] wraps any controller with symmetric torque limits and tells it when the
+//! output saturated (anti-windup for the integral laws); [`PdGains`] and [`PidGains`] build
+//! critically damped gains from a natural frequency or a rise time.
 
+mod backstepping;
 mod gains;
+mod integral;
 mod joint;
+mod limits;
 mod linalg;
+mod operational;
 mod task;
+mod task_ct;
 
+pub use backstepping::{Backstepping, DualLoopGains, TaskBackstepping, VelocityPosture};
 pub use gains::{PdGains, PidGains};
-pub use joint::{ComputedTorque, InverseDynamicsFeedforward, PdGravity, PidGravity};
+pub use joint::{ComputedTorque, InverseDynamicsFeedforward, PdFeedforward, PdGravity, PidGravity};
+pub use limits::Saturated;
 pub use linalg::DampedPseudoInverse;
-pub use task::{
-    orientation_error, task_error, NullSpacePosture, TaskComputedTorque, TaskPdGravity,
-    TaskPidGravity,
-};
+pub use operational::{OperationalSpace, OperationalSpaceControl};
+pub use task::{orientation_error, task_error, NullSpacePosture, TaskPdGravity, TaskPidGravity};
+pub use task_ct::{AtDesiredState, AtMeasuredState, TaskComputedTorque};
 
-pub use crate::trajectory::{JointReference, TaskReference};
+pub use crate::trajectory::{JointReference, TaskJointReference, TaskReference};
 
-use crate::model::Model;
 use crate::nalgebra::SVector;
 
 /// A feedback (or feed-forward) law producing joint efforts.
@@ -61,111 +83,18 @@ pub trait Controller<const N: usize> {
     /// Forgets the internal state (integrals, the previous call's time). Stateless laws do
     /// nothing.
     fn reset(&mut self) {}
-}
 
-/// An error integral with clamping anti-windup: `z ← clamp(z + e·dt, ±limit)`, element by
-/// element, where `dt` is the time since the previous update (0 on the first).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct ErrorIntegral<const D: usize> {
-    pub(crate) value: SVector<f64, D>,
-    last_t: Option<f64>,
-}
-
-impl<const D: usize> ErrorIntegral<D> {
-    pub(crate) fn new() -> Self {
-        ErrorIntegral {
-            value: SVector::zeros(),
-            last_t: None,
-        }
-    }
-
-    pub(crate) fn update(&mut self, t: f64, e: &SVector<f64, D>, limit: &SVector<f64, D>) {
-        let dt = self.last_t.map_or(0.0, |t0| (t - t0).max(0.0));
-        self.last_t = Some(t);
-        for i in 0..D {
-            let z = self.value[i] + e[i] * dt;
-            self.value[i] = z.clamp(-limit[i], limit[i]);
-        }
-    }
-
-    pub(crate) fn reset(&mut self) {
-        *self = Self::new();
-    }
-}
-
-/// The integral bound `|z| ≤ limit / |k_i|` that keeps the integral's effort within `limit`
-/// (infinite where `k_i = 0`).
-pub(crate) fn integral_bound<const D: usize>(
-    ki: &SVector<f64, D>,
-    limit: &SVector<f64, D>,
-) -> SVector<f64, D> {
-    ki.zip_map(
-        limit,
-        |k, l| if k == 0.0 { f64::INFINITY } else { l / k.abs() },
-    )
-}
-
-/// A controller whose efforts are clamped to `[−limit, limit]`, joint by joint:
-/// `τ = clamp(τ_inner, −τ_max, τ_max)`.
-///
-/// ```
-/// use dynctl_runtime::control::{Controller, Saturated};
-/// use dynctl_runtime::nalgebra::Vector2;
-///
-/// struct Constant;
-/// impl Controller<2> for Constant {
-///     type Reference = ();
-///     fn torque(&mut self, _: f64, _: &Vector2<f64>, _: &Vector2<f64>, _: &()) -> Vector2<f64> {
-///         Vector2::new(10.0, -0.5)
-///     }
-/// }
-/// let mut c = Saturated::new(Constant, Vector2::new(2.0, 2.0));
-/// let tau = c.torque(0.0, &Vector2::zeros(), &Vector2::zeros(), &());
-/// assert_eq!(tau, Vector2::new(2.0, -0.5));
-/// ```
-#[derive(Clone, Debug, PartialEq)]
-pub struct Saturated<C, const N: usize> {
-    /// The law whose output is clamped.
-    pub inner: C,
-    /// The effort limit of each joint (≥ 0; `f64::INFINITY` for none).
-    pub limit: SVector<f64, N>,
-}
-
-impl<C, const N: usize> Saturated<C, N> {
-    /// Clamps `inner` to `±limit`.
-    pub fn new(inner: C, limit: SVector<f64, N>) -> Self {
-        Saturated { inner, limit }
-    }
-
-    /// Clamps `inner` to the effort limits of `model`'s joints (unlimited where the model
-    /// gives none). `model` must have `N` joints; missing ones are unlimited.
-    pub fn from_effort_limits(inner: C, model: &Model) -> Self {
-        let limit = SVector::from_fn(|i, _| {
-            model
-                .joints
-                .get(i)
-                .and_then(|j| j.limits)
-                .map_or(f64::INFINITY, |l| l.effort.abs())
-        });
-        Saturated { inner, limit }
-    }
-}
-
-impl<C: Controller<N>, const N: usize> Controller<N> for Saturated<C, N> {
-    type Reference = C::Reference;
-
-    fn torque(
+    /// Anti-windup: a wrapper that limits the efforts (such as [`Saturated`]) calls this right
+    /// after each [`torque`](Self::torque) with what the law asked for (`commanded`), what was
+    /// applied instead (`applied`, within `±limit`) and the limits. Laws with an integral use
+    /// it (back-calculation and the integral's clamp, see [`PidGravity`]); the default ignores
+    /// it.
+    fn effort_limited(
         &mut self,
-        t: f64,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        reference: &Self::Reference,
-    ) -> SVector<f64, N> {
-        let tau = self.inner.torque(t, q, qd, reference);
-        tau.zip_map(&self.limit, |x, l| x.clamp(-l, l))
-    }
-
-    fn reset(&mut self) {
-        self.inner.reset();
+        commanded: &SVector<f64, N>,
+        applied: &SVector<f64, N>,
+        limit: &SVector<f64, N>,
+    ) {
+        let _ = (commanded, applied, limit);
     }
 }

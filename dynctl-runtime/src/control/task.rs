@@ -1,10 +1,8 @@
 //! Task-space laws on the tip: position only (`D = 3`) or full pose (`D = 6`).
 
+use super::integral::ErrorIntegral;
 use super::linalg::{head, rows};
-use super::{
-    integral_bound, Controller, DampedPseudoInverse, ErrorIntegral, PdGains, PidGains,
-    TaskReference,
-};
+use super::{Controller, DampedPseudoInverse, OperationalSpace, PdGains, PidGains, TaskReference};
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector, UnitQuaternion, Vector3};
 use crate::RobotModel;
 
@@ -37,7 +35,7 @@ pub fn task_error(reference: &TaskReference, tip: &IsometryMatrix3<f64>) -> SVec
 }
 
 /// The desired twist `[ṗ_d; ω_d]` and its derivative.
-fn desired_twist(r: &TaskReference) -> (SVector<f64, 6>, SVector<f64, 6>) {
+pub(crate) fn desired_twist(r: &TaskReference) -> (SVector<f64, 6>, SVector<f64, 6>) {
     let stack = |a: &Vector3<f64>, b: &Vector3<f64>| {
         SVector::<f64, 6>::new(a[0], a[1], a[2], b[0], b[1], b[2])
     };
@@ -48,29 +46,36 @@ fn desired_twist(r: &TaskReference) -> (SVector<f64, 6>, SVector<f64, 6>) {
 }
 
 /// Compile-time check of the task dimension.
-struct TaskDim<const D: usize>;
+pub(crate) struct TaskDim<const D: usize>;
 impl<const D: usize> TaskDim<D> {
-    const VALID: () = assert!(D == 3 || D == 6, "task dimension D must be 3 or 6");
+    pub(crate) const VALID: () = assert!(D == 3 || D == 6, "task dimension D must be 3 or 6");
 }
 
-/// The task quantities at one state: `J_D`, `ẽ_D`, `ė̃_D`.
-struct TaskState<const D: usize, const N: usize> {
-    j: SMatrix<f64, D, N>,
-    e: SVector<f64, D>,
-    ed: SVector<f64, D>,
+/// The task quantities at one state: `J_D`, `ẽ_D`, `ė̃_D` and the desired `ẋ_d`, `ẍ_d`
+/// (first `D` rows).
+pub(crate) struct TaskState<const D: usize, const N: usize> {
+    pub(crate) j: SMatrix<f64, D, N>,
+    pub(crate) e: SVector<f64, D>,
+    pub(crate) ed: SVector<f64, D>,
+    pub(crate) vel_d: SVector<f64, D>,
+    pub(crate) acc_d: SVector<f64, D>,
 }
 
-fn task_state<const D: usize, const N: usize>(
+/// The task quantities for the reference `r` at the tip pose `tip`, with the tip Jacobian
+/// `jacobian` and the joint velocities `qd`.
+pub(crate) fn task_state<const D: usize, const N: usize>(
     r: &TaskReference,
     tip: &IsometryMatrix3<f64>,
     jacobian: &SMatrix<f64, 6, N>,
     qd: &SVector<f64, N>,
 ) -> TaskState<D, N> {
-    let (vd, _) = desired_twist(r);
+    let (vd, ad) = desired_twist(r);
     TaskState {
         j: rows::<D, N>(jacobian),
         e: head::<D>(&task_error(r, tip)),
         ed: head::<D>(&(vd - jacobian * qd)),
+        vel_d: head::<D>(&vd),
+        acc_d: head::<D>(&ad),
     }
 }
 
@@ -93,39 +98,47 @@ impl<const N: usize> NullSpacePosture<N> {
     }
 }
 
-/// The null-space effort `(I − Jᵀ J⁺ᵀ) u₀` of a posture (zero without one).
-fn null_space_effort<const D: usize, const N: usize>(
+/// The null-space effort `Nᵀ τ₀ = (I − J_Dᵀ J̄ᵀ) τ₀` of a posture (zero without one), with
+/// the dynamically consistent `J̄ = M⁻¹ J_Dᵀ Λ` of [`OperationalSpace`] (so the posture never
+/// accelerates the task, unlike the kinematic projector `I − J_Dᵀ J_D⁺ᵀ`).
+fn null_space_effort<R: RobotModel<N>, const D: usize, const N: usize>(
+    model: &R,
     posture: &Option<NullSpacePosture<N>>,
-    pinv: &DampedPseudoInverse,
+    damping: &DampedPseudoInverse,
     j: &SMatrix<f64, D, N>,
     q: &SVector<f64, N>,
     qd: &SVector<f64, N>,
 ) -> SVector<f64, N> {
-    match posture {
-        Some(p) => {
-            let u0 = p.command(q, qd);
-            let jp = pinv.inverse(j);
-            u0 - j.transpose() * (jp.transpose() * u0)
-        }
-        None => SVector::zeros(),
+    let Some(p) = posture else {
+        return SVector::zeros();
+    };
+    match OperationalSpace::new(&model.mass_matrix(q), j, damping) {
+        Some(os) => os.null_space_torque(&p.command(q, qd)),
+        None => SVector::repeat(f64::NAN), // M not positive definite: no consistent projector
     }
 }
 
 /// Task-space PD with gravity compensation: `τ = J_Dᵀ (K_p ẽ + K_d ė̃) + g(q)`, plus the
-/// optional [`NullSpacePosture`] effort `(I − J_Dᵀ J_D⁺ᵀ) u₀` for redundant arms.
+/// optional [`NullSpacePosture`] effort `Nᵀ τ₀ = (I − J_Dᵀ J̄ᵀ) τ₀` for redundant arms, with
+/// `τ₀ = K_p (q_rest − q) − K_d q̇` (stiffnesses in N·m/rad) and the dynamically consistent
+/// `J̄ = M⁻¹ J_Dᵀ Λ` of [`OperationalSpace`].
 ///
-/// A set point is asymptotically stable where `J_D` has full row rank (the tip behaves like a
-/// spring–damper `K_p`, `K_d`); gains are stiffnesses in N/m and N·m/rad.
+/// A set point is asymptotically stable where `J_D` has full row rank (Takegaki and Arimoto in
+/// task space): for a position set point, `V = ½ q̇ᵀ M q̇ + ½ ẽᵀ K_p ẽ` gives
+/// `V̇ = −q̇ᵀ J_Dᵀ K_d J_D q̇ ≤ 0` and LaSalle's principle does the rest — the tip behaves like
+/// a spring–damper `K_p`, `K_d` (N/m and N·m/rad). The posture torque produces no task
+/// acceleration (`J M⁻¹ Nᵀ = 0`), so it moves the arm in the null space without pushing the
+/// tip. `M` is evaluated only when there is a posture.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TaskPdGravity<R, const N: usize, const D: usize> {
-    /// The controller's model (uses `J`, the tip pose and `g`).
+    /// The controller's model (uses `J`, the tip pose and `g`; `M` with a posture).
     pub model: R,
     /// The task gains, per task axis.
     pub gains: PdGains<D>,
     /// The posture for the redundant directions, if any.
     pub posture: Option<NullSpacePosture<N>>,
-    /// The inverse used for the null-space projector.
-    pub pseudo_inverse: DampedPseudoInverse,
+    /// The damping of the projector's `Λ` near singularities.
+    pub damping: DampedPseudoInverse,
 }
 
 impl<R, const N: usize, const D: usize> TaskPdGravity<R, N, D> {
@@ -136,7 +149,7 @@ impl<R, const N: usize, const D: usize> TaskPdGravity<R, N, D> {
             model,
             gains,
             posture: None,
-            pseudo_inverse: Default::default(),
+            damping: Default::default(),
         }
     }
 
@@ -163,25 +176,33 @@ impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N> for TaskPdG
         let f = self.gains.kp.component_mul(&s.e) + self.gains.kd.component_mul(&s.ed);
         s.j.transpose() * f
             + self.model.gravity(q)
-            + null_space_effort(&self.posture, &self.pseudo_inverse, &s.j, q, qd)
+            + null_space_effort(&self.model, &self.posture, &self.damping, &s.j, q, qd)
     }
 }
 
 /// Task-space PID with gravity compensation:
-/// `τ = J_Dᵀ (K_p ẽ + K_i z + K_d ė̃) + g(q)` with `ż = ẽ` clamped so that
-/// `|K_i z| ≤` [`integral_limit`](PidGains::integral_limit), plus the optional posture
-/// effort. The integral is advanced as in [`PidGravity`](super::PidGravity).
+/// `τ = J_Dᵀ (K_p ẽ + K_i z + K_d ė̃) + g(q)` with `ż = ẽ`, plus the optional posture effort
+/// of [`TaskPdGravity`]. The integral is advanced as in [`PidGravity`](super::PidGravity).
+///
+/// Anti-windup under a limiter ([`Saturated`](super::Saturated)): the joint torque the limiter
+/// removed, `w_τ = τ_applied − τ_cmd`, is mapped to the task wrench `w = J_D⁺ᵀ w_τ` (the
+/// least-squares wrench with `J_Dᵀ w = w_τ`, damped pseudo-inverse) and the integral is pulled
+/// back by it as in [`PidGravity`](super::PidGravity): `K_i ż = K_i ẽ + w / T_t`.
+/// `|K_i z| ≤` [`integral_limit`](PidGains::integral_limit) bounds the integral's wrench.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TaskPidGravity<R, const N: usize, const D: usize> {
-    /// The controller's model (uses `J`, the tip pose and `g`).
+    /// The controller's model (uses `J`, the tip pose and `g`; `M` with a posture).
     pub model: R,
     /// The task gains, per task axis.
     pub gains: PidGains<D>,
     /// The posture for the redundant directions, if any.
     pub posture: Option<NullSpacePosture<N>>,
-    /// The inverse used for the null-space projector.
-    pub pseudo_inverse: DampedPseudoInverse,
+    /// The damping of the projector's `Λ` and of the anti-windup's `J_D⁺` near
+    /// singularities.
+    pub damping: DampedPseudoInverse,
     integral: ErrorIntegral<D>,
+    /// `J_D` at the last call, to map a limiter's report to the task axes.
+    last_jacobian: SMatrix<f64, D, N>,
 }
 
 impl<R, const N: usize, const D: usize> TaskPidGravity<R, N, D> {
@@ -192,8 +213,9 @@ impl<R, const N: usize, const D: usize> TaskPidGravity<R, N, D> {
             model,
             gains,
             posture: None,
-            pseudo_inverse: Default::default(),
+            damping: Default::default(),
             integral: ErrorIntegral::new(),
+            last_jacobian: SMatrix::zeros(),
         }
     }
 
@@ -223,91 +245,34 @@ impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N> for TaskPid
         let jac = self.model.jacobian(q);
         let s = task_state::<D, N>(r, &tip, &jac, qd);
         let g = &self.gains;
-        self.integral
-            .update(t, &s.e, &integral_bound(&g.ki, &g.integral_limit));
+        self.integral.update(t, &s.e, g);
+        self.last_jacobian = s.j;
         let f = g.kp.component_mul(&s.e)
             + g.ki.component_mul(&self.integral.value)
             + g.kd.component_mul(&s.ed);
         s.j.transpose() * f
             + self.model.gravity(q)
-            + null_space_effort(&self.posture, &self.pseudo_inverse, &s.j, q, qd)
+            + null_space_effort(&self.model, &self.posture, &self.damping, &s.j, q, qd)
     }
 
     fn reset(&mut self) {
         self.integral.reset();
     }
-}
 
-/// Task-space computed torque (resolved acceleration):
-/// `q̈* = J_D⁺ (ẍ_d − J̇q̇ + K_d ė̃ + K_p ẽ) + (I − J_D⁺ J_D) u₀`, `τ = M(q) q̈* + n(q, q̇)`,
-/// with `J_D⁺` the [`DampedPseudoInverse`] (exact away from singularities, damped near them)
-/// and `u₀` the optional [`NullSpacePosture`] acceleration for redundant arms.
-///
-/// On a perfect model with `J_D` of full row rank the task error obeys
-/// `ë̃ + K_d ė̃ + K_p ẽ = 0` (to first order in the orientation error, whose derivative is
-/// `ω_d − ω` only near zero), so it converges in position and orientation. All terms come
-/// from one [`RobotModel::dynamics_terms`] call.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TaskComputedTorque<R, const N: usize, const D: usize> {
-    /// The controller's model of the robot.
-    pub model: R,
-    /// The gains of the linearised task error dynamics, per task axis.
-    pub gains: PdGains<D>,
-    /// The posture for the redundant directions, if any.
-    pub posture: Option<NullSpacePosture<N>>,
-    /// The inverse `J_D⁺`.
-    pub pseudo_inverse: DampedPseudoInverse,
-}
-
-impl<R, const N: usize, const D: usize> TaskComputedTorque<R, N, D> {
-    /// The law on `model` with `gains`, no posture.
-    pub fn new(model: R, gains: PdGains<D>) -> Self {
-        let () = TaskDim::<D>::VALID;
-        TaskComputedTorque {
-            model,
-            gains,
-            posture: None,
-            pseudo_inverse: Default::default(),
-        }
-    }
-
-    /// The same law with a null-space posture.
-    pub fn with_posture(mut self, posture: NullSpacePosture<N>) -> Self {
-        self.posture = Some(posture);
-        self
-    }
-
-    /// The same law with another damped inverse.
-    pub fn with_pseudo_inverse(mut self, pseudo_inverse: DampedPseudoInverse) -> Self {
-        self.pseudo_inverse = pseudo_inverse;
-        self
-    }
-}
-
-impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N>
-    for TaskComputedTorque<R, N, D>
-{
-    type Reference = TaskReference;
-
-    fn torque(
+    fn effort_limited(
         &mut self,
-        _t: f64,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        r: &TaskReference,
-    ) -> SVector<f64, N> {
-        let terms = self.model.dynamics_terms(q, qd);
-        let s = task_state::<D, N>(r, &terms.tip_pose, &terms.jacobian, qd);
-        let (_, acc_d) = desired_twist(r);
-        let a = head::<D>(&(acc_d - terms.jacobian_dot_qdot))
-            + self.gains.kd.component_mul(&s.ed)
-            + self.gains.kp.component_mul(&s.e);
-        let jp = self.pseudo_inverse.inverse(&s.j);
-        let mut qdd = jp * a;
-        if let Some(p) = &self.posture {
-            let u0 = p.command(q, qd);
-            qdd += u0 - jp * (s.j * u0);
-        }
-        terms.mass_matrix * qdd + terms.nonlinear_effects
+        commanded: &SVector<f64, N>,
+        applied: &SVector<f64, N>,
+        _limit: &SVector<f64, N>,
+    ) {
+        let excess = applied - commanded;
+        let wrench = if excess.iter().all(|w| *w == 0.0) {
+            SVector::<f64, D>::zeros()
+        } else {
+            self.damping.inverse(&self.last_jacobian).transpose() * excess
+        };
+        // Joint limits bound no task axis by themselves: only the gains' integral limit.
+        self.integral
+            .track(&wrench, &SVector::repeat(f64::INFINITY), &self.gains);
     }
 }

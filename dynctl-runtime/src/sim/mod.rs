@@ -35,7 +35,7 @@ mod record;
 pub use payload::PayloadExt;
 pub use record::Record;
 
-use crate::control::{task_error, Controller, JointReference, TaskReference};
+use crate::control::{task_error, Controller, JointReference, TaskJointReference, TaskReference};
 use crate::nalgebra::{IsometryMatrix3, SVector};
 use crate::RobotModel;
 use alloc::string::String;
@@ -128,6 +128,20 @@ impl<const N: usize> TrackingReference<N> for TaskReference {
         out: &mut [f64],
     ) {
         out.copy_from_slice(task_error(self, &tip()).as_slice());
+    }
+}
+
+impl<const N: usize> TrackingReference<N> for TaskJointReference<N> {
+    const ERROR_LEN: usize = 6;
+
+    /// The task error of [`task`](TaskJointReference::task).
+    fn tracking_error(
+        &self,
+        q: &SVector<f64, N>,
+        tip: impl FnOnce() -> IsometryMatrix3<f64>,
+        out: &mut [f64],
+    ) {
+        <TaskReference as TrackingReference<N>>::tracking_error(&self.task, q, tip, out);
     }
 }
 

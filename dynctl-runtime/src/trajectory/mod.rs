@@ -16,7 +16,7 @@ mod task;
 mod via_points;
 
 pub use polynomial::{JointState, Polynomial, QuinticScaling};
-pub use task::{LinearPath, PoseTrajectory, Slerp, TaskReference};
+pub use task::{LinearPath, PoseTrajectory, Slerp, TaskJointReference, TaskReference};
 pub use via_points::{Interpolation, ViaPoints};
 
 use crate::nalgebra::SVector;

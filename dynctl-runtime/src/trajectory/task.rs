@@ -1,7 +1,8 @@
 //! Task-space trajectories: straight lines for position, geodesics on SO(3) for orientation.
 
-use super::{QuinticScaling, Trajectory, TrajectoryError};
+use super::{JointReference, QuinticScaling, Trajectory, TrajectoryError};
 use crate::nalgebra::{IsometryMatrix3, Translation3, UnitQuaternion, Vector3};
+use crate::RobotModel;
 
 /// A desired tip motion in the base frame: pose, twist and its derivative.
 ///
@@ -43,6 +44,38 @@ impl TaskReference {
             Translation3::from(self.position),
             self.orientation.to_rotation_matrix(),
         )
+    }
+}
+
+/// A desired tip motion together with the desired joint motion that produces it: what
+/// [`TaskComputedTorque::at_desired_state`](crate::control::TaskComputedTorque::at_desired_state)
+/// tracks (it evaluates `J` and `J̇q̇` at `joint`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TaskJointReference<const N: usize> {
+    /// The desired tip motion.
+    pub task: TaskReference,
+    /// The desired joint motion (from inverse kinematics, or the joint trajectory `task` was
+    /// made from).
+    pub joint: JointReference<N>,
+}
+
+impl<const N: usize> TaskJointReference<N> {
+    /// The tip motion of the joint motion `joint` on `robot`: pose `FK(q_d)`, twist
+    /// `J(q_d) q̇_d` and its derivative `J(q_d) q̈_d + J̇(q_d, q̇_d) q̇_d` (classical linear
+    /// acceleration of the tip origin, base frame).
+    pub fn from_joint<R: RobotModel<N>>(robot: &R, joint: &JointReference<N>) -> Self {
+        let mut task = TaskReference::hold(&robot.forward_kinematics(&joint.pos));
+        let jac = robot.jacobian(&joint.pos);
+        let twist = jac * joint.vel;
+        let acc = jac * joint.acc + robot.jacobian_dot_qdot(&joint.pos, &joint.vel);
+        task.linear_velocity = twist.fixed_rows::<3>(0).into_owned();
+        task.angular_velocity = twist.fixed_rows::<3>(3).into_owned();
+        task.linear_acceleration = acc.fixed_rows::<3>(0).into_owned();
+        task.angular_acceleration = acc.fixed_rows::<3>(3).into_owned();
+        TaskJointReference {
+            task,
+            joint: *joint,
+        }
     }
 }
 
