@@ -41,4 +41,4 @@ pub use registry::Function;
 pub use robot_model::{DynamicsTerms, RobotModel};
 pub use sim::{Record, Simulator};
 pub use storage::{Dynamic, Fixed, SquareArray, Storage};
-pub use trajectory::{JointReference, TaskReference, Trajectory};
+pub use trajectory::{JointReference, TaskJointReference, TaskReference, Trajectory};

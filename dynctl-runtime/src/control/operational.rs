@@ -101,16 +101,20 @@ impl<const D: usize, const N: usize> OperationalSpace<D, N> {
 /// `n_μ = J⁻ᵀ n − M_μ J̇q̇` for a square `J`), the task error `e = ẽ` of
 /// [`task_error`](super::task_error), `ė = ẋ_d − J q̇`, `Γ₁ = K_d`, `Γ₂ = K_p`, and the
 /// optional posture of a redundant arm through the dynamically consistent projector
-/// `Nᵀ = I − Jᵀ J̄ᵀ`: `τ₀ = M u₀ + n` with the posture acceleration
-/// `u₀ = K_p (q_rest − q) − K_d q̇` of [`NullSpacePosture`].
+/// `Nᵀ = I − Jᵀ J̄ᵀ`: `τ₀ = K_p (q_rest − q) − K_d q̇ + n` with the posture stiffness and
+/// damping of [`NullSpacePosture`] (N·m/rad: scale them by the inertia, [`PdGains::scaled`])
+/// and the nonlinear effects compensated in the null space too.
 ///
 /// Stability: on a perfect model `M q̈ + n = τ` gives `J q̈ = J M⁻¹ Jᵀ F − J M⁻¹ n` (the
 /// posture term drops out, `J M⁻¹ Nᵀ = 0`), so `ẍ = J q̈ + J̇q̇ = μ̈_d + Γ₁ ė + Γ₂ e`: the task
 /// error obeys `ë + Γ₁ ė + Γ₂ e = 0` (exactly for the position, to first order in the
 /// orientation error as in [`TaskComputedTorque`](super::TaskComputedTorque)) whatever the
-/// posture does, and the joint acceleration is `q̈ = J̄(ẍ − J̇q̇) + N̄ u₀`: the posture error
-/// decays as designed in the directions the task leaves free. For a square `J` the law
-/// collapses to `τ = M J⁻¹ (μ̈_d + Γ₁ ė + Γ₂ e − J̇q̇) + n`.
+/// posture does. The joint acceleration is `q̈ = J̄(ẍ − J̇q̇) + M⁻¹ Nᵀ (K_p (q_rest − q) − K_d q̇)`:
+/// in the directions the task leaves free the posture is a spring–damper, at rest where
+/// `Nᵀ K_p (q_rest − q) = 0`, i.e. where `K_p (q_rest − q)` lies in the range of `Jᵀ` — the
+/// configuration closest to `q_rest` (in the metric `K_p`) that the task allows. Without a
+/// posture nothing damps the self-motion of a redundant arm: give one (`K_p = 0` damps
+/// only). For a square `J` the law collapses to `τ = M J⁻¹ (μ̈_d + Γ₁ ė + Γ₂ e − J̇q̇) + n`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OperationalSpaceControl<R, const N: usize, const D: usize> {
     /// The controller's model of the robot.
@@ -167,7 +171,7 @@ impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N>
         let f = os.inertia * a + mu;
         let mut tau = os.jacobian.transpose() * f;
         if let Some(p) = &self.posture {
-            let tau0 = terms.mass_matrix * p.command(q, qd) + terms.nonlinear_effects;
+            let tau0 = p.command(q, qd) + terms.nonlinear_effects;
             tau += os.null_space_torque(&tau0);
         }
         tau

@@ -79,10 +79,14 @@ pub(crate) fn task_state<const D: usize, const N: usize>(
     }
 }
 
-/// A joint-space posture for the redundant directions of a task-space law: the joint
-/// acceleration (or, for the PD/PID laws, effort)
+/// A joint-space posture for the redundant directions of a task-space law:
 /// `u₀ = K_p (q_rest − q) − K_d q̇`, applied through the task's null-space projector so that it
-/// does not disturb the task.
+/// does not disturb the task. It is a joint acceleration for
+/// [`TaskComputedTorque`](super::TaskComputedTorque) (gains per unit inertia) and an effort
+/// for the torque-level laws [`TaskPdGravity`], [`TaskPidGravity`] and
+/// [`OperationalSpaceControl`](super::OperationalSpaceControl) (stiffness and damping in
+/// N·m/rad and N·m·s/rad). Either way it comes to rest where `K_p (q_rest − q)` lies in the
+/// range of `Jᵀ`: at the configuration closest to `q_rest` that the task allows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NullSpacePosture<const N: usize> {
     /// The preferred configuration.
