@@ -25,6 +25,7 @@ fn run<const N: usize, R: RobotModel<N> + Clone>(robot: R, model: Model) {
     let ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0));
     let mut controller =
         Saturated::from_effort_limits(ct, &robot, &model).expect("the model's effort limits");
+    let limits = *controller.limit();
     let sim = Simulator::new(robot, 1e-3);
     // Start 0.05 rad off on the shoulder joint.
     let q0 = q_a + arm_offset::<N>([0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0]);
@@ -49,7 +50,9 @@ fn run<const N: usize, R: RobotModel<N> + Clone>(robot: R, model: Model) {
     );
     println!("  final error         {:.3e} rad", rec.final_error(0..N));
     let path = output_path("quickstart.svg");
-    match plot::write_svg(&rec, &path, "Panda: computed torque tracking a quintic") {
+    let figure = plot::Figure::new("Panda: computed torque tracking a quintic (20 rad/s)")
+        .with_effort_limits(&limits);
+    match figure.write(&rec, &path) {
         Ok(()) => println!("  plot written to {}", path.display()),
         Err(e) => eprintln!("error: {e}"),
     }

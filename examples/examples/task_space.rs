@@ -31,6 +31,7 @@ fn run<const N: usize>(model: Model) {
         .with_posture(posture);
     let mut controller =
         Saturated::from_effort_limits(ct, &robot, &model).expect("the model's effort limits");
+    let limits = *controller.limit();
     // Start with the tool 1 cm off the path.
     let mut q_start = q0;
     q_start[0] += 0.02;
@@ -61,11 +62,9 @@ fn run<const N: usize>(model: Model) {
         (rec.q.last().expect("samples") - q0).amax()
     );
     let path = output_path("task_space.svg");
-    match plot::write_svg(
-        &rec,
-        &path,
-        "Panda: task-space computed torque (e0-2 m, e3-5 rad)",
-    ) {
+    let figure = plot::Figure::new("Panda: task-space computed torque, 20 cm line + 0.5 rad turn")
+        .with_effort_limits(&limits);
+    match figure.write(&rec, &path) {
         Ok(()) => println!("  plot written to {}", path.display()),
         Err(e) => eprintln!("error: {e}"),
     }

@@ -2,8 +2,10 @@
 //! output paths and tables.
 #![warn(missing_docs)]
 
+pub mod lecture;
+
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{GenericModel, Model, RobotModel};
+use dynctl_runtime::{GenericModel, Model, Record, RobotModel};
 use std::path::{Path, PathBuf};
 
 /// The workspace root (where `robots/` lives), independent of the current directory.
@@ -67,4 +69,12 @@ pub fn output_path(default: &str) -> PathBuf {
         .nth(1)
         .map(PathBuf::from)
         .unwrap_or_else(|| Path::new("target").join(default))
+}
+
+/// Named runs as [`Comparison::panel`](dynctl_runtime::sim::plot::Comparison::panel) takes
+/// them.
+pub fn named<'a, const N: usize>(
+    runs: &'a [(&'static str, Record<N>)],
+) -> Vec<(&'a str, &'a Record<N>)> {
+    runs.iter().map(|(n, r)| (*n, r)).collect()
 }

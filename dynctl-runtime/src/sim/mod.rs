@@ -36,7 +36,7 @@ pub use payload::PayloadExt;
 pub use record::Record;
 
 use crate::control::{task_error, Controller, JointReference, TaskJointReference, TaskReference};
-use crate::nalgebra::{IsometryMatrix3, SVector};
+use crate::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use crate::RobotModel;
 use alloc::string::String;
 use core::fmt;
@@ -95,6 +95,11 @@ pub trait TrackingReference<const N: usize> {
     fn desired_positions(&self) -> Option<SVector<f64, N>> {
         None
     }
+
+    /// The desired tip position (m, base frame), for references that have one.
+    fn desired_tip_position(&self) -> Option<Vector3<f64>> {
+        None
+    }
 }
 
 impl<const N: usize> TrackingReference<N> for JointReference<N> {
@@ -129,6 +134,10 @@ impl<const N: usize> TrackingReference<N> for TaskReference {
     ) {
         out.copy_from_slice(task_error(self, &tip()).as_slice());
     }
+
+    fn desired_tip_position(&self) -> Option<Vector3<f64>> {
+        Some(self.position)
+    }
 }
 
 impl<const N: usize> TrackingReference<N> for TaskJointReference<N> {
@@ -142,6 +151,14 @@ impl<const N: usize> TrackingReference<N> for TaskJointReference<N> {
         out: &mut [f64],
     ) {
         <TaskReference as TrackingReference<N>>::tracking_error(&self.task, q, tip, out);
+    }
+
+    fn desired_positions(&self) -> Option<SVector<f64, N>> {
+        Some(self.joint.pos)
+    }
+
+    fn desired_tip_position(&self) -> Option<Vector3<f64>> {
+        Some(self.task.position)
     }
 }
 
@@ -308,6 +325,12 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         };
         let steps = libm::ceil(duration / h - 1e-9).max(0.0) as usize;
         let mut rec = Record::new(<C::Reference as TrackingReference<N>>::ERROR_LEN);
+        rec.joint_names = self
+            .plant
+            .joint_names()
+            .iter()
+            .map(|n| (*n).into())
+            .collect();
         let (mut q, mut qd) = (*q0, *qd0);
         let mut r = reference(0.0);
         let mut tau = SVector::<f64, N>::zeros();

@@ -1,7 +1,7 @@
 //! The time series of a simulation run.
 
 use super::TrackingReference;
-use crate::nalgebra::{IsometryMatrix3, SVector};
+use crate::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use alloc::string::String;
 use alloc::vec::Vec;
 use core::fmt::Write;
@@ -18,6 +18,8 @@ pub struct Record<const N: usize> {
     pub qd: Vec<SVector<f64, N>>,
     /// Desired joint positions, for joint-space references.
     pub q_desired: Vec<Option<SVector<f64, N>>>,
+    /// Desired tip positions (m, base frame), for task-space references.
+    pub tip_desired: Vec<Option<Vector3<f64>>>,
     /// The controller's efforts (without disturbances).
     pub tau: Vec<SVector<f64, N>>,
     /// Tracking errors, [`error_len`](Self::error_len) per sample, row after row (see
@@ -26,6 +28,9 @@ pub struct Record<const N: usize> {
     /// Entries of the tracking error per sample: `N` for joint references (`q_d − q`), 6 for
     /// task references (`[p_d − p; log(R_d Rᵀ)]`).
     pub error_len: usize,
+    /// The plant's joint names, in the order of `q` (for legends and headers; empty when
+    /// unknown).
+    pub joint_names: Vec<String>,
 }
 
 impl<const N: usize> Record<N> {
@@ -51,6 +56,7 @@ impl<const N: usize> Record<N> {
         self.q.push(*q);
         self.qd.push(*qd);
         self.q_desired.push(reference.desired_positions());
+        self.tip_desired.push(reference.desired_tip_position());
         self.tau.push(*tau);
         let start = self.errors.len();
         self.errors.resize(start + self.error_len, 0.0);
@@ -113,6 +119,21 @@ impl<const N: usize> Record<N> {
             0 => 0.0,
             n => self.error_norm(n - 1, cols),
         }
+    }
+
+    /// The name of joint `i`: the plant's, else `q{i}`.
+    pub fn joint_name(&self, i: usize) -> String {
+        self.joint_names
+            .get(i)
+            .cloned()
+            .unwrap_or_else(|| alloc::format!("q{i}"))
+    }
+
+    /// The plant's tip position of sample `k` for task references (`p = p_d − e`), else
+    /// `None`.
+    pub fn tip_position(&self, k: usize) -> Option<Vector3<f64>> {
+        let e = self.error(k);
+        self.tip_desired[k].map(|pd| pd - Vector3::new(e[0], e[1], e[2]))
     }
 
     /// The largest `|τᵢ|` over samples, joint by joint.
