@@ -7,8 +7,8 @@ mod control_support;
 
 use control_support::{q6_nominal, robot_6, Rng};
 use dynctl_runtime::control::{
-    DampedPseudoInverse, NullSpacePosture, PdGains, PidGains, TaskComputedTorque, TaskPdGravity,
-    TaskPidGravity,
+    Controller, DampedPseudoInverse, NullSpacePosture, PdGains, PidGains, Saturated,
+    TaskComputedTorque, TaskPdGravity, TaskPidGravity,
 };
 use dynctl_runtime::nalgebra::{
     IsometryMatrix3, Matrix6, Rotation3, SMatrix, SVector, Translation3, Vector3,
@@ -208,4 +208,78 @@ fn damped_pseudo_inverse() {
         let norm = p.svd(false, false).singular_values.max();
         assert!(norm <= 1.0 / (2.0 * dls.lambda_max) + 1e-9, "{norm}");
     }
+}
+
+/// A limiter that clamps without telling the law (no anti-windup), for comparison.
+struct ClampOnly<C>(C, SVector<f64, 6>);
+impl<C: Controller<6>> Controller<6> for ClampOnly<C> {
+    type Reference = C::Reference;
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        r: &C::Reference,
+    ) -> SVector<f64, 6> {
+        self.0
+            .torque(t, q, qd, r)
+            .zip_map(&self.1, |x, l| x.clamp(-l, l))
+    }
+}
+
+/// Task PID (full pose) under tight joint limits: the saturated joint torque, mapped to the
+/// task through `J⁺ᵀ`, pulls the integral back (back-calculation). Without the report the
+/// integral winds up and the tip overshoots, which the same law without limits does not; with
+/// it the saturated run overshoots no more than the free one and converges like it.
+#[test]
+fn saturated_task_pid_does_not_wind_up() {
+    let robot = robot_6();
+    let q0 = q6_nominal();
+    let mut goal = TaskReference::hold(&robot.forward_kinematics(&q0));
+    let step = Vector3::new(0.15, 0.0, 0.1);
+    goal.position += step;
+    let gains = PidGains::from_pd(
+        &pd_task_gains(),
+        &SVector::from([1000.0, 1000.0, 1000.0, 60.0, 60.0, 60.0]),
+    );
+    // Enough to hold the goal, not to move there at full speed.
+    let limit = robot.gravity(&q0).abs() * 1.3 + SVector::repeat(1.0);
+    let sim = Simulator::new(robot.clone(), 1e-3);
+    // How far the tip goes past the goal along the step.
+    let overshoot = |rec: &dynctl_runtime::Record<6>| {
+        (0..rec.len())
+            .map(|k| -Vector3::from_column_slice(&rec.error(k)[..3]).dot(&step.normalize()))
+            .fold(0.0, f64::max)
+    };
+    let mut free = TaskPidGravity::new(robot.clone(), gains);
+    let f = sim
+        .run(&mut free, |_| goal, &q0, &SVector::zeros(), 6.0)
+        .unwrap();
+    let mut plain = ClampOnly(TaskPidGravity::new(robot.clone(), gains), limit);
+    let a = sim
+        .run(&mut plain, |_| goal, &q0, &SVector::zeros(), 6.0)
+        .unwrap();
+    let mut aw = Saturated::new(TaskPidGravity::new(robot, gains), limit).unwrap();
+    let b = sim
+        .run(&mut aw, |_| goal, &q0, &SVector::zeros(), 6.0)
+        .unwrap();
+    let (of, oa, ob) = (overshoot(&f), overshoot(&a), overshoot(&b));
+    eprintln!(
+        "task PID step: overshoot {of:.4} m free, {oa:.4} m saturated, {ob:.4} m with \
+         anti-windup; final {:.1e}, {:.1e}, {:.1e} m",
+        f.final_error(0..3),
+        a.final_error(0..3),
+        b.final_error(0..3)
+    );
+    assert!(
+        (0..6).any(|i| a.max_torque()[i] >= limit[i] - 1e-12),
+        "the limits were reached"
+    );
+    assert!(
+        oa > 0.02 && oa > 10.0 * of,
+        "the plain integral winds up: {oa} vs {of}"
+    );
+    assert!(ob <= of + 1e-3, "{ob} vs {of}");
+    assert!(b.final_error(0..3) <= 1.2 * f.final_error(0..3) + 1e-6);
+    assert!(a.final_error(0..3) > 3.0 * f.final_error(0..3));
 }
