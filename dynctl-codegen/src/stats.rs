@@ -1,7 +1,8 @@
 //! Operation counts of the traced functions (`dynctl-codegen stats`).
 
 use crate::sym::OpCounts;
-use crate::trace::{trace, FunctionSet, TraceError};
+use crate::trace::{trace, FunctionSet};
+use dynctl_runtime::Error;
 use dynctl_runtime::Model;
 use std::fmt::Write;
 
@@ -33,7 +34,7 @@ pub struct OpTable {
 
 /// Traces `model` for the tip frame `tip` (`None`: the model's default tip) and counts the
 /// operations of every function.
-pub fn op_table(model: &Model, tip: Option<usize>) -> Result<OpTable, TraceError> {
+pub fn op_table(model: &Model, tip: Option<usize>) -> Result<OpTable, Error> {
     let set = trace(model, tip.unwrap_or_else(|| model.default_tip()))?;
     Ok(table_of(&set))
 }

@@ -35,7 +35,7 @@ mod trig;
 pub use control::Controller;
 pub use error::{Error, ErrorKind};
 pub use generic_model::GenericModel;
-pub use model::{Frame, Joint, JointKind, JointLimits, Mimic, Model, ModelError, DEFAULT_GRAVITY};
+pub use model::{Frame, Joint, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
 pub use real::{Float, Real};
 pub use registry::Function;
 pub use robot_model::{DynamicsTerms, RobotModel};

@@ -5,14 +5,14 @@
 
 mod control_support;
 
-use control_support::{q6_nominal, robot_2r, robot_6, Rng};
+use control_support::{q6_nominal, robot_2r, robot_6, vector, Rng};
 use dynctl_runtime::control::{
     Backstepping, ComputedTorque, Controller, DualLoopGains, InverseDynamicsFeedforward,
     PdFeedforward, PdGains, PdGravity, PidGains, PidGravity, Saturated,
 };
 use dynctl_runtime::nalgebra::{Matrix4, SMatrix, SVector, Vector2};
 use dynctl_runtime::sim::{models, ControlMode, PayloadExt, Simulator};
-use dynctl_runtime::trajectory::{JointState, Polynomial, Trajectory};
+use dynctl_runtime::trajectory::{Polynomial, Trajectory};
 use dynctl_runtime::{GenericModel, JointReference, RobotModel};
 
 /// `e(t) = (e₀ + (ė₀ + ωe₀)t)e^{−ωt}`, per joint.
@@ -29,10 +29,11 @@ fn computed_torque_follows_error_law<const N: usize>(
     omega: SVector<f64, N>,
     rng: &mut Rng,
 ) -> f64 {
-    let traj = Polynomial::quintic(&JointState::rest(q_a), &JointState::rest(q_b), 1.5).unwrap();
+    let traj =
+        Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 1.5).unwrap();
     let mut ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped_per_axis(&omega));
-    let e0: SVector<f64, N> = rng.vector(0.1);
-    let ed0: SVector<f64, N> = rng.vector(0.3);
+    let e0: SVector<f64, N> = vector(rng, 0.1);
+    let ed0: SVector<f64, N> = vector(rng, 0.3);
     let r0 = traj.sample(0.0);
     let sim = Simulator::new(robot, 1e-3).with_control(ControlMode::Continuous);
     let rec = sim
@@ -62,7 +63,7 @@ fn computed_torque_follows_error_law<const N: usize>(
 
 #[test]
 fn computed_torque_error_is_critically_damped_2r() {
-    let mut rng = Rng(10);
+    let mut rng = Rng::new(10);
     let worst = computed_torque_follows_error_law(
         robot_2r(),
         Vector2::new(-0.3, 0.4),
@@ -78,7 +79,7 @@ fn computed_torque_error_is_critically_damped_2r() {
 
 #[test]
 fn computed_torque_error_is_critically_damped_6dof() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     let q_a = q6_nominal();
     let q_b = q_a + SVector::from([0.5, 0.4, -0.6, 0.3, -0.5, 0.8]);
     let omega = SVector::from([6.0, 7.0, 8.0, 9.0, 10.0, 11.0]);
@@ -92,8 +93,8 @@ fn computed_torque_error_is_critically_damped_6dof() {
 fn zero_order_hold_deviation_is_first_order_in_the_period() {
     let robot = robot_2r();
     let traj = Polynomial::quintic(
-        &JointState::rest(Vector2::new(0.0, 0.0)),
-        &JointState::rest(Vector2::new(1.0, 0.5)),
+        &JointReference::hold(Vector2::new(0.0, 0.0)),
+        &JointReference::hold(Vector2::new(1.0, 0.5)),
         1.0,
     )
     .unwrap();
@@ -227,8 +228,8 @@ fn feedforward_is_exact_on_the_trajectory() {
     let robot = robot_6();
     let q_a = q6_nominal();
     let traj = Polynomial::quintic(
-        &JointState::rest(q_a),
-        &JointState::rest(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
+        &JointReference::hold(q_a),
+        &JointReference::hold(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
         1.5,
     )
     .unwrap();
@@ -300,7 +301,8 @@ fn payload_mismatch_bounded_for_computed_torque_and_removed_by_pid() {
     let plant = GenericModel::<2>::new(nominal.with_tip_payload(0.2).unwrap(), None).unwrap();
     let model = GenericModel::<2>::new(nominal, None).unwrap();
     let (q_a, q_b) = (Vector2::new(-0.2, 0.3), Vector2::new(0.9, -0.6));
-    let traj = Polynomial::quintic(&JointState::rest(q_a), &JointState::rest(q_b), 1.5).unwrap();
+    let traj =
+        Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 1.5).unwrap();
     let sim = Simulator::new(plant.clone(), 1e-3);
 
     let gains = PdGains::critically_damped(15.0);
@@ -589,8 +591,8 @@ fn pd_feedforward_removes_the_initial_error_feedforward_keeps() {
     let robot = robot_6();
     let q_a = q6_nominal();
     let traj = Polynomial::quintic(
-        &JointState::rest(q_a),
-        &JointState::rest(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
+        &JointReference::hold(q_a),
+        &JointReference::hold(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
         1.5,
     )
     .unwrap();
@@ -632,12 +634,12 @@ fn pd_feedforward_removes_the_initial_error_feedforward_keeps() {
 /// `e(t) = e₀ e^{−λt} + s₀ (e^{−λt} − e^{−kt}) / (k − λ)`, `s₀ = ė₀ + λ e₀`.
 #[test]
 fn backstepping_error_follows_the_cascade() {
-    let mut rng = Rng(12);
+    let mut rng = Rng::new(12);
     let robot = robot_6();
     let q_a = q6_nominal();
     let traj = Polynomial::quintic(
-        &JointState::rest(q_a),
-        &JointState::rest(q_a + SVector::from([0.5, 0.4, -0.6, 0.3, -0.5, 0.8])),
+        &JointReference::hold(q_a),
+        &JointReference::hold(q_a + SVector::from([0.5, 0.4, -0.6, 0.3, -0.5, 0.8])),
         1.5,
     )
     .unwrap();
@@ -650,8 +652,8 @@ fn backstepping_error_follows_the_cascade() {
             inner: k,
         },
     );
-    let e0: SVector<f64, 6> = rng.vector(0.1);
-    let ed0: SVector<f64, 6> = rng.vector(0.3);
+    let e0: SVector<f64, 6> = vector(&mut rng, 0.1);
+    let ed0: SVector<f64, 6> = vector(&mut rng, 0.3);
     let r0 = traj.sample(0.0);
     let rec = Simulator::new(robot, 1e-3)
         .with_control(ControlMode::Continuous)

@@ -6,7 +6,7 @@
 
 mod control_support;
 
-use control_support::{q6_nominal, robot_6, Rng};
+use control_support::{q6_nominal, robot_6, vector, Rng};
 use dynctl_runtime::control::{
     Controller, DampedPseudoInverse, DualLoopGains, NullSpacePosture, OperationalSpace,
     OperationalSpaceControl, PdGains, TaskBackstepping, TaskComputedTorque, TaskPdGravity,
@@ -14,8 +14,10 @@ use dynctl_runtime::control::{
 };
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use dynctl_runtime::sim::{ControlMode, Simulator};
-use dynctl_runtime::trajectory::{JointState, Polynomial, PoseTrajectory, Trajectory};
-use dynctl_runtime::{GenericModel, Record, RobotModel, TaskJointReference, TaskReference};
+use dynctl_runtime::trajectory::{Polynomial, PoseTrajectory, Trajectory};
+use dynctl_runtime::{
+    GenericModel, JointReference, Record, RobotModel, TaskJointReference, TaskReference,
+};
 
 /// `e(t)` of the cascade `σ̇ = −kσ`, `ė = −λe + σ` (`k = λ`: critically damped computed
 /// torque with `ω = λ`).
@@ -111,15 +113,15 @@ fn task_computed_torque_error_is_critically_damped() {
 /// `J̄ = J⁻¹`, `n_μ = J⁻ᵀ n − Λ J̇q̇`, at random states.
 #[test]
 fn operational_space_collapses_to_computed_torque_for_a_square_jacobian() {
-    let mut rng = Rng(40);
+    let mut rng = Rng::new(40);
     let robot = robot_6();
     let gains = PdGains::<6>::critically_damped(7.0);
     let mut osc = OperationalSpaceControl::new(robot.clone(), gains);
     let mut ct = TaskComputedTorque::new(robot.clone(), gains);
     let rel = |a: &SVector<f64, 6>, b: &SVector<f64, 6>| (a - b).norm() / b.norm();
     for _ in 0..10 {
-        let q = q6_nominal() + rng.vector::<6>(0.4);
-        let qd: SVector<f64, 6> = rng.vector(1.0);
+        let q = q6_nominal() + vector::<6>(&mut rng, 0.4);
+        let qd: SVector<f64, 6> = vector(&mut rng, 1.0);
         let terms = robot.dynamics_terms(&q, &qd);
         let j_inv = terms.jacobian.try_inverse().unwrap();
         let os =
@@ -132,12 +134,13 @@ fn operational_space_collapses_to_computed_torque_for_a_square_jacobian() {
         assert!(rel(&mu_os, &mu) < 1e-9, "{mu_os} vs {mu}");
         // A reference near the tip, moving.
         let tip = robot.forward_kinematics(&q);
-        let mut r =
-            TaskReference::hold(&(IsometryMatrix3::new(rng.vector(0.02), rng.vector(0.05)) * tip));
-        r.linear_velocity = rng.vector(0.3);
-        r.angular_velocity = rng.vector(0.5);
-        r.linear_acceleration = rng.vector(1.0);
-        r.angular_acceleration = rng.vector(1.0);
+        let mut r = TaskReference::hold(
+            &(IsometryMatrix3::new(vector(&mut rng, 0.02), vector(&mut rng, 0.05)) * tip),
+        );
+        r.linear_velocity = vector(&mut rng, 0.3);
+        r.angular_velocity = vector(&mut rng, 0.5);
+        r.linear_acceleration = vector(&mut rng, 1.0);
+        r.angular_acceleration = vector(&mut rng, 1.0);
         let a = osc.torque(0.0, &q, &qd, &r);
         let b = ct.torque(0.0, &q, &qd, &r);
         assert!(rel(&a, &b) < 1e-9, "{a} vs {b}");
@@ -149,7 +152,7 @@ fn operational_space_collapses_to_computed_torque_for_a_square_jacobian() {
 /// task acceleration, `J M⁻¹ Δτ = 0`, whereas the kinematic projector `I − Jᵀ J⁺ᵀ` does.
 #[test]
 fn torque_level_posture_does_not_accelerate_the_task() {
-    let mut rng = Rng(41);
+    let mut rng = Rng::new(41);
     let robot = robot_6();
     let q_rest = q6_nominal() + SVector::from([0.3, 0.0, 0.0, 0.2, -0.3, 0.4]);
     let posture = NullSpacePosture {
@@ -160,8 +163,8 @@ fn torque_level_posture_does_not_accelerate_the_task() {
     let mut plain = TaskPdGravity::new(robot.clone(), gains);
     let mut with = TaskPdGravity::new(robot.clone(), gains).with_posture(posture);
     for _ in 0..10 {
-        let q = q6_nominal() + rng.vector::<6>(0.4);
-        let qd: SVector<f64, 6> = rng.vector(1.0);
+        let q = q6_nominal() + vector::<6>(&mut rng, 0.4);
+        let qd: SVector<f64, 6> = vector(&mut rng, 1.0);
         let r = TaskReference::hold(&robot.forward_kinematics(&q6_nominal()));
         let dtau = with.torque(0.0, &q, &qd, &r) - plain.torque(0.0, &q, &qd, &r);
         let j = robot.jacobian(&q).fixed_rows::<3>(0).into_owned();
@@ -287,8 +290,8 @@ fn task_computed_torque_at_the_desired_state() {
     let robot = robot_6();
     let q_a = q6_nominal();
     let joint = Polynomial::quintic(
-        &JointState::rest(q_a),
-        &JointState::rest(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
+        &JointReference::hold(q_a),
+        &JointReference::hold(q_a + SVector::from([0.4, -0.3, 0.5, 0.2, -0.4, 0.6])),
         1.5,
     )
     .unwrap();

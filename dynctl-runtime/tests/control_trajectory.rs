@@ -4,18 +4,19 @@
 
 mod control_support;
 
-use control_support::Rng;
+use control_support::{vector, Rng};
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, UnitQuaternion, Vector3};
 use dynctl_runtime::trajectory::{
-    Interpolation, JointReference, JointState, LinearPath, Polynomial, PoseTrajectory,
-    QuinticScaling, Slerp, Trajectory, ViaPoints,
+    Interpolation, LinearPath, Polynomial, PoseTrajectory, QuinticScaling, Slerp, Trajectory,
+    ViaPoints,
 };
+use dynctl_runtime::{ErrorKind, JointReference};
 
-fn state<const N: usize>(rng: &mut Rng) -> JointState<N> {
-    JointState {
-        pos: rng.vector(2.0),
-        vel: rng.vector(1.0),
-        acc: rng.vector(3.0),
+fn state<const N: usize>(rng: &mut Rng) -> JointReference<N> {
+    JointReference {
+        pos: vector(rng, 2.0),
+        vel: vector(rng, 1.0),
+        acc: vector(rng, 3.0),
     }
 }
 
@@ -25,7 +26,7 @@ fn close<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>, tol: f64) -> 
 
 #[test]
 fn quintic_meets_positions_velocities_and_accelerations_at_both_ends() {
-    let mut rng = Rng(1);
+    let mut rng = Rng::new(1);
     for _ in 0..50 {
         let (a, b) = (state::<4>(&mut rng), state::<4>(&mut rng));
         let t = rng.uniform(0.2, 5.0);
@@ -51,7 +52,7 @@ fn quintic_meets_positions_velocities_and_accelerations_at_both_ends() {
 
 #[test]
 fn cubic_meets_positions_and_velocities_at_both_ends() {
-    let mut rng = Rng(2);
+    let mut rng = Rng::new(2);
     for _ in 0..50 {
         let (a, b) = (state::<3>(&mut rng), state::<3>(&mut rng));
         let t = rng.uniform(0.2, 5.0);
@@ -71,9 +72,9 @@ fn cubic_meets_positions_and_velocities_at_both_ends() {
 /// trajectory past its last point.
 #[test]
 fn held_cubic_end_is_at_rest() {
-    let mut rng = Rng(5);
-    let a = JointState::rest(rng.vector::<3>(1.0));
-    let b = JointState::rest(rng.vector::<3>(1.0));
+    let mut rng = Rng::new(5);
+    let a = JointReference::hold(vector::<3>(&mut rng, 1.0));
+    let b = JointReference::hold(vector::<3>(&mut rng, 1.0));
     let p = Polynomial::cubic(&a, &b, 1.3).unwrap();
     let end = p.sample(1.3);
     // p̈(T) = 2c₂ + 6c₃T = −6h/T² between rest states.
@@ -84,7 +85,7 @@ fn held_cubic_end_is_at_rest() {
         assert_eq!(p.sample(t), JointReference::hold(b.pos), "t = {t}");
     }
     assert_eq!(p.sample(-0.1), JointReference::hold(a.pos));
-    let pts = [a.pos, rng.vector::<3>(1.0), b.pos];
+    let pts = [a.pos, vector::<3>(&mut rng, 1.0), b.pos];
     let via = ViaPoints::new(&pts, &[0.7, 0.9], Interpolation::Cubic).unwrap();
     let t_end = via.duration();
     assert!(via.sample(t_end).acc.norm() > 0.1); // the last segment's own end acceleration
@@ -101,16 +102,16 @@ fn held_cubic_end_is_at_rest() {
 
 #[test]
 fn bad_durations_are_errors() {
-    let a = JointState::rest(SVector::<f64, 1>::zeros());
+    let a = JointReference::hold(SVector::<f64, 1>::zeros());
     for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let e = Polynomial::quintic(&a, &a, t).unwrap_err();
-        assert!(e.0.contains("duration"), "{e}");
+        assert!(e.message().contains("duration"), "{e}");
+        assert_eq!(e.kind(), ErrorKind::Trajectory);
     }
     let pts = [SVector::<f64, 1>::zeros(); 3];
-    assert!(ViaPoints::new(&pts, &[1.0], Interpolation::Cubic)
-        .unwrap_err()
-        .0
-        .contains("3 via"));
+    let e = ViaPoints::new(&pts, &[1.0], Interpolation::Cubic).unwrap_err();
+    assert!(e.message().contains("3 via"), "{e}");
+    assert_eq!(e.kind(), ErrorKind::Trajectory);
     assert!(ViaPoints::new(&pts[..1], &[], Interpolation::Cubic).is_err());
     assert!(ViaPoints::new(&pts, &[1.0, 0.0], Interpolation::Cubic).is_err());
 }
@@ -120,8 +121,8 @@ fn bad_durations_are_errors() {
 #[test]
 #[allow(clippy::needless_range_loop)]
 fn via_points_follow_the_velocity_heuristic_and_are_continuous() {
-    let mut rng = Rng(3);
-    let pts: Vec<SVector<f64, 2>> = (0..6).map(|_| rng.vector(1.5)).collect();
+    let mut rng = Rng::new(3);
+    let pts: Vec<SVector<f64, 2>> = (0..6).map(|_| vector(&mut rng, 1.5)).collect();
     let durs: Vec<f64> = (0..5).map(|_| rng.uniform(0.3, 1.5)).collect();
     for interp in [Interpolation::Cubic, Interpolation::Quintic] {
         let traj = ViaPoints::new(&pts, &durs, interp).unwrap();
@@ -184,10 +185,10 @@ fn quintic_scaling_and_line() {
 /// the sampled rotations: `ω ≈ log(R(t+h) R(t−h)ᵀ) / 2h`.
 #[test]
 fn slerp_endpoints_and_angular_velocity_by_finite_differences() {
-    let mut rng = Rng(4);
+    let mut rng = Rng::new(4);
     for _ in 0..30 {
-        let r0 = UnitQuaternion::from_scaled_axis(rng.vector::<3>(3.0));
-        let r1 = UnitQuaternion::from_scaled_axis(rng.vector::<3>(3.0));
+        let r0 = UnitQuaternion::from_scaled_axis(vector::<3>(&mut rng, 3.0));
+        let r1 = UnitQuaternion::from_scaled_axis(vector::<3>(&mut rng, 3.0));
         let t = rng.uniform(0.5, 3.0);
         let slerp = Slerp::new(r0, r1, t).unwrap();
         assert!(slerp.rotation_vector().norm() <= std::f64::consts::PI + 1e-12);

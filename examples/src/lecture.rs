@@ -20,7 +20,7 @@ use dynctl_runtime::control::{
 };
 use dynctl_runtime::nalgebra::Vector2;
 use dynctl_runtime::sim::{ControlMode, PayloadExt, Simulator};
-use dynctl_runtime::trajectory::{JointState, Polynomial, Trajectory};
+use dynctl_runtime::trajectory::{Polynomial, Trajectory};
 use dynctl_runtime::{GenericModel, JointReference, Record, RobotModel};
 
 dynctl_macros::robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
@@ -65,7 +65,7 @@ pub struct Lecture {
 
 fn trajectory() -> Polynomial<2> {
     let (a, b) = (Vector2::from(Q_A), Vector2::from(Q_B));
-    Polynomial::quintic(&JointState::rest(a), &JointState::rest(b), MOTION_S)
+    Polynomial::quintic(&JointReference::hold(a), &JointReference::hold(b), MOTION_S)
         .expect("a positive duration")
 }
 

@@ -1,8 +1,8 @@
 //! Task-space trajectories: straight lines for position, geodesics on SO(3) for orientation.
 
-use super::{JointReference, QuinticScaling, Trajectory, TrajectoryError};
+use super::{JointReference, QuinticScaling, Trajectory};
 use crate::nalgebra::{IsometryMatrix3, Translation3, UnitQuaternion, Vector3};
-use crate::RobotModel;
+use crate::{Error, RobotModel};
 
 /// A desired tip motion in the base frame: pose, twist and its derivative.
 ///
@@ -99,11 +99,7 @@ pub struct LinearPath {
 
 impl LinearPath {
     /// The line from `start` to `end` (m, base frame) in `duration` seconds.
-    pub fn new(
-        start: Vector3<f64>,
-        end: Vector3<f64>,
-        duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    pub fn new(start: Vector3<f64>, end: Vector3<f64>, duration: f64) -> Result<Self, Error> {
         Ok(LinearPath {
             start,
             end,
@@ -157,7 +153,7 @@ impl Slerp {
         start: UnitQuaternion<f64>,
         end: UnitQuaternion<f64>,
         duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    ) -> Result<Self, Error> {
         // θa = log(R₁ R₀ᵀ); nalgebra returns the angle in [0, π] (the shortest way).
         let rotation = (end * start.inverse()).scaled_axis();
         Ok(Slerp {
@@ -217,7 +213,7 @@ impl PoseTrajectory {
         start: &IsometryMatrix3<f64>,
         end: &IsometryMatrix3<f64>,
         duration: f64,
-    ) -> Result<Self, TrajectoryError> {
+    ) -> Result<Self, Error> {
         Ok(PoseTrajectory {
             line: LinearPath::new(start.translation.vector, end.translation.vector, duration)?,
             slerp: Slerp::new(
