@@ -115,6 +115,9 @@ impl<const D: usize, const N: usize> OperationalSpace<D, N> {
 /// configuration closest to `q_rest` (in the metric `K_p`) that the task allows. Without a
 /// posture nothing damps the self-motion of a redundant arm: give one (`K_p = 0` damps
 /// only). For a square `J` the law collapses to `τ = M J⁻¹ (μ̈_d + Γ₁ ė + Γ₂ e − J̇q̇) + n`.
+///
+/// Non-finite states (a NaN joint position makes `M` unfactorable) give NaN efforts, never a
+/// panic.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OperationalSpaceControl<R, const N: usize, const D: usize> {
     /// The controller's model of the robot.
