@@ -17,6 +17,9 @@ pub enum ErrorKind {
     Sim,
     /// A plot that could not be drawn or written (feature `plot`).
     Plot,
+    /// Controller settings that define no law (a negative or NaN effort or integral limit, a
+    /// joint a model does not have).
+    Control,
 }
 
 /// An error of the runtime: its [`ErrorKind`] and a human-readable message naming what is

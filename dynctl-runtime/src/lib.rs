@@ -46,4 +46,4 @@ pub use regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 pub use robot_model::{DynamicsTerms, RobotModel};
 pub use sim::{Record, Simulator};
 pub use storage::{Dynamic, Fixed, SquareArray, Storage};
-pub use trajectory::{JointReference, TaskReference, Trajectory};
+pub use trajectory::{JointReference, TaskJointReference, TaskReference, Trajectory};

@@ -35,10 +35,10 @@ mod record;
 pub use payload::PayloadExt;
 pub use record::Record;
 
-use crate::control::{task_error, Controller, JointReference, TaskReference};
+use crate::control::{task_error, Controller, JointReference, TaskJointReference, TaskReference};
 use crate::friction::{self, Coulomb};
 use crate::model::Actuator;
-use crate::nalgebra::{IsometryMatrix3, SVector};
+use crate::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use crate::RobotModel;
 use crate::{Error, ErrorKind};
 
@@ -83,6 +83,11 @@ pub trait TrackingReference<const N: usize> {
     fn desired_positions(&self) -> Option<SVector<f64, N>> {
         None
     }
+
+    /// The desired tip position (m, base frame), for references that have one.
+    fn desired_tip_position(&self) -> Option<Vector3<f64>> {
+        None
+    }
 }
 
 impl<const N: usize> TrackingReference<N> for JointReference<N> {
@@ -116,6 +121,32 @@ impl<const N: usize> TrackingReference<N> for TaskReference {
         out: &mut [f64],
     ) {
         out.copy_from_slice(task_error(self, &tip()).as_slice());
+    }
+
+    fn desired_tip_position(&self) -> Option<Vector3<f64>> {
+        Some(self.position)
+    }
+}
+
+impl<const N: usize> TrackingReference<N> for TaskJointReference<N> {
+    const ERROR_LEN: usize = 6;
+
+    /// The task error of [`task`](TaskJointReference::task).
+    fn tracking_error(
+        &self,
+        q: &SVector<f64, N>,
+        tip: impl FnOnce() -> IsometryMatrix3<f64>,
+        out: &mut [f64],
+    ) {
+        <TaskReference as TrackingReference<N>>::tracking_error(&self.task, q, tip, out);
+    }
+
+    fn desired_positions(&self) -> Option<SVector<f64, N>> {
+        Some(self.joint.pos)
+    }
+
+    fn desired_tip_position(&self) -> Option<Vector3<f64>> {
+        Some(self.task.position)
     }
 }
 
@@ -317,6 +348,12 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         };
         let steps = libm::ceil(duration / h - 1e-9).max(0.0) as usize;
         let mut rec = Record::new(<C::Reference as TrackingReference<N>>::ERROR_LEN);
+        rec.joint_names = self
+            .plant
+            .joint_names()
+            .iter()
+            .map(|n| (*n).into())
+            .collect();
         let (mut q, mut qd) = (*q0, *qd0);
         let mut r = reference(0.0);
         let mut tau = SVector::<f64, N>::zeros();
