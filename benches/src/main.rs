@@ -140,7 +140,29 @@ fn workspace_root() -> PathBuf {
         .unwrap_or_default()
 }
 
-fn run() -> Result<String, String> {
+/// The measurements the tables are made of: criterion's medians and Pinocchio's best variant.
+struct Results {
+    rust: Medians,
+    pin: PinocchioRuns,
+    pin_note: String,
+}
+
+impl Results {
+    /// Median ns of `function` on `robot` for `implementation` (generated, generic, std).
+    fn get(&self, robot: &str, implementation: &str, function: &str) -> Option<f64> {
+        let key = (robot.into(), implementation.into(), function.into());
+        self.rust.get(&key).copied()
+    }
+
+    /// Pinocchio's median ns and variant for its counterpart of `function`, if measured.
+    fn pinocchio(&self, robot: &str, function: Function) -> Option<&(f64, String)> {
+        self.pin.get(robot)?.get(pinocchio_name(function)?)
+    }
+}
+
+/// `--criterion DIR` and `--pinocchio FILE` (defaults under the target directory); `None`
+/// for `--help`.
+fn parse_args() -> Result<Option<(PathBuf, PathBuf)>, String> {
     let root = workspace_root();
     let target = std::env::var_os("CARGO_TARGET_DIR").map_or(root.join("target"), PathBuf::from);
     let mut criterion_dir = target.join("criterion");
@@ -150,46 +172,55 @@ fn run() -> Result<String, String> {
         match a.as_str() {
             "--criterion" => criterion_dir = args.next().ok_or("--criterion needs DIR")?.into(),
             "--pinocchio" => pinocchio_file = args.next().ok_or("--pinocchio needs FILE")?.into(),
-            "-h" | "--help" => {
-                return Ok("usage: bench-table [--criterion DIR] [--pinocchio FILE]\n".into())
-            }
+            "-h" | "--help" => return Ok(None),
             other => return Err(format!("unknown argument `{other}` (see --help)")),
         }
     }
-    let rust = criterion_medians(&criterion_dir)?;
-    let get = |r: &str, i: &str, f: &str| rust.get(&(r.into(), i.into(), f.into())).copied();
+    Ok(Some((criterion_dir, pinocchio_file)))
+}
+
+/// Reads both result sets; missing Pinocchio results leave its columns empty, with a note.
+fn load(criterion_dir: &Path, pinocchio_file: &Path) -> Result<Results, String> {
+    let rust = criterion_medians(criterion_dir)?;
     if rust.is_empty() {
         return Err(format!(
             "no criterion results under {}: run `cargo bench -p dynctl-benches` first",
             criterion_dir.display()
         ));
     }
-    let (pin, pin_note) = match read_json(&pinocchio_file) {
+    let (pin, pin_note) = match read_json(pinocchio_file) {
         Ok(doc) => {
             let cpu = doc["machine"]["cpu"].as_str().unwrap_or("?").to_string();
             let ver = doc["runs"][0]["pinocchio_version"]
                 .as_str()
                 .unwrap_or("?")
                 .to_string();
-            let p = pinocchio_medians(&doc);
             let note = format!(
                 "Pinocchio {ver} (harness variants: native = header-only -O3 -march=native, lib = \
                  the wheel's compiled library; the faster of the two is shown, marked n or l), {cpu}."
             );
-            (p, note)
+            (pinocchio_medians(&doc), note)
         }
         Err(e) => (
             PinocchioRuns::new(),
             format!("Pinocchio harness results not available ({e}): Pinocchio columns empty."),
         ),
     };
-    let mut o = String::new();
+    Ok(Results {
+        rust,
+        pin,
+        pin_note,
+    })
+}
+
+/// The main table: every registry function, generated vs generic vs Pinocchio.
+fn speed_table(o: &mut String, r: &Results) {
     let _ = writeln!(
         o,
         "Median ns per call, f64, over {} cycled seeded random states.",
         64
     );
-    let _ = writeln!(o, "{pin_note}\n");
+    let _ = writeln!(o, "{}\n", r.pin_note);
     let _ = writeln!(
         o,
         "| robot | function | generated ns | generic ns | generic/generated | Pinocchio ns | Pinocchio/generated |"
@@ -198,12 +229,12 @@ fn run() -> Result<String, String> {
     for (robot, _) in ROBOTS {
         for function in FUNCTIONS {
             let f = function.name();
-            let g = get(robot, "generated", f);
-            let b = get(robot, "generic", f);
+            let g = r.get(robot, "generated", f);
+            let b = r.get(robot, "generic", f);
             if g.is_none() && b.is_none() {
                 continue;
             }
-            let p = pinocchio_name(*function).and_then(|n| pin.get(robot)?.get(n));
+            let p = r.pinocchio(robot, *function);
             let p_ns = p.map(|(v, _)| *v);
             let p_txt = p.map_or("–".into(), |(v, var)| {
                 format!("{} {}", ns(Some(*v)), &var[..1.min(var.len())])
@@ -222,7 +253,10 @@ fn run() -> Result<String, String> {
             );
         }
     }
+}
 
+/// Fused `dynamics_terms` vs its five parts called in sequence; returns sequence/fused.
+fn fused_table(o: &mut String, r: &Results) -> BTreeMap<&'static str, f64> {
     let _ = writeln!(
         o,
         "\nFused `dynamics_terms` vs the separate calls (generated code):\n"
@@ -241,11 +275,11 @@ fn run() -> Result<String, String> {
     ];
     let mut fused_ok = BTreeMap::new();
     for (robot, _) in ROBOTS {
-        let fused = get(robot, "generated", Function::DynamicsTerms.name());
-        let seq = get(robot, "generated", "separate_terms");
+        let fused = r.get(robot, "generated", Function::DynamicsTerms.name());
+        let seq = r.get(robot, "generated", "separate_terms");
         let sum: Option<f64> = parts
             .iter()
-            .map(|f| get(robot, "generated", f.name()))
+            .map(|f| r.get(robot, "generated", f.name()))
             .sum();
         let _ = writeln!(
             o,
@@ -259,9 +293,13 @@ fn run() -> Result<String, String> {
             fused_ok.insert(robot, a / b);
         }
     }
+    fused_ok
+}
 
-    let pi = get("reference", "std", "sin_cos_pi");
-    let two_pi = get("reference", "std", "sin_cos_2pi");
+/// One glibc `sin_cos` for scale, when the reference benchmark ran.
+fn reference_line(o: &mut String, r: &Results) {
+    let pi = r.get("reference", "std", "sin_cos_pi");
+    let two_pi = r.get("reference", "std", "sin_cos_2pi");
     if pi.is_some() || two_pi.is_some() {
         let _ = writeln!(
             o,
@@ -270,7 +308,10 @@ fn run() -> Result<String, String> {
             ns(two_pi)
         );
     }
+}
 
+/// The project's speed targets, met or missed, per robot.
+fn targets(o: &mut String, r: &Results, fused_ok: &BTreeMap<&'static str, f64>) {
     let _ = writeln!(o, "\nTargets:\n");
     let mark = |ok: bool| if ok { "met" } else { "MISSED" };
     for (robot, _) in ROBOTS {
@@ -278,21 +319,24 @@ fn run() -> Result<String, String> {
             .iter()
             .filter_map(|f| {
                 let f = f.name();
-                Some((get(robot, "generic", f)? / get(robot, "generated", f)?, f))
+                Some((
+                    r.get(robot, "generic", f)? / r.get(robot, "generated", f)?,
+                    f,
+                ))
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
-        if let Some((r, f)) = worst {
+        if let Some((x, f)) = worst {
             let _ = writeln!(
                 o,
-                "- {robot}: generated ≥ 5× generic for every function: {} (lowest {r:.2}×, {f})",
-                mark(r >= 5.0)
+                "- {robot}: generated ≥ 5× generic for every function: {} (lowest {x:.2}×, {f})",
+                mark(x >= 5.0)
             );
         }
-        if let Some(r) = fused_ok.get(robot) {
+        if let Some(x) = fused_ok.get(robot) {
             let _ = writeln!(
                 o,
-                "- {robot}: fused dynamics_terms ≥ 1.5× the separate calls: {} ({r:.2}×)",
-                mark(*r >= 1.5)
+                "- {robot}: fused dynamics_terms ≥ 1.5× the separate calls: {} ({x:.2}×)",
+                mark(*x >= 1.5)
             );
         }
         for (f, want) in [
@@ -300,21 +344,32 @@ fn run() -> Result<String, String> {
             (Function::MassMatrix, 3.0),
             (Function::ForwardDynamics, 2.0),
         ] {
-            let (p, f) = (pinocchio_name(f).unwrap_or_default(), f.name());
-            let Some((pv, _)) = pin.get(robot).and_then(|m| m.get(p)) else {
+            let (Some((pv, _)), Some(g)) =
+                (r.pinocchio(robot, f), r.get(robot, "generated", f.name()))
+            else {
                 continue;
             };
-            let Some(g) = get(robot, "generated", f) else {
-                continue;
-            };
-            let r = pv / g;
+            let (p, x) = (pinocchio_name(f).unwrap_or_default(), pv / g);
             let _ = writeln!(
                 o,
-                "- {robot}: {f} ≥ {want}× Pinocchio {p}: {} ({r:.2}×)",
-                mark(r >= want)
+                "- {robot}: {} ≥ {want}× Pinocchio {p}: {} ({x:.2}×)",
+                f.name(),
+                mark(x >= want)
             );
         }
     }
+}
+
+fn run() -> Result<String, String> {
+    let Some((criterion_dir, pinocchio_file)) = parse_args()? else {
+        return Ok("usage: bench-table [--criterion DIR] [--pinocchio FILE]\n".into());
+    };
+    let results = load(&criterion_dir, &pinocchio_file)?;
+    let mut o = String::new();
+    speed_table(&mut o, &results);
+    let fused_ok = fused_table(&mut o, &results);
+    reference_line(&mut o, &results);
+    targets(&mut o, &results, &fused_ok);
     Ok(o)
 }
 

@@ -17,6 +17,10 @@ use crate::algorithms::{joint_torque_regressor, Columns, BODY_PARAMETERS};
 use crate::model::{JointKind, Model};
 use crate::Dynamic;
 use alloc::format;
+
+/// A map coefficient this close to ±1 prints as the bare parameter name (`+ m3`, not
+/// `+ 1.000·m3`): the map's entries come from an SVD and carry rounding of this order.
+const UNIT_COEFFICIENT: f64 = 1e-9;
 use alloc::string::String;
 use alloc::vec;
 use alloc::vec::Vec;
@@ -270,7 +274,7 @@ fn combination_names(model: &Model, independent: &[usize], map: &[f64]) -> Vec<S
                 }
                 let sign = if x < 0.0 { " − " } else { " + " };
                 s.push_str(sign);
-                if libm::fabs(libm::fabs(x) - 1.0) > 1e-9 {
+                if libm::fabs(libm::fabs(x) - 1.0) > UNIT_COEFFICIENT {
                     s.push_str(&coefficient_text(libm::fabs(x)));
                     s.push('·');
                 }

@@ -7,6 +7,15 @@ use dynctl_runtime::spatial::{Inertia, Mat3, Pose};
 use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model};
 use std::collections::HashMap;
 
+/// Relative tolerance of the inertia checks (positive semi-definite, triangle inequality),
+/// scaled by the largest entry: descriptions exported in single precision or with rounded
+/// decimals (six significant digits) violate the exact conditions by far less than this, a
+/// physically wrong inertia by far more.
+const INERTIA_TOLERANCE: f64 = 1e-9;
+
+/// Smallest accepted joint-axis norm before normalisation: below it the direction is noise.
+const MIN_AXIS_NORM: f64 = 1e-12;
+
 /// Mass data of a link as written in a description.
 #[derive(Clone, Debug)]
 pub(crate) struct RawInertial {
@@ -95,7 +104,7 @@ pub(crate) fn inertia(
     }
     let [xx, yy, zz, xy, xz, yz] = raw.i;
     let scale = raw.i.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-    let tol = 1e-9 * scale;
+    let tol = INERTIA_TOLERANCE * scale;
     let bad = |what: String| {
         Err(ctx.err(
             ErrorKind::InvalidInertia,
@@ -151,7 +160,7 @@ pub(crate) fn unit_axis(
         ));
     }
     let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
-    if n.is_nan() || n <= 1e-12 {
+    if n.is_nan() || n <= MIN_AXIS_NORM {
         return Err(ctx.err(
             ErrorKind::ZeroAxis,
             line,

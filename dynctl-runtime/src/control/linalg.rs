@@ -2,6 +2,10 @@
 
 use crate::nalgebra::{SMatrix, SVector};
 
+/// Jacobi sweeps stop when the off-diagonal energy falls below this fraction of the squared
+/// diagonal scale: far below f64's resolution of the eigenvalues (ε² ≈ 5e-32 is the floor).
+const JACOBI_OFF_DIAGONAL: f64 = 1e-30;
+
 /// The damped least-squares (Levenberg–Marquardt) inverse of a `D×N` Jacobian,
 /// `J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹`, with the damping switched on only near singularities
 /// (Chiaverini's rule): with `σ_min` the smallest singular value of `J`,
@@ -94,7 +98,7 @@ pub(crate) fn min_eigenvalue<const D: usize>(a: &SMatrix<f64, D, D>) -> f64 {
             }
         }
         let scale: f64 = (0..D).map(|i| a[(i, i)].abs()).sum();
-        if off <= (1e-30 * scale * scale).max(f64::MIN_POSITIVE) {
+        if off <= (JACOBI_OFF_DIAGONAL * scale * scale).max(f64::MIN_POSITIVE) {
             break;
         }
         for p in 0..D {

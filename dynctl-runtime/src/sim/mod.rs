@@ -42,6 +42,10 @@ use crate::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use crate::RobotModel;
 use crate::{Error, ErrorKind};
 
+/// Relative slack when dividing times into steps: a duration or a control period that is a
+/// whole number of steps up to floating-point rounding (e.g. `0.3 / 0.1`) counts as whole.
+const STEP_ROUNDING: f64 = 1e-9;
+
 /// How the simulator integrates `q̈ = FD(q, q̇, τ)` over one step `h`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Integrator {
@@ -335,7 +339,7 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
             ControlMode::Continuous => None,
             ControlMode::ZeroOrderHold { period } => {
                 let k = libm::round(period / h);
-                if !(k >= 1.0 && (k * h - period).abs() <= 1e-9 * period) {
+                if !(k >= 1.0 && (k * h - period).abs() <= STEP_ROUNDING * period) {
                     return Err(Error::new(
                         ErrorKind::Sim,
                         alloc::format!(
@@ -346,7 +350,7 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
                 Some(k as usize)
             }
         };
-        let steps = libm::ceil(duration / h - 1e-9).max(0.0) as usize;
+        let steps = libm::ceil(duration / h - STEP_ROUNDING).max(0.0) as usize;
         let mut rec = Record::new(<C::Reference as TrackingReference<N>>::ERROR_LEN);
         rec.joint_names = self
             .plant

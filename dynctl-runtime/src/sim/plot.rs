@@ -34,6 +34,8 @@ const LEGEND_ROW: i32 = 20;
 /// Errors are drawn down to this fraction of the largest one (below: clipped), so that
 /// round-off zeros do not stretch the logarithmic axis over hundreds of decades.
 const LOG_FLOOR: f64 = 1e-12;
+/// Smallest relative padding of a linear axis, so a constant series still spans a range.
+const MIN_PAD: f64 = 1e-9;
 /// Tableau's ten colours: distinguishable, and readable in print.
 const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
@@ -124,7 +126,7 @@ fn value_range(panel: &Panel) -> Range<f64> {
     if lo > hi {
         return -1.0..1.0;
     }
-    let pad = ((hi - lo) * 0.05).max(1e-9 * (1.0 + hi.abs().max(lo.abs())));
+    let pad = ((hi - lo) * 0.05).max(MIN_PAD * (1.0 + hi.abs().max(lo.abs())));
     lo - pad..hi + pad
 }
 
