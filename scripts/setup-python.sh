@@ -7,6 +7,9 @@
 # Environment: PYTHON selects the interpreter that creates the venv (default python3).
 set -euo pipefail
 
+# Pinned: conformance tolerances were established on these versions (PyPI wheels).
+requirements=(pin==4.1.0 example-robot-data==6.0.0)
+
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv="$root/.venv"
 py="$venv/bin/python"
@@ -15,6 +18,7 @@ ready() {
     [ -x "$py" ] && "$py" - <<'PY' >/dev/null 2>&1
 import importlib.metadata as md
 import pinocchio  # noqa: F401
+assert md.version("pin") == "4.1.0" and md.version("example-robot-data") == "6.0.0"
 assert any(str(f).endswith("ur5_robot.urdf") for f in md.files("example-robot-data"))
 PY
 }
@@ -27,7 +31,7 @@ if [ ! -x "$py" ]; then
     "${PYTHON:-python3}" -m venv "$venv"
 fi
 "$py" -m pip install --quiet --disable-pip-version-check --upgrade pip
-"$py" -m pip install --quiet --disable-pip-version-check pin example-robot-data
+"$py" -m pip install --quiet --disable-pip-version-check "${requirements[@]}"
 
 if ! ready; then
     echo "setup-python.sh: $venv was created but cannot import pinocchio or find example-robot-data" >&2
