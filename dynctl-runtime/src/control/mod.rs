@@ -18,6 +18,7 @@
 //! | the same with `J`, `J̇q̇` at `(q_d, q̇_d)` | [`TaskComputedTorque::at_desired_state`] | [`TaskJointReference`] |
 //! | `F = M_μ(μ̈_d + Γ₁ė + Γ₂e) + n_μ`, `τ = JᵀF` | [`OperationalSpaceControl`] | [`TaskReference`] |
 //! | `q̇_r = J⁺(ẋ_d + Λẽ)`, `τ = M(q̈_r + K(q̇_r − q̇)) + n` | [`TaskBackstepping`] | [`TaskReference`] |
+//! | `τ = Y_b(q, q̇, q̇_r, q̈_r) π̂_b + K_D s`, `π̂̇_b = Γ Y_bᵀ s` | [`SlotineLi`] | [`JointReference`] |
 //!
 //! Joint errors are `e = q_d − q`, `ė = q̇_d − q̇`. The task error is
 //! `ẽ = [p_d − p; log(R_d Rᵀ)]` (the orientation part is the rotation vector taking the
@@ -41,6 +42,7 @@
 //! output saturated (anti-windup for the integral laws); [`PdGains`] and [`PidGains`] build
 //! critically damped gains from a natural frequency or a rise time.
 
+mod adaptive;
 mod backstepping;
 mod gains;
 mod integral;
@@ -51,6 +53,7 @@ mod operational;
 mod task;
 mod task_ct;
 
+pub use adaptive::{AdaptiveGains, SlotineLi};
 pub use backstepping::{Backstepping, DualLoopGains, TaskBackstepping, VelocityPosture};
 pub use gains::{PdGains, PidGains};
 pub use joint::{ComputedTorque, InverseDynamicsFeedforward, PdFeedforward, PdGravity, PidGravity};

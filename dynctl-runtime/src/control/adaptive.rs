@@ -1,0 +1,227 @@
+//! The Slotine–Li adaptive law on the base parameters.
+
+use super::gains::check_limits;
+use super::{Controller, JointReference};
+use crate::nalgebra::SVector;
+use crate::{BaseRegressorModel, Error, ErrorKind};
+
+/// The gains of the [`SlotineLi`] law: `Λ` and `K_D` per joint, the adaptation gain `Γ` per
+/// base parameter (all diagonal).
+///
+/// ```
+/// use dynctl_runtime::control::AdaptiveGains;
+/// use dynctl_runtime::nalgebra::SVector;
+/// let g = AdaptiveGains::<2, 3>::new(
+///     SVector::repeat(5.0),
+///     SVector::repeat(10.0),
+///     SVector::repeat(0.5),
+/// )
+/// .unwrap();
+/// assert_eq!(g.gamma[2], 0.5);
+/// assert!(AdaptiveGains::<2, 3>::new(g.lambda, g.kd, SVector::repeat(0.0)).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AdaptiveGains<const N: usize, const B: usize> {
+    /// `Λ` (1/s): the sliding surface `s = ė + Λe` makes `e` decay at these rates once
+    /// `s = 0`.
+    pub lambda: SVector<f64, N>,
+    /// `K_D` (N·m·s/rad): the damping on `s`.
+    pub kd: SVector<f64, N>,
+    /// `Γ`: the adaptation rate of each base parameter (its unit over N·m·rad).
+    pub gamma: SVector<f64, B>,
+}
+
+impl<const N: usize, const B: usize> AdaptiveGains<N, B> {
+    /// Checks the gains: `Λ`, `K_D` finite and ≥ 0; `Γ` finite and > 0 (the Lyapunov function
+    /// needs `Γ⁻¹`).
+    pub fn new(
+        lambda: SVector<f64, N>,
+        kd: SVector<f64, N>,
+        gamma: SVector<f64, B>,
+    ) -> Result<Self, Error> {
+        check_finite_nonnegative(&lambda, "Λ")?;
+        check_finite_nonnegative(&kd, "K_D")?;
+        if let Some(k) = gamma.iter().position(|g| !(g.is_finite() && *g > 0.0)) {
+            return Err(Error::new(
+                ErrorKind::Control,
+                alloc::format!(
+                    "adaptation gain Γ of base parameter {k} must be finite and > 0, got {}",
+                    gamma[k]
+                ),
+            ));
+        }
+        Ok(AdaptiveGains { lambda, kd, gamma })
+    }
+}
+
+fn check_finite_nonnegative<const D: usize>(v: &SVector<f64, D>, what: &str) -> Result<(), Error> {
+    check_limits(v, what)?;
+    match v.iter().position(|x| x.is_infinite()) {
+        None => Ok(()),
+        Some(i) => Err(Error::new(
+            ErrorKind::Control,
+            alloc::format!("{what} of axis {i} must be finite"),
+        )),
+    }
+}
+
+/// Slotine–Li adaptive control on the base parameters `π_b` (B of them, see
+/// [`BaseRegressorModel`]).
+///
+/// With `e = q_d − q`, `ė = q̇_d − q̇`:
+/// - reference velocity `q̇_r = q̇_d + Λe`, `q̈_r = q̈_d + Λė`, sliding variable
+///   `s = q̇_r − q̇ = ė + Λe`;
+/// - effort `τ = Y_b(q, q̇, q̇_r, q̈_r) π̂_b + K_D s` with the Slotine–Li base regressor
+///   ([`BaseRegressorModel::base_regressor_reference`]: `Y_b π_b = M q̈_r + C q̇_r + g`, `C`
+///   the Christoffel matrix);
+/// - adaptation `π̂̇_b = Γ Y_bᵀ s`, optionally followed by the projection on a box
+///   ([`with_bounds`](Self::with_bounds)).
+///
+/// Stability: with `π̃ = π̂_b − π_b` the closed loop is `M ṡ + C s + K_D s = −Y_b π̃`, and
+/// `V = ½ sᵀ M s + ½ π̃ᵀ Γ⁻¹ π̃` has `V̇ = sᵀ(M ṡ + ½ Ṁ s) + π̃ᵀ Γ⁻¹ π̂̇ =
+/// −sᵀ K_D s + ½ sᵀ(Ṁ − 2C) s − sᵀ Y_b π̃ + π̃ᵀ Y_bᵀ s = −sᵀ K_D s ≤ 0` (`Ṁ − 2C` skew). So
+/// `s` and `π̃` stay bounded, `s ∈ L²`, and by Barbalat `s → 0`, hence `e, ė → 0` for any
+/// bounded desired motion with bounded `q̈_d`. The estimates converge to `π_b` only under
+/// persistent excitation; they need not for the tracking to converge. The projection on a
+/// box that contains the true `π_b` never increases `V` (with a diagonal `Γ` the clamp is the
+/// closest point of the box in the `Γ⁻¹` metric), so the argument survives it.
+///
+/// The adaptation state is integrated inside the controller with the time the simulator (or
+/// the real loop) passes: at each call, `π̂_b ← P(π̂_b + Δt Γ Y_bᵀ s)` with `Δt` the time since
+/// the previous call (0 on the first call, after [`reset`](Controller::reset) and for a
+/// non-increasing or non-finite time), `Y_b` and `s` of this call (backward rectangles), `P`
+/// the optional projection; then the effort uses the updated `π̂_b`. The discretisation
+/// perturbs `V̇` by `O(Δt)`; an update that is not finite (a NaN state) is skipped, so the
+/// estimate is never lost.
+///
+/// The armature is not a base parameter: a plant with armature needs it in the description
+/// and its `I_a q̈_r` is not compensated here (add it as a known term if the drives have one).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SlotineLi<R, const N: usize, const B: usize> {
+    /// The controller's model: only its base regressor is used (kinematics, not parameters).
+    pub model: R,
+    /// `Λ`, `K_D`, `Γ`.
+    pub gains: AdaptiveGains<N, B>,
+    bounds: Option<(SVector<f64, B>, SVector<f64, B>)>,
+    initial: SVector<f64, B>,
+    estimate: SVector<f64, B>,
+    last_t: Option<f64>,
+}
+
+impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
+    /// The law on `model` with `gains`, starting from the estimate `initial` (every entry
+    /// finite, else an error).
+    pub fn new(
+        model: R,
+        gains: AdaptiveGains<N, B>,
+        initial: SVector<f64, B>,
+    ) -> Result<Self, Error> {
+        if let Some(k) = initial.iter().position(|x| !x.is_finite()) {
+            return Err(Error::new(
+                ErrorKind::Control,
+                alloc::format!("initial estimate of base parameter {k} is not finite"),
+            ));
+        }
+        Ok(SlotineLi {
+            model,
+            gains,
+            bounds: None,
+            initial,
+            estimate: initial,
+            last_t: None,
+        })
+    }
+
+    /// The same law with the estimates projected on the box `lower ≤ π̂_b ≤ upper` after each
+    /// update (bounds may be infinite; `lower ≤ upper`, no NaN, and the initial estimate inside,
+    /// else an error). The box must contain the true parameters for the stability argument.
+    pub fn with_bounds(
+        mut self,
+        lower: SVector<f64, B>,
+        upper: SVector<f64, B>,
+    ) -> Result<Self, Error> {
+        for k in 0..B {
+            let (lo, hi, x) = (lower[k], upper[k], self.initial[k]);
+            if lo.is_nan() || hi.is_nan() || lo > hi {
+                return Err(Error::new(
+                    ErrorKind::Control,
+                    alloc::format!("bounds of base parameter {k}: [{lo}, {hi}] is not an interval"),
+                ));
+            }
+            if !(lo..=hi).contains(&x) {
+                return Err(Error::new(
+                    ErrorKind::Control,
+                    alloc::format!(
+                        "initial estimate {x} of base parameter {k} is outside its bounds [{lo}, {hi}]"
+                    ),
+                ));
+            }
+        }
+        self.bounds = Some((lower, upper));
+        Ok(self)
+    }
+
+    /// The current estimate `π̂_b`.
+    pub fn estimate(&self) -> &SVector<f64, B> {
+        &self.estimate
+    }
+
+    /// The reference velocity and acceleration `(q̇_r, q̈_r)` and the sliding variable `s`.
+    pub fn reference(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        r: &JointReference<N>,
+    ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+        let l = &self.gains.lambda;
+        let qd_r = r.vel + l.component_mul(&(r.pos - q));
+        let qdd_r = r.acc + l.component_mul(&(r.vel - qd));
+        (qd_r, qdd_r, qd_r - qd)
+    }
+
+    /// `π̂_b ← P(π̂_b + Δt Γ step)` unless the result is not finite.
+    fn adapt(&mut self, t: f64, step: &SVector<f64, B>) {
+        let dt = match self.last_t {
+            Some(t0) if t > t0 && t.is_finite() => t - t0,
+            _ => 0.0,
+        };
+        if t.is_finite() {
+            self.last_t = Some(t);
+        }
+        let mut next = self.estimate + self.gains.gamma.component_mul(step) * dt;
+        if let Some((lo, hi)) = &self.bounds {
+            for k in 0..B {
+                // max/min, not clamp: never a panic.
+                next[k] = next[k].max(lo[k]).min(hi[k]);
+            }
+        }
+        if next.iter().all(|x| x.is_finite()) {
+            self.estimate = next;
+        }
+    }
+}
+
+impl<R: BaseRegressorModel<N, B>, const N: usize, const B: usize> Controller<N>
+    for SlotineLi<R, N, B>
+{
+    type Reference = JointReference<N>;
+
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        r: &JointReference<N>,
+    ) -> SVector<f64, N> {
+        let (qd_r, qdd_r, s) = self.reference(q, qd, r);
+        let y = self.model.base_regressor_reference(q, qd, &qd_r, &qdd_r);
+        self.adapt(t, &(y.transpose() * s));
+        y * self.estimate + self.gains.kd.component_mul(&s)
+    }
+
+    /// Back to the initial estimate; the next call does not adapt.
+    fn reset(&mut self) {
+        self.estimate = self.initial;
+        self.last_t = None;
+    }
+}
