@@ -44,6 +44,45 @@ impl Coulomb {
     }
 }
 
+/// A joint friction model: each joint's coefficients and the Coulomb term's shape. The
+/// simulated plant's friction ([`Simulator::with_friction`](crate::Simulator::with_friction))
+/// and the compensation of the model-based control laws (their `with_friction_compensation`).
+///
+/// ```
+/// use dynctl_runtime::friction::{Coulomb, JointFriction};
+/// use dynctl_runtime::{nalgebra::Vector1, Actuator};
+/// let a = Actuator { armature: 0.0, viscous: 0.5, coulomb: 0.2, offset: 0.1 };
+/// let f = JointFriction::new([a], Coulomb::Sign);
+/// assert_eq!(f.effort(&Vector1::new(2.0))[0], 0.5 * 2.0 + 0.2 + 0.1);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointFriction<const N: usize> {
+    /// Each joint's coefficients (the armature is not used here: it belongs in the mass
+    /// matrix).
+    pub actuators: [Actuator; N],
+    /// The Coulomb term's shape ([`Coulomb::Smooth`] keeps a fixed-step integrator from
+    /// chattering at rest).
+    pub coulomb: Coulomb,
+}
+
+impl<const N: usize> JointFriction<N> {
+    /// The friction of `actuators` (e.g. `RegressorModel::actuators` of a description) with
+    /// the Coulomb term `coulomb`.
+    pub fn new(actuators: [Actuator; N], coulomb: Coulomb) -> Self {
+        JointFriction { actuators, coulomb }
+    }
+
+    /// The friction effort at velocities `qd` ([`effort`]).
+    pub fn effort(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        effort(&self.actuators, qd, self.coulomb)
+    }
+
+    /// The effort of an optional model: zero without one.
+    pub(crate) fn effort_of(model: &Option<Self>, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        model.as_ref().map_or_else(SVector::zeros, |f| f.effort(qd))
+    }
+}
+
 /// The friction effort `τ_f,i = F_v,i q̇ᵢ + F_c,i c(q̇ᵢ) + τ_o,i` of every joint (`c` the
 /// Coulomb factor).
 pub fn effort<T: Float, const N: usize>(

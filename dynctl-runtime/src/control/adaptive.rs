@@ -2,6 +2,7 @@
 
 use super::gains::check_limits;
 use super::{Controller, JointReference};
+use crate::friction::JointFriction;
 use crate::nalgebra::SVector;
 use crate::{BaseRegressorModel, Error, ErrorKind};
 
@@ -102,6 +103,8 @@ pub struct SlotineLi<R, const N: usize, const B: usize> {
     pub model: R,
     /// `Λ`, `K_D`, `Γ`.
     pub gains: AdaptiveGains<N, B>,
+    /// The friction model compensated, `τ += τ̂_f(q̇)` (none: [`new`](Self::new)).
+    pub friction: Option<JointFriction<N>>,
     bounds: Option<(SVector<f64, B>, SVector<f64, B>)>,
     initial: SVector<f64, B>,
     estimate: SVector<f64, B>,
@@ -125,6 +128,7 @@ impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
         Ok(SlotineLi {
             model,
             gains,
+            friction: None,
             bounds: None,
             initial,
             estimate: initial,
@@ -159,6 +163,15 @@ impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
         }
         self.bounds = Some((lower, upper));
         Ok(self)
+    }
+
+    /// The same law plus the friction effort of `friction` at the measured velocity,
+    /// `τ̂_f(q̇)`. With the plant's friction model it cancels the friction exactly and the
+    /// stability argument is unchanged; a friction error acts as a disturbance on `s` (the
+    /// friction is not adapted).
+    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
+        self.friction = Some(friction);
+        self
     }
 
     /// The current estimate `π̂_b`.
@@ -216,7 +229,9 @@ impl<R: BaseRegressorModel<N, B>, const N: usize, const B: usize> Controller<N>
         let (qd_r, qdd_r, s) = self.reference(q, qd, r);
         let y = self.model.base_regressor_reference(q, qd, &qd_r, &qdd_r);
         self.adapt(t, &(y.transpose() * s));
-        y * self.estimate + self.gains.kd.component_mul(&s)
+        y * self.estimate
+            + self.gains.kd.component_mul(&s)
+            + JointFriction::effort_of(&self.friction, qd)
     }
 
     /// Back to the initial estimate; the next call does not adapt.

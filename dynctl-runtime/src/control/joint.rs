@@ -2,6 +2,7 @@
 
 use super::integral::ErrorIntegral;
 use super::{Controller, JointReference, PdGains, PidGains};
+use crate::friction::JointFriction;
 use crate::nalgebra::SVector;
 use crate::RobotModel;
 
@@ -69,12 +70,27 @@ pub struct PdFeedforward<R, const N: usize> {
     pub model: R,
     /// The gains, per joint (stiffness N·m/rad, damping N·m·s/rad).
     pub gains: PdGains<N>,
+    /// The friction model compensated, `τ += τ̂_f(q̇_d)` (none: [`new`](Self::new)).
+    pub friction: Option<JointFriction<N>>,
 }
 
 impl<R, const N: usize> PdFeedforward<R, N> {
     /// The law on `model` with `gains`.
     pub fn new(model: R, gains: PdGains<N>) -> Self {
-        PdFeedforward { model, gains }
+        PdFeedforward {
+            model,
+            gains,
+            friction: None,
+        }
+    }
+
+    /// The same law plus the friction effort of `friction` at the desired velocity,
+    /// `τ̂_f(q̇_d)` (a feed-forward like the model terms: no measured-velocity noise through the
+    /// Coulomb sign). With the plant's friction model it cancels the friction the rigid-body
+    /// terms leave out, up to `τ_f(q̇) − τ_f(q̇_d)`, which the PD part sees as a disturbance.
+    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
+        self.friction = Some(friction);
+        self
     }
 }
 
@@ -91,6 +107,7 @@ impl<R: RobotModel<N>, const N: usize> Controller<N> for PdFeedforward<R, N> {
         self.model.inverse_dynamics(&r.pos, &r.vel, &r.acc)
             + self.gains.kp.component_mul(&(r.pos - q))
             + self.gains.kd.component_mul(&(r.vel - qd))
+            + JointFriction::effort_of(&self.friction, &r.vel)
     }
 }
 
@@ -105,12 +122,26 @@ pub struct PdGravity<R, const N: usize> {
     pub model: R,
     /// The gains, per joint.
     pub gains: PdGains<N>,
+    /// The friction model compensated, `τ += τ̂_f(q̇)` (none: [`new`](Self::new)).
+    pub friction: Option<JointFriction<N>>,
 }
 
 impl<R, const N: usize> PdGravity<R, N> {
     /// The law on `model` with `gains`.
     pub fn new(model: R, gains: PdGains<N>) -> Self {
-        PdGravity { model, gains }
+        PdGravity {
+            model,
+            gains,
+            friction: None,
+        }
+    }
+
+    /// The same law plus the friction effort of `friction` at the measured velocity,
+    /// `τ̂_f(q̇)`: with the plant's friction model it cancels the friction the rigid-body terms
+    /// leave out.
+    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
+        self.friction = Some(friction);
+        self
     }
 }
 
@@ -126,7 +157,10 @@ impl<R: RobotModel<N>, const N: usize> Controller<N> for PdGravity<R, N> {
     ) -> SVector<f64, N> {
         let e = r.pos - q;
         let ed = r.vel - qd;
-        self.gains.kp.component_mul(&e) + self.gains.kd.component_mul(&ed) + self.model.gravity(q)
+        self.gains.kp.component_mul(&e)
+            + self.gains.kd.component_mul(&ed)
+            + self.model.gravity(q)
+            + JointFriction::effort_of(&self.friction, qd)
     }
 }
 
@@ -221,12 +255,26 @@ pub struct ComputedTorque<R, const N: usize> {
     pub model: R,
     /// The gains of the linearised error dynamics (per unit inertia).
     pub gains: PdGains<N>,
+    /// The friction model compensated, `τ += τ̂_f(q̇)` (none: [`new`](Self::new)).
+    pub friction: Option<JointFriction<N>>,
 }
 
 impl<R, const N: usize> ComputedTorque<R, N> {
     /// The law on `model` with `gains`.
     pub fn new(model: R, gains: PdGains<N>) -> Self {
-        ComputedTorque { model, gains }
+        ComputedTorque {
+            model,
+            gains,
+            friction: None,
+        }
+    }
+
+    /// The same law plus the friction effort of `friction` at the measured velocity,
+    /// `τ̂_f(q̇)`: with the plant's friction model it cancels the friction the rigid-body terms
+    /// leave out.
+    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
+        self.friction = Some(friction);
+        self
     }
 }
 
@@ -244,6 +292,8 @@ impl<R: RobotModel<N>, const N: usize> Controller<N> for ComputedTorque<R, N> {
         let v = r.acc
             + self.gains.kd.component_mul(&(r.vel - qd))
             + self.gains.kp.component_mul(&(r.pos - q));
-        terms.mass_matrix * v + terms.nonlinear_effects
+        terms.mass_matrix * v
+            + terms.nonlinear_effects
+            + JointFriction::effort_of(&self.friction, qd)
     }
 }

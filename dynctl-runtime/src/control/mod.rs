@@ -38,6 +38,11 @@
 //!   (`J M⁻¹ Nᵀ = 0`), whereas the kinematic `I − Jᵀ J⁺ᵀ` would push the tip while the
 //!   posture moves.
 //!
+//! Friction: the model-based joint laws ([`ComputedTorque`], [`PdGravity`], [`PdFeedforward`],
+//! [`SlotineLi`]) add a friction model's effort with `with_friction_compensation`
+//! ([`JointFriction`](crate::friction::JointFriction), e.g. the description's actuators): at
+//! the measured velocity, except [`PdFeedforward`], which stays a feed-forward (`q̇_d`).
+//!
 //! [`Saturated`] wraps any controller with symmetric torque limits and tells it when the
 //! output saturated (anti-windup for the integral laws); [`PdGains`] and [`PidGains`] build
 //! critically damped gains from a natural frequency or a rise time.

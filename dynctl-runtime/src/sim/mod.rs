@@ -36,7 +36,7 @@ pub use payload::PayloadExt;
 pub use record::Record;
 
 use crate::control::{task_error, Controller, JointReference, TaskJointReference, TaskReference};
-use crate::friction::{self, Coulomb};
+use crate::friction::{Coulomb, JointFriction};
 use crate::model::Actuator;
 use crate::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use crate::RobotModel;
@@ -167,15 +167,7 @@ pub struct Simulator<P, const N: usize> {
 
 /// Friction in the simulated plant: the joint torque that moves it is the controller's (and
 /// the disturbance's) minus the friction effort of [`crate::friction::effort`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PlantFriction<const N: usize> {
-    /// Each joint's coefficients (the armature is not used here: it belongs in the plant's
-    /// mass matrix).
-    pub actuators: [Actuator; N],
-    /// The Coulomb term's shape ([`Coulomb::Smooth`] keeps a fixed-step integrator from
-    /// chattering at rest).
-    pub coulomb: Coulomb,
-}
+pub type PlantFriction<const N: usize> = JointFriction<N>;
 
 impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
     /// RK4 with step `dt`, the controller sampled at every step.
@@ -231,7 +223,7 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
             .friction
         {
             Some(f) => {
-                let tau = tau - friction::effort(&f.actuators, v, f.coulomb);
+                let tau = tau - f.effort(v);
                 self.plant.forward_dynamics(q, v, &tau)
             }
             None => self.plant.forward_dynamics(q, v, tau),
