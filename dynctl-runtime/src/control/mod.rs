@@ -18,6 +18,7 @@
 //! | the same with `J`, `J̇q̇` at `(q_d, q̇_d)` | [`TaskComputedTorque::at_desired_state`] | [`TaskJointReference`] |
 //! | `F = M_μ(μ̈_d + Γ₁ė + Γ₂e) + n_μ`, `τ = JᵀF` | [`OperationalSpaceControl`] | [`TaskReference`] |
 //! | `q̇_r = J⁺(ẋ_d + Λẽ)`, `τ = M(q̈_r + K(q̇_r − q̇)) + n` | [`TaskBackstepping`] | [`TaskReference`] |
+//! | `τ = M̂q̈_r + Ĉq̇_r + ĝ + K_D s + K sat(s/φ)` | [`SlidingMode`] | [`JointReference`] |
 //! | `τ = Y_b(q, q̇, q̇_r, q̈_r) π̂_b + K_D s`, `π̂̇_b = Γ Y_bᵀ s` | [`SlotineLi`] | [`JointReference`] |
 //!
 //! Joint errors are `e = q_d − q`, `ė = q̇_d − q̇`. The task error is
@@ -39,7 +40,7 @@
 //!   posture moves.
 //!
 //! Friction: the model-based joint laws ([`ComputedTorque`], [`PdGravity`], [`PdFeedforward`],
-//! [`SlotineLi`]) add a friction model's effort with `with_friction_compensation`
+//! [`SlidingMode`], [`SlotineLi`]) add a friction model's effort with `with_friction_compensation`
 //! ([`JointFriction`](crate::friction::JointFriction), e.g. the description's actuators): at
 //! the measured velocity, except [`PdFeedforward`], which stays a feed-forward (`q̇_d`).
 //!
@@ -55,6 +56,7 @@ mod joint;
 mod limits;
 mod linalg;
 mod operational;
+mod sliding;
 mod task;
 mod task_ct;
 
@@ -65,6 +67,7 @@ pub use joint::{ComputedTorque, InverseDynamicsFeedforward, PdFeedforward, PdGra
 pub use limits::Saturated;
 pub use linalg::DampedPseudoInverse;
 pub use operational::{OperationalSpace, OperationalSpaceControl};
+pub use sliding::{SlidingMode, SlidingModeBound, SlidingModeGains};
 pub use task::{orientation_error, task_error, NullSpacePosture, TaskPdGravity, TaskPidGravity};
 pub use task_ct::{AtDesiredState, AtMeasuredState, TaskComputedTorque};
 

@@ -143,6 +143,24 @@ impl<const N: usize> Record<N> {
             .fold(SVector::zeros(), |m, tau| m.sup(&tau.abs()))
     }
 
+    /// Chattering: the total variation of the efforts per second over samples at `t ≥ t0`,
+    /// `Σₖ Σᵢ |τᵢ(tₖ₊₁) − τᵢ(tₖ)| / (t_last − t_first)` (N·m/s; 0 for fewer than two samples).
+    /// A smooth effort of amplitude A and frequency f contributes about 4 A f per joint; a
+    /// law switching between ±K every sample contributes 2K per sample period.
+    pub fn torque_variation(&self, t0: f64) -> f64 {
+        let ks: Vec<usize> = (0..self.len()).filter(|&k| self.t[k] >= t0).collect();
+        match (ks.first(), ks.last()) {
+            (Some(&a), Some(&b)) if self.t[b] > self.t[a] => {
+                let total: f64 = ks
+                    .windows(2)
+                    .map(|w| (self.tau[w[1]] - self.tau[w[0]]).abs().sum())
+                    .sum();
+                total / (self.t[b] - self.t[a])
+            }
+            _ => 0.0,
+        }
+    }
+
     /// The record as CSV: a header `t,q0…,qd0…,q_des0…,tau0…,e0…` and one line per sample
     /// (`q_des` empty for task references).
     pub fn to_csv(&self) -> String {
