@@ -15,6 +15,7 @@
 
 use crate::algorithms::{joint_torque_regressor, Columns, BODY_PARAMETERS};
 use crate::model::{JointKind, Model};
+use crate::seeded::SplitMix;
 use crate::Dynamic;
 use alloc::format;
 use alloc::string::String;
@@ -288,19 +289,5 @@ fn coefficient_text(x: f64) -> String {
     match t.contains('.') {
         true => String::from(t.trim_end_matches('0').trim_end_matches('.')),
         false => t,
-    }
-}
-
-/// SplitMix64, for the sample states.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
     }
 }

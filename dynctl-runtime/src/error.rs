@@ -20,6 +20,10 @@ pub enum ErrorKind {
     /// Controller settings that define no law (a negative or NaN effort or integral limit, a
     /// joint a model does not have).
     Control,
+    /// Identification inputs that cannot be used: a CSV file with a bad line or column,
+    /// samples that are not uniform in time, too few samples, limits that define no
+    /// excitation, data that do not excite every parameter.
+    Identification,
 }
 
 /// An error of the runtime: its [`ErrorKind`] and a human-readable message naming what is

@@ -24,11 +24,14 @@ pub mod control;
 mod error;
 pub mod friction;
 mod generic_model;
+#[cfg(feature = "std")]
+pub mod identification;
 pub mod model;
 mod real;
 pub mod registry;
 mod regressor_model;
 mod robot_model;
+mod seeded;
 pub mod sim;
 pub mod spatial;
 pub mod storage;

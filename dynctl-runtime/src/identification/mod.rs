@@ -1,0 +1,27 @@
+//! Identification of the base inertial parameters and the joint friction from data
+//! (feature `std`).
+//!
+//! The workflow (Swevers et al.; Gautier & Khalil), each step usable alone:
+//! 1. an excitation: a [`FourierTrajectory`] within [`ExcitationLimits`], scored by the
+//!    condition number of the stacked base regressor ([`excitation_condition`]) and
+//!    improved by [`optimise_excitation`];
+//! 2. run it and log `(t, q, q̇, τ)` — [`Samples`], from a simulation or from a robot's own
+//!    logs in the [CSV format](csv) ([`read_samples`]);
+//! 3. [`identify`]: `q̈` by the zero-phase [`SavitzkyGolay`] differentiator when it was not
+//!    measured, then weighted least squares on `[Y_b  Y_f]` with per-parameter standard
+//!    deviations ([`Identified`]);
+//! 4. validate on another run ([`Identified::relative_error`]).
+
+pub mod csv;
+mod excitation;
+mod filter;
+mod least_squares;
+mod linear;
+
+pub use csv::{parse_samples, read_samples, samples_to_csv};
+pub use excitation::{
+    excitation_condition, optimise_excitation, stacked_base_regressor, ExcitationLimits,
+    FourierTrajectory,
+};
+pub use filter::SavitzkyGolay;
+pub use least_squares::{identify, IdentificationOptions, Identified, Samples};
