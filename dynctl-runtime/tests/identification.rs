@@ -326,3 +326,80 @@ fn csv_round_trip_and_errors_with_line_and_column() {
     assert!(err(&format!("{header},q_{a}\n")).contains("duplicate column"));
     assert_eq!(err(""), "the CSV has no header line");
 }
+
+/// The smallest pseudo-inertia eigenvalue of body parameters `p` (10 entries).
+fn min_pseudo_eigenvalue(p: &[f64]) -> f64 {
+    let [m, hx, hy, hz, xx, xy, yy, xz, yz, zz] = core::array::from_fn(|k| p[k]);
+    let half = 0.5 * (xx + yy + zz);
+    dynctl_runtime::nalgebra::Matrix4::new(
+        half - xx,
+        -xy,
+        -xz,
+        hx,
+        -xy,
+        half - yy,
+        -yz,
+        hy,
+        -xz,
+        -yz,
+        half - zz,
+        hz,
+        hx,
+        hy,
+        hz,
+        m,
+    )
+    .symmetric_eigenvalues()
+    .min()
+}
+
+#[test]
+fn physically_consistent_parameters_fit_consistent_data_and_repair_inconsistent_ones() {
+    use dynctl_runtime::identification::{physically_consistent, ConsistencyOptions};
+    use dynctl_runtime::RegressorModel;
+    let model = robot_2r();
+    let traj = excitation::<2>(11);
+    let s = record(&model, &traj, 0.01, 1500, true, 0.02, &mut Rng::new(12));
+    let mut id = identify(&model, &s, &IdentificationOptions::default()).unwrap();
+    let truth: SVector<f64, 20> = RegressorModel::<2, 20>::parameters(&model);
+    // A wrong prior (half the true parameters): the data decide what they can see.
+    let prior: Vec<f64> = truth.iter().map(|x| 0.5 * x).collect();
+    let opts = ConsistencyOptions::default();
+    let c = physically_consistent(model.base(), &id, &prior, &opts).unwrap();
+    let fit = (0..6)
+        .map(|b| ((c.base[b] - id.base[b]) / id.base_std[b]).abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "consistent data: {} iterations (converged {}), max |Kπ − π̂_b|/σ {fit:.2e}, min eig {:?}",
+        c.iterations, c.converged, c.min_eigenvalues
+    );
+    // Consistent: every body's pseudo-inertia is PSD (checked independently here).
+    for j in 0..2 {
+        assert!(min_pseudo_eigenvalue(&c.parameters[10 * j..10 * j + 10]) >= -1e-12);
+    }
+    // The estimate is (to noise) consistent already, so the fit stays within its σ.
+    assert!(fit < 0.5, "{fit}");
+    assert!(c.converged);
+    // An unphysical estimate: the second link's inertia about its axis, YY2, negative.
+    let yy2 = model
+        .base_parameter_names()
+        .iter()
+        .position(|n| n.starts_with("YY2"))
+        .unwrap();
+    id.base[yy2] = -0.05;
+    let c = physically_consistent(model.base(), &id, &prior, &opts).unwrap();
+    eprintln!(
+        "YY2 = −0.05 repaired to {:.4e}, min eig {:?}",
+        c.base[yy2], c.min_eigenvalues
+    );
+    for j in 0..2 {
+        assert!(min_pseudo_eigenvalue(&c.parameters[10 * j..10 * j + 10]) >= -1e-12);
+    }
+    // YY2 (Σxx + Σzz of body 2) is repaired to a physical value: positive, and at least the
+    // parallel-axis share MX2²/m2 of the result's own second body.
+    assert!(c.converged, "{} iterations", c.iterations);
+    let (m2, mx2) = (c.parameters[10], c.parameters[11]);
+    assert!(c.base[yy2] > 0.0 && c.base[yy2] >= mx2 * mx2 / m2 - 1e-12);
+    // Bad input is an error.
+    assert!(physically_consistent(model.base(), &id, &prior[..10], &opts).is_err());
+}

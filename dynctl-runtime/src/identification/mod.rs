@@ -10,14 +10,18 @@
 //! 3. [`identify`]: `q̈` by the zero-phase [`SavitzkyGolay`] differentiator when it was not
 //!    measured, then weighted least squares on `[Y_b  Y_f]` with per-parameter standard
 //!    deviations ([`Identified`]);
-//! 4. validate on another run ([`Identified::relative_error`]).
+//! 4. validate on another run ([`Identified::relative_error`]), and, if the estimates are
+//!    to drive a simulation or a controller that needs a physical model, find the closest
+//!    physically consistent standard parameters ([`physically_consistent`]).
 
+mod consistent;
 pub mod csv;
 mod excitation;
 mod filter;
 mod least_squares;
 mod linear;
 
+pub use consistent::{physically_consistent, ConsistencyOptions, Consistent};
 pub use csv::{parse_samples, read_samples, samples_to_csv};
 pub use excitation::{
     excitation_condition, optimise_excitation, stacked_base_regressor, ExcitationLimits,
