@@ -240,6 +240,11 @@ impl Builder {
     pub fn parameters(&mut self, on: bool) -> &mut Self {
         self.group(Group::Parameters, on)
     }
+    /// Whether to generate [`Group::Derivatives`] (`DerivativeModel`: ∂τ, ∂q̈, Ṁ and ∂g/∂q;
+    /// default: no).
+    pub fn derivatives(&mut self, on: bool) -> &mut Self {
+        self.group(Group::Derivatives, on)
+    }
     /// Each joint's armature (rotor inertia, kg·m² or kg), in joint order (default: the
     /// description's; URDF has no tag for it).
     pub fn armature(&mut self, armature: impl Into<Vec<f64>>) -> &mut Self {

@@ -87,6 +87,28 @@ pub fn base_parameters_text(set: &FunctionSet) -> String {
     s
 }
 
+/// Every candidate algorithm of the functions that have several, with its operation counts
+/// (the chosen one, of least cost, marked `*`).
+pub fn candidates_text(set: &FunctionSet) -> String {
+    let mut s = String::new();
+    for f in set.functions.iter().filter(|f| !f.candidates.is_empty()) {
+        let _ = write!(s, "{}:", f.name);
+        for (m, c) in &f.candidates {
+            let chosen = if f.method == Some(*m) { "*" } else { "" };
+            let _ = write!(
+                s,
+                "  {}{chosen} {} add {} mul {} div",
+                m.name(),
+                c.adds(),
+                c.mul,
+                c.div
+            );
+        }
+        s.push('\n');
+    }
+    s
+}
+
 /// The operation counts of an already traced [`FunctionSet`].
 pub fn table_of(set: &FunctionSet) -> OpTable {
     OpTable {
@@ -112,16 +134,22 @@ impl OpTable {
     pub fn render_text(&self) -> String {
         let mut s = String::new();
         let _ = writeln!(s, "{} ({} DoF, tip `{}`)", self.robot, self.dof, self.tip);
+        // The name column: 24 wide, or the longest name.
+        let w = self
+            .rows
+            .iter()
+            .map(|r| r.function.len())
+            .fold(24, usize::max);
         let _ = writeln!(
             s,
-            "{:<24} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
+            "{:<w$} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
             "function", "add", "mul", "div", "neg", "sin_cos"
         );
         for r in &self.rows {
             let c = r.counts;
             let _ = writeln!(
                 s,
-                "{:<24} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
+                "{:<w$} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
                 r.function,
                 c.adds(),
                 c.mul,

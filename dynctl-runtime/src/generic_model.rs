@@ -9,8 +9,8 @@ use crate::nalgebra::{
 use crate::registry::{Context, Function, Method};
 use crate::regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::robot_model::{DynamicsTerms, RobotModel};
+use crate::{DerivativeModel, Fixed, Float};
 use crate::{Error, ErrorKind};
-use crate::{Fixed, Float};
 use alloc::format;
 
 /// A model evaluated by the generic algorithms at run time (the baseline generated code is
@@ -426,5 +426,43 @@ impl<const N: usize, const P: usize> ParameterModel<N, P> for GenericModel<N> {
         const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
         let x = [q.as_slice(), qd.as_slice(), qdd.as_slice(), pi.as_slice()];
         self.matrix(Function::InverseDynamicsWith, &x)
+    }
+}
+
+impl<const N: usize> DerivativeModel<N> for GenericModel<N> {
+    fn inverse_dynamics_derivatives<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        qdd: &SVector<T, N>,
+    ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
+        let mut dq = SMatrix::<T, N, N>::zeros();
+        let mut dqd = dq;
+        let x = [q.as_slice(), qd.as_slice(), qdd.as_slice()];
+        let out = &mut [dq.as_mut_slice(), dqd.as_mut_slice()];
+        self.eval(Function::InverseDynamicsDerivatives, &x, out);
+        (dq, dqd)
+    }
+
+    fn forward_dynamics_derivatives<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+        tau: &SVector<T, N>,
+    ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>, SMatrix<T, N, N>) {
+        let mut dq = SMatrix::<T, N, N>::zeros();
+        let (mut dqd, mut minv) = (dq, dq);
+        let x = [q.as_slice(), qd.as_slice(), tau.as_slice()];
+        let out = &mut [dq.as_mut_slice(), dqd.as_mut_slice(), minv.as_mut_slice()];
+        self.eval(Function::ForwardDynamicsDerivatives, &x, out);
+        (dq, dqd, minv)
+    }
+
+    fn mass_matrix_dot<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
+        self.matrix(Function::MassMatrixDot, &[q.as_slice(), qd.as_slice()])
+    }
+
+    fn gravity_derivative<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+        self.matrix(Function::GravityDerivative, &[q.as_slice()])
     }
 }

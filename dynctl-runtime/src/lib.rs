@@ -21,6 +21,8 @@ pub use nalgebra;
 pub mod algorithms;
 pub mod base_parameters;
 pub mod control;
+mod derivative_model;
+mod dual;
 mod error;
 pub mod friction;
 mod generic_model;
@@ -37,6 +39,8 @@ mod trig;
 
 pub use base_parameters::BaseParameters;
 pub use control::Controller;
+pub use derivative_model::DerivativeModel;
+pub use dual::Dual;
 pub use error::{Error, ErrorKind};
 pub use generic_model::{GenericBaseModel, GenericModel};
 pub use model::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};

@@ -12,6 +12,7 @@
 //! (plus its arm of [`Function::invoke`] for the tests and benchmarks).
 
 use crate::algorithms::{self, Parameters};
+use crate::derivative_model::DerivativeModel;
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::regressor_model::{BaseRegressorModel, RegressorModel};
@@ -147,6 +148,8 @@ pub enum Returns {
     One(Value),
     /// A struct of the runtime crate (its path below the crate root) with these fields.
     Struct(&'static str, &'static [(&'static str, Value)]),
+    /// A tuple of these values (named for the blocks).
+    Tuple(&'static [(&'static str, Value)]),
 }
 
 /// How the output of a function is laid out.
@@ -197,15 +200,19 @@ pub enum Group {
     /// The [`ParameterModel`](crate::ParameterModel) trait: dynamics with the inertial
     /// parameters as an input (opt-in: `parameters`).
     Parameters,
+    /// The [`DerivativeModel`](crate::DerivativeModel) trait: ∂τ, ∂q̈, Ṁ and ∂g/∂q (opt-in:
+    /// `derivatives`).
+    Derivatives,
 }
 
 impl Group {
     /// Every group.
-    pub const ALL: [Group; 4] = [
+    pub const ALL: [Group; 5] = [
         Group::Robot,
         Group::Regressor,
         Group::BaseRegressor,
         Group::Parameters,
+        Group::Derivatives,
     ];
 
     /// The name of the opt-in flag that generates the group (`dynctl-codegen generate
@@ -217,6 +224,7 @@ impl Group {
             Group::Robot | Group::BaseRegressor => None,
             Group::Regressor => Some("regressor"),
             Group::Parameters => Some("parameters"),
+            Group::Derivatives => Some("derivatives"),
         }
     }
 
@@ -224,7 +232,7 @@ impl Group {
     pub fn companions(self) -> &'static [Group] {
         match self {
             Group::Regressor => &[Group::BaseRegressor],
-            Group::Robot | Group::BaseRegressor | Group::Parameters => &[],
+            Group::Robot | Group::BaseRegressor | Group::Parameters | Group::Derivatives => &[],
         }
     }
 
@@ -242,6 +250,7 @@ impl Group {
                 alloc::format!("BaseRegressorModel<{}, {}>", dims.dof, dims.base)
             }
             Group::Parameters => alloc::format!("ParameterModel<{}, {}>", dims.dof, dims.params),
+            Group::Derivatives => alloc::format!("DerivativeModel<{}>", dims.dof),
         }
     }
 }
@@ -255,6 +264,9 @@ pub enum Method {
     Aba,
     /// The composite-rigid-body algorithm and the tree-sparse `LᵀDL` of `M`.
     CrbaLtdl,
+    /// Dual numbers through the primal algorithm (a derivative by forward-mode
+    /// differentiation).
+    Dual,
 }
 
 impl Method {
@@ -264,6 +276,7 @@ impl Method {
             Method::Direct => "direct",
             Method::Aba => "aba",
             Method::CrbaLtdl => "crba+ltdl",
+            Method::Dual => "dual",
         }
     }
 }
@@ -327,6 +340,14 @@ pub enum Function {
     NonlinearEffectsWith,
     /// [`ParameterModel::inverse_dynamics_with`](crate::ParameterModel::inverse_dynamics_with).
     InverseDynamicsWith,
+    /// [`DerivativeModel::inverse_dynamics_derivatives`](crate::DerivativeModel::inverse_dynamics_derivatives).
+    InverseDynamicsDerivatives,
+    /// [`DerivativeModel::forward_dynamics_derivatives`](crate::DerivativeModel::forward_dynamics_derivatives).
+    ForwardDynamicsDerivatives,
+    /// [`DerivativeModel::mass_matrix_dot`](crate::DerivativeModel::mass_matrix_dot).
+    MassMatrixDot,
+    /// [`DerivativeModel::gravity_derivative`](crate::DerivativeModel::gravity_derivative).
+    GravityDerivative,
 }
 
 use InputKind::{Params, Qd, QdR, Qdd, QddR, Tau, Q};
@@ -370,7 +391,7 @@ const fn in_group(
 const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
 const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
 
-const SPECS: [Spec; 19] = [
+const SPECS: [Spec; 23] = [
     robot(
         "forward_kinematics",
         "Pose of the tip frame in the base frame.",
@@ -500,6 +521,48 @@ const SPECS: [Spec; 19] = [
         &[Q, Qd, Qdd, Params],
         N_VEC,
     ),
+    Spec {
+        returns: Returns::Tuple(&[("dtau_dq", N_BY_N), ("dtau_dqd", N_BY_N)]),
+        ..in_group(
+            Group::Derivatives,
+            "inverse_dynamics_derivatives",
+            "`(∂τ/∂q, ∂τ/∂q̇)` of inverse dynamics at `(q, q̇, q̈)`.",
+            &[Q, Qd, Qdd],
+            N_BY_N,
+        )
+    },
+    Spec {
+        returns: Returns::Tuple(&[
+            ("dqdd_dq", N_BY_N),
+            ("dqdd_dqd", N_BY_N),
+            ("dqdd_dtau", N_BY_N),
+        ]),
+        methods: &[Method::CrbaLtdl, Method::Aba],
+        ..in_group(
+            Group::Derivatives,
+            "forward_dynamics_derivatives",
+            "`(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)` of forward dynamics at `(q, q̇, τ)`.",
+            &[Q, Qd, Tau],
+            N_BY_N,
+        )
+    },
+    Spec {
+        methods: &[Method::Dual, Method::Direct],
+        ..in_group(
+            Group::Derivatives,
+            "mass_matrix_dot",
+            "`Ṁ(q, q̇)` (`= C + Cᵀ`).",
+            &[Q, Qd],
+            N_BY_N,
+        )
+    },
+    in_group(
+        Group::Derivatives,
+        "gravity_derivative",
+        "`∂g/∂q` of the gravity effort.",
+        &[Q],
+        N_BY_N,
+    ),
 ];
 
 /// Where a function is evaluated: the model and its tip frame.
@@ -528,7 +591,7 @@ impl<'a> Context<'a> {
 
 impl Function {
     /// Every function, in the order the generated code lists them.
-    pub const ALL: [Function; 19] = [
+    pub const ALL: [Function; 23] = [
         Function::ForwardKinematics,
         Function::Jacobian,
         Function::JacobianDotQdot,
@@ -548,6 +611,10 @@ impl Function {
         Function::MassMatrixWith,
         Function::NonlinearEffectsWith,
         Function::InverseDynamicsWith,
+        Function::InverseDynamicsDerivatives,
+        Function::ForwardDynamicsDerivatives,
+        Function::MassMatrixDot,
+        Function::GravityDerivative,
     ];
 
     /// Its description.
@@ -590,7 +657,9 @@ impl Function {
         };
         match spec.returns {
             Returns::One(value) => push(spec.name, value),
-            Returns::Struct(_, fields) => fields.iter().for_each(|&(f, v)| push(f, v)),
+            Returns::Struct(_, fields) | Returns::Tuple(fields) => {
+                fields.iter().for_each(|&(f, v)| push(f, v))
+            }
         }
         out
     }
@@ -674,6 +743,31 @@ impl Function {
                 let x = [x[0], x[1], x[2], x[3]];
                 algorithms::reference_regressor::<T, S>(model, x, g, columns, out[0])
             }
+            Function::InverseDynamicsDerivatives => {
+                let [dq, dqd] = out else { return };
+                algorithms::rnea_derivatives::<T, S>(model, [x[0], x[1], x[2]], g, dq, dqd)
+            }
+            Function::ForwardDynamicsDerivatives => {
+                let [dq, dqd, minv] = out else { return };
+                let (x, out) = ([x[0], x[1], x[2]], [&mut **dq, &mut **dqd, &mut **minv]);
+                match method {
+                    Method::Aba => {
+                        algorithms::forward_dynamics_derivatives_aba::<T, S>(model, x, g, out)
+                    }
+                    _ => algorithms::forward_dynamics_derivatives::<T, S>(model, x, g, out),
+                }
+            }
+            Function::MassMatrixDot => match method {
+                Method::Dual => algorithms::mass_matrix_dot::<T, S>(model, x[0], x[1], out[0]),
+                // Ṁ = C + Cᵀ
+                _ => {
+                    algorithms::coriolis_matrix::<T, S>(model, x[0], x[1], out[0]);
+                    add_transpose(n, out[0]);
+                }
+            },
+            Function::GravityDerivative => {
+                algorithms::gravity_derivative::<T, S>(model, x[0], g, out[0])
+            }
         }
     }
 
@@ -684,6 +778,17 @@ impl Function {
                 algorithms::Columns::Only(cx.base)
             }
             _ => algorithms::Columns::All,
+        }
+    }
+}
+
+/// `m ← m + mᵀ` for the column-major n×n `m`.
+fn add_transpose<T: Real>(n: usize, m: &mut [T]) {
+    for j in 0..n {
+        for i in 0..=j {
+            let s = m[algorithms::at(n, i, j)] + m[algorithms::at(n, j, i)];
+            m[algorithms::at(n, i, j)] = s;
+            m[algorithms::at(n, j, i)] = s;
         }
     }
 }
@@ -722,6 +827,10 @@ pub enum Output<T: Float, const N: usize> {
     Square(SMatrix<T, N, N>),
     /// The fused terms.
     Terms(DynamicsTerms<T, N>),
+    /// Two N×N matrices (inverse dynamics derivatives).
+    Pair(SMatrix<T, N, N>, SMatrix<T, N, N>),
+    /// Three N×N matrices (forward dynamics derivatives).
+    Triple(SMatrix<T, N, N>, SMatrix<T, N, N>, SMatrix<T, N, N>),
     /// The function is not a [`RobotModel`] method (see [`Function::invoke_regressor`]).
     Elsewhere,
 }
@@ -748,6 +857,8 @@ impl<T: Float, const N: usize> Output<T, N> {
                 v.extend(t.nonlinear_effects.as_slice());
                 v
             }
+            Output::Pair(a, b) => [a, b].iter().flat_map(|m| m.iter().copied()).collect(),
+            Output::Triple(a, b, c) => [a, b, c].iter().flat_map(|m| m.iter().copied()).collect(),
             Output::Elsewhere => alloc::vec::Vec::new(),
         }
     }
@@ -782,8 +893,37 @@ impl Function {
             | Function::BaseRegressorReference
             | Function::MassMatrixWith
             | Function::NonlinearEffectsWith
-            | Function::InverseDynamicsWith => Output::Elsewhere,
+            | Function::InverseDynamicsWith
+            | Function::InverseDynamicsDerivatives
+            | Function::ForwardDynamicsDerivatives
+            | Function::MassMatrixDot
+            | Function::GravityDerivative => Output::Elsewhere,
         }
+    }
+
+    /// Calls the [`DerivativeModel`] method this function is on `model` (`None` for the
+    /// functions of other traits): the tests' and benchmarks' dispatcher for
+    /// [`Group::Derivatives`].
+    #[inline(always)]
+    pub fn invoke_derivatives<T: Float, const N: usize, R: DerivativeModel<N>>(
+        self,
+        model: &R,
+        x: &Arguments<T, N>,
+    ) -> Option<Output<T, N>> {
+        let (q, qd) = (&x.q, &x.qd);
+        Some(match self {
+            Function::InverseDynamicsDerivatives => {
+                let (a, b) = model.inverse_dynamics_derivatives(q, qd, &x.qdd);
+                Output::Pair(a, b)
+            }
+            Function::ForwardDynamicsDerivatives => {
+                let (a, b, c) = model.forward_dynamics_derivatives(q, qd, &x.tau);
+                Output::Triple(a, b, c)
+            }
+            Function::MassMatrixDot => Output::Square(model.mass_matrix_dot(q, qd)),
+            Function::GravityDerivative => Output::Square(model.gravity_derivative(q)),
+            _ => return None,
+        })
     }
 
     /// Calls the [`RegressorModel`] or [`BaseRegressorModel`] method this function is on

@@ -6,23 +6,29 @@ use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::{Arguments, Group};
 use dynctl_runtime::{
-    BaseRegressorModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
-    RobotModel,
+    BaseRegressorModel, DerivativeModel, Function, GenericBaseModel, GenericModel, ParameterModel,
+    RegressorModel, RobotModel,
 };
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
 robot_model!("../robots/planar_2r.yaml", name = Planar2rDh);
 robot_model!("../robots/puma560.yaml", name = Puma560, regressor = true);
-robot_model!("../robots/scara.urdf", name = Scara, regressor = true);
+robot_model!(
+    "../robots/scara.urdf",
+    name = Scara,
+    regressor = true,
+    derivatives = true
+);
 robot_model!(
     "../robots/ur5.urdf",
     name = Ur5,
     tip = "tool0",
     regressor = true,
-    parameters = true
+    parameters = true,
+    derivatives = true
 );
-robot_model!("../robots/panda.urdf", name = Panda);
+robot_model!("../robots/panda.urdf", name = Panda, derivatives = true);
 // 32 joints: the long functions are split into pieces over a workspace array.
 robot_model!("../robots/quad_panda.urdf", name = QuadPanda);
 
@@ -115,6 +121,52 @@ fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
             assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
         }
     }
+}
+
+/// Compares the [`DerivativeModel`] of `generated` with the generic model's at seeded random
+/// states, every derivative function to 1e-10 relative.
+fn compare_derivatives<const N: usize, R: DerivativeModel<N>>(
+    generated: &R,
+    file: &str,
+    seed: u64,
+) {
+    let model = load_model(workspace_path(file)).unwrap();
+    let generic = GenericModel::<N>::new(model.clone(), None).unwrap();
+    let mut rng = Rng::new(seed);
+    let mut checked = 0;
+    for _ in 0..10 {
+        let mut v = || SVector::<f64, N>::from_column_slice(&rng.normal_vec(N));
+        let (qd, qdd, tau) = (v(), v(), v());
+        let q = SVector::<f64, N>::from_column_slice(&rng.configuration(&model));
+        let args = Arguments { q, qd, qdd, tau };
+        for f in Function::ALL {
+            let (Some(a), Some(b)) = (
+                f.invoke_derivatives(generated, &args),
+                f.invoke_derivatives(&generic, &args),
+            ) else {
+                continue;
+            };
+            let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+            assert!(
+                e < DERIVATIVE_TOL,
+                "{file}: {}: relative error {e:e}",
+                f.name()
+            );
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 40, "{file}: every derivative function compared");
+}
+
+/// Generated against generic derivatives (the bound: the traced model is the
+/// regrouped one, so roundings differ).
+const DERIVATIVE_TOL: f64 = 1e-10;
+
+#[test]
+fn derivatives_ur5_scara_panda() {
+    compare_derivatives::<6, _>(&Ur5, "robots/ur5.urdf", 12);
+    compare_derivatives::<4, _>(&Scara, "robots/scara.urdf", 13);
+    compare_derivatives::<9, _>(&Panda, "robots/panda.urdf", 14);
 }
 
 #[test]

@@ -25,6 +25,9 @@ pub struct Args {
     /// Also generate `ParameterModel` (M, n and τ with the inertial parameters π as an input).
     #[arg(long)]
     pub parameters: bool,
+    /// Also generate `DerivativeModel` (∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ, Ṁ and ∂g/∂q).
+    #[arg(long)]
+    pub derivatives: bool,
     /// Each joint's armature (rotor inertia), in joint order, as `A1,A2,…` (default: the
     /// description's).
     #[arg(long, value_delimiter = ',')]
@@ -43,6 +46,9 @@ impl Args {
         }
         if self.parameters {
             groups.push(Group::Parameters);
+        }
+        if self.derivatives {
+            groups.push(Group::Derivatives);
         }
         groups
     }

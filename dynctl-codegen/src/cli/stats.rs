@@ -19,6 +19,9 @@ pub struct Args {
     /// combination of standard parameters, and its nominal value).
     #[arg(long)]
     pub regressor: bool,
+    /// Also trace the derivative functions (∂τ, ∂q̈, Ṁ, ∂g/∂q).
+    #[arg(long)]
+    pub derivatives: bool,
 }
 
 /// Traces the model and prints the operation counts on stdout.
@@ -31,16 +34,17 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             })?),
             None => None,
         };
-    let groups = if args.regressor {
-        vec![Group::Regressor]
-    } else {
-        Vec::new()
-    };
+    let flags = [
+        (args.regressor, Group::Regressor),
+        (args.derivatives, Group::Derivatives),
+    ];
+    let groups: Vec<Group> = flags.iter().filter(|f| f.0).map(|f| f.1).collect();
     let (table, set) = stats::op_table_with(&model, tip, &groups)?;
     if args.json {
         print!("{}", table.render_json());
     } else {
         print!("{}", table.render_text());
+        print!("{}", stats::candidates_text(&set));
         print!("{}", stats::base_parameters_text(&set));
     }
     Ok(())

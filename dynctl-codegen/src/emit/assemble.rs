@@ -48,6 +48,13 @@ pub(super) fn assemble(
             }
             let _ = write!(a.out, "{RT}::{name} {{ {} }}", inits.join(", "));
         }
+        Returns::Tuple(fields) => {
+            let vars: Vec<String> = (0..fields.len()).map(|k| format!("v{k}")).collect();
+            for (var, &(_, v)) in vars.iter().zip(fields.iter()) {
+                value(&mut a, var, v);
+            }
+            let _ = write!(a.out, "({})", vars.join(", "));
+        }
     }
     a.out
 }

@@ -152,7 +152,7 @@ fn trait_impl(group: Group, set: &FunctionSet, name: &str, methods: &str) -> Str
             "fn joint_names(&self) -> [&str; {}] {{\n    Self::JOINT_NAMES\n}}\n",
             dims.dof
         ),
-        Group::Regressor | Group::BaseRegressor | Group::Parameters => {
+        Group::Regressor | Group::BaseRegressor | Group::Parameters | Group::Derivatives => {
             parameters::trait_items(group, dims)
         }
     };
@@ -200,6 +200,13 @@ fn method(set: &FunctionSet, f: &TracedFunction, body: &str) -> String {
     let ret = match f.function.spec().returns {
         Returns::One(v) => value_type(v, &set.dims),
         Returns::Struct(name, _) => format!("{RT}::{name}<T, {}>", set.dof),
+        Returns::Tuple(fields) => {
+            let types: Vec<String> = fields
+                .iter()
+                .map(|&(_, v)| value_type(v, &set.dims))
+                .collect();
+            format!("({})", types.join(", "))
+        }
     };
     format!(
         "/// {}.\n#[inline]\nfn {}<T: {RT}::Float>(&self, {}) -> {ret} {{\n{body}\n}}\n",

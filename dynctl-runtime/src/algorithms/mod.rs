@@ -9,6 +9,7 @@
 mod aba;
 mod coriolis;
 mod crba;
+pub mod derivatives;
 mod energy;
 mod inertias;
 mod kinematics;
@@ -19,6 +20,10 @@ mod rnea;
 pub use aba::{aba, mass_matrix_inverse_aba};
 pub use coriolis::coriolis_matrix;
 pub use crba::{crba, crba_with};
+pub use derivatives::{
+    forward_dynamics_derivatives, forward_dynamics_derivatives_aba, gravity_derivative,
+    mass_matrix_dot, rnea_derivatives,
+};
 pub use energy::{kinetic_energy, potential_energy};
 pub use inertias::{model_parameters, Inertias, ModelInertias, Parameters, BODY_PARAMETERS};
 pub use kinematics::{body_placements, frame_jacobian, frame_jacobian_dot_qdot, frame_placement};
