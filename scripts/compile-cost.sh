@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
 # The compile-cost table: for each robot, generation time and size of the generated file, and
 # the debug and release compile time of a crate holding only that file (dependencies prebuilt).
-# Usage: scripts/compile-cost.sh [--regressor] [ROBOT[:TIP] ...]
+# Usage: scripts/compile-cost.sh [--regressor] [--derivatives] [ROBOT[:TIP] ...]
 #   (default: UR5, Panda, PUMA 560, quad_panda; --regressor also generates and instantiates the
-#   regressor traits: RegressorModel, BaseRegressorModel)
+#   regressor traits: RegressorModel, BaseRegressorModel; --derivatives the DerivativeModel trait)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 regressor=""
-if [ "${1:-}" = "--regressor" ]; then
-  regressor="--regressor"
+derivatives=""
+while [ "${1:-}" = "--regressor" ] || [ "${1:-}" = "--derivatives" ]; do
+  case "$1" in
+    --regressor) regressor="--regressor" ;;
+    --derivatives) derivatives="--derivatives" ;;
+  esac
   shift
-fi
+done
 robots=("$@")
 [ ${#robots[@]} -gt 0 ] || robots=(robots/ur5.urdf:tool0 robots/panda.urdf robots/puma560.yaml robots/quad_panda.urdf)
 work=$root/target/compile-cost
@@ -74,6 +78,22 @@ pub fn run_regressors(x: &[f64]) -> f64 {
 }
 RS
 fi
+if [ -n "$derivatives" ]; then
+  cat >> "$work/src/lib.rs" <<'RS'
+
+/// The derivative functions once.
+pub fn run_derivatives(x: &[f64]) -> f64 {
+    use dynctl_runtime::DerivativeModel;
+    const N: usize = Robot::DOF;
+    let q = SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]);
+    let (a, b) = Robot.inverse_dynamics_derivatives(&q, &q, &q);
+    let (c, d, e) = Robot.forward_dynamics_derivatives(&q, &q, &q);
+    a.sum() + b.sum() + c.sum() + d.sum() + e.sum()
+        + Robot.mass_matrix_dot(&q, &q).sum()
+        + Robot.gravity_derivative(&q).sum()
+}
+RS
+fi
 printf '| robot | DoF | generate (s) | size (KiB) | lines | debug build (s) | release build (s) |\n|---|---|---|---|---|---|---|\n'
 for spec in "${robots[@]}"; do
   file=${spec%%:*}
@@ -81,7 +101,7 @@ for spec in "${robots[@]}"; do
   [[ $spec == *:* ]] && tip="--tip ${spec#*:}"
   t0=$(date +%s.%N)
   # shellcheck disable=SC2086
-  "$gen" generate "$file" $tip $regressor --name Robot -o "$work/src/robot.rs"
+  "$gen" generate "$file" $tip $regressor $derivatives --name Robot -o "$work/src/robot.rs"
   t1=$(date +%s.%N)
   dof=$(grep -m1 -o 'RobotModel<[0-9]*>' "$work/src/robot.rs" | tr -dc 0-9)
   size=$(( $(stat -c %s "$work/src/robot.rs") / 1024 ))

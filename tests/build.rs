@@ -88,6 +88,7 @@ fn erd_models(out_dir: &Path) -> Result<String, String> {
         dynctl_codegen::Builder::new(&urdf)
             .tip(*tip)
             .name(*name)
+            .derivatives(true)
             .out_dir(out_dir)
             .file_name(&file)
             .generate()
@@ -95,7 +96,7 @@ fn erd_models(out_dir: &Path) -> Result<String, String> {
         let _ = writeln!(code, "include!(concat!(env!(\"OUT_DIR\"), \"/{file}\"));");
         let _ = writeln!(
             arms,
-            "        {label:?} => compare_robot::<{{ {name}::DOF }}, _>(label, &{name}, reference, table),"
+            "        {label:?} => compare_robot::<{{ {name}::DOF }}, _>(label, &{name}, reference, table)\n            .and_then(|()| compare_derivatives::<{{ {name}::DOF }}, _>(label, &{name}, reference, table)),"
         );
     }
     let _ = write!(

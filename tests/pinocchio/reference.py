@@ -30,6 +30,11 @@ Prints one JSON object on stdout:
         aba               aba(q, qd, tau) (n), null when M is numerically singular
         regressor         computeJointTorqueRegressor(q, qd, qdd) (n x 10 n, row-major; per
                           joint the 10 columns of Inertia.toDynamicParameters)
+        dtau_dq, dtau_dqd computeRNEADerivatives(q, qd, qdd) (n x n each, row-major)
+        dqdd_dq, dqdd_dqd, dqdd_dtau
+                          computeABADerivatives(q, qd, tau) (n x n each), null when M is
+                          numerically singular
+        dg_dq             computeGeneralizedGravityDerivatives(q) (n x n)
     parameters    per joint Inertia.toDynamicParameters(), concatenated (10 n)
 
 Pinocchio represents a continuous joint by (cos q, sin q) (nq = 2, nv = 1); the script converts,
@@ -151,6 +156,11 @@ def main(argv):
         singular = np.linalg.cond(m) > 1e12
         qdd_fd = None if singular else pin.aba(model, data, q, qd, tau).copy().tolist()
         y = pin.computeJointTorqueRegressor(model, data, q, qd, qdd).copy()
+        dtau = [x.copy() for x in pin.computeRNEADerivatives(model, data, q, qd, qdd)]
+        dqdd = None
+        if not singular:
+            dqdd = [x.copy() for x in pin.computeABADerivatives(model, data, q, qd, tau)]
+        dg = pin.computeGeneralizedGravityDerivatives(model, data, q).copy()
 
         states.append(
             {
@@ -168,6 +178,12 @@ def main(argv):
                 "rnea": tau_id.tolist(),
                 "aba": qdd_fd,
                 "regressor": rows(y),
+                "dtau_dq": rows(dtau[0]),
+                "dtau_dqd": rows(dtau[1]),
+                "dqdd_dq": None if dqdd is None else rows(dqdd[0]),
+                "dqdd_dqd": None if dqdd is None else rows(dqdd[1]),
+                "dqdd_dtau": None if dqdd is None else rows(dqdd[2]),
+                "dg_dq": rows(dg),
             }
         )
 

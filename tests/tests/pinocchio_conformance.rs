@@ -7,7 +7,9 @@
 //! the same file with `dynctl_codegen::load_model`, evaluates `GenericModel<N>` at the same
 //! states (joints mapped by name) and requires every quantity to agree to [`TOL`] relative to
 //! its norm (see [`dynctl_tests::rel_err`]). It also checks `M⁻¹` against the inverse of
-//! Pinocchio's `M` and `C(q, q̇) q̇` (dynctl's RNEA-based `coriolis`) against Pinocchio's `C q̇`.
+//! Pinocchio's `M` and `C(q, q̇) q̇` (dynctl's RNEA-based `coriolis`) against Pinocchio's `C q̇`,
+//! and the derivatives (`DerivativeModel`) against `computeRNEADerivatives`,
+//! `computeABADerivatives`, `computeGeneralizedGravityDerivatives` and `Ṁ = C + Cᵀ`.
 //!
 //! The Python interpreter is `$DYNCTL_PYTHON` or `<workspace>/.venv/bin/python`; create the
 //! latter with `bash scripts/setup-python.sh`. Without either the test fails.
@@ -23,7 +25,7 @@ use dynctl_runtime::algorithms::{
     joint_torque_regressor, model_parameters, Columns, BODY_PARAMETERS,
 };
 use dynctl_runtime::nalgebra::{DMatrix, DVector, SMatrix, SVector};
-use dynctl_runtime::{Dynamic, GenericModel, Model, RobotModel};
+use dynctl_runtime::{DerivativeModel, Dynamic, GenericModel, Model, RobotModel};
 use dynctl_tests::{python, rel_err, workspace_path, WorstTable};
 use serde::Deserialize;
 
@@ -164,6 +166,12 @@ struct RefState {
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
     regressor: Vec<Vec<f64>>,
+    dtau_dq: Vec<Vec<f64>>,
+    dtau_dqd: Vec<Vec<f64>>,
+    dqdd_dq: Option<Vec<Vec<f64>>>,
+    dqdd_dqd: Option<Vec<Vec<f64>>>,
+    dqdd_dtau: Option<Vec<Vec<f64>>>,
+    dg_dq: Vec<Vec<f64>>,
 }
 
 fn run_python(python: &Path, args: &[&str]) -> Result<String, String> {
@@ -256,6 +264,7 @@ fn compare<const N: usize>(
     }
     let robot = GenericModel::<N>::new(model, Some(tip)).map_err(|e| e.to_string())?;
     compare_regressor(label, &robot, reference, table)?;
+    compare_derivatives(label, &robot, reference, table)?;
     compare_robot(label, &robot, reference, table)
 }
 
@@ -301,6 +310,46 @@ fn compare_regressor<const N: usize>(
             }
         }
         table.record(label, "Y", rel_err(&y, &y_ref, FLOOR));
+    }
+    Ok(())
+}
+
+/// The derivatives of any `DerivativeModel` against Pinocchio's `computeRNEADerivatives`,
+/// `computeABADerivatives` and `computeGeneralizedGravityDerivatives`, and `Ṁ` against
+/// `C + Cᵀ` with Pinocchio's `C`.
+fn compare_derivatives<const N: usize, R: DerivativeModel<N>>(
+    label: &str,
+    robot: &R,
+    reference: &Reference,
+    table: &mut WorstTable,
+) -> Result<(), String> {
+    let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
+    let mut rec = |quantity: &str, ours: &SMatrix<f64, N, N>, theirs: &[Vec<f64>]| {
+        let theirs = mat_ours(theirs, &perm, true);
+        table.record(
+            label,
+            quantity,
+            rel_err(ours.as_slice(), theirs.as_slice(), FLOOR),
+        );
+    };
+    for s in &reference.states {
+        let [q, qd, qdd, tau] = [&s.q, &s.qd, &s.qdd, &s.tau].map(|v| vec_ours::<N>(v, &perm));
+        let (dq, dqd) = robot.inverse_dynamics_derivatives(&q, &qd, &qdd);
+        rec("dtau_dq", &dq, &s.dtau_dq);
+        rec("dtau_dqd", &dqd, &s.dtau_dqd);
+        rec("dg_dq", &robot.gravity_derivative(&q), &s.dg_dq);
+        // C + Cᵀ with Pinocchio's C, in Pinocchio's order.
+        let c = &s.coriolis_matrix;
+        let c_ct: Vec<Vec<f64>> = (0..N)
+            .map(|i| (0..N).map(|j| c[i][j] + c[j][i]).collect())
+            .collect();
+        rec("Mdot", &robot.mass_matrix_dot(&q, &qd), &c_ct);
+        if let (Some(a), Some(b), Some(c)) = (&s.dqdd_dq, &s.dqdd_dqd, &s.dqdd_dtau) {
+            let (dq, dqd, minv) = robot.forward_dynamics_derivatives(&q, &qd, &tau);
+            rec("dqdd_dq", &dq, a);
+            rec("dqdd_dqd", &dqd, b);
+            rec("dqdd_dtau", &minv, c);
+        }
     }
     Ok(())
 }
