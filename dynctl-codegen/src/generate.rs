@@ -24,6 +24,9 @@ pub struct Options {
     /// Each joint's armature `I_a` (kg·m² or kg), in joint order, replacing the description's
     /// (URDF has no tag for it); `None` keeps the description's.
     pub armature: Option<Vec<f64>>,
+    /// Frames (link or frame names) of the generated `FramesModel<N, F>`: each frame's pose,
+    /// Jacobian and `J̇q̇`, in this order; empty (the default) generates no `FramesModel`.
+    pub frames: Vec<String>,
 }
 
 /// Generated code and what went into it.
@@ -86,20 +89,10 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         set_armature(&mut model, a, source)?;
     }
     let tip = match &opts.tip {
-        Some(t) => model.frame_index(t).ok_or_else(|| {
-            let names: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
-            err(
-                ErrorKind::UnknownTip,
-                source,
-                format!(
-                    "unknown tip `{t}`; the frames of `{}` are: {}",
-                    model.name,
-                    names.join(", ")
-                ),
-            )
-        })?,
+        Some(t) => frame_index(&model, t, ErrorKind::UnknownTip, "tip", source)?,
         None => model.default_tip(),
     };
+    let frames = frame_indices(&model, &opts.frames, source)?;
     let type_name = match &opts.name {
         Some(n) if valid_ident(n) => n.clone(),
         Some(n) => {
@@ -116,8 +109,12 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
             }
         }
     }
+    if !frames.is_empty() {
+        groups.push(Group::Frames);
+    }
     let trace_opts = TraceOptions {
         groups,
+        frames,
         ..TraceOptions::default()
     };
     // The tip is a frame of the model: tracing fails only when the model does not validate.
@@ -138,6 +135,40 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         tip: set.tip_name,
         dof: model.dof(),
     })
+}
+
+/// The index of frame `name` of `model`; an error of `kind` listing the frames when there is
+/// none (`what`: `tip` or `frame`).
+fn frame_index(
+    model: &Model,
+    name: &str,
+    kind: ErrorKind,
+    what: &str,
+    source: &str,
+) -> Result<usize, Error> {
+    model.frame_index(name).ok_or_else(|| {
+        let names: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
+        let detail = format!(
+            "unknown {what} `{name}`; the frames of `{}` are: {}",
+            model.name,
+            names.join(", ")
+        );
+        err(kind, source, detail)
+    })
+}
+
+/// The indices of the `frames` option, each a frame of `model`, none twice.
+fn frame_indices(model: &Model, frames: &[String], source: &str) -> Result<Vec<usize>, Error> {
+    let mut out = Vec::new();
+    for name in frames {
+        let k = frame_index(model, name, ErrorKind::UnknownFrame, "frame", source)?;
+        if out.contains(&k) {
+            let detail = format!("frame `{name}` is listed twice");
+            return Err(err(ErrorKind::UnknownFrame, source, detail));
+        }
+        out.push(k);
+    }
+    Ok(out)
 }
 
 /// Sets every joint's armature from the `armature` option: one finite, non-negative value per
@@ -239,6 +270,17 @@ impl Builder {
     /// input; default: no).
     pub fn parameters(&mut self, on: bool) -> &mut Self {
         self.group(Group::Parameters, on)
+    }
+    /// Whether to generate [`Group::Centroidal`] (`CentroidalModel`: the centre of mass, its
+    /// Jacobian and the centroidal momentum; default: no).
+    pub fn centroidal(&mut self, on: bool) -> &mut Self {
+        self.group(Group::Centroidal, on)
+    }
+    /// The frames of the generated `FramesModel<N, F>` (link or frame names; default: none,
+    /// and no `FramesModel`).
+    pub fn frames<S: Into<String>>(&mut self, frames: impl IntoIterator<Item = S>) -> &mut Self {
+        self.opts.frames = frames.into_iter().map(Into::into).collect();
+        self
     }
     /// Each joint's armature (rotor inertia, kg·m² or kg), in joint order (default: the
     /// description's; URDF has no tag for it).

@@ -72,6 +72,20 @@ pub struct TracedFunction {
     /// Every candidate algorithm that was traced and its operation counts (chosen: least
     /// [`OpCounts::cost`], the first listed on a tie); empty for functions with one algorithm.
     pub candidates: Vec<(Method, OpCounts)>,
+    /// For a per-frame function ([`Group::per_frame`]), the frame it was traced for (an index
+    /// into [`FunctionSet::frames`]).
+    pub frame: Option<usize>,
+}
+
+impl TracedFunction {
+    /// The name of its generated code: the trait method's, with `_{frame}` for a per-frame
+    /// function (`frame_jacobian_1`).
+    pub fn code_name(&self) -> String {
+        match self.frame {
+            Some(k) => format!("{}_{k}", self.name),
+            None => self.name.to_string(),
+        }
+    }
 }
 
 /// All traced functions of one model and tip, sharing one graph.
@@ -87,6 +101,10 @@ pub struct FunctionSet {
     pub tip: usize,
     /// Name of the tip frame.
     pub tip_name: String,
+    /// The frames of the per-frame functions: `(index in model.frames, name)`.
+    pub frames: Vec<(usize, String)>,
+    /// The total mass of the model's bodies (kg).
+    pub total_mass: f64,
     /// The shared graph, holding only nodes some function needs.
     pub graph: Graph,
     /// The functions, in [`Function::ALL`] order.
@@ -152,6 +170,9 @@ pub struct TraceOptions {
     pub regroup: bool,
     /// The groups of functions to trace. Default: [`Group::Robot`].
     pub groups: Vec<Group>,
+    /// The frames (indices into `model.frames`) the per-frame functions of
+    /// [`Group::Frames`] are traced for, one function each. Default: none.
+    pub frames: Vec<usize>,
 }
 
 impl Default for TraceOptions {
@@ -159,6 +180,7 @@ impl Default for TraceOptions {
         TraceOptions {
             regroup: true,
             groups: vec![Group::Robot],
+            frames: Vec::new(),
         }
     }
 }
@@ -174,6 +196,9 @@ pub fn trace(model: &Model, tip: usize) -> Result<FunctionSet, Error> {
 /// Traces the functions of `options.groups` of `model` for the tip frame `tip`.
 pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<FunctionSet, Error> {
     check(model, tip)?;
+    for &frame in &options.frames {
+        check(model, frame)?;
+    }
     let traced_model = match options.regroup {
         true => regroup_inertias(model),
         false => model.clone(),
@@ -190,7 +215,11 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
         base: columns,
         ..Context::new(&traced_model, tip)
     };
-    let dims = Dims::of(model).with_base(columns.len());
+    // The centre of mass and the momentum see every body's mass: never regrouped.
+    let cx_original = Context { model, ..cx };
+    let dims = Dims::of(model)
+        .with_base(columns.len())
+        .with_frames(options.frames.len());
     let functions: Vec<Function> = Function::ALL
         .into_iter()
         .filter(|f| options.groups.contains(&f.spec().group))
@@ -201,19 +230,33 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
         .map(|k| (k, rec.inputs(k, k.len(&dims))))
         .collect();
     // Candidates-free functions first, so their nodes keep the ids they always had.
-    let mut traced: BTreeMap<Function, Vec<(Method, Vec<NodeId>)>> = BTreeMap::new();
+    let mut traced: BTreeMap<Instance, Vec<(Method, Vec<NodeId>)>> = BTreeMap::new();
     let single = |f: &Function| f.spec().methods.len() == 1;
     let order = functions.iter().filter(|f| single(f));
     for &f in order.chain(functions.iter().filter(|f| !single(f))) {
-        for &method in f.spec().methods {
-            let out = trace_function(f, method, &cx, &inputs);
-            traced.entry(f).or_default().push((method, rec.nodes(&out)));
+        for (frame, tip) in instances(f, &options.frames) {
+            let base = match f.spec().group.joint_space_dynamics_only() {
+                true => cx,
+                false => cx_original,
+            };
+            let cx = Context {
+                tip: tip.unwrap_or(base.tip),
+                ..base
+            };
+            for &method in f.spec().methods {
+                let out = trace_function(f, method, &cx, &inputs);
+                let entry = traced.entry((f, frame)).or_default();
+                entry.push((method, rec.nodes(&out)));
+            }
         }
     }
     let graph = rec.finish();
-    let fns: Vec<TracedFunction> = functions
-        .iter()
-        .map(|&f| choose(&graph, f, &dims, traced.remove(&f).unwrap_or_default()))
+    let fns: Vec<TracedFunction> = traced
+        .into_iter()
+        .map(|((f, frame), candidates)| TracedFunction {
+            frame,
+            ..choose(&graph, f, &dims, candidates)
+        })
         .collect();
     let (graph, fns) = prune(graph, fns);
     Ok(FunctionSet {
@@ -222,11 +265,34 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
         dof: dims.dof,
         tip,
         tip_name: model.frames[tip].name.clone(),
+        frames: options
+            .frames
+            .iter()
+            .map(|&k| (k, model.frames[k].name.clone()))
+            .collect(),
+        total_mass: dynctl_runtime::algorithms::total_mass(model),
         graph,
         functions: fns,
         regrouped: options.regroup,
         parameters,
     })
+}
+
+/// A function traced for one frame of a per-frame group (its index in the frames list), or
+/// once (`None`).
+type Instance = (Function, Option<usize>);
+
+/// The instances of `f`: `(index into frames, model frame)` per frame for a per-frame
+/// function, one `(None, None)` (the context's tip) otherwise.
+fn instances(f: Function, frames: &[usize]) -> Vec<(Option<usize>, Option<usize>)> {
+    match f.spec().group.per_frame() {
+        true => frames
+            .iter()
+            .enumerate()
+            .map(|(k, &m)| (Some(k), Some(m)))
+            .collect(),
+        false => vec![(None, None)],
+    }
 }
 
 /// The model validates and `tip` is one of its frames.
@@ -310,6 +376,7 @@ fn choose(
         parts,
         method: several.then_some(method),
         candidates: if several { counted } else { Vec::new() },
+        frame: None,
     }
 }
 

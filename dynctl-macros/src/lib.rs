@@ -10,7 +10,11 @@
 //! - `name = Arm`: the type's name (default: the robot name in CamelCase);
 //! - `tip = "tool0"`: the tip frame (default: the model's default tip);
 //! - `gravity = [0.0, 0.0, -9.81]`: gravity in the base frame, m/s² (default: the
-//!   description's).
+//!   description's);
+//! - `frames = ["left_gripper", "right_gripper"]`: also implement `FramesModel<N, F>` (pose,
+//!   Jacobian and `J̇q̇` of each frame, addressed by `FrameId` or the generated `{Name}Frame`
+//!   enum);
+//! - `NAME = true` for an opt-in group: `regressor`, `parameters`, `centroidal`.
 //!
 //! A missing file, a bad description, an unknown tip or option is a compile error at the
 //! offending literal, carrying the parser's message.
@@ -45,6 +49,8 @@ struct Args {
     gravity: Option<([f64; 3], Span)>,
     /// `armature = [I_a1, …]`, one per joint.
     armature: Option<(Vec<f64>, Span)>,
+    /// `frames = ["left_gripper", …]`: the frames of the `FramesModel`.
+    frames: Option<(Vec<String>, Span)>,
     /// Opt-in function groups (`NAME = true`).
     groups: Vec<dynctl_codegen::Group>,
 }
@@ -73,6 +79,7 @@ impl Parse for Args {
             tip: None,
             gravity: None,
             armature: None,
+            frames: None,
             groups: Vec::new(),
         };
         while !input.is_empty() {
@@ -103,6 +110,12 @@ impl Parse for Args {
                     let vals: Vec<f64> = e.elems.iter().map(number).collect::<syn::Result<_>>()?;
                     args.armature = Some((vals, span));
                 }
+                "frames" => {
+                    let e: syn::ExprArray = input.parse()?;
+                    let span = syn::spanned::Spanned::span(&e);
+                    let names = e.elems.iter().map(string).collect::<syn::Result<_>>()?;
+                    args.frames = Some((names, span));
+                }
                 other => match dynctl_codegen::Group::from_option(other) {
                     Some(group) => {
                         let on: syn::LitBool = input.parse()?;
@@ -121,7 +134,7 @@ impl Parse for Args {
 
 /// The error for an option key the macro does not know, listing those it does.
 fn unknown_option(key: &Ident) -> syn::Error {
-    let mut known = vec!["name", "tip", "gravity", "armature"];
+    let mut known = vec!["name", "tip", "gravity", "armature", "frames"];
     known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));
     syn::Error::new(
         key.span(),
@@ -130,6 +143,19 @@ fn unknown_option(key: &Ident) -> syn::Error {
             known.join(", ")
         ),
     )
+}
+
+/// A string literal.
+fn string(e: &Expr) -> syn::Result<String> {
+    match e {
+        Expr::Lit(ExprLit {
+            lit: Lit::Str(s), ..
+        }) => Ok(s.value()),
+        other => Err(syn::Error::new_spanned(
+            other,
+            "expected a frame name (a string)",
+        )),
+    }
 }
 
 /// A numeric literal, possibly negated.
@@ -170,12 +196,17 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
         gravity: args.gravity.map(|(g, _)| g),
         groups: args.groups.clone(),
         armature: args.armature.as_ref().map(|(a, _)| a.clone()),
+        frames: args
+            .frames
+            .as_ref()
+            .map_or_else(Vec::new, |(f, _)| f.clone()),
     };
     let generated = dynctl_codegen::generate(&model, &rel, &opts).map_err(|e| {
         // Point at the option the error is about when there is one.
         use dynctl_codegen::ErrorKind;
         let span = match (e.kind(), &args.tip, &args.name, &args.gravity) {
             (ErrorKind::UnknownTip, Some(tip), _, _) => tip.span(),
+            (ErrorKind::UnknownFrame, ..) => args.frames.as_ref().map_or(args.path.span(), |f| f.1),
             (ErrorKind::InvalidName, _, Some(name), _) => name.span(),
             (ErrorKind::InvalidOption, ..) if e.to_string().contains("armature") => {
                 args.armature.as_ref().map_or(args.path.span(), |(_, s)| *s)

@@ -9,6 +9,7 @@ use crate::nalgebra::{
 use crate::registry::{Context, Function, Method};
 use crate::regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::robot_model::{DynamicsTerms, RobotModel};
+use crate::{CentroidalModel, FrameId, FramesModel};
 use crate::{Error, ErrorKind};
 use crate::{Fixed, Float};
 use alloc::format;
@@ -426,5 +427,158 @@ impl<const N: usize, const P: usize> ParameterModel<N, P> for GenericModel<N> {
         const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
         let x = [q.as_slice(), qd.as_slice(), qdd.as_slice(), pi.as_slice()];
         self.matrix(Function::InverseDynamicsWith, &x)
+    }
+}
+
+impl<const N: usize> CentroidalModel<N> for GenericModel<N> {
+    fn total_mass(&self) -> f64 {
+        algorithms::total_mass(&self.model)
+    }
+
+    fn centre_of_mass<T: Float>(&self, q: &SVector<T, N>) -> SVector<T, 3> {
+        self.matrix(Function::CentreOfMass, &[q.as_slice()])
+    }
+
+    fn centre_of_mass_jacobian<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 3, N> {
+        self.matrix(Function::CentreOfMassJacobian, &[q.as_slice()])
+    }
+
+    fn centroidal_momentum_matrix<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
+        self.matrix(Function::CentroidalMomentumMatrix, &[q.as_slice()])
+    }
+
+    fn centroidal_momentum_bias<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+    ) -> SVector<T, 6> {
+        let x = [q.as_slice(), qd.as_slice()];
+        self.matrix(Function::CentroidalMomentumBias, &x)
+    }
+}
+
+/// A [`GenericModel`] with `F` frames: the run-time [`FramesModel`] (made by
+/// [`GenericModel::with_frames`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GenericFramesModel<const N: usize, const F: usize> {
+    generic: GenericModel<N>,
+    /// Each frame's index in `model.frames`.
+    frames: [usize; F],
+}
+
+impl<const N: usize> GenericModel<N> {
+    /// This model with the frames `names` (frame names of the model, e.g. both grippers);
+    /// fails naming the first that is not a frame of the model.
+    pub fn with_frames<const F: usize>(
+        self,
+        names: [&str; F],
+    ) -> Result<GenericFramesModel<N, F>, Error> {
+        let mut frames = [0; F];
+        for (k, name) in names.iter().enumerate() {
+            frames[k] = self.model.frame_index(name).ok_or_else(|| {
+                Error::new(
+                    ErrorKind::Model,
+                    format!("model `{}` has no frame `{name}`", self.model.name),
+                )
+            })?;
+        }
+        Ok(GenericFramesModel {
+            generic: self,
+            frames,
+        })
+    }
+}
+
+impl<const N: usize, const F: usize> GenericFramesModel<N, F> {
+    /// The generic model.
+    pub fn generic(&self) -> &GenericModel<N> {
+        &self.generic
+    }
+
+    /// The model frame (index into `model().frames`) of `frame`.
+    pub fn frame_index(&self, frame: FrameId<F>) -> usize {
+        self.frames[frame.index()]
+    }
+
+    /// `f`'s result for `frame`.
+    #[inline(always)]
+    fn frame_matrix<T: Float, const R: usize, const C: usize>(
+        &self,
+        f: Function,
+        frame: FrameId<F>,
+        inputs: &[&[T]],
+    ) -> SMatrix<T, R, C> {
+        let cx = Context::new(&self.generic.model, self.frame_index(frame));
+        let mut m = SMatrix::<T, R, C>::zeros();
+        f.evaluate::<T, Fixed<N>>(Method::Direct, &cx, inputs, &mut [m.as_mut_slice()]);
+        m
+    }
+}
+
+impl<const N: usize, const F: usize> core::ops::Deref for GenericFramesModel<N, F> {
+    type Target = GenericModel<N>;
+    fn deref(&self) -> &GenericModel<N> {
+        &self.generic
+    }
+}
+
+impl<const N: usize, const F: usize> FramesModel<N, F> for GenericFramesModel<N, F> {
+    fn frame_names(&self) -> [&str; F] {
+        core::array::from_fn(|k| self.generic.model.frames[self.frames[k]].name.as_str())
+    }
+
+    fn frame_pose<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> IsometryMatrix3<T> {
+        let zero = <T as crate::Real>::zero();
+        let (mut t, mut r) = ([zero; 3], [zero; 9]);
+        let cx = Context::new(&self.generic.model, self.frame_index(frame));
+        let f = Function::FramePose;
+        f.evaluate::<T, Fixed<N>>(Method::Direct, &cx, &[q.as_slice()], &mut [&mut t, &mut r]);
+        isometry(t, &r)
+    }
+
+    fn frame_jacobian<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
+        self.frame_matrix(Function::FrameJacobian, frame, &[q.as_slice()])
+    }
+
+    fn frame_jacobian_dot_qdot<T: Float>(
+        &self,
+        frame: FrameId<F>,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+    ) -> SVector<T, 6> {
+        let x = [q.as_slice(), qd.as_slice()];
+        self.frame_matrix(Function::FrameJacobianDotQdot, frame, &x)
+    }
+}
+
+impl<const N: usize, const F: usize> RobotModel<N> for GenericFramesModel<N, F> {
+    fn joint_names(&self) -> [&str; N] {
+        self.generic.joint_names()
+    }
+    delegate! {
+        forward_kinematics(q) -> IsometryMatrix3<T>;
+        jacobian(q) -> SMatrix<T, 6, N>;
+        jacobian_dot_qdot(q, qd) -> SVector<T, 6>;
+        mass_matrix(q) -> SMatrix<T, N, N>;
+        mass_matrix_inverse(q) -> SMatrix<T, N, N>;
+        coriolis_matrix(q, qd) -> SMatrix<T, N, N>;
+        coriolis(q, qd) -> SVector<T, N>;
+        gravity(q) -> SVector<T, N>;
+        nonlinear_effects(q, qd) -> SVector<T, N>;
+        inverse_dynamics(q, qd, qdd) -> SVector<T, N>;
+        forward_dynamics(q, qd, tau) -> SVector<T, N>;
+        dynamics_terms(q, qd) -> DynamicsTerms<T, N>;
+    }
+}
+
+impl<const N: usize, const F: usize> CentroidalModel<N> for GenericFramesModel<N, F> {
+    fn total_mass(&self) -> f64 {
+        self.generic.total_mass()
+    }
+    delegate! {
+        centre_of_mass(q) -> SVector<T, 3>;
+        centre_of_mass_jacobian(q) -> SMatrix<T, 3, N>;
+        centroidal_momentum_matrix(q) -> SMatrix<T, 6, N>;
+        centroidal_momentum_bias(q, qd) -> SVector<T, 6>;
     }
 }

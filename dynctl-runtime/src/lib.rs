@@ -20,8 +20,10 @@ pub use nalgebra;
 
 pub mod algorithms;
 pub mod base_parameters;
+mod centroidal_model;
 pub mod control;
 mod error;
+mod frames_model;
 pub mod friction;
 mod generic_model;
 pub mod model;
@@ -36,9 +38,11 @@ pub mod trajectory;
 mod trig;
 
 pub use base_parameters::BaseParameters;
+pub use centroidal_model::CentroidalModel;
 pub use control::Controller;
 pub use error::{Error, ErrorKind};
-pub use generic_model::{GenericBaseModel, GenericModel};
+pub use frames_model::{FrameId, FramesModel};
+pub use generic_model::{GenericBaseModel, GenericFramesModel, GenericModel};
 pub use model::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
 pub use real::{Float, Real};
 pub use registry::Function;

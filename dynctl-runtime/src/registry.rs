@@ -12,6 +12,8 @@
 //! (plus its arm of [`Function::invoke`] for the tests and benchmarks).
 
 use crate::algorithms::{self, Parameters};
+use crate::centroidal_model::CentroidalModel;
+use crate::frames_model::{FrameId, FramesModel};
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::regressor_model::{BaseRegressorModel, RegressorModel};
@@ -87,6 +89,8 @@ pub struct Dims {
     pub params: usize,
     /// Base parameters B (0 until they are computed: [`Dims::with_base`]).
     pub base: usize,
+    /// Frames F of the [`Group::Frames`] functions (0 unless [`Dims::with_frames`]).
+    pub frames: usize,
 }
 
 impl Dims {
@@ -96,12 +100,18 @@ impl Dims {
             dof: model.dof(),
             params: algorithms::BODY_PARAMETERS * model.dof(),
             base: 0,
+            frames: 0,
         }
     }
 
     /// These sizes with `base` base parameters.
     pub fn with_base(self, base: usize) -> Self {
         Dims { base, ..self }
+    }
+
+    /// These sizes with `frames` frames.
+    pub fn with_frames(self, frames: usize) -> Self {
+        Dims { frames, ..self }
     }
 }
 
@@ -197,34 +207,61 @@ pub enum Group {
     /// The [`ParameterModel`](crate::ParameterModel) trait: dynamics with the inertial
     /// parameters as an input (opt-in: `parameters`).
     Parameters,
+    /// The [`FramesModel`](crate::FramesModel) trait: pose, Jacobian and `J̇q̇` of each of F
+    /// frames (opt-in by listing the frames: `frames = [...]`, `--frame NAME`).
+    Frames,
+    /// The [`CentroidalModel`](crate::CentroidalModel) trait: centre of mass, its Jacobian,
+    /// the centroidal momentum matrix and its bias (opt-in: `centroidal`).
+    Centroidal,
 }
 
 impl Group {
     /// Every group.
-    pub const ALL: [Group; 4] = [
+    pub const ALL: [Group; 6] = [
         Group::Robot,
         Group::Regressor,
         Group::BaseRegressor,
         Group::Parameters,
+        Group::Frames,
+        Group::Centroidal,
     ];
 
     /// The name of the opt-in flag that generates the group (`dynctl-codegen generate
     /// --NAME`, `robot_model!(…, NAME = true)`, `Builder::NAME(true)`); `None` for the
-    /// always-generated [`Group::Robot`] and for groups that come with another
-    /// ([`companions`](Self::companions)).
+    /// always-generated [`Group::Robot`], for groups that come with another
+    /// ([`companions`](Self::companions)) and for [`Group::Frames`], which a list of frames
+    /// turns on.
     pub fn option(self) -> Option<&'static str> {
         match self {
-            Group::Robot | Group::BaseRegressor => None,
+            Group::Robot | Group::BaseRegressor | Group::Frames => None,
             Group::Regressor => Some("regressor"),
             Group::Parameters => Some("parameters"),
+            Group::Centroidal => Some("centroidal"),
         }
+    }
+
+    /// Whether the group's functions are evaluated once per frame of [`Dims::frames`] (the
+    /// [`Context::tip`] being that frame), each generated as its own function.
+    pub fn per_frame(self) -> bool {
+        self == Group::Frames
+    }
+
+    /// Whether the group's functions depend on the inertias only through `M`, `C`, `g` (so
+    /// the generator may trace them on a dynamically equivalent model with regrouped
+    /// inertias): not the centre of mass and the momentum, which see every body's mass.
+    pub fn joint_space_dynamics_only(self) -> bool {
+        self != Group::Centroidal
     }
 
     /// The groups generated together with this one (its flag turns them on too).
     pub fn companions(self) -> &'static [Group] {
         match self {
             Group::Regressor => &[Group::BaseRegressor],
-            Group::Robot | Group::BaseRegressor | Group::Parameters => &[],
+            Group::Robot
+            | Group::BaseRegressor
+            | Group::Parameters
+            | Group::Frames
+            | Group::Centroidal => &[],
         }
     }
 
@@ -242,6 +279,8 @@ impl Group {
                 alloc::format!("BaseRegressorModel<{}, {}>", dims.dof, dims.base)
             }
             Group::Parameters => alloc::format!("ParameterModel<{}, {}>", dims.dof, dims.params),
+            Group::Frames => alloc::format!("FramesModel<{}, {}>", dims.dof, dims.frames),
+            Group::Centroidal => alloc::format!("CentroidalModel<{}>", dims.dof),
         }
     }
 }
@@ -327,6 +366,20 @@ pub enum Function {
     NonlinearEffectsWith,
     /// [`ParameterModel::inverse_dynamics_with`](crate::ParameterModel::inverse_dynamics_with).
     InverseDynamicsWith,
+    /// [`FramesModel::frame_pose`](crate::FramesModel::frame_pose).
+    FramePose,
+    /// [`FramesModel::frame_jacobian`](crate::FramesModel::frame_jacobian).
+    FrameJacobian,
+    /// [`FramesModel::frame_jacobian_dot_qdot`](crate::FramesModel::frame_jacobian_dot_qdot).
+    FrameJacobianDotQdot,
+    /// [`CentroidalModel::centre_of_mass`](crate::CentroidalModel::centre_of_mass).
+    CentreOfMass,
+    /// [`CentroidalModel::centre_of_mass_jacobian`](crate::CentroidalModel::centre_of_mass_jacobian).
+    CentreOfMassJacobian,
+    /// [`CentroidalModel::centroidal_momentum_matrix`](crate::CentroidalModel::centroidal_momentum_matrix).
+    CentroidalMomentumMatrix,
+    /// [`CentroidalModel::centroidal_momentum_bias`](crate::CentroidalModel::centroidal_momentum_bias).
+    CentroidalMomentumBias,
 }
 
 use InputKind::{Params, Qd, QdR, Qdd, QddR, Tau, Q};
@@ -370,7 +423,7 @@ const fn in_group(
 const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
 const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
 
-const SPECS: [Spec; 19] = [
+const SPECS: [Spec; 26] = [
     robot(
         "forward_kinematics",
         "Pose of the tip frame in the base frame.",
@@ -500,6 +553,55 @@ const SPECS: [Spec; 19] = [
         &[Q, Qd, Qdd, Params],
         N_VEC,
     ),
+    in_group(
+        Group::Frames,
+        "frame_pose",
+        "Pose of the frame in the base frame.",
+        &[Q],
+        Value::Pose,
+    ),
+    in_group(
+        Group::Frames,
+        "frame_jacobian",
+        "Geometric Jacobian of the frame, rows `[v; ω]` in the base frame.",
+        &[Q],
+        JACOBIAN,
+    ),
+    in_group(
+        Group::Frames,
+        "frame_jacobian_dot_qdot",
+        "`J̇ q̇` of the frame, classical linear acceleration.",
+        &[Q, Qd],
+        SIX_VEC,
+    ),
+    in_group(
+        Group::Centroidal,
+        "centre_of_mass",
+        "Centre of mass in the base frame.",
+        &[Q],
+        Value::Matrix(Dim::Fixed(3), Dim::Fixed(1)),
+    ),
+    in_group(
+        Group::Centroidal,
+        "centre_of_mass_jacobian",
+        "Jacobian of the centre of mass (3×N, base frame).",
+        &[Q],
+        Value::Matrix(Dim::Fixed(3), Dim::Dof),
+    ),
+    in_group(
+        Group::Centroidal,
+        "centroidal_momentum_matrix",
+        "Centroidal momentum matrix `A_G(q)`, rows `[p; L_G]`.",
+        &[Q],
+        JACOBIAN,
+    ),
+    in_group(
+        Group::Centroidal,
+        "centroidal_momentum_bias",
+        "`Ȧ_G q̇`: the centroidal momentum's rate at `q̈ = 0`.",
+        &[Q, Qd],
+        SIX_VEC,
+    ),
 ];
 
 /// Where a function is evaluated: the model and its tip frame.
@@ -507,7 +609,9 @@ const SPECS: [Spec; 19] = [
 pub struct Context<'a> {
     /// The model.
     pub model: &'a Model,
-    /// The tip frame (an index into `model.frames`).
+    /// The frame the kinematic functions refer to (an index into `model.frames`): the tip for
+    /// the [`RobotModel`] ones, the frame being evaluated for the per-frame
+    /// ([`Group::per_frame`]) ones.
     pub tip: usize,
     /// The parameter indices of the base parameters, ascending (the independent columns of the
     /// regressor, [`BaseParameters::independent`](crate::BaseParameters::independent)); empty
@@ -528,7 +632,7 @@ impl<'a> Context<'a> {
 
 impl Function {
     /// Every function, in the order the generated code lists them.
-    pub const ALL: [Function; 19] = [
+    pub const ALL: [Function; 26] = [
         Function::ForwardKinematics,
         Function::Jacobian,
         Function::JacobianDotQdot,
@@ -548,6 +652,13 @@ impl Function {
         Function::MassMatrixWith,
         Function::NonlinearEffectsWith,
         Function::InverseDynamicsWith,
+        Function::FramePose,
+        Function::FrameJacobian,
+        Function::FrameJacobianDotQdot,
+        Function::CentreOfMass,
+        Function::CentreOfMassJacobian,
+        Function::CentroidalMomentumMatrix,
+        Function::CentroidalMomentumBias,
     ];
 
     /// Its description.
@@ -619,11 +730,13 @@ impl Function {
             algorithms::rnea::<T, S>(model, x[0], qd, qdd, g, tau)
         };
         match self {
-            Function::ForwardKinematics => {
+            Function::ForwardKinematics | Function::FramePose => {
                 pose_out(&algorithms::frame_placement(model, tip, x[0]), out)
             }
-            Function::Jacobian => algorithms::frame_jacobian::<T, S>(model, tip, x[0], out[0]),
-            Function::JacobianDotQdot => out[0].copy_from_slice(
+            Function::Jacobian | Function::FrameJacobian => {
+                algorithms::frame_jacobian::<T, S>(model, tip, x[0], out[0])
+            }
+            Function::JacobianDotQdot | Function::FrameJacobianDotQdot => out[0].copy_from_slice(
                 &algorithms::frame_jacobian_dot_qdot::<T, S>(model, tip, x[0], x[1]),
             ),
             Function::MassMatrix => algorithms::crba::<T, S>(model, x[0], out[0]),
@@ -674,6 +787,18 @@ impl Function {
                 let x = [x[0], x[1], x[2], x[3]];
                 algorithms::reference_regressor::<T, S>(model, x, g, columns, out[0])
             }
+            Function::CentreOfMass => {
+                out[0].copy_from_slice(&algorithms::centre_of_mass::<T, S>(model, x[0]))
+            }
+            Function::CentreOfMassJacobian => {
+                algorithms::centre_of_mass_jacobian::<T, S>(model, x[0], out[0])
+            }
+            Function::CentroidalMomentumMatrix => {
+                algorithms::centroidal_momentum_matrix::<T, S>(model, x[0], out[0])
+            }
+            Function::CentroidalMomentumBias => out[0].copy_from_slice(
+                &algorithms::centroidal_momentum_bias::<T, S>(model, x[0], x[1]),
+            ),
         }
     }
 
@@ -718,6 +843,10 @@ pub enum Output<T: Float, const N: usize> {
     Vector(SVector<T, N>),
     /// A 6×N matrix.
     Jacobian(SMatrix<T, 6, N>),
+    /// A 3-vector (a point).
+    Three(SVector<T, 3>),
+    /// A 3×N matrix (a point's Jacobian).
+    ThreeByN(SMatrix<T, 3, N>),
     /// An N×N matrix.
     Square(SMatrix<T, N, N>),
     /// The fused terms.
@@ -739,6 +868,8 @@ impl<T: Float, const N: usize> Output<T, N> {
             Output::Six(v) => v.as_slice().to_vec(),
             Output::Vector(v) => v.as_slice().to_vec(),
             Output::Jacobian(j) => j.as_slice().to_vec(),
+            Output::Three(v) => v.as_slice().to_vec(),
+            Output::ThreeByN(j) => j.as_slice().to_vec(),
             Output::Square(m) => m.as_slice().to_vec(),
             Output::Terms(t) => {
                 let mut v = pose(&t.tip_pose);
@@ -782,7 +913,14 @@ impl Function {
             | Function::BaseRegressorReference
             | Function::MassMatrixWith
             | Function::NonlinearEffectsWith
-            | Function::InverseDynamicsWith => Output::Elsewhere,
+            | Function::InverseDynamicsWith
+            | Function::FramePose
+            | Function::FrameJacobian
+            | Function::FrameJacobianDotQdot
+            | Function::CentreOfMass
+            | Function::CentreOfMassJacobian
+            | Function::CentroidalMomentumMatrix
+            | Function::CentroidalMomentumBias => Output::Elsewhere,
         }
     }
 
@@ -809,6 +947,48 @@ impl Function {
             Function::BaseRegressorReference => {
                 RegressorOutput::Base(model.base_regressor_reference(q, qd, qd_r, qdd_r))
             }
+            _ => return None,
+        })
+    }
+}
+
+impl Function {
+    /// Calls the [`FramesModel`] method this function is on `model` for `frame` (`None` for
+    /// the functions of other groups): the tests' and benchmarks' dispatcher.
+    #[inline(always)]
+    pub fn invoke_frames<T: Float, const N: usize, const F: usize, R: FramesModel<N, F>>(
+        self,
+        model: &R,
+        frame: FrameId<F>,
+        x: &Arguments<T, N>,
+    ) -> Option<Output<T, N>> {
+        let (q, qd) = (&x.q, &x.qd);
+        Some(match self {
+            Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
+            Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
+            Function::FrameJacobianDotQdot => {
+                Output::Six(model.frame_jacobian_dot_qdot(frame, q, qd))
+            }
+            _ => return None,
+        })
+    }
+
+    /// Calls the [`CentroidalModel`] method this function is on `model` (`None` for the
+    /// functions of other groups).
+    #[inline(always)]
+    pub fn invoke_centroidal<T: Float, const N: usize, R: CentroidalModel<N>>(
+        self,
+        model: &R,
+        x: &Arguments<T, N>,
+    ) -> Option<Output<T, N>> {
+        let (q, qd) = (&x.q, &x.qd);
+        Some(match self {
+            Function::CentreOfMass => Output::Three(model.centre_of_mass(q)),
+            Function::CentreOfMassJacobian => Output::ThreeByN(model.centre_of_mass_jacobian(q)),
+            Function::CentroidalMomentumMatrix => {
+                Output::Jacobian(model.centroidal_momentum_matrix(q))
+            }
+            Function::CentroidalMomentumBias => Output::Six(model.centroidal_momentum_bias(q, qd)),
             _ => return None,
         })
     }

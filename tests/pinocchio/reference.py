@@ -2,12 +2,13 @@
 """Reference dynamics from Pinocchio for dynctl's conformance tests.
 
 Usage:
-    reference.py URDF TIP SEED COUNT
+    reference.py URDF TIP SEED COUNT [FRAMES]
     reference.py --resolve URDF
 
 URDF is a path, or `erd:REL` for a file of PyPI's example-robot-data, REL being the path under
 its `robots/` folder (e.g. `erd:ur_description/urdf/ur5_robot.urdf`). TIP is the name of a link
-(or any frame) of the URDF. `--resolve` only prints the absolute path of URDF.
+(or any frame) of the URDF; FRAMES, when given, a comma-separated list of frames. `--resolve`
+only prints the absolute path of URDF.
 
 Prints one JSON object on stdout:
     urdf          absolute path of the file loaded
@@ -30,6 +31,12 @@ Prints one JSON object on stdout:
         aba               aba(q, qd, tau) (n), null when M is numerically singular
         regressor         computeJointTorqueRegressor(q, qd, qdd) (n x 10 n, row-major; per
                           joint the 10 columns of Inertia.toDynamicParameters)
+        com               centerOfMass(q) (3)
+        com_jacobian      jacobianCenterOfMass(q) (3 x n, row-major)
+        centroidal_matrix ccrba(q, qd): A_g, rows [linear; angular] (6 x n, row-major)
+        centroidal_bias   computeCentroidalMomentumTimeVariation(q, qd, 0): dA_g qd (6)
+        frames            per frame of FRAMES (absent without it): translation, rotation,
+                          jacobian and jdot_qdot as for the tip
     parameters    per joint Inertia.toDynamicParameters(), concatenated (10 n)
 
 Pinocchio represents a continuous joint by (cos q, sin q) (nq = 2, nv = 1); the script converts,
@@ -86,13 +93,31 @@ def rows(m):
     return np.asarray(m, dtype=float).tolist()
 
 
+def frame_values(model, data, q, qd, name):
+    """Pose, Jacobian (LOCAL_WORLD_ALIGNED) and classical J̇q̇ of frame `name` at (q, qd)."""
+    fid = model.getFrameId(name)
+    pin.framesForwardKinematics(model, data, q)
+    pose = data.oMf[fid]
+    jac = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)
+    pin.forwardKinematics(model, data, q, qd, np.zeros(model.nv))
+    pin.updateFramePlacements(model, data)
+    acc = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+    return {
+        "translation": pose.translation.tolist(),
+        "rotation": rows(pose.rotation),
+        "jacobian": rows(jac),
+        "jdot_qdot": np.concatenate([acc.linear, acc.angular]).tolist(),
+    }
+
+
 def main(argv):
     if len(argv) == 3 and argv[1] == "--resolve":
         print(resolve(argv[2]))
         return
-    if len(argv) != 5:
-        fail("usage: reference.py URDF TIP SEED COUNT | reference.py --resolve URDF")
+    if len(argv) not in (5, 6):
+        fail("usage: reference.py URDF TIP SEED COUNT [FRAMES] | reference.py --resolve URDF")
     path, tip, seed, count = resolve(argv[1]), argv[2], int(argv[3]), int(argv[4])
+    frames = argv[5].split(",") if len(argv) == 6 else []
 
     model = pin.buildModelFromUrdf(path)
     data = model.createData()
@@ -107,8 +132,9 @@ def main(argv):
         names.append(model.names[jid])
         kinds.append(ONE_DOF[short])
 
-    if not model.existFrame(tip):
-        fail(f"{path}: no frame `{tip}`")
+    for name in [tip] + frames:
+        if not model.existFrame(name):
+            fail(f"{path}: no frame `{name}`")
     fid = model.getFrameId(tip)
 
     rng = np.random.default_rng(seed)
@@ -151,6 +177,18 @@ def main(argv):
         singular = np.linalg.cond(m) > 1e12
         qdd_fd = None if singular else pin.aba(model, data, q, qd, tau).copy().tolist()
         y = pin.computeJointTorqueRegressor(model, data, q, qd, qdd).copy()
+        com = pin.centerOfMass(model, data, q).copy()
+        j_com = pin.jacobianCenterOfMass(model, data, q).copy()
+        a_g = pin.ccrba(model, data, q, qd).copy()
+        dh_g = pin.computeCentroidalMomentumTimeVariation(model, data, q, qd, np.zeros(n))
+        extra = {
+            "com": com.tolist(),
+            "com_jacobian": rows(j_com),
+            "centroidal_matrix": rows(a_g),
+            "centroidal_bias": np.concatenate([dh_g.linear, dh_g.angular]).tolist(),
+        }
+        if frames:
+            extra["frames"] = [frame_values(model, data, q, qd, name) for name in frames]
 
         states.append(
             {
@@ -168,6 +206,7 @@ def main(argv):
                 "rnea": tau_id.tolist(),
                 "aba": qdd_fd,
                 "regressor": rows(y),
+                **extra,
             }
         )
 

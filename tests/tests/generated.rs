@@ -6,15 +6,21 @@ use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::{Arguments, Group};
 use dynctl_runtime::{
-    BaseRegressorModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
-    RobotModel,
+    BaseRegressorModel, CentroidalModel, FrameId, FramesModel, Function, GenericBaseModel,
+    GenericModel, ParameterModel, RegressorModel, RobotModel,
 };
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
 robot_model!("../robots/planar_2r.yaml", name = Planar2rDh);
 robot_model!("../robots/puma560.yaml", name = Puma560, regressor = true);
-robot_model!("../robots/scara.urdf", name = Scara, regressor = true);
+robot_model!(
+    "../robots/scara.urdf",
+    name = Scara,
+    regressor = true,
+    frames = ["link2", "tool"],
+    centroidal = true
+);
 robot_model!(
     "../robots/ur5.urdf",
     name = Ur5,
@@ -22,7 +28,18 @@ robot_model!(
     regressor = true,
     parameters = true
 );
-robot_model!("../robots/panda.urdf", name = Panda);
+robot_model!(
+    "../robots/panda.urdf",
+    name = Panda,
+    frames = [
+        "panda_leftfinger",
+        "panda_rightfinger",
+        "panda_hand_tcp",
+        "panda_link4",
+        "panda_link0"
+    ],
+    centroidal = true
+);
 // 32 joints: the long functions are split into pieces over a workspace array.
 robot_model!("../robots/quad_panda.urdf", name = QuadPanda);
 
@@ -115,6 +132,76 @@ fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
             assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
         }
     }
+}
+
+/// Random arguments for the registry's dispatchers.
+fn arguments<const N: usize>(rng: &mut Rng, model: &dynctl_runtime::Model) -> Arguments<f64, N> {
+    Arguments {
+        q: SVector::from_column_slice(&rng.configuration(model)),
+        qd: SVector::from_column_slice(&rng.normal_vec(N)),
+        qdd: SVector::from_column_slice(&rng.normal_vec(N)),
+        tau: SVector::from_column_slice(&rng.normal_vec(N)),
+    }
+}
+
+/// Compares the `FramesModel` and `CentroidalModel` of `generated` with the generic model's:
+/// every frame's pose, J and J̇q̇, the centre of mass, its Jacobian, A_G and Ȧ_G q̇ at seeded
+/// random states to 1e-12, the frame names and the total mass exactly.
+fn compare_frames<const N: usize, const F: usize, R>(
+    generated: &R,
+    file: &str,
+    frames: [&str; F],
+    seed: u64,
+) where
+    R: FramesModel<N, F> + CentroidalModel<N>,
+{
+    let model = load_model(workspace_path(file)).unwrap();
+    let generic = GenericModel::<N>::new(model.clone(), None)
+        .and_then(|g| g.with_frames(frames))
+        .unwrap();
+    assert_eq!(generated.frame_names(), frames, "{file}: frame names");
+    assert_eq!(generated.total_mass(), generic.total_mass(), "{file}: mass");
+    let mut rng = Rng::new(seed);
+    for _ in 0..10 {
+        let args = arguments::<N>(&mut rng, &model);
+        for f in Function::ALL {
+            for frame in FrameId::<F>::all() {
+                let (Some(a), Some(b)) = (
+                    f.invoke_frames(generated, frame, &args),
+                    f.invoke_frames(&generic, frame, &args),
+                ) else {
+                    continue;
+                };
+                let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+                let name = frames[frame.index()];
+                assert!(e < TOL, "{file}: {} of {name}: error {e:e}", f.name());
+            }
+            if let (Some(a), Some(b)) = (
+                f.invoke_centroidal(generated, &args),
+                f.invoke_centroidal(&generic, &args),
+            ) {
+                let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+                assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
+            }
+        }
+    }
+}
+
+#[test]
+fn frames_and_centroidal_panda_scara() {
+    compare_frames(&Panda, "robots/panda.urdf", Panda::FRAME_NAMES, 12);
+    compare_frames(&Scara, "robots/scara.urdf", Scara::FRAME_NAMES, 13);
+    // The generated enum addresses the same frames as the indices.
+    for (k, frame) in PandaFrame::ALL.into_iter().enumerate() {
+        assert_eq!(FrameId::<5>::from(frame), FrameId::new(k).unwrap());
+    }
+    let q = SVector::<f64, 9>::from([0.1, -0.4, 0.7, -1.2, -0.3, 1.5, 0.4, 0.01, 0.02]);
+    let by_enum = Panda.frame_pose(PandaFrame::PandaHandTcp.into(), &q);
+    let by_name = Panda.frame_pose(Panda.frame_id("panda_hand_tcp").unwrap(), &q);
+    assert_eq!(by_enum, by_name);
+    // The tip frame as one of the frames: the same pose as the single-tip API.
+    assert_eq!(by_enum, Panda.forward_kinematics(&q));
+    assert_eq!(FrameId::<5>::new(5), None);
 }
 
 #[test]

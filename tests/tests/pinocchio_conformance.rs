@@ -23,7 +23,9 @@ use dynctl_runtime::algorithms::{
     joint_torque_regressor, model_parameters, Columns, BODY_PARAMETERS,
 };
 use dynctl_runtime::nalgebra::{DMatrix, DVector, SMatrix, SVector};
-use dynctl_runtime::{Dynamic, GenericModel, Model, RobotModel};
+use dynctl_runtime::{
+    CentroidalModel, Dynamic, FrameId, FramesModel, GenericModel, Model, RobotModel,
+};
 use dynctl_tests::{python, rel_err, workspace_path, WorstTable};
 use serde::Deserialize;
 
@@ -164,6 +166,22 @@ struct RefState {
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
     regressor: Vec<Vec<f64>>,
+    com: [f64; 3],
+    com_jacobian: Vec<Vec<f64>>,
+    centroidal_matrix: Vec<Vec<f64>>,
+    centroidal_bias: [f64; 6],
+    /// The values of the frames asked for ([`FrameCase::frames`]).
+    #[serde(default)]
+    frames: Vec<RefFrame>,
+}
+
+/// One frame's values in a [`RefState`].
+#[derive(Deserialize)]
+struct RefFrame {
+    translation: [f64; 3],
+    rotation: [[f64; 3]; 3],
+    jacobian: Vec<Vec<f64>>,
+    jdot_qdot: [f64; 6],
 }
 
 fn run_python(python: &Path, args: &[&str]) -> Result<String, String> {
@@ -256,7 +274,150 @@ fn compare<const N: usize>(
     }
     let robot = GenericModel::<N>::new(model, Some(tip)).map_err(|e| e.to_string())?;
     compare_regressor(label, &robot, reference, table)?;
+    compare_centroidal(label, &robot, reference, table)?;
     compare_robot(label, &robot, reference, table)
+}
+
+/// The centre of mass, its Jacobian, A_G and Ȧ_G q̇ against Pinocchio's `centerOfMass`,
+/// `jacobianCenterOfMass`, `ccrba` and `computeCentroidalMomentumTimeVariation` (at q̈ = 0).
+fn compare_centroidal<const N: usize, R: CentroidalModel<N>>(
+    label: &str,
+    robot: &R,
+    reference: &Reference,
+    table: &mut WorstTable,
+) -> Result<(), String> {
+    let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
+    for s in &reference.states {
+        let q = vec_ours::<N>(&s.q, &perm);
+        let qd = vec_ours::<N>(&s.qd, &perm);
+        let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
+            table.record(label, quantity, rel_err(ours, theirs, FLOOR));
+        };
+        rec("com", robot.centre_of_mass(&q).as_slice(), &s.com);
+        let j_ref = mat_ours(&s.com_jacobian, &perm, false);
+        rec(
+            "Jcom",
+            robot.centre_of_mass_jacobian(&q).as_slice(),
+            j_ref.as_slice(),
+        );
+        let a_ref = mat_ours(&s.centroidal_matrix, &perm, false);
+        rec(
+            "Ag",
+            robot.centroidal_momentum_matrix(&q).as_slice(),
+            a_ref.as_slice(),
+        );
+        rec(
+            "dAg_v",
+            robot.centroidal_momentum_bias(&q, &qd).as_slice(),
+            &s.centroidal_bias,
+        );
+    }
+    Ok(())
+}
+
+/// A robot with several frames: a label, the URDF and three frames (the test's `F`).
+struct FrameCase {
+    label: &'static str,
+    urdf: &'static str,
+    frames: [&'static str; FRAMES],
+}
+
+/// Frames per [`FrameCase`].
+const FRAMES: usize = 3;
+
+const FRAME_CASES: &[FrameCase] = &[
+    FrameCase {
+        label: "erd/baxter",
+        urdf: "erd:baxter_description/urdf/baxter.urdf",
+        frames: ["left_gripper", "right_gripper", "head_camera_link"],
+    },
+    FrameCase {
+        label: "erd/panda",
+        urdf: "erd:panda_description/urdf/panda.urdf",
+        frames: ["panda_leftfinger", "panda_rightfinger", "panda_link4"],
+    },
+    FrameCase {
+        label: "robots/quad_panda",
+        urdf: "robots/quad_panda.urdf",
+        frames: [
+            "arm0_panda_hand_tcp",
+            "arm3_panda_hand_tcp",
+            "arm2_panda_link4",
+        ],
+    },
+];
+
+/// Every frame's pose, J and J̇q̇ of a [`GenericFramesModel`] against Pinocchio's.
+fn compare_frames<const N: usize>(
+    case: &FrameCase,
+    model: Model,
+    reference: &Reference,
+    table: &mut WorstTable,
+) -> Result<(), String> {
+    let robot = GenericModel::<N>::new(model, None)
+        .and_then(|g| g.with_frames(case.frames))
+        .map_err(|e| e.to_string())?;
+    let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
+    for s in &reference.states {
+        let q = vec_ours::<N>(&s.q, &perm);
+        let qd = vec_ours::<N>(&s.qd, &perm);
+        if s.frames.len() != FRAMES {
+            return Err(format!("reference.py gave {} frames", s.frames.len()));
+        }
+        for (frame, theirs) in FrameId::<FRAMES>::all().into_iter().zip(&s.frames) {
+            let row = format!("{}:{}", case.label, case.frames[frame.index()]);
+            let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
+                table.record(&row, quantity, rel_err(ours, theirs, FLOOR));
+            };
+            let pose = robot.frame_pose(frame, &q);
+            let r = pose.rotation.matrix().transpose();
+            let rot: Vec<f64> = theirs.rotation.iter().flatten().copied().collect();
+            rec("R", r.as_slice(), &rot);
+            rec("p", pose.translation.vector.as_slice(), &theirs.translation);
+            let j_ref = mat_ours(&theirs.jacobian, &perm, false);
+            let j = robot.frame_jacobian(frame, &q);
+            rec("J", j.as_slice(), j_ref.as_slice());
+            let jdqd = robot.frame_jacobian_dot_qdot(frame, &q, &qd);
+            rec("Jdqd", jdqd.as_slice(), &theirs.jdot_qdot);
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn generic_frames_agree_with_pinocchio() {
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let mut table = WorstTable::new();
+    let mut failed = BTreeMap::new();
+    for case in FRAME_CASES {
+        let result = (|| {
+            let tip = Case {
+                label: case.label,
+                urdf: case.urdf,
+                tip: case.frames[0],
+            };
+            let frames = case.frames.join(",");
+            let (path, reference) = reference_with(&python, &tip, Some(&frames))?;
+            let model = dynctl_codegen::load_model(&path).map_err(|e| e.to_string())?;
+            match model.dof() {
+                9 => compare_frames::<9>(case, model, &reference, &mut table),
+                19 => compare_frames::<19>(case, model, &reference, &mut table),
+                32 => compare_frames::<32>(case, model, &reference, &mut table),
+                d => Err(format!("no instantiation for {d} joints")),
+            }
+        })();
+        if let Err(e) = result {
+            failed.insert(case.label, e);
+        }
+    }
+    println!("frames vs Pinocchio, worst relative error (tolerance {TOL:.0e}):\n{table}");
+    let above = table.above(TOL);
+    assert!(
+        failed.is_empty()
+            && above.is_empty()
+            && table.worst("erd/baxter:left_gripper", "J").is_some(),
+        "frames disagree with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
+    );
 }
 
 /// The regressor (the runtime's `joint_torque_regressor`, which `GenericModel` and the
@@ -406,16 +567,20 @@ macro_rules! dispatch {
 
 /// Pinocchio's reference values for a case.
 fn reference_for(python: &Path, case: &Case) -> Result<(PathBuf, Reference), String> {
+    reference_with(python, case, None)
+}
+
+/// Pinocchio's reference values for a case, with those of `frames` (comma-separated).
+fn reference_with(
+    python: &Path,
+    case: &Case,
+    frames: Option<&str>,
+) -> Result<(PathBuf, Reference), String> {
     let path = urdf_path(python, case)?;
-    let json = run_python(
-        python,
-        &[
-            &path.to_string_lossy(),
-            case.tip,
-            &SEED.to_string(),
-            &COUNT.to_string(),
-        ],
-    )?;
+    let (path_text, seed, count) = (path.to_string_lossy(), SEED.to_string(), COUNT.to_string());
+    let mut args = vec![&path_text[..], case.tip, &seed, &count];
+    args.extend(frames);
+    let json = run_python(python, &args)?;
     let reference: Reference =
         serde_json::from_str(&json).map_err(|e| format!("reference.py's JSON: {e}"))?;
     assert_eq!(Path::new(&reference.urdf), path);

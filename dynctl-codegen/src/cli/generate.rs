@@ -1,4 +1,5 @@
-//! `dynctl-codegen generate ROBOT [--tip LINK] [--name TypeName] [--gravity X,Y,Z] [-o FILE]`:
+//! `dynctl-codegen generate ROBOT [--tip LINK] [--name TypeName] [--gravity X,Y,Z]
+//! [--frame LINK]… [--centroidal] [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
 use dynctl_codegen::{generate, load_model, Group, Options};
@@ -25,6 +26,14 @@ pub struct Args {
     /// Also generate `ParameterModel` (M, n and τ with the inertial parameters π as an input).
     #[arg(long)]
     pub parameters: bool,
+    /// Also generate `CentroidalModel` (centre of mass, its Jacobian, the centroidal momentum
+    /// matrix A_G and its bias Ȧ_G q̇).
+    #[arg(long)]
+    pub centroidal: bool,
+    /// A frame (link name) of the generated `FramesModel` (pose, Jacobian and J̇q̇ per frame);
+    /// repeat for several, in `FrameId` order.
+    #[arg(long = "frame", value_name = "FRAME")]
+    pub frames: Vec<String>,
     /// Each joint's armature (rotor inertia), in joint order, as `A1,A2,…` (default: the
     /// description's).
     #[arg(long, value_delimiter = ',')]
@@ -43,6 +52,9 @@ impl Args {
         }
         if self.parameters {
             groups.push(Group::Parameters);
+        }
+        if self.centroidal {
+            groups.push(Group::Centroidal);
         }
         groups
     }
@@ -69,6 +81,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         gravity: args.gravity,
         groups: args.groups(),
         armature: args.armature.clone(),
+        frames: args.frames.clone(),
     };
     let source = args.robot.display().to_string();
     let generated = generate(&model, &source, &opts)?;

@@ -43,6 +43,9 @@ pub enum ErrorKind {
     InvalidModel,
     /// The requested tip is not a frame of the model ([`Options::tip`](crate::Options::tip)).
     UnknownTip,
+    /// A requested frame ([`Options::frames`](crate::Options::frames)) is not a frame of the
+    /// model, or is listed twice.
+    UnknownFrame,
     /// The requested type name is not a Rust identifier ([`Options::name`](crate::Options::name)).
     InvalidName,
     /// An option has an invalid value (a non-finite [`Options::gravity`](crate::Options::gravity)).

@@ -16,6 +16,7 @@
 //! is byte-identical for the same input.
 
 mod assemble;
+mod frames;
 mod parameters;
 mod plan;
 mod print;
@@ -68,6 +69,7 @@ pub fn emit(set: &FunctionSet, opts: &EmitOptions) -> String {
         .iter()
         .map(|f| f.function.spec().group)
         .collect();
+    let mut per_frame = String::new();
     for group in groups {
         let mut methods = String::new();
         for f in set
@@ -76,11 +78,18 @@ pub fn emit(set: &FunctionSet, opts: &EmitOptions) -> String {
             .filter(|f| f.function.spec().group == group)
         {
             let body = function_body(set, f, &opts.type_name, &mut pieces);
-            methods.push_str(&method(set, f, &body));
+            match f.frame {
+                Some(_) => per_frame.push_str(&function(set, f, None, &body)),
+                None => methods.push_str(&function(set, f, Some("&self"), &body)),
+            }
+        }
+        if group.per_frame() {
+            methods.push_str(&frames::dispatch(set));
         }
         impls.push_str(&trait_impl(group, set, &opts.type_name, &methods));
     }
-    let consts = parameters::constants(set, &opts.type_name);
+    let consts = parameters::constants(set, &opts.type_name)
+        + &frames::items(set, &opts.type_name, &per_frame);
     let items = type_item(set, opts, &pieces) + &consts + &impls;
     let file = syn::parse_file(&items).unwrap_or_else(|e| {
         // The printer only produces valid Rust; a failure here is a bug in this module.
@@ -100,7 +109,12 @@ fn stamp(set: &FunctionSet, opts: &EmitOptions) -> String {
     );
     stamp.push_str("// Operation counts (add, mul, div, sin_cos) per function:\n");
     for f in &set.functions {
-        let _ = writeln!(stamp, "//   {}: {}", f.name, counts_text(&set.op_counts(f)));
+        let _ = writeln!(
+            stamp,
+            "//   {}: {}",
+            f.code_name(),
+            counts_text(&set.op_counts(f))
+        );
     }
     stamp
 }
@@ -155,6 +169,14 @@ fn trait_impl(group: Group, set: &FunctionSet, name: &str, methods: &str) -> Str
         Group::Regressor | Group::BaseRegressor | Group::Parameters => {
             parameters::trait_items(group, dims)
         }
+        Group::Frames => format!(
+            "fn frame_names(&self) -> [&str; {}] {{\n    Self::FRAME_NAMES\n}}\n",
+            dims.frames
+        ),
+        Group::Centroidal => format!(
+            "fn total_mass(&self) -> f64 {{\n    {:?}\n}}\n",
+            set.total_mass
+        ),
     };
     format!(
         r#"
@@ -185,27 +207,33 @@ fn value_type(v: Value, dims: &Dims) -> String {
     }
 }
 
-/// The signature and body of one trait method.
-fn method(set: &FunctionSet, f: &TracedFunction, body: &str) -> String {
+/// The Rust type `f` returns.
+fn return_type(set: &FunctionSet, f: Function) -> String {
+    match f.spec().returns {
+        Returns::One(v) => value_type(v, &set.dims),
+        Returns::Struct(name, _) => format!("{RT}::{name}<T, {}>", set.dof),
+    }
+}
+
+/// The signature and body of one generated function: a trait method (`receiver`
+/// `Some("&self")`) or, for a per-frame function, an associated function of the type.
+fn function(set: &FunctionSet, f: &TracedFunction, receiver: Option<&str>, body: &str) -> String {
     let used = set.graph.inputs_used(&f.outputs);
-    let args: Vec<String> = f
-        .inputs
-        .iter()
-        .map(|k| {
+    let args: Vec<String> = receiver
+        .map(str::to_string)
+        .into_iter()
+        .chain(f.inputs.iter().map(|k| {
             let prefix = if used.contains(k) { "" } else { "_" };
             let len = k.len(&set.dims);
             format!("{prefix}{}: &{RT}::nalgebra::SVector<T, {len}>", k.name())
-        })
+        }))
         .collect();
-    let ret = match f.function.spec().returns {
-        Returns::One(v) => value_type(v, &set.dims),
-        Returns::Struct(name, _) => format!("{RT}::{name}<T, {}>", set.dof),
-    };
     format!(
-        "/// {}.\n#[inline]\nfn {}<T: {RT}::Float>(&self, {}) -> {ret} {{\n{body}\n}}\n",
+        "/// {}.\n#[inline]\nfn {}<T: {RT}::Float>({}) -> {} {{\n{body}\n}}\n",
         counts_text(&set.op_counts(f)),
-        f.name,
-        args.join(", ")
+        f.code_name(),
+        args.join(", "),
+        return_type(set, f.function),
     )
 }
 

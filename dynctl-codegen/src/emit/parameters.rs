@@ -99,6 +99,6 @@ pub(super) fn trait_items(group: Group, dims: &Dims) -> String {
              k\n}}\n",
             bp = BODY_PARAMETERS
         ),
-        Group::Robot | Group::Parameters => String::new(),
+        Group::Robot | Group::Parameters | Group::Frames | Group::Centroidal => String::new(),
     }
 }

@@ -93,7 +93,7 @@ pub(super) fn print_split(
     }
     for (p, chunk) in split.chunks.iter().enumerate() {
         let body = piece_body(g, chunk, plan, places, &split);
-        let fname = format!("{}_piece{}", f.name, p);
+        let fname = format!("{}_piece{}", f.code_name(), p);
         let _ = writeln!(
             pieces,
             "#[doc(hidden)]\n#[inline(never)]\n#[allow(clippy::all, clippy::pedantic, unused_variables)]\nfn {fname}<T: {RT}::Float>({}, sc: &[(T, T); {dof}], w: &mut [T; {n_slots}]) {{\n{body}\n}}\n",

@@ -7,6 +7,7 @@
 //! the parent array, named as in Featherstone's *Rigid Body Dynamics Algorithms*.
 
 mod aba;
+mod centroidal;
 mod coriolis;
 mod crba;
 mod energy;
@@ -17,6 +18,10 @@ mod regressor;
 mod rnea;
 
 pub use aba::{aba, mass_matrix_inverse_aba};
+pub use centroidal::{
+    centre_of_mass, centre_of_mass_jacobian, centroidal_momentum_bias, centroidal_momentum_matrix,
+    total_mass,
+};
 pub use coriolis::coriolis_matrix;
 pub use crba::{crba, crba_with};
 pub use energy::{kinetic_energy, potential_energy};
