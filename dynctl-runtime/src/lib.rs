@@ -20,10 +20,12 @@ pub use nalgebra;
 
 pub mod algorithms;
 pub mod base_parameters;
+mod centroidal_model;
 pub mod control;
 mod derivative_model;
 mod dual;
 mod error;
+mod frames_model;
 pub mod friction;
 mod generic_model;
 #[cfg(feature = "std")]
@@ -41,11 +43,13 @@ pub mod trajectory;
 mod trig;
 
 pub use base_parameters::BaseParameters;
+pub use centroidal_model::CentroidalModel;
 pub use control::Controller;
 pub use derivative_model::DerivativeModel;
 pub use dual::Dual;
 pub use error::{Error, ErrorKind};
-pub use generic_model::{GenericBaseModel, GenericModel};
+pub use frames_model::{FrameId, FramesModel};
+pub use generic_model::{GenericBaseModel, GenericFramesModel, GenericModel};
 pub use model::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
 pub use real::{Float, Real};
 pub use registry::Function;

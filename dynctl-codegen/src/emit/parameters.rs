@@ -99,6 +99,8 @@ pub(super) fn trait_items(group: Group, dims: &Dims) -> String {
              k\n}}\n",
             bp = BODY_PARAMETERS
         ),
-        Group::Robot | Group::Parameters | Group::Derivatives => String::new(),
+        Group::Robot | Group::Parameters | Group::Derivatives | Group::Frames | Group::Centroidal => {
+            String::new()
+        }
     }
 }
