@@ -2,6 +2,8 @@
 //! output paths and tables.
 #![warn(missing_docs)]
 
+pub mod adaptive;
+pub mod identification;
 pub mod lecture;
 
 use dynctl_runtime::nalgebra::SVector;

@@ -532,3 +532,68 @@ impl<'a, const N: usize> Comparison<'a, N> {
         write_panels(path.as_ref(), &self.title, &panels)
     }
 }
+
+/// One curve of a [`Signals`] panel: its legend name, colour index (curves that belong
+/// together share one), dashed or solid, and its points `(t, y)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Curve<'a> {
+    /// The legend entry.
+    pub name: &'a str,
+    /// The colour's index in the palette (cycling).
+    pub color: usize,
+    /// Dashed (e.g. a prediction or a reference) or solid.
+    pub dashed: bool,
+    /// The points, time (s) then value.
+    pub points: &'a [(f64, f64)],
+}
+
+/// Arbitrary time series in panels on linear axes, e.g. measured against predicted efforts.
+///
+/// ```
+/// use dynctl_runtime::sim::plot::{Curve, Signals};
+/// let m: Vec<(f64, f64)> = (0..50).map(|k| (k as f64 * 0.1, (k as f64 * 0.1).sin())).collect();
+/// let p: Vec<(f64, f64)> = m.iter().map(|&(t, y)| (t, 0.98 * y)).collect();
+/// let path = std::env::temp_dir().join("dynctl_signals_doc.svg");
+/// Signals::new("torque")
+///     .panel("joint 1", "τ [N·m]", &[
+///         Curve { name: "measured", color: 0, dashed: false, points: &m },
+///         Curve { name: "predicted", color: 0, dashed: true, points: &p },
+///     ])
+///     .write(&path)
+///     .unwrap();
+/// assert!(std::fs::read_to_string(&path).unwrap().contains("predicted"));
+/// ```
+pub struct Signals {
+    title: String,
+    panels: Vec<Panel>,
+}
+
+impl Signals {
+    /// An empty figure titled `title`.
+    pub fn new(title: &str) -> Self {
+        Signals {
+            title: title.into(),
+            panels: Vec::new(),
+        }
+    }
+
+    /// Adds a panel captioned `caption` with a linear axis labelled `y_label`.
+    pub fn panel(mut self, caption: &str, y_label: &str, curves: &[Curve<'_>]) -> Self {
+        let series = curves
+            .iter()
+            .map(|c| Series::new(Some(c.name.into()), c.color, c.dashed, c.points.to_vec()))
+            .collect();
+        self.panels.push(Panel {
+            caption: caption.into(),
+            y_label: y_label.into(),
+            log: false,
+            series,
+        });
+        self
+    }
+
+    /// Writes the panels into an SVG file at `path` (parent directories are created).
+    pub fn write(&self, path: impl AsRef<Path>) -> Result<(), Error> {
+        write_panels(path.as_ref(), &self.title, &self.panels)
+    }
+}
