@@ -173,96 +173,126 @@ pub fn physically_consistent<const N: usize, const B: usize>(
     prior: &[f64],
     opts: &ConsistencyOptions,
 ) -> Result<Consistent, Error> {
-    let p = BODY_PARAMETERS * N;
-    if base.count() != B || base.map().len() != B * p || prior.len() != p {
-        return Err(fail(alloc::format!(
-            "physically_consistent: {B} base and {p} standard parameters expected, got {} base \
-             parameters and a prior of {}",
-            base.count(),
-            prior.len()
-        )));
-    }
-    if !(opts.margin >= 0.0 && opts.prior_weight > 0.0 && opts.prior_weight.is_finite()) {
-        return Err(fail(
-            "physically_consistent: need a margin ≥ 0 and a prior weight > 0".into(),
-        ));
-    }
-    let k = DMatrix::from_row_slice(B, p, base.map());
-    let sigma_min = identified
-        .base_std
-        .iter()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
-    let w = DVector::from_fn(B, |b, _| {
-        let s = identified.base_std[b];
-        if s > 0.0 && sigma_min > 0.0 {
-            (sigma_min / s).powi(2)
-        } else {
-            1.0
-        }
-    });
-    let target = DVector::from_fn(B, |b, _| identified.base[b]);
-    let prior = DVector::from_column_slice(prior);
-    let kw = DMatrix::from_fn(B, p, |b, c| k[(b, c)] * w[b]);
-    let hessian = k.transpose() * &kw + DMatrix::identity(p, p) * opts.prior_weight;
-    let lipschitz = 4.0 * hessian.symmetric_eigenvalues().max();
-    if !(lipschitz.is_finite() && lipschitz > 0.0) {
-        return Err(fail(
-            "physically_consistent: the base parameters or their σ are not finite".into(),
-        ));
-    }
-    let step = 1.0 / lipschitz;
-    let to_params = |js: &[Matrix4<f64>]| -> DVector<f64> {
-        DVector::from_iterator(p, js.iter().flat_map(parameters_of))
-    };
+    let problem = Problem::new(base, identified, prior, opts)?;
     let start: Vec<Matrix4<f64>> = (0..N)
         .map(|j| {
-            project(
-                &pseudo_inertia(&prior.as_slice()[BODY_PARAMETERS * j..]),
-                opts.margin,
-            )
+            let body = &problem.prior.as_slice()[BODY_PARAMETERS * j..];
+            project(&pseudo_inertia(body), opts.margin)
         })
         .collect();
-    let (mut x, mut y) = (start.clone(), start);
-    let (mut momentum, mut converged, mut iterations) = (1.0f64, false, 0);
-    for it in 0..opts.iterations {
-        iterations = it + 1;
-        let pi = to_params(&y);
-        let grad = kw.transpose() * (&k * &pi - &target) + (&pi - &prior) * opts.prior_weight;
-        let next: Vec<Matrix4<f64>> = (0..N)
-            .map(|j| {
-                let g = gradient_in_j(&grad.as_slice()[BODY_PARAMETERS * j..]);
-                project(&(y[j] - g * step), opts.margin)
-            })
-            .collect();
-        let change: f64 = next
-            .iter()
-            .zip(&x)
-            .map(|(a, b)| (a - b).norm_squared())
-            .sum();
-        let size: f64 = next.iter().map(|a| a.norm_squared()).sum();
-        // Adaptive restart (O'Donoghue & Candès): drop the momentum when it points uphill.
-        let uphill: f64 = (0..N)
-            .map(|j| (y[j] - next[j]).component_mul(&(next[j] - x[j])).sum())
-            .sum();
-        if uphill > 0.0 {
-            momentum = 1.0;
-        }
-        let t = 0.5 * (1.0 + libm::sqrt(1.0 + 4.0 * momentum * momentum));
-        let beta = (momentum - 1.0) / t;
-        y = (0..N).map(|j| next[j] + (next[j] - x[j]) * beta).collect();
-        (x, momentum) = (next, t);
-        if libm::sqrt(change) <= opts.tolerance * libm::sqrt(size).max(f64::MIN_POSITIVE) {
-            converged = true;
-            break;
-        }
-    }
-    let pi = to_params(&x);
+    let (x, iterations, converged) = problem.fista(start, opts);
+    let pi = problem.parameters(&x);
     Ok(Consistent {
-        base: (&k * &pi).as_slice().to_vec(),
+        base: (&problem.k * &pi).as_slice().to_vec(),
         parameters: pi.as_slice().to_vec(),
         min_eigenvalues: x.iter().map(|j| j.symmetric_eigenvalues().min()).collect(),
         iterations,
         converged,
     })
+}
+
+/// The problem of [`physically_consistent`]: `K`, `W K`, `π̂_b`, `π₀`, `μ` and the step.
+struct Problem {
+    k: DMatrix<f64>,
+    kw: DMatrix<f64>,
+    target: DVector<f64>,
+    prior: DVector<f64>,
+    mu: f64,
+    step: f64,
+}
+
+impl Problem {
+    fn new<const N: usize, const B: usize>(
+        base: &BaseParameters,
+        identified: &Identified<N, B>,
+        prior: &[f64],
+        opts: &ConsistencyOptions,
+    ) -> Result<Self, Error> {
+        let p = BODY_PARAMETERS * N;
+        if base.count() != B || base.map().len() != B * p || prior.len() != p {
+            return Err(fail(alloc::format!(
+                "physically_consistent: {B} base and {p} standard parameters expected, got {} \
+                 base parameters and a prior of {}",
+                base.count(),
+                prior.len()
+            )));
+        }
+        if !(opts.margin >= 0.0 && opts.prior_weight > 0.0 && opts.prior_weight.is_finite()) {
+            return Err(fail(
+                "physically_consistent: need a margin ≥ 0 and a prior weight > 0".into(),
+            ));
+        }
+        let k = DMatrix::from_row_slice(B, p, base.map());
+        let std = &identified.base_std;
+        let sigma_min = std.iter().copied().fold(f64::INFINITY, f64::min);
+        let w = DVector::from_fn(B, |b, _| match std[b] > 0.0 && sigma_min > 0.0 {
+            true => (sigma_min / std[b]).powi(2),
+            false => 1.0,
+        });
+        let kw = DMatrix::from_fn(B, p, |b, c| k[(b, c)] * w[b]);
+        let hessian = k.transpose() * &kw + DMatrix::identity(p, p) * opts.prior_weight;
+        let lipschitz = 4.0 * hessian.symmetric_eigenvalues().max();
+        if !(lipschitz.is_finite() && lipschitz > 0.0) {
+            return Err(fail(
+                "physically_consistent: the base parameters or their σ are not finite".into(),
+            ));
+        }
+        Ok(Problem {
+            k,
+            kw,
+            target: DVector::from_fn(B, |b, _| identified.base[b]),
+            prior: DVector::from_column_slice(prior),
+            mu: opts.prior_weight,
+            step: 1.0 / lipschitz,
+        })
+    }
+
+    /// The standard parameters of the bodies' pseudo-inertias.
+    fn parameters(&self, js: &[Matrix4<f64>]) -> DVector<f64> {
+        DVector::from_iterator(self.prior.len(), js.iter().flat_map(parameters_of))
+    }
+
+    /// FISTA with adaptive restart from `start`: the final pseudo-inertias (each projected),
+    /// the iterations run and whether the tolerance was met.
+    fn fista(
+        &self,
+        start: Vec<Matrix4<f64>>,
+        opts: &ConsistencyOptions,
+    ) -> (Vec<Matrix4<f64>>, usize, bool) {
+        let n = start.len();
+        let (mut x, mut y) = (start.clone(), start);
+        let mut momentum = 1.0f64;
+        for it in 0..opts.iterations {
+            let pi = self.parameters(&y);
+            let grad = self.kw.transpose() * (&self.k * &pi - &self.target)
+                + (&pi - &self.prior) * self.mu;
+            let next: Vec<Matrix4<f64>> = (0..n)
+                .map(|j| {
+                    let g = gradient_in_j(&grad.as_slice()[BODY_PARAMETERS * j..]);
+                    project(&(y[j] - g * self.step), opts.margin)
+                })
+                .collect();
+            let change: f64 = next
+                .iter()
+                .zip(&x)
+                .map(|(a, b)| (a - b).norm_squared())
+                .sum();
+            let size: f64 = next.iter().map(|a| a.norm_squared()).sum();
+            // Adaptive restart (O'Donoghue & Candès): drop the momentum when it points uphill.
+            let uphill: f64 = (0..n)
+                .map(|j| (y[j] - next[j]).component_mul(&(next[j] - x[j])).sum())
+                .sum();
+            if uphill > 0.0 {
+                momentum = 1.0;
+            }
+            let t = 0.5 * (1.0 + libm::sqrt(1.0 + 4.0 * momentum * momentum));
+            let beta = (momentum - 1.0) / t;
+            y = (0..n).map(|j| next[j] + (next[j] - x[j]) * beta).collect();
+            (x, momentum) = (next, t);
+            if libm::sqrt(change) <= opts.tolerance * libm::sqrt(size).max(f64::MIN_POSITIVE) {
+                return (x, it + 1, true);
+            }
+        }
+        (x, opts.iterations, false)
+    }
 }
