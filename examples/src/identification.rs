@@ -9,8 +9,9 @@ use crate::load_robot;
 use dynctl_runtime::control::{ComputedTorque, PdGains};
 use dynctl_runtime::friction::Coulomb;
 use dynctl_runtime::identification::{
-    excitation_condition, identify, optimise_excitation, physically_consistent, ConsistencyOptions,
-    ExcitationLimits, FourierTrajectory, IdentificationOptions, Identified, Samples, SavitzkyGolay,
+    excitation_condition, identify, optimise_excitation, parse_samples, physically_consistent,
+    samples_to_csv, ConsistencyOptions, ExcitationLimits, FourierTrajectory, IdentificationOptions,
+    Identified, Samples, SavitzkyGolay,
 };
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::sim::Simulator;
@@ -169,7 +170,10 @@ pub fn run() -> Report {
     let (traj, c1) =
         optimise_excitation::<_, N, B>(&base, start, &lim, SCORE_SAMPLES, OPTIMISER_ITERATIONS, 2);
     let mut rng = Rng::new(3);
-    let samples = record(&plant, &traj, PERIODS * PERIOD_S, &mut rng);
+    // Through the CSV format, the path a robot's own log takes (`read_samples` for a file).
+    let names = plant.joint_names();
+    let logged = samples_to_csv(&record(&plant, &traj, PERIODS * PERIOD_S, &mut rng), &names);
+    let samples = parse_samples(&logged, &names).expect("the CSV just written");
     let opts = IdentificationOptions {
         coulomb: COULOMB,
         filter: SavitzkyGolay::new(FILTER_HALF_WIDTH).expect("a positive half-width"),
