@@ -97,6 +97,32 @@ fn check_finite_nonnegative<const D: usize>(v: &SVector<f64, D>, what: &str) -> 
 ///
 /// The armature is not a base parameter: a plant with armature needs it in the description
 /// and its `I_a q̈_r` is not compensated here (add it as a known term if the drives have one).
+///
+/// ```
+/// use dynctl_runtime::control::{AdaptiveGains, Controller, SlotineLi};
+/// use dynctl_runtime::nalgebra::{SVector, Vector2};
+/// use dynctl_runtime::sim::{models, Simulator};
+/// use dynctl_runtime::{BaseRegressorModel, GenericModel, JointReference};
+/// let robot = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
+/// let model = robot.clone().with_base_parameters::<6>().unwrap();
+/// let gains = AdaptiveGains::new(
+///     Vector2::new(5.0, 5.0),
+///     Vector2::new(20.0, 5.0),
+///     SVector::repeat(5.0),
+/// )
+/// .unwrap();
+/// let wrong = model.base_parameters() * 0.5;
+/// let mut law = SlotineLi::new(model, gains, wrong).unwrap();
+/// let reference = |t: f64| JointReference {
+///     pos: Vector2::new(0.4 * t.sin(), 0.3 * (1.7 * t).sin()),
+///     vel: Vector2::new(0.4 * t.cos(), 0.51 * (1.7 * t).cos()),
+///     acc: Vector2::new(-0.4 * t.sin(), -0.867 * (1.7 * t).sin()),
+/// };
+/// let sim = Simulator::new(robot, 1e-3);
+/// let rec = sim.run(&mut law, reference, &Vector2::zeros(), &Vector2::new(0.4, 0.51), 10.0).unwrap();
+/// assert!(rec.max_error_after(8.0, 0..2) < 5e-3);
+/// assert_ne!(law.estimate(), &wrong); // it adapted
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct SlotineLi<R, const N: usize, const B: usize> {
     /// The controller's model: only its base regressor is used (kinematics, not parameters).

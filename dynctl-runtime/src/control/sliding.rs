@@ -96,6 +96,22 @@ pub struct SlidingModeBound<const N: usize> {
 /// ([`bound`](Self::bound)). A wider layer raises the bound (∝ √φ) and lowers the chattering
 /// of the discontinuous `K sign(s)`; with `φ → 0` and no `K_D`, `s` reaches 0 in finite time
 /// in continuous time but a sampled controller chatters at the switching gain.
+///
+/// ```
+/// use dynctl_runtime::control::{SlidingMode, SlidingModeGains};
+/// use dynctl_runtime::nalgebra::Vector2;
+/// use dynctl_runtime::sim::{models, PayloadExt, Simulator};
+/// use dynctl_runtime::{GenericModel, JointReference};
+/// let nominal = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
+/// let plant = GenericModel::<2>::new(models::planar_2r().with_tip_payload(0.3).unwrap(), None).unwrap();
+/// let gains = SlidingModeGains::uniform(5.0, 5.0, 8.0, 0.05).unwrap();
+/// let mut law = SlidingMode::new(nominal, gains);
+/// let set = JointReference::hold(Vector2::new(0.5, -0.3));
+/// let rec = Simulator::new(plant, 1e-3).run(&mut law, |_| set, &Vector2::zeros(), &Vector2::zeros(), 10.0).unwrap();
+/// // The unknown payload's gravity (≤ 0.3 kg · 9.81 m/s² · 1.9 m = 5.6 N·m) is within K: the
+/// // error ends inside the layer, |s| = λ|e| < φ.
+/// assert!(rec.final_error(0..2) < 0.05 / 5.0);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct SlidingMode<R, const N: usize> {
     /// The controller's (nominal) model.

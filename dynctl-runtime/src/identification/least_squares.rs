@@ -297,6 +297,29 @@ fn residual_std<const N: usize>(
 /// Fails when the samples are inconsistent (lengths, times), too few (fewer equations than
 /// unknowns) or do not excite every unknown (the scaled normal matrix is singular: choose a
 /// richer excitation, or drop the friction columns).
+///
+/// ```
+/// use dynctl_runtime::identification::{identify, ExcitationLimits, FourierTrajectory, IdentificationOptions, Samples};
+/// use dynctl_runtime::nalgebra::SVector;
+/// use dynctl_runtime::{sim::models, BaseRegressorModel, GenericModel, RobotModel};
+/// let robot = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
+/// let model = robot.with_base_parameters::<6>().unwrap();
+/// let r = SVector::repeat;
+/// let limits = ExcitationLimits::new(r(-1.0), r(1.0), r(1.5), r(4.0)).unwrap();
+/// let traj = FourierTrajectory::random(&limits, 0.6, 4, 7).unwrap();
+/// let mut s = Samples::default();
+/// let mut acc = Vec::new();
+/// for k in 0..500 {
+///     let x = traj.sample(k as f64 * 0.02);
+///     s.t.push(k as f64 * 0.02);
+///     (s.q.push(x.pos), s.qd.push(x.vel), acc.push(x.acc));
+///     s.tau.push(model.inverse_dynamics(&x.pos, &x.vel, &x.acc));
+/// }
+/// s.qdd = Some(acc); // measured: no differentiation
+/// let opts = IdentificationOptions { friction: false, ..Default::default() };
+/// let id = identify(&model, &s, &opts).unwrap();
+/// assert!((id.base - model.base_parameters()).norm() < 1e-9);
+/// ```
 pub fn identify<R, const N: usize, const B: usize>(
     model: &R,
     samples: &Samples<N>,
