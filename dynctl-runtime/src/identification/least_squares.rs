@@ -82,7 +82,7 @@ impl<const N: usize> Samples<N> {
         let (n, m) = (self.len(), filter.half_width());
         if n < 2 * m + 2 {
             return Err(fail(alloc::format!(
-                "samples: {n} are too few to differentiate over {} ",
+                "samples: {n} are too few to differentiate over {}",
                 2 * m + 1
             )));
         }
@@ -272,6 +272,17 @@ fn residual_squares<const N: usize>(
     (sq, scale / tau.len().max(1) as f64)
 }
 
+/// The weight `1/σ²` of a joint with residual standard deviation `σ` (1 for a joint whose
+/// efforts and residuals are all zero, where no scale exists).
+fn weight(sigma: f64) -> f64 {
+    let w = 1.0 / (sigma * sigma);
+    if w.is_finite() {
+        w
+    } else {
+        1.0
+    }
+}
+
 /// Each joint's residual standard deviation `√(Σ rᵢ²/n)`, floored at [`SIGMA_FLOOR`] of its
 /// RMS effort.
 fn residual_std<const N: usize>(
@@ -360,7 +371,7 @@ where
     let mut res = residual_squares(&phi, &s.tau, &x, cols);
     let mut w = ones;
     if opts.weighted {
-        w = residual_std(&res, s.len()).map(|si| 1.0 / (si * si));
+        w = residual_std(&res, s.len()).map(weight);
         let (aw, bw) = normal_equations(&phi, &s.tau, &w, cols);
         (x, inv) = solve_normal(&aw, &bw).ok_or_else(not_excited)?;
         res = residual_squares(&phi, &s.tau, &x, cols);
