@@ -5,10 +5,13 @@ mod control_support;
 
 use control_support::{arm6, robot_2r};
 use dynctl_runtime::control::{AdaptiveGains, ComputedTorque, Controller, PdGains, SlotineLi};
+use dynctl_runtime::friction::{Coulomb, JointFriction};
 use dynctl_runtime::nalgebra::{SVector, Vector2};
 use dynctl_runtime::sim::Simulator;
 use dynctl_runtime::spatial::Inertia;
-use dynctl_runtime::{BaseRegressorModel, GenericBaseModel, GenericModel, JointReference, Model};
+use dynctl_runtime::{
+    Actuator, BaseRegressorModel, GenericBaseModel, GenericModel, JointReference, Model,
+};
 use dynctl_runtime::{Record, RobotModel};
 
 /// The wrong parameters of the tests: every inertial parameter at this fraction of the truth.
@@ -133,6 +136,7 @@ fn lyapunov_run<const N: usize, const B: usize>(
     plant: &GenericBaseModel<N, B>,
     gains: AdaptiveGains<N, B>,
     bounds: Option<(SVector<f64, B>, SVector<f64, B>)>,
+    friction: Option<(JointFriction<N>, [f64; 3])>,
     offset: f64,
     duration: f64,
 ) -> LyapunovRun {
@@ -142,7 +146,13 @@ fn lyapunov_run<const N: usize, const B: usize>(
         law = law.with_bounds(lo, hi).unwrap();
     }
     let h = 1e-3;
-    let sim = Simulator::new(plant.clone(), h);
+    let mut sim = Simulator::new(plant.clone(), h);
+    if let Some((f, gamma)) = friction {
+        // The plant has `f`; the law starts from no friction at all.
+        sim = sim.with_friction(f.actuators, f.coulomb);
+        let none = JointFriction::new([Actuator::default(); N], f.coulomb);
+        law = law.with_friction_adaptation(none, gamma).unwrap();
+    }
     let (mut q, mut qd) = (sines::<N>(0.0).pos.add_scalar(offset), sines::<N>(0.0).vel);
     let mut run = LyapunovRun {
         v: Vec::new(),
@@ -164,7 +174,17 @@ fn lyapunov_run<const N: usize, const B: usize>(
             run.projected |= (0..B).any(|b| [lo[b], hi[b]].contains(&law.estimate()[b]));
         }
         let kinetic = 0.5 * (s.transpose() * plant.mass_matrix(&q) * s)[0];
-        let v = kinetic + 0.5 * err.component_div(&gains.gamma).dot(&err);
+        let mut v = kinetic + 0.5 * err.component_div(&gains.gamma).dot(&err);
+        if let (Some((f, gamma)), Some(est)) = (&friction, law.friction_estimate()) {
+            for (a, e) in f.actuators.iter().zip(&est.actuators) {
+                let d = [
+                    e.viscous - a.viscous,
+                    e.coulomb - a.coulomb,
+                    e.offset - a.offset,
+                ];
+                v += (0..3).map(|k| 0.5 * d[k] * d[k] / gamma[k]).sum::<f64>();
+            }
+        }
         run.v.push(v);
         run.dissipated.push(dissipated);
         let v0 = run.v[0];
@@ -223,7 +243,7 @@ const DISSIPATION_TOL: f64 = 0.01;
 
 #[test]
 fn lyapunov_function_decreases_by_the_dissipation_2r() {
-    let run = lyapunov_run(&base_2r(), gains_2r(5.0), None, 0.1, 10.0);
+    let run = lyapunov_run(&base_2r(), gains_2r(5.0), None, None, 0.1, 10.0);
     check_lyapunov(&run, "2R");
 }
 
@@ -239,7 +259,7 @@ fn lyapunov_function_decreases_by_the_dissipation_6dof() {
         SVector::repeat(0.5),
     )
     .unwrap();
-    let run = lyapunov_run(&plant, gains, None, 0.05, 5.0);
+    let run = lyapunov_run(&plant, gains, None, None, 0.05, 5.0);
     check_lyapunov(&run, "6-DoF");
 }
 
@@ -251,10 +271,10 @@ fn projection_keeps_the_estimates_in_their_box_and_v_decreasing() {
     // parameters, zero in truth, drift by more than 0.02 without it.
     let width = truth.abs() * 0.6 + SVector::repeat(0.02);
     let bounds = (truth - width, truth + width);
-    let run = lyapunov_run(&plant, gains_2r(5.0), Some(bounds), 0.1, 30.0);
+    let run = lyapunov_run(&plant, gains_2r(5.0), Some(bounds), None, 0.1, 30.0);
     assert!(run.projected, "the box never constrained the estimates");
     check_lyapunov(&run, "2R, box");
-    let free = lyapunov_run(&plant, gains_2r(5.0), None, 0.1, 30.0);
+    let free = lyapunov_run(&plant, gains_2r(5.0), None, None, 0.1, 30.0);
     let last = run.v.len() - 1;
     eprintln!(
         "V_T with the box {:.4e}, without {:.4e}",
@@ -285,6 +305,25 @@ fn bad_gains_bounds_and_states_are_errors_not_panics() {
     assert!(
         AdaptiveGains::<2, 6>::new(g.lambda, Vector2::new(f64::INFINITY, 1.0), g.gamma).is_err()
     );
+    let none = JointFriction::new([Actuator::default(); 2], Coulomb::Sign);
+    assert!(law
+        .clone()
+        .with_friction_adaptation(none, [0.0, 1.0, 1.0])
+        .is_err());
+    assert!(law
+        .clone()
+        .with_friction_adaptation(none, [1.0, f64::NAN, 1.0])
+        .is_err());
+    let mut f = law
+        .clone()
+        .with_friction_adaptation(none, [1.0; 3])
+        .unwrap();
+    let r = sines::<2>(0.0);
+    f.torque(0.0, &r.pos, &r.vel, &r);
+    f.torque(1e-3, &(r.pos * 0.9), &r.vel, &r);
+    assert_ne!(f.friction_estimate(), Some(&none));
+    f.reset();
+    assert_eq!(f.friction_estimate(), Some(&none));
     // A NaN state gives NaN efforts but leaves the estimate as it was.
     let mut law = law;
     let r = sines::<2>(0.0);
@@ -297,4 +336,28 @@ fn bad_gains_bounds_and_states_are_errors_not_panics() {
     assert_ne!(law.estimate(), &pi);
     law.reset();
     assert_eq!(law.estimate(), &pi);
+}
+
+#[test]
+fn lyapunov_function_with_adapted_friction_decreases_by_the_dissipation() {
+    let a = |viscous, coulomb, offset| Actuator {
+        armature: 0.0,
+        viscous,
+        coulomb,
+        offset,
+    };
+    // The plant's friction; the law starts from none and adapts it.
+    let plant_friction = JointFriction::new(
+        [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
+        Coulomb::Smooth { velocity: 0.05 },
+    );
+    let run = lyapunov_run(
+        &base_2r(),
+        gains_2r(5.0),
+        None,
+        Some((plant_friction, [2.0, 2.0, 2.0])),
+        0.1,
+        10.0,
+    );
+    check_lyapunov(&run, "2R, adapted friction");
 }

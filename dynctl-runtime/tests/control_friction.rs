@@ -128,7 +128,20 @@ fn adaptive_with_compensation_tracks_better() {
     let law = SlotineLi::new(model, gains, pi0).unwrap();
     let last = |rec: &Record<2>| rec.max_error_after(30.0, 0..2);
     let plain = last(&track(law.clone(), 40.0));
-    let comp = last(&track(law.with_friction_compensation(friction()), 40.0));
-    eprintln!("adaptive max error after 30 s: plain {plain:.3e}, compensated {comp:.3e}");
+    let comp = last(&track(
+        law.clone().with_friction_compensation(friction()),
+        40.0,
+    ));
+    // Adapting the friction from none (with the plant's Coulomb shape) also removes it.
+    let none = JointFriction::new([Actuator::default(); 2], friction().coulomb);
+    let adapted = law
+        .with_friction_adaptation(none, [20.0, 20.0, 20.0])
+        .unwrap();
+    let adapt = last(&track(adapted, 40.0));
+    eprintln!(
+        "adaptive max error after 30 s: plain {plain:.3e}, compensated {comp:.3e}, friction \
+         adapted {adapt:.3e}"
+    );
     assert!(comp < 0.3 * plain, "plain {plain}, compensated {comp}");
+    assert!(adapt < 0.3 * plain, "plain {plain}, adapted {adapt}");
 }

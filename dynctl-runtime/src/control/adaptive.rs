@@ -2,7 +2,7 @@
 
 use super::gains::check_limits;
 use super::{Controller, JointReference};
-use crate::friction::JointFriction;
+use crate::friction::{JointFriction, FRICTION_PARAMETERS};
 use crate::nalgebra::SVector;
 use crate::{BaseRegressorModel, Error, ErrorKind};
 
@@ -131,6 +131,7 @@ pub struct SlotineLi<R, const N: usize, const B: usize> {
     pub gains: AdaptiveGains<N, B>,
     /// The friction model compensated, `τ += τ̂_f(q̇)` (none: [`new`](Self::new)).
     pub friction: Option<JointFriction<N>>,
+    adaptive_friction: Option<AdaptiveFriction<N>>,
     bounds: Option<(SVector<f64, B>, SVector<f64, B>)>,
     initial: SVector<f64, B>,
     estimate: SVector<f64, B>,
@@ -155,6 +156,7 @@ impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
             model,
             gains,
             friction: None,
+            adaptive_friction: None,
             bounds: None,
             initial,
             estimate: initial,
@@ -193,11 +195,51 @@ impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
 
     /// The same law plus the friction effort of `friction` at the measured velocity,
     /// `τ̂_f(q̇)`. With the plant's friction model it cancels the friction exactly and the
-    /// stability argument is unchanged; a friction error acts as a disturbance on `s` (the
-    /// friction is not adapted).
+    /// stability argument is unchanged; a friction error acts as a disturbance on `s` (to
+    /// adapt the friction instead: [`with_friction_adaptation`](Self::with_friction_adaptation)).
     pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
         self.friction = Some(friction);
         self
+    }
+
+    /// The same law with the joint friction adapted too, from `initial` (its Coulomb shape is
+    /// kept): `τ += Y_f(q̇) π̂_f`, `π̂̇_f = Γ_f Y_fᵀ s` with the friction regressor row
+    /// `[q̇ᵢ, c(q̇ᵢ), 1]` of each joint and the gains `gamma = [γ_v, γ_c, γ_o]` (each finite and
+    /// positive, else an error) on every joint. The Lyapunov function gains `½ π̃_fᵀ Γ_f⁻¹ π̃_f`, and
+    /// `V̇ = −sᵀK_D s` still (the plant's friction is `Y_f π_f` when its Coulomb shape is this
+    /// one). Use it instead of [`with_friction_compensation`](Self::with_friction_compensation)
+    /// (with both, both efforts are added).
+    pub fn with_friction_adaptation(
+        mut self,
+        initial: JointFriction<N>,
+        gamma: [f64; FRICTION_PARAMETERS],
+    ) -> Result<Self, Error> {
+        let coefficients = initial
+            .actuators
+            .iter()
+            .flat_map(|a| [a.viscous, a.coulomb, a.offset]);
+        if !gamma.iter().all(|g| g.is_finite() && *g > 0.0)
+            || !coefficients.clone().all(f64::is_finite)
+        {
+            return Err(Error::new(
+                ErrorKind::Control,
+                alloc::format!(
+                    "friction adaptation needs finite initial coefficients and gains > 0, got \
+                     gains {gamma:?}"
+                ),
+            ));
+        }
+        self.adaptive_friction = Some(AdaptiveFriction {
+            estimate: initial,
+            initial,
+            gamma,
+        });
+        Ok(self)
+    }
+
+    /// The adapted friction model, when the friction is adapted.
+    pub fn friction_estimate(&self) -> Option<&JointFriction<N>> {
+        self.adaptive_friction.as_ref().map(|f| &f.estimate)
     }
 
     /// The current estimate `π̂_b`.
@@ -218,8 +260,9 @@ impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
         (qd_r, qdd_r, qd_r - qd)
     }
 
-    /// `π̂_b ← P(π̂_b + Δt Γ step)` unless the result is not finite.
-    fn adapt(&mut self, t: f64, step: &SVector<f64, B>) {
+    /// The time since the previous call (0 on the first, for a non-increasing or a
+    /// non-finite time).
+    fn elapsed(&mut self, t: f64) -> f64 {
         let dt = match self.last_t {
             Some(t0) if t > t0 && t.is_finite() => t - t0,
             _ => 0.0,
@@ -227,6 +270,11 @@ impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
         if t.is_finite() {
             self.last_t = Some(t);
         }
+        dt
+    }
+
+    /// `π̂_b ← P(π̂_b + Δt Γ step)` unless the result is not finite.
+    fn adapt(&mut self, dt: f64, step: &SVector<f64, B>) {
         let mut next = self.estimate + self.gains.gamma.component_mul(step) * dt;
         if let Some((lo, hi)) = &self.bounds {
             for k in 0..B {
@@ -235,6 +283,35 @@ impl<R, const N: usize, const B: usize> SlotineLi<R, N, B> {
             }
         }
         if next.iter().all(|x| x.is_finite()) {
+            self.estimate = next;
+        }
+    }
+}
+
+/// The adapted friction of [`SlotineLi::with_friction_adaptation`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct AdaptiveFriction<const N: usize> {
+    estimate: JointFriction<N>,
+    initial: JointFriction<N>,
+    gamma: [f64; FRICTION_PARAMETERS],
+}
+
+impl<const N: usize> AdaptiveFriction<N> {
+    /// `π̂_f,i ← π̂_f,i + Δt Γ_f [q̇ᵢ, c(q̇ᵢ), 1]ᵀ sᵢ` per joint (skipped if not finite).
+    fn adapt(&mut self, dt: f64, qd: &SVector<f64, N>, s: &SVector<f64, N>) {
+        let c = self.estimate.coulomb;
+        let mut next = self.estimate;
+        for (i, a) in next.actuators.iter_mut().enumerate() {
+            let [gv, gc, go] = self.gamma;
+            a.viscous += dt * gv * qd[i] * s[i];
+            a.coulomb += dt * gc * c.factor(qd[i]) * s[i];
+            a.offset += dt * go * s[i];
+        }
+        let finite = next
+            .actuators
+            .iter()
+            .all(|a| a.viscous.is_finite() && a.coulomb.is_finite() && a.offset.is_finite());
+        if finite {
             self.estimate = next;
         }
     }
@@ -254,15 +331,27 @@ impl<R: BaseRegressorModel<N, B>, const N: usize, const B: usize> Controller<N>
     ) -> SVector<f64, N> {
         let (qd_r, qdd_r, s) = self.reference(q, qd, r);
         let y = self.model.base_regressor_reference(q, qd, &qd_r, &qdd_r);
-        self.adapt(t, &(y.transpose() * s));
+        let dt = self.elapsed(t);
+        self.adapt(dt, &(y.transpose() * s));
+        let adapted = match &mut self.adaptive_friction {
+            Some(f) => {
+                f.adapt(dt, qd, &s);
+                f.estimate.effort(qd)
+            }
+            None => SVector::zeros(),
+        };
         y * self.estimate
             + self.gains.kd.component_mul(&s)
             + JointFriction::effort_of(&self.friction, qd)
+            + adapted
     }
 
-    /// Back to the initial estimate; the next call does not adapt.
+    /// Back to the initial estimates; the next call does not adapt.
     fn reset(&mut self) {
         self.estimate = self.initial;
+        if let Some(f) = &mut self.adaptive_friction {
+            f.estimate = f.initial;
+        }
         self.last_t = None;
     }
 }
