@@ -3,7 +3,8 @@
 //! another trajectory, and the closest physically consistent parameters. Prints estimated
 //! against true base parameters with their standard deviations, the condition numbers, and
 //! as its last line the validation torque error; writes a plot of measured against
-//! predicted torque on the validation run.
+//! predicted torque on the validation run, and the samples it identified from as CSV (the
+//! format a robot's own log takes) next to the plot.
 //!
 //! `cargo run --release -p dynctl-examples --example identify [plot.svg]`
 
@@ -80,6 +81,14 @@ fn main() {
     match plot.write(&path) {
         Ok(()) => println!("plot written to {}", path.display()),
         Err(e) => eprintln!("error: {e}"),
+    }
+    let log = path.with_extension("csv");
+    match std::fs::write(&log, &r.log) {
+        Ok(()) => println!(
+            "the identification run's samples (CSV, the format of a robot's log) written to {}",
+            log.display()
+        ),
+        Err(e) => eprintln!("error: {}: {e}", log.display()),
     }
     println!("validation torque error: {:.2} %", r.validation_error);
 }

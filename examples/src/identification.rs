@@ -82,6 +82,8 @@ pub struct Report {
     pub validation: Vec<(f64, SVector<f64, N>, SVector<f64, N>)>,
     /// The joint names.
     pub joints: Vec<String>,
+    /// The identification run's log in the CSV format (`identification::csv`).
+    pub log: String,
 }
 
 /// The plant's joint friction (its URDF has none): viscous (N·m·s/rad), Coulomb (N·m) and
@@ -232,5 +234,6 @@ pub fn run() -> Report {
         consistent_converged: (consistent.converged, consistent.iterations),
         validation: points,
         joints: plant.joint_names().iter().map(|s| s.to_string()).collect(),
+        log: logged,
     }
 }
