@@ -220,11 +220,18 @@ where
     condition_number(&(w.transpose() * &w)).sqrt()
 }
 
+/// The optimiser's first step, relative to the RMS coefficient.
+const FIRST_STEP: f64 = 0.3;
+/// The step's growth after a success and shrinkage after a failure (the one-fifth rule's
+/// usual factors: it balances at about one success in five).
+const STEP_UP: f64 = 1.5;
+const STEP_DOWN: f64 = 0.9;
+
 /// A (1+1) evolution strategy on the Fourier coefficients: from `start`, `iterations` times
 /// perturb every coefficient by a seeded Gaussian-like step (relative to the coefficient
 /// scale), refit to `limits` and keep the candidate if its
-/// [`excitation_condition`] over `samples` instants is lower; the step grows by 1.5 after a
-/// success and shrinks by 0.9 after a failure (the one-fifth rule's usual factors). Returns
+/// [`excitation_condition`] over `samples` instants is lower; the step grows by `STEP_UP`
+/// after a success and shrinks by `STEP_DOWN` after a failure. Returns
 /// the best trajectory and its condition number. Deterministic for a given `seed`.
 pub fn optimise_excitation<R, const N: usize, const B: usize>(
     model: &R,
@@ -241,7 +248,7 @@ where
     let mut best = start;
     best.fit_to_limits(limits);
     let mut best_cond = excitation_condition::<R, N, B>(model, &best, samples);
-    let mut step = 0.3;
+    let mut step = FIRST_STEP;
     for _ in 0..iterations {
         let mut cand = best.clone();
         let scale = |c: &[Vec<f64>]| {
@@ -255,9 +262,9 @@ where
         cand.fit_to_limits(limits);
         let c = excitation_condition::<R, N, B>(model, &cand, samples);
         if c < best_cond {
-            (best, best_cond, step) = (cand, c, step * 1.5);
+            (best, best_cond, step) = (cand, c, step * STEP_UP);
         } else {
-            step *= 0.9;
+            step *= STEP_DOWN;
         }
     }
     (best, best_cond)
