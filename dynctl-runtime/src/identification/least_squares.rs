@@ -82,7 +82,7 @@ impl<const N: usize> Samples<N> {
         let (n, m) = (self.len(), filter.half_width());
         if n < 2 * m + 2 {
             return Err(fail(alloc::format!(
-                "samples: {n} are too few to differentiate over {} ",
+                "samples: {n} are too few to differentiate over {}",
                 2 * m + 1
             )));
         }
@@ -272,6 +272,17 @@ fn residual_squares<const N: usize>(
     (sq, scale / tau.len().max(1) as f64)
 }
 
+/// The weight `1/σ²` of a joint with residual standard deviation `σ` (1 for a joint whose
+/// efforts and residuals are all zero, where no scale exists).
+fn weight(sigma: f64) -> f64 {
+    let w = 1.0 / (sigma * sigma);
+    if w.is_finite() {
+        w
+    } else {
+        1.0
+    }
+}
+
 /// Each joint's residual standard deviation `√(Σ rᵢ²/n)`, floored at [`SIGMA_FLOOR`] of its
 /// RMS effort.
 fn residual_std<const N: usize>(
@@ -297,6 +308,29 @@ fn residual_std<const N: usize>(
 /// Fails when the samples are inconsistent (lengths, times), too few (fewer equations than
 /// unknowns) or do not excite every unknown (the scaled normal matrix is singular: choose a
 /// richer excitation, or drop the friction columns).
+///
+/// ```
+/// use dynctl_runtime::identification::{identify, ExcitationLimits, FourierTrajectory, IdentificationOptions, Samples};
+/// use dynctl_runtime::nalgebra::SVector;
+/// use dynctl_runtime::{sim::models, BaseRegressorModel, GenericModel, RobotModel};
+/// let robot = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
+/// let model = robot.with_base_parameters::<6>().unwrap();
+/// let r = SVector::repeat;
+/// let limits = ExcitationLimits::new(r(-1.0), r(1.0), r(1.5), r(4.0)).unwrap();
+/// let traj = FourierTrajectory::random(&limits, 0.6, 4, 7).unwrap();
+/// let mut s = Samples::default();
+/// let mut acc = Vec::new();
+/// for k in 0..500 {
+///     let x = traj.sample(k as f64 * 0.02);
+///     s.t.push(k as f64 * 0.02);
+///     (s.q.push(x.pos), s.qd.push(x.vel), acc.push(x.acc));
+///     s.tau.push(model.inverse_dynamics(&x.pos, &x.vel, &x.acc));
+/// }
+/// s.qdd = Some(acc); // measured: no differentiation
+/// let opts = IdentificationOptions { friction: false, ..Default::default() };
+/// let id = identify(&model, &s, &opts).unwrap();
+/// assert!((id.base - model.base_parameters()).norm() < 1e-9);
+/// ```
 pub fn identify<R, const N: usize, const B: usize>(
     model: &R,
     samples: &Samples<N>,
@@ -337,7 +371,7 @@ where
     let mut res = residual_squares(&phi, &s.tau, &x, cols);
     let mut w = ones;
     if opts.weighted {
-        w = residual_std(&res, s.len()).map(|si| 1.0 / (si * si));
+        w = residual_std(&res, s.len()).map(weight);
         let (aw, bw) = normal_equations(&phi, &s.tau, &w, cols);
         (x, inv) = solve_normal(&aw, &bw).ok_or_else(not_excited)?;
         res = residual_squares(&phi, &s.tau, &x, cols);
