@@ -26,6 +26,7 @@ mod dual;
 mod error;
 pub mod friction;
 mod generic_model;
+pub mod linearization;
 pub mod model;
 mod real;
 pub mod registry;

@@ -18,6 +18,7 @@
 //! | the same with `J`, `J̇q̇` at `(q_d, q̇_d)` | [`TaskComputedTorque::at_desired_state`] | [`TaskJointReference`] |
 //! | `F = M_μ(μ̈_d + Γ₁ė + Γ₂e) + n_μ`, `τ = JᵀF` | [`OperationalSpaceControl`] | [`TaskReference`] |
 //! | `q̇_r = J⁺(ẋ_d + Λẽ)`, `τ = M(q̈_r + K(q̇_r − q̇)) + n` | [`TaskBackstepping`] | [`TaskReference`] |
+//! | `τ = τ* − K(x − x*)`, `K` from [`lqr`] | [`Lqr`] | [`JointReference`] |
 //!
 //! Joint errors are `e = q_d − q`, `ė = q̇_d − q̇`. The task error is
 //! `ẽ = [p_d − p; log(R_d Rᵀ)]` (the orientation part is the rotation vector taking the
@@ -47,6 +48,7 @@ mod integral;
 mod joint;
 mod limits;
 mod linalg;
+mod lqr;
 mod operational;
 mod task;
 mod task_ct;
@@ -56,6 +58,7 @@ pub use gains::{PdGains, PidGains};
 pub use joint::{ComputedTorque, InverseDynamicsFeedforward, PdFeedforward, PdGravity, PidGravity};
 pub use limits::Saturated;
 pub use linalg::DampedPseudoInverse;
+pub use lqr::{lqr, Lqr, LqrGain};
 pub use operational::{OperationalSpace, OperationalSpaceControl};
 pub use task::{orientation_error, task_error, NullSpacePosture, TaskPdGravity, TaskPidGravity};
 pub use task_ct::{AtDesiredState, AtMeasuredState, TaskComputedTorque};
