@@ -3,6 +3,7 @@
 #![warn(missing_docs)]
 
 pub mod lecture;
+pub mod lqr;
 
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::{GenericModel, Model, Record, RobotModel};
