@@ -18,8 +18,8 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Arguments;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
-    BaseRegressorModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
-    RobotModel,
+    BaseRegressorModel, DerivativeModel, Function, GenericBaseModel, GenericModel, ParameterModel,
+    RegressorModel, RobotModel,
 };
 use dynctl_tests::{workspace_path, Rng};
 
@@ -28,13 +28,15 @@ robot_model!(
     name = Ur5,
     tip = "tool0",
     regressor = true,
-    parameters = true
+    parameters = true,
+    derivatives = true
 );
 robot_model!(
     "../robots/panda.urdf",
     name = Panda,
     regressor = true,
-    parameters = true
+    parameters = true,
+    derivatives = true
 );
 robot_model!("../robots/puma560.yaml", name = Puma560);
 
@@ -179,6 +181,31 @@ fn bench_parameters<const N: usize, const P: usize, G: ParameterModel<N, P>>(
     );
 }
 
+/// The derivative functions (`DerivativeModel`: ∂τ, ∂q̈, Ṁ, ∂g/∂q), generated and generic.
+fn bench_derivatives<const N: usize, G: DerivativeModel<N>>(
+    c: &mut Criterion,
+    (robot, file, tip): (&str, &str, &str),
+    generated: &G,
+    seed: u64,
+) {
+    let model = load_model(workspace_path(file)).expect("robot description loads");
+    let generic = GenericModel::<N>::new(model.clone(), Some(tip)).expect("generic model");
+    let states = states::<N>(&model, seed);
+    let derivatives = Function::ALL
+        .into_iter()
+        .filter(|f| f.spec().group == Group::Derivatives);
+    for f in derivatives {
+        let id = (robot, "generated", f.name());
+        bench_one(c, id, generated, &states, |m: &G, s| {
+            f.invoke_derivatives(m, s)
+        });
+        let id = (robot, "generic", f.name());
+        bench_one(c, id, &generic, &states, |m: &GenericModel<N>, s| {
+            f.invoke_derivatives(m, s)
+        });
+    }
+}
+
 /// Generated vs generic for one robot description.
 fn bench_robot<const N: usize, G: RobotModel<N>>(
     c: &mut Criterion,
@@ -243,6 +270,8 @@ fn benches(c: &mut Criterion) {
         SVector::from_column_slice(&Panda::PARAMETERS),
         6,
     );
+    bench_derivatives(c, ur5, &Ur5, 5);
+    bench_derivatives(c, panda, &Panda, 6);
     bench_robot(
         c,
         "puma560",
