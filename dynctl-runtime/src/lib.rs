@@ -30,6 +30,7 @@ pub mod friction;
 mod generic_model;
 #[cfg(feature = "std")]
 pub mod identification;
+pub mod linearization;
 pub mod model;
 mod real;
 pub mod registry;

@@ -5,6 +5,7 @@
 pub mod adaptive;
 pub mod identification;
 pub mod lecture;
+pub mod lqr;
 
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::{GenericModel, Model, Record, RobotModel};
