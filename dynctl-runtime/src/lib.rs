@@ -24,6 +24,7 @@ mod centroidal_model;
 pub mod control;
 mod error;
 mod frames_model;
+pub mod free_flyer;
 pub mod friction;
 mod generic_model;
 pub mod model;

@@ -739,3 +739,49 @@ fn generated_code_agrees_with_pinocchio() {
         "generated code disagrees with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
     );
 }
+
+/// One case of `tests/pinocchio/free_flyer.py`.
+#[derive(Deserialize)]
+struct FreeFlyerCase {
+    q0: [f64; 7],
+    q2: [f64; 7],
+    v: [f64; 6],
+    q1: [f64; 7],
+    d: [f64; 6],
+}
+
+/// `free_flyer::integrate` and `difference` against `pin.integrate` and `pin.difference` of a
+/// `JointModelFreeFlyer`, entry by entry (quaternion sign included).
+#[test]
+fn free_flyer_agrees_with_pinocchio() {
+    use dynctl_runtime::free_flyer::{difference, integrate};
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let script = workspace_path("tests/pinocchio/free_flyer.py");
+    let out = Command::new(&python)
+        .arg(&script)
+        .args([SEED.to_string(), "200".to_string()])
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", script.display()));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cases: Vec<FreeFlyerCase> = serde_json::from_slice(&out.stdout).unwrap();
+    let mut worst = [0.0f64; 2];
+    for c in &cases {
+        let q0 = SVector::from(c.q0);
+        let q1 = integrate(&q0, &SVector::from(c.v), 1.0);
+        worst[0] = worst[0].max(rel_err(q1.as_slice(), &c.q1, FLOOR));
+        let d = difference(&q0, &SVector::from(c.q2));
+        worst[1] = worst[1].max(rel_err(d.as_slice(), &c.d, FLOOR));
+    }
+    println!(
+        "free flyer vs Pinocchio: integrate {:.1e}, difference {:.1e}",
+        worst[0], worst[1]
+    );
+    assert!(
+        cases.len() == 200 && worst.iter().all(|e| *e < TOL),
+        "{worst:?}"
+    );
+}
