@@ -1,5 +1,5 @@
 //! `robot_model!` turns bad input into compile errors: a missing file and a malformed
-//! description at the path literal, an unknown tip, an invalid type name and non-finite
+//! description at the path literal, an unknown tip or frame, an invalid type name and non-finite
 //! gravity at the option they are about.
 
 #[test]
