@@ -1,6 +1,7 @@
 //! Per-call timings of every `RobotModel` function, generated code (`robot_model!`) vs the
 //! generic algorithms (`GenericModel`), f64, for the UR5, the Panda and the PUMA 560; plus the
-//! fused `dynamics_terms` vs the five separate calls it replaces.
+//! fused `dynamics_terms` vs the five separate calls it replaces; the Panda's `FramesModel`
+//! (one frame) and `CentroidalModel` functions.
 //!
 //! Each benchmark cycles over a fixed set of seeded random states, every input and output
 //! through `black_box`. Criterion ids are `ROBOT/IMPL/FUNCTION` (IMPL = `generated` or
@@ -18,8 +19,8 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Arguments;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
-    BaseRegressorModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
-    RobotModel,
+    BaseRegressorModel, CentroidalModel, FrameId, FramesModel, Function, GenericBaseModel,
+    GenericModel, ParameterModel, RegressorModel, RobotModel,
 };
 use dynctl_tests::{workspace_path, Rng};
 
@@ -34,7 +35,9 @@ robot_model!(
     "../robots/panda.urdf",
     name = Panda,
     regressor = true,
-    parameters = true
+    parameters = true,
+    frames = ["panda_leftfinger", "panda_rightfinger"],
+    centroidal = true
 );
 robot_model!("../robots/puma560.yaml", name = Puma560);
 
@@ -179,6 +182,42 @@ fn bench_parameters<const N: usize, const P: usize, G: ParameterModel<N, P>>(
     );
 }
 
+/// The `FramesModel` functions of one frame and the `CentroidalModel` functions of `model`.
+fn bench_frames_centroidal<const N: usize, const F: usize, M>(
+    c: &mut Criterion,
+    robot: &str,
+    implementation: &str,
+    model: &M,
+    states: &[State<N>],
+) where
+    M: FramesModel<N, F> + CentroidalModel<N>,
+{
+    let frame = FrameId::<F>::all()[0];
+    for f in Function::ALL {
+        let id = (robot, implementation, f.name());
+        match f.spec().group {
+            Group::Frames => bench_one(c, id, model, states, |m: &M, s: &State<N>| {
+                f.invoke_frames(m, black_box(frame), s)
+            }),
+            Group::Centroidal => bench_one(c, id, model, states, |m: &M, s: &State<N>| {
+                f.invoke_centroidal(m, s)
+            }),
+            _ => {}
+        }
+    }
+}
+
+/// Generated vs generic frames and centroidal functions of the Panda (frame: the left finger).
+fn bench_panda_frames(c: &mut Criterion, seed: u64) {
+    let model = load_model(workspace_path("robots/panda.urdf")).expect("robot description loads");
+    let generic = GenericModel::<9>::new(model.clone(), None)
+        .and_then(|g| g.with_frames(Panda::FRAME_NAMES))
+        .expect("generic model");
+    let states = states::<9>(&model, seed);
+    bench_frames_centroidal::<9, 2, _>(c, "panda", "generated", &Panda, &states);
+    bench_frames_centroidal::<9, 2, _>(c, "panda", "generic", &generic, &states);
+}
+
 /// Generated vs generic for one robot description.
 fn bench_robot<const N: usize, G: RobotModel<N>>(
     c: &mut Criterion,
@@ -243,6 +282,7 @@ fn benches(c: &mut Criterion) {
         SVector::from_column_slice(&Panda::PARAMETERS),
         6,
     );
+    bench_panda_frames(c, 6);
     bench_robot(
         c,
         "puma560",

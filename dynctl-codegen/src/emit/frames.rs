@@ -1,4 +1,4 @@
-//! The items of the per-frame functions ([`Group::Frames`]): each frame's functions as
+//! The items of the per-frame functions (`Group::Frames`): each frame's functions as
 //! associated functions of the type, the trait methods that select one by its
 //! [`FrameId`](dynctl_runtime::FrameId), the `FRAME_NAMES` constant and the enum of the
 //! frames.
