@@ -112,16 +112,22 @@ impl OpTable {
     pub fn render_text(&self) -> String {
         let mut s = String::new();
         let _ = writeln!(s, "{} ({} DoF, tip `{}`)", self.robot, self.dof, self.tip);
+        // The name column fits the longest name, at least the 24 of `base_regressor_reference`.
+        let w = self
+            .rows
+            .iter()
+            .map(|r| r.function.len())
+            .fold(24, usize::max);
         let _ = writeln!(
             s,
-            "{:<24} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
+            "{:<w$} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
             "function", "add", "mul", "div", "neg", "sin_cos"
         );
         for r in &self.rows {
             let c = r.counts;
             let _ = writeln!(
                 s,
-                "{:<24} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
+                "{:<w$} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
                 r.function,
                 c.adds(),
                 c.mul,

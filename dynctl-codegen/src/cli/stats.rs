@@ -1,4 +1,4 @@
-//! `dynctl-codegen stats ROBOT [--tip LINK] [--json]`: operation counts of every traced
+//! `dynctl-codegen stats ROBOT [--tip LINK] [--json] [--regressor] [--centroidal]`: operation counts of every traced
 //! function.
 
 use dynctl_codegen::{load_model, stats, Group};
@@ -19,6 +19,9 @@ pub struct Args {
     /// combination of standard parameters, and its nominal value).
     #[arg(long)]
     pub regressor: bool,
+    /// Also trace the centroidal functions (centre of mass, its Jacobian, A_G, Ȧ_G q̇).
+    #[arg(long)]
+    pub centroidal: bool,
 }
 
 /// Traces the model and prints the operation counts on stdout.
@@ -31,11 +34,11 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             })?),
             None => None,
         };
-    let groups = if args.regressor {
-        vec![Group::Regressor]
-    } else {
-        Vec::new()
-    };
+    let flags = [
+        (args.regressor, Group::Regressor),
+        (args.centroidal, Group::Centroidal),
+    ];
+    let groups: Vec<Group> = flags.into_iter().filter(|f| f.0).map(|f| f.1).collect();
     let (table, set) = stats::op_table_with(&model, tip, &groups)?;
     if args.json {
         print!("{}", table.render_json());
