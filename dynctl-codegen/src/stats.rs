@@ -134,7 +134,7 @@ impl OpTable {
     pub fn render_text(&self) -> String {
         let mut s = String::new();
         let _ = writeln!(s, "{} ({} DoF, tip `{}`)", self.robot, self.dof, self.tip);
-        // The name column: 24 wide, or the longest name.
+        // The name column fits the longest name, at least the 24 of `base_regressor_reference`.
         let w = self
             .rows
             .iter()

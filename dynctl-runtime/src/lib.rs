@@ -26,6 +26,7 @@ mod derivative_model;
 mod dual;
 mod error;
 mod frames_model;
+pub mod free_flyer;
 pub mod friction;
 mod generic_model;
 #[cfg(feature = "std")]

@@ -1,4 +1,4 @@
-//! `dynctl-codegen stats ROBOT [--tip LINK] [--json]`: operation counts of every traced
+//! `dynctl-codegen stats ROBOT [--tip LINK] [--json] [--regressor] [--centroidal]`: operation counts of every traced
 //! function.
 
 use dynctl_codegen::{load_model, stats, Group};
@@ -22,6 +22,9 @@ pub struct Args {
     /// Also trace the derivative functions (∂τ, ∂q̈, Ṁ, ∂g/∂q).
     #[arg(long)]
     pub derivatives: bool,
+    /// Also trace the centroidal functions (centre of mass, its Jacobian, A_G, Ȧ_G q̇).
+    #[arg(long)]
+    pub centroidal: bool,
 }
 
 /// Traces the model and prints the operation counts on stdout.
@@ -37,8 +40,9 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let flags = [
         (args.regressor, Group::Regressor),
         (args.derivatives, Group::Derivatives),
+        (args.centroidal, Group::Centroidal),
     ];
-    let groups: Vec<Group> = flags.iter().filter(|f| f.0).map(|f| f.1).collect();
+    let groups: Vec<Group> = flags.into_iter().filter(|f| f.0).map(|f| f.1).collect();
     let (table, set) = stats::op_table_with(&model, tip, &groups)?;
     if args.json {
         print!("{}", table.render_json());
