@@ -3,7 +3,7 @@
 
 use crate::emit::{emit, EmitOptions};
 use crate::trace::{self, TraceOptions};
-use crate::{load_model, Error, ErrorKind, Model};
+use crate::{load_model_with, Error, ErrorKind, Model, ParseOptions};
 use dynctl_runtime::registry::Group;
 use std::path::{Path, PathBuf};
 
@@ -74,6 +74,9 @@ fn valid_ident(s: &str) -> bool {
 /// Generates the Rust source for `model`; `source` names the description in the stamp and in
 /// errors.
 pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated, Error> {
+    if let Some(why) = trace::too_many_joints(model) {
+        return Err(err(ErrorKind::TooLarge, source, why));
+    }
     let mut model = model.clone();
     if let Some(g) = opts.gravity {
         if g.iter().any(|x| !x.is_finite()) {
@@ -184,11 +187,14 @@ fn set_armature(model: &mut Model, armature: &[f64], source: &str) -> Result<(),
 ///
 /// The file is written to `OUT_DIR` (or [`out_dir`](Self::out_dir)) as `<file stem>.rs`
 /// (or [`file_name`](Self::file_name)), and `cargo::rerun-if-changed` is printed for the
-/// description.
+/// description. Each warning about the description (see
+/// [`allow_nonphysical_inertia`](Self::allow_nonphysical_inertia)) is printed as a
+/// `cargo::warning=` line, which cargo shows when it builds the crate.
 #[derive(Clone, Debug)]
 pub struct Builder {
     path: PathBuf,
     opts: Options,
+    parse: ParseOptions,
     out_dir: Option<PathBuf>,
     file_name: Option<String>,
     emit_rerun: bool,
@@ -201,6 +207,7 @@ impl Builder {
         Builder {
             path: path.as_ref().to_path_buf(),
             opts: Options::default(),
+            parse: ParseOptions::default(),
             out_dir: None,
             file_name: None,
             emit_rerun: true,
@@ -246,6 +253,13 @@ impl Builder {
         self.opts.armature = Some(armature.into());
         self
     }
+    /// Whether to accept a rotational inertia that is not positive semi-definite or breaks the
+    /// triangle inequality, as written (default: no, the description is refused); see
+    /// [`ParseOptions::allow_nonphysical_inertia`] for what it means for M.
+    pub fn allow_nonphysical_inertia(&mut self, on: bool) -> &mut Self {
+        self.parse.allow_nonphysical_inertia = on;
+        self
+    }
     /// Where to write (default: the `OUT_DIR` environment variable).
     pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
         self.out_dir = Some(dir.as_ref().to_path_buf());
@@ -267,7 +281,11 @@ impl Builder {
         if self.emit_rerun {
             println!("cargo::rerun-if-changed={}", self.path.display());
         }
-        let model = load_model(&self.path)?;
+        let parsed = load_model_with(&self.path, self.parse)?;
+        for w in &parsed.warnings {
+            println!("cargo::warning={w}");
+        }
+        let model = parsed.model;
         let source = self.path.display().to_string();
         let generated = generate(&model, &source, &self.opts)?;
         let dir = match &self.out_dir {

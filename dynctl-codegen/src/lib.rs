@@ -24,7 +24,10 @@ pub mod stats;
 pub mod sym;
 pub mod trace;
 
-pub use description::{load_model, parse, parse_urdf, parse_yaml, Error, ErrorKind, Format};
+pub use description::{
+    load_model, load_model_with, parse, parse_urdf, parse_with, parse_yaml, Error, ErrorKind,
+    Format, ParseOptions, Parsed, Warning,
+};
 pub use dynctl_runtime::registry::{Function, Group};
 pub use dynctl_runtime::Model;
 pub use generate::{generate, Builder, Generated, Options};

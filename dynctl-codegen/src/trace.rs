@@ -229,11 +229,34 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
     })
 }
 
-/// The model validates and `tip` is one of its frames.
+/// The most joints dynctl generates code for. The generated functions grow as N² (M, C) to N³
+/// (M⁻¹, forward dynamics by CRBA + LᵀDL) statements: a 100-joint chain traces, but a 200-joint
+/// tree printed 14 MB of Rust that rustc did not finish compiling in 30 minutes, and a 500-joint
+/// chain took 88 s and 1.5 GB of memory to trace. Beyond this, use the run-time
+/// `GenericModel`, whose cost is linear (RNEA, ABA) to quadratic (CRBA) in N.
+pub const MAX_DOF: usize = 100;
+
+/// The refusal of a model with more than [`MAX_DOF`] joints (before any tracing).
+pub fn too_many_joints(model: &Model) -> Option<String> {
+    (model.dof() > MAX_DOF).then(|| {
+        format!(
+            "model `{}` has {} joints; dynctl generates code for at most {MAX_DOF} \
+             (dynctl_codegen::trace::MAX_DOF: the code grows as N² to N³ and rustc cannot compile \
+             it in reasonable time beyond); use dynctl_runtime::GenericModel for it",
+            model.name,
+            model.dof()
+        )
+    })
+}
+
+/// The model validates, is small enough ([`MAX_DOF`]) and `tip` is one of its frames.
 fn check(model: &Model, tip: usize) -> Result<(), Error> {
     model
         .validate()
         .map_err(|e| Error::new(ErrorKind::Model, format!("model `{}`: {e}", model.name)))?;
+    if let Some(why) = too_many_joints(model) {
+        return Err(Error::new(ErrorKind::Model, why));
+    }
     if tip >= model.frames.len() {
         return Err(Error::new(
             ErrorKind::Model,

@@ -1162,3 +1162,25 @@ fn urdf_dynamics_and_yaml_keys_give_the_actuators() {
     let e = parse_yaml(&unknown, "tree.yaml").unwrap_err().to_string();
     assert!(e.contains("stiction"), "{e}");
 }
+
+/// iCub's and Romeo's exporters write `<texture/>` without a `filename`, which urdf-rs
+/// requires; textures play no part in the dynamics, so such a file loads, with the same model
+/// and line numbers as without the element.
+#[test]
+fn texture_without_a_filename_is_ignored() {
+    let plain = urdf_link_b(
+        r#"<mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>"#,
+    );
+    let textured = plain.replace(
+        "<link name=\"a\"/>",
+        "<link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry>\
+         <material name=\"m\"><texture /></material></visual></link>",
+    );
+    assert_ne!(plain, textured);
+    let a = parse_urdf(&plain, "t.urdf").unwrap();
+    let b = parse_urdf(&textured, "t.urdf").unwrap();
+    assert_eq!(format!("{a:?}"), format!("{b:?}"));
+    let bad = textured.replace("izz=\"1\"", "izz=\"3\"");
+    let e = parse_urdf(&bad, "t.urdf").unwrap_err();
+    assert_eq!(e.line(), Some(3), "{e}");
+}

@@ -10,7 +10,12 @@
 //! - `name = Arm`: the type's name (default: the robot name in CamelCase);
 //! - `tip = "tool0"`: the tip frame (default: the model's default tip);
 //! - `gravity = [0.0, 0.0, -9.81]`: gravity in the base frame, m/s² (default: the
-//!   description's).
+//!   description's);
+//! - `armature = [I_a1, …]`: each joint's armature, in joint order;
+//! - `allow_nonphysical_inertia = true`: accept an inertia that is not positive semi-definite
+//!   or breaks the triangle inequality, as written; each such link is reported as a compiler
+//!   warning (a `deprecated` note) at the path literal, and M may be indefinite;
+//! - `regressor = true`, `parameters = true`: the opt-in function groups.
 //!
 //! A missing file, a bad description, an unknown tip or option is a compile error at the
 //! offending literal, carrying the parser's message.
@@ -47,6 +52,8 @@ struct Args {
     armature: Option<(Vec<f64>, Span)>,
     /// Opt-in function groups (`NAME = true`).
     groups: Vec<dynctl_codegen::Group>,
+    /// `allow_nonphysical_inertia = true`.
+    parse: dynctl_codegen::ParseOptions,
 }
 
 impl Parse for Args {
@@ -74,6 +81,7 @@ impl Parse for Args {
             gravity: None,
             armature: None,
             groups: Vec::new(),
+            parse: dynctl_codegen::ParseOptions::default(),
         };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
@@ -96,6 +104,10 @@ impl Parse for Args {
                         ));
                     };
                     args.gravity = Some(([x, y, z], span));
+                }
+                "allow_nonphysical_inertia" => {
+                    let on: syn::LitBool = input.parse()?;
+                    args.parse.allow_nonphysical_inertia = on.value;
                 }
                 "armature" => {
                     let e: syn::ExprArray = input.parse()?;
@@ -121,7 +133,13 @@ impl Parse for Args {
 
 /// The error for an option key the macro does not know, listing those it does.
 fn unknown_option(key: &Ident) -> syn::Error {
-    let mut known = vec!["name", "tip", "gravity", "armature"];
+    let mut known = vec![
+        "name",
+        "tip",
+        "gravity",
+        "armature",
+        "allow_nonphysical_inertia",
+    ];
     known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));
     syn::Error::new(
         key.span(),
@@ -162,8 +180,10 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
     let text = std::fs::read_to_string(&path)
         .map_err(|e| syn::Error::new(args.path.span(), format!("{rel}: cannot read: {e}")))?;
     let format = dynctl_codegen::Format::detect(&path, &text);
-    let model = dynctl_codegen::parse(&text, &rel, format)
+    let parsed = dynctl_codegen::parse_with(&text, &rel, format, args.parse)
         .map_err(|e| syn::Error::new(args.path.span(), e.to_string()))?;
+    let warnings = warnings_at(args.path.span(), &parsed.warnings);
+    let model = parsed.model;
     let opts = dynctl_codegen::Options {
         tip: args.tip.as_ref().map(LitStr::value),
         name: args.name.as_ref().map(Ident::to_string),
@@ -196,7 +216,26 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
     Ok(quote! {
         #code
         const _: &[u8] = include_bytes!(#abs);
+        #warnings
     })
+}
+
+/// Surfaces each description warning as a compiler warning at `span` (the path literal): stable
+/// proc macros cannot emit warnings, but the use of a `#[deprecated]` item is one, with its note.
+fn warnings_at(span: Span, warnings: &[dynctl_codegen::Warning]) -> proc_macro2::TokenStream {
+    warnings
+        .iter()
+        .map(|w| {
+            let note = w.to_string();
+            quote::quote_spanned! {span=>
+                const _: () = {
+                    #[deprecated(note = #note)]
+                    struct RobotDescriptionWarning;
+                    let _ = RobotDescriptionWarning;
+                };
+            }
+        })
+        .collect()
 }
 
 /// Replaces every `::dynctl_runtime` in `ts` by `runtime` (the facade's `$crate`).

@@ -1,6 +1,7 @@
 //! `robot_model!` turns bad input into compile errors: a missing file and a malformed
 //! description at the path literal, an unknown tip, an invalid type name and non-finite
-//! gravity at the option they are about.
+//! gravity at the option they are about; a non-physical inertia is refused, and accepted with
+//! `allow_nonphysical_inertia = true` as a warning at the path literal.
 
 #[test]
 fn robot_model_compile_errors() {

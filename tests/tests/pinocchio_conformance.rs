@@ -574,3 +574,45 @@ fn generated_code_agrees_with_pinocchio() {
         "generated code disagrees with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
     );
 }
+
+/// PR2's `sensor_mount_link` and `double_stereo_link` have moments (0.001, 0.001, 0.01), which
+/// break the triangle inequality: the description is refused by default, with a message naming
+/// the option, and accepted as written with `allow_nonphysical_inertia`, with one warning per
+/// link. Pinocchio loads the file unchanged, and every quantity then agrees with it.
+#[test]
+fn pr2_with_allow_nonphysical_inertia_agrees_with_pinocchio() {
+    use dynctl_codegen::{load_model_with, ParseOptions};
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let case = Case {
+        label: "erd/pr2",
+        urdf: "erd:pr2_description/urdf/pr2.urdf",
+        tip: "r_gripper_tool_frame",
+    };
+    let (path, reference) = reference_for(&python, &case).unwrap_or_else(|e| panic!("{e}"));
+    let refused = dynctl_codegen::load_model(&path).unwrap_err().to_string();
+    assert!(
+        refused.contains("link `sensor_mount_link`")
+            && refused.contains("triangle inequality")
+            && refused.contains("allow_nonphysical_inertia"),
+        "{refused}"
+    );
+    let allow = ParseOptions {
+        allow_nonphysical_inertia: true,
+    };
+    let parsed = load_model_with(&path, allow).unwrap_or_else(|e| panic!("{e}"));
+    let warned: Vec<&str> = parsed.warnings.iter().map(|w| w.detail()).collect();
+    assert_eq!(warned.len(), 2, "{warned:?}");
+    for (w, link) in warned
+        .iter()
+        .zip(["sensor_mount_link", "double_stereo_link"])
+    {
+        assert!(w.starts_with(&format!("link `{link}`: inertia")), "{w}");
+        assert!(w.contains("ixx + iyy < izz"), "{w}");
+    }
+    let mut table = WorstTable::new();
+    compare::<30>(case.label, parsed.model, case.tip, &reference, &mut table)
+        .unwrap_or_else(|e| panic!("{e}"));
+    println!("PR2 (allow_nonphysical_inertia) vs Pinocchio, worst relative error:\n{table}");
+    let above = table.above(TOL);
+    assert!(above.is_empty(), "above {TOL:.0e}: {above:?}");
+}

@@ -1,6 +1,8 @@
-//! `dynctl-codegen check ROBOT`: validates a description and prints what the model holds.
+//! `dynctl-codegen check ROBOT`: validates a description and prints what the model holds;
+//! `check --all DIR`: one line per description found under a directory.
 
-use dynctl_codegen::{load_model, Model};
+use super::triage;
+use dynctl_codegen::{load_model_with, Model, ParseOptions};
 use dynctl_runtime::JointKind;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -9,13 +11,34 @@ use std::path::PathBuf;
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The robot description: `.urdf`/`.xml` or `.yaml`/`.yml` (otherwise by content).
-    pub robot: PathBuf,
+    #[arg(required_unless_present = "all", conflicts_with = "all")]
+    pub robot: Option<PathBuf>,
+    /// Check every `.urdf`, `.yaml` and `.yml` file under this directory (recursively) and
+    /// print one line each: DOF, default tip and frame count, accepted or refused and why.
+    #[arg(long, value_name = "DIR")]
+    pub all: Option<PathBuf>,
+    /// Accept inertias that are not positive semi-definite or break the triangle inequality,
+    /// as written, with a warning (M may then be indefinite).
+    #[arg(long)]
+    pub allow_nonphysical_inertia: bool,
 }
 
-/// Loads the description and prints the report on stdout.
+/// Loads the description (or every one under `--all`) and prints the report on stdout;
+/// warnings go to stderr.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let model = load_model(&args.robot)?;
-    print!("{}", report(&model));
+    let options = ParseOptions {
+        allow_nonphysical_inertia: args.allow_nonphysical_inertia,
+    };
+    if let Some(dir) = &args.all {
+        print!("{}", triage::report(dir, options)?);
+        return Ok(());
+    }
+    let Some(robot) = &args.robot else {
+        return Err("give a description or --all DIR".into());
+    };
+    let parsed = load_model_with(robot, options)?;
+    super::print_warnings(&parsed.warnings);
+    print!("{}", report(&parsed.model));
     Ok(())
 }
 

@@ -1,7 +1,7 @@
 //! `dynctl-codegen generate ROBOT [--tip LINK] [--name TypeName] [--gravity X,Y,Z] [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
-use dynctl_codegen::{generate, load_model, Group, Options};
+use dynctl_codegen::{generate, load_model_with, Group, Options, ParseOptions};
 use std::path::PathBuf;
 
 /// Arguments of `generate`.
@@ -29,6 +29,10 @@ pub struct Args {
     /// description's).
     #[arg(long, value_delimiter = ',')]
     pub armature: Option<Vec<f64>>,
+    /// Accept inertias that are not positive semi-definite or break the triangle inequality,
+    /// as written, with a warning (M may then be indefinite).
+    #[arg(long)]
+    pub allow_nonphysical_inertia: bool,
     /// Output file; stdout when absent.
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
@@ -62,7 +66,12 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
 
 /// Generates and prints or writes the code.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let model = load_model(&args.robot)?;
+    let options = ParseOptions {
+        allow_nonphysical_inertia: args.allow_nonphysical_inertia,
+    };
+    let parsed = load_model_with(&args.robot, options)?;
+    super::print_warnings(&parsed.warnings);
+    let model = parsed.model;
     let opts = Options {
         tip: args.tip.clone(),
         name: args.name.clone(),

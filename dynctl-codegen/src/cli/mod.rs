@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 pub mod check;
 pub mod generate;
 pub mod stats;
+pub mod triage;
 
 /// Robot descriptions in, closed-form dynamics code out.
 #[derive(Debug, Parser)]
@@ -19,12 +20,19 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Parse and validate a robot description (URDF or YAML) and print its joints, links and
-    /// tip frames.
+    /// tip frames; with `--all DIR`, one line for each description under DIR.
     Check(check::Args),
     /// Trace the dynamics functions of a robot and print their operation counts.
     Stats(stats::Args),
     /// Generate the closed-form Rust code of a description (stdout, or `-o FILE`).
     Generate(generate::Args),
+}
+
+/// Prints each warning on stderr as `warning: FILE:LINE: …`.
+pub fn print_warnings(warnings: &[dynctl_codegen::Warning]) {
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
 }
 
 /// Runs a parsed command line; an `Err` is printed on stderr and exits with status 1.

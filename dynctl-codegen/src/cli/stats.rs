@@ -1,7 +1,7 @@
 //! `dynctl-codegen stats ROBOT [--tip LINK] [--json]`: operation counts of every traced
 //! function.
 
-use dynctl_codegen::{load_model, stats, Group};
+use dynctl_codegen::{load_model_with, stats, Group, ParseOptions};
 use std::path::PathBuf;
 
 /// Arguments of `stats`.
@@ -19,11 +19,20 @@ pub struct Args {
     /// combination of standard parameters, and its nominal value).
     #[arg(long)]
     pub regressor: bool,
+    /// Accept inertias that are not positive semi-definite or break the triangle inequality,
+    /// as written, with a warning (M may then be indefinite).
+    #[arg(long)]
+    pub allow_nonphysical_inertia: bool,
 }
 
 /// Traces the model and prints the operation counts on stdout.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let model = load_model(&args.robot)?;
+    let options = ParseOptions {
+        allow_nonphysical_inertia: args.allow_nonphysical_inertia,
+    };
+    let parsed = load_model_with(&args.robot, options)?;
+    super::print_warnings(&parsed.warnings);
+    let model = parsed.model;
     let tip =
         match &args.tip {
             Some(name) => Some(model.frame_index(name).ok_or_else(|| {

@@ -1,6 +1,7 @@
 //! The error type of description parsing and code generation: a located, human-readable
 //! message and its class.
 
+use super::options::Policy;
 use std::fmt;
 
 /// What went wrong reading a robot description or generating code from it (for tests and
@@ -52,6 +53,9 @@ pub enum ErrorKind {
     OutDirNotSet,
     /// The generated file could not be written.
     Write,
+    /// The model has more joints than code is generated for
+    /// ([`trace::MAX_DOF`](crate::trace::MAX_DOF)).
+    TooLarge,
 }
 
 /// An error reading or validating a robot description, or generating code from it.
@@ -119,13 +123,19 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// The file being parsed, to build errors tersely.
+/// The file being parsed and the parse's policy, to build errors and warnings tersely.
 #[derive(Clone, Copy)]
 pub(crate) struct Ctx<'a> {
     pub(crate) file: &'a str,
+    pub(crate) policy: &'a Policy,
 }
 
 impl Ctx<'_> {
+    /// Records a warning at `line` (an accepted, relaxed check).
+    pub(crate) fn warn(&self, line: Option<usize>, detail: String) {
+        self.policy.warn(self.file, line, detail);
+    }
+
     /// An error at `line`.
     pub(crate) fn err(
         &self,

@@ -8,11 +8,15 @@
 //! enforced: mimic joints remain independent coordinates.
 
 mod error;
+mod options;
 mod tree;
 mod urdf;
 mod yaml;
 
 pub use error::{Error, ErrorKind};
+pub use options::{ParseOptions, Parsed, Warning};
+
+use options::Policy;
 
 use dynctl_runtime::Model;
 use std::path::Path;
@@ -43,27 +47,69 @@ impl Format {
     }
 }
 
-/// Parses a URDF document. `file` is the name used in error messages.
+/// Parses a URDF document with the default (strict) [`ParseOptions`]. `file` is the name used
+/// in error messages.
 pub fn parse_urdf(text: &str, file: &str) -> Result<Model, Error> {
-    urdf::parse(text, file)
+    urdf::parse(text, file, &Policy::default())
 }
 
-/// Parses a dynctl YAML description. `file` is the name used in error messages.
+/// Parses a dynctl YAML description with the default (strict) [`ParseOptions`]. `file` is the
+/// name used in error messages.
 pub fn parse_yaml(text: &str, file: &str) -> Result<Model, Error> {
-    yaml::parse(text, file)
+    yaml::parse(text, file, &Policy::default())
 }
 
-/// Parses `text` in the given format.
+/// Parses `text` in the given format with the default (strict) [`ParseOptions`].
 pub fn parse(text: &str, file: &str, format: Format) -> Result<Model, Error> {
-    match format {
-        Format::Urdf => parse_urdf(text, file),
-        Format::Yaml => parse_yaml(text, file),
-    }
+    parse_with(text, file, format, ParseOptions::default()).map(|p| p.model)
 }
 
-/// Loads a robot description (URDF or YAML, chosen by [`Format::detect`]). Errors name the
-/// path as given.
+/// Parses `text` in the given format with `options`; the result carries a [`Warning`] for each
+/// check the options relaxed and the description failed.
+///
+/// ```
+/// use dynctl_codegen::{parse_with, Format, ParseOptions};
+/// // izz > ixx + iyy: no rigid body has these moments.
+/// let urdf = r#"<robot name="bad">
+///   <link name="base"/>
+///   <link name="arm"><inertial><mass value="1"/>
+///     <inertia ixx="0.01" iyy="0.01" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+///   <joint name="hinge" type="continuous"><parent link="base"/><child link="arm"/>
+///     <axis xyz="0 0 1"/></joint>
+/// </robot>"#;
+/// let strict = parse_with(urdf, "bad.urdf", Format::Urdf, ParseOptions::default());
+/// assert!(strict.unwrap_err().to_string().contains("allow_nonphysical_inertia"));
+/// let relaxed = ParseOptions { allow_nonphysical_inertia: true };
+/// let parsed = parse_with(urdf, "bad.urdf", Format::Urdf, relaxed).unwrap();
+/// assert_eq!(parsed.model.dof(), 1);
+/// assert!(parsed.warnings[0].to_string().contains("link `arm`"));
+/// ```
+pub fn parse_with(
+    text: &str,
+    file: &str,
+    format: Format,
+    options: ParseOptions,
+) -> Result<Parsed, Error> {
+    let policy = Policy::new(options);
+    let model = match format {
+        Format::Urdf => urdf::parse(text, file, &policy)?,
+        Format::Yaml => yaml::parse(text, file, &policy)?,
+    };
+    Ok(Parsed {
+        model,
+        warnings: policy.into_warnings(),
+    })
+}
+
+/// Loads a robot description (URDF or YAML, chosen by [`Format::detect`]) with the default
+/// (strict) [`ParseOptions`]. Errors name the path as given.
 pub fn load_model(path: impl AsRef<Path>) -> Result<Model, Error> {
+    load_model_with(path, ParseOptions::default()).map(|p| p.model)
+}
+
+/// Loads a robot description with `options` (see [`parse_with`]). Errors and warnings name the
+/// path as given.
+pub fn load_model_with(path: impl AsRef<Path>, options: ParseOptions) -> Result<Parsed, Error> {
     let path = path.as_ref();
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| {
@@ -74,5 +120,5 @@ pub fn load_model(path: impl AsRef<Path>) -> Result<Model, Error> {
             format!("cannot read the file: {e}"),
         )
     })?;
-    parse(&text, &file, Format::detect(path, &text))
+    parse_with(&text, &file, Format::detect(path, &text), options)
 }

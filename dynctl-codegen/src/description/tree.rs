@@ -62,7 +62,54 @@ pub(crate) struct RawRobot {
     pub(crate) gravity: [f64; 3],
 }
 
-/// Checks a link's mass data and returns its inertia about the link frame origin.
+/// Relative tolerance of the inertia checks: description files round their numbers.
+const INERTIA_RTOL: f64 = 1e-9;
+/// Absolute floor (kg·m²) of the inertia tolerance: exporters write noise of about 1e-16 around
+/// the zero inertias of massless or tiny links (iCub, Romeo), which is not a physical claim.
+const INERTIA_ATOL: f64 = 1e-15;
+
+/// The physical condition a rotational inertia `[xx, yy, zz, xy, xz, yz]` (about the com)
+/// violates, if any: positive semi-definite, and the triangle inequality of its moments.
+fn nonphysical(i: [f64; 6]) -> Option<String> {
+    let [xx, yy, zz, xy, xz, yz] = i;
+    let scale = i.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let tol = INERTIA_RTOL * scale + INERTIA_ATOL;
+    // Positive semi-definite: every principal minor is non-negative.
+    for (name, d) in [("ixx", xx), ("iyy", yy), ("izz", zz)] {
+        if d < -tol {
+            return Some(format!("is not positive semi-definite ({name} < 0)"));
+        }
+    }
+    let minors = [
+        ("ixx·iyy − ixy²", xx * yy - xy * xy),
+        ("ixx·izz − ixz²", xx * zz - xz * xz),
+        ("iyy·izz − iyz²", yy * zz - yz * yz),
+    ];
+    for (name, d) in minors {
+        if d < -tol * scale {
+            return Some(format!("is not positive semi-definite ({name} < 0)"));
+        }
+    }
+    let det = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+    if det < -tol * scale * scale {
+        return Some("is not positive semi-definite (negative determinant)".into());
+    }
+    // Triangle inequality of the moments of inertia (holds on the diagonal in any frame).
+    for (a, b, c, s) in [
+        (xx, yy, zz, "ixx + iyy < izz"),
+        (yy, zz, xx, "iyy + izz < ixx"),
+        (xx, zz, yy, "ixx + izz < iyy"),
+    ] {
+        if a + b < c - tol {
+            return Some(format!("breaks the triangle inequality ({s})"));
+        }
+    }
+    None
+}
+
+/// Checks a link's mass data and returns its inertia about the link frame origin. A
+/// non-physical rotational inertia is refused, or accepted with a warning under
+/// [`ParseOptions::allow_nonphysical_inertia`](super::ParseOptions::allow_nonphysical_inertia).
 /// `owner` names the element in messages (``link `forearm` ``).
 pub(crate) fn inertia(
     ctx: Ctx<'_>,
@@ -93,45 +140,25 @@ pub(crate) fn inertia(
             format!("{owner}: inertial value {x} is not finite"),
         ));
     }
-    let [xx, yy, zz, xy, xz, yz] = raw.i;
-    let scale = raw.i.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-    let tol = 1e-9 * scale;
-    let bad = |what: String| {
-        Err(ctx.err(
-            ErrorKind::InvalidInertia,
+    if let Some(what) = nonphysical(raw.i) {
+        let [xx, yy, zz, xy, xz, yz] = raw.i;
+        let what = format!(
+            "{owner}: inertia (ixx={xx}, iyy={yy}, izz={zz}, ixy={xy}, ixz={xz}, iyz={yz}) {what}"
+        );
+        if !ctx.policy.options.allow_nonphysical_inertia {
+            return Err(ctx.err(
+                ErrorKind::InvalidInertia,
+                line,
+                format!(
+                    "{what}; to accept it as written (M may then be indefinite), set the \
+                     `allow_nonphysical_inertia` option"
+                ),
+            ));
+        }
+        ctx.warn(
             line,
-            format!("{owner}: inertia (ixx={xx}, iyy={yy}, izz={zz}, ixy={xy}, ixz={xz}, iyz={yz}) {what}"),
-        ))
-    };
-    // Positive semi-definite: every principal minor is non-negative.
-    for (name, d) in [("ixx", xx), ("iyy", yy), ("izz", zz)] {
-        if d < -tol {
-            return bad(format!("is not positive semi-definite ({name} < 0)"));
-        }
-    }
-    let minors = [
-        ("ixx·iyy − ixy²", xx * yy - xy * xy),
-        ("ixx·izz − ixz²", xx * zz - xz * xz),
-        ("iyy·izz − iyz²", yy * zz - yz * yz),
-    ];
-    for (name, d) in minors {
-        if d < -tol * scale {
-            return bad(format!("is not positive semi-definite ({name} < 0)"));
-        }
-    }
-    let det = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
-    if det < -tol * scale * scale {
-        return bad("is not positive semi-definite (negative determinant)".into());
-    }
-    // Triangle inequality of the moments of inertia (holds on the diagonal in any frame).
-    for (a, b, c, s) in [
-        (xx, yy, zz, "ixx + iyy < izz"),
-        (yy, zz, xx, "iyy + izz < ixx"),
-        (xx, zz, yy, "ixx + izz < iyy"),
-    ] {
-        if a + b < c - tol {
-            return bad(format!("breaks the triangle inequality ({s})"));
-        }
+            format!("{what}: accepted as written (allow_nonphysical_inertia); M may be indefinite"),
+        );
     }
     Ok(body_inertia(m, raw.com, raw.rot, raw.i))
 }

@@ -2,11 +2,13 @@
 //! the checks urdf-rs skips (strict numbers, required attributes, joint types).
 
 use super::error::{Ctx, Error, ErrorKind};
+use super::options::Policy;
 use super::tree::{self, RawInertial, RawJoint, RawLink, RawRobot};
 use dynctl_runtime::model::rpy_matrix;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
 use roxmltree::{Document, Node};
+use std::borrow::Cow;
 
 /// Numeric attributes checked strictly: element, attribute, number of components.
 const NUMERIC: &[(&str, &str, usize)] = &[
@@ -30,9 +32,9 @@ const NUMERIC: &[(&str, &str, usize)] = &[
     ("dynamics", "friction", 1),
 ];
 
-/// Parses URDF text; `file` names it in errors.
-pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
-    let ctx = Ctx { file };
+/// Parses URDF text; `file` names it in errors and warnings (collected in `policy`).
+pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Error> {
+    let ctx = Ctx { file, policy };
     let doc = Document::parse(text).map_err(|e| {
         ctx.err(
             ErrorKind::Syntax,
@@ -80,7 +82,7 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
         }
     }
 
-    let data = urdf_rs::read_from_string(text)
+    let data = urdf_rs::read_from_string(&for_urdf_rs(&doc, text))
         .map_err(|e| ctx.err(ErrorKind::Syntax, None, format!("invalid URDF: {e}")))?;
     let same = |a: &[Node<'_, '_>], b: Vec<&str>| {
         a.len() == b.len() && a.iter().zip(b).all(|(n, s)| n.attribute("name") == Some(s))
@@ -118,6 +120,28 @@ pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
             gravity: DEFAULT_GRAVITY,
         },
     )
+}
+
+/// The text urdf-rs reads: `<texture/>` elements without a `filename` (iCub's and Romeo's
+/// exporters write them; urdf-rs requires the attribute, and textures play no part in the
+/// dynamics) are cut out. Line numbers come from `doc`, so the cut does not shift them.
+fn for_urdf_rs<'t>(doc: &Document<'_>, text: &'t str) -> Cow<'t, str> {
+    let cuts: Vec<std::ops::Range<usize>> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("texture") && n.attribute("filename").is_none())
+        .map(|n| n.range())
+        .collect();
+    if cuts.is_empty() {
+        return Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut at = 0;
+    for cut in cuts {
+        out.push_str(&text[at..cut.start]);
+        at = cut.end;
+    }
+    out.push_str(&text[at..]);
+    Cow::Owned(out)
 }
 
 /// A link as urdf-rs read it (`n`: its element, for what urdf-rs does not say).

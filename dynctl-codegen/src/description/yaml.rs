@@ -3,6 +3,7 @@
 //! nodes; the schema is checked here so that every message names the line, joint and field.
 
 use super::error::{Ctx, Error, ErrorKind};
+use super::options::Policy;
 use super::tree::{self, RawInertial, RawJoint, RawLink, RawRobot};
 use super::urdf::pose;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
@@ -330,9 +331,9 @@ struct Tip {
     line: Option<usize>,
 }
 
-/// Parses YAML text; `file` names it in errors.
-pub(crate) fn parse(text: &str, file: &str) -> Result<Model, Error> {
-    let ctx = Ctx { file };
+/// Parses YAML text; `file` names it in errors and warnings (collected in `policy`).
+pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Error> {
+    let ctx = Ctx { file, policy };
     let doc = read_document(ctx, text)?;
     let top = Map::new(
         ctx,

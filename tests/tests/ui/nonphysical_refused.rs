@@ -1,0 +1,3 @@
+dynctl_macros::robot_model!("tests/ui/nonphysical.urdf");
+
+fn main() {}
