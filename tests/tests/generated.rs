@@ -218,3 +218,118 @@ fn f32_evaluation_is_close() {
     let m64 = Ur5.mass_matrix(&q.map(f64::from));
     assert!(rel_err(m32.map(f64::from).as_slice(), m64.as_slice(), 1.0) < 1e-5);
 }
+
+/// The four argument vectors of `args`, mutably, in [`Arguments`] order (q, q̇, q̈, τ).
+fn slots<const N: usize>(args: &mut Arguments<f64, N>) -> [&mut SVector<f64, N>; 4] {
+    [&mut args.q, &mut args.qd, &mut args.qdd, &mut args.tau]
+}
+
+/// Every `RobotModel` function of `robot` at `args`, each output flattened.
+fn outputs<const N: usize, R: RobotModel<N>>(robot: &R, args: &Arguments<f64, N>) -> Vec<Vec<f64>> {
+    Function::ALL
+        .into_iter()
+        .filter(|f| f.spec().group == Group::Robot)
+        .map(|f| f.invoke(robot, args).to_vec())
+        .collect()
+}
+
+/// NaN and ±∞ in one entry of one argument, for `robot` (generated or generic): every function
+/// returns (no panic), and an output entry that stays finite does not depend on that entry (it
+/// equals the entry computed with two other finite values there): a non-finite input never
+/// yields a finite wrong value.
+fn non_finite_propagates<const N: usize, R: RobotModel<N>>(robot: &R, file: &str, seed: u64) {
+    let model = load_model(workspace_path(file)).unwrap();
+    let mut rng = Rng::new(seed);
+    let base = Arguments {
+        q: SVector::<f64, N>::from_column_slice(&rng.configuration(&model)),
+        qd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
+        qdd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
+        tau: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
+    };
+    for slot in 0..4 {
+        for k in [0, N / 2, N - 1] {
+            let with = |x: f64| {
+                let mut a = base;
+                slots(&mut a)[slot][k] = x;
+                outputs(robot, &a)
+            };
+            let (v1, v2) = (with(0.3), with(-1.7));
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let out = with(bad);
+                for (f, ((o, a), b)) in out.iter().zip(&v1).zip(&v2).enumerate() {
+                    for (i, x) in o.iter().enumerate() {
+                        let independent = *x == a[i] && *x == b[i];
+                        assert!(
+                            !x.is_finite() || independent,
+                            "{file}: function {f}, argument {slot}[{k}] = {bad}: entry {i} is \
+                             {x}, but {} and {} with finite values there",
+                            a[i],
+                            b[i]
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Huge but representable inputs (q within the limits, q̇ of 1e100, q̈ and τ of 1e200: results near
+/// 1e200, below f64's 1.8e308) are computed without premature overflow, and generated = generic
+/// there.
+fn huge_inputs_agree<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &str) {
+    let model = load_model(workspace_path(file)).unwrap();
+    let generic = GenericModel::<N>::new(model.clone(), Some(tip)).unwrap();
+    let mut rng = Rng::new(17);
+    let args = Arguments {
+        q: SVector::<f64, N>::from_column_slice(&rng.configuration(&model)),
+        qd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)) * 1e100,
+        qdd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)) * 1e200,
+        tau: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)) * 1e200,
+    };
+    for (f, (a, b)) in outputs(generated, &args)
+        .iter()
+        .zip(outputs(&generic, &args))
+        .enumerate()
+    {
+        assert!(
+            a.iter().all(|x| x.is_finite()),
+            "{file}: function {f}: {a:?}"
+        );
+        assert!(
+            b.iter().all(|x| x.is_finite()),
+            "{file}: function {f}: {b:?}"
+        );
+        // Max-norm relative error: `rel_err`'s 2-norm would square 1e200 into ∞.
+        let scale = b.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+        let e = a
+            .iter()
+            .zip(&b)
+            .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+            / scale;
+        assert!(e < 1e-9, "{file}: function {f}: relative error {e:e}");
+    }
+}
+
+#[test]
+fn non_finite_and_huge_inputs() {
+    let cases: [(&str, &str); 2] = [
+        ("robots/ur5.urdf", "tool0"),
+        ("robots/panda.urdf", Panda::TIP),
+    ];
+    non_finite_propagates(&Ur5, cases[0].0, 12);
+    non_finite_propagates(&Panda, cases[1].0, 13);
+    for (file, tip) in cases {
+        let model = load_model(workspace_path(file)).unwrap();
+        match model.dof() {
+            6 => {
+                non_finite_propagates(&GenericModel::<6>::new(model, Some(tip)).unwrap(), file, 14)
+            }
+            9 => {
+                non_finite_propagates(&GenericModel::<9>::new(model, Some(tip)).unwrap(), file, 15)
+            }
+            d => panic!("{file}: {d} joints"),
+        }
+    }
+    huge_inputs_agree(&Ur5, cases[0].0, cases[0].1);
+    huge_inputs_agree(&Panda, cases[1].0, cases[1].1);
+}
