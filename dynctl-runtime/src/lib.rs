@@ -20,6 +20,7 @@ pub use nalgebra;
 
 pub mod algorithms;
 pub mod base_parameters;
+mod contract;
 pub mod control;
 mod error;
 pub mod friction;
@@ -36,6 +37,7 @@ pub mod trajectory;
 mod trig;
 
 pub use base_parameters::BaseParameters;
+pub use contract::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
 pub use control::Controller;
 pub use error::{Error, ErrorKind};
 pub use generic_model::{GenericBaseModel, GenericModel};
