@@ -16,3 +16,6 @@ fi
 # The runtime (and so generated code) builds without std.
 cargo build -q -p dynctl-runtime --no-default-features
 cargo clippy --workspace --all-targets -- -D warnings
+# Fuzz smoke: every cargo-fuzz target for DYNCTL_FUZZ_SECONDS (default 20 s; 0 skips) from a
+# debug, sanitizer-free build; skipped with a message without nightly or cargo-fuzz.
+bash scripts/fuzz.sh

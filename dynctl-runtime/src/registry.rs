@@ -189,9 +189,9 @@ impl Block {
 pub enum Group {
     /// The [`RobotModel`] trait: always generated.
     Robot,
-    /// The [`RegressorModel`](crate::RegressorModel) trait (opt-in: `regressor`).
+    /// The [`RegressorModel`] trait (opt-in: `regressor`).
     Regressor,
-    /// The [`BaseRegressorModel`](crate::BaseRegressorModel) trait, generated with
+    /// The [`BaseRegressorModel`] trait, generated with
     /// [`Group::Regressor`].
     BaseRegressor,
     /// The [`ParameterModel`](crate::ParameterModel) trait: dynamics with the inertial
@@ -313,13 +313,13 @@ pub enum Function {
     ForwardDynamics,
     /// [`RobotModel::dynamics_terms`].
     DynamicsTerms,
-    /// [`RegressorModel::regressor`](crate::RegressorModel::regressor).
+    /// [`RegressorModel::regressor`].
     Regressor,
-    /// [`RegressorModel::regressor_reference`](crate::RegressorModel::regressor_reference).
+    /// [`RegressorModel::regressor_reference`].
     RegressorReference,
-    /// [`BaseRegressorModel::base_regressor`](crate::BaseRegressorModel::base_regressor).
+    /// [`BaseRegressorModel::base_regressor`].
     BaseRegressor,
-    /// [`BaseRegressorModel::base_regressor_reference`](crate::BaseRegressorModel::base_regressor_reference).
+    /// [`BaseRegressorModel::base_regressor_reference`].
     BaseRegressorReference,
     /// [`ParameterModel::mass_matrix_with`](crate::ParameterModel::mass_matrix_with).
     MassMatrixWith,

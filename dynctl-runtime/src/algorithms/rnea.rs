@@ -28,7 +28,7 @@ pub fn rnea<T: Real, S: Storage>(
 }
 
 /// [`rnea`] with the body inertias taken from `inertias` (the model's, or a parameter vector
-/// π: [`Parameters`]). The model's armature (rotor inertia) adds `I_a q̈` to each joint's
+/// π: [`Parameters`](super::Parameters)). The model's armature (rotor inertia) adds `I_a q̈` to each joint's
 /// effort, as Pinocchio's `rnea` does with `model.armature`.
 pub fn rnea_with<T: Real, S: Storage>(
     model: &Model,
