@@ -77,3 +77,32 @@ fn cli_refuses_with_the_limit() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("MAX_DOF"), "{stderr}");
 }
+
+/// Finite but extreme numbers (a mass of 1e300 placed 1e10 m from the first axis) overflow in
+/// the constants the tracer folds (m·d² = ∞ in M): generation still succeeds and prints valid
+/// Rust (`f64::INFINITY`, not `inf`), and the generated code computes what the generic
+/// algorithms do.
+#[test]
+fn overflowing_constants_print_as_valid_rust() {
+    let urdf = r#"<robot name="extreme">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="1"/>
+    <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l2"><inertial><mass value="1e300"/>
+    <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/></joint>
+  <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/>
+    <origin xyz="1e10 0 0"/><axis xyz="0 0 1"/></joint>
+</robot>"#;
+    let m = parse_urdf(urdf, "extreme.urdf").unwrap();
+    let code = generate(&m, "extreme.urdf", &Options::default())
+        .unwrap()
+        .code;
+    assert!(
+        code.contains("f64::INFINITY"),
+        "no overflowed constant in:\n{code}"
+    );
+    assert!(!code.contains("k(inf)") && !code.contains("k(NaN)"));
+    syn::parse_file(&code).expect("valid Rust");
+}

@@ -97,6 +97,19 @@ pub(super) fn expr(
 
 /// A float literal that round-trips and always has a decimal point or exponent.
 pub(super) fn float(x: f64) -> String {
+    // Constants folded from extreme (finite) descriptions can overflow: `{:?}` would print
+    // `inf` / `NaN`, which are not Rust.
+    if x.is_nan() {
+        return "f64::NAN".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 {
+            "f64::INFINITY"
+        } else {
+            "f64::NEG_INFINITY"
+        }
+        .into();
+    }
     let s = format!("{x:?}");
     if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
         s
