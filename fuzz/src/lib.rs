@@ -6,8 +6,10 @@
 //!   accepted description with 1 to [`MAX_DOF`] joints traces, and every traced function's
 //!   interpreted graph equals the generic algorithm on `f64` at random states to [`TOL`]
 //!   (relative to max(1, max |value|)), and M is symmetric: the differential oracle of the
-//!   generated code.
+//!   generated code; one input in [`EMIT_EVERY`] is also emitted (the emitter panics if it would
+//!   print invalid Rust).
 
+use dynctl_codegen::emit::{emit, EmitOptions};
 use dynctl_codegen::sym::InputValues;
 use dynctl_codegen::{parse_urdf, parse_yaml, trace, Model};
 use dynctl_runtime::registry::{Context, Dims, Function, InputKind, Method};
@@ -18,6 +20,9 @@ use dynctl_test_rng::Rng;
 pub const TOL: f64 = 1e-9;
 /// The largest model the pipeline target traces (tracing cost grows as N³).
 pub const MAX_DOF: usize = 6;
+/// One input in this many (by length) is also emitted: printing and re-parsing the Rust costs
+/// about ten times the rest of the pipeline in the fuzzing build.
+const EMIT_EVERY: usize = 8;
 /// Random states per accepted description.
 const STATES: usize = 3;
 
@@ -64,6 +69,9 @@ pub fn pipeline(data: &[u8]) {
     let tip = model.default_tip();
     let set = trace::trace(&model, tip)
         .unwrap_or_else(|e| panic!("an accepted model fails to trace: {e}"));
+    if data.len() % EMIT_EVERY == 0 {
+        emit_code(&model, &set);
+    }
     let n = model.dof();
     let mut rng = Rng::new(data.len() as u64);
     for _ in 0..STATES {
@@ -105,6 +113,19 @@ pub fn pipeline(data: &[u8]) {
             }
         }
     }
+}
+
+/// Prints the traced set as Rust (the emitter panics if it would print invalid Rust).
+fn emit_code(model: &Model, set: &trace::FunctionSet) {
+    let _code = emit(
+        set,
+        &EmitOptions {
+            type_name: "Fuzzed".into(),
+            source: "fuzz".into(),
+            joint_names: model.joints.iter().map(|j| j.name.clone()).collect(),
+            gravity: model.gravity,
+        },
+    );
 }
 
 /// Function `f` by `method` on `f64`: the registry's composition on the model as parsed.
