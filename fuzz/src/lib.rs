@@ -69,7 +69,7 @@ pub fn pipeline(data: &[u8]) {
     let tip = model.default_tip();
     let set = trace::trace(&model, tip)
         .unwrap_or_else(|e| panic!("an accepted model fails to trace: {e}"));
-    if data.len() % EMIT_EVERY == 0 {
+    if data.len().is_multiple_of(EMIT_EVERY) {
         emit_code(&model, &set);
     }
     let n = model.dof();
