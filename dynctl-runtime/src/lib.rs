@@ -21,6 +21,7 @@ pub use nalgebra;
 pub mod algorithms;
 pub mod base_parameters;
 mod centroidal_model;
+mod contract;
 pub mod control;
 mod derivative_model;
 mod dual;
@@ -46,6 +47,7 @@ mod trig;
 
 pub use base_parameters::BaseParameters;
 pub use centroidal_model::CentroidalModel;
+pub use contract::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
 pub use control::Controller;
 pub use derivative_model::DerivativeModel;
 pub use dual::Dual;
