@@ -16,6 +16,7 @@
 //
 // Built by bench/pinocchio/build.sh; see bench/pinocchio/README.md.
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
@@ -23,6 +24,7 @@
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/model.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
@@ -436,6 +438,19 @@ int main(int argc, char** argv) {
   add("computeCoriolisMatrix", "computeCoriolisMatrix(model, data, q, v)", [&](int k) {
     const State& s = states[k];
     do_not_optimize(pin::computeCoriolisMatrix(model, data, s.q, s.v));
+  });
+  add("computeRNEADerivatives", "computeRNEADerivatives(model, data, q, v, a)", [&](int k) {
+    const State& s = states[k];
+    pin::computeRNEADerivatives(model, data, s.q, s.v, s.a);
+    do_not_optimize(data.dtau_dq);
+    do_not_optimize(data.dtau_dv);
+  });
+  add("computeABADerivatives", "computeABADerivatives(model, data, q, v, tau)", [&](int k) {
+    const State& s = states[k];
+    pin::computeABADerivatives(model, data, s.q, s.v, s.tau);
+    do_not_optimize(data.ddq_dq);
+    do_not_optimize(data.ddq_dv);
+    do_not_optimize(data.Minv);
   });
   add("computeMinverse", "computeMinverse(model, data, q) [upper triangle only]",
       [&](int k) { do_not_optimize(pin::computeMinverse(model, data, states[k].q)); });

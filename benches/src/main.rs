@@ -41,6 +41,8 @@ fn pinocchio_name(function: Function) -> Option<&'static str> {
         Function::CoriolisMatrix => "computeCoriolisMatrix",
         Function::MassMatrixInverse => "computeMinverse",
         Function::Jacobian => "computeFrameJacobian",
+        Function::InverseDynamicsDerivatives => "computeRNEADerivatives",
+        Function::ForwardDynamicsDerivatives => "computeABADerivatives",
         _ => return None,
     })
 }
