@@ -1,32 +1,31 @@
 #!/usr/bin/env bash
-# Fuzzing with cargo-fuzz (nightly): each target of fuzz/ for DYNCTL_FUZZ_SECONDS seconds
-# (default 20; 0 skips), over a corpus seeded from robots/. Targets: DYNCTL_FUZZ_TARGETS
-# (default "urdf yaml pipeline"). Skipped, with a message, without a nightly toolchain or
-# cargo-fuzz (`cargo install cargo-fuzz --locked`).
+# Fuzzing: each libFuzzer target of fuzz/ for DYNCTL_FUZZ_SECONDS seconds (default 20; 0
+# skips), over a corpus seeded from robots/. Targets: DYNCTL_FUZZ_TARGETS (default "urdf yaml
+# pipeline").
 #
-# The smoke builds every target in one cargo invocation as a debug build without a sanitizer
-# (`--dev -s none`): libFuzzer's coverage guidance stays, the build costs a fraction of the
-# default release + AddressSanitizer one (which took 13.5 min here from scratch under load), and
-# the code under test is safe Rust, so ASan has little to find. For a campaign:
-#   DYNCTL_FUZZ_SECONDS=600 DYNCTL_FUZZ_FLAGS="" bash scripts/fuzz.sh
-# (DYNCTL_FUZZ_FLAGS replaces "--dev -s none"; findings land in fuzz/artifacts/TARGET/.)
+# The smoke needs no cargo-fuzz: it builds the targets the way `cargo fuzz build --dev -s none`
+# does (libfuzzer-sys, SanitizerCoverage passes, `--cfg fuzzing`, an explicit `--target` so
+# build scripts and proc macros stay uninstrumented), all in one cargo invocation, as a debug
+# build without a sanitizer: libFuzzer's coverage guidance stays, and the build costs a
+# fraction of the default release + AddressSanitizer one (13.5 min here from scratch under
+# load); the code under test is safe Rust, so ASan has little to find. It uses the nightly
+# toolchain when there is one (as cargo-fuzz does), else the default one.
+# For a campaign with cargo-fuzz (`cargo install cargo-fuzz --locked`):
+#   cargo +nightly fuzz run TARGET fuzz/corpus/TARGET -- -max_total_time=600
+# (findings land in fuzz/artifacts/TARGET/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs="${DYNCTL_FUZZ_SECONDS:-20}"
 targets="${DYNCTL_FUZZ_TARGETS:-urdf yaml pipeline}"
-flags="${DYNCTL_FUZZ_FLAGS---dev -s none}"
 if [ "$secs" = 0 ]; then
   echo "fuzz: skipped (DYNCTL_FUZZ_SECONDS=0)"
   exit 0
 fi
-if ! cargo +nightly --version >/dev/null 2>&1; then
-  echo "fuzz: skipped: no nightly toolchain (rustup toolchain install nightly)"
-  exit 0
+toolchain=()
+if cargo +nightly --version >/dev/null 2>&1; then
+  toolchain=(+nightly)
 fi
-if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
-  echo "fuzz: skipped: cargo-fuzz is not installed (cargo install cargo-fuzz --locked)"
-  exit 0
-fi
+host="$(rustc "${toolchain[@]}" -vV | sed -n 's/^host: //p')"
 # Seed corpora from the shipped descriptions; the pipeline target's first byte is the format.
 for t in urdf yaml pipeline; do mkdir -p "fuzz/corpus/$t"; done
 for f in robots/*.urdf; do
@@ -37,11 +36,22 @@ for f in robots/*.yaml; do
   cp "$f" fuzz/corpus/yaml/
   { printf Y; cat "$f"; } >"fuzz/corpus/pipeline/$(basename "$f")"
 done
-# shellcheck disable=SC2086 # $flags is a list of options
-cargo +nightly fuzz build $flags
+sancov=(
+  -Cpasses=sancov-module
+  -Cllvm-args=-sanitizer-coverage-level=4
+  -Cllvm-args=-sanitizer-coverage-inline-8bit-counters
+  -Cllvm-args=-sanitizer-coverage-pc-table
+  -Cllvm-args=-sanitizer-coverage-trace-compares
+  --cfg fuzzing
+  -Cdebug-assertions
+)
+RUSTFLAGS="${sancov[*]}" cargo "${toolchain[@]}" build -q --manifest-path fuzz/Cargo.toml \
+  --target "$host" --bins
 for t in $targets; do
   echo "fuzz: $t for ${secs}s"
-  # shellcheck disable=SC2086
-  cargo +nightly fuzz run $flags "$t" "fuzz/corpus/$t" -- \
-    -max_total_time="$secs" -max_len=65536 -print_final_stats=1
+  mkdir -p "fuzz/artifacts/$t"
+  "fuzz/target/$host/debug/$t" -artifact_prefix="fuzz/artifacts/$t/" \
+    -max_total_time="$secs" -max_len=65536 -print_final_stats=1 "fuzz/corpus/$t" 2>&1 |
+    grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==|SUMMARY|INFO: Running)" || true
+  [ "${PIPESTATUS[0]}" = 0 ] || { echo "fuzz: $t found a failure (fuzz/artifacts/$t/)"; exit 1; }
 done
