@@ -295,7 +295,6 @@ fn instances(f: Function, frames: &[usize]) -> Vec<(Option<usize>, Option<usize>
     }
 }
 
-
 /// The most joints dynctl generates code for. The generated functions grow as N² (M, C) to N³
 /// (M⁻¹, forward dynamics by CRBA + LᵀDL) statements: a 100-joint chain traces, but a 200-joint
 /// tree printed 14 MB of Rust that rustc did not finish compiling in 30 minutes, and a 500-joint
