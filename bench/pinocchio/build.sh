@@ -9,6 +9,11 @@
 #   --batches B          batches per function (default 50)
 #   --batch-ms MS        target duration of one batch (default 20)
 #   --out FILE           results file (default target/pinocchio-bench/results.json)
+#   --paired             instead: build harness-paired (plain Pinocchio + CppADCodeGen, served
+#                        one window per request to benches/benches/paired.rs) and generate,
+#                        compile and check the CppADCodeGen libraries of the robots (default
+#                        robots/ur5.urdf:tool0, robots/xarm7.urdf:link_eef,
+#                        robots/panda.urdf:panda_hand_tcp) into target/pinocchio-bench/cg/ROBOT
 #   -h, --help           this text
 #
 # Robots default to robots/ur5.urdf and robots/panda.urdf; while those are missing, the UR5
@@ -24,11 +29,15 @@ HERE="$ROOT/bench/pinocchio"
 OUT_DIR="$ROOT/target/pinocchio-bench"
 VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
+# Pinned: the versions that resolve with pin 4.1.0 and were checked here.
+CPPAD_VERSION=20250000.2
+CPPADCG_VERSION=2.4.3
 
 die() { echo "bench-pinocchio: error: $*" >&2; exit 1; }
 note() { echo "bench-pinocchio: $*" >&2; }
 
 BUILD_ONLY=0
+PAIRED=0
 VARIANTS="native,lib"
 BATCHES=50
 BATCH_MS=20
@@ -41,7 +50,8 @@ while [[ $# -gt 0 ]]; do
     --batches) BATCHES="${2:?--batches needs a value}"; shift ;;
     --batch-ms) BATCH_MS="${2:?--batch-ms needs a value}"; shift ;;
     --out) RESULTS="${2:?--out needs a value}"; shift ;;
-    -h|--help) sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --paired) PAIRED=1 ;;
+    -h|--help) sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) die "unknown option '$1' (see --help)" ;;
     *) SPECS+=("$1") ;;
   esac
@@ -81,6 +91,13 @@ PIP=("$PY" -m pip install --quiet --disable-pip-version-check)
     note "installing the headers the pin wheel lacks (cmeel-eigen, cmeel-urdfdom-headers)"
     "${PIP[@]}" "cmeel-eigen>=3.4.1,<3.5" "cmeel-urdfdom-headers>=3,<4" \
       || die "pip install cmeel-eigen cmeel-urdfdom-headers failed"
+  fi
+  # CppAD and CppADCodeGen (header-only; Pinocchio's codegen headers ship with the wheel).
+  if [[ $PAIRED -eq 1 && ( ! -f "$PREFIX/include/cppad/cg.hpp" \
+        || ! -f "$PREFIX/include/cppad/cppad.hpp" ) ]]; then
+    note "installing CppAD and CppADCodeGen (cmeel-cppad, cmeel-cppadcodegen)"
+    "${PIP[@]}" "cmeel-cppad==$CPPAD_VERSION" "cmeel-cppadcodegen==$CPPADCG_VERSION" \
+      || die "pip install cmeel-cppad cmeel-cppadcodegen failed"
   fi
 )
 PREFIX="$("$PY" -m cmeel cmake 2>/dev/null | tail -n 1)"
@@ -158,6 +175,70 @@ build_variant() {  # $1 = native | lib
   printf '%s' "$want" > "$stamp"
 }
 
+# ---------------------------------------------------------------------------------------------
+# --paired: harness-paired (paired.cpp at -O3 -march=native; the taping code, cg_generate.cpp,
+# in its own translation unit at -O1: it runs once and holds the heavy CG templates), then the
+# CppADCodeGen libraries of each robot, generated once and cached (a second run only loads them).
+if [[ $PAIRED -eq 1 ]]; then
+  # shellcheck disable=SC2206
+  flags=("${BASE_FLAGS[@]:1}" $DEFS "${INCS[@]}")
+  bin="$OUT_DIR/harness-paired" log="$OUT_DIR/build-paired.log"
+  libs_id="$(g++ --version | head -n 1; stat -c '%n %s %Y' "$LIB/libpinocchio_default.so" \
+             "$INC/cppad/cg.hpp" "$INC/pinocchio/config.hpp")"
+  # compile_object SRC OBJ OPT [EXTRA...]: in the background, unless OBJ is up to date (same
+  # command, compiler, libraries and sources); sets $! to the job or leaves none.
+  objects_changed=0
+  compile_object() {
+    local src="$1" obj="$2" opt="$3"; shift 3
+    local cmd=(g++ "$opt" "${flags[@]}" "$@" -c "$src" -o "$obj")
+    local want; want="$(printf '%q ' "${cmd[@]}"; echo; echo "$libs_id"
+                        cat "$src" "$HERE/cg_generate.hpp" "$HERE/common.hpp" | cksum)"
+    if [[ -f "$obj" && -f "$obj.cmd" && "$(cat "$obj.cmd")" == "$want" ]]; then return 1; fi
+    objects_changed=1
+    ( nice -n 10 "${cmd[@]}" >> "$log" 2>&1 && printf '%s' "$want" > "$obj.cmd" ) &
+  }
+  : > "$log"
+  jobs_=()
+  note "compiling harness-paired where needed (minutes; log: target/pinocchio-bench/build-paired.log)"
+  cg_changed=0
+  if compile_object "$HERE/cg_generate.cpp" "$OUT_DIR/cg_generate.o" -O1; then
+    jobs_+=($!) cg_changed=1
+  fi
+  if compile_object "$HERE/paired.cpp" "$OUT_DIR/paired.o" -O3 \
+       -DHARNESS_CXXFLAGS="\"${BASE_FLAGS[*]}\""; then jobs_+=($!); fi
+  ok=1
+  for j in "${jobs_[@]}"; do wait "$j" || ok=0; done
+  [[ $ok -eq 1 ]] || { grep -m 20 -E 'error' "$log" >&2; die "compiling harness-paired failed (see $log)"; }
+  if [[ $objects_changed -eq 1 || ! -x "$bin" ]]; then
+    g++ "$OUT_DIR/paired.o" "$OUT_DIR/cg_generate.o" -o "$bin" "${LINK[@]}" -lurdfdom_model \
+      -lconsole_bridge -lboost_filesystem -lboost_serialization -lcppad_lib -ldl >> "$log" 2>&1 \
+      || { tail -n 20 "$log" >&2; die "linking harness-paired failed (see $log)"; }
+    if [[ $cg_changed -eq 1 ]]; then rm -rf "$OUT_DIR/cg"; fi  # an older generator's libraries
+  else
+    note "harness-paired is up to date"
+  fi
+  [[ ${#SPECS[@]} -gt 0 ]] || SPECS=("$ROOT/robots/ur5.urdf:tool0" "$ROOT/robots/xarm7.urdf:link_eef"
+                                      "$ROOT/robots/panda.urdf:panda_hand_tcp")
+  [[ $BUILD_ONLY -eq 1 ]] && exit 0
+  mkdir -p "$OUT_DIR/cg"
+  # One process per robot, in parallel (each its own cache directory and gcc temporaries).
+  pids=() robots=()
+  for spec in "${SPECS[@]}"; do
+    urdf="${spec%:*}" tip="${spec##*:}"
+    [[ -f "$urdf" && "$tip" != "$spec" ]] || die "--paired: expected URDF:TIP, got '$spec'"
+    robot="$(basename "${urdf%.*}")"
+    note "CppADCodeGen libraries of $robot (first time: minutes of gcc)"
+    nice -n 10 "$bin" "$urdf" "$tip" --cache "$OUT_DIR/cg/$robot" --generate-only \
+      > "$OUT_DIR/cg/$robot.ready" & pids+=($!) robots+=("$robot")
+  done
+  fail=0
+  for i in "${!pids[@]}"; do
+    if wait "${pids[$i]}"; then sed 's/^ready //' "$OUT_DIR/cg/${robots[$i]}.ready" >&2; echo >&2
+    else echo "bench-pinocchio: error: harness-paired failed on ${robots[$i]}" >&2; fail=1; fi
+  done
+  exit $fail
+fi
+
 pids=()
 for v in ${VARIANTS//,/ }; do
   build_variant "$v" & pids+=($!)
@@ -181,6 +262,7 @@ if [[ ${#SPECS[@]} -eq 0 ]]; then
     note "robots/panda.urdf not there: using example-robot-data's panda.urdf, fingers locked"
     SPECS+=("$ERD/panda_description/urdf/panda.urdf:panda_hand:panda_finger_joint1,panda_finger_joint2")
   fi
+  [[ -f "$ROOT/robots/xarm7.urdf" ]] && SPECS+=("$ROOT/robots/xarm7.urdf:link_eef")
   [[ -f "$ROOT/robots/puma560.urdf" ]] && SPECS+=("$ROOT/robots/puma560.urdf")
 fi
 

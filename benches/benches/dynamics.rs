@@ -1,6 +1,6 @@
 //! Per-call timings of every `RobotModel` function, generated code (`robot_model!`) vs the
-//! generic algorithms (`GenericModel`), f64, for the UR5, the Panda and the PUMA 560; plus the
-//! fused `dynamics_terms` vs the five separate calls it replaces.
+//! generic algorithms (`GenericModel`), f64, for the UR5, the xArm7, the Panda and the PUMA 560;
+//! plus the fused `dynamics_terms` vs the five separate calls it replaces.
 //!
 //! Each benchmark cycles over a fixed set of seeded random states, every input and output
 //! through `black_box`. Criterion ids are `ROBOT/IMPL/FUNCTION` (IMPL = `generated` or
@@ -36,6 +36,7 @@ robot_model!(
     regressor = true,
     parameters = true
 );
+robot_model!("../robots/xarm7.urdf", name = Xarm7, tip = "link_eef");
 robot_model!("../robots/puma560.yaml", name = Puma560);
 
 /// Number of random states each benchmark cycles over.
@@ -224,6 +225,7 @@ fn bench_reference(c: &mut Criterion) {
 fn benches(c: &mut Criterion) {
     bench_reference(c);
     bench_robot(c, "ur5", "robots/ur5.urdf", "tool0", &Ur5, 5);
+    bench_robot(c, "xarm7", "robots/xarm7.urdf", "link_eef", &Xarm7, 7);
     bench_robot(c, "panda", "robots/panda.urdf", Panda::TIP, &Panda, 6);
     bench_robot_regressors::<6, 60, 36, _>(c, ("ur5", "robots/ur5.urdf", "tool0"), &Ur5, 5);
     let panda = ("panda", "robots/panda.urdf", Panda::TIP);

@@ -2,6 +2,7 @@
 //!
 //! ```text
 //! bench-table [--criterion DIR] [--pinocchio FILE]
+//! bench-table --paired FILE
 //! ```
 //!
 //! Reads the median of every `ROBOT/IMPL/FUNCTION` benchmark of `benches/dynamics.rs` from
@@ -12,6 +13,9 @@
 //! the generated and generic medians, their ratio, Pinocchio's median and its ratio to the
 //! generated code where Pinocchio has the function; then fused vs separate `dynamics_terms`,
 //! and which performance targets are met.
+//!
+//! With `--paired FILE` it prints instead the tables of one paired, interleaved run
+//! (`benches/benches/paired.rs`, see the `paired` module).
 
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -21,12 +25,15 @@ use std::process::ExitCode;
 
 use dynctl_runtime::Function;
 
+mod paired;
+
 /// The trait functions, in table order: the registry's.
 const FUNCTIONS: &[Function] = &Function::ALL;
 
 /// The robots, in table order: criterion group and description file.
-const ROBOTS: [(&str, &str); 3] = [
+const ROBOTS: [(&str, &str); 4] = [
     ("ur5", "robots/ur5.urdf"),
+    ("xarm7", "robots/xarm7.urdf"),
     ("panda", "robots/panda.urdf"),
     ("puma560", "robots/puma560.yaml"),
 ];
@@ -160,9 +167,15 @@ impl Results {
     }
 }
 
-/// `--criterion DIR` and `--pinocchio FILE` (defaults under the target directory); `None`
-/// for `--help`.
-fn parse_args() -> Result<Option<(PathBuf, PathBuf)>, String> {
+/// What to print: the criterion table, or the tables of a paired run.
+enum Mode {
+    Criterion(PathBuf, PathBuf),
+    Paired(PathBuf),
+}
+
+/// `--criterion DIR` and `--pinocchio FILE` (defaults under the target directory), or
+/// `--paired FILE`; `None` for `--help`.
+fn parse_args() -> Result<Option<Mode>, String> {
     let root = workspace_root();
     let target = std::env::var_os("CARGO_TARGET_DIR").map_or(root.join("target"), PathBuf::from);
     let mut criterion_dir = target.join("criterion");
@@ -172,11 +185,15 @@ fn parse_args() -> Result<Option<(PathBuf, PathBuf)>, String> {
         match a.as_str() {
             "--criterion" => criterion_dir = args.next().ok_or("--criterion needs DIR")?.into(),
             "--pinocchio" => pinocchio_file = args.next().ok_or("--pinocchio needs FILE")?.into(),
+            "--paired" => {
+                let file = args.next().ok_or("--paired needs FILE")?;
+                return Ok(Some(Mode::Paired(file.into())));
+            }
             "-h" | "--help" => return Ok(None),
             other => return Err(format!("unknown argument `{other}` (see --help)")),
         }
     }
-    Ok(Some((criterion_dir, pinocchio_file)))
+    Ok(Some(Mode::Criterion(criterion_dir, pinocchio_file)))
 }
 
 /// Reads both result sets; missing Pinocchio results leave its columns empty, with a note.
@@ -361,8 +378,16 @@ fn targets(o: &mut String, r: &Results, fused_ok: &BTreeMap<&'static str, f64>) 
 }
 
 fn run() -> Result<String, String> {
-    let Some((criterion_dir, pinocchio_file)) = parse_args()? else {
-        return Ok("usage: bench-table [--criterion DIR] [--pinocchio FILE]\n".into());
+    let (criterion_dir, pinocchio_file) = match parse_args()? {
+        None => {
+            return Ok(
+                "usage: bench-table [--criterion DIR] [--pinocchio FILE]\n       \
+                       bench-table --paired FILE\n"
+                    .into(),
+            )
+        }
+        Some(Mode::Paired(file)) => return Ok(paired::report(&read_json(&file)?)),
+        Some(Mode::Criterion(c, p)) => (c, p),
     };
     let results = load(&criterion_dir, &pinocchio_file)?;
     let mut o = String::new();

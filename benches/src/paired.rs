@@ -1,0 +1,288 @@
+//! `bench-table --paired FILE`: the tables of one paired, interleaved run
+//! (`benches/benches/paired.rs`).
+//!
+//! Per robot, function and column the median over rounds of the per-window medians; per round
+//! the ratio of each column to the generated code measured in the same round, reported as the
+//! median and the interquartile range of those per-round ratios.
+
+use serde_json::Value;
+use std::fmt::Write as _;
+
+/// The columns, in table order, and their headings.
+const COLUMNS: [(&str, &str); 4] = [
+    ("generated", "generated"),
+    ("generic", "generic"),
+    ("pinocchio", "Pinocchio"),
+    ("pinocchio_cg", "Pinocchio + CG"),
+];
+
+/// The functions both sides have (row name, symbol).
+const RUST_ROWS: [(&str, &str); 5] = [
+    ("inverse_dynamics", "τ"),
+    ("mass_matrix", "M"),
+    ("forward_dynamics", "q̈"),
+    ("mass_matrix_inverse", "M⁻¹"),
+    ("jacobian", "J"),
+];
+
+/// The rows only Pinocchio has here: its analytical derivatives, plain vs code-generated.
+const DERIVATIVE_ROWS: [(&str, &str); 2] = [
+    ("rnea_derivatives", "∂τ/∂(q, q̇, q̈)"),
+    ("aba_derivatives", "∂q̈/∂(q, q̇, τ)"),
+];
+
+/// The target: generated ≥ this many times faster than Pinocchio + CppADCodeGen on these rows.
+const CG_TARGET: f64 = 2.0;
+const CG_TARGET_ROWS: [&str; 4] = [
+    "inverse_dynamics",
+    "mass_matrix",
+    "forward_dynamics",
+    "mass_matrix_inverse",
+];
+
+/// The q-quantile of `v` (linear interpolation between order statistics).
+pub fn quantile(v: &[f64], q: f64) -> Option<f64> {
+    let mut s: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+    if s.is_empty() {
+        return None;
+    }
+    s.sort_by(f64::total_cmp);
+    let at = q.clamp(0.0, 1.0) * (s.len() - 1) as f64;
+    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
+    Some(s[lo] + (s[hi] - s[lo]) * (at - lo as f64))
+}
+
+/// Median, first and third quartile of the per-round ratios `num[r] / den[r]`.
+pub fn ratio_stats(num: &[f64], den: &[f64]) -> Option<(f64, f64, f64)> {
+    let r: Vec<f64> = num.iter().zip(den).map(|(n, d)| n / d).collect();
+    Some((quantile(&r, 0.5)?, quantile(&r, 0.25)?, quantile(&r, 0.75)?))
+}
+
+fn values(robot: &Value, row: &str, column: &str) -> Option<Vec<f64>> {
+    let v = robot["rows"][row][column].as_array()?;
+    let v: Vec<f64> = v.iter().filter_map(Value::as_f64).collect();
+    (!v.is_empty()).then_some(v)
+}
+
+fn ns(v: Option<f64>) -> String {
+    v.map_or("–".into(), |v| {
+        if v >= 100.0 {
+            format!("{v:.0}")
+        } else {
+            format!("{v:.1}")
+        }
+    })
+}
+
+fn ratio_cell(s: Option<(f64, f64, f64)>) -> String {
+    s.map_or("–".into(), |(m, q1, q3)| {
+        format!("{m:.2}× ({q1:.2}–{q3:.2})")
+    })
+}
+
+/// Main table: medians and per-round ratios to the generated code.
+fn speed_table(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | function | generated ns | generic ns | Pinocchio ns | Pinocchio + CG ns \
+         | generic / generated | Pinocchio / generated | Pinocchio + CG / generated |"
+    );
+    let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|");
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        for (row, symbol) in RUST_ROWS {
+            let cols: Vec<Option<Vec<f64>>> =
+                COLUMNS.iter().map(|(c, _)| values(robot, row, c)).collect();
+            let med = |i: usize| cols[i].as_deref().and_then(|v| quantile(v, 0.5));
+            let rat = |i: usize| match (&cols[i], &cols[0]) {
+                (Some(n), Some(d)) => ratio_stats(n, d),
+                _ => None,
+            };
+            let _ = writeln!(
+                o,
+                "| {name} | {symbol} ({row}) | {} | {} | {} | {} | {} | {} | {} |",
+                ns(med(0)),
+                ns(med(1)),
+                ns(med(2)),
+                ns(med(3)),
+                ratio_cell(rat(1)),
+                ratio_cell(rat(2)),
+                ratio_cell(rat(3)),
+            );
+        }
+    }
+}
+
+/// Pinocchio's derivatives, plain vs code-generated.
+fn derivatives_table(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | function | Pinocchio ns | Pinocchio + CG ns | Pinocchio / Pinocchio + CG |"
+    );
+    let _ = writeln!(o, "|---|---|---:|---:|---:|");
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        for (row, symbol) in DERIVATIVE_ROWS {
+            let (p, c) = (
+                values(robot, row, "pinocchio"),
+                values(robot, row, "pinocchio_cg"),
+            );
+            let med = |v: &Option<Vec<f64>>| v.as_deref().and_then(|v| quantile(v, 0.5));
+            let r = match (&p, &c) {
+                (Some(p), Some(c)) => ratio_stats(p, c),
+                _ => None,
+            };
+            let _ = writeln!(
+                o,
+                "| {name} | {symbol} ({row}) | {} | {} | {} |",
+                ns(med(&p)),
+                ns(med(&c)),
+                ratio_cell(r)
+            );
+        }
+    }
+}
+
+/// Code-generation (taping) and gcc time of every CppADCodeGen library, and the CG-vs-plain
+/// check.
+fn generation_table(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | function | taping s | C + gcc s | CG vs plain (max rel. error) |"
+    );
+    let _ = writeln!(o, "|---|---|---:|---:|---:|");
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        let pin = &robot["pinocchio"];
+        let Some(libs) = pin["libraries"].as_object() else {
+            continue;
+        };
+        let (mut tape, mut build) = (0.0, 0.0);
+        for (f, t) in libs {
+            let (ta, bu) = (t["tape_s"].as_f64(), t["build_s"].as_f64());
+            tape += ta.unwrap_or(0.0);
+            build += bu.unwrap_or(0.0);
+            let err = pin["cg_vs_plain"][f.as_str()].as_f64();
+            let _ = writeln!(
+                o,
+                "| {name} | {f} | {:.2} | {:.1} | {} |",
+                ta.unwrap_or(f64::NAN),
+                bu.unwrap_or(f64::NAN),
+                err.map_or("–".into(), |e| format!("{e:.1e}"))
+            );
+        }
+        let _ = writeln!(o, "| {name} | **total** | {tape:.2} | {build:.1} | |");
+    }
+}
+
+/// The ≥ 2× Pinocchio + CG target on τ, M, q̈, M⁻¹, per robot.
+fn targets(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | target: generated ≥ {CG_TARGET}× Pinocchio + CG on τ, M, q̈, M⁻¹ | lowest ratio (median of rounds) |"
+    );
+    let _ = writeln!(o, "|---|---|---:|");
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        let ratios: Vec<(&str, f64)> = CG_TARGET_ROWS
+            .iter()
+            .filter_map(|row| {
+                let n = values(robot, row, "pinocchio_cg")?;
+                let d = values(robot, row, "generated")?;
+                Some((*row, ratio_stats(&n, &d)?.0))
+            })
+            .collect();
+        let Some(&(worst_row, worst)) = ratios.iter().min_by(|a, b| a.1.total_cmp(&b.1)) else {
+            let _ = writeln!(o, "| {name} | no Pinocchio + CG column | – |");
+            continue;
+        };
+        let verdict = if ratios.len() < CG_TARGET_ROWS.len() {
+            "incomplete"
+        } else if worst >= CG_TARGET {
+            "**met**"
+        } else {
+            "**not met**"
+        };
+        let _ = writeln!(o, "| {name} | {verdict} | {worst:.2}× ({worst_row}) |");
+    }
+}
+
+/// The whole report of one paired run.
+pub fn report(doc: &Value) -> String {
+    let robots = doc["robots"].as_array().cloned().unwrap_or_default();
+    let s = &doc["settings"];
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "Paired, interleaved run: {} rounds (after {} warm-up) of {} ms windows ({} sub-batches \
+         each), {} states; median ns per call over the rounds of the per-window medians; \
+         ratios: median (interquartile range) of the per-round ratios. {}\n",
+        s["rounds"],
+        s["warmup"],
+        s["window_ms"],
+        s["sub"],
+        s["states"],
+        s["label"].as_str().unwrap_or_default()
+    );
+    speed_table(&mut o, &robots);
+    o.push('\n');
+    targets(&mut o, &robots);
+    o.push('\n');
+    derivatives_table(&mut o, &robots);
+    o.push('\n');
+    generation_table(&mut o, &robots);
+    let load = &doc["load_average"];
+    let _ = writeln!(
+        o,
+        "\nLoad average before/after: {} / {}; {:.0} s.",
+        load["before"].as_str().unwrap_or("?"),
+        load["after"].as_str().unwrap_or("?"),
+        doc["seconds"].as_f64().unwrap_or(f64::NAN)
+    );
+    o
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_interpolate_between_order_statistics() {
+        let v = [4.0, 1.0, 3.0, 2.0, 5.0];
+        assert_eq!(quantile(&v, 0.5), Some(3.0));
+        assert_eq!(quantile(&v, 0.25), Some(2.0));
+        assert_eq!(quantile(&[1.0, 2.0], 0.5), Some(1.5));
+        assert_eq!(quantile(&[], 0.5), None);
+        assert_eq!(quantile(&[f64::NAN, 7.0], 0.5), Some(7.0));
+    }
+
+    #[test]
+    fn ratios_are_taken_per_round() {
+        // A burst in round 2 slows both columns: per-round ratios stay at 2.
+        let generated = [10.0, 10.0, 30.0, 10.0];
+        let other = [20.0, 20.0, 60.0, 20.0];
+        assert_eq!(ratio_stats(&other, &generated), Some((2.0, 2.0, 2.0)));
+    }
+
+    #[test]
+    fn report_marks_the_target() {
+        let doc = serde_json::json!({
+            "settings": {"rounds": 2, "warmup": 0, "window_ms": 10.0, "sub": 5, "states": 64},
+            "robots": [{"robot": "ur5", "rows": {
+                "inverse_dynamics": {"generated": [10.0, 10.0], "pinocchio_cg": [30.0, 30.0]},
+                "mass_matrix": {"generated": [10.0, 10.0], "pinocchio_cg": [15.0, 15.0]},
+                "forward_dynamics": {"generated": [10.0, 10.0], "pinocchio_cg": [30.0, 30.0]},
+                "mass_matrix_inverse": {"generated": [10.0, 10.0], "pinocchio_cg": [30.0, 30.0]}
+            }}]
+        });
+        let r = report(&doc);
+        assert!(
+            r.contains("| ur5 | **not met** | 1.50× (mass_matrix) |"),
+            "{r}"
+        );
+        assert!(
+            r.contains("| ur5 | τ (inverse_dynamics) | 10.0 | – | – | 30.0 |"),
+            "{r}"
+        );
+    }
+}
