@@ -361,25 +361,33 @@ macro_rules! delegate {
     };
 }
 
-impl<const N: usize, const B: usize> RobotModel<N> for GenericBaseModel<N, B> {
-    fn joint_names(&self) -> [&str; N] {
-        self.generic.joint_names()
-    }
-    delegate! {
-        forward_kinematics(q) -> IsometryMatrix3<T>;
-        jacobian(q) -> SMatrix<T, 6, N>;
-        jacobian_dot_qdot(q, qd) -> SVector<T, 6>;
-        mass_matrix(q) -> SMatrix<T, N, N>;
-        mass_matrix_inverse(q) -> SMatrix<T, N, N>;
-        coriolis_matrix(q, qd) -> SMatrix<T, N, N>;
-        coriolis(q, qd) -> SVector<T, N>;
-        gravity(q) -> SVector<T, N>;
-        nonlinear_effects(q, qd) -> SVector<T, N>;
-        inverse_dynamics(q, qd, qdd) -> SVector<T, N>;
-        forward_dynamics(q, qd, tau) -> SVector<T, N>;
-        dynamics_terms(q, qd) -> DynamicsTerms<T, N>;
-    }
+/// Implements [`RobotModel`] for a wrapper (`$ty<N, $k>`) of the `GenericModel` in its
+/// `generic` field, every method delegated.
+macro_rules! delegate_robot_model {
+    ($ty:ident<N, $k:ident>) => {
+        impl<const N: usize, const $k: usize> RobotModel<N> for $ty<N, $k> {
+            fn joint_names(&self) -> [&str; N] {
+                self.generic.joint_names()
+            }
+            delegate! {
+                forward_kinematics(q) -> IsometryMatrix3<T>;
+                jacobian(q) -> SMatrix<T, 6, N>;
+                jacobian_dot_qdot(q, qd) -> SVector<T, 6>;
+                mass_matrix(q) -> SMatrix<T, N, N>;
+                mass_matrix_inverse(q) -> SMatrix<T, N, N>;
+                coriolis_matrix(q, qd) -> SMatrix<T, N, N>;
+                coriolis(q, qd) -> SVector<T, N>;
+                gravity(q) -> SVector<T, N>;
+                nonlinear_effects(q, qd) -> SVector<T, N>;
+                inverse_dynamics(q, qd, qdd) -> SVector<T, N>;
+                forward_dynamics(q, qd, tau) -> SVector<T, N>;
+                dynamics_terms(q, qd) -> DynamicsTerms<T, N>;
+            }
+        }
+    };
 }
+
+delegate_robot_model!(GenericBaseModel<N, B>);
 
 impl<const N: usize, const B: usize, const P: usize> RegressorModel<N, P>
     for GenericBaseModel<N, B>
@@ -589,25 +597,7 @@ impl<const N: usize, const F: usize> FramesModel<N, F> for GenericFramesModel<N,
     }
 }
 
-impl<const N: usize, const F: usize> RobotModel<N> for GenericFramesModel<N, F> {
-    fn joint_names(&self) -> [&str; N] {
-        self.generic.joint_names()
-    }
-    delegate! {
-        forward_kinematics(q) -> IsometryMatrix3<T>;
-        jacobian(q) -> SMatrix<T, 6, N>;
-        jacobian_dot_qdot(q, qd) -> SVector<T, 6>;
-        mass_matrix(q) -> SMatrix<T, N, N>;
-        mass_matrix_inverse(q) -> SMatrix<T, N, N>;
-        coriolis_matrix(q, qd) -> SMatrix<T, N, N>;
-        coriolis(q, qd) -> SVector<T, N>;
-        gravity(q) -> SVector<T, N>;
-        nonlinear_effects(q, qd) -> SVector<T, N>;
-        inverse_dynamics(q, qd, qdd) -> SVector<T, N>;
-        forward_dynamics(q, qd, tau) -> SVector<T, N>;
-        dynamics_terms(q, qd) -> DynamicsTerms<T, N>;
-    }
-}
+delegate_robot_model!(GenericFramesModel<N, F>);
 
 impl<const N: usize, const F: usize> CentroidalModel<N> for GenericFramesModel<N, F> {
     fn total_mass(&self) -> f64 {
