@@ -54,7 +54,9 @@ pub use dual::Dual;
 pub use error::{Error, ErrorKind};
 pub use frames_model::{FrameId, FramesModel};
 pub use generic_model::{GenericBaseModel, GenericFramesModel, GenericModel};
-pub use model::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
+pub use model::{
+    Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root, DEFAULT_GRAVITY,
+};
 pub use real::{Float, Real};
 pub use registry::Function;
 pub use regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};

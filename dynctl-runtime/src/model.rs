@@ -111,7 +111,29 @@ pub struct Frame {
     pub placement: Pose<f64>,
 }
 
-/// A validated fixed-base robot model.
+/// How the base (root link) of a [`Model`] moves.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Root {
+    /// Fixed in the world: the base frame is the world frame, `q` and `q̇` hold the joints only.
+    #[default]
+    Fixed,
+    /// Free-flying, with Pinocchio's `JointModelFreeFlyer` conventions: `q` starts with the base
+    /// position in the world and its orientation quaternion `(x, y, z, w)` (7 entries), `v`
+    /// with the base's linear and angular velocity in the base frame (6 entries), and both go
+    /// on with the joints. The base body's inertia (the root link with its fixed children) is
+    /// `inertia`.
+    FreeFlyer {
+        /// Inertia of the base body about the base frame origin.
+        inertia: Inertia<f64>,
+    },
+}
+
+/// Configuration entries of a free-flying base ahead of the joints: position and quaternion.
+pub const FREE_FLYER_NQ: usize = 7;
+/// Velocity entries of a free-flying base ahead of the joints: linear and angular velocity.
+pub const FREE_FLYER_NV: usize = 6;
+
+/// A validated robot model: a kinematic tree of one-DoF joints on a fixed or free-flying base.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Model {
     /// The robot's name.
@@ -123,8 +145,11 @@ pub struct Model {
     /// Every named frame: one per body (at its origin), the base, and those of merged fixed
     /// joints.
     pub frames: Vec<Frame>,
-    /// Gravity acceleration in the base frame (m/s²).
+    /// Gravity acceleration in the base frame (m/s²); in the world frame for a free-flying
+    /// base.
     pub gravity: [f64; 3],
+    /// Whether the base is fixed or free-flying.
+    pub root: Root,
 }
 
 /// How far from 1 the squared norm of a joint axis may be: parsers normalise axes, so only
@@ -140,9 +165,30 @@ const SNAP_TOLERANCE: f64 = 1e-12;
 pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
 
 impl Model {
-    /// Number of degrees of freedom.
+    /// Number of (one-DoF) joints n, not counting a free-flying base.
     pub fn dof(&self) -> usize {
         self.joints.len()
+    }
+
+    /// Length of the configuration `q`: n, or n + 7 with a free-flying base.
+    pub fn nq(&self) -> usize {
+        match self.root {
+            Root::Fixed => self.dof(),
+            Root::FreeFlyer { .. } => self.dof() + FREE_FLYER_NQ,
+        }
+    }
+
+    /// Length of the velocity `v` (and of `q̈`, `τ`): n, or n + 6 with a free-flying base.
+    pub fn nv(&self) -> usize {
+        match self.root {
+            Root::Fixed => self.dof(),
+            Root::FreeFlyer { .. } => self.dof() + FREE_FLYER_NV,
+        }
+    }
+
+    /// Whether the base is free-flying.
+    pub fn is_floating(&self) -> bool {
+        matches!(self.root, Root::FreeFlyer { .. })
     }
 
     /// The parent array `λ(i)`.
@@ -235,6 +281,15 @@ impl Model {
                 return Err(Error::new(
                     ErrorKind::Model,
                     alloc::format!("joint `{}`: body `{}` has invalid mass {m}", j.name, j.body),
+                ));
+            }
+        }
+        if let Root::FreeFlyer { inertia } = &self.root {
+            let m = inertia.mass;
+            if !(m.is_finite() && m >= 0.0) {
+                return Err(Error::new(
+                    ErrorKind::Model,
+                    alloc::format!("free-flying base `{}` has invalid mass {m}", self.base),
                 ));
             }
         }

@@ -7,7 +7,7 @@ use dynctl_runtime::algorithms as alg;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::nalgebra::{DMatrix, DVector, SVector};
 use dynctl_runtime::spatial::{Pose, Vec3};
-use dynctl_runtime::{Dynamic, Frame, GenericModel, Joint, JointKind, Model, RobotModel};
+use dynctl_runtime::{Dynamic, Frame, GenericModel, Joint, JointKind, Model, RobotModel, Root};
 use dynctl_test_rng::Rng;
 
 fn frame(name: &str, body: Option<usize>, placement: Pose<f64>) -> Frame {
@@ -90,6 +90,7 @@ fn planar_2r() -> Model {
             ),
         ],
         gravity: [0.0, 0.0, -G],
+        root: Root::Fixed,
     }
 }
 
@@ -176,6 +177,7 @@ fn random_tree(rng: &mut Rng, n: usize) -> Model {
         joints,
         frames,
         gravity: [0.3, -0.2, -9.81],
+        root: Root::Fixed,
     }
 }
 

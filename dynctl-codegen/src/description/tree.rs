@@ -4,7 +4,7 @@
 use super::error::{Ctx, Error, ErrorKind};
 use dynctl_runtime::model::body_inertia;
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose};
-use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model};
+use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root};
 use std::collections::HashMap;
 
 /// Smallest accepted joint-axis norm before normalisation: below it the direction is noise.
@@ -258,6 +258,7 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
         joints: model_joints,
         frames,
         gravity,
+        root: Root::Fixed,
     };
     model
         .validate()

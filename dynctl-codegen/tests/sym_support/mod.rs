@@ -7,7 +7,7 @@ use dynctl_codegen::trace::FunctionSet;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::registry::{Context, Dims, Function, InputKind::*, Method};
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
-use dynctl_runtime::{Dynamic, Frame, Joint, JointKind, Model, DEFAULT_GRAVITY};
+use dynctl_runtime::{Dynamic, Frame, Joint, JointKind, Model, Root, DEFAULT_GRAVITY};
 use std::f64::consts::FRAC_PI_2;
 
 pub use dynctl_test_rng::Rng;
@@ -83,6 +83,7 @@ pub fn empty_model(name: &str) -> Model {
             placement: Pose::identity(),
         }],
         gravity: DEFAULT_GRAVITY,
+        root: Root::Fixed,
     }
 }
 

@@ -1,6 +1,6 @@
 //! Small hand-built models for examples, documentation and tests.
 
-use crate::model::{body_inertia, Frame, Joint, JointKind, Model, DEFAULT_GRAVITY};
+use crate::model::{body_inertia, Frame, Joint, JointKind, Model, Root, DEFAULT_GRAVITY};
 use crate::spatial::{Inertia, Mat3, Pose, Vec3};
 use alloc::string::String;
 use alloc::vec;
@@ -52,6 +52,7 @@ pub fn pendulum() -> Model {
             frame("tip", Some(0), 1.0),
         ],
         gravity: DEFAULT_GRAVITY,
+        root: Root::Fixed,
     }
 }
 
@@ -90,5 +91,6 @@ pub fn planar_2r() -> Model {
             frame("tip", Some(1), 0.9),
         ],
         gravity: DEFAULT_GRAVITY,
+        root: Root::Fixed,
     }
 }

@@ -4,7 +4,7 @@
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::spatial::{Inertia, Pose, Vec3};
-use dynctl_runtime::{Frame, GenericModel, Joint, JointKind, Model, DEFAULT_GRAVITY};
+use dynctl_runtime::{Frame, GenericModel, Joint, JointKind, Model, Root, DEFAULT_GRAVITY};
 
 pub use dynctl_runtime::sim::models::planar_2r;
 
@@ -119,6 +119,7 @@ pub fn arm6() -> Model {
         joints,
         frames,
         gravity: DEFAULT_GRAVITY,
+        root: Root::Fixed,
     }
 }
 
