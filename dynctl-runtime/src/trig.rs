@@ -38,6 +38,17 @@ const STEP_3: f64 = -2.189_646_498_806_206_2e-20;
 const ROUND: f64 = 6_755_399_441_055_744.0;
 /// 2¹⁹: below it |n| < 2²³, so the first two reduction products are exact.
 const LIMIT: f64 = 524_288.0;
+/// Lanes per range check of the library fallback. Where a check's branch rejoins, each lane's
+/// sin and cos become a φ-node, and LLVM's SLP vectoriser sizes a group of φ-nodes by their
+/// number, not by the preferred vector width: one check over all K lanes gave 2K of them, and
+/// on AVX-512 targets (`-C target-cpu=native` on such CPUs) 512-bit instructions. A single
+/// 512-bit instruction among scalar FMAs halves their throughput on this machine (measured:
+/// 96 scalar FMAs 13.7 ns, with one 512-bit shuffle added 29 ns): the generated xArm7 mass
+/// matrix took 153 ns instead of 81 ns (x86-64-v3), the Panda's 119 ns instead of 66 ns. In
+/// groups of 4 lanes (8 values per join) no 512-bit instruction appears in any generated
+/// function of the UR5, xArm7 and Panda, and the other builds are unchanged within ±3 %
+/// (groups of 2: ≈ 5 % slower UR5 and Panda M at x86-64-v3).
+const FALLBACK_LANES: usize = 4;
 
 /// sin r ≈ r + r·z·(S1 + z·S2 + z²·S3), z = r², minimax (Remez) for the relative error on
 /// |r| ≤ π/64: below 9·10⁻¹⁹ with these rounded coefficients, so below 5·10⁻²⁰ absolute (the
@@ -151,16 +162,24 @@ pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64;
         sin[l] = s[l] + fma(s[l], cos_r_m1, c[l] * sin_r);
         cos[l] = c[l] + fma(c[l], cos_r_m1, -(s[l] * sin_r));
     });
-    // Rare: a huge or non-finite angle gets the scalar library function. `|` rather than
-    // `any`: vector compares instead of a branch per element.
-    let mut outside = false;
-    each_lane::<K>(|l| outside |= !in_range(x[l]));
-    if outside {
-        for k in 0..K {
-            if !in_range(x[k]) {
-                (sin[k], cos[k]) = Real::sin_cos(x[k]);
+    // Rare: a huge or non-finite angle gets the scalar library function, checked per group of
+    // `FALLBACK_LANES` lanes (see there). `|` rather than `any`: vector compares instead of a
+    // branch per element.
+    let mut first = 0;
+    while first < K {
+        let lanes = first..K.min(first + FALLBACK_LANES);
+        let mut outside = false;
+        for l in lanes.clone() {
+            outside |= !in_range(x[l]);
+        }
+        if outside {
+            for l in lanes {
+                if !in_range(x[l]) {
+                    (sin[l], cos[l]) = Real::sin_cos(x[l]);
+                }
             }
         }
+        first += FALLBACK_LANES;
     }
     (sin, cos)
 }
@@ -380,6 +399,34 @@ mod tests {
             }
         }
         assert!(worst <= 4, "worst {worst} ulp");
+    }
+
+    #[test]
+    fn the_fallback_covers_every_lane_group() {
+        // One out-of-range angle at each position in turn: every group of FALLBACK_LANES
+        // (first, middle and a short last one) takes the library path for that lane only.
+        let mut x = [0.0; 9];
+        for (k, v) in x.iter_mut().enumerate() {
+            *v = 0.3 * k as f64 - 1.1;
+        }
+        for (huge, k) in [1e7, -4e15, f64::INFINITY].into_iter().cycle().zip(0..9) {
+            let mut xk = x;
+            xk[k] = huge;
+            let (s, c) = sin_cos_array_f64(xk);
+            for l in 0..9 {
+                let (es, ec) = Real::sin_cos(xk[l]);
+                if xk[l].is_finite() && l == k {
+                    assert_eq!((s[l], c[l]), (es, ec), "lane {l}: the library value");
+                } else if l == k {
+                    assert!(s[l].is_nan() && c[l].is_nan(), "lane {l}: NaN for ±∞");
+                } else {
+                    assert!(
+                        (s[l] - es).abs() < 2e-16 && (c[l] - ec).abs() < 2e-16,
+                        "lane {l}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
