@@ -469,3 +469,74 @@ fn non_finite_and_huge_inputs() {
     huge_inputs_agree(&Ur5, cases[0].0, cases[0].1);
     huge_inputs_agree(&Panda, cases[1].0, cases[1].1);
 }
+
+/// Configurations far outside the joint limits. Revolute angles of about 1e6 rad (beyond the
+/// 2¹⁹ of the vectorised sin/cos, so its library fallback) change nothing: every function agrees
+/// to `TOL` as within the limits. Prismatic coordinates of about 1e6 m (the Panda's fingers) make
+/// M ill-conditioned (cond(M) about 1e13: the fingers' masses at 1e6 m lever arms): M still
+/// agrees to `TOL`, but M⁻¹ can only agree to about cond(M)·ε, and the generic M⁻¹ differs from
+/// nalgebra's LU inverse of the same M as much. So the difference there is conditioning, not
+/// the trigonometry and not a defect of either side.
+#[test]
+fn far_outside_the_limits() {
+    use dynctl_runtime::JointKind;
+    let file = "robots/panda.urdf";
+    let model = load_model(workspace_path(file)).unwrap();
+    let generic = GenericModel::<9>::new(model.clone(), Some(Panda::TIP)).unwrap();
+    let mut rng = Rng::new(21);
+    for kind in [JointKind::Revolute, JointKind::Prismatic] {
+        for _ in 0..10 {
+            let mut q = SVector::<f64, 9>::from_column_slice(&rng.configuration(&model));
+            for (j, joint) in model.joints.iter().enumerate() {
+                if joint.kind == kind {
+                    q[j] = 1e6 * rng.normal_vec(1)[0];
+                }
+            }
+            let (m, m_generic) = (Panda.mass_matrix(&q), generic.mass_matrix(&q));
+            let e_m = rel_err(m.as_slice(), m_generic.as_slice(), 1.0);
+            assert!(e_m < TOL, "{kind:?} far out: M relative error {e_m:e}");
+            let inv = Panda.mass_matrix_inverse(&q);
+            let inv_generic = generic.mass_matrix_inverse(&q);
+            let e_inv = rel_err(inv.as_slice(), inv_generic.as_slice(), 1.0);
+            let sv = m_generic.svd(false, false).singular_values;
+            let cond = sv.max() / sv.min();
+            // cond(M)·ε with a factor 100 for the length of the elimination.
+            let bound = (100.0 * cond * f64::EPSILON).max(TOL);
+            assert!(
+                e_inv < bound,
+                "{kind:?} far out: M⁻¹ relative error {e_inv:e}, cond(M) {cond:e}"
+            );
+            if kind == JointKind::Revolute {
+                assert!(
+                    cond < 1e4,
+                    "revolute angles do not change cond(M): {cond:e}"
+                );
+                let args = Arguments {
+                    q,
+                    qd: SVector::<f64, 9>::from_column_slice(&rng.normal_vec(9)),
+                    qdd: SVector::<f64, 9>::from_column_slice(&rng.normal_vec(9)),
+                    tau: SVector::<f64, 9>::from_column_slice(&rng.normal_vec(9)),
+                };
+                for (f, (a, b)) in outputs(&Panda, &args)
+                    .iter()
+                    .zip(outputs(&generic, &args))
+                    .enumerate()
+                {
+                    let e = rel_err(a, &b, 1.0);
+                    assert!(
+                        e < TOL,
+                        "revolute far out: function {f}: relative error {e:e}"
+                    );
+                }
+            } else {
+                assert!(
+                    cond > 1e10,
+                    "1e6 m fingers make M ill-conditioned: {cond:e}"
+                );
+                let lu = m_generic.try_inverse().unwrap();
+                let e_lu = rel_err(inv_generic.as_slice(), lu.as_slice(), 1.0);
+                assert!(e_lu < bound, "generic M⁻¹ vs LU {e_lu:e}, cond(M) {cond:e}");
+            }
+        }
+    }
+}
