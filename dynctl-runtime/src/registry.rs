@@ -307,6 +307,10 @@ pub enum Method {
     /// Dual numbers through the primal algorithm (a derivative by forward-mode
     /// differentiation).
     Dual,
+    /// The analytical derivatives of inverse dynamics (Carpentier & Mansard's base-frame
+    /// recursion, [`rnea_derivatives_analytical`](algorithms::rnea_derivatives_analytical));
+    /// for `∂q̈`, `−M⁻¹ ∂τ` with them (where [`Method::CrbaLtdl`] takes the dual `∂τ`).
+    Analytical,
 }
 
 impl Method {
@@ -317,6 +321,7 @@ impl Method {
             Method::Aba => "aba",
             Method::CrbaLtdl => "crba+ltdl",
             Method::Dual => "dual",
+            Method::Analytical => "analytical",
         }
     }
 }
@@ -577,6 +582,7 @@ const SPECS: [Spec; 30] = [
     ),
     Spec {
         returns: Returns::Tuple(&[("dtau_dq", N_BY_N), ("dtau_dqd", N_BY_N)]),
+        methods: &[Method::Analytical, Method::Dual],
         ..in_group(
             Group::Derivatives,
             "inverse_dynamics_derivatives",
@@ -591,7 +597,7 @@ const SPECS: [Spec; 30] = [
             ("dqdd_dqd", N_BY_N),
             ("dqdd_dtau", N_BY_N),
         ]),
-        methods: &[Method::CrbaLtdl, Method::Aba],
+        methods: &[Method::Analytical, Method::CrbaLtdl, Method::Aba],
         ..in_group(
             Group::Derivatives,
             "forward_dynamics_derivatives",
@@ -610,13 +616,16 @@ const SPECS: [Spec; 30] = [
             N_BY_N,
         )
     },
-    in_group(
-        Group::Derivatives,
-        "gravity_derivative",
-        "`∂g/∂q` of the gravity effort.",
-        &[Q],
-        N_BY_N,
-    ),
+    Spec {
+        methods: &[Method::Analytical, Method::Dual],
+        ..in_group(
+            Group::Derivatives,
+            "gravity_derivative",
+            "`∂g/∂q` of the gravity effort.",
+            &[Q],
+            N_BY_N,
+        )
+    },
     in_group(
         Group::Frames,
         "frame_pose",
@@ -859,7 +868,8 @@ impl Function {
             }
             Function::InverseDynamicsDerivatives => {
                 let [dq, dqd] = out else { return };
-                algorithms::rnea_derivatives::<T, S>(model, [x[0], x[1], x[2]], g, dq, dqd)
+                let dtau = inverse_dynamics_derivatives::<T, S>(method);
+                dtau(model, [x[0], x[1], x[2]], g, dq, dqd)
             }
             Function::ForwardDynamicsDerivatives => {
                 let [dq, dqd, minv] = out else { return };
@@ -868,7 +878,10 @@ impl Function {
                     Method::Aba => {
                         algorithms::forward_dynamics_derivatives_aba::<T, S>(model, x, g, out)
                     }
-                    _ => algorithms::forward_dynamics_derivatives::<T, S>(model, x, g, out),
+                    _ => {
+                        let dtau = inverse_dynamics_derivatives::<T, S>(method);
+                        algorithms::forward_dynamics_derivatives::<T, S>(model, x, g, out, dtau)
+                    }
                 }
             }
             Function::MassMatrixDot => match method {
@@ -879,9 +892,12 @@ impl Function {
                     add_transpose(n, out[0]);
                 }
             },
-            Function::GravityDerivative => {
-                algorithms::gravity_derivative::<T, S>(model, x[0], g, out[0])
-            }
+            Function::GravityDerivative => match method {
+                Method::Analytical => {
+                    algorithms::gravity_derivative_analytical::<T, S>(model, x[0], g, out[0])
+                }
+                _ => algorithms::gravity_derivative::<T, S>(model, x[0], g, out[0]),
+            },
             Function::CentreOfMass => {
                 out[0].copy_from_slice(&algorithms::centre_of_mass::<T, S>(model, x[0]))
             }
@@ -905,6 +921,17 @@ impl Function {
             }
             _ => algorithms::Columns::All,
         }
+    }
+}
+
+/// The `(∂τ/∂q, ∂τ/∂q̇)` algorithm of `method`: the analytical recursion for
+/// [`Method::Analytical`], dual numbers through RNEA otherwise.
+fn inverse_dynamics_derivatives<T: Real, S: Storage>(
+    method: Method,
+) -> algorithms::InverseDynamicsDerivatives<T> {
+    match method {
+        Method::Analytical => algorithms::rnea_derivatives_analytical::<T, S>,
+        _ => algorithms::rnea_derivatives::<T, S>,
     }
 }
 

@@ -543,6 +543,15 @@ impl<T: Real> Pose<T> {
     pub fn act_point(&self, p: Vec3<T>) -> Vec3<T> {
         self.rot * p + self.trans
     }
+    /// Motion from child to parent coordinates: `ω = R ω'`, `v = R v' + p × ω`.
+    #[inline(always)]
+    pub fn act_motion(&self, m: Motion<T>) -> Motion<T> {
+        let ang = self.rot * m.ang;
+        Motion {
+            ang,
+            lin: self.rot * m.lin + self.trans.cross(ang),
+        }
+    }
     /// Motion from parent to child coordinates: `ω' = Rᵀ ω`, `v' = Rᵀ (v − p × ω)`.
     #[inline(always)]
     pub fn inv_act_motion(&self, m: Motion<T>) -> Motion<T> {

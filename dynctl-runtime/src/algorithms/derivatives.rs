@@ -92,15 +92,21 @@ pub fn mass_matrix_dot<T: Real, S: Storage>(model: &Model, q: &[T], qd: &[T], ou
     }
 }
 
+/// An algorithm for `(∂τ/∂q, ∂τ/∂q̇)` at `(model, [q, q̇, q̈], gravity)` into the last two
+/// arguments: [`rnea_derivatives`] or
+/// [`rnea_derivatives_analytical`](super::rnea_derivatives_analytical).
+pub type InverseDynamicsDerivatives<T> = fn(&Model, [&[T]; 3], [T; 3], &mut [T], &mut [T]);
+
 /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)` of forward dynamics at `(q, q̇, τ)` through the inverse
 /// dynamics: `M` by [`crba`] and its tree-sparse `LᵀDL`, `q̈ = M⁻¹(τ − n)`, then
-/// `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at that `q̈` ([`rnea_derivatives`]), one
-/// [`ltdl_solve`] per column. `out` holds the three n×n matrices.
+/// `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at that `q̈` (by `dtau`), one [`ltdl_solve`] per column.
+/// `out` holds the three n×n matrices.
 pub fn forward_dynamics_derivatives<T: Real, S: Storage>(
     model: &Model,
     x: [&[T]; 3],
     gravity: [T; 3],
     out: [&mut [T]; 3],
+    dtau: InverseDynamicsDerivatives<T>,
 ) {
     let [q, qd, tau] = x;
     let n = model.dof();
@@ -117,7 +123,7 @@ pub fn forward_dynamics_derivatives<T: Real, S: Storage>(
         *b = t - *b;
     }
     ltdl_solve(model, h, qdd.as_mut());
-    rnea_derivatives::<T, S>(model, [q, qd, qdd.as_ref()], gravity, dq, dqd);
+    dtau(model, [q, qd, qdd.as_ref()], gravity, dq, dqd);
     for col in 0..n {
         let e = &mut minv[col * n..(col + 1) * n];
         e.iter_mut().for_each(|e| *e = T::zero());

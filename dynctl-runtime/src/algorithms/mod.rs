@@ -7,6 +7,7 @@
 //! the parent array, named as in Featherstone's *Rigid Body Dynamics Algorithms*.
 
 mod aba;
+mod analytical_derivatives;
 mod centroidal;
 mod coriolis;
 mod crba;
@@ -19,6 +20,7 @@ mod regressor;
 mod rnea;
 
 pub use aba::{aba, mass_matrix_inverse_aba};
+pub use analytical_derivatives::{gravity_derivative_analytical, rnea_derivatives_analytical};
 pub use centroidal::{
     centre_of_mass, centre_of_mass_jacobian, centroidal_momentum_bias, centroidal_momentum_matrix,
     total_mass,
@@ -27,7 +29,7 @@ pub use coriolis::coriolis_matrix;
 pub use crba::{crba, crba_with};
 pub use derivatives::{
     forward_dynamics_derivatives, forward_dynamics_derivatives_aba, gravity_derivative,
-    mass_matrix_dot, rnea_derivatives,
+    mass_matrix_dot, rnea_derivatives, InverseDynamicsDerivatives,
 };
 pub use energy::{kinetic_energy, potential_energy};
 pub use inertias::{model_parameters, Inertias, ModelInertias, Parameters, BODY_PARAMETERS};
