@@ -32,20 +32,30 @@ use std::time::Instant;
 use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::Arguments;
-use dynctl_runtime::{Function, GenericModel, RobotModel};
+use dynctl_runtime::registry::{Arguments, Group};
+use dynctl_runtime::{DerivativeModel, Function, GenericModel};
 use dynctl_tests::{workspace_path, Rng};
 use serde_json::{json, Value};
 
-robot_model!("../robots/ur5.urdf", name = Ur5, tip = "tool0");
-robot_model!("../robots/xarm7.urdf", name = Xarm7, tip = "link_eef");
-robot_model!("../robots/panda.urdf", name = Panda);
+robot_model!(
+    "../robots/ur5.urdf",
+    name = Ur5,
+    tip = "tool0",
+    derivatives = true
+);
+robot_model!(
+    "../robots/xarm7.urdf",
+    name = Xarm7,
+    tip = "link_eef",
+    derivatives = true
+);
+robot_model!("../robots/panda.urdf", name = Panda, derivatives = true);
 
 /// Number of random states each window cycles over.
 const STATES: usize = 64;
 
-/// The rows: dynctl's function names (the Pinocchio harness uses the same), then the two
-/// derivative functions only Pinocchio has here.
+/// The rows: dynctl's function names (the Pinocchio harness uses the same), then Pinocchio's
+/// names of the two derivative functions ([`function`] maps them to dynctl's).
 const ROWS: [&str; 7] = [
     "inverse_dynamics",
     "mass_matrix",
@@ -245,7 +255,7 @@ fn round(
     harness: &mut Option<Harness>,
     s: &Settings,
 ) -> Result<Vec<Option<f64>>, String> {
-    let function = Function::ALL.into_iter().find(|f| f.name() == row);
+    let function = function(row);
     let mut out = vec![None; columns.len()];
     for i in 0..columns.len() {
         let c = (i + r) % columns.len();
@@ -258,15 +268,29 @@ fn round(
     Ok(out)
 }
 
-/// Times a `RobotModel` function in one window, cycling over `states`.
-fn rust_window<'a, const N: usize, M: RobotModel<N>>(
+/// dynctl's function of a row: by name, Pinocchio's `rnea_derivatives` (∂τ/∂q, ∂τ/∂q̇ and M)
+/// and `aba_derivatives` (∂q̈/∂q, ∂q̈/∂q̇, M⁻¹) as the derivative functions.
+fn function(row: &str) -> Option<Function> {
+    match row {
+        "rnea_derivatives" => Some(Function::InverseDynamicsDerivatives),
+        "aba_derivatives" => Some(Function::ForwardDynamicsDerivatives),
+        _ => Function::ALL.into_iter().find(|f| f.name() == row),
+    }
+}
+
+/// Times a `RobotModel` or `DerivativeModel` function in one window, cycling over `states`.
+fn rust_window<'a, const N: usize, M: DerivativeModel<N>>(
     model: &'a M,
     states: &'a [State<N>],
 ) -> impl Fn(Function, &mut u64, &Settings) -> f64 + 'a {
     move |f, n, s| {
         window(n, s, |k| {
-            let r = f.invoke(black_box(model), black_box(&states[k]));
-            black_box(&r);
+            let (m, x) = (black_box(model), black_box(&states[k]));
+            if f.spec().group == Group::Derivatives {
+                black_box(&f.invoke_derivatives(m, x));
+            } else {
+                black_box(&f.invoke(m, x));
+            }
         })
     }
 }
@@ -284,7 +308,7 @@ fn states<const N: usize>(model: &dynctl_runtime::Model, seed: u64) -> Vec<State
 }
 
 /// Every round of one robot; its JSON (`rows`: function → column → window values).
-fn bench_robot<const N: usize, G: RobotModel<N>>(
+fn bench_robot<const N: usize, G: DerivativeModel<N>>(
     (robot, file, tip): (&str, &str, &str),
     generated: &G,
     seed: u64,

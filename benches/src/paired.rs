@@ -16,18 +16,16 @@ const COLUMNS: [(&str, &str); 4] = [
     ("pinocchio_cg", "Pinocchio + CG"),
 ];
 
-/// The functions both sides have (row name, symbol).
-const RUST_ROWS: [(&str, &str); 5] = [
+/// The functions both sides have (row name, symbol). The derivative rows have Pinocchio's
+/// names; its `rnea_derivatives` also returns ∂τ/∂q̈ = M, dynctl's `inverse_dynamics_derivatives`
+/// does not (M is its own function).
+const RUST_ROWS: [(&str, &str); 7] = [
     ("inverse_dynamics", "τ"),
     ("mass_matrix", "M"),
     ("forward_dynamics", "q̈"),
     ("mass_matrix_inverse", "M⁻¹"),
     ("jacobian", "J"),
-];
-
-/// The rows only Pinocchio has here: its analytical derivatives, plain vs code-generated.
-const DERIVATIVE_ROWS: [(&str, &str); 2] = [
-    ("rnea_derivatives", "∂τ/∂(q, q̇, q̈)"),
+    ("rnea_derivatives", "∂τ/∂(q, q̇)"),
     ("aba_derivatives", "∂q̈/∂(q, q̇, τ)"),
 ];
 
@@ -108,36 +106,6 @@ fn speed_table(o: &mut String, robots: &[Value]) {
                 ratio_cell(rat(1)),
                 ratio_cell(rat(2)),
                 ratio_cell(rat(3)),
-            );
-        }
-    }
-}
-
-/// Pinocchio's derivatives, plain vs code-generated.
-fn derivatives_table(o: &mut String, robots: &[Value]) {
-    let _ = writeln!(
-        o,
-        "| robot | function | Pinocchio ns | Pinocchio + CG ns | Pinocchio / Pinocchio + CG |"
-    );
-    let _ = writeln!(o, "|---|---|---:|---:|---:|");
-    for robot in robots {
-        let name = robot["robot"].as_str().unwrap_or("?");
-        for (row, symbol) in DERIVATIVE_ROWS {
-            let (p, c) = (
-                values(robot, row, "pinocchio"),
-                values(robot, row, "pinocchio_cg"),
-            );
-            let med = |v: &Option<Vec<f64>>| v.as_deref().and_then(|v| quantile(v, 0.5));
-            let r = match (&p, &c) {
-                (Some(p), Some(c)) => ratio_stats(p, c),
-                _ => None,
-            };
-            let _ = writeln!(
-                o,
-                "| {name} | {symbol} ({row}) | {} | {} | {} |",
-                ns(med(&p)),
-                ns(med(&c)),
-                ratio_cell(r)
             );
         }
     }
@@ -227,8 +195,6 @@ pub fn report(doc: &Value) -> String {
     speed_table(&mut o, &robots);
     o.push('\n');
     targets(&mut o, &robots);
-    o.push('\n');
-    derivatives_table(&mut o, &robots);
     o.push('\n');
     generation_table(&mut o, &robots);
     let load = &doc["load_average"];
