@@ -181,6 +181,7 @@ fn methods_agree_and_mass_matrix_dot_is_c_plus_c_transpose() {
 
 #[test]
 fn traced_derivatives_equal_the_numeric_ones() {
+    let mut traced = Vec::new();
     for (model, tip) in [ur5(), puma560(), small_tree(1), panda_like(2)] {
         let opts = TraceOptions {
             groups: vec![Group::Derivatives],
@@ -190,5 +191,18 @@ fn traced_derivatives_equal_the_numeric_ones() {
         assert_eq!(set.functions.len(), 4);
         let worst = check_against_numeric(&model, &set, 5, 5, 1e-12);
         eprintln!("{}: worst traced vs numeric {worst:e}", model.name);
+        traced.extend(set.functions.iter().map(|f| (f.function, f.method)));
+    }
+    // These models keep each route of ∂τ and ∂q̈ somewhere (the UR5 and PUMA the dual one,
+    // the others the analytical one), so both are checked as generated code too.
+    use Function::{ForwardDynamicsDerivatives as Fd, InverseDynamicsDerivatives as Id};
+    for (f, m) in [
+        (Id, Method::Analytical),
+        (Id, Method::Dual),
+        (Fd, Method::Analytical),
+        (Fd, Method::CrbaLtdl),
+    ] {
+        let covered = traced.contains(&(f, Some(m)));
+        assert!(covered, "no model traced {} by {}", f.name(), m.name());
     }
 }
