@@ -1,26 +1,52 @@
 //! Forward kinematics, the geometric Jacobian of a frame and `J̇ q̇`.
 
 use super::rnea::{joint_step, BodyMotion, ParentMotion};
+use super::root::{self, Offsets};
 use crate::model::Model;
-use crate::spatial::{Pose, Vec3};
+use crate::spatial::{Mat3, Pose, Vec3};
 use crate::{JointKind, Real, Storage};
 
-/// The placement of every body in the base frame: `oMᵢ = oM_λ(i) ∘ λ(i)Mᵢ(qᵢ)`.
+/// The placement of every body in the base frame: `oMᵢ = oM_λ(i) ∘ λ(i)Mᵢ(qᵢ)` (relative to
+/// the base body for a free-flying base, whose own pose is `q[0..7]`).
 pub fn body_placements<T: Real, S: Storage>(model: &Model, q: &[T]) -> S::Array<Pose<T>> {
     placements_and_offsets::<T, S>(model, q).0
 }
 
-/// The placement of frame `frame` (an index into `model.frames`) in the base frame, computed
-/// along its support chain only.
+/// The placement of frame `frame` (an index into `model.frames`) in the base frame (in the
+/// world for a free-flying base: `oM_base(q[0..7]) ∘ baseM_frame`), computed along its
+/// support chain only.
 pub fn frame_placement<T: Real>(model: &Model, frame: usize, q: &[T]) -> Pose<T> {
     let f = &model.frames[frame];
+    let off = Offsets::of(model).q;
     let placement = Pose::from_f64(&f.placement);
-    match f.body {
+    let local = match f.body {
         // oM_frame = oM_b ∘ bM_frame
         Some(b) => {
-            chain_placement(model, b, |i| model.joints[i].body_pose(q[i])).compose(&placement)
+            chain_placement(model, b, |i| model.joints[i].body_pose(q[off + i])).compose(&placement)
         }
         None => placement,
+    };
+    match model.is_floating() {
+        true => base_pose(q).compose(&local),
+        false => local,
+    }
+}
+
+/// The free-flying base's pose in the world, `(R(quat), p)` from `q[0..7]`.
+#[inline(always)]
+fn base_pose<T: Real>(q: &[T]) -> Pose<T> {
+    Pose {
+        rot: root::base_rotation(q),
+        trans: root::base_position(q),
+    }
+}
+
+/// `R v` for a free-flying base (`rot` is `R`), `v` for a fixed one (no operation traced).
+#[inline(always)]
+fn to_world<T: Real>(rot: &Option<Mat3<T>>, v: Vec3<T>) -> Vec3<T> {
+    match rot {
+        Some(r) => *r * v,
+        None => v,
     }
 }
 
@@ -61,11 +87,11 @@ fn placements_and_offsets<T: Real, S: Storage>(
     model: &Model,
     q: &[T],
 ) -> (S::Array<Pose<T>>, S::Array<Vec3<T>>) {
-    let n = model.dof();
+    let (n, off) = (model.dof(), Offsets::of(model).q);
     let mut o_m = S::filled(n, Pose::identity());
     let mut d = S::filled(n, Vec3::zero());
     for (i, joint) in model.joints.iter().enumerate() {
-        let li_m = joint.body_pose(q[i]);
+        let li_m = joint.body_pose(q[off + i]);
         match joint.parent {
             Some(p) => {
                 // oMᵢ = oM_λ ∘ λMᵢ ;  dᵢ = R_λ λpᵢ
@@ -90,14 +116,20 @@ fn placements_and_offsets<T: Real, S: Storage>(
 ///
 /// `p_tip − pᵢ` is accumulated from the tip towards the base, `r ← r + dᵢ` with the body
 /// offsets `dᵢ = pᵢ − p_λ(i)`, so no column subtracts two large positions.
+///
+/// With a free-flying base `out` is 6×nv in the world frame (LOCAL_WORLD_ALIGNED): the joint
+/// columns rotated by the base's R, and the base's six columns `[R, −[r]× R; 0, R]` with
+/// `r = p_tip − p_base` in the world (the base velocity is in base coordinates).
 pub fn frame_jacobian<T: Real, S: Storage>(model: &Model, frame: usize, q: &[T], out: &mut [T]) {
     let (o_m, d) = placements_and_offsets::<T, S>(model, q);
+    let off = Offsets::of(model).v;
+    let rot = model.is_floating().then(|| root::base_rotation(q));
     let f = &model.frames[frame];
     out.iter_mut().for_each(|x| *x = T::zero());
     // r = p_tip − p_b = R_b · bp_tip for the frame's body b
     let mut r = match f.body {
         Some(b) => o_m[b].rot * Vec3::from_f64(f.placement.trans.0),
-        None => Vec3::zero(),
+        None => Vec3::from_f64(f.placement.trans.0),
     };
     let mut body = f.body;
     while let Some(i) = body {
@@ -107,11 +139,22 @@ pub fn frame_jacobian<T: Real, S: Storage>(model: &Model, frame: usize, q: &[T],
             JointKind::Revolute => (a.cross(r), a),
             JointKind::Prismatic => (a, Vec3::zero()),
         };
-        out[6 * i..6 * i + 3].copy_from_slice(&lin.0);
-        out[6 * i + 3..6 * i + 6].copy_from_slice(&ang.0);
+        let col = 6 * (off + i);
+        out[col..col + 3].copy_from_slice(&to_world(&rot, lin).0);
+        out[col + 3..col + 6].copy_from_slice(&to_world(&rot, ang).0);
         // p_tip − p_λ = (p_tip − pᵢ) + dᵢ
         r += d[i];
         body = joint.parent;
+    }
+    // The base's columns: ∂v_tip/∂v₀ = R, ∂v_tip/∂ω₀ = −[R r]× R = [R eₖ × R r]ₖ, ∂ω/∂ω₀ = R
+    if let Some(rot) = rot {
+        let r_world = rot * r;
+        for k in 0..3 {
+            let e_k = rot.col(k);
+            out[6 * k..6 * k + 3].copy_from_slice(&e_k.0);
+            out[6 * (k + 3)..6 * (k + 3) + 3].copy_from_slice(&e_k.cross(r_world).0);
+            out[6 * (k + 3) + 3..6 * (k + 4)].copy_from_slice(&e_k.0);
+        }
     }
 }
 
@@ -131,26 +174,39 @@ pub fn frame_jacobian_dot_qdot<T: Real, S: Storage>(
     qd: &[T],
 ) -> [T; 6] {
     let f = &model.frames[frame];
+    let off = Offsets::of(model);
+    let rot = model.is_floating().then(|| root::base_rotation(q));
+    let local = Pose::<T>::from_f64(&f.placement);
     let Some(b) = f.body else {
-        return [T::zero(); 6];
+        // On a fixed base nothing moves; on a free-flying one the frame moves with the base.
+        let base = match model.is_floating() {
+            true => BodyMotion::<T, S>::new(model, q, qd, None, Vec3::zero()).root,
+            false => ParentMotion::Base(Vec3::zero()),
+        };
+        return match base {
+            ParentMotion::Body(w, alpha, acc) => {
+                tip_acceleration((w, alpha, acc), &rot, Mat3::identity(), local.trans)
+            }
+            ParentMotion::Base(_) => [T::zero(); 6],
+        };
     };
     let motion = BodyMotion::<T, S>::new(model, q, qd, None, Vec3::zero());
     let joint = &model.joints[b];
-    let local = Pose::<T>::from_f64(&f.placement);
-    let ((w, alpha, acc), o_r, r) = match joint.kind {
+    let (motion_b, o_r, r) = match joint.kind {
         JointKind::Revolute => {
             // The joint frame λX_T: (ω, α, a) = R_J (ω_b, α_b, a_b) ;  r = R_J · bp_tip
             let x_t = Pose::<T>::from_f64(&joint.placement);
             let parent = match joint.parent {
                 Some(l) => ParentMotion::Body(motion.w[l], motion.alpha[l], motion.acc[l]),
-                None => ParentMotion::Base(Vec3::zero()),
+                None => motion.root,
             };
             let o_r = match joint.parent {
                 Some(l) => chain_placement(model, l, |i| motion.x_up[i]).rot * x_t.rot,
                 None => x_t.rot,
             };
-            let r = joint.joint_pose(q[b]).act_point(local.trans);
-            (joint_step(joint, &x_t, parent, qd[b], None), o_r, r)
+            let r = joint.joint_pose(q[off.q + b]).act_point(local.trans);
+            let qd_b = qd[off.v + b];
+            (joint_step(joint, &x_t, parent, qd_b, None), o_r, r)
         }
         JointKind::Prismatic => {
             let motion_b = (motion.w[b], motion.alpha[b], motion.acc[b]);
@@ -158,7 +214,20 @@ pub fn frame_jacobian_dot_qdot<T: Real, S: Storage>(
             (motion_b, o_r, local.trans)
         }
     };
-    let lin = o_r * (acc + alpha.cross(r) + w.cross(w.cross(r)));
-    let ang = o_r * alpha;
+    tip_acceleration(motion_b, &rot, o_r, r)
+}
+
+/// `[a_tip; α_tip]` of a point `r` of a body moving with `(ω, α, a)`, all in a frame of
+/// orientation `o_r` in the base: `a_tip = R (a + α × r + ω × (ω × r))`, `α_tip = R α`, then
+/// turned into the world by the free-flying base's rotation `rot`.
+#[inline(always)]
+fn tip_acceleration<T: Real>(
+    (w, alpha, acc): (Vec3<T>, Vec3<T>, Vec3<T>),
+    rot: &Option<Mat3<T>>,
+    o_r: Mat3<T>,
+    r: Vec3<T>,
+) -> [T; 6] {
+    let lin = to_world(rot, o_r * (acc + alpha.cross(r) + w.cross(w.cross(r))));
+    let ang = to_world(rot, o_r * alpha);
     [lin.0[0], lin.0[1], lin.0[2], ang.0[0], ang.0[1], ang.0[2]]
 }

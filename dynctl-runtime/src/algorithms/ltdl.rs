@@ -1,6 +1,7 @@
 //! Sparse `LᵀDL` factorisation of the mass matrix along the kinematic tree.
 
 use super::at;
+use super::root::tree_parent;
 use crate::model::Model;
 use crate::{Real, Storage};
 
@@ -8,12 +9,15 @@ use crate::{Real, Storage};
 /// §6.5): `L` unit lower-triangular with the tree's sparsity, nonzero only at (k, i) with i an
 /// ancestor of k, so the fill-in the branches would induce never appears. On return the
 /// diagonal holds D and the lower triangle L (the upper triangle is left unchanged).
+///
+/// `h` is nv×nv; a free-flying base enters as a chain of six virtual nodes above the root
+/// joints (the dense 6×6 base block and the base's coupling to every joint).
 pub fn ltdl_factor<T: Real>(model: &Model, h: &mut [T]) {
-    let n = model.dof();
+    let n = model.nv();
     for k in (0..n).rev() {
         // One reciprocal per pivot, shared by every multiplier of row k.
         let inv_kk = T::one() / h[at(n, k, k)];
-        let mut i = model.joints[k].parent;
+        let mut i = tree_parent(model, k);
         while let Some(ii) = i {
             // a = H_ki / H_kk ;  H_ij −= a H_kj over the ancestors j of i ;  H_ki = a
             let a = h[at(n, k, ii)] * inv_kk;
@@ -21,10 +25,10 @@ pub fn ltdl_factor<T: Real>(model: &Model, h: &mut [T]) {
             while let Some(jj) = j {
                 let h_kj = h[at(n, k, jj)];
                 h[at(n, ii, jj)] -= a * h_kj;
-                j = model.joints[jj].parent;
+                j = tree_parent(model, jj);
             }
             h[at(n, k, ii)] = a;
-            i = model.joints[ii].parent;
+            i = tree_parent(model, ii);
         }
     }
 }
@@ -32,14 +36,14 @@ pub fn ltdl_factor<T: Real>(model: &Model, h: &mut [T]) {
 /// Solves `H x = b` in place (`b` becomes `x`) with the factor of [`ltdl_factor`]:
 /// `x = L⁻¹ D⁻¹ L⁻ᵀ b`.
 pub fn ltdl_solve<T: Real>(model: &Model, h: &[T], b: &mut [T]) {
-    let n = model.dof();
+    let n = model.nv();
     // b ← L⁻ᵀ b
     for i in (0..n).rev() {
-        let mut j = model.joints[i].parent;
+        let mut j = tree_parent(model, i);
         while let Some(jj) = j {
             let b_i = b[i];
             b[jj] -= h[at(n, i, jj)] * b_i;
-            j = model.joints[jj].parent;
+            j = tree_parent(model, jj);
         }
     }
     // b ← D⁻¹ b (as a product with 1/Dᵢᵢ, the same value for every right-hand side, so a
@@ -49,11 +53,11 @@ pub fn ltdl_solve<T: Real>(model: &Model, h: &[T], b: &mut [T]) {
     }
     // b ← L⁻¹ b
     for i in 0..n {
-        let mut j = model.joints[i].parent;
+        let mut j = tree_parent(model, i);
         while let Some(jj) = j {
             let b_j = b[jj];
             b[i] -= h[at(n, i, jj)] * b_j;
-            j = model.joints[jj].parent;
+            j = tree_parent(model, jj);
         }
     }
 }
@@ -63,7 +67,7 @@ pub fn ltdl_solve<T: Real>(model: &Model, h: &[T], b: &mut [T]) {
 /// [`ltdl_solve`] per unit column; the lower triangle is kept and mirrored, so the result is
 /// exactly symmetric.
 pub fn mass_matrix_inverse<T: Real, S: Storage>(model: &Model, q: &[T], out: &mut [T]) {
-    let n = model.dof();
+    let n = model.nv();
     let mut h = S::square(n, T::zero());
     let h = h.as_mut();
     super::crba::<T, S>(model, q, h);
@@ -88,7 +92,7 @@ pub fn forward_dynamics_ltdl<T: Real, S: Storage>(
     gravity: [T; 3],
     qdd: &mut [T],
 ) {
-    let n = model.dof();
+    let n = model.nv();
     let mut h = S::square(n, T::zero());
     let h = h.as_mut();
     super::crba::<T, S>(model, q, h);

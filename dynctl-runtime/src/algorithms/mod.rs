@@ -3,7 +3,15 @@
 //!
 //! Inputs `q`, `qd`, `qdd`, `tau` are slices of length `model.dof()`. Matrix outputs are
 //! written column-major into slices of length `n·n` (`n × n`) or `6·n` (`6 × n`), the layout
-//! of nalgebra's `as_mut_slice`. Every algorithm is one forward and/or one backward loop over
+//! of nalgebra's `as_mut_slice`.
+//!
+//! On a free-flying base ([`Root::FreeFlyer`](crate::Root)) `q` has `model.nq()` = n + 7
+//! entries (base position, quaternion `(x, y, z, w)`, joints), `qd`, `qdd`, `tau` and the
+//! outputs' n become `model.nv()` = n + 6 (base linear and angular velocity in the base frame,
+//! joints), and frame quantities are in the world (`docs/floating-base.md`). [`rnea`], [`crba`],
+//! [`coriolis_matrix`], the `LᵀDL` functions and the frame kinematics support it; [`aba`] and
+//! the derivatives, regressors and centroidal functions are fixed-base only so far (the
+//! registry runs forward dynamics and `M⁻¹` of a floating model by CRBA + `LᵀDL`). Every algorithm is one forward and/or one backward loop over
 //! the parent array, named as in Featherstone's *Rigid Body Dynamics Algorithms*.
 
 mod aba;
@@ -17,6 +25,7 @@ mod kinematics;
 mod ltdl;
 mod regressor;
 mod rnea;
+mod root;
 
 pub use aba::{aba, mass_matrix_inverse_aba};
 pub use centroidal::{

@@ -1,6 +1,7 @@
 //! Recursive Newton–Euler inverse dynamics.
 
 use super::inertias::{Inertias, ModelInertias};
+use super::root::{self, Offsets};
 use crate::model::{Joint, Model};
 use crate::spatial::{Force, Inertia, Pose, Vec3};
 use crate::{JointKind, Real, Storage};
@@ -10,6 +11,10 @@ use crate::{JointKind, Real, Storage};
 /// acceleration `a₀ = −g`. `tau` receives n efforts.
 ///
 /// Calling it with `q̇ = 0, q̈ = 0` gives `g(q)`; with zero gravity and `q̈ = 0`, `C(q, q̇) q̇`.
+///
+/// With a free-flying base `q` has `nq` entries, `q̇`, `q̈`, `τ` `nv`, gravity is in the world,
+/// and `τ[0..6]` is the wrench on the base `[f; n]` in the base frame (the backward pass carried
+/// into the base body).
 ///
 /// The forward pass propagates the angular velocity ωᵢ, the angular acceleration αᵢ and the
 /// *classical* acceleration aᵢ of each body origin (Luh–Walker–Paul), never the linear
@@ -39,20 +44,34 @@ pub fn rnea_with<T: Real, S: Storage>(
     gravity: [T; 3],
     tau: &mut [T],
 ) {
-    let n = model.dof();
+    let (n, off) = (model.dof(), Offsets::of(model).v);
     let motion = BodyMotion::<T, S>::new(model, q, qd, Some(qdd), -Vec3(gravity));
     let mut f = S::filled(n, Force::zero());
     for i in 0..n {
         let inertia = inertias.inertia(model, i);
         f[i] = body_force(&inertia, motion.w[i], motion.alpha[i], motion.acc[i]);
     }
+    // The free-flying base's own Newton–Euler force, the roots' forces added below.
+    let mut f_0 = match (root::base_inertia::<T>(model), motion.root) {
+        (Some(i_0), ParentMotion::Body(w, alpha, acc)) => Some(body_force(&i_0, w, alpha, acc)),
+        _ => None,
+    };
     for (i, joint) in model.joints.iter().enumerate().rev() {
         // τᵢ = Sᵀ fᵢ ;  f_λ += λXᵢ* fᵢ
-        tau[i] = joint.motion_subspace::<T>().dot(f[i]) + armature_effort(joint, qdd[i]);
-        if let Some(p) = joint.parent {
-            let f_i = motion.x_up[i].act_force(f[i]);
-            f[p] += f_i;
+        tau[off + i] =
+            joint.motion_subspace::<T>().dot(f[i]) + armature_effort(joint, qdd[off + i]);
+        match (joint.parent, &mut f_0) {
+            (Some(p), _) => {
+                let f_i = motion.x_up[i].act_force(f[i]);
+                f[p] += f_i;
+            }
+            (None, Some(f_0)) => *f_0 += motion.x_up[i].act_force(f[i]),
+            (None, None) => {}
         }
+    }
+    // τ_base = Sᵀ f₀ = [f; n]
+    if let Some(f_0) = f_0 {
+        tau[..6].copy_from_slice(&root::base_components(f_0));
     }
 }
 
@@ -96,34 +115,65 @@ pub(crate) struct BodyMotion<T: Real, S: Storage> {
     pub alpha: S::Array<Vec3<T>>,
     /// aᵢ, the classical acceleration of body i's origin.
     pub acc: S::Array<Vec3<T>>,
+    /// What the root bodies see as their parent: the fixed base's acceleration `a₀`, or the
+    /// free-flying base's `(ω₀, α₀, a₀)` in base coordinates.
+    pub root: ParentMotion<T>,
 }
 
 impl<T: Real, S: Storage> BodyMotion<T, S> {
-    /// One forward pass at `(q, q̇, q̈)` (`q̈ = 0` when `None`) with base angular velocity and
-    /// acceleration zero and base origin acceleration `a0` (`−g` for RNEA, 0 for `J̇ q̇`).
+    /// One forward pass at `(q, q̇, q̈)` (`q̈ = 0` when `None`). `a0` is the fictitious
+    /// acceleration `−g` (0 for `J̇ q̇`): the fixed base's origin acceleration, in the world
+    /// (= base) frame. A free-flying base moves: ω₀ = `v[3..6]`, α₀ = `q̈[3..6]`, and its
+    /// classical origin acceleration `a₀ = q̈[0..3] + ω₀ × v₀ + Rᵀ a0` (gravity turned into
+    /// base coordinates by the quaternion's R).
     pub fn new(model: &Model, q: &[T], qd: &[T], qdd: Option<&[T]>, a0: Vec3<T>) -> Self {
-        let n = model.dof();
+        let (n, off) = (model.dof(), Offsets::of(model));
         let mut x_up = S::filled(n, Pose::identity());
         let mut w = S::filled(n, Vec3::zero());
         let mut alpha = S::filled(n, Vec3::zero());
         let mut acc = S::filled(n, Vec3::zero());
+        let root = root_motion(model, q, qd, qdd, a0);
         for (i, joint) in model.joints.iter().enumerate() {
             // λ(i)Xᵢ(q) = (R, p)
-            x_up[i] = joint.body_pose(q[i]);
+            x_up[i] = joint.body_pose(q[off.q + i]);
             let parent = match joint.parent {
                 Some(l) => ParentMotion::Body(w[l], alpha[l], acc[l]),
-                None => ParentMotion::Base(a0),
+                None => root,
             };
-            let qdd_i = qdd.map(|qdd| qdd[i]);
-            (w[i], alpha[i], acc[i]) = joint_step(joint, &x_up[i], parent, qd[i], qdd_i);
+            let qdd_i = qdd.map(|qdd| qdd[off.v + i]);
+            (w[i], alpha[i], acc[i]) = joint_step(joint, &x_up[i], parent, qd[off.v + i], qdd_i);
         }
         BodyMotion {
             x_up,
             w,
             alpha,
             acc,
+            root,
         }
     }
+}
+
+/// The motion of the root's body as the root joints see it (see [`BodyMotion::new`]).
+#[inline(always)]
+fn root_motion<T: Real>(
+    model: &Model,
+    q: &[T],
+    qd: &[T],
+    qdd: Option<&[T]>,
+    a0: Vec3<T>,
+) -> ParentMotion<T> {
+    if !model.is_floating() {
+        return ParentMotion::Base(a0);
+    }
+    let v_0 = root::base_motion(qd);
+    let (lin, ang) = match qdd {
+        Some(a) => (Vec3([a[0], a[1], a[2]]), Vec3([a[3], a[4], a[5]])),
+        None => (Vec3::zero(), Vec3::zero()),
+    };
+    // a₀ = v̇ + ω₀ × v₀ + Rᵀ a0
+    let r = root::base_rotation(q);
+    let acc = lin + v_0.ang.cross(v_0.lin) + r.tr_mul(a0);
+    ParentMotion::Body(v_0.ang, ang, acc)
 }
 
 /// The motion of a body's parent in [`joint_step`].

@@ -1,0 +1,397 @@
+//! The generic algorithms on a free-flying base (Pinocchio's `JointModelFreeFlyer`
+//! conventions), on seeded random trees hung from a random base body: `M` symmetric positive
+//! definite and equal to the whole robot's rigid inertia in its base block, `τ = M q̈ + n`,
+//! `C v = n − g`, `Ṁ − 2C` skew (Ṁ by finite differences along `q ⊕ v dt`), forward dynamics
+//! inverting inverse dynamics, `M⁻¹`, frame poses, Jacobians and `J̇v` against finite
+//! differences along the free-flyer's exponential map, and a free-floating trajectory that
+//! conserves the world-frame spatial momentum and the energy.
+
+use dynctl_runtime::algorithms as alg;
+use dynctl_runtime::free_flyer;
+use dynctl_runtime::model::{body_inertia, rpy_matrix};
+use dynctl_runtime::nalgebra::{DMatrix, DVector, Matrix3, SVector, Vector3};
+use dynctl_runtime::spatial::Inertia;
+use dynctl_runtime::{Dynamic, Model, Root};
+use dynctl_test_rng::Rng;
+
+mod tree_support;
+use tree_support::random_tree;
+
+/// Agreement of exact identities (rounding only).
+const TOL: f64 = 1e-9;
+/// Central finite-difference step and the agreement it gives (truncation O(h²)).
+const FD_STEP: f64 = 1e-5;
+const FD_TOL: f64 = 1e-6;
+
+/// A random base inertia (mass, centre of mass, rotational inertia satisfying the triangle
+/// inequality in a random principal frame).
+fn random_inertia(rng: &mut Rng) -> Inertia<f64> {
+    let (p1, p2) = (rng.uniform(0.05, 0.5), rng.uniform(0.05, 0.5));
+    let p3 = rng.uniform((p1 - p2).abs() + 0.001, p1 + p2);
+    let r = rpy_matrix([0; 3].map(|_| rng.uniform(-3.0, 3.0)));
+    let c = [0; 3].map(|_| rng.uniform(-0.2, 0.2));
+    body_inertia(rng.uniform(1.0, 10.0), c, r, [p1, p2, p3, 0.0, 0.0, 0.0])
+}
+
+/// A random tree of `n` joints on a free-flying base (the base body alone for `n = 0`).
+fn floating_tree(rng: &mut Rng, n: usize) -> Model {
+    let mut m = random_tree(rng, n.max(1));
+    if n == 0 {
+        m.joints.clear();
+        m.frames.retain(|f| f.body.is_none());
+    }
+    m.root = Root::FreeFlyer {
+        inertia: random_inertia(rng),
+    };
+    m.validate().expect("a valid floating model");
+    m
+}
+
+/// A random configuration: base in a 2 m box with a uniform orientation, joints in [−3, 3].
+fn random_q(rng: &mut Rng, m: &Model) -> DVector<f64> {
+    let u = [0; 6].map(|_| rng.unit());
+    let base = free_flyer::random_configuration(u, [-1.0; 3], [1.0; 3]);
+    let joints = rng.vec(m.dof(), -3.0, 3.0);
+    DVector::from_iterator(m.nq(), base.iter().copied().chain(joints))
+}
+
+fn random_v(rng: &mut Rng, m: &Model) -> DVector<f64> {
+    DVector::from_vec(rng.normal_vec(m.nv()))
+}
+
+/// `q ⊕ v dt`: the free flyer's exponential map for the base, `q + v dt` for the joints.
+fn integrate(m: &Model, q: &DVector<f64>, v: &DVector<f64>, dt: f64) -> DVector<f64> {
+    let base = free_flyer::integrate(
+        &SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]),
+        &SVector::<f64, 6>::from_column_slice(&v.as_slice()[..6]),
+        dt,
+    );
+    let joints = (0..m.dof()).map(|i| q[7 + i] + v[6 + i] * dt);
+    DVector::from_iterator(m.nq(), base.iter().copied().chain(joints))
+}
+
+fn mass_matrix(m: &Model, q: &DVector<f64>) -> DMatrix<f64> {
+    let nv = m.nv();
+    let mut out = DMatrix::zeros(nv, nv);
+    alg::crba::<f64, Dynamic>(m, q.as_slice(), out.as_mut_slice());
+    out
+}
+
+fn rnea(
+    m: &Model,
+    q: &DVector<f64>,
+    v: &DVector<f64>,
+    a: &DVector<f64>,
+    g: [f64; 3],
+) -> DVector<f64> {
+    let mut tau = DVector::zeros(m.nv());
+    alg::rnea::<f64, Dynamic>(
+        m,
+        q.as_slice(),
+        v.as_slice(),
+        a.as_slice(),
+        g,
+        tau.as_mut_slice(),
+    );
+    tau
+}
+
+fn coriolis_matrix(m: &Model, q: &DVector<f64>, v: &DVector<f64>) -> DMatrix<f64> {
+    let nv = m.nv();
+    let mut out = DMatrix::zeros(nv, nv);
+    alg::coriolis_matrix::<f64, Dynamic>(m, q.as_slice(), v.as_slice(), out.as_mut_slice());
+    out
+}
+
+fn forward_dynamics(
+    m: &Model,
+    q: &DVector<f64>,
+    v: &DVector<f64>,
+    tau: &DVector<f64>,
+) -> DVector<f64> {
+    let mut qdd = DVector::zeros(m.nv());
+    let x = (q.as_slice(), v.as_slice(), tau.as_slice());
+    alg::forward_dynamics_ltdl::<f64, Dynamic>(m, x.0, x.1, x.2, m.gravity, qdd.as_mut_slice());
+    qdd
+}
+
+fn rel(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
+    (a - b).norm() / b.norm().max(1.0)
+}
+
+/// `[m 1, −m[c]×; m[c]×, I_o]`: a rigid body's spatial inertia in Pinocchio's `[lin; ang]`
+/// order from its mass m, centre of mass c and rotational inertia about the origin `I_o`.
+fn spatial_inertia(mass: f64, c: Vector3<f64>, i_o: Matrix3<f64>) -> DMatrix<f64> {
+    let mc = c.cross_matrix() * mass;
+    let mut out = DMatrix::zeros(6, 6);
+    out.view_mut((0, 0), (3, 3))
+        .copy_from(&(Matrix3::identity() * mass));
+    out.view_mut((0, 3), (3, 3)).copy_from(&(-mc));
+    out.view_mut((3, 0), (3, 3)).copy_from(&mc);
+    out.view_mut((3, 3), (3, 3)).copy_from(&i_o);
+    out
+}
+
+/// Every body (base included) as (mass, centre of mass, rotational inertia about its centre
+/// of mass), in base coordinates at `q`, from the placements alone.
+fn bodies_in_base(m: &Model, q: &DVector<f64>) -> Vec<(f64, Vector3<f64>, Matrix3<f64>)> {
+    let placements = alg::body_placements::<f64, Dynamic>(m, q.as_slice());
+    let Root::FreeFlyer { inertia } = m.root else {
+        panic!("a floating model")
+    };
+    let as_body = |i: &Inertia<f64>, rot: Matrix3<f64>, trans: Vector3<f64>| {
+        let c = Vector3::from(i.com().0);
+        let ibar = Matrix3::from_row_slice(i.ibar.to_mat3().0.as_flattened());
+        // Ī = I_c + m [c]×ᵀ [c]× about the body origin
+        let i_com = ibar - c.cross_matrix().transpose() * c.cross_matrix() * i.mass;
+        (i.mass, rot * c + trans, rot * i_com * rot.transpose())
+    };
+    let mut out = vec![as_body(&inertia, Matrix3::identity(), Vector3::zeros())];
+    for (i, joint) in m.joints.iter().enumerate() {
+        let p = &placements[i];
+        let rot = Matrix3::from_row_slice(p.rot.0.as_flattened());
+        out.push(as_body(&joint.inertia, rot, Vector3::from(p.trans.0)));
+    }
+    out
+}
+
+#[test]
+fn mass_matrix_is_spd_and_its_base_block_is_the_whole_rigid_body() {
+    let mut rng = Rng::new(1501);
+    for n in [0, 1, 3, 7] {
+        let m = floating_tree(&mut rng, n);
+        let q = random_q(&mut rng, &m);
+        let mm = mass_matrix(&m, &q);
+        assert!(rel(&mm, &mm.transpose()) < 1e-14);
+        assert!(
+            mm.clone().cholesky().is_some(),
+            "M is not positive definite (n = {n})"
+        );
+        // The joints locked: one rigid body, Σ of the bodies' inertias about the base origin.
+        let mut rigid = DMatrix::zeros(6, 6);
+        for (mass, c, i_com) in bodies_in_base(&m, &q) {
+            let parallel = c.cross_matrix().transpose() * c.cross_matrix() * mass;
+            rigid += spatial_inertia(mass, c, i_com + parallel);
+        }
+        let block = mm.view((0, 0), (6, 6)).clone_owned();
+        assert!(rel(&block, &rigid) < TOL, "n = {n}: {block} vs {rigid}");
+    }
+}
+
+#[test]
+fn inverse_dynamics_coriolis_and_forward_dynamics_agree() {
+    let mut rng = Rng::new(1502);
+    for n in [0, 2, 5, 9] {
+        let m = floating_tree(&mut rng, n);
+        let (q, v, a) = (
+            random_q(&mut rng, &m),
+            random_v(&mut rng, &m),
+            random_v(&mut rng, &m),
+        );
+        let g = m.gravity;
+        let (mm, nle) = (
+            mass_matrix(&m, &q),
+            rnea(&m, &q, &v, &DVector::zeros(m.nv()), g),
+        );
+        let tau = rnea(&m, &q, &v, &a, g);
+        // τ = M a + n
+        assert!((&mm * &a + &nle - &tau).norm() < TOL * tau.norm().max(1.0));
+        // C v = n − g
+        let grav = rnea(&m, &q, &DVector::zeros(m.nv()), &DVector::zeros(m.nv()), g);
+        let c = coriolis_matrix(&m, &q, &v);
+        assert!((&c * &v - (&nle - &grav)).norm() < TOL * nle.norm().max(1.0));
+        // FD(q, v, τ(q, v, a)) = a ;  M⁻¹ M = 1
+        assert!((forward_dynamics(&m, &q, &v, &tau) - &a).norm() < TOL * a.norm());
+        let mut minv = DMatrix::zeros(m.nv(), m.nv());
+        alg::mass_matrix_inverse::<f64, Dynamic>(&m, q.as_slice(), minv.as_mut_slice());
+        assert!(rel(&(minv * &mm), &DMatrix::identity(m.nv(), m.nv())) < TOL);
+    }
+}
+
+#[test]
+fn mass_matrix_rate_minus_twice_coriolis_is_skew() {
+    let mut rng = Rng::new(1503);
+    for n in [0, 1, 4, 8] {
+        let m = floating_tree(&mut rng, n);
+        let (q, v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+        // Ṁ along the motion t ↦ q ⊕ v t
+        let plus = mass_matrix(&m, &integrate(&m, &q, &v, FD_STEP));
+        let minus = mass_matrix(&m, &integrate(&m, &q, &v, -FD_STEP));
+        let m_dot = (plus - minus) / (2.0 * FD_STEP);
+        let c = coriolis_matrix(&m, &q, &v);
+        let skew = &m_dot - &c * 2.0;
+        let sym = &skew + skew.transpose();
+        assert!(
+            sym.norm() < FD_TOL * m_dot.norm().max(1.0),
+            "n = {n}: {sym}"
+        );
+        // and Ṁ = C + Cᵀ
+        assert!(rel(&(&c + c.transpose()), &m_dot) < FD_TOL, "n = {n}");
+    }
+}
+
+/// Frame `k`'s pose (translation, rotation) in the world.
+fn frame_pose(m: &Model, k: usize, q: &DVector<f64>) -> (Vector3<f64>, Matrix3<f64>) {
+    let p = alg::frame_placement(m, k, q.as_slice());
+    (
+        Vector3::from(p.trans.0),
+        Matrix3::from_row_slice(p.rot.0.as_flattened()),
+    )
+}
+
+fn frame_jacobian(m: &Model, k: usize, q: &DVector<f64>) -> DMatrix<f64> {
+    let mut j = DMatrix::zeros(6, m.nv());
+    alg::frame_jacobian::<f64, Dynamic>(m, k, q.as_slice(), j.as_mut_slice());
+    j
+}
+
+/// The angular velocity ω of `R(t)` from `R(±h)`: `[ω]× ≈ (R(h) − R(−h)) R(0)ᵀ / 2h`.
+fn angular_rate(r_plus: &Matrix3<f64>, r_minus: &Matrix3<f64>, r: &Matrix3<f64>) -> Vector3<f64> {
+    let w = (r_plus - r_minus) * r.transpose() / (2.0 * FD_STEP);
+    Vector3::new(
+        w[(2, 1)] - w[(1, 2)],
+        w[(0, 2)] - w[(2, 0)],
+        w[(1, 0)] - w[(0, 1)],
+    ) * 0.5
+}
+
+#[test]
+fn frames_in_the_world_match_finite_differences() {
+    let mut rng = Rng::new(1504);
+    for n in [1, 3, 6] {
+        let m = floating_tree(&mut rng, n);
+        let (q, v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+        let (q_plus, q_minus) = (
+            integrate(&m, &q, &v, FD_STEP),
+            integrate(&m, &q, &v, -FD_STEP),
+        );
+        for k in 0..m.frames.len() {
+            let (p, r) = frame_pose(&m, k, &q);
+            let ((pp, rp), (pm, rm)) = (frame_pose(&m, k, &q_plus), frame_pose(&m, k, &q_minus));
+            // J v = [ṗ; ω] in the world
+            let jv = frame_jacobian(&m, k, &q) * &v;
+            let velocity = (pp - pm) / (2.0 * FD_STEP);
+            let omega = angular_rate(&rp, &rm, &r);
+            let expected = DVector::from_iterator(6, velocity.iter().chain(omega.iter()).copied());
+            assert!(
+                (&jv - &expected).norm() < FD_TOL * expected.norm().max(1.0),
+                "frame {k}"
+            );
+            // J̇ v = d/dt (J v) at constant v (a = 0)
+            let jdv_fd = (frame_jacobian(&m, k, &q_plus) * &v
+                - frame_jacobian(&m, k, &q_minus) * &v)
+                / (2.0 * FD_STEP);
+            let jdv = DVector::from_column_slice(&alg::frame_jacobian_dot_qdot::<f64, Dynamic>(
+                &m,
+                k,
+                q.as_slice(),
+                v.as_slice(),
+            ));
+            assert!(
+                (&jdv - &jdv_fd).norm() < FD_TOL * jdv_fd.norm().max(1.0),
+                "frame {k}"
+            );
+            // The base frame's pose is the free flyer's.
+            if m.frames[k].body.is_none() {
+                let base =
+                    free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+                assert!((p - base.translation.vector).norm() < TOL);
+                assert!((r - base.rotation.to_rotation_matrix().matrix()).norm() < TOL);
+            }
+        }
+    }
+}
+
+/// The world-frame spatial momentum `[p; L_O]` (L about the world origin) and the kinetic
+/// energy at `(q, v)`: the base rows of `M v` are the momentum in base coordinates about the
+/// base origin.
+fn momentum_and_energy(m: &Model, q: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, f64) {
+    let mm = mass_matrix(m, q);
+    let h = (&mm * v).rows(0, 6).clone_owned();
+    let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+    let r = base.rotation.to_rotation_matrix().into_inner();
+    let p = r * Vector3::new(h[0], h[1], h[2]);
+    let l = r * Vector3::new(h[3], h[4], h[5]) + base.translation.vector.cross(&p);
+    let energy = 0.5 * v.dot(&(&mm * v));
+    (
+        DVector::from_iterator(6, p.iter().chain(l.iter()).copied()),
+        energy,
+    )
+}
+
+/// The potential energy `−Σ mᵢ g · cᵢ` in the world at `q`.
+fn potential(m: &Model, q: &DVector<f64>) -> f64 {
+    let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+    let g = Vector3::from(m.gravity);
+    bodies_in_base(m, q)
+        .iter()
+        .map(|(mass, c, _)| -mass * g.dot(&(base * nalgebra_point(c)).coords))
+        .sum()
+}
+
+fn nalgebra_point(c: &Vector3<f64>) -> dynctl_runtime::nalgebra::Point3<f64> {
+    dynctl_runtime::nalgebra::Point3::from(*c)
+}
+
+/// One RK4 step of `(q, v)` under `τ`, the stages combined on the free flyer's tangent space.
+fn rk4(
+    m: &Model,
+    q: &DVector<f64>,
+    v: &DVector<f64>,
+    tau: &DVector<f64>,
+    dt: f64,
+) -> (DVector<f64>, DVector<f64>) {
+    let f = |q: &DVector<f64>, v: &DVector<f64>| forward_dynamics(m, q, v, tau);
+    let a1 = f(q, v);
+    let (q2, v2) = (integrate(m, q, v, dt / 2.0), v + &a1 * (dt / 2.0));
+    let a2 = f(&q2, &v2);
+    let (q3, v3) = (integrate(m, q, &v2, dt / 2.0), v + &a2 * (dt / 2.0));
+    let a3 = f(&q3, &v3);
+    let (q4, v4) = (integrate(m, q, &v3, dt), v + &a3 * dt);
+    let a4 = f(&q4, &v4);
+    let v_mean = (v + &v2 * 2.0 + &v3 * 2.0 + &v4) / 6.0;
+    (
+        integrate(m, q, &v_mean, dt),
+        v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0),
+    )
+}
+
+#[test]
+fn a_free_floating_robot_conserves_momentum_and_energy() {
+    let mut rng = Rng::new(1505);
+    let (dt, steps) = (1e-3, 500);
+    for n in [2, 5] {
+        for gravity in [[0.0; 3], [0.0, 0.0, -9.81]] {
+            let mut m = floating_tree(&mut rng, n);
+            m.gravity = gravity;
+            let (mut q, mut v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+            let q_start = q.clone();
+            let tau = DVector::zeros(m.nv());
+            let (h0, e0) = momentum_and_energy(&m, &q, &v);
+            let total0 = e0 + potential(&m, &q);
+            for _ in 0..steps {
+                (q, v) = rk4(&m, &q, &v, &tau, dt);
+            }
+            let (h1, e1) = momentum_and_energy(&m, &q, &v);
+            // Energy (kinetic + potential) to the integrator's order.
+            let total1 = e1 + potential(&m, &q);
+            assert!(
+                (total1 - total0).abs() < 1e-6 * total0.abs().max(1.0),
+                "{total0} → {total1}"
+            );
+            if gravity == [0.0; 3] {
+                assert!(
+                    (&h1 - &h0).norm() < 1e-6 * h0.norm().max(1.0),
+                    "{h0} → {h1}"
+                );
+                // The motion is not trivial: the base moved.
+                assert!((q.rows(0, 3) - q_start.rows(0, 3)).norm() > 1e-3);
+            } else {
+                // Gravity changes the linear momentum by m g t.
+                let mass: f64 = bodies_in_base(&m, &q).iter().map(|b| b.0).sum();
+                let dp = (h1.rows(0, 3) - h0.rows(0, 3)) / (dt * steps as f64);
+                assert!((dp - Vector3::from(gravity) * mass).norm() < 1e-6 * mass * 9.81);
+            }
+        }
+    }
+}
