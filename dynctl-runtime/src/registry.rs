@@ -67,15 +67,14 @@ impl InputKind {
         }
     }
 
-    /// The vector's length for a model of `dims`.
+    /// The vector's length for a model of `dims`: `q` has nq entries, the velocity-like
+    /// vectors nv (both N for a fixed base; N + 7 and N + 6 on a free-flying base).
     pub fn len(self, dims: &Dims) -> usize {
         match self {
-            InputKind::Q
-            | InputKind::Qd
-            | InputKind::Qdd
-            | InputKind::Tau
-            | InputKind::QdR
-            | InputKind::QddR => dims.dof,
+            InputKind::Q => dims.nq,
+            InputKind::Qd | InputKind::Qdd | InputKind::Tau | InputKind::QdR | InputKind::QddR => {
+                dims.nv
+            }
             InputKind::Params => dims.params,
         }
     }
@@ -84,8 +83,12 @@ impl InputKind {
 /// The sizes a function's arguments and results depend on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Dims {
-    /// Degrees of freedom N.
+    /// Degrees of freedom N (the joints, not counting a free-flying base).
     pub dof: usize,
+    /// Configuration entries NQ: N, or N + 7 on a free-flying base ([`Model::nq`]).
+    pub nq: usize,
+    /// Velocity entries NV: N, or N + 6 on a free-flying base ([`Model::nv`]).
+    pub nv: usize,
     /// Inertial parameters P = 10 N.
     pub params: usize,
     /// Base parameters B (0 until they are computed: [`Dims::with_base`]).
@@ -99,6 +102,8 @@ impl Dims {
     pub fn of(model: &Model) -> Self {
         Dims {
             dof: model.dof(),
+            nq: model.nq(),
+            nv: model.nv(),
             params: algorithms::BODY_PARAMETERS * model.dof(),
             base: 0,
             frames: 0,
@@ -123,6 +128,9 @@ pub enum Dim {
     Fixed(usize),
     /// The degrees of freedom N.
     Dof,
+    /// The velocity entries NV (N for a fixed base): the size of `M`, `C`, `τ` and the
+    /// Jacobians' columns.
+    Nv,
     /// The inertial parameters P = 10 N.
     Params,
     /// The base parameters B.
@@ -135,6 +143,7 @@ impl Dim {
         match self {
             Dim::Fixed(k) => k,
             Dim::Dof => dims.dof,
+            Dim::Nv => dims.nv,
             Dim::Params => dims.params,
             Dim::Base => dims.base,
         }
@@ -406,9 +415,9 @@ pub enum Function {
 
 use InputKind::{Params, Qd, QdR, Qdd, QddR, Tau, Q};
 
-const N_BY_N: Value = Value::Matrix(Dim::Dof, Dim::Dof);
-const N_VEC: Value = Value::Matrix(Dim::Dof, Dim::Fixed(1));
-const JACOBIAN: Value = Value::Matrix(Dim::Fixed(6), Dim::Dof);
+const N_BY_N: Value = Value::Matrix(Dim::Nv, Dim::Nv);
+const N_VEC: Value = Value::Matrix(Dim::Nv, Dim::Fixed(1));
+const JACOBIAN: Value = Value::Matrix(Dim::Fixed(6), Dim::Nv);
 const SIX_VEC: Value = Value::Matrix(Dim::Fixed(6), Dim::Fixed(1));
 
 /// One [`Spec`] of the [`RobotModel`] group with the direct method.
