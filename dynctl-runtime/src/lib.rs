@@ -26,9 +26,11 @@ pub mod control;
 mod derivative_model;
 mod dual;
 mod error;
+mod floating_model;
 mod frames_model;
 pub mod free_flyer;
 pub mod friction;
+mod generic_floating_model;
 mod generic_model;
 #[cfg(feature = "std")]
 pub mod identification;
@@ -52,7 +54,9 @@ pub use control::Controller;
 pub use derivative_model::DerivativeModel;
 pub use dual::Dual;
 pub use error::{Error, ErrorKind};
+pub use floating_model::{FloatingFramesModel, FloatingModel};
 pub use frames_model::{FrameId, FramesModel};
+pub use generic_floating_model::{GenericFloatingFramesModel, GenericFloatingModel};
 pub use generic_model::{GenericBaseModel, GenericFramesModel, GenericModel};
 pub use model::{
     Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root, DEFAULT_GRAVITY,
@@ -62,5 +66,5 @@ pub use registry::Function;
 pub use regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 pub use robot_model::{DynamicsTerms, RobotModel};
 pub use sim::{Record, Simulator};
-pub use storage::{Dynamic, Fixed, SquareArray, Storage};
+pub use storage::{Bounded, BoundedArray, BoundedSquare, Dynamic, Fixed, SquareArray, Storage};
 pub use trajectory::{JointReference, TaskJointReference, TaskReference, Trajectory};

@@ -79,3 +79,95 @@ impl Storage for Dynamic {
         alloc::vec![value; n * n]
     }
 }
+
+/// Stack arrays of at most `CAP` elements (matrices of at most `CAP × CAP`): the storage of
+/// models whose sizes differ by a constant stable Rust cannot name in a type, as a floating
+/// base's `n = NV − 6` joints next to its `NV` velocities
+/// ([`GenericFloatingModel`](crate::GenericFloatingModel) uses `Bounded<NV>`). No allocation.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Bounded<const CAP: usize>;
+
+/// The first `len` of `CAP` values on the stack (the [`Storage::Array`] of [`Bounded<CAP>`]).
+#[derive(Clone, Copy, Debug)]
+pub struct BoundedArray<E, const CAP: usize> {
+    data: [E; CAP],
+    len: usize,
+}
+
+impl<E, const CAP: usize> AsRef<[E]> for BoundedArray<E, CAP> {
+    #[inline(always)]
+    fn as_ref(&self) -> &[E] {
+        &self.data[..self.len]
+    }
+}
+
+impl<E, const CAP: usize> AsMut<[E]> for BoundedArray<E, CAP> {
+    #[inline(always)]
+    fn as_mut(&mut self) -> &mut [E] {
+        &mut self.data[..self.len]
+    }
+}
+
+impl<E, const CAP: usize> core::ops::Index<usize> for BoundedArray<E, CAP> {
+    type Output = E;
+    #[inline(always)]
+    fn index(&self, i: usize) -> &E {
+        &self.as_ref()[i]
+    }
+}
+
+impl<E, const CAP: usize> IndexMut<usize> for BoundedArray<E, CAP> {
+    #[inline(always)]
+    fn index_mut(&mut self, i: usize) -> &mut E {
+        &mut self.as_mut()[i]
+    }
+}
+
+/// An `n × n` matrix in the first `n²` entries of `CAP × CAP` on the stack, column-major (the
+/// [`Storage::Square`] of [`Bounded<CAP>`]).
+#[derive(Clone, Copy, Debug)]
+pub struct BoundedSquare<E, const CAP: usize> {
+    data: [[E; CAP]; CAP],
+    len: usize,
+}
+
+impl<E, const CAP: usize> AsRef<[E]> for BoundedSquare<E, CAP> {
+    #[inline(always)]
+    fn as_ref(&self) -> &[E] {
+        &self.data.as_flattened()[..self.len]
+    }
+}
+
+impl<E, const CAP: usize> AsMut<[E]> for BoundedSquare<E, CAP> {
+    #[inline(always)]
+    fn as_mut(&mut self) -> &mut [E] {
+        &mut self.data.as_flattened_mut()[..self.len]
+    }
+}
+
+impl<const CAP: usize> Storage for Bounded<CAP> {
+    type Array<E: Copy> = BoundedArray<E, CAP>;
+    #[inline(always)]
+    fn filled<E: Copy>(n: usize, value: E) -> BoundedArray<E, CAP> {
+        assert!(
+            n <= CAP,
+            "model needs {n} entries, storage was sized for {CAP}"
+        );
+        BoundedArray {
+            data: [value; CAP],
+            len: n,
+        }
+    }
+    type Square<E: Copy> = BoundedSquare<E, CAP>;
+    #[inline(always)]
+    fn square<E: Copy>(n: usize, value: E) -> BoundedSquare<E, CAP> {
+        assert!(
+            n <= CAP,
+            "model needs {n}×{n} entries, storage was sized for {CAP}"
+        );
+        BoundedSquare {
+            data: [[value; CAP]; CAP],
+            len: n * n,
+        }
+    }
+}

@@ -395,3 +395,92 @@ fn a_free_floating_robot_conserves_momentum_and_energy() {
         }
     }
 }
+
+#[test]
+fn generic_floating_model_is_the_algorithms() {
+    use dynctl_runtime::{FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel};
+    let mut rng = Rng::new(1506);
+    let m = floating_tree(&mut rng, 4);
+    assert!(GenericFloatingModel::<10, 9>::new(m.clone()).is_err());
+    assert!(GenericFloatingModel::<11, 10>::new(random_tree(&mut rng, 4)).is_err());
+    let names = ["base", "j2_link", "tip"];
+    let robot = GenericFloatingModel::<11, 10>::new(m.clone())
+        .unwrap()
+        .with_frames(names)
+        .unwrap();
+    assert_eq!(
+        robot.joint_names().collect::<Vec<_>>(),
+        ["j0", "j1", "j2", "j3"]
+    );
+    let u = SVector::<f64, 10>::from_fn(|_, _| rng.unit());
+    let q = robot.random_configuration(&u, [-1.0; 3], [1.0; 3]);
+    assert!((q.fixed_rows::<4>(3).norm() - 1.0).abs() < 1e-15);
+    let (v, a) = (
+        SVector::<f64, 10>::from_fn(|_, _| rng.normal()),
+        SVector::<f64, 10>::from_fn(|_, _| rng.normal()),
+    );
+    let (qd, vd, ad) = (
+        DVector::from_column_slice(q.as_slice()),
+        DVector::from_column_slice(v.as_slice()),
+        DVector::from_column_slice(a.as_slice()),
+    );
+    let same = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .all(|(x, y)| (x - y).abs() <= 1e-12 * (1.0 + y.abs()))
+    };
+    assert!(same(
+        robot.mass_matrix(&q).as_slice(),
+        mass_matrix(&m, &qd).as_slice()
+    ));
+    assert!(same(
+        robot.coriolis_matrix(&q, &v).as_slice(),
+        coriolis_matrix(&m, &qd, &vd).as_slice()
+    ));
+    let tau = robot.inverse_dynamics(&q, &v, &a);
+    assert!(same(
+        tau.as_slice(),
+        rnea(&m, &qd, &vd, &ad, m.gravity).as_slice()
+    ));
+    assert!((robot.forward_dynamics(&q, &v, &tau) - a).norm() < TOL * a.norm());
+    let zero = DVector::zeros(10);
+    assert!(same(
+        robot.gravity(&q).as_slice(),
+        rnea(&m, &qd, &zero, &zero, m.gravity).as_slice()
+    ));
+    assert!(same(
+        robot.coriolis(&q, &v).as_slice(),
+        rnea(&m, &qd, &vd, &zero, [0.0; 3]).as_slice()
+    ));
+    assert!(
+        (robot.nonlinear_effects(&q, &v) - robot.coriolis(&q, &v) - robot.gravity(&q)).norm() < TOL
+    );
+    assert!(
+        (robot.mass_matrix_inverse(&q) * robot.mass_matrix(&q) - SMatrix10::identity()).norm()
+            < TOL
+    );
+    // q ⊕ v ⊖ q = v
+    let q1 = robot.integrate(&q, &v, 0.1);
+    assert!((robot.difference(&q, &q1) - v * 0.1).norm() < 1e-12);
+    assert!(same(q1.as_slice(), integrate(&m, &qd, &vd, 0.1).as_slice()));
+    for (k, name) in names.iter().enumerate() {
+        let frame = robot.frame_id(name).unwrap();
+        assert_eq!(frame, FrameId::new(k).unwrap());
+        let index = m.frame_index(name).unwrap();
+        let (p, r) = frame_pose(&m, index, &qd);
+        let pose = robot.frame_pose(frame, &q);
+        assert!((pose.translation.vector - p).norm() < 1e-12);
+        assert!((pose.rotation.matrix() - r).norm() < 1e-12);
+        let j = robot.frame_jacobian(frame, &q);
+        assert!(same(
+            j.as_slice(),
+            frame_jacobian(&m, index, &qd).as_slice()
+        ));
+        let jdv = robot.frame_jacobian_dot_qdot(frame, &q, &v);
+        let expected =
+            alg::frame_jacobian_dot_qdot::<f64, Dynamic>(&m, index, q.as_slice(), v.as_slice());
+        assert!(same(jdv.as_slice(), &expected));
+    }
+}
+
+type SMatrix10 = dynctl_runtime::nalgebra::SMatrix<f64, 10, 10>;
