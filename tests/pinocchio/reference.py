@@ -3,6 +3,7 @@
 
 Usage:
     reference.py URDF TIP SEED COUNT [FRAMES]
+    reference.py --floating URDF SEED COUNT FRAMES
     reference.py --resolve URDF
 
 URDF is a path, or `erd:REL` for a file of PyPI's example-robot-data, REL being the path under
@@ -43,6 +44,21 @@ Prints one JSON object on stdout:
         frames            per frame of FRAMES (absent without it): translation, rotation,
                           jacobian and jdot_qdot as for the tip
     parameters    per joint Inertia.toDynamicParameters(), concatenated (10 n)
+
+`--floating` loads the URDF on a free-flying base (`buildModelFromUrdf(path,
+JointModelFreeFlyer())`) and prints
+    joint_names, joint_kinds, gravity   as above, the free flyer left out
+    base_parameters   the base body's Inertia.toDynamicParameters() (10: root link and its
+                      fixed children lumped)
+    states            COUNT objects, each with
+        q             base position uniform in [-1, 1]^3, orientation uniform (a normalised
+                      standard normal quaternion, x y z w), then one angle per joint as above
+                      (7 + n)
+        v, a, tau     standard normal (6 + n; the base twist in the base frame)
+        mass_matrix, coriolis_matrix, gravity_torque, rnea, aba   as above, (6 + n)
+        nonlinear_effects  nonLinearEffects(q, v)
+        frames        per frame of FRAMES: translation, rotation, jacobian (6 x (6 + n)) and
+                      jdot_qdot in the world (LOCAL_WORLD_ALIGNED), as above
 
 Pinocchio represents a continuous joint by (cos q, sin q) (nq = 2, nv = 1); the script converts,
 so every vector above has one entry per joint. Mimic joints are loaded as independent joints.
@@ -115,9 +131,98 @@ def frame_values(model, data, q, qd, name):
     }
 
 
+def joint_angles(model, kinds, q, rng, first):
+    """Random angles of the one-DoF joints `first..` (indexed by idx_v - idx_v(first)), written
+    into Pinocchio's configuration `q` (cos/sin for continuous joints)."""
+    lower, upper = model.lowerPositionLimit, model.upperPositionLimit
+    offset = model.joints[first].idx_v
+    theta = np.zeros(model.nv - offset)
+    for k, jid in enumerate(range(first, model.njoints)):
+        jm = model.joints[jid]
+        iq, iv = jm.idx_q, jm.idx_v - offset
+        if kinds[k] == "continuous":
+            theta[iv] = rng.uniform(-math.pi, math.pi)
+            q[iq], q[iq + 1] = math.cos(theta[iv]), math.sin(theta[iv])
+            continue
+        lo, hi = lower[iq], upper[iq]
+        if not (np.isfinite(lo) and np.isfinite(hi) and hi > lo and hi - lo < 1e3):
+            lo, hi = -math.pi, math.pi
+        theta[iv] = rng.uniform(lo, hi)
+        q[iq] = theta[iv]
+    return theta
+
+
+def one_dof_joints(model, path, first):
+    """Names and kinds of joints `first..`, all one-DoF."""
+    names, kinds = [], []
+    for jid in range(first, model.njoints):
+        short = model.joints[jid].shortname()
+        if short not in ONE_DOF:
+            fail(f"{path}: joint `{model.names[jid]}` is a {short}, not a one-DoF joint")
+        names.append(model.names[jid])
+        kinds.append(ONE_DOF[short])
+    return names, kinds
+
+
+def floating_main(path, seed, count, frames):
+    """The `--floating` mode (see the module's docstring)."""
+    model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
+    data = model.createData()
+    if model.joints[1].shortname() != "JointModelFreeFlyer":
+        fail(f"{path}: the root joint is not a free flyer")
+    names, kinds = one_dof_joints(model, path, 2)
+    for name in frames:
+        if not model.existFrame(name):
+            fail(f"{path}: no frame `{name}`")
+    rng = np.random.default_rng(seed)
+    nv = model.nv
+    states = []
+    for _ in range(count):
+        q = pin.neutral(model)
+        q[:3] = rng.uniform(-1.0, 1.0, 3)
+        quat = rng.standard_normal(4)
+        q[3:7] = quat / np.linalg.norm(quat)
+        theta = joint_angles(model, kinds, q, rng, 2)
+        v, a, tau = (rng.standard_normal(nv) for _ in range(3))
+        m = pin.crba(model, data, q)
+        m = np.triu(m) + np.triu(m, 1).T
+        singular = np.linalg.cond(m) > 1e12
+        states.append(
+            {
+                "q": np.concatenate([q[:7], theta]).tolist(),
+                "v": v.tolist(),
+                "a": a.tolist(),
+                "tau": tau.tolist(),
+                "mass_matrix": rows(m),
+                "coriolis_matrix": rows(pin.computeCoriolisMatrix(model, data, q, v)),
+                "gravity_torque": pin.computeGeneralizedGravity(model, data, q).tolist(),
+                "nonlinear_effects": pin.nonLinearEffects(model, data, q, v).tolist(),
+                "rnea": pin.rnea(model, data, q, v, a).tolist(),
+                "aba": None if singular else pin.aba(model, data, q, v, tau).tolist(),
+                "frames": [frame_values(model, data, q, v, name) for name in frames],
+            }
+        )
+    json.dump(
+        {
+            "urdf": path,
+            "joint_names": names,
+            "joint_kinds": kinds,
+            "gravity": model.gravity.linear.tolist(),
+            "base_parameters": model.inertias[1].toDynamicParameters().tolist(),
+            "states": states,
+        },
+        sys.stdout,
+    )
+    sys.stdout.write("\n")
+
+
 def main(argv):
     if len(argv) == 3 and argv[1] == "--resolve":
         print(resolve(argv[2]))
+        return
+    if len(argv) == 6 and argv[1] == "--floating":
+        frames = argv[5].split(",") if argv[5] else []
+        floating_main(resolve(argv[2]), int(argv[3]), int(argv[4]), frames)
         return
     if len(argv) not in (5, 6):
         fail("usage: reference.py URDF TIP SEED COUNT [FRAMES] | reference.py --resolve URDF")
@@ -129,13 +234,7 @@ def main(argv):
     if model.nv != model.njoints - 1:
         fail(f"{path}: a joint has more than one degree of freedom (nv = {model.nv})")
 
-    names, kinds = [], []
-    for jid in range(1, model.njoints):
-        short = model.joints[jid].shortname()
-        if short not in ONE_DOF:
-            fail(f"{path}: joint `{model.names[jid]}` is a {short}, not a one-DoF joint")
-        names.append(model.names[jid])
-        kinds.append(ONE_DOF[short])
+    names, kinds = one_dof_joints(model, path, 1)
 
     for name in [tip] + frames:
         if not model.existFrame(name):
@@ -144,24 +243,11 @@ def main(argv):
 
     rng = np.random.default_rng(seed)
     n = model.nv
-    lower, upper = model.lowerPositionLimit, model.upperPositionLimit
     states = []
     for _ in range(count):
         # One angle or position per joint (index = idx_v), then Pinocchio's configuration.
-        theta = np.zeros(n)
         q = pin.neutral(model)
-        for k, jid in enumerate(range(1, model.njoints)):
-            jm = model.joints[jid]
-            iq, iv = jm.idx_q, jm.idx_v
-            if kinds[k] == "continuous":
-                theta[iv] = rng.uniform(-math.pi, math.pi)
-                q[iq], q[iq + 1] = math.cos(theta[iv]), math.sin(theta[iv])
-                continue
-            lo, hi = lower[iq], upper[iq]
-            if not (np.isfinite(lo) and np.isfinite(hi) and hi > lo and hi - lo < 1e3):
-                lo, hi = -math.pi, math.pi
-            theta[iv] = rng.uniform(lo, hi)
-            q[iq] = theta[iv]
+        theta = joint_angles(model, kinds, q, rng, 1)
         qd = rng.standard_normal(n)
         qdd = rng.standard_normal(n)
         tau = rng.standard_normal(n)

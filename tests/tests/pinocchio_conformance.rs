@@ -32,6 +32,10 @@ use dynctl_runtime::{
 use dynctl_tests::{python, rel_err, workspace_path, WorstTable};
 use serde::Deserialize;
 
+/// The free-flying-base robots (Solo12, ANYmal, TALOS) against `JointModelFreeFlyer`.
+#[path = "pinocchio_conformance/floating.rs"]
+mod floating;
+
 /// Agreement required, relative to the norm of each quantity.
 const TOL: f64 = 1e-9;
 /// Norm below which [`rel_err`] becomes an absolute error (only exact zeros come near it).

@@ -1,0 +1,203 @@
+//! Conformance of the generic free-flying-base model ([`GenericFloatingModel`]) with Pinocchio's
+//! `JointModelFreeFlyer`: `reference.py --floating` loads each URDF with
+//! `buildModelFromUrdf(path, JointModelFreeFlyer())` and evaluates, at seeded random states,
+//! `M`, `C`, `g`, `n`, `τ = rnea(q, v, a)`, `q̈ = aba(q, v, τ)` and every frame's pose,
+//! Jacobian and `J̇v` (world frame, LOCAL_WORLD_ALIGNED); this side loads the URDF with
+//! `dynctl_codegen::load_model`, puts it on a free-flying base and compares to [`TOL`].
+//!
+//! The base inertia is Pinocchio's (`model.inertias[1]`, the root link with its fixed children
+//! lumped): the parsers do not keep the root link's inertia yet (`docs/floating-base.md`).
+
+use super::{mat_ours, permutation, run_python, vec_ours, RefFrame, FLOOR, TOL};
+use dynctl_runtime::nalgebra::SVector;
+use dynctl_runtime::spatial::Inertia;
+use dynctl_runtime::{
+    FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel, Model, Root,
+};
+use dynctl_tests::{python, rel_err, WorstTable};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// Seed and number of the random states.
+const SEED: u64 = 20261215;
+const COUNT: usize = 10;
+
+/// A free-flying robot: a label and the URDF (`erd:REL` as in the fixed-base cases).
+struct FloatingCase {
+    label: &'static str,
+    urdf: &'static str,
+}
+
+const FLOATING_CASES: &[FloatingCase] = &[
+    FloatingCase {
+        label: "erd/solo12",
+        urdf: "erd:solo_description/robots/solo12.urdf",
+    },
+    FloatingCase {
+        label: "erd/anymal_b",
+        urdf: "erd:anymal_b_simple_description/robots/anymal.urdf",
+    },
+    FloatingCase {
+        label: "erd/talos_reduced",
+        urdf: "erd:talos_data/robots/talos_reduced.urdf",
+    },
+];
+
+/// The JSON of `reference.py --floating`.
+#[derive(Deserialize)]
+struct FloatingReference {
+    joint_names: Vec<String>,
+    gravity: [f64; 3],
+    base_parameters: Vec<f64>,
+    states: Vec<FloatingState>,
+}
+
+#[derive(Deserialize)]
+struct FloatingState {
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    tau: Vec<f64>,
+    mass_matrix: Vec<Vec<f64>>,
+    coriolis_matrix: Vec<Vec<f64>>,
+    gravity_torque: Vec<f64>,
+    nonlinear_effects: Vec<f64>,
+    rnea: Vec<f64>,
+    aba: Option<Vec<f64>>,
+    frames: Vec<RefFrame>,
+}
+
+/// `perm` (Pinocchio's joint k is ours at `perm[k]`) extended by the `base` entries ahead of
+/// the joints, which both order alike.
+fn with_base(base: usize, perm: &[usize]) -> Vec<usize> {
+    (0..base).chain(perm.iter().map(|p| p + base)).collect()
+}
+
+/// The model of `case` on a free-flying base, and Pinocchio's reference values.
+fn load(python: &Path, case: &FloatingCase) -> Result<(Model, FloatingReference), String> {
+    let path = run_python(python, &["--resolve", case.urdf])?;
+    let mut model = dynctl_codegen::load_model(path.trim()).map_err(|e| e.to_string())?;
+    let frames: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
+    let (seed, count) = (SEED.to_string(), COUNT.to_string());
+    let args = ["--floating", case.urdf, &seed, &count, &frames.join(",")];
+    let json = run_python(python, &args)?;
+    let reference: FloatingReference =
+        serde_json::from_str(&json).map_err(|e| format!("reference.py's JSON: {e}"))?;
+    if rel_err(&model.gravity, &reference.gravity, FLOOR) > TOL {
+        return Err(format!(
+            "gravity {:?} ≠ Pinocchio's {:?}",
+            model.gravity, reference.gravity
+        ));
+    }
+    model.root = Root::FreeFlyer {
+        inertia: Inertia::from_parameters(&reference.base_parameters),
+    };
+    Ok((model, reference))
+}
+
+/// Every quantity of the generic floating model (and of each frame) against Pinocchio's.
+fn compare<const NQ: usize, const NV: usize>(
+    label: &str,
+    model: Model,
+    reference: &FloatingReference,
+    table: &mut WorstTable,
+) -> Result<(), String> {
+    let robot = GenericFloatingModel::<NQ, NV>::new(model).map_err(|e| e.to_string())?;
+    let names: Vec<&str> = robot.joint_names().collect();
+    let perm = permutation(&names, &reference.joint_names)?;
+    let (perm_q, perm_v) = (with_base(7, &perm), with_base(6, &perm));
+    let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
+        table.record(label, quantity, rel_err(ours, theirs, FLOOR));
+    };
+    for s in &reference.states {
+        let q = vec_ours::<NQ>(&s.q, &perm_q);
+        let [v, a, tau] = [&s.v, &s.a, &s.tau].map(|x| vec_ours::<NV>(x, &perm_v));
+        let square = |m: &[Vec<f64>]| mat_ours(m, &perm_v, true);
+        let vector = |x: &[f64]| vec_ours::<NV>(x, &perm_v);
+        rec(
+            "M",
+            robot.mass_matrix(&q).as_slice(),
+            square(&s.mass_matrix).as_slice(),
+        );
+        let c = robot.coriolis_matrix(&q, &v);
+        rec("C", c.as_slice(), square(&s.coriolis_matrix).as_slice());
+        rec(
+            "g",
+            robot.gravity(&q).as_slice(),
+            vector(&s.gravity_torque).as_slice(),
+        );
+        let n = robot.nonlinear_effects(&q, &v);
+        rec("n", n.as_slice(), vector(&s.nonlinear_effects).as_slice());
+        let tau_id = robot.inverse_dynamics(&q, &v, &a);
+        rec("tau", tau_id.as_slice(), vector(&s.rnea).as_slice());
+        if let Some(aba) = &s.aba {
+            let qdd = robot.forward_dynamics(&q, &v, &tau);
+            rec("qdd", qdd.as_slice(), vector(aba).as_slice());
+        }
+    }
+    compare_frames::<NQ, NV>(label, &robot, &perm_q, &perm_v, reference, table)
+}
+
+/// Every frame's pose, Jacobian and `J̇v` in the world against Pinocchio's.
+fn compare_frames<const NQ: usize, const NV: usize>(
+    label: &str,
+    robot: &GenericFloatingModel<NQ, NV>,
+    perm_q: &[usize],
+    perm_v: &[usize],
+    reference: &FloatingReference,
+    table: &mut WorstTable,
+) -> Result<(), String> {
+    let model = robot.model();
+    for (k, frame) in model.frames.iter().enumerate() {
+        let one = robot
+            .clone()
+            .with_frames([frame.name.as_str()])
+            .map_err(|e| e.to_string())?;
+        let id = FrameId::<1>::new(0).expect("one frame");
+        let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
+            table.record(
+                &format!("{label}:frames"),
+                quantity,
+                rel_err(ours, theirs, FLOOR),
+            );
+        };
+        for s in &reference.states {
+            let theirs = s.frames.get(k).ok_or("reference.py gave too few frames")?;
+            let q = vec_ours::<NQ>(&s.q, perm_q);
+            let v = vec_ours::<NV>(&s.v, perm_v);
+            let pose = one.frame_pose(id, &q);
+            let rot: Vec<f64> = theirs.rotation.iter().flatten().copied().collect();
+            rec("R", pose.rotation.matrix().transpose().as_slice(), &rot);
+            rec("p", pose.translation.vector.as_slice(), &theirs.translation);
+            let j_ref = mat_ours(&theirs.jacobian, perm_v, false);
+            rec("J", one.frame_jacobian(id, &q).as_slice(), j_ref.as_slice());
+            let jdv: SVector<f64, 6> = one.frame_jacobian_dot_qdot(id, &q, &v);
+            rec("Jdv", jdv.as_slice(), &theirs.jdot_qdot);
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn generic_floating_model_agrees_with_pinocchio() {
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let mut table = WorstTable::new();
+    let mut failed = BTreeMap::new();
+    for case in FLOATING_CASES {
+        let result = load(&python, case).and_then(|(model, reference)| match model.dof() {
+            12 => compare::<19, 18>(case.label, model, &reference, &mut table),
+            32 => compare::<39, 38>(case.label, model, &reference, &mut table),
+            d => Err(format!("no instantiation for {d} joints")),
+        });
+        if let Err(e) = result {
+            failed.insert(case.label, e);
+        }
+    }
+    println!("floating base vs Pinocchio, worst relative error (tolerance {TOL:.0e}):\n{table}");
+    let above = table.above(TOL);
+    assert!(
+        failed.is_empty() && above.is_empty() && table.worst("erd/talos_reduced", "qdd").is_some(),
+        "the floating base disagrees with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
+    );
+}
