@@ -333,69 +333,6 @@ fn nalgebra_point(c: &Vector3<f64>) -> dynctl_runtime::nalgebra::Point3<f64> {
     dynctl_runtime::nalgebra::Point3::from(*c)
 }
 
-/// One RK4 step of `(q, v)` under `τ`, the stages combined on the free flyer's tangent space.
-fn rk4(
-    m: &Model,
-    q: &DVector<f64>,
-    v: &DVector<f64>,
-    tau: &DVector<f64>,
-    dt: f64,
-) -> (DVector<f64>, DVector<f64>) {
-    let f = |q: &DVector<f64>, v: &DVector<f64>| forward_dynamics(m, q, v, tau);
-    let a1 = f(q, v);
-    let (q2, v2) = (integrate(m, q, v, dt / 2.0), v + &a1 * (dt / 2.0));
-    let a2 = f(&q2, &v2);
-    let (q3, v3) = (integrate(m, q, &v2, dt / 2.0), v + &a2 * (dt / 2.0));
-    let a3 = f(&q3, &v3);
-    let (q4, v4) = (integrate(m, q, &v3, dt), v + &a3 * dt);
-    let a4 = f(&q4, &v4);
-    let v_mean = (v + &v2 * 2.0 + &v3 * 2.0 + &v4) / 6.0;
-    (
-        integrate(m, q, &v_mean, dt),
-        v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0),
-    )
-}
-
-#[test]
-fn a_free_floating_robot_conserves_momentum_and_energy() {
-    let mut rng = Rng::new(1505);
-    let (dt, steps) = (1e-3, 500);
-    for n in [2, 5] {
-        for gravity in [[0.0; 3], [0.0, 0.0, -9.81]] {
-            let mut m = floating_tree(&mut rng, n);
-            m.gravity = gravity;
-            let (mut q, mut v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
-            let q_start = q.clone();
-            let tau = DVector::zeros(m.nv());
-            let (h0, e0) = momentum_and_energy(&m, &q, &v);
-            let total0 = e0 + potential(&m, &q);
-            for _ in 0..steps {
-                (q, v) = rk4(&m, &q, &v, &tau, dt);
-            }
-            let (h1, e1) = momentum_and_energy(&m, &q, &v);
-            // Energy (kinetic + potential) to the integrator's order.
-            let total1 = e1 + potential(&m, &q);
-            assert!(
-                (total1 - total0).abs() < 1e-6 * total0.abs().max(1.0),
-                "{total0} → {total1}"
-            );
-            if gravity == [0.0; 3] {
-                assert!(
-                    (&h1 - &h0).norm() < 1e-6 * h0.norm().max(1.0),
-                    "{h0} → {h1}"
-                );
-                // The motion is not trivial: the base moved.
-                assert!((q.rows(0, 3) - q_start.rows(0, 3)).norm() > 1e-3);
-            } else {
-                // Gravity changes the linear momentum by m g t.
-                let mass: f64 = bodies_in_base(&m, &q).iter().map(|b| b.0).sum();
-                let dp = (h1.rows(0, 3) - h0.rows(0, 3)) / (dt * steps as f64);
-                assert!((dp - Vector3::from(gravity) * mass).norm() < 1e-6 * mass * 9.81);
-            }
-        }
-    }
-}
-
 #[test]
 fn generic_floating_model_is_the_algorithms() {
     use dynctl_runtime::{FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel};
@@ -484,3 +421,90 @@ fn generic_floating_model_is_the_algorithms() {
 }
 
 type SMatrix10 = dynctl_runtime::nalgebra::SMatrix<f64, 10, 10>;
+
+#[test]
+fn the_simulator_floats_a_robot_conserving_momentum_and_energy() {
+    use dynctl_runtime::sim::{FloatingSimulator, Integrator};
+    use dynctl_runtime::GenericFloatingModel;
+    let mut rng = Rng::new(1507);
+    for gravity in [[0.0; 3], [0.0, 0.0, -9.81]] {
+        let mut m = floating_tree(&mut rng, 5);
+        m.gravity = gravity;
+        let (q0, v0) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+        let robot = GenericFloatingModel::<12, 11>::new(m.clone()).unwrap();
+        let sim = FloatingSimulator::new(robot, 1e-3);
+        let (q0s, v0s) = (
+            SVector::from_column_slice(q0.as_slice()),
+            SVector::from_column_slice(v0.as_slice()),
+        );
+        let run = sim
+            .run(&q0s, &v0s, 0.5, |_, _, _| SVector::zeros())
+            .unwrap();
+        assert_eq!(run.len(), 501);
+        let dyn_state = |s: &dynctl_runtime::sim::FloatingSample<12, 11>| {
+            (
+                DVector::from_column_slice(s.q.as_slice()),
+                DVector::from_column_slice(s.v.as_slice()),
+            )
+        };
+        let (h0, e0) = momentum_and_energy(&m, &q0, &v0);
+        let total0 = e0 + potential(&m, &q0);
+        for s in &run {
+            let (q, v) = dyn_state(s);
+            assert!(
+                (s.q.fixed_rows::<4>(3).norm() - 1.0).abs() < 1e-12,
+                "unit quaternion"
+            );
+            let (h, e) = momentum_and_energy(&m, &q, &v);
+            let de = (e + potential(&m, &q) - total0).abs() / total0.abs().max(1.0);
+            assert!(de < 1e-10, "t = {}: relative energy drift {de:e}", s.t);
+            if gravity == [0.0; 3] {
+                let drift = (&h - &h0).norm() / h0.norm();
+                assert!(drift < 1e-10, "t = {}: relative drift {drift:e}", s.t);
+            } else {
+                // Gravity changes the linear momentum by m g t.
+                let mass: f64 = bodies_in_base(&m, &q).iter().map(|b| b.0).sum();
+                let dp = h.rows(0, 3) - h0.rows(0, 3) - Vector3::from(gravity) * (mass * s.t);
+                assert!(dp.norm() < 1e-9 * mass * 9.81, "t = {}: {dp}", s.t);
+            }
+        }
+        // The motion is not trivial: the base moved.
+        let last = run.last().unwrap();
+        assert!((last.q.fixed_rows::<3>(0) - q0s.fixed_rows::<3>(0)).norm() > 1e-3);
+        // Fourth order (Runge–Kutta–Munthe-Kaas): halving the step divides the error by
+        // 2⁴ + 1 = 17 against a four times finer run (by 5 for a second-order scheme).
+        let end = |h: f64| {
+            let sim =
+                FloatingSimulator::new(GenericFloatingModel::<12, 11>::new(m.clone()).unwrap(), h);
+            let s = *sim
+                .run(&q0s, &v0s, 0.2, |_, _, _| SVector::zeros())
+                .unwrap()
+                .last()
+                .unwrap();
+            (s.q, s.v)
+        };
+        let (coarse, half, fine) = (end(1e-2), end(5e-3), end(2.5e-3));
+        let err = |(q, v): (SVector<f64, 12>, SVector<f64, 11>)| {
+            (q - fine.0).norm() + (v - fine.1).norm()
+        };
+        let ratio = err(coarse) / err(half);
+        assert!(
+            (14.0..20.0).contains(&ratio),
+            "error ratio {ratio} (order 4: 17)"
+        );
+        // Semi-implicit Euler is first order: the energy drifts, but boundedly.
+        let euler = FloatingSimulator::new(
+            GenericFloatingModel::<12, 11>::new(m.clone()).unwrap(),
+            1e-4,
+        )
+        .with_integrator(Integrator::SemiImplicitEuler);
+        let end = *euler
+            .run(&q0s, &v0s, 0.1, |_, _, _| SVector::zeros())
+            .unwrap()
+            .last()
+            .unwrap();
+        let (q, v) = dyn_state(&end);
+        let (_, e) = momentum_and_energy(&m, &q, &v);
+        assert!((e + potential(&m, &q) - total0).abs() < 1e-2 * total0.abs().max(1.0));
+    }
+}

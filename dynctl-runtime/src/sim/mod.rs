@@ -26,12 +26,14 @@
 //! assert!(rec.max_error(0..2) < 0.06 && rec.final_error(0..2) < 1e-3);
 //! ```
 
+mod floating;
 pub mod models;
 mod payload;
 #[cfg(feature = "plot")]
 pub mod plot;
 mod record;
 
+pub use floating::{FloatingSample, FloatingSimulator};
 pub use payload::PayloadExt;
 pub use record::Record;
 
@@ -154,6 +156,54 @@ impl<const N: usize> TrackingReference<N> for TaskJointReference<N> {
     }
 }
 
+/// The configuration space a step moves on: `plus(q, δ)` moves `q` along the tangent vector δ
+/// (`q + δ` for joints, `q ⊕ δ` on a free-flying base), `rate(δ, v)` is the rate of δ at
+/// velocity v in the chart `δ ↦ plus(q, δ)` (`v` itself on a vector space; the inverse
+/// differential of the exponential map on a Lie group).
+struct Chart<P, R> {
+    plus: P,
+    rate: R,
+}
+
+/// One step of `integrator` over `(t, t + h)` from `(q, v)` with `a1 = q̈(t, q, v)` known;
+/// `stage(t, q, v)` is the acceleration at a later stage. RK4 is Runge–Kutta–Munthe-Kaas:
+/// the stages live in the chart's tangent space at `q`, `q₁ = q ⊕ (k₁ + 2k₂ + 2k₃ + k₄) h/6`
+/// with `kᵢ = rate(δᵢ, vᵢ)`, fourth order on a vector space and on the free flyer's SE(3).
+fn integration_step<Q, V>(
+    integrator: Integrator,
+    (t, h): (f64, f64),
+    (q, v): (&Q, &V),
+    a1: V,
+    mut stage: impl FnMut(f64, &Q, &V) -> V,
+    chart: Chart<impl Fn(&Q, &V) -> Q, impl Fn(&V, &V) -> V>,
+) -> (Q, V)
+where
+    V: Copy + core::ops::Add<Output = V> + core::ops::Mul<f64, Output = V>,
+{
+    let (v, plus, rate) = (*v, chart.plus, chart.rate);
+    match integrator {
+        Integrator::SemiImplicitEuler => {
+            let v1 = v + a1 * h;
+            (plus(q, &(v1 * h)), v1)
+        }
+        Integrator::Rk4 => {
+            let (d2, v2) = (v * (0.5 * h), v + a1 * (0.5 * h));
+            let a2 = stage(t + 0.5 * h, &plus(q, &d2), &v2);
+            let k2 = rate(&d2, &v2);
+            let (d3, v3) = (k2 * (0.5 * h), v + a2 * (0.5 * h));
+            let a3 = stage(t + 0.5 * h, &plus(q, &d3), &v3);
+            let k3 = rate(&d3, &v3);
+            let (d4, v4) = (k3 * h, v + a3 * h);
+            let a4 = stage(t + h, &plus(q, &d4), &v4);
+            let k4 = rate(&d4, &v4);
+            (
+                plus(q, &((v + (k2 + k3) * 2.0 + k4) * (h / 6.0))),
+                v + (a1 + (a2 + a3) * 2.0 + a4) * (h / 6.0),
+            )
+        }
+    }
+}
+
 /// A fixed-step simulation of the plant `P` with `N` joints.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simulator<P, const N: usize> {
@@ -232,25 +282,13 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
             }
             None => self.plant.forward_dynamics(q, v, tau),
         };
-        match self.integrator {
-            Integrator::SemiImplicitEuler => {
-                let v1 = qd + fd(q, qd, tau0) * h;
-                (q + v1 * h, v1)
-            }
-            Integrator::Rk4 => {
-                let a1 = fd(q, qd, tau0);
-                let (q2, v2) = (q + qd * (0.5 * h), qd + a1 * (0.5 * h));
-                let a2 = fd(&q2, &v2, &effort(t + 0.5 * h, &q2, &v2));
-                let (q3, v3) = (q + v2 * (0.5 * h), qd + a2 * (0.5 * h));
-                let a3 = fd(&q3, &v3, &effort(t + 0.5 * h, &q3, &v3));
-                let (q4, v4) = (q + v3 * h, qd + a3 * h);
-                let a4 = fd(&q4, &v4, &effort(t + h, &q4, &v4));
-                (
-                    q + (qd + (v2 + v3) * 2.0 + v4) * (h / 6.0),
-                    qd + (a1 + (a2 + a3) * 2.0 + a4) * (h / 6.0),
-                )
-            }
-        }
+        let a1 = fd(q, qd, tau0);
+        let stage = |t, q: &SVector<f64, N>, v: &SVector<f64, N>| fd(q, v, &effort(t, q, v));
+        let chart = Chart {
+            plus: |q: &SVector<f64, N>, d: &SVector<f64, N>| q + d,
+            rate: |_: &SVector<f64, N>, v: &SVector<f64, N>| *v,
+        };
+        integration_step(self.integrator, (t, h), (q, qd), a1, stage, chart)
     }
 
     /// One step under a constant effort `tau` (s, from time `t`): the state after `dt`.
