@@ -802,11 +802,6 @@ impl Function {
         let (model, tip) = (cx.model, cx.tip);
         let n = model.nv();
         let g = model.gravity.map(T::from_f64);
-        // ABA has no free-flying base (yet): a floating model factorises M (CRBA + LᵀDL).
-        let method = match (method, model.is_floating()) {
-            (Method::Aba, true) => Method::CrbaLtdl,
-            (method, _) => method,
-        };
         let zero = S::filled(n, T::zero());
         let zero = zero.as_ref();
         let x = inputs;

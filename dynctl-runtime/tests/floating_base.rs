@@ -200,11 +200,20 @@ fn inverse_dynamics_coriolis_and_forward_dynamics_agree() {
         let grav = rnea(&m, &q, &DVector::zeros(m.nv()), &DVector::zeros(m.nv()), g);
         let c = coriolis_matrix(&m, &q, &v);
         assert!((&c * &v - (&nle - &grav)).norm() < TOL * nle.norm().max(1.0));
-        // FD(q, v, τ(q, v, a)) = a ;  M⁻¹ M = 1
+        // FD(q, v, τ(q, v, a)) = a by CRBA + LᵀDL and by ABA ;  M⁻¹ M = 1 by both
         assert!((forward_dynamics(&m, &q, &v, &tau) - &a).norm() < TOL * a.norm());
-        let mut minv = DMatrix::zeros(m.nv(), m.nv());
-        alg::mass_matrix_inverse::<f64, Dynamic>(&m, q.as_slice(), minv.as_mut_slice());
-        assert!(rel(&(minv * &mm), &DMatrix::identity(m.nv(), m.nv())) < TOL);
+        let mut qdd = DVector::zeros(m.nv());
+        let x = (q.as_slice(), v.as_slice(), tau.as_slice());
+        alg::aba::<f64, Dynamic>(&m, x.0, x.1, x.2, g, qdd.as_mut_slice());
+        assert!((qdd - &a).norm() < TOL * a.norm(), "ABA, n = {n}");
+        for inverse in [
+            alg::mass_matrix_inverse::<f64, Dynamic>,
+            alg::mass_matrix_inverse_aba::<f64, Dynamic>,
+        ] {
+            let mut minv = DMatrix::zeros(m.nv(), m.nv());
+            inverse(&m, q.as_slice(), minv.as_mut_slice());
+            assert!(rel(&(minv * &mm), &DMatrix::identity(m.nv(), m.nv())) < TOL);
+        }
     }
 }
 

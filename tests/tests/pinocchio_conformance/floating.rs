@@ -1,7 +1,8 @@
 //! Conformance of the generic free-flying-base model ([`GenericFloatingModel`]) with Pinocchio's
 //! `JointModelFreeFlyer`: `reference.py --floating` loads each URDF with
 //! `buildModelFromUrdf(path, JointModelFreeFlyer())` and evaluates, at seeded random states,
-//! `M`, `C`, `g`, `n`, `τ = rnea(q, v, a)`, `q̈ = aba(q, v, τ)` and every frame's pose,
+//! `M`, `C`, `g`, `n`, `τ = rnea(q, v, a)`, `q̈ = aba(q, v, τ)` (and `M⁻¹` against the
+//! inverse of Pinocchio's `M`) and every frame's pose,
 //! Jacobian and `J̇v` (world frame, LOCAL_WORLD_ALIGNED); this side loads the URDF with
 //! `dynctl_codegen::load_model`, puts it on a free-flying base and compares to [`TOL`].
 //!
@@ -115,11 +116,16 @@ fn compare<const NQ: usize, const NV: usize>(
         let [v, a, tau] = [&s.v, &s.a, &s.tau].map(|x| vec_ours::<NV>(x, &perm_v));
         let square = |m: &[Vec<f64>]| mat_ours(m, &perm_v, true);
         let vector = |x: &[f64]| vec_ours::<NV>(x, &perm_v);
-        rec(
-            "M",
-            robot.mass_matrix(&q).as_slice(),
-            square(&s.mass_matrix).as_slice(),
-        );
+        let m_ref = square(&s.mass_matrix);
+        rec("M", robot.mass_matrix(&q).as_slice(), m_ref.as_slice());
+        if s.aba.is_some() {
+            let m_inv = m_ref.try_inverse().ok_or("Pinocchio's M is singular")?;
+            rec(
+                "Minv",
+                robot.mass_matrix_inverse(&q).as_slice(),
+                m_inv.as_slice(),
+            );
+        }
         let c = robot.coriolis_matrix(&q, &v);
         rec("C", c.as_slice(), square(&s.coriolis_matrix).as_slice());
         rec(
