@@ -26,8 +26,21 @@ pub struct GenericModel<const N: usize> {
 
 impl<const N: usize> GenericModel<N> {
     /// Wraps `model` with tip frame `tip` (a frame name; `None` for the model's default tip).
+    /// A model on a free-flying base is refused (its `q` and `v` differ in length: see
+    /// [`GenericFloatingModel`](crate::GenericFloatingModel)).
     pub fn new(model: Model, tip: Option<&str>) -> Result<Self, Error> {
         model.validate()?;
+        if model.is_floating() {
+            return Err(Error::new(
+                ErrorKind::Model,
+                format!(
+                    "model `{}` has a free-flying base: use GenericFloatingModel (q has nq = {},                      v has nv = {} entries)",
+                    model.name,
+                    model.nq(),
+                    model.nv()
+                ),
+            ));
+        }
         if model.dof() != N {
             return Err(Error::new(
                 ErrorKind::Model,

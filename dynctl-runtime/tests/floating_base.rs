@@ -349,6 +349,11 @@ fn generic_floating_model_is_the_algorithms() {
     let m = floating_tree(&mut rng, 4);
     assert!(GenericFloatingModel::<10, 9>::new(m.clone()).is_err());
     assert!(GenericFloatingModel::<11, 10>::new(random_tree(&mut rng, 4)).is_err());
+    let refused = dynctl_runtime::GenericModel::<4>::new(m.clone(), None).unwrap_err();
+    assert!(
+        refused.to_string().contains("GenericFloatingModel"),
+        "{refused}"
+    );
     let names = ["base", "j2_link", "tip"];
     let robot = GenericFloatingModel::<11, 10>::new(m.clone())
         .unwrap()
