@@ -307,6 +307,12 @@ impl Builder {
         self.parse.allow_nonphysical_inertia = on;
         self
     }
+    /// Whether the description's root link is a free-flying base (default: no, unless a URDF
+    /// `floating` joint makes it one); see [`ParseOptions::floating_base`].
+    pub fn floating_base(&mut self, on: bool) -> &mut Self {
+        self.parse.floating_base = on;
+        self
+    }
     /// Where to write (default: the `OUT_DIR` environment variable).
     pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
         self.out_dir = Some(dir.as_ref().to_path_buf());

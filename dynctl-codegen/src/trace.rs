@@ -323,6 +323,16 @@ fn check(model: &Model, tip: usize) -> Result<(), Error> {
     if let Some(why) = too_many_joints(model) {
         return Err(Error::new(ErrorKind::Model, why));
     }
+    if model.is_floating() {
+        return Err(Error::new(
+            ErrorKind::Model,
+            format!(
+                "model `{}` has a free-flying base: code generation for floating bases is not \
+                 available yet",
+                model.name
+            ),
+        ));
+    }
     if tip >= model.frames.len() {
         return Err(Error::new(
             ErrorKind::Model,

@@ -634,7 +634,8 @@ fn error_inertia_triangle_inequality() {
 
 #[test]
 fn error_unsupported_joint_types() {
-    for ty in ["floating", "planar"] {
+    // A `floating` joint is accepted at the root (tests/floating.rs).
+    for ty in ["planar", "spherical"] {
         let j = J_OK.replace("revolute", ty);
         urdf_err(
             &urdf_with(&j),

@@ -11,6 +11,7 @@ use std::process::Command;
 
 const ALLOW: ParseOptions = ParseOptions {
     allow_nonphysical_inertia: true,
+    floating_base: false,
 };
 
 fn fixture(name: &str) -> PathBuf {

@@ -15,6 +15,8 @@
 //! - `allow_nonphysical_inertia = true`: accept an inertia that is not positive semi-definite
 //!   or breaks the triangle inequality, as written; each such link is reported as a compiler
 //!   warning (a `deprecated` note) at the path literal, and M may be indefinite;
+//! - `floating_base = true`: the description's root link is a free-flying base (Pinocchio's
+//!   free-flyer; a URDF `floating` joint from a massless root means the same without it);
 //! - `frames = ["left_gripper", "right_gripper"]`: also implement `FramesModel<N, F>` (pose,
 //!   Jacobian and `J̇q̇` of each frame, addressed by `FrameId` or the generated `{Name}Frame`
 //!   enum);
@@ -57,7 +59,7 @@ struct Args {
     frames: Option<(Vec<String>, Span)>,
     /// Opt-in function groups (`NAME = true`).
     groups: Vec<dynctl_codegen::Group>,
-    /// `allow_nonphysical_inertia = true`.
+    /// `allow_nonphysical_inertia = true`, `floating_base = true`.
     parse: dynctl_codegen::ParseOptions,
 }
 
@@ -115,6 +117,10 @@ impl Parse for Args {
                     let on: syn::LitBool = input.parse()?;
                     args.parse.allow_nonphysical_inertia = on.value;
                 }
+                "floating_base" => {
+                    let on: syn::LitBool = input.parse()?;
+                    args.parse.floating_base = on.value;
+                }
                 "armature" => {
                     let e: syn::ExprArray = input.parse()?;
                     let span = syn::spanned::Spanned::span(&e);
@@ -152,6 +158,7 @@ fn unknown_option(key: &Ident) -> syn::Error {
         "armature",
         "frames",
         "allow_nonphysical_inertia",
+        "floating_base",
     ];
     known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));
     syn::Error::new(

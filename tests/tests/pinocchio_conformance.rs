@@ -859,6 +859,7 @@ fn pr2_with_allow_nonphysical_inertia_agrees_with_pinocchio() {
     );
     let allow = ParseOptions {
         allow_nonphysical_inertia: true,
+        ..ParseOptions::default()
     };
     let parsed = load_model_with(&path, allow).unwrap_or_else(|e| panic!("{e}"));
     let warned: Vec<&str> = parsed.warnings.iter().map(|w| w.detail()).collect();

@@ -2,8 +2,8 @@
 //! `check --all DIR`: one line per description found under a directory.
 
 use super::triage;
-use dynctl_codegen::{load_model_with, Model, ParseOptions};
-use dynctl_runtime::JointKind;
+use dynctl_codegen::{load_model_with, Model};
+use dynctl_runtime::{JointKind, Root};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -17,18 +17,15 @@ pub struct Args {
     /// print one line each: DOF, default tip and frame count, accepted or refused and why.
     #[arg(long, value_name = "DIR")]
     pub all: Option<PathBuf>,
-    /// Accept inertias that are not positive semi-definite or break the triangle inequality,
-    /// as written, with a warning (M may then be indefinite).
-    #[arg(long)]
-    pub allow_nonphysical_inertia: bool,
+    /// How the description is read.
+    #[command(flatten)]
+    pub parse: super::ParseArgs,
 }
 
 /// Loads the description (or every one under `--all`) and prints the report on stdout;
 /// warnings go to stderr.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = ParseOptions {
-        allow_nonphysical_inertia: args.allow_nonphysical_inertia,
-    };
+    let options = args.parse.options();
     if let Some(dir) = &args.all {
         print!("{}", triage::report(dir, options)?);
         return Ok(());
@@ -81,6 +78,15 @@ pub fn report(model: &Model) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "robot: {}", model.name);
     let _ = writeln!(out, "base: {}", model.base);
+    if let Root::FreeFlyer { inertia } = &model.root {
+        let _ = writeln!(
+            out,
+            "root: free-flyer (base mass {} kg; nq = {}, nv = {})",
+            num(inertia.mass),
+            model.nq(),
+            model.nv()
+        );
+    }
     let _ = writeln!(out, "dof: {}", model.dof());
     let g = model.gravity.map(num);
     let _ = writeln!(out, "gravity: [{}]", g.join(", "));

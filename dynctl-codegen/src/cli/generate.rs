@@ -2,7 +2,7 @@
 //! [--frame LINK]… [--centroidal] [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
-use dynctl_codegen::{generate, load_model_with, Group, Options, ParseOptions};
+use dynctl_codegen::{generate, load_model_with, Group, Options};
 use std::path::PathBuf;
 
 /// Arguments of `generate`.
@@ -41,10 +41,9 @@ pub struct Args {
     /// description's).
     #[arg(long, value_delimiter = ',')]
     pub armature: Option<Vec<f64>>,
-    /// Accept inertias that are not positive semi-definite or break the triangle inequality,
-    /// as written, with a warning (M may then be indefinite).
-    #[arg(long)]
-    pub allow_nonphysical_inertia: bool,
+    /// How the description is read.
+    #[command(flatten)]
+    pub parse: super::ParseArgs,
     /// Output file; stdout when absent.
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
@@ -84,9 +83,7 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
 
 /// Generates and prints or writes the code.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = ParseOptions {
-        allow_nonphysical_inertia: args.allow_nonphysical_inertia,
-    };
+    let options = args.parse.options();
     let parsed = load_model_with(&args.robot, options)?;
     super::print_warnings(&parsed.warnings);
     let model = parsed.model;

@@ -28,6 +28,30 @@ pub enum Command {
     Generate(generate::Args),
 }
 
+/// The description-parsing flags every subcommand takes ([`ParseOptions`](dynctl_codegen::ParseOptions)).
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct ParseArgs {
+    /// Accept inertias that are not positive semi-definite or break the triangle inequality,
+    /// as written, with a warning (M may then be indefinite).
+    #[arg(long)]
+    pub allow_nonphysical_inertia: bool,
+    /// Make the root link a free-flying base (Pinocchio's free-flyer: q = base position,
+    /// quaternion x y z w, joints; v = base linear and angular velocity in the base frame,
+    /// joints). A URDF `floating` joint at the root means the same without this flag.
+    #[arg(long)]
+    pub floating_base: bool,
+}
+
+impl ParseArgs {
+    /// The parse options these flags ask for.
+    pub fn options(&self) -> dynctl_codegen::ParseOptions {
+        dynctl_codegen::ParseOptions {
+            allow_nonphysical_inertia: self.allow_nonphysical_inertia,
+            floating_base: self.floating_base,
+        }
+    }
+}
+
 /// Prints each warning on stderr as `warning: FILE:LINE: …`.
 pub fn print_warnings(warnings: &[dynctl_codegen::Warning]) {
     for w in warnings {

@@ -1,7 +1,7 @@
 //! `dynctl-codegen stats ROBOT [--tip LINK] [--json] [--regressor] [--centroidal]`: operation counts of every traced
 //! function.
 
-use dynctl_codegen::{load_model_with, stats, Group, ParseOptions};
+use dynctl_codegen::{load_model_with, stats, Group};
 use std::path::PathBuf;
 
 /// Arguments of `stats`.
@@ -25,17 +25,14 @@ pub struct Args {
     /// Also trace the centroidal functions (centre of mass, its Jacobian, A_G, Ȧ_G q̇).
     #[arg(long)]
     pub centroidal: bool,
-    /// Accept inertias that are not positive semi-definite or break the triangle inequality,
-    /// as written, with a warning (M may then be indefinite).
-    #[arg(long)]
-    pub allow_nonphysical_inertia: bool,
+    /// How the description is read.
+    #[command(flatten)]
+    pub parse: super::ParseArgs,
 }
 
 /// Traces the model and prints the operation counts on stdout.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = ParseOptions {
-        allow_nonphysical_inertia: args.allow_nonphysical_inertia,
-    };
+    let options = args.parse.options();
     let parsed = load_model_with(&args.robot, options)?;
     super::print_warnings(&parsed.warnings);
     let model = parsed.model;

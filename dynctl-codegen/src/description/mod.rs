@@ -79,7 +79,7 @@ pub fn parse(text: &str, file: &str, format: Format) -> Result<Model, Error> {
 /// </robot>"#;
 /// let strict = parse_with(urdf, "bad.urdf", Format::Urdf, ParseOptions::default());
 /// assert!(strict.unwrap_err().to_string().contains("allow_nonphysical_inertia"));
-/// let relaxed = ParseOptions { allow_nonphysical_inertia: true };
+/// let relaxed = ParseOptions { allow_nonphysical_inertia: true, ..ParseOptions::default() };
 /// let parsed = parse_with(urdf, "bad.urdf", Format::Urdf, relaxed).unwrap();
 /// assert_eq!(parsed.model.dof(), 1);
 /// assert!(parsed.warnings[0].to_string().contains("link `arm`"));

@@ -16,6 +16,12 @@ pub struct ParseOptions {
     /// there; τ, n, g, J and the pose are unaffected in meaning. Pinocchio loads such files
     /// unchanged, so results still agree with Pinocchio's.
     pub allow_nonphysical_inertia: bool,
+    /// Make the description's root link a free-flying base (Pinocchio's
+    /// `JointModelFreeFlyer`: [`Root::FreeFlyer`](dynctl_runtime::Root::FreeFlyer)), its
+    /// inertia the root link's with the links fixed to it (default: the root is fixed in the
+    /// world). A URDF `floating` joint from a massless root link to the base makes the base
+    /// free-flying whatever this says.
+    pub floating_base: bool,
 }
 
 /// A description problem accepted because a [`ParseOptions`] relaxed the check.

@@ -37,13 +37,25 @@ pub(crate) struct RawLink {
     pub(crate) offset: Option<Pose<f64>>,
 }
 
+/// The type of a joint as written in a description.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RawKind {
+    /// Rigid: the child link is merged into the parent body.
+    Fixed,
+    /// A one-DoF joint.
+    Moving(JointKind),
+    /// A URDF `floating` joint: accepted only from a massless root link to the base, where it
+    /// makes the base free-flying.
+    Floating,
+}
+
 /// A joint as written in a description.
 #[derive(Clone, Debug)]
 pub(crate) struct RawJoint {
     pub(crate) name: String,
     pub(crate) line: Option<usize>,
-    /// `None`: a fixed joint.
-    pub(crate) kind: Option<JointKind>,
+    /// Fixed, moving or floating.
+    pub(crate) kind: RawKind,
     pub(crate) parent: String,
     pub(crate) child: String,
     /// Placement of the child link frame in the parent link frame at `q = 0`.
@@ -240,6 +252,7 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
             None => Inertia::zero(),
         });
     }
+    let start = base_link(ctx, &links, &joints, &topology, &link_inertia, root)?;
     let walk = Walk {
         ctx,
         links: &links,
@@ -247,23 +260,111 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
         topology: &topology,
         link_inertia: &link_inertia,
     };
-    let (model_joints, frames) = walk.run(root)?;
+    let world = (start.base != root).then_some(root);
+    let Walked {
+        joints: model_joints,
+        frames,
+        base_inertia,
+    } = walk.run(start.base, world)?;
     check_mimics(ctx, &joints, &model_joints, &joint_index)?;
     for j in &joints {
         check_actuator(ctx, j)?;
     }
+    let floating = start.floating_joint || ctx.policy.options.floating_base;
     let model = Model {
         name,
-        base: links[root].name.clone(),
+        base: links[start.base].name.clone(),
         joints: model_joints,
         frames,
         gravity,
-        root: Root::Fixed,
+        root: match floating {
+            true => Root::FreeFlyer {
+                inertia: base_inertia,
+            },
+            false => Root::Fixed,
+        },
     };
     model
         .validate()
         .map_err(|e| ctx.err(ErrorKind::InvalidModel, None, e.message()))?;
     Ok(model)
+}
+
+/// The link the model's base is, and whether a `floating` joint made it free-flying.
+struct BaseLink {
+    /// The base link: the root link, or the child of the floating joint at the root.
+    base: usize,
+    /// Whether a URDF `floating` joint connects the root to `base`.
+    floating_joint: bool,
+}
+
+/// Finds the base: the root link, or, when a `floating` joint leaves the root, its child. A
+/// `floating` joint is accepted only as the root's one joint, from a massless root (usually
+/// `world`, which then is no frame of the model), with an identity origin (so `q`'s base pose
+/// is the base's placement in the world); any other is an [`ErrorKind::UnsupportedJoint`]
+/// naming it and the reason.
+fn base_link(
+    ctx: Ctx<'_>,
+    links: &[RawLink],
+    joints: &[RawJoint],
+    topology: &Topology,
+    link_inertia: &[Inertia<f64>],
+    root: usize,
+) -> Result<BaseLink, Error> {
+    let mut base = BaseLink {
+        base: root,
+        floating_joint: false,
+    };
+    for (k, j) in joints.iter().enumerate() {
+        if j.kind != RawKind::Floating {
+            continue;
+        }
+        let (parent, child) = topology.ends[k];
+        let unsupported = |why: String| {
+            ctx.err(
+                ErrorKind::UnsupportedJoint,
+                j.line,
+                format!(
+                    "joint `{}`: a `floating` joint is supported only as the free-flying base \
+                     (the one joint of a massless root link, to the base link); {why}",
+                    j.name
+                ),
+            )
+        };
+        let root_name = &links[root].name;
+        if parent != root {
+            return Err(unsupported(format!(
+                "its parent link `{}` is not the root link `{root_name}`",
+                links[parent].name
+            )));
+        }
+        if topology.children[root].len() > 1 {
+            return Err(unsupported(format!(
+                "the root link `{root_name}` has {} joints (a floating base leaves nothing fixed \
+                 in the world)",
+                topology.children[root].len()
+            )));
+        }
+        if link_inertia[root] != Inertia::zero() {
+            return Err(unsupported(format!(
+                "the root link `{root_name}` has mass or inertia (it would stay fixed in the \
+                 world); move it to `{}`",
+                links[child].name
+            )));
+        }
+        if j.origin != Pose::identity() {
+            return Err(unsupported(
+                "its origin is not the identity (the base pose in `q` is the base's placement in \
+                 the world; put the offset in the configuration instead)"
+                    .to_string(),
+            ));
+        }
+        base = BaseLink {
+            base: child,
+            floating_joint: true,
+        };
+    }
+    Ok(base)
 }
 
 /// The index of each name, rejecting a name given twice; `what` is `link` or `joint`.
@@ -385,19 +486,42 @@ struct Walk<'a> {
     link_inertia: &'a [Inertia<f64>],
 }
 
+/// What [`Walk::run`] assembles.
+struct Walked {
+    /// The moving joints, depth-first.
+    joints: Vec<Joint>,
+    /// One frame per link.
+    frames: Vec<Frame>,
+    /// The base body's inertia about the base frame: the root link and the links fixed to it.
+    base_inertia: Inertia<f64>,
+}
+
 impl Walk<'_> {
-    /// Depth-first pre-order from `root`: the model's joints and its frames (one per link).
-    fn run(&self, root: usize) -> Result<(Vec<Joint>, Vec<Frame>), Error> {
+    /// Depth-first pre-order from the base link `root`: the model's joints, its frames (one per
+    /// link) and the base body's inertia about the base frame (the root link and the links
+    /// fixed to it). `world`: the massless link a floating joint connects `root` to, which
+    /// is no frame.
+    fn run(&self, root: usize, world: Option<usize>) -> Result<Walked, Error> {
         let links = self.links;
         // `state[l]` = (body carrying link l, the placement of its frame there).
         let mut state: Vec<Option<(Option<usize>, Pose<f64>)>> = vec![None; links.len()];
+        if let Some(w) = world {
+            state[w] = Some((None, Pose::identity()));
+        }
         let mut model_joints: Vec<Joint> = Vec::new();
         let mut frames: Vec<Frame> = Vec::with_capacity(links.len());
+        let mut base_inertia = Inertia::zero();
         let mut stack = vec![root];
         while let Some(l) = stack.pop() {
             let here = match self.topology.parent_of[l] {
-                None => (None, links[l].offset.unwrap_or_else(Pose::identity)),
-                Some(k) => self.attach(k, &state, &mut model_joints)?,
+                Some(k) if Some(self.topology.ends[k].0) != world => {
+                    self.attach(k, &state, &mut model_joints, &mut base_inertia)?
+                }
+                _ => {
+                    let at = links[l].offset.unwrap_or_else(Pose::identity);
+                    base_inertia += at.act_inertia(&self.link_inertia[l]);
+                    (None, at)
+                }
             };
             state[l] = Some(here);
             frames.push(Frame {
@@ -422,17 +546,23 @@ impl Walk<'_> {
                 unreached,
             ));
         }
-        Ok((model_joints, frames))
+        Ok(Walked {
+            joints: model_joints,
+            frames,
+            base_inertia,
+        })
     }
 
     /// Attaches the child link of joint `k` (its parent link already placed in `state`): a
     /// moving joint adds a body, a fixed one lumps the link into the carrying body. Returns the
-    /// body carrying the child link and the placement of the link's frame there.
+    /// body carrying the child link and the placement of the link's frame there. A link fixed
+    /// to the base adds its inertia to `base_inertia`.
     fn attach(
         &self,
         k: usize,
         state: &[Option<(Option<usize>, Pose<f64>)>],
         model_joints: &mut Vec<Joint>,
+        base_inertia: &mut Inertia<f64>,
     ) -> Result<(Option<usize>, Pose<f64>), Error> {
         let ctx = self.ctx;
         let j = &self.joints[k];
@@ -447,14 +577,16 @@ impl Walk<'_> {
         };
         check_pose(ctx, j.line, &format!("joint `{}`", j.name), &j.origin)?;
         let placement = at.compose(&j.origin);
-        let Some(kind) = j.kind else {
+        let RawKind::Moving(kind) = j.kind else {
             // Fixed joint: lump the link's inertia into the carrying body.
             let frame = match &link.offset {
                 Some(offset) => placement.compose(offset),
                 None => placement,
             };
-            if let Some(b) = body {
-                model_joints[b].inertia += frame.act_inertia(&self.link_inertia[l]);
+            let lumped = frame.act_inertia(&self.link_inertia[l]);
+            match body {
+                Some(b) => model_joints[b].inertia += lumped,
+                None => *base_inertia += lumped,
             }
             return Ok((body, frame));
         };

@@ -3,7 +3,7 @@
 
 use super::error::{Ctx, Error, ErrorKind};
 use super::options::Policy;
-use super::tree::{self, RawInertial, RawJoint, RawLink, RawRobot};
+use super::tree::{self, RawInertial, RawJoint, RawKind, RawLink, RawRobot};
 use dynctl_runtime::model::rpy_matrix;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, JointKind, JointLimits, Mimic, Model, DEFAULT_GRAVITY};
@@ -178,9 +178,12 @@ fn raw_joint(
     line: Option<usize>,
 ) -> Result<RawJoint, Error> {
     let kind = match j.joint_type {
-        urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => Some(JointKind::Revolute),
-        urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
-        urdf_rs::JointType::Fixed => None,
+        urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+            RawKind::Moving(JointKind::Revolute)
+        }
+        urdf_rs::JointType::Prismatic => RawKind::Moving(JointKind::Prismatic),
+        urdf_rs::JointType::Fixed => RawKind::Fixed,
+        urdf_rs::JointType::Floating => RawKind::Floating,
         ref other => {
             return Err(ctx.err(
                 ErrorKind::UnsupportedJoint,
@@ -203,7 +206,10 @@ fn raw_joint(
         origin: pose(j.origin.xyz.0, j.origin.rpy.0),
         // urdf-rs defaults a missing <axis> to (1, 0, 0), as the URDF specification says.
         axis: j.axis.xyz.0,
-        limits: kind.and_then(|_| joint_limits(j, n)),
+        limits: match kind {
+            RawKind::Moving(_) => joint_limits(j, n),
+            RawKind::Fixed | RawKind::Floating => None,
+        },
         mimic,
         // damping → F_v, friction → F_c (URDF has no armature: a YAML key or an option)
         actuator: Actuator {
@@ -315,15 +321,17 @@ fn check_joint(
         )
     })?;
     match ty {
-        "revolute" | "continuous" | "prismatic" | "fixed" => {}
-        "floating" | "planar" | "spherical" => {
+        // A floating joint is checked where the tree is known (only the base may float).
+        "revolute" | "continuous" | "prismatic" | "fixed" | "floating" => {}
+        "planar" | "spherical" => {
             return Err(ctx.err(
                 ErrorKind::UnsupportedJoint,
                 line,
                 format!(
-                "{owner}: joint type `{ty}` is not supported (dynctl models fixed-base trees of \
-                     revolute, continuous, prismatic and fixed joints)"
-            ),
+                    "{owner}: joint type `{ty}` is not supported (dynctl models trees of \
+                     revolute, continuous, prismatic and fixed joints, on a fixed or \
+                     free-flying base)"
+                ),
             ))
         }
         _ => {
@@ -345,7 +353,7 @@ fn check_joint(
         }
     }
     if let Some(lim) = child(n, "limit") {
-        if ty != "fixed" && !lim.has_attribute("velocity") {
+        if !matches!(ty, "fixed" | "floating") && !lim.has_attribute("velocity") {
             return Err(ctx.err(
                 ErrorKind::Schema,
                 line_of(lim),

@@ -4,7 +4,7 @@
 
 use super::error::{Ctx, Error, ErrorKind};
 use super::options::Policy;
-use super::tree::{self, RawInertial, RawJoint, RawLink, RawRobot};
+use super::tree::{self, RawInertial, RawJoint, RawKind, RawLink, RawRobot};
 use super::urdf::pose;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, JointKind, JointLimits, Model, DEFAULT_GRAVITY};
@@ -466,7 +466,7 @@ fn raw_tree(
         joints.push(RawJoint {
             name: r.name.clone(),
             line: Some(r.line),
-            kind: Some(r.kind),
+            kind: RawKind::Moving(r.kind),
             parent: parent_link(ctx, rows, k, &links[0].name)?,
             child: r.link_name.clone(),
             origin: r.origin,
@@ -490,7 +490,7 @@ fn raw_tree(
     joints.push(RawJoint {
         name: fixed,
         line: tip.line,
-        kind: None,
+        kind: RawKind::Fixed,
         parent: last,
         child: tip.name,
         origin: tip.pose,
