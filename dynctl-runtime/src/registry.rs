@@ -25,13 +25,15 @@ use crate::{Float, Real, Storage};
 /// An argument vector of a dynamics function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum InputKind {
-    /// Joint positions `q`.
+    /// Joint positions `q` (NQ entries: with a free-flying base, its position and quaternion
+    /// first).
     Q,
-    /// Joint velocities `q̇`.
+    /// Joint velocities `q̇` (NV entries: with a free-flying base, its linear and angular
+    /// velocity first).
     Qd,
-    /// Joint accelerations `q̈`.
+    /// Joint accelerations `q̈` (NV entries).
     Qdd,
-    /// Joint efforts `τ`.
+    /// Joint efforts `τ` (NV entries: with a free-flying base, the wrench on it first).
     Tau,
     /// Reference velocities `q̇_r` (Slotine–Li).
     QdR,
@@ -67,15 +69,14 @@ impl InputKind {
         }
     }
 
-    /// The vector's length for a model of `dims`.
+    /// The vector's length for a model of `dims`: NQ for `q`, NV for the velocities,
+    /// accelerations and efforts, P for π.
     pub fn len(self, dims: &Dims) -> usize {
         match self {
-            InputKind::Q
-            | InputKind::Qd
-            | InputKind::Qdd
-            | InputKind::Tau
-            | InputKind::QdR
-            | InputKind::QddR => dims.dof,
+            InputKind::Q => dims.nq,
+            InputKind::Qd | InputKind::Qdd | InputKind::Tau | InputKind::QdR | InputKind::QddR => {
+                dims.nv
+            }
             InputKind::Params => dims.params,
         }
     }
@@ -84,8 +85,12 @@ impl InputKind {
 /// The sizes a function's arguments and results depend on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Dims {
-    /// Degrees of freedom N.
+    /// Degrees of freedom N (the joints, not counting a free-flying base).
     pub dof: usize,
+    /// Length of `q`: N, or N + 7 with a free-flying base ([`Model::nq`]).
+    pub nq: usize,
+    /// Length of `v`, `q̈` and `τ`: N, or N + 6 with a free-flying base ([`Model::nv`]).
+    pub nv: usize,
     /// Inertial parameters P = 10 N.
     pub params: usize,
     /// Base parameters B (0 until they are computed: [`Dims::with_base`]).
@@ -96,9 +101,25 @@ pub struct Dims {
 
 impl Dims {
     /// The sizes of `model` (no base parameters counted).
+    ///
+    /// ```
+    /// use dynctl_runtime::registry::{Dims, InputKind};
+    /// use dynctl_runtime::spatial::Inertia;
+    /// use dynctl_runtime::Root;
+    /// let mut model = dynctl_runtime::sim::models::planar_2r();
+    /// let fixed = Dims::of(&model);
+    /// assert_eq!((fixed.dof, fixed.nq, fixed.nv), (2, 2, 2));
+    /// model.root = Root::FreeFlyer { inertia: Inertia::zero() };
+    /// let floating = Dims::of(&model);
+    /// assert_eq!((floating.dof, floating.nq, floating.nv), (2, 9, 8));
+    /// assert_eq!(InputKind::Q.len(&floating), 9);
+    /// assert_eq!(InputKind::Tau.len(&floating), 8);
+    /// ```
     pub fn of(model: &Model) -> Self {
         Dims {
             dof: model.dof(),
+            nq: model.nq(),
+            nv: model.nv(),
             params: algorithms::BODY_PARAMETERS * model.dof(),
             base: 0,
             frames: 0,
@@ -123,6 +144,9 @@ pub enum Dim {
     Fixed(usize),
     /// The degrees of freedom N.
     Dof,
+    /// The velocity dimension NV (N, or N + 6 with a free-flying base): the rows and columns
+    /// of `M`, the columns of a Jacobian.
+    Nv,
     /// The inertial parameters P = 10 N.
     Params,
     /// The base parameters B.
@@ -135,6 +159,7 @@ impl Dim {
         match self {
             Dim::Fixed(k) => k,
             Dim::Dof => dims.dof,
+            Dim::Nv => dims.nv,
             Dim::Params => dims.params,
             Dim::Base => dims.base,
         }
@@ -406,9 +431,9 @@ pub enum Function {
 
 use InputKind::{Params, Qd, QdR, Qdd, QddR, Tau, Q};
 
-const N_BY_N: Value = Value::Matrix(Dim::Dof, Dim::Dof);
-const N_VEC: Value = Value::Matrix(Dim::Dof, Dim::Fixed(1));
-const JACOBIAN: Value = Value::Matrix(Dim::Fixed(6), Dim::Dof);
+const N_BY_N: Value = Value::Matrix(Dim::Nv, Dim::Nv);
+const N_VEC: Value = Value::Matrix(Dim::Nv, Dim::Fixed(1));
+const JACOBIAN: Value = Value::Matrix(Dim::Fixed(6), Dim::Nv);
 const SIX_VEC: Value = Value::Matrix(Dim::Fixed(6), Dim::Fixed(1));
 
 /// One [`Spec`] of the [`RobotModel`] group with the direct method.
@@ -442,8 +467,8 @@ const fn in_group(
     }
 }
 
-const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
-const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
+const REGRESSOR: Value = Value::Matrix(Dim::Nv, Dim::Params);
+const BASE_REGRESSOR: Value = Value::Matrix(Dim::Nv, Dim::Base);
 
 const SPECS: [Spec; 30] = [
     robot(
@@ -650,7 +675,7 @@ const SPECS: [Spec; 30] = [
         "centre_of_mass_jacobian",
         "Jacobian of the centre of mass (3×N, base frame).",
         &[Q],
-        Value::Matrix(Dim::Fixed(3), Dim::Dof),
+        Value::Matrix(Dim::Fixed(3), Dim::Nv),
     ),
     in_group(
         Group::Centroidal,
