@@ -265,7 +265,7 @@ fn function_body(
     let _ = writeln!(out, "let fma = <T as {RT}::Real>::mul_add;");
     let _ = writeln!(out, "let z = <T as {RT}::Real>::zero();");
     if plan.named.len() > PIECE_STATEMENTS {
-        let ctx = (type_name, set.dof);
+        let ctx = (type_name, &set.dims);
         split::print_split(g, f, &plan, &mut places, ctx, &mut out, pieces);
     } else {
         print_straight(g, &plan, &mut places, &mut out);

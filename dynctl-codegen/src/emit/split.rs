@@ -6,6 +6,7 @@ use super::print::{expr, Place};
 use super::{sin_cos_array, RT};
 use crate::sym::{Graph, Node, NodeId};
 use crate::trace::TracedFunction;
+use dynctl_runtime::registry::Dims;
 use std::collections::BTreeSet;
 use std::fmt::Write;
 
@@ -66,13 +67,14 @@ impl<'a> Split<'a> {
 }
 
 /// Prints the split body of `f` into `out` (the calls) and its pieces into `pieces`;
-/// `places` ends with every output's place.
+/// `places` ends with every output's place. The pieces take the function's arguments with
+/// their lengths for a model of `dims` (NQ for `q`, NV for the velocities, P for π).
 pub(super) fn print_split(
     g: &Graph,
     f: &TracedFunction,
     plan: &Plan,
     places: &mut [Place],
-    (type_name, dof): (&str, usize),
+    (type_name, dims): (&str, &Dims),
     out: &mut String,
     pieces: &mut String,
 ) {
@@ -82,12 +84,14 @@ pub(super) fn print_split(
     let args: Vec<String> = f
         .inputs
         .iter()
-        .map(|k| format!("{}: &{RT}::nalgebra::SVector<T, {dof}>", arg(k)))
+        .map(|k| format!("{}: &{RT}::nalgebra::SVector<T, {}>", arg(k), k.len(dims)))
         .collect();
     let call_args: Vec<&str> = f.inputs.iter().map(arg).collect();
     let _ = writeln!(out, "let mut w = [<T as {RT}::Real>::zero(); {n_slots}];");
-    // sin/cos once for the whole function, handed to every piece.
-    let _ = writeln!(out, "let mut sc = [(z, z); {dof}];");
+    // sin/cos once for the whole function, handed to every piece; `sc[i]` is the sine and
+    // cosine of `q[i]` (the `Sin(i)`/`Cos(i)` leaves index the whole `q`).
+    let nq = dims.nq;
+    let _ = writeln!(out, "let mut sc = [(z, z); {nq}];");
     for (j, i) in sin_cos_array(out, &plan.sincos) {
         let _ = writeln!(out, "sc[{i}] = (s[{j}], c[{j}]);");
     }
@@ -96,7 +100,7 @@ pub(super) fn print_split(
         let fname = format!("{}_piece{}", f.code_name(), p);
         let _ = writeln!(
             pieces,
-            "#[doc(hidden)]\n#[inline(never)]\n#[allow(clippy::all, clippy::pedantic, unused_variables)]\nfn {fname}<T: {RT}::Float>({}, sc: &[(T, T); {dof}], w: &mut [T; {n_slots}]) {{\n{body}\n}}\n",
+            "#[doc(hidden)]\n#[inline(never)]\n#[allow(clippy::all, clippy::pedantic, unused_variables)]\nfn {fname}<T: {RT}::Float>({}, sc: &[(T, T); {nq}], w: &mut [T; {n_slots}]) {{\n{body}\n}}\n",
             args.join(", ")
         );
         let _ = writeln!(
@@ -176,4 +180,71 @@ fn leaves_of(g: &Graph, id: NodeId, piece_of: &[usize]) -> Vec<u32> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::{InputKind, Recorder};
+    use dynctl_runtime::registry::Function;
+    use dynctl_runtime::Real;
+
+    /// A function of `q` (9 entries, as a floating base with two joints has) and π (30) long
+    /// enough to be split: the pieces take each argument with its own length, and the sines
+    /// and cosines of `q[7]`, `q[8]` (the joints) by their index in `q`.
+    #[test]
+    fn pieces_take_each_argument_with_its_length() {
+        let dims = Dims {
+            dof: 2,
+            nq: 9,
+            nv: 8,
+            params: 30,
+            base: 0,
+            frames: 0,
+        };
+        let rec = Recorder::start();
+        let q = rec.inputs(InputKind::Q, dims.nq);
+        let pi = rec.inputs(InputKind::Params, dims.params);
+        let mut x = q[3];
+        for k in 0..PIECE_STATEMENTS + 100 {
+            let (s, _) = q[7 + k % 2].sin_cos();
+            // x is used twice, so every step is a named statement.
+            x = x * s + x * pi[k % dims.params];
+        }
+        let outputs = rec.nodes(&[x]);
+        let g = rec.finish();
+        let f = TracedFunction {
+            function: Function::MassMatrixWith,
+            name: "mass_matrix_with",
+            inputs: &[InputKind::Q, InputKind::Params],
+            outputs,
+            parts: Vec::new(),
+            method: None,
+            candidates: Vec::new(),
+            frame: None,
+        };
+        let plan = Plan::new(&g, &f.outputs);
+        assert!(plan.named.len() > PIECE_STATEMENTS);
+        let mut places = vec![Place::Inline; g.len()];
+        let (mut out, mut pieces) = (String::new(), String::new());
+        print_split(
+            &g,
+            &f,
+            &plan,
+            &mut places,
+            ("Robot", &dims),
+            &mut out,
+            &mut pieces,
+        );
+        let piece0 = format!(
+            "fn mass_matrix_with_piece0<T: {RT}::Float>(q: &{RT}::nalgebra::SVector<T, 9>, \
+             pi: &{RT}::nalgebra::SVector<T, 30>, sc: &[(T, T); 9], w: &mut [T; "
+        );
+        assert!(pieces.contains(&piece0), "{}", &pieces[..400]);
+        assert!(pieces.contains("mass_matrix_with_piece1"));
+        assert!(out.contains("let mut sc = [(z, z); 9];"), "{out}");
+        assert!(out.contains("a[0] = q[7];") && out.contains("a[1] = q[8];"));
+        assert!(out.contains("sc[7] = (s[0], c[0]);") && out.contains("sc[8] = (s[1], c[1]);"));
+        assert!(!out.contains("sc[0] ="), "{out}");
+    }
 }
