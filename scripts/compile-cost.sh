@@ -108,7 +108,14 @@ for spec in "${robots[@]}"; do
   lines=$(wc -l < "$work/src/robot.rs")
   times=()
   for profile in dev release; do
-    (cd "$work" && cargo build -q --profile "$profile" >/dev/null 2>&1) # dependencies
+    # Dependencies (and a first build of the crate): quiet, but a failure is shown and stops
+    # the script rather than leaving a timing of nothing.
+    log=$work/build-$profile.log
+    if ! (cd "$work" && cargo build -q --profile "$profile" >"$log" 2>&1); then
+      echo "compile-cost.sh: the $profile build of $file failed:" >&2
+      cat "$log" >&2
+      exit 1
+    fi
     touch "$work/src/robot.rs" "$work/src/lib.rs"
     s=$(date +%s.%N)
     (cd "$work" && cargo build -q --profile "$profile")
