@@ -25,15 +25,13 @@ use crate::{Float, Real, Storage};
 /// An argument vector of a dynamics function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum InputKind {
-    /// Joint positions `q` (NQ entries: with a free-flying base, its position and quaternion
-    /// first).
+    /// Joint positions `q`.
     Q,
-    /// Joint velocities `q̇` (NV entries: with a free-flying base, its linear and angular
-    /// velocity first).
+    /// Joint velocities `q̇`.
     Qd,
-    /// Joint accelerations `q̈` (NV entries).
+    /// Joint accelerations `q̈`.
     Qdd,
-    /// Joint efforts `τ` (NV entries: with a free-flying base, the wrench on it first).
+    /// Joint efforts `τ`.
     Tau,
     /// Reference velocities `q̇_r` (Slotine–Li).
     QdR,
@@ -69,8 +67,8 @@ impl InputKind {
         }
     }
 
-    /// The vector's length for a model of `dims`: NQ for `q`, NV for the velocities,
-    /// accelerations and efforts, P for π.
+    /// The vector's length for a model of `dims`: `q` has nq entries, the velocity-like
+    /// vectors nv (both N for a fixed base; N + 7 and N + 6 on a free-flying base).
     pub fn len(self, dims: &Dims) -> usize {
         match self {
             InputKind::Q => dims.nq,
@@ -87,9 +85,9 @@ impl InputKind {
 pub struct Dims {
     /// Degrees of freedom N (the joints, not counting a free-flying base).
     pub dof: usize,
-    /// Length of `q`: N, or N + 7 with a free-flying base ([`Model::nq`]).
+    /// Configuration entries NQ: N, or N + 7 on a free-flying base ([`Model::nq`]).
     pub nq: usize,
-    /// Length of `v`, `q̈` and `τ`: N, or N + 6 with a free-flying base ([`Model::nv`]).
+    /// Velocity entries NV: N, or N + 6 on a free-flying base ([`Model::nv`]).
     pub nv: usize,
     /// Inertial parameters P = 10 N.
     pub params: usize,
@@ -144,8 +142,8 @@ pub enum Dim {
     Fixed(usize),
     /// The degrees of freedom N.
     Dof,
-    /// The velocity dimension NV (N, or N + 6 with a free-flying base): the rows and columns
-    /// of `M`, the columns of a Jacobian.
+    /// The velocity entries NV (N for a fixed base): the size of `M`, `C`, `τ` and the
+    /// Jacobians' columns.
     Nv,
     /// The inertial parameters P = 10 N.
     Params,
@@ -467,8 +465,8 @@ const fn in_group(
     }
 }
 
-const REGRESSOR: Value = Value::Matrix(Dim::Nv, Dim::Params);
-const BASE_REGRESSOR: Value = Value::Matrix(Dim::Nv, Dim::Base);
+const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
+const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
 
 const SPECS: [Spec; 30] = [
     robot(
@@ -675,7 +673,7 @@ const SPECS: [Spec; 30] = [
         "centre_of_mass_jacobian",
         "Jacobian of the centre of mass (3×N, base frame).",
         &[Q],
-        Value::Matrix(Dim::Fixed(3), Dim::Nv),
+        Value::Matrix(Dim::Fixed(3), Dim::Dof),
     ),
     in_group(
         Group::Centroidal,
@@ -816,8 +814,13 @@ impl Function {
         out: &mut [&mut [T]],
     ) {
         let (model, tip) = (cx.model, cx.tip);
-        let n = model.dof();
+        let n = model.nv();
         let g = model.gravity.map(T::from_f64);
+        // ABA has no free-flying base (yet): a floating model factorises M (CRBA + LᵀDL).
+        let method = match (method, model.is_floating()) {
+            (Method::Aba, true) => Method::CrbaLtdl,
+            (method, _) => method,
+        };
         let zero = S::filled(n, T::zero());
         let zero = zero.as_ref();
         let x = inputs;
