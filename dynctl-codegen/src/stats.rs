@@ -23,8 +23,10 @@ pub struct OpRow {
 pub struct OpTable {
     /// The model's name.
     pub robot: String,
-    /// Degrees of freedom.
+    /// Degrees of freedom (the joints).
     pub dof: usize,
+    /// `(NQ, NV)` of a model on a free-flying base; `None` for a fixed base.
+    pub floating: Option<(usize, usize)>,
     /// The tip frame's name.
     pub tip: String,
     /// Nodes in the shared graph after dead-node removal.
@@ -114,6 +116,7 @@ pub fn table_of(set: &FunctionSet) -> OpTable {
     OpTable {
         robot: set.robot.clone(),
         dof: set.dof,
+        floating: set.dims.is_floating().then_some((set.dims.nq, set.dims.nv)),
         tip: set.tip_name.clone(),
         graph_nodes: set.graph.len(),
         rows: set
@@ -133,7 +136,15 @@ impl OpTable {
     /// negations (as the `@generated` stamp does); `neg` is how many of them are negations.
     pub fn render_text(&self) -> String {
         let mut s = String::new();
-        let _ = writeln!(s, "{} ({} DoF, tip `{}`)", self.robot, self.dof, self.tip);
+        let base = match self.floating {
+            Some((nq, nv)) => format!(" on a free-flying base: nq = {nq}, nv = {nv}"),
+            None => String::new(),
+        };
+        let _ = writeln!(
+            s,
+            "{} ({} DoF{base}, tip `{}`)",
+            self.robot, self.dof, self.tip
+        );
         // The name column fits the longest name, at least the 24 of `base_regressor_reference`.
         let w = self
             .rows

@@ -196,6 +196,21 @@ pub fn trace(model: &Model, tip: usize) -> Result<FunctionSet, Error> {
 /// Traces the functions of `options.groups` of `model` for the tip frame `tip`.
 pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<FunctionSet, Error> {
     check(model, tip)?;
+    if let Some(g) = options
+        .groups
+        .iter()
+        .find(|g| model.is_floating() && !g.supports_floating_base())
+    {
+        return Err(Error::new(
+            ErrorKind::Model,
+            format!(
+                "model `{}` has a free-flying base: the `{}` functions are not generated for a \
+                 floating base yet (the floating model has its dynamics and frames)",
+                model.name,
+                g.option().unwrap_or("regressor")
+            ),
+        ));
+    }
     for &frame in &options.frames {
         check(model, frame)?;
     }
@@ -223,6 +238,7 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
     let functions: Vec<Function> = Function::ALL
         .into_iter()
         .filter(|f| options.groups.contains(&f.spec().group))
+        .filter(|f| !model.is_floating() || f.on_floating_base())
         .collect();
     let rec = Recorder::start();
     let inputs: BTreeMap<InputKind, Vec<Sym>> = InputKind::ALL
@@ -322,16 +338,6 @@ fn check(model: &Model, tip: usize) -> Result<(), Error> {
         .map_err(|e| Error::new(ErrorKind::Model, format!("model `{}`: {e}", model.name)))?;
     if let Some(why) = too_many_joints(model) {
         return Err(Error::new(ErrorKind::Model, why));
-    }
-    if model.is_floating() {
-        return Err(Error::new(
-            ErrorKind::Model,
-            format!(
-                "model `{}` has a free-flying base: code generation for floating bases is not \
-                 available yet",
-                model.name
-            ),
-        ));
     }
     if tip >= model.frames.len() {
         return Err(Error::new(

@@ -295,8 +295,15 @@ fn builder_takes_floating_base() {
     let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("floating");
     let mut b = Builder::new(&path);
     b.out_dir(&out).emit_rerun_if_changed(false);
-    assert!(b.generate().is_ok());
-    // Until floating-base generation lands, a floating model is refused with the reason.
-    let e = b.floating_base(true).generate().unwrap_err();
-    assert!(e.to_string().contains("free-flying base"), "{e}");
+    let fixed = std::fs::read_to_string(b.generate().unwrap()).unwrap();
+    assert!(fixed.contains("impl ::dynctl_runtime::RobotModel<2> for Walker"));
+    let floating = std::fs::read_to_string(b.floating_base(true).generate().unwrap()).unwrap();
+    assert!(floating.contains("impl ::dynctl_runtime::FloatingModel<9, 8> for Walker"));
+    assert!(!floating.contains("RobotModel<"));
+    // The opt-in groups without a floating form are refused, naming the group.
+    let e = b.regressor(true).generate().unwrap_err().to_string();
+    assert!(
+        e.contains("free-flying base") && e.contains("`regressor`"),
+        "{e}"
+    );
 }

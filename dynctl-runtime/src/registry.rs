@@ -14,6 +14,7 @@
 use crate::algorithms::{self, Parameters};
 use crate::centroidal_model::CentroidalModel;
 use crate::derivative_model::DerivativeModel;
+use crate::floating_model::{FloatingFramesModel, FloatingModel};
 use crate::frames_model::{FrameId, FramesModel};
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
@@ -122,6 +123,12 @@ impl Dims {
             base: 0,
             frames: 0,
         }
+    }
+
+    /// Whether these are the sizes of a model on a free-flying base (`q` then has one entry
+    /// more than `v`: the quaternion's fourth).
+    pub fn is_floating(&self) -> bool {
+        self.nq != self.nv
     }
 
     /// These sizes with `base` base parameters.
@@ -302,9 +309,27 @@ impl Group {
         Self::ALL.into_iter().find(|g| g.option() == Some(name))
     }
 
+    /// Whether the group can be generated for a model on a free-flying base: the
+    /// [`Group::Robot`] functions (as [`FloatingModel`](Self::trait_path)) and the frames.
+    pub fn supports_floating_base(self) -> bool {
+        matches!(self, Group::Robot | Group::Frames)
+    }
+
     /// The trait's name in the runtime crate and its generic arguments for a model of `dims`.
+    /// The root chooses the trait: on a free-flying base ([`Dims::is_floating`]) the
+    /// [`Group::Robot`] functions form `FloatingModel<NQ, NV>` and the frames
+    /// `FloatingFramesModel<NQ, NV, F>`, never `RobotModel`.
     pub fn trait_path(self, dims: &Dims) -> alloc::string::String {
         match self {
+            Group::Robot if dims.is_floating() => {
+                alloc::format!("FloatingModel<{}, {}>", dims.nq, dims.nv)
+            }
+            Group::Frames if dims.is_floating() => alloc::format!(
+                "FloatingFramesModel<{}, {}, {}>",
+                dims.nq,
+                dims.nv,
+                dims.frames
+            ),
             Group::Robot => alloc::format!("RobotModel<{}>", dims.dof),
             Group::Regressor => alloc::format!("RegressorModel<{}, {}>", dims.dof, dims.params),
             Group::BaseRegressor => {
@@ -767,6 +792,22 @@ impl Function {
         Self::ALL.into_iter().find(|f| f.name() == name)
     }
 
+    /// Whether the function is a method of the floating-base traits
+    /// ([`FloatingModel`](crate::FloatingModel), [`FloatingFramesModel`](crate::FloatingFramesModel)),
+    /// so generated for a model on a free-flying base: the dynamics and the frames, not the
+    /// single-tip kinematics of [`RobotModel`] (a floating model's frames are the
+    /// [`Group::Frames`] ones) nor the groups without a floating form
+    /// ([`Group::supports_floating_base`]).
+    pub fn on_floating_base(self) -> bool {
+        let tip = [
+            Function::ForwardKinematics,
+            Function::Jacobian,
+            Function::JacobianDotQdot,
+            Function::DynamicsTerms,
+        ];
+        self.spec().group.supports_floating_base() && !tip.contains(&self)
+    }
+
     /// The output blocks, in the order of [`evaluate`](Self::evaluate)'s `out`, for a model of
     /// `dims`.
     pub fn blocks(self, dims: &Dims) -> alloc::vec::Vec<Block> {
@@ -1158,6 +1199,73 @@ impl Function {
                 Output::Jacobian(model.centroidal_momentum_matrix(q))
             }
             Function::CentroidalMomentumBias => Output::Six(model.centroidal_momentum_bias(q, qd)),
+            _ => return None,
+        })
+    }
+}
+
+/// The numeric arguments of [`Function::invoke_floating`]: `q` with NQ entries (base position,
+/// unit quaternion, joints), the velocity-like vectors with NV.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FloatingArguments<T: Float, const NQ: usize, const NV: usize> {
+    /// Configuration.
+    pub q: SVector<T, NQ>,
+    /// Velocity (base twist in the base frame, then the joints).
+    pub v: SVector<T, NV>,
+    /// Acceleration.
+    pub a: SVector<T, NV>,
+    /// Efforts (base wrench, then the joints).
+    pub tau: SVector<T, NV>,
+}
+
+impl Function {
+    /// Calls the [`FloatingModel`] method this function is on `model` (`None` for the functions
+    /// a floating model does not have, [`on_floating_base`](Self::on_floating_base), and the
+    /// frames'): the tests' and benchmarks' dispatcher for floating models.
+    #[inline(always)]
+    pub fn invoke_floating<T, R, const NQ: usize, const NV: usize>(
+        self,
+        model: &R,
+        x: &FloatingArguments<T, NQ, NV>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Float,
+        R: FloatingModel<NQ, NV>,
+    {
+        let (q, v) = (&x.q, &x.v);
+        Some(match self {
+            Function::MassMatrix => Output::Square(model.mass_matrix(q)),
+            Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
+            Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, v)),
+            Function::Coriolis => Output::Vector(model.coriolis(q, v)),
+            Function::Gravity => Output::Vector(model.gravity(q)),
+            Function::NonlinearEffects => Output::Vector(model.nonlinear_effects(q, v)),
+            Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, v, &x.a)),
+            Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, v, &x.tau)),
+            _ => return None,
+        })
+    }
+
+    /// Calls the [`FloatingFramesModel`] method this function is on `model` for `frame`
+    /// (`None` for the functions of other groups).
+    #[inline(always)]
+    pub fn invoke_floating_frames<T, R, const NQ: usize, const NV: usize, const F: usize>(
+        self,
+        model: &R,
+        frame: FrameId<F>,
+        x: &FloatingArguments<T, NQ, NV>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Float,
+        R: FloatingFramesModel<NQ, NV, F>,
+    {
+        let q = &x.q;
+        Some(match self {
+            Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
+            Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
+            Function::FrameJacobianDotQdot => {
+                Output::Six(model.frame_jacobian_dot_qdot(frame, q, &x.v))
+            }
             _ => return None,
         })
     }

@@ -4,10 +4,11 @@
 use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::{Arguments, Group};
+use dynctl_runtime::registry::{Arguments, FloatingArguments, Group};
 use dynctl_runtime::{
-    BaseRegressorModel, CentroidalModel, DerivativeModel, FrameId, FramesModel, Function,
-    GenericBaseModel, GenericModel, ParameterModel, RegressorModel, RobotModel,
+    BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
+    FrameId, FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel,
+    ParameterModel, RegressorModel, RobotModel,
 };
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
@@ -45,6 +46,13 @@ robot_model!(
 );
 // 32 joints: the long functions are split into pieces over a workspace array.
 robot_model!("../robots/quad_panda.urdf", name = QuadPanda);
+// A quadruped on a free-flying base (FloatingModel<19, 18>), its feet and base as frames.
+robot_model!(
+    "../robots/solo12.urdf",
+    name = Solo12,
+    floating_base = true,
+    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT", "base_link"]
+);
 
 const TOL: f64 = 1e-12;
 
@@ -345,6 +353,67 @@ fn panda() {
 #[test]
 fn quad_panda_split_into_pieces() {
     compare(&QuadPanda, "robots/quad_panda.urdf", QuadPanda::TIP, 7);
+}
+
+/// Solo-12 on its free-flying base: every floating-model and frame function of the generated
+/// type equals `GenericFloatingModel`'s at seeded random states (unit quaternions, the base
+/// anywhere in a 2 m box) to 1e-12 relative.
+#[test]
+fn solo12_floating_base() {
+    use dynctl_codegen::{load_model_with, ParseOptions};
+    const FLOATING: ParseOptions = ParseOptions {
+        allow_nonphysical_inertia: false,
+        floating_base: true,
+    };
+    let file = "robots/solo12.urdf";
+    let model = load_model_with(workspace_path(file), FLOATING)
+        .unwrap()
+        .model;
+    let generic = GenericFloatingModel::<19, 18>::new(model)
+        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
+        .unwrap();
+    let joints: Vec<&str> = Solo12.joint_names().collect();
+    assert_eq!(joints, generic.joint_names().collect::<Vec<_>>());
+    assert_eq!(Solo12.frame_names(), generic.frame_names());
+    let mut rng = Rng::new(12);
+    for _ in 0..20 {
+        let u = SVector::<f64, 18>::from_fn(|_, _| rng.uniform(0.0, 1.0));
+        let mut v = || SVector::<f64, 18>::from_column_slice(&rng.normal_vec(18));
+        let args = FloatingArguments {
+            q: generic.random_configuration(&u, [-1.0; 3], [1.0; 3]),
+            v: v(),
+            a: v(),
+            tau: v(),
+        };
+        let mut compared = 0;
+        for f in Function::ALL {
+            if let (Some(a), Some(b)) = (
+                f.invoke_floating(&Solo12, &args),
+                f.invoke_floating(&generic, &args),
+            ) {
+                let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+                assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
+                compared += 1;
+            }
+            for frame in FrameId::<5>::all() {
+                if let (Some(a), Some(b)) = (
+                    f.invoke_floating_frames(&Solo12, frame, &args),
+                    f.invoke_floating_frames(&generic, frame, &args),
+                ) {
+                    let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+                    let name = Solo12::FRAME_NAMES[frame.index()];
+                    assert!(
+                        e < TOL,
+                        "{file}: {} of {name}: relative error {e:e}",
+                        f.name()
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        // The eight dynamics functions and three functions of each of the five frames.
+        assert_eq!(compared, 8 + 3 * 5);
+    }
 }
 
 #[test]

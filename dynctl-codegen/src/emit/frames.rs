@@ -3,9 +3,10 @@
 //! [`FrameId`](dynctl_runtime::FrameId), the `FRAME_NAMES` constant and the enum of the
 //! frames.
 
-use super::{return_type, RT};
+use super::{return_type, trait_of, RT};
 use crate::generate::type_name_for;
 use crate::trace::FunctionSet;
+use dynctl_runtime::registry::Group;
 use std::collections::BTreeSet;
 use std::fmt::Write;
 
@@ -69,6 +70,7 @@ pub(super) fn items(set: &FunctionSet, type_name: &str, per_frame: &str) -> Stri
     let names: Vec<String> = set.frames.iter().map(|(_, n)| format!("{n:?}")).collect();
     let enum_name = format!("{type_name}Frame");
     let variants = variant_names(set);
+    let (_, frames_trait) = trait_of(Group::Frames, &set.dims);
     let mut decl = String::new();
     let mut all = Vec::new();
     for (k, ((_, frame), v)) in set.frames.iter().zip(&variants).enumerate() {
@@ -79,12 +81,12 @@ pub(super) fn items(set: &FunctionSet, type_name: &str, per_frame: &str) -> Stri
         r#"
 #[allow(clippy::all, clippy::pedantic, clippy::nursery, unused_variables, unused_mut, unused_parens)]
 impl {type_name} {{
-    /// The frames of [`FramesModel`]({RT}::FramesModel), in [`FrameId`]({RT}::FrameId) order.
+    /// The frames of [`{frames_trait}`]({RT}::{frames_trait}), in [`FrameId`]({RT}::FrameId) order.
     pub const FRAME_NAMES: [&'static str; {f}] = [{names}];
     {per_frame}
 }}
 
-/// The frames of [`{type_name}`]'s [`FramesModel`]({RT}::FramesModel):
+/// The frames of [`{type_name}`]'s [`{frames_trait}`]({RT}::{frames_trait}):
 /// `model.frame_jacobian({enum_name}::{first}.into(), &q)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum {enum_name} {{

@@ -23,6 +23,28 @@ pub fn random_inputs(rng: &mut Rng, n: usize) -> InputValues {
         .with(QddR, rng.vec(n, -2.0, 2.0))
 }
 
+/// A random state of `model`: [`random_inputs`] for a fixed base; on a free-flying base, `q`
+/// starts with a position in [−1, 1]³ and a random unit quaternion (x, y, z, w), and the
+/// velocity-like vectors have NV entries.
+pub fn random_inputs_for(rng: &mut Rng, model: &Model) -> InputValues {
+    if !model.is_floating() {
+        return random_inputs(rng, model.dof());
+    }
+    let mut q = rng.vec(3, -1.0, 1.0);
+    let quat = rng.normal_vec(4);
+    let norm = quat.iter().map(|x| x * x).sum::<f64>().sqrt();
+    q.extend(quat.iter().map(|x| x / norm));
+    q.extend(rng.vec(model.dof(), -std::f64::consts::PI, std::f64::consts::PI));
+    let nv = model.nv();
+    InputValues::new()
+        .with(Q, q)
+        .with(Qd, rng.vec(nv, -2.0, 2.0))
+        .with(Qdd, rng.vec(nv, -2.0, 2.0))
+        .with(Tau, rng.vec(nv, -5.0, 5.0))
+        .with(QdR, rng.vec(nv, -2.0, 2.0))
+        .with(QddR, rng.vec(nv, -2.0, 2.0))
+}
+
 /// The inertia of a solid box of mass `m` and sides `dims` centred at `com`, its axes rotated
 /// by `rpy`.
 pub fn box_inertia(
@@ -442,11 +464,13 @@ pub fn check_against_numeric(
     let mut rng = Rng::new(seed);
     let mut worst = 0.0f64;
     for _ in 0..states {
-        let x = random_inputs(&mut rng, model.dof());
+        let x = random_inputs_for(&mut rng, model);
         for f in &set.functions {
             let got = set.eval(f, &x);
             let method = f.method.unwrap_or(Method::Direct);
-            let want = reference(model, set.tip, f.function, method, &x);
+            // A per-frame function is traced for its frame.
+            let tip = f.frame.map_or(set.tip, |k| set.frames[k].0);
+            let want = reference(model, tip, f.function, method, &x);
             let e = rel_err(&got, &want);
             assert!(
                 e <= tol,

@@ -1,6 +1,6 @@
 //! Model transforms: models with the same dynamics as another, for tracing.
 
-use super::{JointKind, Model};
+use super::{JointKind, Model, Root};
 use crate::spatial::{Inertia, Sym3, Vec3};
 
 /// Relative size below which a parameter left on a body after regrouping is an exact zero
@@ -18,7 +18,8 @@ const REGROUP_ZERO: f64 = 1e-15;
 ///   diagonal entry of `Ī` move to the parent;
 /// - prismatic joint: the body turns with its parent, so all of `Ī` moves.
 ///
-/// Moved parameters are added to the parent (through the joint placement) or dropped at the
+/// Moved parameters are added to the parent (through the joint placement), at a root joint to
+/// a free-flying base's inertia (the base moves, so nothing is lost there), or dropped at a
 /// fixed base. Processing from the leaves to the root moves them as far as they go. `M`, `C`,
 /// `g`, inverse and forward dynamics of the result equal the original's (up to rounding);
 /// kinematics do not depend on inertias. Body inertias of the result need not be physical
@@ -51,9 +52,11 @@ pub fn regroup_inertias(model: &Model) -> Model {
         };
         let (parent, placement) = (joint.parent, joint.placement);
         out.joints[j].inertia = left;
-        if let Some(p) = parent {
-            let add = placement.act_inertia(&moved);
-            out.joints[p].inertia += add;
+        let add = placement.act_inertia(&moved);
+        match (parent, &mut out.root) {
+            (Some(p), _) => out.joints[p].inertia += add,
+            (None, Root::FreeFlyer { inertia }) => *inertia += add,
+            (None, Root::Fixed) => {}
         }
     }
     out
