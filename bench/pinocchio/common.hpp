@@ -4,6 +4,7 @@
 
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/urdf.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -52,6 +53,22 @@ struct State {
 [[noreturn]] inline void fail(const std::string& msg, int code = 2) {
   std::cerr << "harness: " << msg << std::endl;
   std::exit(code);
+}
+
+// Loads `urdf` into `model` with mimic joints as independent joints (like dynctl); with
+// `floating_base`, on a free-flyer root joint (pinocchio::JointModelFreeFlyer: q = base position,
+// quaternion x y z w, joints; v = base linear and angular velocity in the base frame, joints),
+// as dynctl's --floating-base. A load error fails with the file and Pinocchio's message.
+inline void load_model(const std::string& urdf, bool floating_base, Model& model) {
+  try {
+    if (floating_base)
+      pinocchio::urdf::buildModel(urdf, pinocchio::JointModelFreeFlyer(), model,
+                                  /*verbose=*/false, /*mimic=*/false);
+    else
+      pinocchio::urdf::buildModel(urdf, model, /*verbose=*/false, /*mimic=*/false);
+  } catch (const std::exception& e) {
+    fail("cannot load URDF '" + urdf + "': " + e.what());
+  }
 }
 
 inline std::vector<State> draw_states(const Model& model, int count, std::uint64_t seed) {

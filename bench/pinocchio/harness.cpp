@@ -1,10 +1,10 @@
 // Pinocchio C++ timing harness: the numbers dynctl's generated code is compared against.
 //
 //   harness URDF TIP [--iters N] [--batches B] [--batch-ms MS] [--states S] [--seed K]
-//           [--lock J1,J2,...] [--json]
+//           [--lock J1,J2,...] [--floating-base] [--json]
 //
 // Loads URDF with pinocchio::urdf::buildModel (mimic joints as independent joints, like
-// dynctl), optionally locks joints (buildReducedModel at the neutral configuration), draws S
+// dynctl; with --floating-base on a JointModelFreeFlyer root, like dynctl's), optionally locks joints (buildReducedModel at the neutral configuration), draws S
 // seeded random states (q uniform within the joint limits, v, a, tau standard normal) and
 // times each function as a Pinocchio user calls it. Per function: B batches of N calls
 // cycling over the states (N calibrated so that a batch lasts about MS milliseconds unless
@@ -77,6 +77,7 @@ struct Options {
   int n_states = 256;
   std::uint64_t seed = 42;
   std::vector<std::string> lock;
+  bool floating_base = false;
   bool json = false;
 };
 
@@ -245,7 +246,7 @@ std::string json_escape(const std::string& s) {
 
 void usage() {
   std::cerr << "usage: harness URDF TIP [--iters N] [--batches B] [--batch-ms MS] [--states S]\n"
-               "               [--seed K] [--lock JOINT1,JOINT2,...] [--json]\n"
+               "               [--seed K] [--lock JOINT1,JOINT2,...] [--floating-base] [--json]\n"
                "  URDF   robot description (loaded with pinocchio::urdf::buildModel)\n"
                "  TIP    name of the frame (link or fixed-joint frame) for J, FK and Jdot*qdot\n"
                "  --iters N      calls per batch (default: calibrated to --batch-ms)\n"
@@ -254,6 +255,7 @@ void usage() {
                "  --states S     number of seeded random states cycled over (default 256)\n"
                "  --seed K       seed of the states (default 42)\n"
                "  --lock LIST    joints to lock at their neutral position (e.g. gripper fingers)\n"
+               "  --floating-base  load the URDF on a free-flyer root joint (JointModelFreeFlyer)\n"
                "  --json         print one JSON object instead of a table\n";
 }
 
@@ -278,6 +280,7 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--states") o.n_states = static_cast<int>(number(value()));
     else if (a == "--seed") o.seed = static_cast<std::uint64_t>(number(value()));
     else if (a == "--json") o.json = true;
+    else if (a == "--floating-base") o.floating_base = true;
     else if (a == "--lock") {
       std::stringstream ss(value());
       std::string item;
@@ -308,11 +311,7 @@ int main(int argc, char** argv) {
   const Options opt = parse_args(argc, argv);
 
   Model model;
-  try {
-    pin::urdf::buildModel(opt.urdf, model, /*verbose=*/false, /*mimic=*/false);
-  } catch (const std::exception& e) {
-    fail("cannot load URDF '" + opt.urdf + "': " + e.what());
-  }
+  bench::load_model(opt.urdf, opt.floating_base, model);
   const std::string robot_name = model.name;
   if (!opt.lock.empty()) {
     std::vector<pin::JointIndex> ids;

@@ -3,9 +3,10 @@
 // (which times the generated and generic Rust columns in the windows between).
 //
 //   harness-paired URDF TIP --cache DIR [--cg-flags "FLAG ..."] [--states S] [--seed K]
-//                  [--generate-only]
+//                  [--generate-only] [--floating-base]
 //
-// Start-up (never timed): loads URDF (mimic joints as independent joints, like dynctl), draws S
+// Start-up (never timed): loads URDF (mimic joints as independent joints, like dynctl; with
+// --floating-base on a JointModelFreeFlyer root joint, like dynctl's --floating-base), draws S
 // seeded random states, generates the CppADCodeGen libraries into DIR unless DIR already holds
 // them for the same flags (cg_generate.cpp), loads them, and checks every CG output against
 // plain Pinocchio on 16 states (max |CG - plain| / max(1, max |plain|) <= 1e-12; exit 3
@@ -393,6 +394,7 @@ struct Options {
   int n_states = 256;
   std::uint64_t seed = 42;
   bool generate_only = false;
+  bool floating_base = false;
 };
 
 Options parse_args(int argc, char** argv) {
@@ -409,12 +411,13 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--states") o.n_states = std::atoi(value().c_str());
     else if (a == "--seed") o.seed = std::strtoull(value().c_str(), nullptr, 10);
     else if (a == "--generate-only") o.generate_only = true;
+    else if (a == "--floating-base") o.floating_base = true;
     else if (!a.empty() && a[0] == '-') fail("unknown option '" + a + "'");
     else pos.push_back(a);
   }
   if (pos.size() != 2 || o.cache.empty())
     fail("usage: harness-paired URDF TIP --cache DIR [--cg-flags FLAGS] [--states S] "
-         "[--seed K] [--generate-only]");
+         "[--seed K] [--generate-only] [--floating-base]");
   if (o.n_states <= 0) fail("--states must be positive");
   if (split_flags(o.cg_flags).empty()) fail("--cg-flags is empty");
   o.urdf = pos[0];
@@ -446,11 +449,7 @@ std::string ready_json(const Bench& b, const Options& o, const Generation& g,
 int main(int argc, char** argv) {
   const Options opt = parse_args(argc, argv);
   Bench b;
-  try {
-    pin::urdf::buildModel(opt.urdf, b.model, /*verbose=*/false, /*mimic=*/false);
-  } catch (const std::exception& e) {
-    fail("cannot load URDF '" + opt.urdf + "': " + e.what());
-  }
+  bench::load_model(opt.urdf, opt.floating_base, b.model);
   if (!b.model.existFrame(opt.tip)) fail("no frame '" + opt.tip + "' in '" + opt.urdf + "'");
   b.tip = b.model.getFrameId(opt.tip);
   b.data = Data(b.model);
