@@ -27,6 +27,15 @@ const ERD: &[(&str, &str, &str, &str)] = &[
     ),
 ];
 
+/// The floating-base robot generated for the conformance test: (label, example-robot-data
+/// file, type name, its frames: the feet).
+const ERD_FLOATING: (&str, &str, &str, [&str; 4]) = (
+    "erd/anymal_b",
+    "erd:anymal_b_simple_description/robots/anymal.urdf",
+    "AnymalErd",
+    ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"],
+);
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     dynctl_codegen::Builder::new("../robots/scara.urdf")
         .name("ScaraBuilt")
@@ -42,7 +51,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "/// Why the example-robot-data models are missing.\n\
              const ERD_UNAVAILABLE: Option<&str> = Some({why:?});\n\
              const ERD_GENERATED: [&str; 0] = [];\n\
-             fn check_generated(_: &str, _: &Reference, _: &mut WorstTable) -> Result<(), String> {{ unreachable!() }}\n"
+             fn check_generated(_: &str, _: &Reference, _: &mut WorstTable) -> Result<(), String> {{ unreachable!() }}\n\
+             fn check_floating_generated(_: &std::path::Path, _: &mut WorstTable) -> Result<(), String> {{ unreachable!() }}\n"
         ),
     };
     std::fs::write(out_dir.join("erd_generated.rs"), code)?;
@@ -103,5 +113,36 @@ fn erd_models(out_dir: &Path) -> Result<String, String> {
         code,
         "fn check_generated(label: &str, reference: &Reference, table: &mut WorstTable) -> Result<(), String> {{\n    match label {{\n{arms}        other => Err(format!(\"no generated model for {{other}}\")),\n    }}\n}}\n"
     );
+    code.push_str(&erd_floating(&python, &root, out_dir)?);
     Ok(code)
+}
+
+/// Generates [`ERD_FLOATING`] on its free-flying base with its frames; the code that includes
+/// it and `check_floating_generated`, its comparison with Pinocchio.
+fn erd_floating(python: &Path, root: &Path, out_dir: &Path) -> Result<String, String> {
+    let (label, erd, name, frames) = ERD_FLOATING;
+    let out = Command::new(python)
+        .arg(root.join("tests/pinocchio/reference.py"))
+        .args(["--resolve", erd])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", python.display()))?;
+    if !out.status.success() {
+        let why = String::from_utf8_lossy(&out.stderr);
+        return Err(format!("reference.py --resolve {erd}: {why}"));
+    }
+    let urdf = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
+    let file = format!("{}.rs", name.to_lowercase());
+    dynctl_codegen::Builder::new(&urdf)
+        .name(name)
+        .floating_base(true)
+        .frames(frames)
+        .out_dir(out_dir)
+        .file_name(&file)
+        .generate()
+        .map_err(|e| e.to_string())?;
+    Ok(format!(
+        "include!(concat!(env!(\"OUT_DIR\"), \"/{file}\"));\n\
+         fn check_floating_generated(python: &std::path::Path, table: &mut WorstTable) -> Result<(), String> {{\n    \
+         floating::check_generated::<{{ {name}::NQ }}, {{ {name}::NV }}, 4, _>(({label:?}, {erd:?}), &{name}, python, table)\n}}\n"
+    ))
 }

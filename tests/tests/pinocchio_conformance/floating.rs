@@ -3,14 +3,16 @@
 //! `buildModelFromUrdf(path, JointModelFreeFlyer())` and evaluates, at seeded random states,
 //! `M`, `C`, `g`, `n`, `τ = rnea(q, v, a)`, `q̈ = aba(q, v, τ)` and every frame's pose,
 //! Jacobian and `J̇v` (world frame, LOCAL_WORLD_ALIGNED); this side loads the URDF with
-//! `dynctl_codegen::load_model`, puts it on a free-flying base and compares to [`TOL`].
+//! `dynctl_codegen::load_model_with` and `floating_base` and compares to [`TOL`], the base
+//! inertia the parser keeps (the root link with its fixed children lumped) included, against
+//! Pinocchio's `model.inertias[1]`.
 //!
-//! The base inertia is Pinocchio's (`model.inertias[1]`, the root link with its fixed children
-//! lumped): the parsers do not keep the root link's inertia yet (`docs/floating-base.md`).
+//! The generated floating model of ANYmal B (`tests/build.rs`, through `Builder`) is compared
+//! the same way, with its four feet as frames.
 
 use super::{mat_ours, permutation, run_python, vec_ours, RefFrame, FLOOR, TOL};
+use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::spatial::Inertia;
 use dynctl_runtime::{
     FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel, Model, Root,
 };
@@ -74,11 +76,25 @@ fn with_base(base: usize, perm: &[usize]) -> Vec<usize> {
     (0..base).chain(perm.iter().map(|p| p + base)).collect()
 }
 
-/// The model of `case` on a free-flying base, and Pinocchio's reference values.
-fn load(python: &Path, case: &FloatingCase) -> Result<(Model, FloatingReference), String> {
+/// The model of `case` on a free-flying base, and Pinocchio's reference values for `frames`
+/// (every frame of the model when `None`); the parser's base inertia is recorded against
+/// Pinocchio's in `table`.
+fn load(
+    python: &Path,
+    case: &FloatingCase,
+    frames: Option<&[&str]>,
+    table: &mut WorstTable,
+) -> Result<(Model, FloatingReference), String> {
     let path = run_python(python, &["--resolve", case.urdf])?;
-    let mut model = dynctl_codegen::load_model(path.trim()).map_err(|e| e.to_string())?;
-    let frames: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
+    let floating = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(path.trim(), floating)
+        .map_err(|e| e.to_string())?
+        .model;
+    let all: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
+    let frames = frames.unwrap_or(&all);
     let (seed, count) = (SEED.to_string(), COUNT.to_string());
     let args = ["--floating", case.urdf, &seed, &count, &frames.join(",")];
     let json = run_python(python, &args)?;
@@ -90,9 +106,12 @@ fn load(python: &Path, case: &FloatingCase) -> Result<(Model, FloatingReference)
             model.gravity, reference.gravity
         ));
     }
-    model.root = Root::FreeFlyer {
-        inertia: Inertia::from_parameters(&reference.base_parameters),
+    let Root::FreeFlyer { inertia } = &model.root else {
+        return Err("the parser gave a fixed base for floating_base".into());
     };
+    let parsed = inertia.to_parameters();
+    let error = rel_err(&parsed, &reference.base_parameters, FLOOR);
+    table.record(case.label, "base inertia", error);
     Ok((model, reference))
 }
 
@@ -104,6 +123,18 @@ fn compare<const NQ: usize, const NV: usize>(
     table: &mut WorstTable,
 ) -> Result<(), String> {
     let robot = GenericFloatingModel::<NQ, NV>::new(model).map_err(|e| e.to_string())?;
+    let (perm_q, perm_v) = compare_dynamics(label, &robot, reference, table)?;
+    compare_frames::<NQ, NV>(label, &robot, &perm_q, &perm_v, reference, table)
+}
+
+/// `M`, `C`, `g`, `n`, `τ` and `q̈` of `robot` against Pinocchio's; the permutations of `q`
+/// and `v` (Pinocchio's entry k is ours at `perm[k]`).
+fn compare_dynamics<const NQ: usize, const NV: usize, R: FloatingModel<NQ, NV>>(
+    label: &str,
+    robot: &R,
+    reference: &FloatingReference,
+    table: &mut WorstTable,
+) -> Result<(Vec<usize>, Vec<usize>), String> {
     let names: Vec<&str> = robot.joint_names().collect();
     let perm = permutation(&names, &reference.joint_names)?;
     let (perm_q, perm_v) = (with_base(7, &perm), with_base(6, &perm));
@@ -136,7 +167,51 @@ fn compare<const NQ: usize, const NV: usize>(
             rec("qdd", qdd.as_slice(), vector(aba).as_slice());
         }
     }
-    compare_frames::<NQ, NV>(label, &robot, &perm_q, &perm_v, reference, table)
+    Ok((perm_q, perm_v))
+}
+
+/// A generated floating model with frames (`tests/build.rs`) against Pinocchio: the dynamics,
+/// and each of its `F` frames' pose, Jacobian and `J̇v` in the world.
+pub(super) fn check_generated<const NQ: usize, const NV: usize, const F: usize, R>(
+    (label, urdf): (&'static str, &'static str),
+    robot: &R,
+    python: &Path,
+    table: &mut WorstTable,
+) -> Result<(), String>
+where
+    R: FloatingFramesModel<NQ, NV, F>,
+{
+    let case = FloatingCase { label, urdf };
+    let frames = robot.frame_names();
+    let (_, reference) = load(python, &case, Some(&frames[..]), table)?;
+    let (perm_q, perm_v) = compare_dynamics(label, robot, &reference, table)?;
+    for id in FrameId::<F>::all() {
+        let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
+            table.record(
+                &format!("{label}:frames"),
+                quantity,
+                rel_err(ours, theirs, FLOOR),
+            );
+        };
+        for s in &reference.states {
+            let theirs = &s.frames[id.index()];
+            let q = vec_ours::<NQ>(&s.q, &perm_q);
+            let v = vec_ours::<NV>(&s.v, &perm_v);
+            let pose = robot.frame_pose(id, &q);
+            let rot: Vec<f64> = theirs.rotation.iter().flatten().copied().collect();
+            rec("R", pose.rotation.matrix().transpose().as_slice(), &rot);
+            rec("p", pose.translation.vector.as_slice(), &theirs.translation);
+            let j_ref = mat_ours(&theirs.jacobian, &perm_v, false);
+            rec(
+                "J",
+                robot.frame_jacobian(id, &q).as_slice(),
+                j_ref.as_slice(),
+            );
+            let jdv = robot.frame_jacobian_dot_qdot(id, &q, &v);
+            rec("Jdv", jdv.as_slice(), &theirs.jdot_qdot);
+        }
+    }
+    Ok(())
 }
 
 /// Every frame's pose, Jacobian and `J̇v` in the world against Pinocchio's.
@@ -185,7 +260,8 @@ fn generic_floating_model_agrees_with_pinocchio() {
     let mut table = WorstTable::new();
     let mut failed = BTreeMap::new();
     for case in FLOATING_CASES {
-        let result = load(&python, case).and_then(|(model, reference)| match model.dof() {
+        let loaded = load(&python, case, None, &mut table);
+        let result = loaded.and_then(|(model, reference)| match model.dof() {
             12 => compare::<19, 18>(case.label, model, &reference, &mut table),
             32 => compare::<39, 38>(case.label, model, &reference, &mut table),
             d => Err(format!("no instantiation for {d} joints")),
@@ -199,5 +275,22 @@ fn generic_floating_model_agrees_with_pinocchio() {
     assert!(
         failed.is_empty() && above.is_empty() && table.worst("erd/talos_reduced", "qdd").is_some(),
         "the floating base disagrees with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
+    );
+}
+
+#[test]
+fn generated_floating_model_agrees_with_pinocchio() {
+    if let Some(why) = super::ERD_UNAVAILABLE {
+        panic!("the example-robot-data models were not generated at build time: {why}");
+    }
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let mut table = WorstTable::new();
+    let result = super::check_floating_generated(&python, &mut table);
+    println!("generated floating model vs Pinocchio, worst relative error:\n{table}");
+    let above = table.above(TOL);
+    assert!(
+        result.is_ok() && above.is_empty() && table.worst("erd/anymal_b:frames", "J").is_some(),
+        "the generated floating model disagrees with Pinocchio: {result:?}, above {TOL:.0e}: \
+         {above:?}"
     );
 }
