@@ -290,6 +290,28 @@ fn check_cli_takes_floating_base_and_reports_the_root() {
 }
 
 #[test]
+fn stats_and_generate_cli_take_floating_base() {
+    let path = write_walker("cli_walker.urdf", &walker(""));
+    let run = |command: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+            .args([command, path.to_str().unwrap(), "--floating-base"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{out:?}");
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let stats = run("stats");
+    assert!(
+        stats.contains("walker (2 DoF on a free-flying base: nq = 9, nv = 8"),
+        "{stats}"
+    );
+    assert!(!stats.contains("forward_kinematics"), "{stats}");
+    let code = run("generate");
+    assert!(code.contains("impl ::dynctl_runtime::FloatingModel<9, 8> for Walker"));
+    assert!(code.contains("pub const NQ: usize = 9;") && code.contains("pub const NV: usize = 8;"));
+}
+
+#[test]
 fn builder_takes_floating_base() {
     let path = write_walker("builder_walker.urdf", &walker(""));
     let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("floating");
