@@ -1,70 +1,71 @@
-//! The generic algorithms traced on a free-flying-base model (`Root::FreeFlyer`): every
-//! function of the `RobotModel` and `FramesModel` groups — and both methods of `q̈` and `M⁻¹` —
-//! evaluated as a graph equals the numeric algorithm, so the tracer records the floating-base
-//! root (the quaternion's polynomial rotation, the joints' `Sin(7 + i)` / `Cos(7 + i)` leaves
-//! of the full `q`) as the runtime computes it. Operation counts are printed with
-//! `--nocapture`. (Traced without regrouping: `regroup_inertias` knows only fixed bases.)
+//! Tracing a model on a free-flying base: the traced graph of every generated function (the
+//! floating model's dynamics and frames, traced on the regrouped model) equals the generic
+//! algorithms on the model as described, at seeded random states with unit quaternions; the
+//! sines and cosines are of the joint entries `q[7..]` only.
 
 mod sym_support;
 
+use dynctl_codegen::sym::{InputKind, Node};
 use dynctl_codegen::trace::{trace_with, TraceOptions};
-use dynctl_runtime::registry::{Function, Group, InputKind::*, Method};
-use dynctl_runtime::Root;
-use sym_support::*;
+use dynctl_codegen::{load_model_with, ParseOptions};
+use dynctl_runtime::registry::Group;
+use std::path::PathBuf;
+use sym_support::check_against_numeric;
 
-/// Agreement of a graph with the numeric algorithm (rounding differs by the folded constants).
-const TOL: f64 = 1e-10;
+const TOL: f64 = 1e-12;
+
+fn solo12() -> dynctl_runtime::Model {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/solo12.urdf");
+    let options = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    load_model_with(path, options).unwrap().model
+}
 
 #[test]
-fn traced_floating_functions_equal_the_algorithms() {
-    for seed in [3, 8] {
-        let (mut model, tip) = small_tree(seed);
-        let mut rng = Rng::new(seed);
-        model.root = Root::FreeFlyer {
-            inertia: random_inertia(&mut rng),
-        };
-        let frames: Vec<usize> = (0..model.frames.len()).collect();
-        let options = TraceOptions {
-            regroup: false,
-            groups: vec![Group::Robot, Group::Frames],
-            frames: frames.clone(),
-        };
-        let set = trace_with(&model, tip, options).expect("a traceable model");
-        let (nq, nv) = (model.nq(), model.nv());
-        for _ in 0..3 {
-            let mut x = random_inputs(&mut rng, nv);
-            // q: a base position, a unit quaternion, then the joints.
-            let mut q: Vec<f64> = rng.vec(nq, -3.0, 3.0);
-            let norm = q[3..7].iter().map(|c| c * c).sum::<f64>().sqrt();
-            q[3..7].iter_mut().for_each(|c| *c /= norm);
-            x.set(Q, q);
-            for f in &set.functions {
-                let tip = match f.frame {
-                    Some(k) => frames[k],
-                    None => set.tip,
-                };
-                let got = set.eval(f, &x);
-                let methods: &[Method] = match f.function {
-                    Function::ForwardDynamics | Function::MassMatrixInverse => {
-                        f.function.spec().methods
-                    }
-                    _ => &[f.method.unwrap_or(Method::Direct)],
-                };
-                for &method in methods {
-                    let want = reference(&model, tip, f.function, method, &x);
-                    let e = rel_err(&got, &want);
-                    assert!(e <= TOL, "{} ({method:?}, frame {tip}): {e:e}", f.name);
-                }
-            }
-        }
-        for f in set.functions.iter().filter(|f| f.frame.is_none()) {
-            println!(
-                "{} ({} joints): {} {:?}",
-                model.name,
-                model.dof(),
-                f.name,
-                set.op_counts(f)
-            );
-        }
-    }
+fn solo12_traced_equals_generic() {
+    let model = solo12();
+    let feet: Vec<usize> = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+        .iter()
+        .map(|f| model.frame_index(f).unwrap())
+        .collect();
+    let options = TraceOptions {
+        groups: vec![Group::Robot, Group::Frames],
+        frames: feet,
+        ..TraceOptions::default()
+    };
+    let set = trace_with(&model, model.default_tip(), options).unwrap();
+    assert_eq!((set.dims.nq, set.dims.nv), (19, 18));
+    let worst = check_against_numeric(&model, &set, 15, 10, TOL);
+    eprintln!("solo12 (floating): worst relative error {worst:e}");
+    // Only joint entries are angles; the quaternion and position are plain inputs.
+    let angles: Vec<u32> = set
+        .graph
+        .nodes()
+        .iter()
+        .filter_map(|n| match n {
+            Node::Sin(i) | Node::Cos(i) => Some(*i),
+            _ => None,
+        })
+        .collect();
+    assert!(!angles.is_empty());
+    assert!(angles.iter().all(|i| (7..19).contains(i)), "{angles:?}");
+    // The base pose enters the frames (in the world) as plain inputs q[0..7].
+    let quaternion = Node::Input(InputKind::Q, 6);
+    assert!(set.graph.nodes().contains(&quaternion));
+}
+
+#[test]
+fn opt_in_groups_without_a_floating_form_are_refused() {
+    let model = solo12();
+    let options = TraceOptions {
+        groups: vec![Group::Robot, Group::Regressor],
+        ..TraceOptions::default()
+    };
+    let e = trace_with(&model, 0, options).unwrap_err().to_string();
+    assert!(
+        e.contains("free-flying base") && e.contains("`regressor`"),
+        "{e}"
+    );
 }
