@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
 # The compile-cost table: for each robot, generation time and size of the generated file, and
 # the debug and release compile time of a crate holding only that file (dependencies prebuilt).
-# Usage: scripts/compile-cost.sh [--regressor] [--derivatives] [ROBOT[:TIP] ...]
+# Usage: scripts/compile-cost.sh [--regressor] [--derivatives] [--floating-base] [ROBOT[:TIP] ...]
 #   (default: UR5, Panda, PUMA 560, quad_panda; --regressor also generates and instantiates the
-#   regressor traits: RegressorModel, BaseRegressorModel; --derivatives the DerivativeModel trait)
+#   regressor traits: RegressorModel, BaseRegressorModel; --derivatives the DerivativeModel trait;
+#   --floating-base loads the robots on a free-flying base and instantiates FloatingModel, e.g.
+#   `scripts/compile-cost.sh --floating-base robots/solo12.urdf TALOS.urdf` with TALOS from
+#   `.venv/bin/python tests/pinocchio/reference.py --resolve erd:talos_data/robots/talos_reduced.urdf`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 regressor=""
 derivatives=""
-while [ "${1:-}" = "--regressor" ] || [ "${1:-}" = "--derivatives" ]; do
+floating=""
+while [ "${1:-}" = "--regressor" ] || [ "${1:-}" = "--derivatives" ] \
+    || [ "${1:-}" = "--floating-base" ]; do
   case "$1" in
     --regressor) regressor="--regressor" ;;
     --derivatives) derivatives="--derivatives" ;;
+    --floating-base) floating="--floating-base" ;;
   esac
   shift
 done
@@ -34,6 +40,32 @@ dynctl-runtime = { path = "$root/dynctl-runtime" }
 
 [workspace]
 TOML
+if [ -n "$floating" ]; then
+  cat > "$work/src/lib.rs" <<'RS'
+//! Instantiates every generated function of a floating-base model at f64.
+include!("robot.rs");
+use dynctl_runtime::nalgebra::SVector;
+use dynctl_runtime::FloatingModel;
+
+fn all<const NQ: usize, const NV: usize, R: FloatingModel<NQ, NV>>(r: &R, x: &[f64]) -> f64 {
+    let q = SVector::<f64, NQ>::from_fn(|i, _| x[i % x.len()]);
+    let v = SVector::<f64, NV>::from_fn(|i, _| x[i % x.len()]);
+    r.mass_matrix(&q).sum()
+        + r.mass_matrix_inverse(&q).sum()
+        + r.coriolis_matrix(&q, &v).sum()
+        + r.coriolis(&q, &v).sum()
+        + r.gravity(&q).sum()
+        + r.nonlinear_effects(&q, &v).sum()
+        + r.inverse_dynamics(&q, &v, &v).sum()
+        + r.forward_dynamics(&q, &v, &v).sum()
+}
+
+/// Evaluates everything once.
+pub fn run(x: &[f64]) -> f64 {
+    all::<{ Robot::NQ }, { Robot::NV }, _>(&Robot, x)
+}
+RS
+else
 cat > "$work/src/lib.rs" <<'RS'
 //! Instantiates every generated function at f64, so the build compiles all of them.
 include!("robot.rs");
@@ -61,6 +93,7 @@ pub fn run(x: &[f64]) -> f64 {
     all::<{ Robot::DOF }, _>(&Robot, x)
 }
 RS
+fi
 if [ -n "$regressor" ]; then
   cat >> "$work/src/lib.rs" <<'RS'
 
@@ -101,9 +134,9 @@ for spec in "${robots[@]}"; do
   [[ $spec == *:* ]] && tip="--tip ${spec#*:}"
   t0=$(date +%s.%N)
   # shellcheck disable=SC2086
-  "$gen" generate "$file" $tip $regressor $derivatives --name Robot -o "$work/src/robot.rs"
+  "$gen" generate "$file" $tip $regressor $derivatives $floating --name Robot -o "$work/src/robot.rs"
   t1=$(date +%s.%N)
-  dof=$(grep -m1 -o 'RobotModel<[0-9]*>' "$work/src/robot.rs" | tr -dc 0-9)
+  dof=$(grep -m1 -o 'pub const DOF: usize = [0-9]*' "$work/src/robot.rs" | tr -dc 0-9)
   size=$(( $(stat -c %s "$work/src/robot.rs") / 1024 ))
   lines=$(wc -l < "$work/src/robot.rs")
   times=()
