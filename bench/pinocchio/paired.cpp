@@ -3,14 +3,15 @@
 // (which times the generated and generic Rust columns in the windows between).
 //
 //   harness-paired URDF TIP --cache DIR [--cg-flags "FLAG ..."] [--states S] [--seed K]
-//                  [--generate-only] [--floating-base]
+//                  [--generate-only] [--floating-base] [--no-cg]
 //
 // Start-up (never timed): loads URDF (mimic joints as independent joints, like dynctl; with
 // --floating-base on a JointModelFreeFlyer root joint, like dynctl's --floating-base), draws S
 // seeded random states, generates the CppADCodeGen libraries into DIR unless DIR already holds
 // them for the same flags (cg_generate.cpp), loads them, and checks every CG output against
 // plain Pinocchio on 16 states (max |CG - plain| / max(1, max |plain|) <= 1e-12; exit 3
-// otherwise). Then prints one line `ready {JSON}` (robot, dimensions, per-library taping and
+// otherwise); with --no-cg there are no CG libraries and only the `pinocchio` column (for large
+// floating-base robots, whose CG libraries take long to build). Then prints one line `ready {JSON}` (robot, dimensions, per-library taping and
 // gcc times, check errors) and serves requests, one per stdin line:
 //
 //   window COLUMN FUNCTION MS SUB   SUB sub-batches of n calls each, cycling over the states
@@ -378,6 +379,7 @@ bool serve_one(Bench& b, std::map<std::string, Column>& cols, const std::string&
   if (column == "pinocchio") {
     t = window(col, ms, sub, ns, [&](int k) { b.plain(fn, b.states[k]); });
   } else if (column == "pinocchio_cg") {
+    if (!b.cg[int(fn)].fun) fail("no CppADCodeGen library of '" + f + "' (--no-cg?)");
     t = window(col, ms, sub, ns, [&](int k) { b.generated(fn, b.states[k]); });
   } else {
     fail("unknown column '" + column + "' (pinocchio, pinocchio_cg)");
@@ -395,6 +397,7 @@ struct Options {
   std::uint64_t seed = 42;
   bool generate_only = false;
   bool floating_base = false;
+  bool no_cg = false;
 };
 
 Options parse_args(int argc, char** argv) {
@@ -412,12 +415,13 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--seed") o.seed = std::strtoull(value().c_str(), nullptr, 10);
     else if (a == "--generate-only") o.generate_only = true;
     else if (a == "--floating-base") o.floating_base = true;
+    else if (a == "--no-cg") o.no_cg = true;
     else if (!a.empty() && a[0] == '-') fail("unknown option '" + a + "'");
     else pos.push_back(a);
   }
   if (pos.size() != 2 || o.cache.empty())
     fail("usage: harness-paired URDF TIP --cache DIR [--cg-flags FLAGS] [--states S] "
-         "[--seed K] [--generate-only] [--floating-base]");
+         "[--seed K] [--generate-only] [--floating-base] [--no-cg]");
   if (o.n_states <= 0) fail("--states must be positive");
   if (split_flags(o.cg_flags).empty()) fail("--cg-flags is empty");
   o.urdf = pos[0];
@@ -458,13 +462,15 @@ int main(int argc, char** argv) {
 
   ::mkdir(opt.cache.c_str(), 0755);
   Generation g;
-  try {
-    g = ensure_libraries(b.model, b.tip, opt.cache, opt.cg_flags,
-                         cache_key(opt.cg_flags, opt.urdf));
-  } catch (const std::exception& e) {
-    fail(std::string("CppADCodeGen generation failed: ") + e.what());
+  if (!opt.no_cg) {
+    try {
+      g = ensure_libraries(b.model, b.tip, opt.cache, opt.cg_flags,
+                           cache_key(opt.cg_flags, opt.urdf));
+    } catch (const std::exception& e) {
+      fail(std::string("CppADCodeGen generation failed: ") + e.what());
+    }
+    load_libraries(b, g);
   }
-  load_libraries(b, g);
 
   std::map<std::string, double> errors;
   bool ok = true;
