@@ -522,3 +522,55 @@ fn the_simulator_floats_a_robot_conserving_momentum_and_energy() {
         assert!((e + potential(&m, &q) - total0).abs() < 1e-2 * total0.abs().max(1.0));
     }
 }
+
+/// `A_G`, `J_c` (6×nv, 3×nv) and the centre of mass in the world.
+fn centroidal(m: &Model, q: &DVector<f64>) -> (DMatrix<f64>, DMatrix<f64>, Vector3<f64>) {
+    let (mut a_g, mut j_c) = (DMatrix::zeros(6, m.nv()), DMatrix::zeros(3, m.nv()));
+    alg::centroidal_momentum_matrix::<f64, Dynamic>(m, q.as_slice(), a_g.as_mut_slice());
+    alg::centre_of_mass_jacobian::<f64, Dynamic>(m, q.as_slice(), j_c.as_mut_slice());
+    let c = Vector3::from(alg::centre_of_mass::<f64, Dynamic>(m, q.as_slice()));
+    (a_g, j_c, c)
+}
+
+#[test]
+fn centroidal_momentum_in_the_world() {
+    let mut rng = Rng::new(1508);
+    for n in [0, 3, 6] {
+        let m = floating_tree(&mut rng, n);
+        let (q, v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+        let (a_g, j_c, c) = centroidal(&m, &q);
+        // The centre of mass from the bodies alone, in the world.
+        let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+        let bodies = bodies_in_base(&m, &q);
+        let mass: f64 = bodies.iter().map(|b| b.0).sum();
+        assert!((alg::total_mass(&m) - mass).abs() < 1e-12);
+        let c_base = bodies.iter().map(|b| b.1 * b.0).sum::<Vector3<f64>>() / mass;
+        assert!((c - (base * nalgebra_point(&c_base)).coords).norm() < TOL);
+        // A_G v = [p; L_O − c × p] from the world-frame momentum of M v.
+        let (h_o, _) = momentum_and_energy(&m, &q, &v);
+        let p = Vector3::new(h_o[0], h_o[1], h_o[2]);
+        let l_g = Vector3::new(h_o[3], h_o[4], h_o[5]) - c.cross(&p);
+        let expected = DVector::from_iterator(6, p.iter().chain(l_g.iter()).copied());
+        assert!(
+            (&a_g * &v - &expected).norm() < TOL * expected.norm().max(1.0),
+            "n = {n}"
+        );
+        // J_c v = ċ = p / M, and against finite differences along q ⊕ v dt.
+        assert!((&j_c * &v - p / mass).norm() < TOL * p.norm().max(1.0));
+        let c_at = |dt: f64| centroidal(&m, &integrate(&m, &q, &v, dt)).2;
+        let c_dot = (c_at(FD_STEP) - c_at(-FD_STEP)) / (2.0 * FD_STEP);
+        assert!((&j_c * &v - c_dot).norm() < FD_TOL * c_dot.norm().max(1.0));
+        // Ȧ_G v = d/dt (A_G v) at constant v.
+        let h_at = |dt: f64| centroidal(&m, &integrate(&m, &q, &v, dt)).0 * &v;
+        let h_dot = (h_at(FD_STEP) - h_at(-FD_STEP)) / (2.0 * FD_STEP);
+        let bias = DVector::from_column_slice(&alg::centroidal_momentum_bias::<f64, Dynamic>(
+            &m,
+            q.as_slice(),
+            v.as_slice(),
+        ));
+        assert!(
+            (&bias - &h_dot).norm() < FD_TOL * h_dot.norm().max(1.0),
+            "n = {n}"
+        );
+    }
+}
