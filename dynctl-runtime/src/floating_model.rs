@@ -166,3 +166,30 @@ pub trait FloatingFramesModel<const NQ: usize, const NV: usize, const F: usize>:
         v: &SVector<T, NV>,
     ) -> SVector<T, 6>;
 }
+
+/// The centre of mass and the centroidal momentum of a [`FloatingModel`] in the world
+/// (Pinocchio's `centerOfMass`, `jacobianCenterOfMass`, `ccrba` and
+/// `computeCentroidalMomentumTimeVariation` on a free-flyer model): `h_G = [p; L_G] = A_G(q) v`,
+/// the linear momentum and the angular momentum about the centre of mass of all bodies, the
+/// base's included, in world axes; [`CentroidalModel`](crate::CentroidalModel)'s conventions
+/// with the world for the base. For a robot floating freely without gravity `h_G` is constant.
+pub trait FloatingCentroidalModel<const NQ: usize, const NV: usize>: FloatingModel<NQ, NV> {
+    /// The total mass of the bodies, the base's included (kg).
+    fn total_mass(&self) -> f64;
+
+    /// The centre of mass `c(q)` in the world.
+    fn centre_of_mass<T: Float>(&self, q: &SVector<T, NQ>) -> SVector<T, 3>;
+
+    /// The Jacobian of the centre of mass, 3×NV: `ċ = J_c v`.
+    fn centre_of_mass_jacobian<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 3, NV>;
+
+    /// The centroidal momentum matrix `A_G(q)`, 6×NV: `[p; L_G] = A_G v`.
+    fn centroidal_momentum_matrix<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV>;
+
+    /// `Ȧ_G(q, v) v`: the rate of the centroidal momentum at `a = 0`.
+    fn centroidal_momentum_bias<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+    ) -> SVector<T, 6>;
+}

@@ -1,7 +1,7 @@
 //! [`GenericFloatingModel`]: the run-time algorithms behind [`FloatingModel`] and
 //! [`FloatingFramesModel`].
 
-use crate::floating_model::{FloatingFramesModel, FloatingModel};
+use crate::floating_model::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
 use crate::registry::{Context, Function};
@@ -147,6 +147,35 @@ impl<const NQ: usize, const NV: usize> FloatingModel<NQ, NV> for GenericFloating
     }
 }
 
+impl<const NQ: usize, const NV: usize> FloatingCentroidalModel<NQ, NV>
+    for GenericFloatingModel<NQ, NV>
+{
+    fn total_mass(&self) -> f64 {
+        crate::algorithms::total_mass(&self.model)
+    }
+
+    fn centre_of_mass<T: Float>(&self, q: &SVector<T, NQ>) -> SVector<T, 3> {
+        self.matrix(Function::CentreOfMass, NO_TIP, &[q.as_slice()])
+    }
+
+    fn centre_of_mass_jacobian<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 3, NV> {
+        self.matrix(Function::CentreOfMassJacobian, NO_TIP, &[q.as_slice()])
+    }
+
+    fn centroidal_momentum_matrix<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV> {
+        self.matrix(Function::CentroidalMomentumMatrix, NO_TIP, &[q.as_slice()])
+    }
+
+    fn centroidal_momentum_bias<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+    ) -> SVector<T, 6> {
+        let x = [q.as_slice(), v.as_slice()];
+        self.matrix(Function::CentroidalMomentumBias, NO_TIP, &x)
+    }
+}
+
 /// A [`GenericFloatingModel`] with `F` frames: the run-time [`FloatingFramesModel`] (made by
 /// [`GenericFloatingModel::with_frames`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -203,6 +232,20 @@ impl<const NQ: usize, const NV: usize, const F: usize> FloatingModel<NQ, NV>
             -> SVector<T, NV>;
         forward_dynamics(q: &SVector<T, NQ>, v: &SVector<T, NV>, tau: &SVector<T, NV>)
             -> SVector<T, NV>;
+    }
+}
+
+impl<const NQ: usize, const NV: usize, const F: usize> FloatingCentroidalModel<NQ, NV>
+    for GenericFloatingFramesModel<NQ, NV, F>
+{
+    fn total_mass(&self) -> f64 {
+        self.generic.total_mass()
+    }
+    forward! {
+        centre_of_mass(q: &SVector<T, NQ>) -> SVector<T, 3>;
+        centre_of_mass_jacobian(q: &SVector<T, NQ>) -> SMatrix<T, 3, NV>;
+        centroidal_momentum_matrix(q: &SVector<T, NQ>) -> SMatrix<T, 6, NV>;
+        centroidal_momentum_bias(q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, 6>;
     }
 }
 

@@ -54,7 +54,7 @@ pub use control::Controller;
 pub use derivative_model::DerivativeModel;
 pub use dual::Dual;
 pub use error::{Error, ErrorKind};
-pub use floating_model::{FloatingFramesModel, FloatingModel};
+pub use floating_model::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
 pub use frames_model::{FrameId, FramesModel};
 pub use generic_floating_model::{GenericFloatingFramesModel, GenericFloatingModel};
 pub use generic_model::{GenericBaseModel, GenericFramesModel, GenericModel};

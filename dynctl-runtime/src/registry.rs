@@ -659,7 +659,7 @@ const SPECS: [Spec; 30] = [
         "centre_of_mass_jacobian",
         "Jacobian of the centre of mass (3×N, base frame).",
         &[Q],
-        Value::Matrix(Dim::Fixed(3), Dim::Dof),
+        Value::Matrix(Dim::Fixed(3), Dim::Nv),
     ),
     in_group(
         Group::Centroidal,

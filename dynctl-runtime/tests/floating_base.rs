@@ -344,7 +344,9 @@ fn nalgebra_point(c: &Vector3<f64>) -> dynctl_runtime::nalgebra::Point3<f64> {
 
 #[test]
 fn generic_floating_model_is_the_algorithms() {
-    use dynctl_runtime::{FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel};
+    use dynctl_runtime::{
+        FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel,
+    };
     let mut rng = Rng::new(1506);
     let m = floating_tree(&mut rng, 4);
     assert!(GenericFloatingModel::<10, 9>::new(m.clone()).is_err());
@@ -410,6 +412,23 @@ fn generic_floating_model_is_the_algorithms() {
         (robot.mass_matrix_inverse(&q) * robot.mass_matrix(&q) - SMatrix10::identity()).norm()
             < TOL
     );
+    // The centroidal trait is the algorithms too.
+    let (a_g, j_c, c) = centroidal(&m, &qd);
+    assert!(same(
+        robot.centroidal_momentum_matrix(&q).as_slice(),
+        a_g.as_slice()
+    ));
+    assert!(same(
+        robot.centre_of_mass_jacobian(&q).as_slice(),
+        j_c.as_slice()
+    ));
+    assert!(same(robot.centre_of_mass(&q).as_slice(), c.as_slice()));
+    let bias = alg::centroidal_momentum_bias::<f64, Dynamic>(&m, q.as_slice(), v.as_slice());
+    assert!(same(
+        robot.centroidal_momentum_bias(&q, &v).as_slice(),
+        &bias
+    ));
+    assert_eq!(robot.total_mass(), alg::total_mass(&m));
     // q ⊕ v ⊖ q = v
     let q1 = robot.integrate(&q, &v, 0.1);
     assert!((robot.difference(&q, &q1) - v * 0.1).norm() < 1e-12);

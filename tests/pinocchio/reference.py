@@ -57,6 +57,7 @@ JointModelFreeFlyer())`) and prints
         v, a, tau     standard normal (6 + n; the base twist in the base frame)
         mass_matrix, coriolis_matrix, gravity_torque, rnea, aba   as above, (6 + n)
         nonlinear_effects  nonLinearEffects(q, v)
+        com, com_jacobian, centroidal_matrix, centroidal_bias   as above, in the world
         frames        per frame of FRAMES: translation, rotation, jacobian (6 x (6 + n)) and
                       jdot_qdot in the world (LOCAL_WORLD_ALIGNED), as above
 
@@ -164,6 +165,20 @@ def one_dof_joints(model, path, first):
     return names, kinds
 
 
+def centroidal_values(model, data, q, v):
+    """centerOfMass, jacobianCenterOfMass, ccrba's A_g and dA_g v (a = 0) at (q, v)."""
+    com = pin.centerOfMass(model, data, q).copy()
+    j_com = pin.jacobianCenterOfMass(model, data, q).copy()
+    a_g = pin.ccrba(model, data, q, v).copy()
+    dh_g = pin.computeCentroidalMomentumTimeVariation(model, data, q, v, np.zeros(model.nv))
+    return {
+        "com": com.tolist(),
+        "com_jacobian": rows(j_com),
+        "centroidal_matrix": rows(a_g),
+        "centroidal_bias": np.concatenate([dh_g.linear, dh_g.angular]).tolist(),
+    }
+
+
 def floating_main(path, seed, count, frames):
     """The `--floating` mode (see the module's docstring)."""
     model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
@@ -199,6 +214,7 @@ def floating_main(path, seed, count, frames):
                 "nonlinear_effects": pin.nonLinearEffects(model, data, q, v).tolist(),
                 "rnea": pin.rnea(model, data, q, v, a).tolist(),
                 "aba": None if singular else pin.aba(model, data, q, v, tau).tolist(),
+                **centroidal_values(model, data, q, v),
                 "frames": [frame_values(model, data, q, v, name) for name in frames],
             }
         )
@@ -273,16 +289,7 @@ def main(argv):
         if not singular:
             dqdd = [x.copy() for x in pin.computeABADerivatives(model, data, q, qd, tau)]
         dg = pin.computeGeneralizedGravityDerivatives(model, data, q).copy()
-        com = pin.centerOfMass(model, data, q).copy()
-        j_com = pin.jacobianCenterOfMass(model, data, q).copy()
-        a_g = pin.ccrba(model, data, q, qd).copy()
-        dh_g = pin.computeCentroidalMomentumTimeVariation(model, data, q, qd, np.zeros(n))
-        extra = {
-            "com": com.tolist(),
-            "com_jacobian": rows(j_com),
-            "centroidal_matrix": rows(a_g),
-            "centroidal_bias": np.concatenate([dh_g.linear, dh_g.angular]).tolist(),
-        }
+        extra = centroidal_values(model, data, q, qd)
         if frames:
             extra["frames"] = [frame_values(model, data, q, qd, name) for name in frames]
 

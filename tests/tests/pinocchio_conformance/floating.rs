@@ -2,7 +2,8 @@
 //! `JointModelFreeFlyer`: `reference.py --floating` loads each URDF with
 //! `buildModelFromUrdf(path, JointModelFreeFlyer())` and evaluates, at seeded random states,
 //! `M`, `C`, `g`, `n`, `τ = rnea(q, v, a)`, `q̈ = aba(q, v, τ)` (and `M⁻¹` against the
-//! inverse of Pinocchio's `M`) and every frame's pose,
+//! inverse of Pinocchio's `M`), the centre of mass, its Jacobian, `A_G` and `Ȧ_G v` (`ccrba`,
+//! `computeCentroidalMomentumTimeVariation`) and every frame's pose,
 //! Jacobian and `J̇v` (world frame, LOCAL_WORLD_ALIGNED); this side loads the URDF with
 //! `dynctl_codegen::load_model`, puts it on a free-flying base and compares to [`TOL`].
 //!
@@ -13,7 +14,8 @@ use super::{mat_ours, permutation, run_python, vec_ours, RefFrame, FLOOR, TOL};
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::spatial::Inertia;
 use dynctl_runtime::{
-    FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel, Model, Root,
+    FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel,
+    Model, Root,
 };
 use dynctl_tests::{python, rel_err, WorstTable};
 use serde::Deserialize;
@@ -66,6 +68,10 @@ struct FloatingState {
     nonlinear_effects: Vec<f64>,
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
+    com: [f64; 3],
+    com_jacobian: Vec<Vec<f64>>,
+    centroidal_matrix: Vec<Vec<f64>>,
+    centroidal_bias: [f64; 6],
     frames: Vec<RefFrame>,
 }
 
@@ -141,6 +147,21 @@ fn compare<const NQ: usize, const NV: usize>(
             let qdd = robot.forward_dynamics(&q, &v, &tau);
             rec("qdd", qdd.as_slice(), vector(aba).as_slice());
         }
+        rec("com", robot.centre_of_mass(&q).as_slice(), &s.com);
+        let j_c = mat_ours(&s.com_jacobian, &perm_v, false);
+        rec(
+            "Jcom",
+            robot.centre_of_mass_jacobian(&q).as_slice(),
+            j_c.as_slice(),
+        );
+        let a_g = mat_ours(&s.centroidal_matrix, &perm_v, false);
+        rec(
+            "Ag",
+            robot.centroidal_momentum_matrix(&q).as_slice(),
+            a_g.as_slice(),
+        );
+        let bias = robot.centroidal_momentum_bias(&q, &v);
+        rec("dAg_v", bias.as_slice(), &s.centroidal_bias);
     }
     compare_frames::<NQ, NV>(label, &robot, &perm_q, &perm_v, reference, table)
 }
