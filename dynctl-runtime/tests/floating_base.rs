@@ -11,7 +11,7 @@ use dynctl_runtime::free_flyer;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::nalgebra::{DMatrix, DVector, Matrix3, SVector, Vector3};
 use dynctl_runtime::spatial::Inertia;
-use dynctl_runtime::{Dynamic, Model, Root};
+use dynctl_runtime::{Dynamic, FloatingCentroidalModel, Model, Root};
 use dynctl_test_rng::Rng;
 
 mod tree_support;
@@ -344,9 +344,7 @@ fn nalgebra_point(c: &Vector3<f64>) -> dynctl_runtime::nalgebra::Point3<f64> {
 
 #[test]
 fn generic_floating_model_is_the_algorithms() {
-    use dynctl_runtime::{
-        FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel,
-    };
+    use dynctl_runtime::{FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel};
     let mut rng = Rng::new(1506);
     let m = floating_tree(&mut rng, 4);
     assert!(GenericFloatingModel::<10, 9>::new(m.clone()).is_err());
@@ -412,23 +410,7 @@ fn generic_floating_model_is_the_algorithms() {
         (robot.mass_matrix_inverse(&q) * robot.mass_matrix(&q) - SMatrix10::identity()).norm()
             < TOL
     );
-    // The centroidal trait is the algorithms too.
-    let (a_g, j_c, c) = centroidal(&m, &qd);
-    assert!(same(
-        robot.centroidal_momentum_matrix(&q).as_slice(),
-        a_g.as_slice()
-    ));
-    assert!(same(
-        robot.centre_of_mass_jacobian(&q).as_slice(),
-        j_c.as_slice()
-    ));
-    assert!(same(robot.centre_of_mass(&q).as_slice(), c.as_slice()));
-    let bias = alg::centroidal_momentum_bias::<f64, Dynamic>(&m, q.as_slice(), v.as_slice());
-    assert!(same(
-        robot.centroidal_momentum_bias(&q, &v).as_slice(),
-        &bias
-    ));
-    assert_eq!(robot.total_mass(), alg::total_mass(&m));
+    check_centroidal(&robot, &m, &q, &v);
     // q ⊕ v ⊖ q = v
     let q1 = robot.integrate(&q, &v, 0.1);
     assert!((robot.difference(&q, &q1) - v * 0.1).norm() < 1e-12);
@@ -451,6 +433,35 @@ fn generic_floating_model_is_the_algorithms() {
             alg::frame_jacobian_dot_qdot::<f64, Dynamic>(&m, index, q.as_slice(), v.as_slice());
         assert!(same(jdv.as_slice(), &expected));
     }
+}
+
+/// The [`FloatingCentroidalModel`] methods of `robot` against the algorithms on `m`.
+fn check_centroidal<R: FloatingCentroidalModel<11, 10>>(
+    robot: &R,
+    m: &Model,
+    q: &SVector<f64, 11>,
+    v: &SVector<f64, 10>,
+) {
+    let qd = DVector::from_column_slice(q.as_slice());
+    let same = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .all(|(x, y)| (x - y).abs() <= 1e-12 * (1.0 + y.abs()))
+    };
+    // The centroidal trait is the algorithms too.
+    let (a_g, j_c, c) = centroidal(m, &qd);
+    assert!(same(
+        robot.centroidal_momentum_matrix(q).as_slice(),
+        a_g.as_slice()
+    ));
+    assert!(same(
+        robot.centre_of_mass_jacobian(q).as_slice(),
+        j_c.as_slice()
+    ));
+    assert!(same(robot.centre_of_mass(q).as_slice(), c.as_slice()));
+    let bias = alg::centroidal_momentum_bias::<f64, Dynamic>(m, q.as_slice(), v.as_slice());
+    assert!(same(robot.centroidal_momentum_bias(q, v).as_slice(), &bias));
+    assert_eq!(robot.total_mass(), alg::total_mass(m));
 }
 
 type SMatrix10 = dynctl_runtime::nalgebra::SMatrix<f64, 10, 10>;
