@@ -1162,3 +1162,60 @@ impl<T: Float, const N: usize, const P: usize, const B: usize> RegressorOutput<T
         }
     }
 }
+
+/// The numeric arguments of [`Function::invoke_floating`]: the configuration (NQ) and the
+/// velocity-like vectors (NV) of a free-flying-base model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FloatingArguments<T: Float, const NQ: usize, const NV: usize> {
+    /// Configuration: base position, quaternion `(x, y, z, w)`, joints.
+    pub q: SVector<T, NQ>,
+    /// Velocity: base twist in the base frame, joints.
+    pub v: SVector<T, NV>,
+    /// Acceleration.
+    pub a: SVector<T, NV>,
+    /// Effort (base wrench, joint efforts).
+    pub tau: SVector<T, NV>,
+}
+
+impl Function {
+    /// Calls the [`FloatingModel`](crate::FloatingModel),
+    /// [`FloatingCentroidalModel`](crate::FloatingCentroidalModel) or (for `frame`)
+    /// [`FloatingFramesModel`](crate::FloatingFramesModel) method this function is on `model`
+    /// (`None` for the functions those traits do not have): the tests' and benchmarks'
+    /// dispatcher for floating-base models. Results are [`Output`]s of size NV.
+    #[inline(always)]
+    pub fn invoke_floating<T, R, const NQ: usize, const NV: usize, const F: usize>(
+        self,
+        model: &R,
+        frame: FrameId<F>,
+        x: &FloatingArguments<T, NQ, NV>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Float,
+        R: crate::FloatingFramesModel<NQ, NV, F> + crate::FloatingCentroidalModel<NQ, NV>,
+    {
+        let (q, v) = (&x.q, &x.v);
+        Some(match self {
+            Function::MassMatrix => Output::Square(model.mass_matrix(q)),
+            Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
+            Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, v)),
+            Function::Coriolis => Output::Vector(model.coriolis(q, v)),
+            Function::Gravity => Output::Vector(model.gravity(q)),
+            Function::NonlinearEffects => Output::Vector(model.nonlinear_effects(q, v)),
+            Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, v, &x.a)),
+            Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, v, &x.tau)),
+            Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
+            Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
+            Function::FrameJacobianDotQdot => {
+                Output::Six(model.frame_jacobian_dot_qdot(frame, q, v))
+            }
+            Function::CentreOfMass => Output::Three(model.centre_of_mass(q)),
+            Function::CentreOfMassJacobian => Output::ThreeByN(model.centre_of_mass_jacobian(q)),
+            Function::CentroidalMomentumMatrix => {
+                Output::Jacobian(model.centroidal_momentum_matrix(q))
+            }
+            Function::CentroidalMomentumBias => Output::Six(model.centroidal_momentum_bias(q, v)),
+            _ => return None,
+        })
+    }
+}

@@ -604,3 +604,58 @@ fn centroidal_momentum_in_the_world() {
         );
     }
 }
+
+#[test]
+fn invoke_floating_dispatches_every_floating_method_as_the_registry_evaluates_it() {
+    use dynctl_runtime::registry::{Context, Dims, FloatingArguments, Function};
+    use dynctl_runtime::{FrameId, GenericFloatingModel};
+    let mut rng = Rng::new(1509);
+    let m = floating_tree(&mut rng, 4);
+    let robot = GenericFloatingModel::<11, 10>::new(m.clone())
+        .unwrap()
+        .with_frames(["tip"])
+        .unwrap();
+    let (q, v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+    let x = FloatingArguments {
+        q: SVector::from_column_slice(q.as_slice()),
+        v: SVector::from_column_slice(v.as_slice()),
+        a: SVector::from_fn(|_, _| rng.normal()),
+        tau: SVector::from_fn(|_, _| rng.normal()),
+    };
+    let frame = FrameId::<1>::new(0).unwrap();
+    let mut dispatched = 0;
+    for f in Function::ALL {
+        let Some(out) = f.invoke_floating(&robot, frame, &x) else {
+            continue;
+        };
+        dispatched += 1;
+        let cx = Context::new(&m, m.frame_index("tip").unwrap());
+        let args: Vec<&[f64]> = f
+            .spec()
+            .inputs
+            .iter()
+            .map(|k| match k {
+                dynctl_runtime::registry::InputKind::Q => x.q.as_slice(),
+                dynctl_runtime::registry::InputKind::Qd => x.v.as_slice(),
+                dynctl_runtime::registry::InputKind::Qdd => x.a.as_slice(),
+                _ => x.tau.as_slice(),
+            })
+            .collect();
+        let mut blocks: Vec<Vec<f64>> = f
+            .blocks(&Dims::of(&m))
+            .iter()
+            .map(|b| vec![0.0; b.len()])
+            .collect();
+        let mut slices: Vec<&mut [f64]> = blocks.iter_mut().map(|b| b.as_mut_slice()).collect();
+        f.evaluate::<f64, Dynamic>(f.spec().methods[0], &cx, &args, &mut slices);
+        let (got, want) = (out.to_vec(), blocks.concat());
+        assert_eq!(got.len(), want.len(), "{}", f.name());
+        let err = got
+            .iter()
+            .zip(&want)
+            .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
+        assert!(err < 1e-12, "{}: {err:e}", f.name());
+    }
+    // M, M⁻¹, C, C v, g, n, τ, q̈, the frame's three and the centroidal four.
+    assert_eq!(dispatched, 15);
+}
