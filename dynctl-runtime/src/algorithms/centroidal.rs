@@ -48,7 +48,7 @@ fn inverse_mass(model: &Model) -> f64 {
 
 /// The centre of mass in the base frame, `c = Σᵢ mᵢ cᵢ / M` with `mᵢ cᵢ = Rᵢ hᵢ + mᵢ pᵢ`
 /// (body i's first moment `hᵢ` carried to the base). On a free-flying base: in the world,
-/// `p₀ + R c₀` with `c₀` the offset of [`com_offset`] (the base's own `h₀` included).
+/// `p₀ + R c₀` with `c₀` the base-frame centre of mass (the base's own `h₀` included).
 pub fn centre_of_mass<T: Real, S: Storage>(model: &Model, q: &[T]) -> [T; 3] {
     let c = com_offset::<T, S>(model, q);
     match model.is_floating() {
