@@ -136,6 +136,7 @@ fn erd_floating(python: &Path, root: &Path, out_dir: &Path) -> Result<String, St
         .name(name)
         .floating_base(true)
         .frames(frames)
+        .centroidal(true)
         .out_dir(out_dir)
         .file_name(&file)
         .generate()

@@ -11,7 +11,7 @@ use dynctl_runtime::free_flyer;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::nalgebra::{DMatrix, DVector, Matrix3, SVector, Vector3};
 use dynctl_runtime::spatial::Inertia;
-use dynctl_runtime::{Dynamic, Model, Root};
+use dynctl_runtime::{Dynamic, FloatingCentroidalModel, Model, Root};
 use dynctl_test_rng::Rng;
 
 mod tree_support;
@@ -200,11 +200,20 @@ fn inverse_dynamics_coriolis_and_forward_dynamics_agree() {
         let grav = rnea(&m, &q, &DVector::zeros(m.nv()), &DVector::zeros(m.nv()), g);
         let c = coriolis_matrix(&m, &q, &v);
         assert!((&c * &v - (&nle - &grav)).norm() < TOL * nle.norm().max(1.0));
-        // FD(q, v, τ(q, v, a)) = a ;  M⁻¹ M = 1
+        // FD(q, v, τ(q, v, a)) = a by CRBA + LᵀDL and by ABA ;  M⁻¹ M = 1 by both
         assert!((forward_dynamics(&m, &q, &v, &tau) - &a).norm() < TOL * a.norm());
-        let mut minv = DMatrix::zeros(m.nv(), m.nv());
-        alg::mass_matrix_inverse::<f64, Dynamic>(&m, q.as_slice(), minv.as_mut_slice());
-        assert!(rel(&(minv * &mm), &DMatrix::identity(m.nv(), m.nv())) < TOL);
+        let mut qdd = DVector::zeros(m.nv());
+        let x = (q.as_slice(), v.as_slice(), tau.as_slice());
+        alg::aba::<f64, Dynamic>(&m, x.0, x.1, x.2, g, qdd.as_mut_slice());
+        assert!((qdd - &a).norm() < TOL * a.norm(), "ABA, n = {n}");
+        for inverse in [
+            alg::mass_matrix_inverse::<f64, Dynamic>,
+            alg::mass_matrix_inverse_aba::<f64, Dynamic>,
+        ] {
+            let mut minv = DMatrix::zeros(m.nv(), m.nv());
+            inverse(&m, q.as_slice(), minv.as_mut_slice());
+            assert!(rel(&(minv * &mm), &DMatrix::identity(m.nv(), m.nv())) < TOL);
+        }
     }
 }
 
@@ -340,6 +349,11 @@ fn generic_floating_model_is_the_algorithms() {
     let m = floating_tree(&mut rng, 4);
     assert!(GenericFloatingModel::<10, 9>::new(m.clone()).is_err());
     assert!(GenericFloatingModel::<11, 10>::new(random_tree(&mut rng, 4)).is_err());
+    let refused = dynctl_runtime::GenericModel::<4>::new(m.clone(), None).unwrap_err();
+    assert!(
+        refused.to_string().contains("GenericFloatingModel"),
+        "{refused}"
+    );
     let names = ["base", "j2_link", "tip"];
     let robot = GenericFloatingModel::<11, 10>::new(m.clone())
         .unwrap()
@@ -396,6 +410,7 @@ fn generic_floating_model_is_the_algorithms() {
         (robot.mass_matrix_inverse(&q) * robot.mass_matrix(&q) - SMatrix10::identity()).norm()
             < TOL
     );
+    check_centroidal(&robot, &m, &q, &v);
     // q ⊕ v ⊖ q = v
     let q1 = robot.integrate(&q, &v, 0.1);
     assert!((robot.difference(&q, &q1) - v * 0.1).norm() < 1e-12);
@@ -418,6 +433,35 @@ fn generic_floating_model_is_the_algorithms() {
             alg::frame_jacobian_dot_qdot::<f64, Dynamic>(&m, index, q.as_slice(), v.as_slice());
         assert!(same(jdv.as_slice(), &expected));
     }
+}
+
+/// The [`FloatingCentroidalModel`] methods of `robot` against the algorithms on `m`.
+fn check_centroidal<R: FloatingCentroidalModel<11, 10>>(
+    robot: &R,
+    m: &Model,
+    q: &SVector<f64, 11>,
+    v: &SVector<f64, 10>,
+) {
+    let qd = DVector::from_column_slice(q.as_slice());
+    let same = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .all(|(x, y)| (x - y).abs() <= 1e-12 * (1.0 + y.abs()))
+    };
+    // The centroidal trait is the algorithms too.
+    let (a_g, j_c, c) = centroidal(m, &qd);
+    assert!(same(
+        robot.centroidal_momentum_matrix(q).as_slice(),
+        a_g.as_slice()
+    ));
+    assert!(same(
+        robot.centre_of_mass_jacobian(q).as_slice(),
+        j_c.as_slice()
+    ));
+    assert!(same(robot.centre_of_mass(q).as_slice(), c.as_slice()));
+    let bias = alg::centroidal_momentum_bias::<f64, Dynamic>(m, q.as_slice(), v.as_slice());
+    assert!(same(robot.centroidal_momentum_bias(q, v).as_slice(), &bias));
+    assert_eq!(robot.total_mass(), alg::total_mass(m));
 }
 
 type SMatrix10 = dynctl_runtime::nalgebra::SMatrix<f64, 10, 10>;
@@ -507,4 +551,111 @@ fn the_simulator_floats_a_robot_conserving_momentum_and_energy() {
         let (_, e) = momentum_and_energy(&m, &q, &v);
         assert!((e + potential(&m, &q) - total0).abs() < 1e-2 * total0.abs().max(1.0));
     }
+}
+
+/// `A_G`, `J_c` (6×nv, 3×nv) and the centre of mass in the world.
+fn centroidal(m: &Model, q: &DVector<f64>) -> (DMatrix<f64>, DMatrix<f64>, Vector3<f64>) {
+    let (mut a_g, mut j_c) = (DMatrix::zeros(6, m.nv()), DMatrix::zeros(3, m.nv()));
+    alg::centroidal_momentum_matrix::<f64, Dynamic>(m, q.as_slice(), a_g.as_mut_slice());
+    alg::centre_of_mass_jacobian::<f64, Dynamic>(m, q.as_slice(), j_c.as_mut_slice());
+    let c = Vector3::from(alg::centre_of_mass::<f64, Dynamic>(m, q.as_slice()));
+    (a_g, j_c, c)
+}
+
+#[test]
+fn centroidal_momentum_in_the_world() {
+    let mut rng = Rng::new(1508);
+    for n in [0, 3, 6] {
+        let m = floating_tree(&mut rng, n);
+        let (q, v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+        let (a_g, j_c, c) = centroidal(&m, &q);
+        // The centre of mass from the bodies alone, in the world.
+        let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+        let bodies = bodies_in_base(&m, &q);
+        let mass: f64 = bodies.iter().map(|b| b.0).sum();
+        assert!((alg::total_mass(&m) - mass).abs() < 1e-12);
+        let c_base = bodies.iter().map(|b| b.1 * b.0).sum::<Vector3<f64>>() / mass;
+        assert!((c - (base * nalgebra_point(&c_base)).coords).norm() < TOL);
+        // A_G v = [p; L_O − c × p] from the world-frame momentum of M v.
+        let (h_o, _) = momentum_and_energy(&m, &q, &v);
+        let p = Vector3::new(h_o[0], h_o[1], h_o[2]);
+        let l_g = Vector3::new(h_o[3], h_o[4], h_o[5]) - c.cross(&p);
+        let expected = DVector::from_iterator(6, p.iter().chain(l_g.iter()).copied());
+        assert!(
+            (&a_g * &v - &expected).norm() < TOL * expected.norm().max(1.0),
+            "n = {n}"
+        );
+        // J_c v = ċ = p / M, and against finite differences along q ⊕ v dt.
+        assert!((&j_c * &v - p / mass).norm() < TOL * p.norm().max(1.0));
+        let c_at = |dt: f64| centroidal(&m, &integrate(&m, &q, &v, dt)).2;
+        let c_dot = (c_at(FD_STEP) - c_at(-FD_STEP)) / (2.0 * FD_STEP);
+        assert!((&j_c * &v - c_dot).norm() < FD_TOL * c_dot.norm().max(1.0));
+        // Ȧ_G v = d/dt (A_G v) at constant v.
+        let h_at = |dt: f64| centroidal(&m, &integrate(&m, &q, &v, dt)).0 * &v;
+        let h_dot = (h_at(FD_STEP) - h_at(-FD_STEP)) / (2.0 * FD_STEP);
+        let bias = DVector::from_column_slice(&alg::centroidal_momentum_bias::<f64, Dynamic>(
+            &m,
+            q.as_slice(),
+            v.as_slice(),
+        ));
+        assert!(
+            (&bias - &h_dot).norm() < FD_TOL * h_dot.norm().max(1.0),
+            "n = {n}"
+        );
+    }
+}
+
+#[test]
+fn invoke_floating_dispatches_every_floating_method_as_the_registry_evaluates_it() {
+    use dynctl_runtime::registry::{Context, Dims, FloatingArguments, Function};
+    use dynctl_runtime::{FrameId, GenericFloatingModel};
+    let mut rng = Rng::new(1509);
+    let m = floating_tree(&mut rng, 4);
+    let robot = GenericFloatingModel::<11, 10>::new(m.clone())
+        .unwrap()
+        .with_frames(["tip"])
+        .unwrap();
+    let (q, v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
+    let x = FloatingArguments {
+        q: SVector::from_column_slice(q.as_slice()),
+        v: SVector::from_column_slice(v.as_slice()),
+        a: SVector::from_fn(|_, _| rng.normal()),
+        tau: SVector::from_fn(|_, _| rng.normal()),
+    };
+    let frame = FrameId::<1>::new(0).unwrap();
+    let mut dispatched = 0;
+    for f in Function::ALL {
+        let Some(out) = f.invoke_floating(&robot, frame, &x) else {
+            continue;
+        };
+        dispatched += 1;
+        let cx = Context::new(&m, m.frame_index("tip").unwrap());
+        let args: Vec<&[f64]> = f
+            .spec()
+            .inputs
+            .iter()
+            .map(|k| match k {
+                dynctl_runtime::registry::InputKind::Q => x.q.as_slice(),
+                dynctl_runtime::registry::InputKind::Qd => x.v.as_slice(),
+                dynctl_runtime::registry::InputKind::Qdd => x.a.as_slice(),
+                _ => x.tau.as_slice(),
+            })
+            .collect();
+        let mut blocks: Vec<Vec<f64>> = f
+            .blocks(&Dims::of(&m))
+            .iter()
+            .map(|b| vec![0.0; b.len()])
+            .collect();
+        let mut slices: Vec<&mut [f64]> = blocks.iter_mut().map(|b| b.as_mut_slice()).collect();
+        f.evaluate::<f64, Dynamic>(f.spec().methods[0], &cx, &args, &mut slices);
+        let (got, want) = (out.to_vec(), blocks.concat());
+        assert_eq!(got.len(), want.len(), "{}", f.name());
+        let err = got
+            .iter()
+            .zip(&want)
+            .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
+        assert!(err < 1e-12, "{}: {err:e}", f.name());
+    }
+    // M, M⁻¹, C, C v, g, n, τ, q̈, the frame's three and the centroidal four.
+    assert_eq!(dispatched, 15);
 }

@@ -51,7 +51,8 @@ robot_model!(
     "../robots/solo12.urdf",
     name = Solo12,
     floating_base = true,
-    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT", "base_link"]
+    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT", "base_link"],
+    centroidal = true
 );
 
 const TOL: f64 = 1e-12;
@@ -355,8 +356,8 @@ fn quad_panda_split_into_pieces() {
     compare(&QuadPanda, "robots/quad_panda.urdf", QuadPanda::TIP, 7);
 }
 
-/// Solo-12 on its free-flying base: every floating-model and frame function of the generated
-/// type equals `GenericFloatingModel`'s at seeded random states (unit quaternions, the base
+/// Solo-12 on its free-flying base: every floating-model, centroidal and frame function of the
+/// generated type equals `GenericFloatingModel`'s at seeded random states (unit quaternions, the base
 /// anywhere in a 2 m box) to 1e-12 relative.
 #[test]
 fn solo12_floating_base() {
@@ -387,32 +388,24 @@ fn solo12_floating_base() {
         };
         let mut compared = 0;
         for f in Function::ALL {
-            if let (Some(a), Some(b)) = (
-                f.invoke_floating(&Solo12, &args),
-                f.invoke_floating(&generic, &args),
-            ) {
-                let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
-                assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
-                compared += 1;
-            }
             for frame in FrameId::<5>::all() {
                 if let (Some(a), Some(b)) = (
-                    f.invoke_floating_frames(&Solo12, frame, &args),
-                    f.invoke_floating_frames(&generic, frame, &args),
+                    f.invoke_floating(&Solo12, frame, &args),
+                    f.invoke_floating(&generic, frame, &args),
                 ) {
                     let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
                     let name = Solo12::FRAME_NAMES[frame.index()];
                     assert!(
                         e < TOL,
-                        "{file}: {} of {name}: relative error {e:e}",
+                        "{file}: {} ({name}): relative error {e:e}",
                         f.name()
                     );
                     compared += 1;
                 }
             }
         }
-        // The eight dynamics functions and three functions of each of the five frames.
-        assert_eq!(compared, 8 + 3 * 5);
+        // The eight dynamics, four centroidal and three frame functions, for each frame.
+        assert_eq!(compared, (8 + 4 + 3) * 5);
     }
 }
 
