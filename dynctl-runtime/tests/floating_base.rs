@@ -493,6 +493,11 @@ fn the_simulator_floats_a_robot_conserving_momentum_and_energy() {
         };
         let (h0, e0) = momentum_and_energy(&m, &q0, &v0);
         let total0 = e0 + potential(&m, &q0);
+        // The runtime's energies: from the bodies' velocities, and in the world.
+        let (q0_, v0_, g) = (q0.as_slice(), v0.as_slice(), m.gravity);
+        assert!((alg::kinetic_energy::<f64, Dynamic>(&m, q0_, v0_) - e0).abs() < TOL * e0);
+        let pe = alg::potential_energy::<f64, Dynamic>(&m, q0_, g);
+        assert!((pe - potential(&m, &q0)).abs() < TOL * pe.abs().max(1.0));
         for s in &run {
             let (q, v) = dyn_state(s);
             assert!(

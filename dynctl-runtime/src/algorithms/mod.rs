@@ -9,8 +9,8 @@
 //! entries (base position, quaternion `(x, y, z, w)`, joints), `qd`, `qdd`, `tau` and the
 //! outputs' n become `model.nv()` = n + 6 (base linear and angular velocity in the base frame,
 //! joints), and frame quantities are in the world (`docs/floating-base.md`). [`rnea`], [`crba`],
-//! [`coriolis_matrix`], [`aba`], the `LᵀDL` functions, both `M⁻¹`, the frame kinematics and
-//! the centroidal functions support it; the derivatives, regressors and energies are
+//! [`coriolis_matrix`], [`aba`], the `LᵀDL` functions, both `M⁻¹`, the frame kinematics, the
+//! centroidal functions and the energies support it; the derivatives and regressors are
 //! fixed-base only so far. Every algorithm is one forward and/or one backward loop over
 //! the parent array, named as in Featherstone's *Rigid Body Dynamics Algorithms*.
 
