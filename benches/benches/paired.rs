@@ -401,8 +401,23 @@ fn floating_window<'a, const NQ: usize, const NV: usize, M: FloatingModel<NQ, NV
 ) -> impl Fn(Function, &mut u64, &Settings) -> f64 + 'a {
     move |f, n, s| {
         window(n, s, |k| {
-            let r = f.invoke_floating(black_box(model), black_box(&states[k]));
-            black_box(&r);
+            let (m, x) = (black_box(model), black_box(&states[k]));
+            let q = &x.q;
+            match f {
+                Function::InverseDynamics => {
+                    black_box(m.inverse_dynamics(q, &x.v, &x.a));
+                }
+                Function::MassMatrix => {
+                    black_box(m.mass_matrix(q));
+                }
+                Function::ForwardDynamics => {
+                    black_box(m.forward_dynamics(q, &x.v, &x.tau));
+                }
+                Function::MassMatrixInverse => {
+                    black_box(m.mass_matrix_inverse(q));
+                }
+                _ => {}
+            }
         })
     }
 }

@@ -14,7 +14,6 @@
 use crate::algorithms::{self, Parameters};
 use crate::centroidal_model::CentroidalModel;
 use crate::derivative_model::DerivativeModel;
-use crate::floating_model::{FloatingFramesModel, FloatingModel};
 use crate::frames_model::{FrameId, FramesModel};
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
@@ -310,15 +309,17 @@ impl Group {
     }
 
     /// Whether the group can be generated for a model on a free-flying base: the
-    /// [`Group::Robot`] functions (as [`FloatingModel`](Self::trait_path)) and the frames.
+    /// [`Group::Robot`] functions (as [`FloatingModel`](Self::trait_path)), the frames and the
+    /// centroidal functions.
     pub fn supports_floating_base(self) -> bool {
-        matches!(self, Group::Robot | Group::Frames)
+        matches!(self, Group::Robot | Group::Frames | Group::Centroidal)
     }
 
     /// The trait's name in the runtime crate and its generic arguments for a model of `dims`.
     /// The root chooses the trait: on a free-flying base ([`Dims::is_floating`]) the
-    /// [`Group::Robot`] functions form `FloatingModel<NQ, NV>` and the frames
-    /// `FloatingFramesModel<NQ, NV, F>`, never `RobotModel`.
+    /// [`Group::Robot`] functions form `FloatingModel<NQ, NV>`, the frames
+    /// `FloatingFramesModel<NQ, NV, F>` and the centroidal ones `FloatingCentroidalModel<NQ, NV>`,
+    /// never `RobotModel`.
     pub fn trait_path(self, dims: &Dims) -> alloc::string::String {
         match self {
             Group::Robot if dims.is_floating() => {
@@ -330,6 +331,9 @@ impl Group {
                 dims.nv,
                 dims.frames
             ),
+            Group::Centroidal if dims.is_floating() => {
+                alloc::format!("FloatingCentroidalModel<{}, {}>", dims.nq, dims.nv)
+            }
             Group::Robot => alloc::format!("RobotModel<{}>", dims.dof),
             Group::Regressor => alloc::format!("RegressorModel<{}, {}>", dims.dof, dims.params),
             Group::BaseRegressor => {
@@ -707,7 +711,7 @@ const SPECS: [Spec; 30] = [
         "centre_of_mass_jacobian",
         "Jacobian of the centre of mass (3×N, base frame).",
         &[Q],
-        Value::Matrix(Dim::Fixed(3), Dim::Dof),
+        Value::Matrix(Dim::Fixed(3), Dim::Nv),
     ),
     in_group(
         Group::Centroidal,
@@ -1226,73 +1230,6 @@ impl Function {
     }
 }
 
-/// The numeric arguments of [`Function::invoke_floating`]: `q` with NQ entries (base position,
-/// unit quaternion, joints), the velocity-like vectors with NV.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FloatingArguments<T: Float, const NQ: usize, const NV: usize> {
-    /// Configuration.
-    pub q: SVector<T, NQ>,
-    /// Velocity (base twist in the base frame, then the joints).
-    pub v: SVector<T, NV>,
-    /// Acceleration.
-    pub a: SVector<T, NV>,
-    /// Efforts (base wrench, then the joints).
-    pub tau: SVector<T, NV>,
-}
-
-impl Function {
-    /// Calls the [`FloatingModel`] method this function is on `model` (`None` for the functions
-    /// a floating model does not have, [`on_floating_base`](Self::on_floating_base), and the
-    /// frames'): the tests' and benchmarks' dispatcher for floating models.
-    #[inline(always)]
-    pub fn invoke_floating<T, R, const NQ: usize, const NV: usize>(
-        self,
-        model: &R,
-        x: &FloatingArguments<T, NQ, NV>,
-    ) -> Option<Output<T, NV>>
-    where
-        T: Float,
-        R: FloatingModel<NQ, NV>,
-    {
-        let (q, v) = (&x.q, &x.v);
-        Some(match self {
-            Function::MassMatrix => Output::Square(model.mass_matrix(q)),
-            Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
-            Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, v)),
-            Function::Coriolis => Output::Vector(model.coriolis(q, v)),
-            Function::Gravity => Output::Vector(model.gravity(q)),
-            Function::NonlinearEffects => Output::Vector(model.nonlinear_effects(q, v)),
-            Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, v, &x.a)),
-            Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, v, &x.tau)),
-            _ => return None,
-        })
-    }
-
-    /// Calls the [`FloatingFramesModel`] method this function is on `model` for `frame`
-    /// (`None` for the functions of other groups).
-    #[inline(always)]
-    pub fn invoke_floating_frames<T, R, const NQ: usize, const NV: usize, const F: usize>(
-        self,
-        model: &R,
-        frame: FrameId<F>,
-        x: &FloatingArguments<T, NQ, NV>,
-    ) -> Option<Output<T, NV>>
-    where
-        T: Float,
-        R: FloatingFramesModel<NQ, NV, F>,
-    {
-        let q = &x.q;
-        Some(match self {
-            Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
-            Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
-            Function::FrameJacobianDotQdot => {
-                Output::Six(model.frame_jacobian_dot_qdot(frame, q, &x.v))
-            }
-            _ => return None,
-        })
-    }
-}
-
 /// What [`Function::invoke_regressor`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum RegressorOutput<T: Float, const N: usize, const P: usize, const B: usize> {
@@ -1309,5 +1246,62 @@ impl<T: Float, const N: usize, const P: usize, const B: usize> RegressorOutput<T
             RegressorOutput::Full(m) => m.as_slice().to_vec(),
             RegressorOutput::Base(m) => m.as_slice().to_vec(),
         }
+    }
+}
+
+/// The numeric arguments of [`Function::invoke_floating`]: the configuration (NQ) and the
+/// velocity-like vectors (NV) of a free-flying-base model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FloatingArguments<T: Float, const NQ: usize, const NV: usize> {
+    /// Configuration: base position, quaternion `(x, y, z, w)`, joints.
+    pub q: SVector<T, NQ>,
+    /// Velocity: base twist in the base frame, joints.
+    pub v: SVector<T, NV>,
+    /// Acceleration.
+    pub a: SVector<T, NV>,
+    /// Effort (base wrench, joint efforts).
+    pub tau: SVector<T, NV>,
+}
+
+impl Function {
+    /// Calls the [`FloatingModel`](crate::FloatingModel),
+    /// [`FloatingCentroidalModel`](crate::FloatingCentroidalModel) or (for `frame`)
+    /// [`FloatingFramesModel`](crate::FloatingFramesModel) method this function is on `model`
+    /// (`None` for the functions those traits do not have): the tests' and benchmarks'
+    /// dispatcher for floating-base models. Results are [`Output`]s of size NV.
+    #[inline(always)]
+    pub fn invoke_floating<T, R, const NQ: usize, const NV: usize, const F: usize>(
+        self,
+        model: &R,
+        frame: FrameId<F>,
+        x: &FloatingArguments<T, NQ, NV>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Float,
+        R: crate::FloatingFramesModel<NQ, NV, F> + crate::FloatingCentroidalModel<NQ, NV>,
+    {
+        let (q, v) = (&x.q, &x.v);
+        Some(match self {
+            Function::MassMatrix => Output::Square(model.mass_matrix(q)),
+            Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
+            Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, v)),
+            Function::Coriolis => Output::Vector(model.coriolis(q, v)),
+            Function::Gravity => Output::Vector(model.gravity(q)),
+            Function::NonlinearEffects => Output::Vector(model.nonlinear_effects(q, v)),
+            Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, v, &x.a)),
+            Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, v, &x.tau)),
+            Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
+            Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
+            Function::FrameJacobianDotQdot => {
+                Output::Six(model.frame_jacobian_dot_qdot(frame, q, v))
+            }
+            Function::CentreOfMass => Output::Three(model.centre_of_mass(q)),
+            Function::CentreOfMassJacobian => Output::ThreeByN(model.centre_of_mass_jacobian(q)),
+            Function::CentroidalMomentumMatrix => {
+                Output::Jacobian(model.centroidal_momentum_matrix(q))
+            }
+            Function::CentroidalMomentumBias => Output::Six(model.centroidal_momentum_bias(q, v)),
+            _ => return None,
+        })
     }
 }
