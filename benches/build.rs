@@ -1,16 +1,25 @@
 //! Generates TALOS (reduced, 32 joints on a free-flying base) from example-robot-data, found
-//! through the Python venv of the Pinocchio tests, for the paired benchmark; without the venv
-//! the `talos` robot is left out (cfg `talos` unset).
+//! through the Python venv of the Pinocchio tests, for the paired benchmark, when
+//! `DYNCTL_BENCH_TALOS` is set (`scripts/bench-paired.sh` sets it): its 45k generated lines
+//! would otherwise be compiled and linted by every workspace build. Without it, or without
+//! the venv, the `talos` robot is left out (cfg `talos` unset).
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// The example-robot-data file of TALOS (reduced: the arms' and legs' joints, no fingers).
 const TALOS: &str = "erd:talos_data/robots/talos_reduced.urdf";
 
+/// The environment variable that opts TALOS in.
+const OPT_IN: &str = "DYNCTL_BENCH_TALOS";
+
 fn main() {
     println!("cargo::rerun-if-changed=build.rs");
     println!("cargo::rerun-if-env-changed=DYNCTL_PYTHON");
+    println!("cargo::rerun-if-env-changed={OPT_IN}");
     println!("cargo::rustc-check-cfg=cfg(talos)");
+    if std::env::var_os(OPT_IN).is_none() {
+        return;
+    }
     match talos() {
         Ok(urdf) => {
             println!("cargo::rustc-cfg=talos");

@@ -51,6 +51,7 @@ export CARGO_TARGET_DIR="$TARGET"
 echo "bench-paired.sh: Rust built with $RUST_TARGET, in $TARGET" >&2
 
 cargo build --release -p dynctl-benches --bin bench-table
+export DYNCTL_BENCH_TALOS=1 # the paired bench generates TALOS (benches/build.rs)
 cargo bench -p dynctl-benches --bench paired --no-run
 
 PIN_DIR="$ROOT/target/pinocchio-bench"

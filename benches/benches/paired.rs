@@ -500,6 +500,14 @@ fn run() -> Result<(), String> {
             "solo12" => bench_floating(("solo12", "robots/solo12.urdf"), &Solo12, 12, &s)?,
             #[cfg(talos)]
             "talos" => bench_floating(("talos", env!("DYNCTL_TALOS_URDF")), &Talos, 32, &s)?,
+            #[cfg(not(talos))]
+            "talos" => {
+                return Err(
+                    "--robots talos: built only with DYNCTL_BENCH_TALOS=1 and the \
+                            Python venv (benches/build.rs)"
+                        .into(),
+                )
+            }
             other => {
                 return Err(format!(
                     "--robots: unknown robot '{other}' (ur5, xarm7, panda, solo12, talos)"
