@@ -239,13 +239,13 @@ pub enum Group {
     /// The [`ParameterModel`](crate::ParameterModel) trait: dynamics with the inertial
     /// parameters as an input (opt-in: `parameters`).
     Parameters,
-    /// The [`DerivativeModel`](crate::DerivativeModel) trait: ∂τ, ∂q̈, Ṁ and ∂g/∂q (opt-in:
+    /// The [`DerivativeModel`] trait: ∂τ, ∂q̈, Ṁ and ∂g/∂q (opt-in:
     /// `derivatives`).
     Derivatives,
-    /// The [`FramesModel`](crate::FramesModel) trait: pose, Jacobian and `J̇q̇` of each of F
+    /// The [`FramesModel`] trait: pose, Jacobian and `J̇q̇` of each of F
     /// frames (opt-in by listing the frames: `frames = [...]`, `--frame NAME`).
     Frames,
-    /// The [`CentroidalModel`](crate::CentroidalModel) trait: centre of mass, its Jacobian,
+    /// The [`CentroidalModel`] trait: centre of mass, its Jacobian,
     /// the centroidal momentum matrix and its bias (opt-in: `centroidal`).
     Centroidal,
 }
@@ -437,27 +437,27 @@ pub enum Function {
     NonlinearEffectsWith,
     /// [`ParameterModel::inverse_dynamics_with`](crate::ParameterModel::inverse_dynamics_with).
     InverseDynamicsWith,
-    /// [`DerivativeModel::inverse_dynamics_derivatives`](crate::DerivativeModel::inverse_dynamics_derivatives).
+    /// [`DerivativeModel::inverse_dynamics_derivatives`].
     InverseDynamicsDerivatives,
-    /// [`DerivativeModel::forward_dynamics_derivatives`](crate::DerivativeModel::forward_dynamics_derivatives).
+    /// [`DerivativeModel::forward_dynamics_derivatives`].
     ForwardDynamicsDerivatives,
-    /// [`DerivativeModel::mass_matrix_dot`](crate::DerivativeModel::mass_matrix_dot).
+    /// [`DerivativeModel::mass_matrix_dot`].
     MassMatrixDot,
-    /// [`DerivativeModel::gravity_derivative`](crate::DerivativeModel::gravity_derivative).
+    /// [`DerivativeModel::gravity_derivative`].
     GravityDerivative,
-    /// [`FramesModel::frame_pose`](crate::FramesModel::frame_pose).
+    /// [`FramesModel::frame_pose`].
     FramePose,
-    /// [`FramesModel::frame_jacobian`](crate::FramesModel::frame_jacobian).
+    /// [`FramesModel::frame_jacobian`].
     FrameJacobian,
-    /// [`FramesModel::frame_jacobian_dot_qdot`](crate::FramesModel::frame_jacobian_dot_qdot).
+    /// [`FramesModel::frame_jacobian_dot_qdot`].
     FrameJacobianDotQdot,
-    /// [`CentroidalModel::centre_of_mass`](crate::CentroidalModel::centre_of_mass).
+    /// [`CentroidalModel::centre_of_mass`].
     CentreOfMass,
-    /// [`CentroidalModel::centre_of_mass_jacobian`](crate::CentroidalModel::centre_of_mass_jacobian).
+    /// [`CentroidalModel::centre_of_mass_jacobian`].
     CentreOfMassJacobian,
-    /// [`CentroidalModel::centroidal_momentum_matrix`](crate::CentroidalModel::centroidal_momentum_matrix).
+    /// [`CentroidalModel::centroidal_momentum_matrix`].
     CentroidalMomentumMatrix,
-    /// [`CentroidalModel::centroidal_momentum_bias`](crate::CentroidalModel::centroidal_momentum_bias).
+    /// [`CentroidalModel::centroidal_momentum_bias`].
     CentroidalMomentumBias,
 }
 

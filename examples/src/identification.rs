@@ -98,7 +98,7 @@ const FRICTION: [[f64; 3]; N] = [
     [0.01, 0.01, 0.005],
 ];
 
-/// The UR5 with the joint friction [`FRICTION`].
+/// The UR5 with this example's joint friction (viscous, Coulomb, offset per joint).
 pub fn ur5_with_friction() -> Model {
     let mut m = load_robot("ur5.urdf");
     for (j, [viscous, coulomb, offset]) in m.joints.iter_mut().zip(FRICTION) {
