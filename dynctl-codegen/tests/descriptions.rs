@@ -1185,3 +1185,26 @@ fn texture_without_a_filename_is_ignored() {
     let e = parse_urdf(&bad, "t.urdf").unwrap_err();
     assert_eq!(e.line(), Some(3), "{e}");
 }
+
+#[test]
+fn cli_output_into_a_closed_pipe_ends_quietly() {
+    use std::io::Read as _;
+    use std::process::Stdio;
+    // A reader that stops after a few bytes (`| head -c 16`): the generated code is far longer
+    // than the pipe buffer, so the writer meets the closed pipe.
+    for args in [&["generate"][..], &["generate", "--derivatives"][..]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+            .args(args)
+            .arg(fixture("../../../robots/panda.urdf"))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("run dynctl-codegen");
+        let mut head = [0u8; 16];
+        child.stdout.take().unwrap().read_exact(&mut head).unwrap();
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+}

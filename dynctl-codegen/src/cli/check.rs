@@ -27,7 +27,7 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let options = args.parse.options();
     if let Some(dir) = &args.all {
-        print!("{}", triage::report(dir, options)?);
+        super::print_out(&triage::report(dir, options)?)?;
         return Ok(());
     }
     let Some(robot) = &args.robot else {
@@ -35,7 +35,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     };
     let parsed = load_model_with(robot, options)?;
     super::print_warnings(&parsed.warnings);
-    print!("{}", report(&parsed.model));
+    super::print_out(&report(&parsed.model))?;
     Ok(())
 }
 

@@ -100,7 +100,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     match &args.output {
         Some(path) => std::fs::write(path, generated.code)
             .map_err(|e| format!("{}: cannot write: {e}", path.display()))?,
-        None => print!("{}", generated.code),
+        None => super::print_out(&generated.code)?,
     }
     Ok(())
 }

@@ -59,6 +59,19 @@ pub fn print_warnings(warnings: &[dynctl_codegen::Warning]) {
     }
 }
 
+/// Writes `text` on stdout. A reader that stops early (`| head`) closes the pipe: that ends the
+/// output quietly instead of panicking as `print!` does; other write errors are returned.
+pub fn print_out(text: &str) -> Result<(), Box<dyn std::error::Error>> {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("cannot write to stdout: {e}").into())
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Runs a parsed command line; an `Err` is printed on stderr and exits with status 1.
 pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {

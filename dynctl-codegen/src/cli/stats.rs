@@ -51,11 +51,12 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let groups: Vec<Group> = flags.into_iter().filter(|f| f.0).map(|f| f.1).collect();
     let (table, set) = stats::op_table_with(&model, tip, &groups)?;
     if args.json {
-        print!("{}", table.render_json());
+        super::print_out(&table.render_json())?;
     } else {
-        print!("{}", table.render_text());
-        print!("{}", stats::candidates_text(&set));
-        print!("{}", stats::base_parameters_text(&set));
+        let text = table.render_text()
+            + &stats::candidates_text(&set)
+            + &stats::base_parameters_text(&set);
+        super::print_out(&text)?;
     }
     Ok(())
 }
