@@ -2,7 +2,7 @@
 //! input, rustfmt-clean, stamped `@generated`, no inner attributes, only fully qualified
 //! `::dynctl_runtime::` paths, and the generator's argument errors.
 
-use dynctl_codegen::{generate, load_model, Options};
+use dynctl_codegen::{generate, load_model, load_model_with, Group, Options, ParseOptions};
 use std::path::PathBuf;
 
 fn workspace(rel: &str) -> PathBuf {
@@ -59,14 +59,34 @@ fn output_is_self_contained_and_stamped() {
     assert!(code.contains("pub struct Ur5;"));
 }
 
+/// Code with the opt-in `groups`, on a free-flying base when `floating`.
+fn generated_with(robot: &str, name: &str, groups: &[Group], floating: bool) -> String {
+    let options = ParseOptions {
+        floating_base: floating,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(workspace(robot), options).unwrap().model;
+    let opts = Options {
+        name: Some(name.into()),
+        groups: groups.to_vec(),
+        ..Options::default()
+    };
+    generate(&model, robot, &opts).unwrap().code
+}
+
 #[test]
 fn output_is_rustfmt_clean() {
-    for (robot, name) in [
-        ("robots/planar_2r.urdf", "Planar2r"),
-        ("robots/ur5.urdf", "Ur5"),
-        ("robots/panda.urdf", "Panda"),
+    // Beyond the default functions: the regressor's packed index arrays (UR5), the derivatives'
+    // calls with wide constants (Panda), twelve short joint names on a floating base (Solo12) —
+    // where prettyplease's layout differs from rustfmt's without `emit::layout`.
+    let (regressor, derivatives) = (&[Group::Regressor][..], &[Group::Derivatives][..]);
+    for (robot, name, groups, floating) in [
+        ("robots/planar_2r.urdf", "Planar2r", &[][..], false),
+        ("robots/ur5.urdf", "Ur5", regressor, false),
+        ("robots/panda.urdf", "Panda", derivatives, false),
+        ("robots/solo12.urdf", "Solo12", &[][..], true),
     ] {
-        let code = generated(robot, name, None);
+        let code = generated_with(robot, name, groups, floating);
         let path =
             std::env::temp_dir().join(format!("dynctl_rustfmt_{name}_{}.rs", std::process::id()));
         std::fs::write(&path, code).unwrap();

@@ -12,11 +12,12 @@
 //! product used only as a term of sums, each of which fuses it, is never computed on its own.
 //!
 //! The text uses only fully qualified `::dynctl_runtime::` paths and no inner attributes, so
-//! it works with `include!` and as a `#[path]` module; it is formatted with prettyplease and
-//! is byte-identical for the same input.
+//! it works with `include!` and as a `#[path]` module; it is formatted with prettyplease (with
+//! rustfmt's layout where the two differ: `layout`) and is byte-identical for the same input.
 
 mod assemble;
 mod frames;
+mod layout;
 mod parameters;
 mod plan;
 mod print;
@@ -95,7 +96,7 @@ pub fn emit(set: &FunctionSet, opts: &EmitOptions) -> String {
         // The printer only produces valid Rust; a failure here is a bug in this module.
         panic!("dynctl-codegen emitted invalid Rust ({e}); please report it")
     });
-    stamp(set, opts) + &prettyplease::unparse(&file)
+    stamp(set, opts) + &layout::rustfmt_compatible(&prettyplease::unparse(&file))
 }
 
 /// The `@generated` header: generator, source, and every function's operation counts.

@@ -1,0 +1,169 @@
+//! rustfmt's layout where prettyplease's differs, so that the generated text is rustfmt-clean.
+//!
+//! prettyplease breaks a line only at the maximum width; rustfmt's default heuristics also
+//! break a call whose arguments are wider than `fn_call_width`, and pack an array of short
+//! elements several to a line ("mixed" layout). The printer meets both: long `fma(..)` calls
+//! (wide float constants) and the joint-name array of a robot with many short joint names.
+//! This pass rewrites exactly those two line shapes; everything else is left as printed.
+
+/// rustfmt's `max_width`.
+const MAX_WIDTH: usize = 100;
+/// rustfmt's `fn_call_width`: wider argument lists go one per line.
+const FN_CALL_WIDTH: usize = 60;
+/// rustfmt's `short_array_element_width_threshold`: arrays whose elements are all at most this
+/// wide are packed several to a line.
+const SHORT_ELEMENT_WIDTH: usize = 10;
+/// One indentation step.
+const INDENT: &str = "    ";
+
+/// The text with rustfmt's layout for long calls and arrays of short elements.
+pub(super) fn rustfmt_compatible(text: &str) -> String {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = String::with_capacity(text.len() + text.len() / 16);
+    let mut i = 0;
+    while i < lines.len() {
+        if let Some((packed, used)) = packed_array(&lines[i..]) {
+            out.push_str(&packed);
+            i += used;
+            continue;
+        }
+        match vertical_call(lines[i]) {
+            Some(call) => out.push_str(&call),
+            None => {
+                out.push_str(lines[i]);
+                out.push('\n');
+            }
+        }
+        i += 1;
+    }
+    out
+}
+
+/// A one-line statement `… name(args);` whose arguments are wider than [`FN_CALL_WIDTH`],
+/// with one argument per line (the last with a trailing comma), as rustfmt writes it.
+fn vertical_call(line: &str) -> Option<String> {
+    let body = line.strip_suffix(");")?;
+    let indent = &line[..line.len() - line.trim_start().len()];
+    let open = matching_open(body)?;
+    let (head, args) = (&body[..open], &body[open + 1..]);
+    let callee_ends_head = head.ends_with(|c: char| c.is_alphanumeric() || c == '_');
+    if args.len() <= FN_CALL_WIDTH || !callee_ends_head || head.contains('(') {
+        return None;
+    }
+    let mut out = format!("{head}(\n");
+    for arg in top_level_split(args) {
+        out.push_str(&format!("{indent}{INDENT}{},\n", arg.trim()));
+    }
+    out.push_str(&format!("{indent});\n"));
+    Some(out)
+}
+
+/// Index of the `(` matching the last character's implied `)` of `body` (`body` lacks it).
+fn matching_open(body: &str) -> Option<usize> {
+    let mut depth = 0usize;
+    for (k, c) in body.char_indices().rev() {
+        match c {
+            ')' => depth += 1,
+            '(' if depth == 0 => return Some(k),
+            '(' => depth -= 1,
+            _ => {}
+        }
+    }
+    None
+}
+
+/// `args` split at its top-level commas.
+fn top_level_split(args: &str) -> Vec<&str> {
+    let (mut parts, mut depth, mut start) = (Vec::new(), 0i32, 0);
+    for (k, c) in args.char_indices() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(&args[start..k]);
+                start = k + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(&args[start..]);
+    parts
+}
+
+/// An array printed over several lines (`… [`, `elem, elem,` lines, `];`) whose elements are all
+/// short and simple: rustfmt's mixed layout, as many elements per line as fit in
+/// [`MAX_WIDTH`]. Returns the text and the number of lines it replaces.
+fn packed_array(lines: &[&str]) -> Option<(String, usize)> {
+    let first = *lines.first()?;
+    if !first.ends_with("= [") {
+        return None;
+    }
+    let indent = &first[..first.len() - first.trim_start().len()];
+    let inner = format!("{indent}{INDENT}");
+    let close = format!("{indent}];");
+    let end = lines.iter().position(|l| *l == close)?;
+    let rows: Vec<&str> = lines[1..end]
+        .iter()
+        .map(|l| l.strip_prefix(inner.as_str())?.strip_suffix(','))
+        .collect::<Option<_>>()?;
+    // prettyplease prints one element per line, or packs numbers to its own width.
+    let elements: Vec<&str> = rows.iter().flat_map(|r| r.split(", ")).collect();
+    let short = |e: &&str| e.len() <= SHORT_ELEMENT_WIDTH && !e.contains([' ', '(', ',']);
+    if elements.len() < 2 || !elements.iter().all(short) {
+        return None;
+    }
+    let mut out = format!("{first}\n");
+    let mut row = inner.clone();
+    for e in elements {
+        if row.len() > inner.len() && row.len() + 1 + e.len() + 1 > MAX_WIDTH {
+            out.push_str(row.trim_end());
+            out.push('\n');
+            row = inner.clone();
+        }
+        row.push_str(e);
+        row.push_str(", ");
+    }
+    out.push_str(row.trim_end());
+    out.push('\n');
+    out.push_str(&close);
+    out.push('\n');
+    Some((out, end + 1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_calls_go_vertical_and_short_ones_stay() {
+        // 61 characters of arguments: rustfmt breaks them (a line the printer produced).
+        let long = "        let x1 = fma(x6229, k(-0.048842498150000004), -(x6232 * k(-0.00015148415)));\n";
+        assert_eq!(
+            rustfmt_compatible(long),
+            "        let x1 = fma(\n            x6229,\n            k(-0.048842498150000004),\n            \
+             -(x6232 * k(-0.00015148415)),\n        );\n"
+        );
+        let short = "        let x1 = fma(x2, k(0.5), x3);\n";
+        assert_eq!(rustfmt_compatible(short), short);
+    }
+
+    #[test]
+    fn short_element_arrays_are_packed() {
+        let names: Vec<String> = (0..12).map(|i| format!("    \"J_{i:04}\",")).collect();
+        let text = format!("= [\n{}\n];\n", names.join("\n"));
+        let packed = rustfmt_compatible(&text);
+        let rows: Vec<&str> = packed.lines().collect();
+        assert_eq!(rows.len(), 4, "{packed}");
+        assert!(
+            rows[1].len() <= MAX_WIDTH && rows[1].ends_with(','),
+            "{packed}"
+        );
+        assert!(
+            rows[1].starts_with("    \"J_0000\", \"J_0001\""),
+            "{packed}"
+        );
+        // A long element keeps the vertical layout.
+        let long = "= [\n    \"a_very_long_joint_name\",\n    \"b\",\n];\n";
+        assert_eq!(rustfmt_compatible(long), long);
+    }
+}
