@@ -5,6 +5,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-python.sh
 export DYNCTL_PYTHON="$PWD/.venv/bin/python"
+# Build settings for a from-scratch run (each can be overridden from the environment): no
+# incremental state, which a clean build would write by the gigabyte for the generated-code
+# test crates, and line tables instead of full debug info (backtraces keep file and line).
+# The compile_fail test's trybuild project inherits both; it rebuilds every dependency.
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
+export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
 cargo fmt --all -- --check
 cargo test --workspace
 # Built for x86-64-v3, generated code's `fma(..)` and the runtime's primitives are FMA
