@@ -54,15 +54,7 @@ impl<const NQ: usize, const NV: usize> GenericFloatingModel<NQ, NV> {
         self,
         names: [&str; F],
     ) -> Result<GenericFloatingFramesModel<NQ, NV, F>, Error> {
-        let mut frames = [0; F];
-        for (k, name) in names.iter().enumerate() {
-            frames[k] = self.model.frame_index(name).ok_or_else(|| {
-                Error::new(
-                    ErrorKind::Model,
-                    format!("model `{}` has no frame `{name}`", self.model.name),
-                )
-            })?;
-        }
+        let frames = self.model.frame_indices(names)?;
         Ok(GenericFloatingFramesModel {
             generic: self,
             frames,

@@ -532,15 +532,7 @@ impl<const N: usize> GenericModel<N> {
         self,
         names: [&str; F],
     ) -> Result<GenericFramesModel<N, F>, Error> {
-        let mut frames = [0; F];
-        for (k, name) in names.iter().enumerate() {
-            frames[k] = self.model.frame_index(name).ok_or_else(|| {
-                Error::new(
-                    ErrorKind::Model,
-                    format!("model `{}` has no frame `{name}`", self.model.name),
-                )
-            })?;
-        }
+        let frames = self.model.frame_indices(names)?;
         Ok(GenericFramesModel {
             generic: self,
             frames,

@@ -201,6 +201,21 @@ impl Model {
         self.frames.iter().position(|f| f.name == name)
     }
 
+    /// The indices of the frames `names`; fails naming the first that is not a frame of the
+    /// model.
+    pub fn frame_indices<const F: usize>(&self, names: [&str; F]) -> Result<[usize; F], Error> {
+        let mut frames = [0; F];
+        for (k, name) in names.iter().enumerate() {
+            frames[k] = self.frame_index(name).ok_or_else(|| {
+                Error::new(
+                    ErrorKind::Model,
+                    alloc::format!("model `{}` has no frame `{name}`", self.name),
+                )
+            })?;
+        }
+        Ok(frames)
+    }
+
     /// The default tip: follow the kinematic chain from the base while each body has exactly
     /// one moving child; of the frames fixed to the body where it ends (a leaf, or where the
     /// tree branches, as at a gripper's fingers), take the one farthest from the body origin
