@@ -46,8 +46,9 @@ const LIMIT: f64 = 524_288.0;
 /// 96 scalar FMAs 13.7 ns, with one 512-bit shuffle added 29 ns): the generated xArm7 mass
 /// matrix took 153 ns instead of 81 ns (x86-64-v3), the Panda's 119 ns instead of 66 ns. In
 /// groups of 4 lanes (8 values per join) no 512-bit instruction appears in any generated
-/// function of the UR5, xArm7 and Panda, and the other builds are unchanged within ±3 %
-/// (groups of 2: ≈ 5 % slower UR5 and Panda M at x86-64-v3).
+/// function of the UR5, xArm7 and Panda, and the other builds stay within ±4 % (groups of 2:
+/// ≈ 5 % slower UR5 and Panda M at x86-64-v3). docs/benchmarks.md, "Build flags", has the
+/// measurements.
 const FALLBACK_LANES: usize = 4;
 
 /// sin r ≈ r + r·z·(S1 + z·S2 + z²·S3), z = r², minimax (Remez) for the relative error on
