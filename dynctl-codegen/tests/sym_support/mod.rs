@@ -1,5 +1,6 @@
-//! Shared helpers of the `sym_*` tests: hand-built models, a seeded generator, and the
-//! numeric reference of every traced function (the generic algorithms on `f64`).
+//! Shared helpers of the `sym_*` tests: hand-built models (grown with the runtime tests' tree
+//! builder, `tree_support`), a seeded generator, and the numeric reference of every traced
+//! function (the generic algorithms on `f64`).
 #![allow(dead_code)]
 
 use dynctl_codegen::sym::InputValues;
@@ -7,10 +8,15 @@ use dynctl_codegen::trace::FunctionSet;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::registry::{Context, Dims, Function, InputKind::*, Method};
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
-use dynctl_runtime::{Dynamic, Frame, Joint, JointKind, Model, Root, DEFAULT_GRAVITY};
+use dynctl_runtime::{Dynamic, Joint, JointKind, Model};
 use std::f64::consts::FRAC_PI_2;
 
 pub use dynctl_test_rng::Rng;
+
+// The tree builder the runtime's tests use, shared rather than copied.
+#[path = "../../../dynctl-runtime/tests/tree_support/mod.rs"]
+mod tree_support;
+pub use tree_support::{add_frame, empty_model, push_joint};
 
 /// A random state: q in [−π, π], q̇, q̈ in [−2, 2], τ in [−5, 5].
 pub fn random_inputs(rng: &mut Rng, n: usize) -> InputValues {
@@ -93,23 +99,8 @@ fn pose(rot: Mat3<f64>, trans: [f64; 3]) -> Pose<f64> {
     }
 }
 
-/// An empty model with a base frame.
-pub fn empty_model(name: &str) -> Model {
-    Model {
-        name: name.into(),
-        base: "base".into(),
-        joints: Vec::new(),
-        frames: vec![Frame {
-            name: "base".into(),
-            body: None,
-            placement: Pose::identity(),
-        }],
-        gravity: DEFAULT_GRAVITY,
-        root: Root::Fixed,
-    }
-}
-
-/// Appends a joint (and a frame at its body's origin) and returns its index.
+/// Appends a joint `joint{i}` moving the body `link{i}` (and a frame at its body's origin) and
+/// returns its index `i`.
 pub fn add_joint(
     m: &mut Model,
     parent: Option<usize>,
@@ -119,35 +110,11 @@ pub fn add_joint(
     inertia: dynctl_runtime::spatial::Inertia<f64>,
 ) -> usize {
     let i = m.joints.len();
-    let body = format!("link{i}");
-    m.joints.push(Joint {
-        name: format!("joint{i}"),
-        body: body.clone(),
-        parent,
-        kind,
-        axis,
-        placement,
-        inertia,
-        limits: None,
-        mimic: None,
-        actuator: Default::default(),
-    });
-    m.frames.push(Frame {
-        name: body,
-        body: Some(i),
-        placement: Pose::identity(),
-    });
-    i
-}
-
-/// Adds a tool frame on body `b` and returns its frame index.
-pub fn add_frame(m: &mut Model, name: &str, b: usize, placement: Pose<f64>) -> usize {
-    m.frames.push(Frame {
-        name: name.into(),
-        body: Some(b),
-        placement,
-    });
-    m.frames.len() - 1
+    let joint = Joint {
+        body: format!("link{i}"),
+        ..tree_support::joint(&format!("joint{i}"), parent, kind, axis, placement, inertia)
+    };
+    push_joint(m, joint)
 }
 
 /// A planar 2R arm in the x–z plane (axes along y), unit links with point-like masses.

@@ -4,7 +4,11 @@
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::spatial::{Inertia, Pose, Vec3};
-use dynctl_runtime::{Frame, GenericModel, Joint, JointKind, Model, Root, DEFAULT_GRAVITY};
+use dynctl_runtime::{GenericModel, JointKind, Model};
+
+#[path = "../tree_support/mod.rs"]
+mod tree_support;
+use tree_support::{add_frame, empty_model, push_joint};
 
 pub use dynctl_runtime::sim::models::planar_2r;
 
@@ -26,25 +30,14 @@ fn link(mass: f64, com: [f64; 3], i: f64) -> Inertia<f64> {
     body_inertia(mass, com, rpy_matrix([0.0; 3]), [i, i, i, 0.0, 0.0, 0.0])
 }
 
-fn joint(
+fn revolute(
     name: &str,
     parent: Option<usize>,
     axis: [f64; 3],
     placement: Pose<f64>,
     inertia: Inertia<f64>,
-) -> Joint {
-    Joint {
-        name: name.into(),
-        body: format!("{name}_link"),
-        parent,
-        kind: JointKind::Revolute,
-        axis,
-        placement,
-        inertia,
-        limits: None,
-        mimic: None,
-        actuator: Default::default(),
-    }
+) -> dynctl_runtime::Joint {
+    tree_support::joint(name, parent, JointKind::Revolute, axis, placement, inertia)
 }
 
 /// A 6-DoF spatial arm built in code (UR-like: base yaw, three parallel pitch joints, a wrist
@@ -53,42 +46,42 @@ pub fn arm6() -> Model {
     let (x, y, z) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
     let _ = x;
     let joints = vec![
-        joint(
+        revolute(
             "j1",
             None,
             z,
             pose([0.0, 0.0, 0.3], [0.0; 3]),
             link(3.0, [0.0, 0.0, 0.05], 0.02),
         ),
-        joint(
+        revolute(
             "j2",
             Some(0),
             y,
             pose([0.0, 0.1, 0.05], [0.0; 3]),
             link(2.5, [0.2, 0.0, 0.0], 0.03),
         ),
-        joint(
+        revolute(
             "j3",
             Some(1),
             y,
             pose([0.4, -0.05, 0.0], [0.0; 3]),
             link(1.5, [0.17, 0.0, 0.0], 0.015),
         ),
-        joint(
+        revolute(
             "j4",
             Some(2),
             y,
             pose([0.35, 0.05, 0.0], [0.0; 3]),
             link(0.8, [0.0, 0.03, 0.0], 0.004),
         ),
-        joint(
+        revolute(
             "j5",
             Some(3),
             z,
             pose([0.0, 0.08, 0.0], [0.0; 3]),
             link(0.8, [0.0, 0.0, 0.02], 0.003),
         ),
-        joint(
+        revolute(
             "j6",
             Some(4),
             y,
@@ -96,31 +89,12 @@ pub fn arm6() -> Model {
             link(0.3, [0.0, 0.02, 0.0], 0.001),
         ),
     ];
-    let mut frames = vec![Frame {
-        name: "base".into(),
-        body: None,
-        placement: Pose::identity(),
-    }];
-    for (i, j) in joints.iter().enumerate() {
-        frames.push(Frame {
-            name: j.body.clone(),
-            body: Some(i),
-            placement: Pose::identity(),
-        });
+    let mut m = empty_model("arm6");
+    for j in joints {
+        push_joint(&mut m, j);
     }
-    frames.push(Frame {
-        name: "tool".into(),
-        body: Some(5),
-        placement: pose([0.0, 0.08, 0.0], [0.0; 3]),
-    });
-    Model {
-        name: "arm6".into(),
-        base: "base".into(),
-        joints,
-        frames,
-        gravity: DEFAULT_GRAVITY,
-        root: Root::Fixed,
-    }
+    add_frame(&mut m, "tool", 5, pose([0.0, 0.08, 0.0], [0.0; 3]));
+    m
 }
 
 pub fn robot_2r() -> GenericModel<2> {

@@ -1,12 +1,16 @@
-//! Model builders shared by the integration tests of the algorithms: joints, frames and seeded
-//! random kinematic trees.
+//! The one builder of kinematic-tree literals every integration test shares: joints and
+//! frames, models grown joint by joint, and seeded random trees. The runtime's tests take it
+//! as `mod tree_support;`; dynctl-codegen's `sym_support` and the runtime's `control_support`
+//! include this file by `#[path]` (it needs only the runtime's types and the test generator,
+//! which all of them already depend on, so no crate gains a dependency).
 #![allow(dead_code)]
 
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
-use dynctl_runtime::spatial::{Pose, Vec3};
-use dynctl_runtime::{Frame, Joint, JointKind, Model, Root};
+use dynctl_runtime::spatial::{Inertia, Pose, Vec3};
+use dynctl_runtime::{Frame, Joint, JointKind, Model, Root, DEFAULT_GRAVITY};
 use dynctl_test_rng::Rng;
 
+/// A frame named `name` on body `body` (`None`: the base) at `placement` in that body.
 pub fn frame(name: &str, body: Option<usize>, placement: Pose<f64>) -> Frame {
     Frame {
         name: name.into(),
@@ -15,13 +19,14 @@ pub fn frame(name: &str, body: Option<usize>, placement: Pose<f64>) -> Frame {
     }
 }
 
+/// A joint named `name` moving the body `{name}_link`, without limits, mimic or actuator.
 pub fn joint(
     name: &str,
     parent: Option<usize>,
     kind: JointKind,
     axis: [f64; 3],
     placement: Pose<f64>,
-    inertia: dynctl_runtime::spatial::Inertia<f64>,
+    inertia: Inertia<f64>,
 ) -> Joint {
     Joint {
         name: name.into(),
@@ -37,11 +42,38 @@ pub fn joint(
     }
 }
 
+/// An empty fixed-base model with a base frame and the default gravity.
+pub fn empty_model(name: &str) -> Model {
+    Model {
+        name: name.into(),
+        base: "base".into(),
+        joints: Vec::new(),
+        frames: vec![frame("base", None, Pose::identity())],
+        gravity: DEFAULT_GRAVITY,
+        root: Root::Fixed,
+    }
+}
+
+/// Appends `joint` and a frame named after its body at the body's origin; returns the joint's
+/// index.
+pub fn push_joint(m: &mut Model, joint: Joint) -> usize {
+    let i = m.joints.len();
+    m.frames.push(frame(&joint.body, Some(i), Pose::identity()));
+    m.joints.push(joint);
+    i
+}
+
+/// Adds a frame `name` on body `b` at `placement` and returns its frame index.
+pub fn add_frame(m: &mut Model, name: &str, b: usize, placement: Pose<f64>) -> usize {
+    m.frames.push(frame(name, Some(b), placement));
+    m.frames.len() - 1
+}
+
 /// A random tree: each joint's parent is uniformly one of the earlier joints or the base; random
 /// axes, placements, revolute or prismatic, and physically valid random inertias.
 pub fn random_tree(rng: &mut Rng, n: usize) -> Model {
-    let mut joints = Vec::new();
-    let mut frames = vec![frame("base", None, Pose::identity())];
+    let mut m = empty_model("random");
+    m.gravity = [0.3, -0.2, -9.81];
     for i in 0..n {
         let parent = if i == 0 {
             None
@@ -95,31 +127,13 @@ pub fn random_tree(rng: &mut Rng, n: usize) -> Model {
             r,
             [p1, p2, p3, 0.0, 0.0, 0.0],
         );
-        joints.push(joint(
-            &format!("j{i}"),
-            parent,
-            kind,
-            axis,
-            placement,
-            inertia,
-        ));
-        frames.push(frame(&format!("j{i}_link"), Some(i), Pose::identity()));
+        let name = format!("j{i}");
+        push_joint(&mut m, joint(&name, parent, kind, axis, placement, inertia));
     }
-    let tip_body = n - 1;
-    frames.push(frame(
-        "tip",
-        Some(tip_body),
-        Pose {
-            rot: rpy_matrix([0.3, 0.2, 0.1]),
-            trans: Vec3([0.1, -0.2, 0.3]),
-        },
-    ));
-    Model {
-        name: "random".into(),
-        base: "base".into(),
-        joints,
-        frames,
-        gravity: [0.3, -0.2, -9.81],
-        root: Root::Fixed,
-    }
+    let tip = Pose {
+        rot: rpy_matrix([0.3, 0.2, 0.1]),
+        trans: Vec3([0.1, -0.2, 0.3]),
+    };
+    add_frame(&mut m, "tip", n - 1, tip);
+    m
 }
