@@ -1,5 +1,6 @@
 //! Joint-space laws.
 
+use super::compensated::friction_compensated_law;
 use super::integral::ErrorIntegral;
 use super::{Controller, JointReference, PdGains, PidGains};
 use crate::friction::JointFriction;
@@ -74,24 +75,13 @@ pub struct PdFeedforward<R, const N: usize> {
     pub friction: Option<JointFriction<N>>,
 }
 
-impl<R, const N: usize> PdFeedforward<R, N> {
-    /// The law on `model` with `gains`.
-    pub fn new(model: R, gains: PdGains<N>) -> Self {
-        PdFeedforward {
-            model,
-            gains,
-            friction: None,
-        }
-    }
-
+friction_compensated_law! {
+    PdFeedforward,
+    PdGains,
     /// The same law plus the friction effort of `friction` at the desired velocity,
     /// `τ̂_f(q̇_d)` (a feed-forward like the model terms: no measured-velocity noise through the
     /// Coulomb sign). With the plant's friction model it cancels the friction the rigid-body
     /// terms leave out, up to `τ_f(q̇) − τ_f(q̇_d)`, which the PD part sees as a disturbance.
-    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
-        self.friction = Some(friction);
-        self
-    }
 }
 
 impl<R: RobotModel<N>, const N: usize> Controller<N> for PdFeedforward<R, N> {
@@ -126,23 +116,12 @@ pub struct PdGravity<R, const N: usize> {
     pub friction: Option<JointFriction<N>>,
 }
 
-impl<R, const N: usize> PdGravity<R, N> {
-    /// The law on `model` with `gains`.
-    pub fn new(model: R, gains: PdGains<N>) -> Self {
-        PdGravity {
-            model,
-            gains,
-            friction: None,
-        }
-    }
-
+friction_compensated_law! {
+    PdGravity,
+    PdGains,
     /// The same law plus the friction effort of `friction` at the measured velocity,
     /// `τ̂_f(q̇)`: with the plant's friction model it cancels the friction the rigid-body terms
     /// leave out.
-    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
-        self.friction = Some(friction);
-        self
-    }
 }
 
 impl<R: RobotModel<N>, const N: usize> Controller<N> for PdGravity<R, N> {
@@ -259,23 +238,12 @@ pub struct ComputedTorque<R, const N: usize> {
     pub friction: Option<JointFriction<N>>,
 }
 
-impl<R, const N: usize> ComputedTorque<R, N> {
-    /// The law on `model` with `gains`.
-    pub fn new(model: R, gains: PdGains<N>) -> Self {
-        ComputedTorque {
-            model,
-            gains,
-            friction: None,
-        }
-    }
-
+friction_compensated_law! {
+    ComputedTorque,
+    PdGains,
     /// The same law plus the friction effort of `friction` at the measured velocity,
     /// `τ̂_f(q̇)`: with the plant's friction model it cancels the friction the rigid-body terms
     /// leave out.
-    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
-        self.friction = Some(friction);
-        self
-    }
 }
 
 impl<R: RobotModel<N>, const N: usize> Controller<N> for ComputedTorque<R, N> {

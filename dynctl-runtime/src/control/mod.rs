@@ -51,6 +51,7 @@
 
 mod adaptive;
 mod backstepping;
+mod compensated;
 mod gains;
 mod integral;
 mod joint;

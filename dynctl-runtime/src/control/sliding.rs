@@ -1,5 +1,6 @@
 //! Robust (sliding-mode) computed torque with a boundary layer.
 
+use super::compensated::friction_compensated_law;
 use super::gains::check_limits;
 use super::{Controller, JointReference};
 use crate::friction::JointFriction;
@@ -122,23 +123,14 @@ pub struct SlidingMode<R, const N: usize> {
     pub friction: Option<JointFriction<N>>,
 }
 
-impl<R, const N: usize> SlidingMode<R, N> {
-    /// The law on `model` with `gains`.
-    pub fn new(model: R, gains: SlidingModeGains<N>) -> Self {
-        SlidingMode {
-            model,
-            gains,
-            friction: None,
-        }
-    }
-
+friction_compensated_law! {
+    SlidingMode,
+    SlidingModeGains,
     /// The same law plus the friction effort of `friction` at the measured velocity (what is
     /// left of the plant's friction is part of `Δ`).
-    pub fn with_friction_compensation(mut self, friction: JointFriction<N>) -> Self {
-        self.friction = Some(friction);
-        self
-    }
+}
 
+impl<R, const N: usize> SlidingMode<R, N> {
     /// The sliding variable `s = ė + Λe`.
     pub fn sliding_variable(
         &self,
