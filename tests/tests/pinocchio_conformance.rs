@@ -17,7 +17,6 @@
 //! Run with `cargo test -p dynctl-tests --test pinocchio_conformance -- --nocapture` to see the
 //! table of the worst relative error per robot and quantity.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -35,6 +34,11 @@ use serde::Deserialize;
 /// The free-flying-base robots (Solo12, ANYmal, TALOS) against `JointModelFreeFlyer`.
 #[path = "pinocchio_conformance/floating.rs"]
 mod floating;
+/// How the tests record, report and judge the comparisons.
+#[path = "pinocchio_conformance/record.rs"]
+mod record;
+
+use record::{Centroidal, Conformance, FrameValues, Recorder, RefCentroidal};
 
 /// Agreement required, relative to the norm of each quantity.
 const TOL: f64 = 1e-9;
@@ -179,10 +183,8 @@ struct RefState {
     dqdd_dqd: Option<Vec<Vec<f64>>>,
     dqdd_dtau: Option<Vec<Vec<f64>>>,
     dg_dq: Vec<Vec<f64>>,
-    com: [f64; 3],
-    com_jacobian: Vec<Vec<f64>>,
-    centroidal_matrix: Vec<Vec<f64>>,
-    centroidal_bias: [f64; 6],
+    #[serde(flatten)]
+    centroidal: RefCentroidal,
     /// The values of the frames asked for ([`FrameCase::frames`]).
     #[serde(default)]
     frames: Vec<RefFrame>,
@@ -301,30 +303,20 @@ fn compare_centroidal<const N: usize, R: CentroidalModel<N>>(
     table: &mut WorstTable,
 ) -> Result<(), String> {
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
+    let mut rec = Recorder::new(table, label);
     for s in &reference.states {
         let q = vec_ours::<N>(&s.q, &perm);
         let qd = vec_ours::<N>(&s.qd, &perm);
-        let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
-            table.record(label, quantity, rel_err(ours, theirs, FLOOR));
+        let (com, com_jacobian) = (robot.centre_of_mass(&q), robot.centre_of_mass_jacobian(&q));
+        let matrix = robot.centroidal_momentum_matrix(&q);
+        let bias = robot.centroidal_momentum_bias(&q, &qd);
+        let ours = Centroidal {
+            com: com.as_slice(),
+            com_jacobian: com_jacobian.as_slice(),
+            matrix: matrix.as_slice(),
+            bias: bias.as_slice(),
         };
-        rec("com", robot.centre_of_mass(&q).as_slice(), &s.com);
-        let j_ref = mat_ours(&s.com_jacobian, &perm, false);
-        rec(
-            "Jcom",
-            robot.centre_of_mass_jacobian(&q).as_slice(),
-            j_ref.as_slice(),
-        );
-        let a_ref = mat_ours(&s.centroidal_matrix, &perm, false);
-        rec(
-            "Ag",
-            robot.centroidal_momentum_matrix(&q).as_slice(),
-            a_ref.as_slice(),
-        );
-        rec(
-            "dAg_v",
-            robot.centroidal_momentum_bias(&q, &qd).as_slice(),
-            &s.centroidal_bias,
-        );
+        rec.centroidal(ours, &s.centroidal, &perm);
     }
     Ok(())
 }
@@ -380,19 +372,14 @@ fn compare_frames<const N: usize>(
         }
         for (frame, theirs) in FrameId::<FRAMES>::all().into_iter().zip(&s.frames) {
             let row = format!("{}:{}", case.label, case.frames[frame.index()]);
-            let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
-                table.record(&row, quantity, rel_err(ours, theirs, FLOOR));
-            };
-            let pose = robot.frame_pose(frame, &q);
-            let r = pose.rotation.matrix().transpose();
-            let rot: Vec<f64> = theirs.rotation.iter().flatten().copied().collect();
-            rec("R", r.as_slice(), &rot);
-            rec("p", pose.translation.vector.as_slice(), &theirs.translation);
-            let j_ref = mat_ours(&theirs.jacobian, &perm, false);
             let j = robot.frame_jacobian(frame, &q);
-            rec("J", j.as_slice(), j_ref.as_slice());
             let jdqd = robot.frame_jacobian_dot_qdot(frame, &q, &qd);
-            rec("Jdqd", jdqd.as_slice(), &theirs.jdot_qdot);
+            let ours = FrameValues {
+                pose: robot.frame_pose(frame, &q),
+                jacobian: j.as_slice(),
+                jdot: jdqd.as_slice(),
+            };
+            Recorder::new(table, row).frame(ours, "Jdqd", theirs, &perm);
         }
     }
     Ok(())
@@ -401,9 +388,9 @@ fn compare_frames<const N: usize>(
 #[test]
 fn generic_frames_agree_with_pinocchio() {
     let python = python().unwrap_or_else(|e| panic!("{e}"));
-    let mut table = WorstTable::new();
-    let mut failed = BTreeMap::new();
+    let mut run = Conformance::new("frames");
     for case in FRAME_CASES {
+        let table = run.table();
         let result = (|| {
             let tip = Case {
                 label: case.label,
@@ -414,24 +401,15 @@ fn generic_frames_agree_with_pinocchio() {
             let (path, reference) = reference_with(&python, &tip, Some(&frames))?;
             let model = dynctl_codegen::load_model(&path).map_err(|e| e.to_string())?;
             match model.dof() {
-                9 => compare_frames::<9>(case, model, &reference, &mut table),
-                19 => compare_frames::<19>(case, model, &reference, &mut table),
-                32 => compare_frames::<32>(case, model, &reference, &mut table),
+                9 => compare_frames::<9>(case, model, &reference, table),
+                19 => compare_frames::<19>(case, model, &reference, table),
+                32 => compare_frames::<32>(case, model, &reference, table),
                 d => Err(format!("no instantiation for {d} joints")),
             }
         })();
-        if let Err(e) = result {
-            failed.insert(case.label, e);
-        }
+        run.outcome(case.label, result);
     }
-    println!("frames vs Pinocchio, worst relative error (tolerance {TOL:.0e}):\n{table}");
-    let above = table.above(TOL);
-    assert!(
-        failed.is_empty()
-            && above.is_empty()
-            && table.worst("erd/baxter:left_gripper", "J").is_some(),
-        "frames disagree with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
-    );
+    run.verdict(|table| table.worst("erd/baxter:left_gripper", "J").is_some());
 }
 
 /// The regressor (the runtime's `joint_torque_regressor`, which `GenericModel` and the
@@ -455,7 +433,8 @@ fn compare_regressor<const N: usize>(
     for (k, x) in reference.parameters.iter().enumerate() {
         pi_ref[col(k)] = *x;
     }
-    table.record(label, "pi", rel_err(&pi, &pi_ref, FLOOR));
+    let mut rec = Recorder::new(table, label);
+    rec.record("pi", &pi, &pi_ref);
     let mut y = vec![0.0; N * p];
     for s in &reference.states {
         let [q, qd, qdd] = [&s.q, &s.qd, &s.qdd].map(|v| vec_ours::<N>(v, &perm));
@@ -475,7 +454,7 @@ fn compare_regressor<const N: usize>(
                 y_ref[col(k) * N + perm[r]] = *x;
             }
         }
-        table.record(label, "Y", rel_err(&y, &y_ref, FLOOR));
+        rec.record("Y", &y, &y_ref);
     }
     Ok(())
 }
@@ -490,13 +469,10 @@ fn compare_derivatives<const N: usize, R: DerivativeModel<N>>(
     table: &mut WorstTable,
 ) -> Result<(), String> {
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
+    let mut out = Recorder::new(table, label);
     let mut rec = |quantity: &str, ours: &SMatrix<f64, N, N>, theirs: &[Vec<f64>]| {
         let theirs = mat_ours(theirs, &perm, true);
-        table.record(
-            label,
-            quantity,
-            rel_err(ours.as_slice(), theirs.as_slice(), FLOOR),
-        );
+        out.record(quantity, ours.as_slice(), theirs.as_slice());
     };
     for s in &reference.states {
         let [q, qd, qdd, tau] = [&s.q, &s.qd, &s.qdd, &s.tau].map(|v| vec_ours::<N>(v, &perm));
@@ -528,9 +504,7 @@ fn compare_robot<const N: usize, R: RobotModel<N>>(
     table: &mut WorstTable,
 ) -> Result<(), String> {
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
-    let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
-        table.record(label, quantity, rel_err(ours, theirs, FLOOR));
-    };
+    let mut rec = Recorder::new(table, label);
     for s in &reference.states {
         let q = vec_ours::<N>(&s.q, &perm);
         let qd = vec_ours::<N>(&s.qd, &perm);
@@ -552,46 +526,46 @@ fn compare_robot<const N: usize, R: RobotModel<N>>(
             .chain(&s.tip_translation)
             .copied()
             .collect();
-        rec("pose", &ours, &theirs);
+        rec.record("pose", &ours, &theirs);
 
         let j: SMatrix<f64, 6, N> = robot.jacobian(&q);
-        rec(
+        rec.record(
             "J",
             j.as_slice(),
             mat_ours(&s.jacobian, &perm, false).as_slice(),
         );
 
-        rec(
+        rec.record(
             "Jdqd",
             robot.jacobian_dot_qdot(&q, &qd).as_slice(),
             &s.jdot_qdot,
         );
 
         let m_ref = mat_ours(&s.mass_matrix, &perm, true);
-        rec("M", robot.mass_matrix(&q).as_slice(), m_ref.as_slice());
+        rec.record("M", robot.mass_matrix(&q).as_slice(), m_ref.as_slice());
         match m_ref.clone().try_inverse() {
-            Some(m_inv) => rec(
+            Some(m_inv) => rec.record(
                 "Minv",
                 robot.mass_matrix_inverse(&q).as_slice(),
                 m_inv.as_slice(),
             ),
-            None => rec("Minv", &[f64::NAN], &[0.0]),
+            None => rec.record("Minv", &[f64::NAN], &[0.0]),
         }
 
         let c_ref = mat_ours(&s.coriolis_matrix, &perm, true);
-        rec(
+        rec.record(
             "C",
             robot.coriolis_matrix(&q, &qd).as_slice(),
             c_ref.as_slice(),
         );
         let c_qd = &c_ref * DVector::from_column_slice(qd.as_slice());
-        rec("Cqd", robot.coriolis(&q, &qd).as_slice(), c_qd.as_slice());
+        rec.record("Cqd", robot.coriolis(&q, &qd).as_slice(), c_qd.as_slice());
 
         let g_ref = vec_ours::<N>(&s.gravity_torque, &perm);
-        rec("g", robot.gravity(&q).as_slice(), g_ref.as_slice());
+        rec.record("g", robot.gravity(&q).as_slice(), g_ref.as_slice());
 
         let tau_ref = vec_ours::<N>(&s.rnea, &perm);
-        rec(
+        rec.record(
             "tau",
             robot.inverse_dynamics(&q, &qd, &qdd).as_slice(),
             tau_ref.as_slice(),
@@ -599,7 +573,7 @@ fn compare_robot<const N: usize, R: RobotModel<N>>(
 
         if let Some(aba) = &s.aba {
             let qdd_ref = vec_ours::<N>(aba, &perm);
-            rec(
+            rec.record(
                 "qdd",
                 robot.forward_dynamics(&q, &qd, &tau).as_slice(),
                 qdd_ref.as_slice(),
@@ -651,29 +625,15 @@ fn run_case(python: &Path, case: &Case, table: &mut WorstTable) -> Result<(), St
 #[test]
 fn generic_model_agrees_with_pinocchio() {
     let python = python().unwrap_or_else(|e| panic!("{e}"));
-    let mut table = WorstTable::new();
-    let mut failed = BTreeMap::new();
+    let mut run = Conformance::new(format!(
+        "the generic model over {COUNT} random states (seed {SEED})"
+    ));
     for case in CASES {
-        if let Err(e) = run_case(&python, case, &mut table) {
-            table.note(case.label, "FAILED (below)");
-            failed.insert(case.label, e);
-        }
+        let result = run_case(&python, case, run.table());
+        run.outcome(case.label, result);
     }
-    let mut report = format!(
-        "worst relative error over {COUNT} random states (seed {SEED}), tolerance {TOL:.0e}:\n\
-         {table}"
-    );
-    for (label, e) in &failed {
-        report += &format!("{label}: {e}\n");
-    }
-    println!("{report}");
-    let above = table.above(TOL);
-    assert!(
-        failed.is_empty() && above.is_empty(),
-        "dynctl disagrees with Pinocchio (see the table above): {} robot(s) failed, \
-         quantities above {TOL:.0e}: {above:?}",
-        failed.len()
-    );
+    // Every case ran without error: its rows are in the table.
+    run.verdict(|_| true);
 }
 
 /// The DH descriptions cannot be loaded by Pinocchio; check them against their URDF twin and
@@ -772,26 +732,18 @@ fn generated_code_agrees_with_pinocchio() {
         panic!("the example-robot-data models were not generated at build time: {why}");
     }
     let python = python().unwrap_or_else(|e| panic!("{e}"));
-    let mut table = WorstTable::new();
-    let mut failed = BTreeMap::new();
+    let mut run = Conformance::new("generated code");
     for case in CASES.iter().filter(|c| ERD_GENERATED.contains(&c.label)) {
         let result = reference_for(&python, case)
-            .and_then(|(_, reference)| check_generated(case.label, &reference, &mut table));
-        if let Err(e) = result {
-            failed.insert(case.label, e);
-        }
+            .and_then(|(_, reference)| check_generated(case.label, &reference, run.table()));
+        run.outcome(case.label, result);
     }
-    println!("generated code vs Pinocchio, worst relative error:\n{table}");
-    let above = table.above(TOL);
-    assert!(
-        failed.is_empty()
-            && above.is_empty()
-            // `first`, not `[0]`: without the venv the array is empty and `[0]` does not compile.
-            && ERD_GENERATED
-                .first()
-                .is_some_and(|label| table.worst(label, "M").is_some()),
-        "generated code disagrees with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
-    );
+    // `first`, not `[0]`: without the venv the array is empty and `[0]` does not compile.
+    run.verdict(|table| {
+        ERD_GENERATED
+            .first()
+            .is_some_and(|label| table.worst(label, "M").is_some())
+    });
 }
 
 /// One case of `tests/pinocchio/free_flyer.py`.
@@ -875,10 +827,8 @@ fn pr2_with_allow_nonphysical_inertia_agrees_with_pinocchio() {
         assert!(w.starts_with(&format!("link `{link}`: inertia")), "{w}");
         assert!(w.contains("ixx + iyy < izz"), "{w}");
     }
-    let mut table = WorstTable::new();
-    compare::<30>(case.label, parsed.model, case.tip, &reference, &mut table)
-        .unwrap_or_else(|e| panic!("{e}"));
-    println!("PR2 (allow_nonphysical_inertia) vs Pinocchio, worst relative error:\n{table}");
-    let above = table.above(TOL);
-    assert!(above.is_empty(), "above {TOL:.0e}: {above:?}");
+    let mut run = Conformance::new("PR2 (allow_nonphysical_inertia)");
+    let result = compare::<30>(case.label, parsed.model, case.tip, &reference, run.table());
+    run.outcome(case.label, result);
+    run.verdict(|_| true);
 }

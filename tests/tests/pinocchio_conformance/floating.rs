@@ -12,6 +12,7 @@
 //! The generated floating model of ANYmal B (`tests/build.rs`, through `Builder`) is compared
 //! the same way, with its four feet as frames.
 
+use super::record::{Centroidal, Conformance, FrameValues, Recorder, RefCentroidal};
 use super::{mat_ours, permutation, run_python, vec_ours, RefFrame, FLOOR, TOL};
 use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_runtime::nalgebra::SVector;
@@ -21,7 +22,6 @@ use dynctl_runtime::{
 };
 use dynctl_tests::{python, rel_err, WorstTable};
 use serde::Deserialize;
-use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Seed and number of the random states.
@@ -70,10 +70,8 @@ struct FloatingState {
     nonlinear_effects: Vec<f64>,
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
-    com: [f64; 3],
-    com_jacobian: Vec<Vec<f64>>,
-    centroidal_matrix: Vec<Vec<f64>>,
-    centroidal_bias: [f64; 6],
+    #[serde(flatten)]
+    centroidal: RefCentroidal,
     frames: Vec<RefFrame>,
 }
 
@@ -117,8 +115,7 @@ fn load(
         return Err("the parser gave a fixed base for floating_base".into());
     };
     let parsed = inertia.to_parameters();
-    let error = rel_err(&parsed, &reference.base_parameters, FLOOR);
-    table.record(case.label, "base inertia", error);
+    Recorder::new(table, case.label).record("base inertia", &parsed, &reference.base_parameters);
     Ok((model, reference))
 }
 
@@ -149,54 +146,47 @@ where
     let names: Vec<&str> = robot.joint_names().collect();
     let perm = permutation(&names, &reference.joint_names)?;
     let (perm_q, perm_v) = (with_base(7, &perm), with_base(6, &perm));
-    let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
-        table.record(label, quantity, rel_err(ours, theirs, FLOOR));
-    };
+    let mut rec = Recorder::new(table, label);
     for s in &reference.states {
         let q = vec_ours::<NQ>(&s.q, &perm_q);
         let [v, a, tau] = [&s.v, &s.a, &s.tau].map(|x| vec_ours::<NV>(x, &perm_v));
         let square = |m: &[Vec<f64>]| mat_ours(m, &perm_v, true);
         let vector = |x: &[f64]| vec_ours::<NV>(x, &perm_v);
         let m_ref = square(&s.mass_matrix);
-        rec("M", robot.mass_matrix(&q).as_slice(), m_ref.as_slice());
+        rec.record("M", robot.mass_matrix(&q).as_slice(), m_ref.as_slice());
         if s.aba.is_some() {
             let m_inv = m_ref.try_inverse().ok_or("Pinocchio's M is singular")?;
-            rec(
+            rec.record(
                 "Minv",
                 robot.mass_matrix_inverse(&q).as_slice(),
                 m_inv.as_slice(),
             );
         }
         let c = robot.coriolis_matrix(&q, &v);
-        rec("C", c.as_slice(), square(&s.coriolis_matrix).as_slice());
-        rec(
+        rec.record("C", c.as_slice(), square(&s.coriolis_matrix).as_slice());
+        rec.record(
             "g",
             robot.gravity(&q).as_slice(),
             vector(&s.gravity_torque).as_slice(),
         );
         let n = robot.nonlinear_effects(&q, &v);
-        rec("n", n.as_slice(), vector(&s.nonlinear_effects).as_slice());
+        rec.record("n", n.as_slice(), vector(&s.nonlinear_effects).as_slice());
         let tau_id = robot.inverse_dynamics(&q, &v, &a);
-        rec("tau", tau_id.as_slice(), vector(&s.rnea).as_slice());
+        rec.record("tau", tau_id.as_slice(), vector(&s.rnea).as_slice());
         if let Some(aba) = &s.aba {
             let qdd = robot.forward_dynamics(&q, &v, &tau);
-            rec("qdd", qdd.as_slice(), vector(aba).as_slice());
+            rec.record("qdd", qdd.as_slice(), vector(aba).as_slice());
         }
-        rec("com", robot.centre_of_mass(&q).as_slice(), &s.com);
-        let j_c = mat_ours(&s.com_jacobian, &perm_v, false);
-        rec(
-            "Jcom",
-            robot.centre_of_mass_jacobian(&q).as_slice(),
-            j_c.as_slice(),
-        );
-        let a_g = mat_ours(&s.centroidal_matrix, &perm_v, false);
-        rec(
-            "Ag",
-            robot.centroidal_momentum_matrix(&q).as_slice(),
-            a_g.as_slice(),
-        );
+        let (com, com_jacobian) = (robot.centre_of_mass(&q), robot.centre_of_mass_jacobian(&q));
+        let matrix = robot.centroidal_momentum_matrix(&q);
         let bias = robot.centroidal_momentum_bias(&q, &v);
-        rec("dAg_v", bias.as_slice(), &s.centroidal_bias);
+        let ours = Centroidal {
+            com: com.as_slice(),
+            com_jacobian: com_jacobian.as_slice(),
+            matrix: matrix.as_slice(),
+            bias: bias.as_slice(),
+        };
+        rec.centroidal(ours, &s.centroidal, &perm_v);
     }
     Ok((perm_q, perm_v))
 }
@@ -216,30 +206,19 @@ where
     let frames = robot.frame_names();
     let (_, reference) = load(python, &case, Some(&frames[..]), table)?;
     let (perm_q, perm_v) = compare_dynamics(label, robot, &reference, table)?;
+    let mut rec = Recorder::new(table, format!("{label}:frames"));
     for id in FrameId::<F>::all() {
-        let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
-            table.record(
-                &format!("{label}:frames"),
-                quantity,
-                rel_err(ours, theirs, FLOOR),
-            );
-        };
         for s in &reference.states {
-            let theirs = &s.frames[id.index()];
             let q = vec_ours::<NQ>(&s.q, &perm_q);
             let v = vec_ours::<NV>(&s.v, &perm_v);
-            let pose = robot.frame_pose(id, &q);
-            let rot: Vec<f64> = theirs.rotation.iter().flatten().copied().collect();
-            rec("R", pose.rotation.matrix().transpose().as_slice(), &rot);
-            rec("p", pose.translation.vector.as_slice(), &theirs.translation);
-            let j_ref = mat_ours(&theirs.jacobian, &perm_v, false);
-            rec(
-                "J",
-                robot.frame_jacobian(id, &q).as_slice(),
-                j_ref.as_slice(),
-            );
+            let j = robot.frame_jacobian(id, &q);
             let jdv = robot.frame_jacobian_dot_qdot(id, &q, &v);
-            rec("Jdv", jdv.as_slice(), &theirs.jdot_qdot);
+            let ours = FrameValues {
+                pose: robot.frame_pose(id, &q),
+                jacobian: j.as_slice(),
+                jdot: jdv.as_slice(),
+            };
+            rec.frame(ours, "Jdv", &s.frames[id.index()], &perm_v);
         }
     }
     Ok(())
@@ -255,31 +234,25 @@ fn compare_frames<const NQ: usize, const NV: usize>(
     table: &mut WorstTable,
 ) -> Result<(), String> {
     let model = robot.model();
+    let mut rec = Recorder::new(table, format!("{label}:frames"));
     for (k, frame) in model.frames.iter().enumerate() {
         let one = robot
             .clone()
             .with_frames([frame.name.as_str()])
             .map_err(|e| e.to_string())?;
         let id = FrameId::<1>::new(0).expect("one frame");
-        let mut rec = |quantity: &str, ours: &[f64], theirs: &[f64]| {
-            table.record(
-                &format!("{label}:frames"),
-                quantity,
-                rel_err(ours, theirs, FLOOR),
-            );
-        };
         for s in &reference.states {
             let theirs = s.frames.get(k).ok_or("reference.py gave too few frames")?;
             let q = vec_ours::<NQ>(&s.q, perm_q);
             let v = vec_ours::<NV>(&s.v, perm_v);
-            let pose = one.frame_pose(id, &q);
-            let rot: Vec<f64> = theirs.rotation.iter().flatten().copied().collect();
-            rec("R", pose.rotation.matrix().transpose().as_slice(), &rot);
-            rec("p", pose.translation.vector.as_slice(), &theirs.translation);
-            let j_ref = mat_ours(&theirs.jacobian, perm_v, false);
-            rec("J", one.frame_jacobian(id, &q).as_slice(), j_ref.as_slice());
+            let j = one.frame_jacobian(id, &q);
             let jdv: SVector<f64, 6> = one.frame_jacobian_dot_qdot(id, &q, &v);
-            rec("Jdv", jdv.as_slice(), &theirs.jdot_qdot);
+            let ours = FrameValues {
+                pose: one.frame_pose(id, &q),
+                jacobian: j.as_slice(),
+                jdot: jdv.as_slice(),
+            };
+            rec.frame(ours, "Jdv", theirs, perm_v);
         }
     }
     Ok(())
@@ -288,25 +261,18 @@ fn compare_frames<const NQ: usize, const NV: usize>(
 #[test]
 fn generic_floating_model_agrees_with_pinocchio() {
     let python = python().unwrap_or_else(|e| panic!("{e}"));
-    let mut table = WorstTable::new();
-    let mut failed = BTreeMap::new();
+    let mut run = Conformance::new("the floating base");
     for case in FLOATING_CASES {
-        let loaded = load(&python, case, None, &mut table);
+        let table = run.table();
+        let loaded = load(&python, case, None, table);
         let result = loaded.and_then(|(model, reference)| match model.dof() {
-            12 => compare::<19, 18>(case.label, model, &reference, &mut table),
-            32 => compare::<39, 38>(case.label, model, &reference, &mut table),
+            12 => compare::<19, 18>(case.label, model, &reference, table),
+            32 => compare::<39, 38>(case.label, model, &reference, table),
             d => Err(format!("no instantiation for {d} joints")),
         });
-        if let Err(e) = result {
-            failed.insert(case.label, e);
-        }
+        run.outcome(case.label, result);
     }
-    println!("floating base vs Pinocchio, worst relative error (tolerance {TOL:.0e}):\n{table}");
-    let above = table.above(TOL);
-    assert!(
-        failed.is_empty() && above.is_empty() && table.worst("erd/talos_reduced", "qdd").is_some(),
-        "the floating base disagrees with Pinocchio: {failed:?}, above {TOL:.0e}: {above:?}"
-    );
+    run.verdict(|table| table.worst("erd/talos_reduced", "qdd").is_some());
 }
 
 #[test]
@@ -315,13 +281,8 @@ fn generated_floating_model_agrees_with_pinocchio() {
         panic!("the example-robot-data models were not generated at build time: {why}");
     }
     let python = python().unwrap_or_else(|e| panic!("{e}"));
-    let mut table = WorstTable::new();
-    let result = super::check_floating_generated(&python, &mut table);
-    println!("generated floating model vs Pinocchio, worst relative error:\n{table}");
-    let above = table.above(TOL);
-    assert!(
-        result.is_ok() && above.is_empty() && table.worst("erd/anymal_b:frames", "J").is_some(),
-        "the generated floating model disagrees with Pinocchio: {result:?}, above {TOL:.0e}: \
-         {above:?}"
-    );
+    let mut run = Conformance::new("the generated floating model");
+    let result = super::check_floating_generated(&python, run.table());
+    run.outcome("erd/anymal_b", result);
+    run.verdict(|table| table.worst("erd/anymal_b:frames", "J").is_some());
 }
