@@ -190,6 +190,13 @@ struct RefState {
     frames: Vec<RefFrame>,
 }
 
+impl RefState {
+    /// The state's `q`, `q̇`, `q̈` and `τ` in dynctl's order (`perm`, see [`permutation`]).
+    fn inputs<const N: usize>(&self, perm: &[usize]) -> [SVector<f64, N>; 4] {
+        [&self.q, &self.qd, &self.qdd, &self.tau].map(|v| vec_ours::<N>(v, perm))
+    }
+}
+
 /// One frame's values in a [`RefState`].
 #[derive(Deserialize)]
 struct RefFrame {
@@ -305,8 +312,7 @@ fn compare_centroidal<const N: usize, R: CentroidalModel<N>>(
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
     let mut rec = Recorder::new(table, label);
     for s in &reference.states {
-        let q = vec_ours::<N>(&s.q, &perm);
-        let qd = vec_ours::<N>(&s.qd, &perm);
+        let [q, qd, ..] = s.inputs::<N>(&perm);
         let (com, com_jacobian) = (robot.centre_of_mass(&q), robot.centre_of_mass_jacobian(&q));
         let matrix = robot.centroidal_momentum_matrix(&q);
         let bias = robot.centroidal_momentum_bias(&q, &qd);
@@ -365,8 +371,7 @@ fn compare_frames<const N: usize>(
         .map_err(|e| e.to_string())?;
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
     for s in &reference.states {
-        let q = vec_ours::<N>(&s.q, &perm);
-        let qd = vec_ours::<N>(&s.qd, &perm);
+        let [q, qd, ..] = s.inputs::<N>(&perm);
         if s.frames.len() != FRAMES {
             return Err(format!("reference.py gave {} frames", s.frames.len()));
         }
@@ -437,7 +442,7 @@ fn compare_regressor<const N: usize>(
     rec.record("pi", &pi, &pi_ref);
     let mut y = vec![0.0; N * p];
     for s in &reference.states {
-        let [q, qd, qdd] = [&s.q, &s.qd, &s.qdd].map(|v| vec_ours::<N>(v, &perm));
+        let [q, qd, qdd, _] = s.inputs::<N>(&perm);
         let (q, qd, qdd) = (q.as_slice(), qd.as_slice(), qdd.as_slice());
         joint_torque_regressor::<f64, Dynamic>(
             model,
@@ -475,7 +480,7 @@ fn compare_derivatives<const N: usize, R: DerivativeModel<N>>(
         out.record(quantity, ours.as_slice(), theirs.as_slice());
     };
     for s in &reference.states {
-        let [q, qd, qdd, tau] = [&s.q, &s.qd, &s.qdd, &s.tau].map(|v| vec_ours::<N>(v, &perm));
+        let [q, qd, qdd, tau] = s.inputs::<N>(&perm);
         let (dq, dqd) = robot.inverse_dynamics_derivatives(&q, &qd, &qdd);
         rec("dtau_dq", &dq, &s.dtau_dq);
         rec("dtau_dqd", &dqd, &s.dtau_dqd);
@@ -506,10 +511,7 @@ fn compare_robot<const N: usize, R: RobotModel<N>>(
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
     let mut rec = Recorder::new(table, label);
     for s in &reference.states {
-        let q = vec_ours::<N>(&s.q, &perm);
-        let qd = vec_ours::<N>(&s.qd, &perm);
-        let qdd = vec_ours::<N>(&s.qdd, &perm);
-        let tau = vec_ours::<N>(&s.tau, &perm);
+        let [q, qd, qdd, tau] = s.inputs::<N>(&perm);
 
         // Tip pose as [R | p], 3×4.
         let pose = robot.forward_kinematics(&q);
