@@ -136,7 +136,7 @@ impl Conformance {
         let ran = ran(&self.table);
         assert!(
             self.failed.is_empty() && above.is_empty() && ran,
-            "{} disagrees with Pinocchio (see the table above): {} robot(s) failed {:?}, \
+            "{} vs Pinocchio, disagreement (see the table above): {} robot(s) failed {:?}, \
              quantities above {TOL:.0e}: {above:?}, expected rows present: {ran}",
             self.title,
             self.failed.len(),
