@@ -1,7 +1,8 @@
 //! Per-call timings of every `RobotModel` function, generated code (`robot_model!`) vs the
 //! generic algorithms (`GenericModel`), f64, for the UR5, the xArm7, the Panda and the PUMA 560;
 //! plus the fused `dynamics_terms` vs the five separate calls it replaces; the Panda's
-//! `FramesModel` (one frame) and `CentroidalModel` functions.
+//! `FramesModel` (one frame) and `CentroidalModel` functions; Solo12's fused
+//! `frames_dynamics_terms` over its four feet vs the 14 separate calls it replaces.
 //!
 //! Each benchmark cycles over a fixed set of seeded random states, every input and output
 //! through `black_box`. Criterion ids are `ROBOT/IMPL/FUNCTION` (IMPL = `generated` or
@@ -13,14 +14,15 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use dynctl_codegen::load_model;
+use dynctl_codegen::{load_model, load_model_with, ParseOptions};
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::Arguments;
 use dynctl_runtime::registry::Group;
+use dynctl_runtime::registry::{Arguments, FloatingArguments};
 use dynctl_runtime::{
-    BaseRegressorModel, CentroidalModel, DerivativeModel, FrameId, FramesModel, Function,
-    GenericBaseModel, GenericModel, ParameterModel, RegressorModel, RobotModel,
+    BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
+    FrameId, FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel,
+    ParameterModel, RegressorModel, RobotModel,
 };
 use dynctl_tests::{workspace_path, Rng};
 
@@ -43,6 +45,12 @@ robot_model!(
 );
 robot_model!("../robots/xarm7.urdf", name = Xarm7, tip = "link_eef");
 robot_model!("../robots/puma560.yaml", name = Puma560);
+robot_model!(
+    "../robots/solo12.urdf",
+    name = Solo12,
+    floating_base = true,
+    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+);
 
 /// Number of random states each benchmark cycles over.
 const STATES: usize = 64;
@@ -64,19 +72,19 @@ fn states<const N: usize>(model: &dynctl_runtime::Model, seed: u64) -> Vec<State
 }
 
 /// Benchmarks `f(model, state)` under `ROBOT/IMPL/FUNCTION`, cycling over `states`.
-fn bench_one<const N: usize, M, R>(
+fn bench_one<S, M, R>(
     c: &mut Criterion,
     (robot, implementation, function): (&str, &str, &str),
     model: &M,
-    states: &[State<N>],
-    f: impl Fn(&M, &State<N>) -> R,
+    states: &[S],
+    f: impl Fn(&M, &S) -> R,
 ) {
     let mut group = c.benchmark_group(robot);
     group.bench_function(BenchmarkId::new(implementation, function), |b| {
         let mut k = 0;
         b.iter(|| {
             let s = black_box(&states[k]);
-            k = if k + 1 == STATES { 0 } else { k + 1 };
+            k = if k + 1 == states.len() { 0 } else { k + 1 };
             // The result stays where the call wrote it: black_box on a reference costs no
             // copy of a returned matrix.
             let r = f(black_box(model), s);
@@ -246,6 +254,63 @@ fn bench_panda_frames(c: &mut Criterion, seed: u64) {
     bench_frames_centroidal::<9, 2, _>(c, "panda", "generic", &generic, &states);
 }
 
+/// The fused `frames_dynamics_terms` of a floating model with `F` frames vs the separate calls
+/// it replaces (each frame's pose, J and J̇v, then M and n), each output through black_box so
+/// that nothing is shared between the calls.
+fn bench_frames_terms<const NQ: usize, const NV: usize, const F: usize, M>(
+    c: &mut Criterion,
+    (robot, implementation): (&str, &str),
+    model: &M,
+    states: &[FloatingArguments<f64, NQ, NV>],
+) where
+    M: FloatingFramesModel<NQ, NV, F>,
+{
+    type X<const NQ: usize, const NV: usize> = FloatingArguments<f64, NQ, NV>;
+    let id = (robot, implementation, "frames_dynamics_terms");
+    bench_one(c, id, model, states, |m: &M, s: &X<NQ, NV>| {
+        m.frames_dynamics_terms(&s.q, &s.v)
+    });
+    let id = (robot, implementation, "separate_frames_terms");
+    bench_one(c, id, model, states, |m: &M, s: &X<NQ, NV>| {
+        for frame in FrameId::<F>::all() {
+            black_box(m.frame_pose(frame, &s.q));
+            black_box(m.frame_jacobian(frame, &s.q));
+            black_box(m.frame_jacobian_dot_qdot(frame, &s.q, &s.v));
+        }
+        black_box(m.mass_matrix(&s.q));
+        m.nonlinear_effects(&s.q, &s.v)
+    });
+}
+
+/// Solo12's four feet on its free-flying base: fused vs separate, generated and generic.
+fn bench_solo12_feet(c: &mut Criterion, seed: u64) {
+    let floating = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(workspace_path("robots/solo12.urdf"), floating)
+        .expect("robot description loads")
+        .model;
+    let generic = GenericFloatingModel::<19, 18>::new(model)
+        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
+        .expect("generic model");
+    let mut rng = Rng::new(seed);
+    let states: Vec<FloatingArguments<f64, 19, 18>> = (0..STATES)
+        .map(|_| {
+            let u = SVector::<f64, 18>::from_fn(|_, _| rng.uniform(0.0, 1.0));
+            let mut v = || SVector::<f64, 18>::from_column_slice(&rng.normal_vec(18));
+            FloatingArguments {
+                q: generic.random_configuration(&u, [-1.0; 3], [1.0; 3]),
+                v: v(),
+                a: v(),
+                tau: v(),
+            }
+        })
+        .collect();
+    bench_frames_terms::<19, 18, 4, _>(c, ("solo12_feet", "generated"), &Solo12, &states);
+    bench_frames_terms::<19, 18, 4, _>(c, ("solo12_feet", "generic"), &generic, &states);
+}
+
 /// Generated vs generic for one robot description.
 fn bench_robot<const N: usize, G: RobotModel<N>>(
     c: &mut Criterion,
@@ -314,6 +379,7 @@ fn benches(c: &mut Criterion) {
     bench_derivatives(c, ur5, &Ur5, 5);
     bench_derivatives(c, panda, &Panda, 6);
     bench_panda_frames(c, 6);
+    bench_solo12_feet(c, 12);
     bench_robot(
         c,
         "puma560",

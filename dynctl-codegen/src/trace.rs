@@ -37,14 +37,22 @@ pub struct Part {
     pub rows: usize,
     /// Columns.
     pub cols: usize,
-    /// Element order within the block.
+    /// Element order within each value of the block.
     pub layout: Layout,
+    /// How many `rows × cols` values the block holds one after another (F for a per-frame
+    /// field, [`Block::count`](dynctl_runtime::registry::Block::count); 1 otherwise).
+    pub count: usize,
 }
 
 impl Part {
     /// Number of outputs in the block.
     pub fn len(&self) -> usize {
-        self.rows * self.cols
+        self.rows * self.cols * self.count
+    }
+
+    /// Index of the first output of the block's value `k` (below [`count`](Self::count)).
+    pub fn value_offset(&self, k: usize) -> usize {
+        self.offset + k * self.rows * self.cols
     }
 
     /// Whether the block is empty (a 0-DoF model's matrices).
@@ -72,8 +80,8 @@ pub struct TracedFunction {
     /// Every candidate algorithm that was traced and its operation counts (chosen: least
     /// [`OpCounts::cost`], the first listed on a tie); empty for functions with one algorithm.
     pub candidates: Vec<(Method, OpCounts)>,
-    /// For a per-frame function ([`Group::per_frame`]), the frame it was traced for (an index
-    /// into [`FunctionSet::frames`]).
+    /// For a per-frame function ([`Function::per_frame`]), the frame it was traced for (an
+    /// index into [`FunctionSet::frames`]).
     pub frame: Option<usize>,
 }
 
@@ -228,6 +236,7 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
         .map_or(&[][..], |p| p.base.independent());
     let cx = Context {
         base: columns,
+        frames: &options.frames,
         ..Context::new(&traced_model, tip)
     };
     // The centre of mass and the momentum see every body's mass: never regrouped.
@@ -301,7 +310,7 @@ type Instance = (Function, Option<usize>);
 /// The instances of `f`: `(index into frames, model frame)` per frame for a per-frame
 /// function, one `(None, None)` (the context's tip) otherwise.
 fn instances(f: Function, frames: &[usize]) -> Vec<(Option<usize>, Option<usize>)> {
-    match f.spec().group.per_frame() {
+    match f.per_frame() {
         true => frames
             .iter()
             .enumerate()
@@ -359,7 +368,9 @@ fn trace_function(
     cx: &Context<'_>,
     inputs: &BTreeMap<InputKind, Vec<Sym>>,
 ) -> Vec<Sym> {
-    let dims = Dims::of(cx.model).with_base(cx.base.len());
+    let dims = Dims::of(cx.model)
+        .with_base(cx.base.len())
+        .with_frames(cx.frames.len());
     let args: Vec<&[Sym]> = f.spec().inputs.iter().map(|k| &inputs[k][..]).collect();
     let mut blocks: Vec<Vec<Sym>> = f
         .blocks(&dims)
@@ -402,6 +413,7 @@ fn choose(
                 rows: b.rows,
                 cols: b.cols,
                 layout: b.layout,
+                count: b.count,
             };
             offset += b.len();
             part

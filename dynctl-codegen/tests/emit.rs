@@ -59,8 +59,13 @@ fn output_is_self_contained_and_stamped() {
     assert!(code.contains("pub struct Ur5;"));
 }
 
-/// Code with the opt-in `groups`, on a free-flying base when `floating`.
-fn generated_with(robot: &str, name: &str, groups: &[Group], floating: bool) -> String {
+/// Code with the opt-in `groups` and `frames`, on a free-flying base when `floating`.
+fn generated_with(
+    robot: &str,
+    name: &str,
+    (groups, frames): (&[Group], &[&str]),
+    floating: bool,
+) -> String {
     let options = ParseOptions {
         floating_base: floating,
         ..ParseOptions::default()
@@ -69,6 +74,7 @@ fn generated_with(robot: &str, name: &str, groups: &[Group], floating: bool) -> 
     let opts = Options {
         name: Some(name.into()),
         groups: groups.to_vec(),
+        frames: frames.iter().map(|f| f.to_string()).collect(),
         ..Options::default()
     };
     generate(&model, robot, &opts).unwrap().code
@@ -78,13 +84,21 @@ fn generated_with(robot: &str, name: &str, groups: &[Group], floating: bool) -> 
 fn output_is_rustfmt_clean() {
     // Beyond the default functions: the regressor's packed index arrays (UR5), the derivatives'
     // calls with wide constants (Panda), twelve short joint names on a floating base (Solo12) —
-    // where prettyplease's layout differs from rustfmt's without `emit::layout`.
+    // where prettyplease's layout differs from rustfmt's without `emit::layout`; the fused
+    // terms over the Panda's fingers and Solo12's feet (arrays of per-frame values).
     let (regressor, derivatives) = (&[Group::Regressor][..], &[Group::Derivatives][..]);
+    let fingers = &["panda_leftfinger", "panda_rightfinger"][..];
+    let feet = &["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"][..];
     for (robot, name, groups, floating) in [
-        ("robots/planar_2r.urdf", "Planar2r", &[][..], false),
-        ("robots/ur5.urdf", "Ur5", regressor, false),
-        ("robots/panda.urdf", "Panda", derivatives, false),
-        ("robots/solo12.urdf", "Solo12", &[][..], true),
+        (
+            "robots/planar_2r.urdf",
+            "Planar2r",
+            (&[][..], &[][..]),
+            false,
+        ),
+        ("robots/ur5.urdf", "Ur5", (regressor, &[]), false),
+        ("robots/panda.urdf", "Panda", (derivatives, fingers), false),
+        ("robots/solo12.urdf", "Solo12", (&[], feet), true),
     ] {
         let code = generated_with(robot, name, groups, floating);
         let path =
@@ -144,4 +158,21 @@ fn type_names_derive_from_robot_names() {
         dynctl_codegen::generate::type_name_for("6dof-arm"),
         "Robot6dofArm"
     );
+}
+
+#[test]
+fn listed_frames_bring_one_fused_terms_function_over_all_of_them() {
+    let feet = &["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"][..];
+    let code = generated_with("robots/solo12.urdf", "Solo12", (&[], feet), true);
+    let signature = "-> ::dynctl_runtime::FramesDynamicsTerms<T, 18, 4>";
+    assert_eq!(code.matches(signature).count(), 1, "one fused function");
+    assert!(code.contains("//   frames_dynamics_terms: "), "stamped");
+    // Traced once over the frames, not once per frame.
+    assert!(!code.contains("fn frames_dynamics_terms_0"));
+    let fingers = &["panda_leftfinger", "panda_rightfinger"][..];
+    let code = generated_with("robots/panda.urdf", "Panda", (&[], fingers), false);
+    assert!(code.contains("-> ::dynctl_runtime::FramesDynamicsTerms<T, 9, 2>"));
+    // No frames, no frame functions.
+    let code = generated_with("robots/panda.urdf", "Panda", (&[], &[]), false);
+    assert!(!code.contains("frames_dynamics_terms"));
 }

@@ -51,7 +51,7 @@ fn traced_floating_functions_equal_the_algorithms() {
                     _ => &[f.method.unwrap_or(Method::Direct)],
                 };
                 for &method in methods {
-                    let want = reference(&model, tip, f.function, method, &x);
+                    let want = reference_over(&model, (tip, &frames), f.function, method, &x);
                     let e = rel_err(&got, &want);
                     assert!(e <= TOL, "{} ({method:?}, frame {tip}): {e:e}", f.name);
                 }

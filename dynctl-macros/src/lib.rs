@@ -19,7 +19,7 @@
 //!   free-flyer; a URDF `floating` joint from a massless root means the same without it);
 //! - `frames = ["left_gripper", "right_gripper"]`: also implement `FramesModel<N, F>` (pose,
 //!   Jacobian and `J̇q̇` of each frame, addressed by `FrameId` or the generated `{Name}Frame`
-//!   enum);
+//!   enum, and the fused `frames_dynamics_terms` over all of them with `M` and `n`);
 //! - `NAME = true` for an opt-in group: `regressor`, `parameters`, `derivatives`, `centroidal`.
 //!
 //! A missing file, a bad description, an unknown tip or option is a compile error at the

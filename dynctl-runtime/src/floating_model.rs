@@ -3,7 +3,7 @@
 
 use crate::free_flyer;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
-use crate::{Float, FrameId};
+use crate::{Float, FrameId, FramesDynamicsTerms};
 
 /// Turn of the joints' random coordinates: `[−π, π)`.
 const JOINT_RANGE: f64 = core::f64::consts::TAU;
@@ -165,6 +165,30 @@ pub trait FloatingFramesModel<const NQ: usize, const NV: usize, const F: usize>:
         q: &SVector<T, NQ>,
         v: &SVector<T, NV>,
     ) -> SVector<T, 6>;
+
+    /// Every frame's pose, Jacobian (6×NV) and `J̇ v` in the world with `M(q)` and `n(q, v)`,
+    /// at one `(q, v)`: the terms of a whole-body controller for all feet (the floating
+    /// form of [`FramesModel::frames_dynamics_terms`](crate::FramesModel::frames_dynamics_terms),
+    /// same name and result type with NV columns; a floating model has no single-tip
+    /// `dynamics_terms`).
+    ///
+    /// The default calls the separate functions; generated code overrides it with one fused
+    /// function sharing the sines and cosines, the kinematic chain and the common
+    /// subexpressions.
+    fn frames_dynamics_terms<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+    ) -> FramesDynamicsTerms<T, NV, F> {
+        let frames = FrameId::<F>::all();
+        FramesDynamicsTerms {
+            poses: frames.map(|k| self.frame_pose(k, q)),
+            jacobians: frames.map(|k| self.frame_jacobian(k, q)),
+            jacobian_dot_qdots: frames.map(|k| self.frame_jacobian_dot_qdot(k, q, v)),
+            mass_matrix: self.mass_matrix(q),
+            nonlinear_effects: self.nonlinear_effects(q, v),
+        }
+    }
 }
 
 /// The centre of mass and the centroidal momentum of a [`FloatingModel`] in the world

@@ -1,5 +1,6 @@
 //! [`FramesModel`]: the kinematics of several frames (the feet of a legged robot, both
-//! grippers of a dual-arm one), each addressed by a [`FrameId`].
+//! grippers of a dual-arm one), each addressed by a [`FrameId`], and
+//! [`FramesDynamicsTerms`], every frame's kinematics with `M` and `n` at one state.
 
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::{Float, RobotModel};
@@ -39,7 +40,9 @@ impl<const F: usize> FrameId<F> {
 ///
 /// Implemented by [`GenericFramesModel`](crate::GenericFramesModel) and by generated code
 /// (`robot_model!(…, frames = ["left_gripper", "right_gripper"])`), where each frame is its
-/// own straight-line function and the `frame` argument selects it.
+/// own straight-line function and the `frame` argument selects it; there
+/// [`frames_dynamics_terms`](Self::frames_dynamics_terms) is one straight-line function over
+/// all frames, `M` and `n`.
 ///
 /// ```
 /// use dynctl_runtime::nalgebra::SVector;
@@ -77,4 +80,43 @@ pub trait FramesModel<const N: usize, const F: usize>: RobotModel<N> {
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
     ) -> SVector<T, 6>;
+
+    /// Every frame's pose, Jacobian and `J̇ q̇` with `M(q)` and `n(q, q̇)`, at one `(q, q̇)`:
+    /// what a computed-torque or whole-body controller needs for all its feet or hands.
+    ///
+    /// The default calls the separate functions; generated code overrides it with one fused
+    /// function, which shares the sines and cosines, the kinematic chain and the common
+    /// subexpressions between the frames and the dynamics.
+    fn frames_dynamics_terms<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+    ) -> FramesDynamicsTerms<T, N, F> {
+        let frames = FrameId::<F>::all();
+        FramesDynamicsTerms {
+            poses: frames.map(|k| self.frame_pose(k, q)),
+            jacobians: frames.map(|k| self.frame_jacobian(k, q)),
+            jacobian_dot_qdots: frames.map(|k| self.frame_jacobian_dot_qdot(k, q, qd)),
+            mass_matrix: self.mass_matrix(q),
+            nonlinear_effects: self.nonlinear_effects(q, qd),
+        }
+    }
+}
+
+/// The terms of [`FramesModel::frames_dynamics_terms`] and (with `N` = NV, the velocity
+/// entries, and the world for the base) of
+/// [`FloatingFramesModel::frames_dynamics_terms`](crate::FloatingFramesModel::frames_dynamics_terms):
+/// the `F` frames' kinematics, each array in [`FrameId`] order, with the joint-space dynamics.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FramesDynamicsTerms<T: Float, const N: usize, const F: usize> {
+    /// Each frame's pose (as [`FramesModel::frame_pose`]).
+    pub poses: [IsometryMatrix3<T>; F],
+    /// Each frame's Jacobian, 6×N, rows `[v; ω]` (as [`FramesModel::frame_jacobian`]).
+    pub jacobians: [SMatrix<T, 6, N>; F],
+    /// Each frame's `J̇ q̇` (as [`FramesModel::frame_jacobian_dot_qdot`]).
+    pub jacobian_dot_qdots: [SVector<T, 6>; F],
+    /// `M(q)`, N×N.
+    pub mass_matrix: SMatrix<T, N, N>,
+    /// `n(q, q̇) = C(q, q̇) q̇ + g(q)`.
+    pub nonlinear_effects: SVector<T, N>,
 }

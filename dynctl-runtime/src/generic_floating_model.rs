@@ -2,10 +2,11 @@
 //! [`FloatingFramesModel`].
 
 use crate::floating_model::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
+use crate::generic_model::frames_dynamics_terms;
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
 use crate::registry::{Context, Function};
-use crate::{Bounded, Error, ErrorKind, Float, FrameId};
+use crate::{Bounded, Error, ErrorKind, Float, FrameId, FramesDynamicsTerms};
 use alloc::format;
 
 /// A free-flying-base model evaluated by the generic algorithms at run time (the registry's
@@ -275,5 +276,17 @@ impl<const NQ: usize, const NV: usize, const F: usize> FloatingFramesModel<NQ, N
     ) -> SVector<T, 6> {
         let (tip, x) = (self.frame_index(frame), [q.as_slice(), v.as_slice()]);
         self.generic.matrix(Function::FrameJacobianDotQdot, tip, &x)
+    }
+
+    fn frames_dynamics_terms<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+    ) -> FramesDynamicsTerms<T, NV, F> {
+        let cx = Context {
+            frames: &self.frames,
+            ..Context::new(&self.generic.model, NO_TIP)
+        };
+        frames_dynamics_terms::<T, Bounded<NV>, NV, F>(&cx, &[q.as_slice(), v.as_slice()])
     }
 }

@@ -9,8 +9,8 @@ use crate::nalgebra::{
 use crate::registry::{Context, Function, Method};
 use crate::regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::robot_model::{DynamicsTerms, RobotModel};
-use crate::{CentroidalModel, FrameId, FramesModel};
-use crate::{DerivativeModel, Fixed, Float};
+use crate::{CentroidalModel, FrameId, FramesDynamicsTerms, FramesModel};
+use crate::{DerivativeModel, Fixed, Float, Storage};
 use crate::{Error, ErrorKind};
 use alloc::format;
 
@@ -99,12 +99,47 @@ impl<const N: usize> GenericModel<N> {
 }
 
 /// The isometry of the two blocks of a pose: translation and row-major rotation.
-fn isometry<T: Float>(t: [T; 3], r: &[T]) -> IsometryMatrix3<T> {
+pub(crate) fn isometry<T: Float>(t: [T; 3], r: &[T]) -> IsometryMatrix3<T> {
     let m = Matrix3::from_row_slice(r);
     IsometryMatrix3::from_parts(
         Translation3::from(Vector3::from(t)),
         Rotation3::from_matrix_unchecked(m),
     )
+}
+
+/// [`Function::FramesDynamicsTerms`] by the registry's composition on the stack (storage `S`)
+/// in `cx`, whose [`frames`](Context::frames) are the `F` frames: the generic models'
+/// `frames_dynamics_terms`, `C` the velocity entries (N, or NV on a free-flying base). `x` is
+/// `[q, q̇]`.
+pub(crate) fn frames_dynamics_terms<T: Float, S: Storage, const C: usize, const F: usize>(
+    cx: &Context<'_>,
+    x: &[&[T]],
+) -> FramesDynamicsTerms<T, C, F> {
+    let zero = <T as crate::Real>::zero();
+    // The per-frame blocks as arrays of the values' column-major entries (`[[T; 6]; C]` is a
+    // 6×C matrix's storage), flattened into one slice each.
+    let (mut t, mut r) = ([[zero; 3]; F], [[zero; 9]; F]);
+    let mut j = [[[zero; 6]; C]; F];
+    let mut jdq = [[zero; 6]; F];
+    let mut mass_matrix = SMatrix::<T, C, C>::zeros();
+    let mut nonlinear_effects = SVector::<T, C>::zeros();
+    let mut out: [&mut [T]; 6] = [
+        t.as_flattened_mut(),
+        r.as_flattened_mut(),
+        j.as_flattened_mut().as_flattened_mut(),
+        jdq.as_flattened_mut(),
+        mass_matrix.as_mut_slice(),
+        nonlinear_effects.as_mut_slice(),
+    ];
+    let f = Function::FramesDynamicsTerms;
+    f.evaluate::<T, S>(f.spec().methods[0], cx, x, &mut out);
+    FramesDynamicsTerms {
+        poses: core::array::from_fn(|k| isometry(t[k], &r[k])),
+        jacobians: j.map(SMatrix::from),
+        jacobian_dot_qdots: jdq.map(SVector::from),
+        mass_matrix,
+        nonlinear_effects,
+    }
 }
 
 impl<const N: usize> RobotModel<N> for GenericModel<N> {
@@ -599,6 +634,19 @@ impl<const N: usize, const F: usize> FramesModel<N, F> for GenericFramesModel<N,
     ) -> SVector<T, 6> {
         let x = [q.as_slice(), qd.as_slice()];
         self.frame_matrix(Function::FrameJacobianDotQdot, frame, &x)
+    }
+
+    fn frames_dynamics_terms<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+    ) -> FramesDynamicsTerms<T, N, F> {
+        let g = &self.generic;
+        let cx = Context {
+            frames: &self.frames,
+            ..Context::new(&g.model, g.tip)
+        };
+        frames_dynamics_terms::<T, Fixed<N>, N, F>(&cx, &[q.as_slice(), qd.as_slice()])
     }
 }
 

@@ -55,7 +55,7 @@ pub use derivative_model::DerivativeModel;
 pub use dual::Dual;
 pub use error::{Error, ErrorKind};
 pub use floating_model::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
-pub use frames_model::{FrameId, FramesModel};
+pub use frames_model::{FrameId, FramesDynamicsTerms, FramesModel};
 pub use generic_floating_model::{GenericFloatingFramesModel, GenericFloatingModel};
 pub use generic_model::{GenericBaseModel, GenericFramesModel, GenericModel};
 pub use model::{

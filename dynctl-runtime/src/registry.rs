@@ -14,7 +14,7 @@
 use crate::algorithms::{self, Parameters};
 use crate::centroidal_model::CentroidalModel;
 use crate::derivative_model::DerivativeModel;
-use crate::frames_model::{FrameId, FramesModel};
+use crate::frames_model::{FrameId, FramesDynamicsTerms, FramesModel};
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::regressor_model::{BaseRegressorModel, RegressorModel};
@@ -178,6 +178,10 @@ pub enum Value {
     Pose,
     /// An `nalgebra::SMatrix` (an `SVector` when it has one column): one column-major block.
     Matrix(Dim, Dim),
+    /// One value per frame of [`Dims::frames`], an array `[V; F]` (`V` not itself per frame):
+    /// `V`'s blocks, each holding the F values one after another in frame order
+    /// ([`Block::count`]).
+    PerFrame(&'static Value),
 }
 
 /// How a function's values form its result.
@@ -189,6 +193,19 @@ pub enum Returns {
     Struct(&'static str, &'static [(&'static str, Value)]),
     /// A tuple of these values (named for the blocks).
     Tuple(&'static [(&'static str, Value)]),
+}
+
+impl Returns {
+    /// Whether the result holds a value for every frame ([`Value::PerFrame`]): such a function
+    /// covers all frames itself, so it is evaluated once, not per frame, and a struct of it
+    /// takes F as its last generic argument (`FramesDynamicsTerms<T, N, F>`).
+    pub fn covers_frames(&self) -> bool {
+        let fields = match self {
+            Returns::One(v) => return matches!(v, Value::PerFrame(_)),
+            Returns::Struct(_, fields) | Returns::Tuple(fields) => fields,
+        };
+        fields.iter().any(|(_, v)| matches!(v, Value::PerFrame(_)))
+    }
 }
 
 /// How the output of a function is laid out.
@@ -210,14 +227,17 @@ pub struct Block {
     pub rows: usize,
     /// Columns.
     pub cols: usize,
-    /// Element order.
+    /// Element order (of each value).
     pub layout: Layout,
+    /// How many `rows × cols` values the block holds one after another: F for the blocks of a
+    /// [`Value::PerFrame`], 1 otherwise.
+    pub count: usize,
 }
 
 impl Block {
     /// Number of elements.
     pub fn len(&self) -> usize {
-        self.rows * self.cols
+        self.rows * self.cols * self.count
     }
 
     /// Whether the block has no elements (a 0-DoF model's matrices).
@@ -243,7 +263,9 @@ pub enum Group {
     /// `derivatives`).
     Derivatives,
     /// The [`FramesModel`] trait: pose, Jacobian and `J̇q̇` of each of F
-    /// frames (opt-in by listing the frames: `frames = [...]`, `--frame NAME`).
+    /// frames, and the fused terms over all of them with `M` and `n`
+    /// ([`Function::FramesDynamicsTerms`]) (opt-in by listing the frames: `frames = [...]`,
+    /// `--frame NAME`).
     Frames,
     /// The [`CentroidalModel`] trait: centre of mass, its Jacobian,
     /// the centroidal momentum matrix and its bias (opt-in: `centroidal`).
@@ -451,6 +473,8 @@ pub enum Function {
     FrameJacobian,
     /// [`FramesModel::frame_jacobian_dot_qdot`].
     FrameJacobianDotQdot,
+    /// [`FramesModel::frames_dynamics_terms`].
+    FramesDynamicsTerms,
     /// [`CentroidalModel::centre_of_mass`].
     CentreOfMass,
     /// [`CentroidalModel::centre_of_mass_jacobian`].
@@ -502,7 +526,7 @@ const fn in_group(
 const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
 const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
 
-const SPECS: [Spec; 30] = [
+const SPECS: [Spec; 31] = [
     robot(
         "forward_kinematics",
         "Pose of the tip frame in the base frame.",
@@ -699,6 +723,25 @@ const SPECS: [Spec; 30] = [
         &[Q, Qd],
         SIX_VEC,
     ),
+    Spec {
+        returns: Returns::Struct(
+            "FramesDynamicsTerms",
+            &[
+                ("poses", Value::PerFrame(&Value::Pose)),
+                ("jacobians", Value::PerFrame(&JACOBIAN)),
+                ("jacobian_dot_qdots", Value::PerFrame(&SIX_VEC)),
+                ("mass_matrix", N_BY_N),
+                ("nonlinear_effects", N_VEC),
+            ],
+        ),
+        ..in_group(
+            Group::Frames,
+            "frames_dynamics_terms",
+            "Every frame's pose, J and J̇q̇ with M and n at one `(q, q̇)`, fused.",
+            &[Q, Qd],
+            Value::Pose,
+        )
+    },
     in_group(
         Group::Centroidal,
         "centre_of_mass",
@@ -742,22 +785,27 @@ pub struct Context<'a> {
     /// regressor, [`BaseParameters::independent`](crate::BaseParameters::independent)); empty
     /// when the base functions are not evaluated.
     pub base: &'a [usize],
+    /// The frames (indices into `model.frames`, [`FrameId`] order) of the functions over every
+    /// frame ([`Returns::covers_frames`]: [`Function::FramesDynamicsTerms`]); as many as
+    /// [`Dims::frames`]. Empty when those are not evaluated.
+    pub frames: &'a [usize],
 }
 
 impl<'a> Context<'a> {
-    /// A context without base parameters.
+    /// A context without base parameters or frames.
     pub fn new(model: &'a Model, tip: usize) -> Self {
         Context {
             model,
             tip,
             base: &[],
+            frames: &[],
         }
     }
 }
 
 impl Function {
     /// Every function, in the order the generated code lists them.
-    pub const ALL: [Function; 30] = [
+    pub const ALL: [Function; 31] = [
         Function::ForwardKinematics,
         Function::Jacobian,
         Function::JacobianDotQdot,
@@ -784,6 +832,7 @@ impl Function {
         Function::FramePose,
         Function::FrameJacobian,
         Function::FrameJacobianDotQdot,
+        Function::FramesDynamicsTerms,
         Function::CentreOfMass,
         Function::CentreOfMassJacobian,
         Function::CentroidalMomentumMatrix,
@@ -821,34 +870,24 @@ impl Function {
         self.spec().group.supports_floating_base() && !tip.contains(&self)
     }
 
+    /// Whether the function is evaluated once per frame of [`Dims::frames`], each frame
+    /// generated as its own function: a function of a [`Group::per_frame`] group whose result
+    /// does not already cover every frame ([`Returns::covers_frames`]).
+    pub fn per_frame(self) -> bool {
+        let spec = self.spec();
+        spec.group.per_frame() && !spec.returns.covers_frames()
+    }
+
     /// The output blocks, in the order of [`evaluate`](Self::evaluate)'s `out`, for a model of
     /// `dims`.
     pub fn blocks(self, dims: &Dims) -> alloc::vec::Vec<Block> {
         let spec = self.spec();
         let mut out = alloc::vec::Vec::new();
-        let mut push = |name: &'static str, value: Value| match value {
-            Value::Pose => {
-                let block = |name, rows, cols, layout| Block {
-                    name,
-                    rows,
-                    cols,
-                    layout,
-                };
-                out.push(block("translation", 3, 1, Layout::ColMajor));
-                out.push(block("rotation", 3, 3, Layout::RowMajor));
-            }
-            Value::Matrix(r, c) => out.push(Block {
-                name,
-                rows: r.eval(dims),
-                cols: c.eval(dims),
-                layout: Layout::ColMajor,
-            }),
-        };
         match spec.returns {
-            Returns::One(value) => push(spec.name, value),
-            Returns::Struct(_, fields) | Returns::Tuple(fields) => {
-                fields.iter().for_each(|&(f, v)| push(f, v))
-            }
+            Returns::One(value) => push_blocks(&mut out, spec.name, value, 1, dims),
+            Returns::Struct(_, fields) | Returns::Tuple(fields) => fields
+                .iter()
+                .for_each(|&(f, v)| push_blocks(&mut out, f, v, 1, dims)),
         }
         out
     }
@@ -904,6 +943,7 @@ impl Function {
                 }
                 _ => algorithms::aba::<T, S>(model, x[0], x[1], x[2], g, out[0]),
             },
+            Function::FramesDynamicsTerms => frames_dynamics_terms::<T, S>(cx, x, out),
             Function::DynamicsTerms => {
                 let (pose, rest) = out.split_at_mut(2);
                 Function::ForwardKinematics.evaluate::<T, S>(Method::Direct, cx, &x[..1], pose);
@@ -1003,6 +1043,57 @@ fn inverse_dynamics_derivatives<T: Real, S: Storage>(
     }
 }
 
+/// Appends the blocks of `value` (named `name`), each holding `count` values, to `out`.
+fn push_blocks(
+    out: &mut alloc::vec::Vec<Block>,
+    name: &'static str,
+    value: Value,
+    count: usize,
+    dims: &Dims,
+) {
+    let block = |name, rows, cols, layout| Block {
+        name,
+        rows,
+        cols,
+        layout,
+        count,
+    };
+    match value {
+        Value::Pose => {
+            out.push(block("translation", 3, 1, Layout::ColMajor));
+            out.push(block("rotation", 3, 3, Layout::RowMajor));
+        }
+        Value::Matrix(r, c) => out.push(block(name, r.eval(dims), c.eval(dims), Layout::ColMajor)),
+        Value::PerFrame(v) => push_blocks(out, name, *v, count * dims.frames, dims),
+    }
+}
+
+/// [`Function::FramesDynamicsTerms`]: for the k-th frame of `cx.frames`, its pose, Jacobian and
+/// `J̇ q̇` (the frame functions' compositions, with the frame as the tip) into the k-th value
+/// of the per-frame blocks `[translations, rotations, jacobians, jacobian_dot_qdots]`; then `M`
+/// and `n` into the last two blocks.
+fn frames_dynamics_terms<T: Real, S: Storage>(cx: &Context<'_>, x: &[&[T]], out: &mut [&mut [T]]) {
+    let [t, r, j, jdq, shared @ ..] = out else {
+        return;
+    };
+    // Each block holds one value per frame, of the block's length over the frame count.
+    let f = cx.frames.len().max(1);
+    let (lt, lr, lj, ljdq) = (t.len() / f, r.len() / f, j.len() / f, jdq.len() / f);
+    let at = |k: usize, len: usize| k * len..(k + 1) * len;
+    let direct = Method::Direct;
+    for (k, &frame) in cx.frames.iter().enumerate() {
+        let cx = Context { tip: frame, ..*cx };
+        let pose: &mut [&mut [T]] = &mut [&mut t[at(k, lt)], &mut r[at(k, lr)]];
+        Function::FramePose.evaluate::<T, S>(direct, &cx, &x[..1], pose);
+        let jacobian: &mut [&mut [T]] = &mut [&mut j[at(k, lj)]];
+        Function::FrameJacobian.evaluate::<T, S>(direct, &cx, &x[..1], jacobian);
+        let acceleration: &mut [&mut [T]] = &mut [&mut jdq[at(k, ljdq)]];
+        Function::FrameJacobianDotQdot.evaluate::<T, S>(direct, &cx, x, acceleration);
+    }
+    Function::MassMatrix.evaluate::<T, S>(direct, cx, &x[..1], &mut shared[..1]);
+    Function::NonlinearEffects.evaluate::<T, S>(direct, cx, x, &mut shared[1..]);
+}
+
 /// `m ← m + mᵀ` for the column-major n×n `m`.
 fn add_transpose<T: Real>(n: usize, m: &mut [T]) {
     for j in 0..n {
@@ -1060,14 +1151,17 @@ pub enum Output<T: Float, const N: usize> {
     Elsewhere,
 }
 
+/// A pose in the layout of [`Value::Pose`]: translation, rotation row-major.
+fn pose_vec<T: Float>(p: &IsometryMatrix3<T>) -> alloc::vec::Vec<T> {
+    let mut v = p.translation.vector.as_slice().to_vec();
+    v.extend(p.rotation.matrix().transpose().as_slice());
+    v
+}
+
 impl<T: Float, const N: usize> Output<T, N> {
     /// The values in the layout of [`Function::blocks`], concatenated.
     pub fn to_vec(&self) -> alloc::vec::Vec<T> {
-        let pose = |p: &IsometryMatrix3<T>| {
-            let mut v = p.translation.vector.as_slice().to_vec();
-            v.extend(p.rotation.matrix().transpose().as_slice());
-            v
-        };
+        let pose = pose_vec;
         match self {
             Output::Pose(p) => pose(p),
             Output::Six(v) => v.as_slice().to_vec(),
@@ -1128,6 +1222,7 @@ impl Function {
             Function::FramePose
             | Function::FrameJacobian
             | Function::FrameJacobianDotQdot
+            | Function::FramesDynamicsTerms
             | Function::CentreOfMass
             | Function::CentreOfMassJacobian
             | Function::CentroidalMomentumMatrix
@@ -1188,6 +1283,35 @@ impl Function {
     }
 }
 
+/// What [`Function::invoke_frames`] and [`Function::invoke_floating`] return: one value of
+/// size N (one frame's, or the model's), or the terms over all F frames.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FramesOutput<T: Float, const N: usize, const F: usize> {
+    /// A frame's (or a joint-space function's) result.
+    One(Output<T, N>),
+    /// [`Function::FramesDynamicsTerms`]'s result (the `frame` argument is not used).
+    Terms(FramesDynamicsTerms<T, N, F>),
+}
+
+impl<T: Float, const N: usize, const F: usize> FramesOutput<T, N, F> {
+    /// The values in the layout of [`Function::blocks`], concatenated (the per-frame fields
+    /// frame by frame).
+    pub fn to_vec(&self) -> alloc::vec::Vec<T> {
+        let t = match self {
+            FramesOutput::One(one) => return one.to_vec(),
+            FramesOutput::Terms(t) => t,
+        };
+        let poses: alloc::vec::Vec<_> = t.poses.iter().map(pose_vec).collect();
+        let mut v: alloc::vec::Vec<T> = poses.iter().flat_map(|p| p[..3].to_vec()).collect();
+        v.extend(poses.iter().flat_map(|p| p[3..].to_vec()));
+        v.extend(t.jacobians.iter().flat_map(|j| j.iter().copied()));
+        v.extend(t.jacobian_dot_qdots.iter().flat_map(|a| a.iter().copied()));
+        v.extend(t.mass_matrix.as_slice());
+        v.extend(t.nonlinear_effects.as_slice());
+        v
+    }
+}
+
 impl Function {
     /// Calls the [`FramesModel`] method this function is on `model` for `frame` (`None` for
     /// the functions of other groups): the tests' and benchmarks' dispatcher.
@@ -1197,16 +1321,19 @@ impl Function {
         model: &R,
         frame: FrameId<F>,
         x: &Arguments<T, N>,
-    ) -> Option<Output<T, N>> {
+    ) -> Option<FramesOutput<T, N, F>> {
         let (q, qd) = (&x.q, &x.qd);
-        Some(match self {
+        Some(FramesOutput::One(match self {
             Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
             Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
             Function::FrameJacobianDotQdot => {
                 Output::Six(model.frame_jacobian_dot_qdot(frame, q, qd))
             }
+            Function::FramesDynamicsTerms => {
+                return Some(FramesOutput::Terms(model.frames_dynamics_terms(q, qd)))
+            }
             _ => return None,
-        })
+        }))
     }
 
     /// Calls the [`CentroidalModel`] method this function is on `model` (`None` for the
@@ -1268,20 +1395,21 @@ impl Function {
     /// [`FloatingCentroidalModel`](crate::FloatingCentroidalModel) or (for `frame`)
     /// [`FloatingFramesModel`](crate::FloatingFramesModel) method this function is on `model`
     /// (`None` for the functions those traits do not have): the tests' and benchmarks'
-    /// dispatcher for floating-base models. Results are [`Output`]s of size NV.
+    /// dispatcher for floating-base models. Results are [`Output`]s of size NV, or the terms
+    /// over all frames.
     #[inline(always)]
     pub fn invoke_floating<T, R, const NQ: usize, const NV: usize, const F: usize>(
         self,
         model: &R,
         frame: FrameId<F>,
         x: &FloatingArguments<T, NQ, NV>,
-    ) -> Option<Output<T, NV>>
+    ) -> Option<FramesOutput<T, NV, F>>
     where
         T: Float,
         R: crate::FloatingFramesModel<NQ, NV, F> + crate::FloatingCentroidalModel<NQ, NV>,
     {
         let (q, v) = (&x.q, &x.v);
-        Some(match self {
+        Some(FramesOutput::One(match self {
             Function::MassMatrix => Output::Square(model.mass_matrix(q)),
             Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
             Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, v)),
@@ -1301,7 +1429,10 @@ impl Function {
                 Output::Jacobian(model.centroidal_momentum_matrix(q))
             }
             Function::CentroidalMomentumBias => Output::Six(model.centroidal_momentum_bias(q, v)),
+            Function::FramesDynamicsTerms => {
+                return Some(FramesOutput::Terms(model.frames_dynamics_terms(q, v)))
+            }
             _ => return None,
-        })
+        }))
     }
 }

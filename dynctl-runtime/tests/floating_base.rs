@@ -634,7 +634,12 @@ fn invoke_floating_dispatches_every_floating_method_as_the_registry_evaluates_it
             continue;
         };
         dispatched += 1;
-        let cx = Context::new(&m, m.frame_index("tip").unwrap());
+        let tip = [m.frame_index("tip").unwrap()];
+        // The fused terms run over the context's frames: here the one frame.
+        let cx = Context {
+            frames: &tip,
+            ..Context::new(&m, tip[0])
+        };
         let args: Vec<&[f64]> = f
             .spec()
             .inputs
@@ -647,7 +652,7 @@ fn invoke_floating_dispatches_every_floating_method_as_the_registry_evaluates_it
             })
             .collect();
         let mut blocks: Vec<Vec<f64>> = f
-            .blocks(&Dims::of(&m))
+            .blocks(&Dims::of(&m).with_frames(1))
             .iter()
             .map(|b| vec![0.0; b.len()])
             .collect();
@@ -661,6 +666,6 @@ fn invoke_floating_dispatches_every_floating_method_as_the_registry_evaluates_it
             .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
         assert!(err < 1e-12, "{}: {err:e}", f.name());
     }
-    // M, M⁻¹, C, C v, g, n, τ, q̈, the frame's three and the centroidal four.
-    assert_eq!(dispatched, 15);
+    // M, M⁻¹, C, C v, g, n, τ, q̈, the frame's three, the fused terms and the centroidal four.
+    assert_eq!(dispatched, 16);
 }

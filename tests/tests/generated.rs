@@ -57,6 +57,9 @@ robot_model!(
 
 const TOL: f64 = 1e-12;
 
+#[path = "generated/fused_frames.rs"]
+mod fused_frames;
+
 /// Compares `generated` with the generic model of the same description and tip.
 fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &str, seed: u64) {
     let model = load_model(workspace_path(file)).unwrap();
@@ -404,8 +407,9 @@ fn solo12_floating_base() {
                 }
             }
         }
-        // The eight dynamics, four centroidal and three frame functions, for each frame.
-        assert_eq!(compared, (8 + 4 + 3) * 5);
+        // The eight dynamics, four centroidal and three frame functions and the fused terms
+        // over all frames (the same for every `frame`), for each frame.
+        assert_eq!(compared, (8 + 4 + 3 + 1) * 5);
     }
 }
 

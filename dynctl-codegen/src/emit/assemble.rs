@@ -24,14 +24,26 @@ pub(super) fn assemble(
     };
     let mut parts = f.parts.iter();
     let mut value = |a: &mut Assembler<'_>, var: &str, v: Value| {
+        let (inner, per_frame) = match v {
+            Value::PerFrame(inner) => (*inner, true),
+            v => (v, false),
+        };
         let p = parts.next().expect("one part per matrix, two per pose");
-        match v {
-            Value::Pose => {
-                parts.next();
-                a.pose(var, p.offset);
-            }
-            Value::Matrix(..) => a.matrix(var, p.offset, p.rows, p.cols),
+        let rotation = (inner == Value::Pose).then(|| parts.next().expect("two parts per pose"));
+        // The block's value `k` as the local `var`.
+        let one = |a: &mut Assembler<'_>, var: &str, k: usize| match rotation {
+            Some(r) => a.pose(var, p.value_offset(k), r.value_offset(k)),
+            None => a.matrix(var, p.value_offset(k), p.rows, p.cols),
+        };
+        if !per_frame {
+            return one(a, var, 0);
         }
+        // One local per frame, `{var}_{k}`, then the array of them.
+        let vars: Vec<String> = (0..p.count).map(|k| format!("{var}_{k}")).collect();
+        for (k, name) in vars.iter().enumerate() {
+            one(a, name, k);
+        }
+        let _ = writeln!(a.out, "let {var} = [{}];", vars.join(", "));
     };
     match f.function.spec().returns {
         Returns::One(v) => {
@@ -100,10 +112,11 @@ impl Assembler<'_> {
         self.fill(var, &ty, off, rows * cols, None);
     }
 
-    /// An `IsometryMatrix3` from the translation and row-major rotation blocks at `off`.
-    fn pose(&mut self, var: &str, off: usize) {
-        self.fill("t", "Vector3::<T>", off, 3, None);
-        self.fill("r", "Matrix3::<T>", off + 3, 9, Some(3));
+    /// An `IsometryMatrix3` from the translation at `translation` and the row-major rotation
+    /// at `rotation`.
+    fn pose(&mut self, var: &str, translation: usize, rotation: usize) {
+        self.fill("t", "Vector3::<T>", translation, 3, None);
+        self.fill("r", "Matrix3::<T>", rotation, 9, Some(3));
         let _ = writeln!(
             self.out,
             "let r = {RT}::nalgebra::Rotation3::from_matrix_unchecked(r);"

@@ -4,12 +4,16 @@
 //! break a call whose arguments are wider than `fn_call_width`, and pack an array of short
 //! elements several to a line ("mixed" layout). The printer meets both: long `fma(..)` calls
 //! (wide float constants) and the joint-name array of a robot with many short joint names.
-//! This pass rewrites exactly those two line shapes; everything else is left as printed.
+//! prettyplease also breaks a line beyond its own margin (89) where rustfmt keeps an array that
+//! fits `array_width` on one line (the frame enum's `ALL` of two long variant paths).
+//! This pass rewrites exactly those line shapes; everything else is left as printed.
 
 /// rustfmt's `max_width`.
 const MAX_WIDTH: usize = 100;
 /// rustfmt's `fn_call_width`: wider argument lists go one per line.
 const FN_CALL_WIDTH: usize = 60;
+/// rustfmt's `array_width`: an array literal at most this wide stays on one line.
+const ARRAY_WIDTH: usize = 60;
 /// rustfmt's `short_array_element_width_threshold`: arrays whose elements are all at most this
 /// wide are packed several to a line.
 const SHORT_ELEMENT_WIDTH: usize = 10;
@@ -22,7 +26,8 @@ pub(super) fn rustfmt_compatible(text: &str) -> String {
     let mut out = String::with_capacity(text.len() + text.len() / 16);
     let mut i = 0;
     while i < lines.len() {
-        if let Some((packed, used)) = packed_array(&lines[i..]) {
+        let array = one_line_array(&lines[i..]).or_else(|| packed_array(&lines[i..]));
+        if let Some((packed, used)) = array {
             out.push_str(&packed);
             i += used;
             continue;
@@ -94,18 +99,9 @@ fn top_level_split(args: &str) -> Vec<&str> {
 /// short and simple: rustfmt's mixed layout, as many elements per line as fit in
 /// [`MAX_WIDTH`]. Returns the text and the number of lines it replaces.
 fn packed_array(lines: &[&str]) -> Option<(String, usize)> {
-    let first = *lines.first()?;
-    if !first.ends_with("= [") {
-        return None;
-    }
+    let (first, rows, used) = vertical_array(lines)?;
     let indent = &first[..first.len() - first.trim_start().len()];
-    let inner = format!("{indent}{INDENT}");
-    let close = format!("{indent}];");
-    let end = lines.iter().position(|l| *l == close)?;
-    let rows: Vec<&str> = lines[1..end]
-        .iter()
-        .map(|l| l.strip_prefix(inner.as_str())?.strip_suffix(','))
-        .collect::<Option<_>>()?;
+    let (inner, close) = (format!("{indent}{INDENT}"), format!("{indent}];"));
     // prettyplease prints one element per line, or packs numbers to its own width.
     let elements: Vec<&str> = rows.iter().flat_map(|r| r.split(", ")).collect();
     let short = |e: &&str| e.len() <= SHORT_ELEMENT_WIDTH && !e.contains([' ', '(', ',']);
@@ -127,7 +123,40 @@ fn packed_array(lines: &[&str]) -> Option<(String, usize)> {
     out.push('\n');
     out.push_str(&close);
     out.push('\n');
-    Some((out, end + 1))
+    Some((out, used))
+}
+
+/// The rows of an array printed over several lines (`… = [`, `elem,` lines, `];`) at the start
+/// of `lines`, with the first line and the number of lines; `None` for any other shape.
+fn vertical_array<'a>(lines: &[&'a str]) -> Option<(&'a str, Vec<&'a str>, usize)> {
+    let first = *lines.first()?;
+    if !first.ends_with("= [") {
+        return None;
+    }
+    let indent = &first[..first.len() - first.trim_start().len()];
+    let inner = format!("{indent}{INDENT}");
+    let close = format!("{indent}];");
+    let end = lines.iter().position(|l| *l == close)?;
+    let rows: Vec<&str> = lines[1..end]
+        .iter()
+        .map(|l| l.strip_prefix(inner.as_str())?.strip_suffix(','))
+        .collect::<Option<_>>()?;
+    Some((first, rows, end + 1))
+}
+
+/// An array over several lines of simple elements (paths, literals: no spaces, calls or nested
+/// arrays) that rustfmt writes on one line: at most [`ARRAY_WIDTH`] wide, the line within
+/// [`MAX_WIDTH`]. Returns the line and the number of lines it replaces.
+fn one_line_array(lines: &[&str]) -> Option<(String, usize)> {
+    let (first, rows, used) = vertical_array(lines)?;
+    let elements: Vec<&str> = rows.iter().flat_map(|r| r.split(", ")).collect();
+    let simple = |e: &&str| !e.contains([' ', '(', ',', '[']);
+    if elements.len() < 2 || !elements.iter().all(simple) {
+        return None;
+    }
+    let array = format!("[{}]", elements.join(", "));
+    let line = format!("{}{array};", first.strip_suffix('[')?);
+    (array.len() <= ARRAY_WIDTH && line.len() <= MAX_WIDTH).then(|| (line + "\n", used))
 }
 
 #[cfg(test)]
@@ -162,8 +191,23 @@ mod tests {
             rows[1].starts_with("    \"J_0000\", \"J_0001\""),
             "{packed}"
         );
-        // A long element keeps the vertical layout.
+        // Long elements keep the vertical layout unless the whole array is narrow.
         let long = "= [\n    \"a_very_long_joint_name\",\n    \"b\",\n];\n";
-        assert_eq!(rustfmt_compatible(long), long);
+        assert_eq!(
+            rustfmt_compatible(long),
+            "= [\"a_very_long_joint_name\", \"b\"];\n"
+        );
+        // Short elements that fit `array_width` stay on one line.
+        let feet =
+            "    pub const F: [&'static str; 2] = [\n        \"FL_FOOT\", \"FR_FOOT\",\n    ];\n";
+        assert_eq!(
+            rustfmt_compatible(feet),
+            "    pub const F: [&'static str; 2] = [\"FL_FOOT\", \"FR_FOOT\"];\n"
+        );
+        let wide: Vec<String> = (0..3)
+            .map(|i| format!("    Frame::VeryLongName{i},"))
+            .collect();
+        let text = format!("= [\n{}\n];\n", wide.join("\n"));
+        assert_eq!(rustfmt_compatible(&text), text);
     }
 }

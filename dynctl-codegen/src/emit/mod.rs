@@ -254,6 +254,7 @@ fn value_type(v: Value, dims: &Dims) -> String {
                 c.eval(dims)
             )
         }
+        Value::PerFrame(v) => format!("[{}; {}]", value_type(*v, dims), dims.frames),
     }
 }
 
@@ -261,6 +262,10 @@ fn value_type(v: Value, dims: &Dims) -> String {
 fn return_type(set: &FunctionSet, f: Function) -> String {
     match f.spec().returns {
         Returns::One(v) => value_type(v, &set.dims),
+        // A struct over every frame takes F after the size (`FramesDynamicsTerms<T, N, F>`).
+        Returns::Struct(name, _) if f.spec().returns.covers_frames() => {
+            format!("{RT}::{name}<T, {}, {}>", set.dims.nv, set.dims.frames)
+        }
         Returns::Struct(name, _) => format!("{RT}::{name}<T, {}>", set.dims.nv),
         Returns::Tuple(fields) => {
             let types: Vec<String> = fields

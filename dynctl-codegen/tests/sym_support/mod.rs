@@ -426,16 +426,31 @@ pub fn reference(
     method: Method,
     x: &InputValues,
 ) -> Vec<f64> {
+    reference_over(model, (tip, &[]), f, method, x)
+}
+
+/// [`reference`] with `frames` (indices into `model.frames`) for the functions over every
+/// frame (`frames_dynamics_terms`).
+pub fn reference_over(
+    model: &Model,
+    (tip, frames): (usize, &[usize]),
+    f: Function,
+    method: Method,
+    x: &InputValues,
+) -> Vec<f64> {
     // The base columns only for the base functions (finding them stacks many regressors).
     let base = (f.spec().group == dynctl_runtime::registry::Group::BaseRegressor)
         .then(|| dynctl_runtime::BaseParameters::of(model));
     let columns = base.as_ref().map_or(&[][..], |b| b.independent());
-    let dims = Dims::of(model).with_base(columns.len());
+    let dims = Dims::of(model)
+        .with_base(columns.len())
+        .with_frames(frames.len());
     let args: Vec<&[f64]> = f.spec().inputs.iter().map(|&k| x.vector(k)).collect();
     let mut blocks: Vec<Vec<f64>> = f.blocks(&dims).iter().map(|b| vec![0.0; b.len()]).collect();
     let mut out: Vec<&mut [f64]> = blocks.iter_mut().map(|b| b.as_mut_slice()).collect();
     let cx = Context {
         base: columns,
+        frames,
         ..Context::new(model, tip)
     };
     f.evaluate::<f64, Dynamic>(method, &cx, &args, &mut out);
@@ -470,7 +485,8 @@ pub fn check_against_numeric(
             let method = f.method.unwrap_or(Method::Direct);
             // A per-frame function is traced for its frame.
             let tip = f.frame.map_or(set.tip, |k| set.frames[k].0);
-            let want = reference(model, tip, f.function, method, &x);
+            let frames: Vec<usize> = set.frames.iter().map(|f| f.0).collect();
+            let want = reference_over(model, (tip, &frames), f.function, method, &x);
             let e = rel_err(&got, &want);
             assert!(
                 e <= tol,
