@@ -160,8 +160,10 @@ fn frame_index(
     })
 }
 
-/// The indices of the `frames` option, each a frame of `model`, none twice.
-fn frame_indices(model: &Model, frames: &[String], source: &str) -> Result<Vec<usize>, Error> {
+/// The indices (into `model.frames`) of the frames named `frames` (the `frames` option,
+/// `generate --frame`, `stats --frame`): an error naming the description `source`, the
+/// unknown frame and the model's frames, or the frame listed twice.
+pub fn frame_indices(model: &Model, frames: &[String], source: &str) -> Result<Vec<usize>, Error> {
     let mut out = Vec::new();
     for name in frames {
         let k = frame_index(model, name, ErrorKind::UnknownFrame, "frame", source)?;
@@ -289,7 +291,8 @@ impl Builder {
         self.group(Group::Centroidal, on)
     }
     /// The frames of the generated `FramesModel<N, F>` (link or frame names; default: none,
-    /// and no `FramesModel`).
+    /// and no `FramesModel`): each frame's pose, Jacobian and `J̇q̇`, and the fused
+    /// `frames_dynamics_terms` over all of them.
     pub fn frames<S: Into<String>>(&mut self, frames: impl IntoIterator<Item = S>) -> &mut Self {
         self.opts.frames = frames.into_iter().map(Into::into).collect();
         self

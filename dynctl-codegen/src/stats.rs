@@ -12,6 +12,9 @@ use std::fmt::Write;
 pub struct OpRow {
     /// The function's name.
     pub function: &'static str,
+    /// For a per-frame function, its frame: the index in the frames list and the frame's name
+    /// (the generated function is `{function}_{index}`); `None` otherwise.
+    pub frame: Option<(usize, String)>,
     /// Its operation counts.
     pub counts: OpCounts,
     /// The algorithm chosen, for functions with candidates.
@@ -31,8 +34,19 @@ pub struct OpTable {
     pub tip: String,
     /// Nodes in the shared graph after dead-node removal.
     pub graph_nodes: usize,
-    /// One row per function, in [`Function::ALL`](dynctl_runtime::Function::ALL) order.
+    /// One row per function (per frame for the per-frame ones), in
+    /// [`Function::ALL`](dynctl_runtime::Function::ALL) order.
     pub rows: Vec<OpRow>,
+}
+
+impl OpRow {
+    /// The generated function's name: the function's, with `_{index}` for a frame's.
+    pub fn code_name(&self) -> String {
+        match &self.frame {
+            Some((k, _)) => format!("{}_{k}", self.function),
+            None => self.function.to_string(),
+        }
+    }
 }
 
 /// Traces `model` for the tip frame `tip` (`None`: the model's default tip) and counts the
@@ -42,15 +56,20 @@ pub fn op_table(model: &Model, tip: Option<usize>) -> Result<OpTable, Error> {
     Ok(table_of(&set))
 }
 
-/// [`op_table`] with the opt-in `groups` traced too (and their companions).
+/// [`op_table`] with the opt-in `groups` traced too (and their companions), and with
+/// `frames` (indices into `model.frames`) the [`Group::Frames`] functions: each frame's, and
+/// the fused `frames_dynamics_terms` over all of them.
 pub fn op_table_with(
     model: &Model,
     tip: Option<usize>,
     groups: &[Group],
+    frames: &[usize],
 ) -> Result<(OpTable, FunctionSet), Error> {
     let mut all = vec![Group::Robot];
+    let listed = (!frames.is_empty()).then_some(&Group::Frames);
     for g in groups
         .iter()
+        .chain(listed)
         .flat_map(|g| std::iter::once(g).chain(g.companions()))
     {
         if !all.contains(g) {
@@ -59,6 +78,7 @@ pub fn op_table_with(
     }
     let opts = TraceOptions {
         groups: all,
+        frames: frames.to_vec(),
         ..TraceOptions::default()
     };
     let set = trace_with(model, tip.unwrap_or_else(|| model.default_tip()), opts)?;
@@ -124,6 +144,7 @@ pub fn table_of(set: &FunctionSet) -> OpTable {
             .iter()
             .map(|f| OpRow {
                 function: f.name,
+                frame: f.frame.map(|k| (k, set.frames[k].1.clone())),
                 counts: set.op_counts(f),
                 method: f.method.map(|m| m.name()),
             })
@@ -132,8 +153,9 @@ pub fn table_of(set: &FunctionSet) -> OpTable {
 }
 
 impl OpTable {
-    /// A plain-text table, one line per function. `add` counts additions, subtractions and
-    /// negations (as the `@generated` stamp does); `neg` is how many of them are negations.
+    /// A plain-text table, one line per function (and frame). `add` counts additions,
+    /// subtractions and negations (as the `@generated` stamp does); `neg` is how many of them
+    /// are negations. With frames, a `frame` column after the function names each row's.
     pub fn render_text(&self) -> String {
         let mut s = String::new();
         let base = match self.floating {
@@ -151,17 +173,25 @@ impl OpTable {
             .iter()
             .map(|r| r.function.len())
             .fold(24, usize::max);
+        let frame = |r: Option<&OpRow>| frame_cell(&self.rows, r);
         let _ = writeln!(
             s,
-            "{:<w$} {:>8} {:>8} {:>6} {:>6} {:>7}  method",
-            "function", "add", "mul", "div", "neg", "sin_cos"
+            "{:<w$} {}{:>8} {:>8} {:>6} {:>6} {:>7}  method",
+            "function",
+            frame(None),
+            "add",
+            "mul",
+            "div",
+            "neg",
+            "sin_cos"
         );
         for r in &self.rows {
             let c = r.counts;
             let _ = writeln!(
                 s,
-                "{:<w$} {:>8} {:>8} {:>6} {:>6} {:>7}  {}",
+                "{:<w$} {}{:>8} {:>8} {:>6} {:>6} {:>7}  {}",
                 r.function,
+                frame(Some(r)),
                 c.adds(),
                 c.mul,
                 c.div,
@@ -176,7 +206,8 @@ impl OpTable {
     /// A JSON object keyed by function name:
     /// `{NAME: {"add": …, "mul": …, "div": …, "neg": …, "sin_cos": …}, …}`
     /// (`add` as in [`render_text`](Self::render_text); functions with candidate algorithms
-    /// also carry `"method"`).
+    /// also carry `"method"`; a frame's function is keyed by its generated name,
+    /// [`OpRow::code_name`], and carries `"frame"`).
     pub fn render_json(&self) -> String {
         let mut s = String::from("{");
         for (k, r) in self.rows.iter().enumerate() {
@@ -188,7 +219,7 @@ impl OpTable {
                 s,
                 "\n  \"{}\": {{\"add\": {}, \"mul\": {}, \"div\": {}, \"neg\": {}, \
                  \"sin_cos\": {}",
-                r.function,
+                r.code_name(),
                 c.adds(),
                 c.mul,
                 c.div,
@@ -198,9 +229,28 @@ impl OpTable {
             if let Some(m) = r.method {
                 let _ = write!(s, ", \"method\": \"{m}\"");
             }
+            if let Some((_, frame)) = &r.frame {
+                let _ = write!(s, ", \"frame\": {frame:?}");
+            }
             s.push('}');
         }
         s.push_str("\n}\n");
         s
     }
+}
+
+/// The `frame` cell of `row` (the header for `None`), padded to the longest frame name and
+/// followed by a space; empty when no row has a frame, so a table without frames is unchanged.
+fn frame_cell(rows: &[OpRow], row: Option<&OpRow>) -> String {
+    let names = rows
+        .iter()
+        .filter_map(|r| r.frame.as_ref().map(|f| f.1.len()));
+    let Some(w) = names.max().map(|w| w.max("frame".len())) else {
+        return String::new();
+    };
+    let cell = match row {
+        None => "frame",
+        Some(r) => r.frame.as_ref().map_or("", |f| f.1.as_str()),
+    };
+    format!("{cell:<w$} ")
 }

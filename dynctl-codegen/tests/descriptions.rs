@@ -1069,6 +1069,81 @@ fn cli_check_prints_the_joint_order() {
     assert_eq!(out.stdout, again.stdout);
 }
 
+/// `dynctl-codegen stats ARGS…` on the UR5: its stdout, or its stderr on failure.
+fn stats(args: &[&str]) -> Result<String, String> {
+    let ur5 = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/ur5.urdf");
+    let out = Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+        .arg("stats")
+        .arg(ur5)
+        .args(args)
+        .output()
+        .expect("run dynctl-codegen");
+    match out.status.success() {
+        true => Ok(String::from_utf8_lossy(&out.stdout).into_owned()),
+        false => Err(String::from_utf8_lossy(&out.stderr).into_owned()),
+    }
+}
+
+/// The `add` and `mul` counts of the text row of `function` for `frame` (`None`: a row
+/// without a frame).
+fn stats_row(text: &str, function: &str, frame: Option<&str>) -> Option<(u64, u64)> {
+    text.lines().find_map(|l| {
+        let cells: Vec<&str> = l.split_whitespace().collect();
+        // A row without a frame has a blank frame cell: its counts follow the name.
+        let counts = match (cells.first(), frame) {
+            (Some(&f), Some(frame)) if f == function && cells.get(1) == Some(&frame) => &cells[2..],
+            (Some(&f), None) if f == function => &cells[1..],
+            _ => return None,
+        };
+        Some((counts.first()?.parse().ok()?, counts.get(1)?.parse().ok()?))
+    })
+}
+
+#[test]
+fn cli_stats_frame_lists_each_frames_functions_and_the_fused_terms() {
+    let text = stats(&["--frame", "forearm_link", "--frame", "tool0"]).unwrap();
+    assert!(text.lines().nth(1).unwrap().contains(" frame "), "{text}");
+    for frame in ["forearm_link", "tool0"] {
+        for f in ["frame_pose", "frame_jacobian", "frame_jacobian_dot_qdot"] {
+            let (add, mul) = stats_row(&text, f, Some(frame)).unwrap_or_else(|| {
+                panic!("no row for {f} of {frame}:\n{text}");
+            });
+            assert!(add > 0 && mul > 0, "{f} of {frame}: {add} add {mul} mul");
+        }
+    }
+    // The fused terms cover both frames, M and n: more than M alone, fewer than the sum of
+    // what they fuse (the shared chain and sines are counted once).
+    let row = |f| stats_row(&text, f, None).unwrap_or_else(|| panic!("no {f} row:\n{text}"));
+    let (fused, m, n) = (
+        row("frames_dynamics_terms"),
+        row("mass_matrix"),
+        row("nonlinear_effects"),
+    );
+    let frames: u64 = ["forearm_link", "tool0"]
+        .iter()
+        .flat_map(|frame| {
+            ["frame_pose", "frame_jacobian", "frame_jacobian_dot_qdot"]
+                .map(|f| stats_row(&text, f, Some(frame)).unwrap().1)
+        })
+        .sum();
+    assert!(fused.1 > m.1, "{text}");
+    assert!(fused.1 < m.1 + n.1 + frames, "{text}");
+    // JSON: a frame's function under its generated name, with the frame.
+    let json = stats(&["--frame", "forearm_link", "--frame", "tool0", "--json"]).unwrap();
+    assert!(json.contains("\"frame_jacobian_1\": {\"add\": "), "{json}");
+    assert!(json.contains(", \"frame\": \"tool0\"}"), "{json}");
+    assert!(json.contains("\"frames_dynamics_terms\": {"), "{json}");
+    // Without frames, no frame column and no frame rows.
+    let plain = stats(&[]).unwrap();
+    assert!(!plain.contains("frame"), "{plain}");
+    // An unknown frame is an error naming it and the model's frames.
+    let err = stats(&["--frame", "nose"]).unwrap_err();
+    assert!(
+        err.contains("unknown frame `nose`") && err.contains("wrist_3_link"),
+        "{err}"
+    );
+}
+
 #[test]
 fn cli_check_fails_with_the_message_on_a_bad_file() {
     let path = fixture("bad_axis.urdf");

@@ -1,5 +1,5 @@
-//! `dynctl-codegen stats ROBOT [--tip LINK] [--json] [--regressor] [--centroidal]`: operation counts of every traced
-//! function.
+//! `dynctl-codegen stats ROBOT [--tip LINK] [--json] [--regressor] [--centroidal]
+//! [--frame LINK]…`: operation counts of every traced function.
 
 use dynctl_codegen::{load_model_with, stats, Group};
 use std::path::PathBuf;
@@ -25,6 +25,11 @@ pub struct Args {
     /// Also trace the centroidal functions (centre of mass, its Jacobian, A_G, Ȧ_G q̇).
     #[arg(long)]
     pub centroidal: bool,
+    /// A frame (link name) whose pose, Jacobian and J̇q̇ are traced (a row each, the frame
+    /// named), with the fused `frames_dynamics_terms` over all listed frames; repeat for
+    /// several, in `FrameId` order (as `generate --frame`).
+    #[arg(long = "frame", value_name = "FRAME")]
+    pub frames: Vec<String>,
     /// How the description is read.
     #[command(flatten)]
     pub parse: super::ParseArgs,
@@ -49,7 +54,9 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         (args.centroidal, Group::Centroidal),
     ];
     let groups: Vec<Group> = flags.into_iter().filter(|f| f.0).map(|f| f.1).collect();
-    let (table, set) = stats::op_table_with(&model, tip, &groups)?;
+    let source = args.robot.display().to_string();
+    let frames = dynctl_codegen::generate::frame_indices(&model, &args.frames, &source)?;
+    let (table, set) = stats::op_table_with(&model, tip, &groups, &frames)?;
     if args.json {
         super::print_out(&table.render_json())?;
     } else {
