@@ -15,8 +15,9 @@
 //! [`regroup_inertias`] (same kinematics and dynamics, fewer nonzero inertial parameters),
 //! while `GenericModel` evaluates the same compositions on the original model. Functions with
 //! several [`Spec::methods`](dynctl_runtime::registry::Spec::methods) (`mass_matrix_inverse`,
-//! `forward_dynamics`) are traced by each, and the cheapest is kept
-//! ([`TracedFunction::method`]).
+//! `forward_dynamics`, the derivatives) are traced by each, and the cheapest is kept
+//! ([`TracedFunction::method`]): least [`Graph::choice_cost`], the operations plus a weight
+//! per step of the critical path.
 
 use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym};
 use dynctl_runtime::algorithms::{model_parameters, BODY_PARAMETERS};
@@ -70,7 +71,8 @@ pub struct TracedFunction {
     /// For functions with several candidate algorithms, the one chosen.
     pub method: Option<Method>,
     /// Every candidate algorithm that was traced and its operation counts (chosen: least
-    /// [`OpCounts::cost`], the first listed on a tie); empty for functions with one algorithm.
+    /// [`Graph::choice_cost`], operations and critical path, the first listed on a tie); empty
+    /// for functions with one algorithm.
     pub candidates: Vec<(Method, OpCounts)>,
     /// For a per-frame function ([`Group::per_frame`]), the frame it was traced for (an index
     /// into [`FunctionSet::frames`]).
@@ -371,7 +373,8 @@ fn trace_function(
     blocks.concat()
 }
 
-/// The traced function of `f` from its candidates (one per method): the least costly.
+/// The traced function of `f` from its candidates (one per method): the least costly
+/// ([`Graph::choice_cost`]).
 fn choose(
     graph: &Graph,
     f: Function,
@@ -384,7 +387,7 @@ fn choose(
         .collect();
     // The first of the least cost (min_by_key keeps the first minimum).
     let best = (0..candidates.len())
-        .min_by_key(|&k| counted[k].1.cost())
+        .min_by_key(|&k| graph.choice_cost(&candidates[k].1))
         .unwrap_or(0);
     let several = candidates.len() > 1;
     let (method, outputs) = candidates

@@ -194,13 +194,15 @@ fn traced_derivatives_equal_the_numeric_ones() {
         traced.extend(set.functions.iter().map(|f| (f.function, f.method)));
     }
     // These models keep each route of ∂τ and ∂q̈ somewhere (the UR5 and PUMA the dual one,
-    // the others the analytical one), so both are checked as generated code too.
+    // the others the analytical one; for ∂q̈ `−M⁻¹ ∂τ` by products on the chains and by
+    // tree-sparse solves on the branched tree), so each is checked as traced code too.
     use Function::{ForwardDynamicsDerivatives as Fd, InverseDynamicsDerivatives as Id};
     for (f, m) in [
         (Id, Method::Analytical),
         (Id, Method::Dual),
         (Fd, Method::Analytical),
-        (Fd, Method::CrbaLtdl),
+        (Fd, Method::AnalyticalProduct),
+        (Fd, Method::CrbaLtdlProduct),
     ] {
         let covered = traced.contains(&(f, Some(m)));
         assert!(covered, "no model traced {} by {}", f.name(), m.name());

@@ -1,7 +1,9 @@
 //! Unit tests of the expression graph: folding rules, canonical ordering, sin² + cos²,
-//! sessions, dead-node removal, evaluation and differentiation.
+//! sessions, dead-node removal, critical paths, evaluation and differentiation.
 
-use dynctl_codegen::sym::{Graph, InputKind, InputValues, Node, Recorder, Sym};
+use dynctl_codegen::sym::{
+    Graph, InputKind, InputValues, Node, Recorder, Sym, CRITICAL_PATH_WEIGHT, DIV_COST,
+};
 use dynctl_runtime::Real;
 
 fn with_q<R>(n: usize, f: impl FnOnce(&Recorder, &[Sym]) -> R) -> (R, Graph) {
@@ -171,6 +173,26 @@ fn dead_nodes_are_removed() {
     let uses = h.use_counts(&out);
     assert_eq!(uses[out[0].index()], 1);
     assert_eq!(uses[h.input_id(InputKind::Q, 0).index()], 2);
+}
+
+/// The same sum of four products as a chain and as a balanced tree: equal operation counts,
+/// critical paths 4 and 3 (one division more adds `DIV_COST`), and the choice cost tells them
+/// apart by the weight per step.
+#[test]
+fn critical_path_is_the_longest_dependent_chain() {
+    let ((chain, tree, divided), g) = with_q(8, |rec, q| {
+        let p: Vec<Sym> = (0..4).map(|k| q[2 * k] * q[2 * k + 1]).collect();
+        let chain = ((p[0] + p[1]) + p[2]) + p[3];
+        let tree = (p[0] + p[1]) + (p[2] + p[3]);
+        (rec.node(chain), rec.node(tree), rec.node(chain / q[0]))
+    });
+    assert_eq!(g.op_counts(&[chain]), g.op_counts(&[tree]));
+    assert_eq!(g.critical_path(&[chain]), 4);
+    assert_eq!(g.critical_path(&[tree]), 3);
+    assert_eq!(g.critical_path(&[divided]), 4 + DIV_COST);
+    assert_eq!(g.critical_path(&[chain, tree]), 4);
+    let extra = g.choice_cost(&[chain]) - g.choice_cost(&[tree]);
+    assert_eq!(extra, CRITICAL_PATH_WEIGHT);
 }
 
 trait InputId {

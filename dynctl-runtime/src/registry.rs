@@ -361,8 +361,15 @@ pub enum Method {
     Dual,
     /// The analytical derivatives of inverse dynamics (Carpentier & Mansard's base-frame
     /// recursion, [`rnea_derivatives_analytical`](algorithms::rnea_derivatives_analytical));
-    /// for `∂q̈`, `−M⁻¹ ∂τ` with them (where [`Method::CrbaLtdl`] takes the dual `∂τ`).
+    /// for `∂q̈`, `−M⁻¹ ∂τ` with them (where [`Method::CrbaLtdl`] takes the dual `∂τ`), by
+    /// tree-sparse solves ([`Elimination::Solves`](algorithms::Elimination::Solves)).
     Analytical,
+    /// [`Method::Analytical`] for `∂q̈` with `−M⁻¹ ∂τ` by dense products with `M⁻¹`
+    /// ([`Elimination::Product`](algorithms::Elimination::Product)).
+    AnalyticalProduct,
+    /// [`Method::CrbaLtdl`] for `∂q̈` (the dual `∂τ`) with `−M⁻¹ ∂τ` by dense products with
+    /// `M⁻¹`.
+    CrbaLtdlProduct,
 }
 
 impl Method {
@@ -374,6 +381,8 @@ impl Method {
             Method::CrbaLtdl => "crba+ltdl",
             Method::Dual => "dual",
             Method::Analytical => "analytical",
+            Method::AnalyticalProduct => "analytical+product",
+            Method::CrbaLtdlProduct => "crba+ltdl+product",
         }
     }
 }
@@ -649,7 +658,13 @@ const SPECS: [Spec; 30] = [
             ("dqdd_dqd", N_BY_N),
             ("dqdd_dtau", N_BY_N),
         ]),
-        methods: &[Method::Analytical, Method::CrbaLtdl, Method::Aba],
+        methods: &[
+            Method::Analytical,
+            Method::AnalyticalProduct,
+            Method::CrbaLtdl,
+            Method::CrbaLtdlProduct,
+            Method::Aba,
+        ],
         ..in_group(
             Group::Derivatives,
             "forward_dynamics_derivatives",
@@ -947,8 +962,8 @@ impl Function {
                         algorithms::forward_dynamics_derivatives_aba::<T, S>(model, x, g, out)
                     }
                     _ => {
-                        let dtau = inverse_dynamics_derivatives::<T, S>(method);
-                        algorithms::forward_dynamics_derivatives::<T, S>(model, x, g, out, dtau)
+                        let how = forward_dynamics_route::<T, S>(method);
+                        algorithms::forward_dynamics_derivatives::<T, S>(model, x, g, out, how)
                     }
                 }
             }
@@ -998,9 +1013,26 @@ fn inverse_dynamics_derivatives<T: Real, S: Storage>(
     method: Method,
 ) -> algorithms::InverseDynamicsDerivatives<T> {
     match method {
-        Method::Analytical => algorithms::rnea_derivatives_analytical::<T, S>,
+        Method::Analytical | Method::AnalyticalProduct => {
+            algorithms::rnea_derivatives_analytical::<T, S>
+        }
         _ => algorithms::rnea_derivatives::<T, S>,
     }
+}
+
+/// The `∂τ` algorithm and the elimination of `−M⁻¹ ∂τ` of a `∂q̈` `method` (other than
+/// [`Method::Aba`]).
+fn forward_dynamics_route<T: Real, S: Storage>(
+    method: Method,
+) -> (
+    algorithms::InverseDynamicsDerivatives<T>,
+    algorithms::Elimination,
+) {
+    let elimination = match method {
+        Method::AnalyticalProduct | Method::CrbaLtdlProduct => algorithms::Elimination::Product,
+        _ => algorithms::Elimination::Solves,
+    };
+    (inverse_dynamics_derivatives::<T, S>(method), elimination)
 }
 
 /// `m ← m + mᵀ` for the column-major n×n `m`.

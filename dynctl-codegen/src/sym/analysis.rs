@@ -9,6 +9,13 @@ use std::collections::{BTreeMap, BTreeSet};
 /// about four times the latency of a multiply-add on current x86-64 and aarch64 cores.
 pub const DIV_COST: usize = 4;
 
+/// What one step of a function's critical path costs in [`Graph::choice_cost`], in
+/// operations: what an out-of-order core can issue while a chain waits one dependent
+/// operation (two floating-point pipes × a multiply-add's four cycles of latency on current
+/// x86-64 and aarch64 cores). `operations + 8 · path` is Brent's bound on the time,
+/// `operations / P + path · L`, in units of operations.
+pub const CRITICAL_PATH_WEIGHT: usize = 8;
+
 /// Operation counts of the live part of a graph.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct OpCounts {
@@ -112,6 +119,30 @@ impl Graph {
             .filter(|(_, &l)| l)
             .map(|(i, _)| NodeId(i as u32))
             .collect()
+    }
+
+    /// The longest chain of dependent operations from the inputs to any of `outputs`: each
+    /// addition, multiplication or negation one step, a division [`DIV_COST`].
+    pub fn critical_path(&self, outputs: &[NodeId]) -> usize {
+        let live = self.live(outputs);
+        let mut depth = vec![0usize; self.len()];
+        for (id, node) in self.nodes().iter().enumerate() {
+            if !live[id] || node.is_leaf() {
+                continue;
+            }
+            let step = match node {
+                Node::Div(..) => DIV_COST,
+                _ => 1,
+            };
+            depth[id] = step + node.operands().map(|o| depth[o.index()]).max().unwrap_or(0);
+        }
+        outputs.iter().map(|o| depth[o.index()]).max().unwrap_or(0)
+    }
+
+    /// What the tracer minimises among a function's algorithms: [`OpCounts::cost`] plus
+    /// [`CRITICAL_PATH_WEIGHT`] per step of the [`critical_path`](Graph::critical_path).
+    pub fn choice_cost(&self, outputs: &[NodeId]) -> usize {
+        self.op_counts(outputs).cost() + CRITICAL_PATH_WEIGHT * self.critical_path(outputs)
     }
 
     /// For every node, how many times it is used by live nodes of `outputs` as an operand,

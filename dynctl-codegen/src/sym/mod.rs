@@ -12,7 +12,7 @@ mod graph;
 mod node;
 mod scalar;
 
-pub use analysis::{InputValues, OpCounts, DIV_COST};
+pub use analysis::{InputValues, OpCounts, CRITICAL_PATH_WEIGHT, DIV_COST};
 pub use graph::Graph;
 pub use node::{InputKind, Node, NodeId};
 pub use scalar::{Recorder, Sym};

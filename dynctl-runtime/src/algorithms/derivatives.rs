@@ -97,16 +97,30 @@ pub fn mass_matrix_dot<T: Real, S: Storage>(model: &Model, q: &[T], qd: &[T], ou
 /// [`rnea_derivatives_analytical`](super::rnea_derivatives_analytical).
 pub type InverseDynamicsDerivatives<T> = fn(&Model, [&[T]; 3], [T; 3], &mut [T], &mut [T]);
 
+/// How [`forward_dynamics_derivatives`] forms `−M⁻¹ ∂τ` from `∂τ/∂(q, q̇)`. The two have
+/// operation counts within a few per cent of each other for a chain (the solves skip the zeros
+/// of the tree-sparse `L`, the products those of `∂τ`), the products cost more on a branched
+/// tree (its `M⁻¹` is dense), and the products are the shorter dependency chains.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Elimination {
+    /// Two tree-sparse [`ltdl_solve`]s per column (each a chain of about 2·depth dependent
+    /// multiply-adds).
+    Solves,
+    /// Dense products with `M⁻¹` (computed anyway, as the third output): every entry an
+    /// independent n-term dot product.
+    Product,
+}
+
 /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = M⁻¹)` of forward dynamics at `(q, q̇, τ)` through the inverse
-/// dynamics: `M` by [`crba`] and its tree-sparse `LᵀDL`, `q̈ = M⁻¹(τ − n)`, then
-/// `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at that `q̈` (by `dtau`), one [`ltdl_solve`] per column.
-/// `out` holds the three n×n matrices.
+/// dynamics: `M` by [`crba`] and its tree-sparse `LᵀDL`, `q̈ = M⁻¹(τ − n)`, `M⁻¹` by one
+/// [`ltdl_solve`] per unit column, then `∂q̈/∂(q, q̇) = −M⁻¹ ∂τ/∂(q, q̇)` at that `q̈` (by
+/// `dtau`), formed as `elimination` says. `out` holds the three n×n matrices.
 pub fn forward_dynamics_derivatives<T: Real, S: Storage>(
     model: &Model,
     x: [&[T]; 3],
     gravity: [T; 3],
     out: [&mut [T]; 3],
-    dtau: InverseDynamicsDerivatives<T>,
+    (dtau, elimination): (InverseDynamicsDerivatives<T>, Elimination),
 ) {
     let [q, qd, tau] = x;
     let n = model.dof();
@@ -129,13 +143,33 @@ pub fn forward_dynamics_derivatives<T: Real, S: Storage>(
         e.iter_mut().for_each(|e| *e = T::zero());
         e[col] = T::one();
         ltdl_solve(model, h, e);
-        for d in [&mut *dq, &mut *dqd] {
-            let c = &mut d[col * n..(col + 1) * n];
-            ltdl_solve(model, h, c);
-            c.iter_mut().for_each(|e| *e = -*e);
+        if elimination == Elimination::Solves {
+            for d in [&mut *dq, &mut *dqd] {
+                let c = &mut d[col * n..(col + 1) * n];
+                ltdl_solve(model, h, c);
+                c.iter_mut().for_each(|e| *e = -*e);
+            }
         }
     }
     super::mirror_lower(n, minv);
+    if elimination == Elimination::Product {
+        for d in [dq, dqd] {
+            negated_product::<T, S>(n, minv, d);
+        }
+    }
+}
+
+/// `d ← −M⁻¹ d` for the n×n column-major `d`, given `M⁻¹` (`minv`, n×n), by dense products.
+fn negated_product<T: Real, S: Storage>(n: usize, minv: &[T], d: &mut [T]) {
+    let mut c = S::filled(n, T::zero());
+    let c = c.as_mut();
+    for col in d.chunks_exact_mut(n.max(1)) {
+        c.copy_from_slice(col);
+        for (r, e) in col.iter_mut().enumerate() {
+            // (−M⁻¹ d)ᵣ = −Σₖ (M⁻¹)ᵣₖ dₖ
+            *e = (0..n).fold(T::zero(), |acc, k| acc - minv[at(n, r, k)] * c[k]);
+        }
+    }
 }
 
 /// [`forward_dynamics_derivatives`] by dual numbers through [`aba`] (one pass per column of

@@ -38,7 +38,7 @@ pub use coriolis::coriolis_matrix;
 pub use crba::{crba, crba_with};
 pub use derivatives::{
     forward_dynamics_derivatives, forward_dynamics_derivatives_aba, gravity_derivative,
-    mass_matrix_dot, rnea_derivatives, InverseDynamicsDerivatives,
+    mass_matrix_dot, rnea_derivatives, Elimination, InverseDynamicsDerivatives,
 };
 pub use energy::{kinetic_energy, potential_energy};
 pub use inertias::{model_parameters, Inertias, ModelInertias, Parameters, BODY_PARAMETERS};
