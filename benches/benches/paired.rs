@@ -306,14 +306,37 @@ fn rust_window<'a, const N: usize, M: DerivativeModel<N>>(
     states: &'a [State<N>],
 ) -> impl Fn(Function, &mut u64, &Settings) -> f64 + 'a {
     move |f, n, s| {
+        let derivative = derivative_entry::<N, M>(f);
         window(n, s, |k| {
             let (m, x) = (black_box(model), black_box(&states[k]));
-            if f.spec().group == Group::Derivatives {
-                black_box(&f.invoke_derivatives(m, x));
-            } else {
-                black_box(&f.invoke(m, x));
+            match derivative {
+                Some(call) => call(m, x),
+                None if f.spec().group == Group::Derivatives => {
+                    black_box(&f.invoke_derivatives(m, x));
+                }
+                None => {
+                    black_box(&f.invoke(m, x));
+                }
             }
         })
+    }
+}
+
+/// The derivative rows' functions (`None` for the others), each called through a function
+/// pointer of its own: inlined into the window's closure together with the robot's other
+/// functions, a change to one of them (its size, the closure's stack frame) moved another's
+/// time (the UR5's ∂τ 250 → 360 ns for unchanged code when its ∂q̈ changed).
+fn derivative_entry<const N: usize, M: DerivativeModel<N>>(
+    f: Function,
+) -> Option<fn(&M, &State<N>)> {
+    match f {
+        Function::InverseDynamicsDerivatives => Some(|m, x| {
+            black_box(&m.inverse_dynamics_derivatives(&x.q, &x.qd, &x.qdd));
+        }),
+        Function::ForwardDynamicsDerivatives => Some(|m, x| {
+            black_box(&m.forward_dynamics_derivatives(&x.q, &x.qd, &x.tau));
+        }),
+        _ => None,
     }
 }
 
