@@ -967,6 +967,46 @@ impl Function {
                 Function::MassMatrix.evaluate::<T, S>(Method::Direct, cx, &x[..1], &mut rest[2..3]);
                 Function::NonlinearEffects.evaluate::<T, S>(Method::Direct, cx, x, &mut rest[3..]);
             }
+            Function::Regressor
+            | Function::BaseRegressor
+            | Function::RegressorReference
+            | Function::BaseRegressorReference
+            | Function::MassMatrixWith
+            | Function::NonlinearEffectsWith
+            | Function::InverseDynamicsWith => self.evaluate_parameters::<T, S>(cx, x, out),
+            Function::InverseDynamicsDerivatives
+            | Function::ForwardDynamicsDerivatives
+            | Function::MassMatrixDot
+            | Function::GravityDerivative => self.evaluate_derivatives::<T, S>(method, cx, x, out),
+            Function::CentreOfMass => {
+                out[0].copy_from_slice(&algorithms::centre_of_mass::<T, S>(model, x[0]))
+            }
+            Function::CentreOfMassJacobian => {
+                algorithms::centre_of_mass_jacobian::<T, S>(model, x[0], out[0])
+            }
+            Function::CentroidalMomentumMatrix => {
+                algorithms::centroidal_momentum_matrix::<T, S>(model, x[0], out[0])
+            }
+            Function::CentroidalMomentumBias => out[0].copy_from_slice(
+                &algorithms::centroidal_momentum_bias::<T, S>(model, x[0], x[1]),
+            ),
+        }
+    }
+
+    /// [`evaluate`](Self::evaluate)'s arms of the regressor and run-time-parameter groups
+    /// (other functions write nothing: `evaluate` sends only these here).
+    #[inline]
+    fn evaluate_parameters<T: Real, S: Storage>(
+        self,
+        cx: &Context<'_>,
+        x: &[&[T]],
+        out: &mut [&mut [T]],
+    ) {
+        let model = cx.model;
+        let g = model.gravity.map(T::from_f64);
+        let zero = S::filled(model.nv(), T::zero());
+        let zero = zero.as_ref();
+        match self {
             Function::Regressor | Function::BaseRegressor => {
                 let columns = self.columns(cx);
                 algorithms::joint_torque_regressor::<T, S>(
@@ -989,6 +1029,23 @@ impl Function {
                 let x = [x[0], x[1], x[2], x[3]];
                 algorithms::reference_regressor::<T, S>(model, x, g, columns, out[0])
             }
+            _ => {}
+        }
+    }
+
+    /// [`evaluate`](Self::evaluate)'s arms of the derivative group, by `method` (other
+    /// functions write nothing: `evaluate` sends only these here).
+    #[inline]
+    fn evaluate_derivatives<T: Real, S: Storage>(
+        self,
+        method: Method,
+        cx: &Context<'_>,
+        x: &[&[T]],
+        out: &mut [&mut [T]],
+    ) {
+        let (model, n) = (cx.model, cx.model.nv());
+        let g = model.gravity.map(T::from_f64);
+        match self {
             Function::InverseDynamicsDerivatives => {
                 let [dq, dqd] = out else { return };
                 let dtau = inverse_dynamics_derivatives::<T, S>(method);
@@ -1021,18 +1078,7 @@ impl Function {
                 }
                 _ => algorithms::gravity_derivative::<T, S>(model, x[0], g, out[0]),
             },
-            Function::CentreOfMass => {
-                out[0].copy_from_slice(&algorithms::centre_of_mass::<T, S>(model, x[0]))
-            }
-            Function::CentreOfMassJacobian => {
-                algorithms::centre_of_mass_jacobian::<T, S>(model, x[0], out[0])
-            }
-            Function::CentroidalMomentumMatrix => {
-                algorithms::centroidal_momentum_matrix::<T, S>(model, x[0], out[0])
-            }
-            Function::CentroidalMomentumBias => out[0].copy_from_slice(
-                &algorithms::centroidal_momentum_bias::<T, S>(model, x[0], x[1]),
-            ),
+            _ => {}
         }
     }
 
