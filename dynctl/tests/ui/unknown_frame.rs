@@ -1,4 +1,4 @@
-dynctl_macros::robot_model!(
+dynctl::robot_model!(
     "../robots/planar_2r.urdf",
     frames = ["tool", "no_such_link"]
 );

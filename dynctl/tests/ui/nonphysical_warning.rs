@@ -2,6 +2,6 @@
 // lint makes it visible to this compile-fail test.
 #![deny(deprecated)]
 
-dynctl_macros::robot_model!("tests/ui/nonphysical.urdf", allow_nonphysical_inertia = true);
+dynctl::robot_model!("tests/ui/nonphysical.urdf", allow_nonphysical_inertia = true);
 
 fn main() {}

@@ -1,0 +1,3 @@
+dynctl::robot_model!("tests/ui/malformed.urdf");
+
+fn main() {}

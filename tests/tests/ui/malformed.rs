@@ -1,3 +1,0 @@
-dynctl_macros::robot_model!("tests/ui/malformed.urdf");
-
-fn main() {}

@@ -1,3 +1,0 @@
-dynctl_macros::robot_model!("robots/does_not_exist.urdf");
-
-fn main() {}

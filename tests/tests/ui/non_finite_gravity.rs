@@ -1,3 +1,0 @@
-dynctl_macros::robot_model!("../robots/planar_2r.urdf", gravity = [0.0, 0.0, -1e999]);
-
-fn main() {}

@@ -1,3 +1,0 @@
-dynctl_macros::robot_model!("tests/ui/nonphysical.urdf");
-
-fn main() {}

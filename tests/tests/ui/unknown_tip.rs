@@ -1,3 +1,0 @@
-dynctl_macros::robot_model!("../robots/planar_2r.urdf", tip = "no_such_link");
-
-fn main() {}
