@@ -10,15 +10,21 @@ export DYNCTL_PYTHON="$PWD/.venv/bin/python"
 # Build settings for a from-scratch run (each can be overridden from the environment): no
 # incremental state, which a clean build would write by the gigabyte for the generated-code
 # test crates, and line tables instead of full debug info (backtraces keep file and line).
-# The compile_fail test's trybuild project inherits both; it rebuilds every dependency.
+# The compile_fail test's trybuild project inherits both (it builds the facade's dependencies).
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
+# The host as an explicit build target: cargo then builds build scripts and proc macros (the
+# generator inside robot_model!, serde_derive, ...) without RUSTFLAGS, apart from the code under
+# test, so the x86-64-v3 step and clippy reuse them instead of rebuilding that stack (RUSTFLAGS
+# are part of an artifact's hash: both builds' target artifacts live side by side).
+CARGO_BUILD_TARGET="${CARGO_BUILD_TARGET:-$(rustc -vV | sed -n 's/^host: //p')}"
+export CARGO_BUILD_TARGET
 step cargo fmt --all -- --check
 step cargo test --workspace
 # Built for x86-64-v3, generated code's `fma(..)` and the runtime's primitives are FMA
-# instructions (one rounding): generated still equals generic to 1e-12 (own target directory).
+# instructions (one rounding): generated still equals generic to 1e-12.
 if bash scripts/has-x86-64-v3.sh; then
-  RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}/test-x86-64-v3" \
+  RUSTFLAGS="-C target-cpu=x86-64-v3" \
     step cargo test -p dynctl-runtime --lib -p dynctl-tests --test generated
 fi
 # The runtime (and so generated code) builds without std.
