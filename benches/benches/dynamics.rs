@@ -20,9 +20,9 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::registry::{Arguments, FloatingArguments};
 use dynctl_runtime::{
-    BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
-    FrameId, FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel,
-    ParameterModel, RegressorModel, RobotModel,
+    BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FrameId,
+    FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel, ParameterModel,
+    RegressorModel, RobotModel,
 };
 use dynctl_tests::{workspace_path, Rng};
 
@@ -296,16 +296,7 @@ fn bench_solo12_feet(c: &mut Criterion, seed: u64) {
         .expect("generic model");
     let mut rng = Rng::new(seed);
     let states: Vec<FloatingArguments<f64, 19, 18>> = (0..STATES)
-        .map(|_| {
-            let u = SVector::<f64, 18>::from_fn(|_, _| rng.uniform(0.0, 1.0));
-            let mut v = || SVector::<f64, 18>::from_column_slice(&rng.normal_vec(18));
-            FloatingArguments {
-                q: generic.random_configuration(&u, [-1.0; 3], [1.0; 3]),
-                v: v(),
-                a: v(),
-                tau: v(),
-            }
-        })
+        .map(|_| rng.floating_arguments(&generic))
         .collect();
     bench_frames_terms::<19, 18, 4, _>(c, ("solo12_feet", "generated"), &Solo12, &states);
     bench_frames_terms::<19, 18, 4, _>(c, ("solo12_feet", "generic"), &generic, &states);

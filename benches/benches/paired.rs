@@ -464,16 +464,7 @@ fn bench_floating<const NQ: usize, const NV: usize, G: FloatingModel<NQ, NV>>(
     let generic = GenericFloatingModel::<NQ, NV>::new(model).map_err(|e| e.to_string())?;
     let mut rng = Rng::new(seed);
     let states: Vec<FloatingArguments<f64, NQ, NV>> = (0..STATES)
-        .map(|_| {
-            let u = SVector::<f64, NV>::from_fn(|_, _| rng.uniform(0.0, 1.0));
-            let mut v = || SVector::<f64, NV>::from_column_slice(&rng.normal_vec(NV));
-            FloatingArguments {
-                q: generic.random_configuration(&u, [-1.0; 3], [1.0; 3]),
-                v: v(),
-                a: v(),
-                tau: v(),
-            }
-        })
+        .map(|_| rng.floating_arguments(&generic))
         .collect();
     let (gen_w, gen_c) = (
         floating_window(generated, &states),

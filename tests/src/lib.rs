@@ -17,7 +17,9 @@ use std::fmt;
 use std::ops::{Deref, DerefMut};
 use std::path::{Path, PathBuf};
 
-use dynctl_runtime::Model;
+use dynctl_runtime::nalgebra::SVector;
+use dynctl_runtime::registry::FloatingArguments;
+use dynctl_runtime::{FloatingModel, Model};
 
 /// The tests' seeded generator ([`dynctl_test_rng::Rng`], whose methods it has through
 /// `Deref`) with one more draw that needs dynctl's types: [`configuration`](Self::configuration).
@@ -34,6 +36,24 @@ impl Rng {
     /// the model gives finite ones, otherwise uniform in `[−π, π]` (rad or m).
     pub fn configuration(&mut self, model: &Model) -> Vec<f64> {
         configuration(&mut self.0, model)
+    }
+
+    /// A random state of a floating-base `model`: the configuration of
+    /// [`FloatingModel::random_configuration`] with the base in the box `[−1, 1]³` (from `NV`
+    /// uniform numbers), then standard-normal `v`, `a` and `τ`, drawn in that order.
+    pub fn floating_arguments<const NQ: usize, const NV: usize>(
+        &mut self,
+        model: &impl FloatingModel<NQ, NV>,
+    ) -> FloatingArguments<f64, NQ, NV> {
+        let u = SVector::<f64, NV>::from_fn(|_, _| self.uniform(0.0, 1.0));
+        let mut v = || SVector::<f64, NV>::from_column_slice(&self.normal_vec(NV));
+        let q = model.random_configuration(&u, [-1.0; 3], [1.0; 3]);
+        FloatingArguments {
+            q,
+            v: v(),
+            a: v(),
+            tau: v(),
+        }
     }
 }
 

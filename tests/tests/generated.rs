@@ -4,7 +4,7 @@
 use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::{Arguments, FloatingArguments, Group};
+use dynctl_runtime::registry::{Arguments, Group};
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
     FrameId, FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel,
@@ -57,6 +57,12 @@ robot_model!(
 
 const TOL: f64 = 1e-12;
 
+/// The inertial parameters π and π_b are constants the generator computes on the host and the
+/// runtime at run time: equal up to round-off, which differs in the last bits when the two are
+/// built with different float flags (the generator, a build-time tool, without FMA; the code
+/// under test with it, as in the x86-64-v3 step), so a few ulps of the vector's norm.
+const CONSTANTS_TOL: f64 = 1e-14;
+
 #[path = "generated/fused_frames.rs"]
 mod fused_frames;
 
@@ -89,8 +95,8 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
 }
 
 /// Compares the regressor traits of `generated` with the generic model's: every regressor
-/// function at seeded random states to 1e-12, and the parameters, base parameters, their
-/// names and map, and the actuators exactly.
+/// function at seeded random states to 1e-12, the parameters and base parameters to round-off
+/// ([`CONSTANTS_TOL`]), their names and map, and the actuators exactly.
 fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
     generated: &R,
     file: &str,
@@ -103,12 +109,11 @@ fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
         .and_then(GenericModel::with_base_parameters)
         .unwrap();
     let pi = RegressorModel::<N, P>::parameters(&generic);
-    assert_eq!(generated.parameters(), pi, "{file}: π");
-    assert_eq!(
-        generated.base_parameters(),
-        generic.base_parameters(),
-        "{file}: π_b"
-    );
+    let e = rel_err(generated.parameters().as_slice(), pi.as_slice(), 1.0);
+    assert!(e < CONSTANTS_TOL, "{file}: π: relative error {e:e}");
+    let (a, b) = (generated.base_parameters(), generic.base_parameters());
+    let e = rel_err(a.as_slice(), b.as_slice(), 1.0);
+    assert!(e < CONSTANTS_TOL, "{file}: π_b: relative error {e:e}");
     assert_eq!(
         generated.base_parameter_names(),
         generic.base_parameter_names()
@@ -381,14 +386,7 @@ fn solo12_floating_base() {
     assert_eq!(Solo12.frame_names(), generic.frame_names());
     let mut rng = Rng::new(12);
     for _ in 0..20 {
-        let u = SVector::<f64, 18>::from_fn(|_, _| rng.uniform(0.0, 1.0));
-        let mut v = || SVector::<f64, 18>::from_column_slice(&rng.normal_vec(18));
-        let args = FloatingArguments {
-            q: generic.random_configuration(&u, [-1.0; 3], [1.0; 3]),
-            v: v(),
-            a: v(),
-            tau: v(),
-        };
+        let args = rng.floating_arguments(&generic);
         let mut compared = 0;
         for f in Function::ALL {
             for frame in FrameId::<5>::all() {
