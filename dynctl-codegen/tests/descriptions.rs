@@ -691,6 +691,15 @@ fn error_missing_required_attribute() {
         Some(4),
         &["joint `j`", "missing <child"],
     );
+    // On a fixed joint too, though its limits are not read.
+    let j = r#"<joint name="j" type="fixed"><parent link="a"/><child link="b"/>
+    <limit effort="1"/></joint>"#;
+    urdf_err(
+        &urdf_with(j),
+        ErrorKind::Schema,
+        Some(5),
+        &["joint `j`", "<limit>", "`velocity`"],
+    );
 }
 
 #[test]
@@ -702,6 +711,204 @@ fn error_mimic_of_unknown_joint() {
         Some(4),
         &["joint `j`", "mimicked joint `ghost` does not exist"],
     );
+}
+
+#[test]
+fn error_element_given_twice() {
+    // A joint's single elements: the second is reported at its line, naming the first's.
+    for (tag, element) in [
+        ("origin", r#"<origin xyz="0 0 1"/>"#),
+        ("limit", r#"<limit lower="0" upper="1" velocity="1"/>"#),
+        ("dynamics", r#"<dynamics damping="1"/>"#),
+        ("mimic", r#"<mimic joint="j"/>"#),
+    ] {
+        let j = J_OK.replace(
+            "</joint>",
+            &format!("\n    {element}\n    {element}</joint>"),
+        );
+        urdf_err(
+            &urdf_with(&j),
+            ErrorKind::Schema,
+            Some(6),
+            &[
+                "joint `j`",
+                &format!("<{tag}> given twice, first on line 5"),
+            ],
+        );
+    }
+    // J_OK (line 4) has an axis and a parent already.
+    for (tag, element) in [
+        ("axis", r#"<axis xyz="0 1 0"/>"#),
+        ("parent", r#"<parent link="a"/>"#),
+    ] {
+        let j = J_OK.replace("</joint>", &format!("\n    {element}</joint>"));
+        urdf_err(
+            &urdf_with(&j),
+            ErrorKind::Schema,
+            Some(5),
+            &[
+                "joint `j`",
+                &format!("<{tag}> given twice, first on line 4"),
+            ],
+        );
+    }
+    // A link's `<inertial>`, and the single elements inside one.
+    let inertial = r#"<inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>"#;
+    let text = format!(
+        "<robot name=\"t\">\n  <link name=\"a\"/>\n  <link name=\"b\">{inertial}\n  {inertial}</link>\n  {J_OK}\n</robot>\n"
+    );
+    urdf_err(
+        &text,
+        ErrorKind::Schema,
+        Some(4),
+        &["link `b`", "<inertial> given twice, first on line 3"],
+    );
+    for tag in ["origin", "mass"] {
+        let element = format!(
+            "<{tag} {}/>",
+            if tag == "mass" { "value=\"2\"" } else { "" }
+        );
+        let text = urdf_link_b(&format!(
+            "{element}\n{element}<mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+        ));
+        urdf_err(
+            &text,
+            ErrorKind::Schema,
+            Some(4),
+            &["link `b`", &format!("<{tag}> given twice, first on line 3")],
+        );
+    }
+}
+
+#[test]
+fn error_safety_controller_and_calibration() {
+    let j = J_OK.replace(
+        "</joint>",
+        "\n<safety_controller k_position=\"1\"/></joint>",
+    );
+    urdf_err(
+        &urdf_with(&j),
+        ErrorKind::Schema,
+        Some(5),
+        &[
+            "joint `j`",
+            "<safety_controller> lacks the `k_velocity` attribute",
+        ],
+    );
+    let j = J_OK.replace("</joint>", "\n<calibration rising=\"up\"/></joint>");
+    urdf_err(
+        &urdf_with(&j),
+        ErrorKind::InvalidNumber,
+        Some(5),
+        &[
+            "joint `j`",
+            "<calibration rising=\"up\">",
+            "a finite number",
+        ],
+    );
+    let j = J_OK.replace(
+        "</joint>",
+        "<safety_controller k_velocity=\"2\"/><calibration falling=\"0.5\"/></joint>",
+    );
+    assert!(parse_urdf(&urdf_with(&j), "t.urdf").is_ok());
+}
+
+/// The quaternion `[x, y, z, w]` of `rpy_matrix(rpy)` (Rz(y) Ry(p) Rx(r)).
+fn rpy_quaternion([r, p, y]: [f64; 3]) -> [f64; 4] {
+    let (sr, cr) = (r / 2.0).sin_cos();
+    let (sp, cp) = (p / 2.0).sin_cos();
+    let (sy, cy) = (y / 2.0).sin_cos();
+    [
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+        cr * cp * cy + sr * sp * sy,
+    ]
+}
+
+#[test]
+fn urdf_1_1_quaternion_origins() {
+    let file = |version: &str, origin: &str| {
+        format!(
+            "<robot name=\"t\" version=\"{version}\">\n  <link name=\"a\"/>\n  \
+             <link name=\"b\"><inertial>{origin}<mass value=\"1\"/>\
+             <inertia ixx=\"1\" iyy=\"2\" izz=\"2.5\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n  \
+             <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\n    \
+             {origin}</joint>\n</robot>\n"
+        )
+    };
+    let mut rng = Rng::new(11);
+    for _ in 0..20 {
+        let rpy = [
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-1.5, 1.5),
+            rng.uniform(-3.0, 3.0),
+        ];
+        // Any positive scale: the quaternion is normalised.
+        let scale = rng.uniform(0.5, 2.0);
+        let q = rpy_quaternion(rpy).map(|c| c * scale);
+        let quat = format!(
+            "<origin xyz=\"1 2 3\" quat_xyzw=\"{} {} {} {}\"/>",
+            q[0], q[1], q[2], q[3]
+        );
+        let euler = format!(
+            "<origin xyz=\"1 2 3\" rpy=\"{} {} {}\"/>",
+            rpy[0], rpy[1], rpy[2]
+        );
+        let a = parse_urdf(&file("1.1", &quat), "t.urdf").expect("valid");
+        let b = parse_urdf(&file("1.1", &euler), "t.urdf").expect("valid");
+        assert_pose(&a.joints[0].placement, &b.joints[0].placement, 1e-12);
+        assert_inertia(&a.joints[0].inertia, &b.joints[0].inertia, 1e-12);
+        assert_ne!(a.joints[0].placement.rot, rpy_matrix([0.0; 3]));
+        // Before 1.1 the attribute is not URDF: the orientation is the identity.
+        let old = parse_urdf(&file("1.0", &quat), "t.urdf").expect("valid");
+        assert_eq!(old.joints[0].placement.rot, rpy_matrix([0.0; 3]));
+    }
+    let both = file("1.1", "<origin rpy=\"0 0 1\" quat_xyzw=\"0 0 0 1\"/>");
+    urdf_err(
+        &both,
+        ErrorKind::Schema,
+        Some(3),
+        &["link `b`", "both `rpy` and `quat_xyzw`"],
+    );
+    let zero = file("1.2", "<origin quat_xyzw=\"0 0 0 0\"/>");
+    urdf_err(
+        &zero,
+        ErrorKind::InvalidNumber,
+        Some(3),
+        &["link `b`", "quat_xyzw=\"0 0 0 0\"", "not all zero"],
+    );
+}
+
+#[test]
+fn urdf_1_2_limits_are_checked() {
+    let with = |version: &str, limit: &str| {
+        urdf_with(&J_OK.replace("</joint>", &format!("\n    {limit}</joint>"))).replace(
+            "<robot name=\"t\">",
+            &format!("<robot name=\"t\" version=\"{version}\">"),
+        )
+    };
+    let reversed = r#"<limit lower="1" upper="-1" velocity="1"/>"#;
+    let negative = r#"<limit lower="-1" upper="1" velocity="1" acceleration="-2"/>"#;
+    urdf_err(
+        &with("1.2", reversed),
+        ErrorKind::Schema,
+        Some(5),
+        &["joint `j`", "upper -1 is below lower 1"],
+    );
+    urdf_err(
+        &with("1.2", negative),
+        ErrorKind::InvalidNumber,
+        Some(5),
+        &["joint `j`", "acceleration=\"-2\"", "non-negative"],
+    );
+    // URDF 1.0 has neither rule (nor `acceleration`): read as written.
+    let m = parse_urdf(&with("1.0", reversed), "t.urdf").expect("valid");
+    let l = m.joints[0].limits.expect("limits");
+    assert_eq!((l.lower, l.upper), (1.0, -1.0));
+    assert!(parse_urdf(&with("1.0", negative), "t.urdf").is_ok());
+    let unlimited = r#"<limit lower="-1" upper="1" velocity="1" jerk="inf"/>"#;
+    assert!(parse_urdf(&with("1.2", unlimited), "t.urdf").is_ok());
 }
 
 const YAML_OK: &str = "name: t
@@ -1239,9 +1446,9 @@ fn urdf_dynamics_and_yaml_keys_give_the_actuators() {
     assert!(e.contains("stiction"), "{e}");
 }
 
-/// iCub's and Romeo's exporters write `<texture/>` without a `filename`, which urdf-rs
-/// requires; textures play no part in the dynamics, so such a file loads, with the same model
-/// and line numbers as without the element.
+/// iCub's and Romeo's exporters write `<texture/>` without a `filename`; textures play no part
+/// in the dynamics, so such a file loads, with the same model and line numbers as without the
+/// element.
 #[test]
 fn texture_without_a_filename_is_ignored() {
     let plain = urdf_link_b(

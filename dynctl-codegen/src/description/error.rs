@@ -11,9 +11,9 @@ use std::fmt;
 pub enum ErrorKind {
     /// The file could not be read.
     Io,
-    /// Malformed XML or YAML, or a document urdf-rs rejects.
+    /// Malformed XML or YAML.
     Syntax,
-    /// A missing, unknown or wrongly typed element, attribute or field.
+    /// A missing, unknown, repeated or wrongly typed element, attribute or field.
     Schema,
     /// A number that does not parse, is not finite, or has the wrong count of components.
     InvalidNumber,
