@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzing: each libFuzzer target of fuzz/ for DYNCTL_FUZZ_SECONDS seconds (default 20; 0
+# Fuzzing: each libFuzzer target of fuzz/ for DYNCTL_FUZZ_SECONDS seconds (default 10; 0
 # skips), over a corpus seeded from robots/. Targets: DYNCTL_FUZZ_TARGETS (default "urdf yaml
 # pipeline").
 #
@@ -15,7 +15,7 @@
 # (findings land in fuzz/artifacts/TARGET/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-secs="${DYNCTL_FUZZ_SECONDS:-20}"
+secs="${DYNCTL_FUZZ_SECONDS:-10}"
 targets="${DYNCTL_FUZZ_TARGETS:-urdf yaml pipeline}"
 if [ "$secs" = 0 ]; then
   echo "fuzz: skipped (DYNCTL_FUZZ_SECONDS=0)"

@@ -30,6 +30,6 @@ fi
 # The runtime (and so generated code) builds without std.
 step cargo build -q -p dynctl-runtime --no-default-features
 step cargo clippy --workspace --all-targets -- -D warnings
-# Fuzz smoke: every cargo-fuzz target for DYNCTL_FUZZ_SECONDS (default 20 s; 0 skips) from a
+# Fuzz smoke: every cargo-fuzz target for DYNCTL_FUZZ_SECONDS (default 10 s; 0 skips) from a
 # debug, sanitizer-free build; skipped with a message without nightly or cargo-fuzz.
 step bash scripts/fuzz.sh

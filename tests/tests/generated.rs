@@ -94,9 +94,35 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
     }
 }
 
+/// Whether two base parameters' names (`ZZ2 + 0.180625·m3 − MX4`) are the same combination:
+/// the same terms, each coefficient equal to the six significant digits it is printed with up to
+/// one unit of the last (the printed rounding of two values an ulp apart can differ there).
+fn same_combination(a: &str, b: &str) -> bool {
+    let (ta, tb): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
+    ta.len() == tb.len()
+        && ta.iter().zip(&tb).all(|(x, y)| {
+            x == y
+                || match (x.split_once('·'), y.split_once('·')) {
+                    (Some((cx, nx)), Some((cy, ny))) => {
+                        let (cx, cy): (f64, f64) = (
+                            cx.parse().unwrap_or(f64::NAN),
+                            cy.parse().unwrap_or(f64::NAN),
+                        );
+                        nx == ny && (cx - cy).abs() <= PRINTED_DIGIT * cx.abs().max(cy.abs())
+                    }
+                    _ => false,
+                }
+        })
+}
+
+/// One unit of the sixth significant digit of a printed coefficient, relative (at most 1e-5,
+/// for a leading 1).
+const PRINTED_DIGIT: f64 = 1e-5;
+
 /// Compares the regressor traits of `generated` with the generic model's: every regressor
-/// function at seeded random states to 1e-12, the parameters and base parameters to round-off
-/// ([`CONSTANTS_TOL`]), their names and map, and the actuators exactly.
+/// function at seeded random states to 1e-12, the parameters, base parameters and their map to
+/// round-off ([`CONSTANTS_TOL`]), the names to their printed digits, the indices and the
+/// actuators exactly.
 fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
     generated: &R,
     file: &str,
@@ -114,18 +140,26 @@ fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
     let (a, b) = (generated.base_parameters(), generic.base_parameters());
     let e = rel_err(a.as_slice(), b.as_slice(), 1.0);
     assert!(e < CONSTANTS_TOL, "{file}: π_b: relative error {e:e}");
-    assert_eq!(
-        generated.base_parameter_names(),
-        generic.base_parameter_names()
-    );
+    for (a, b) in generated
+        .base_parameter_names()
+        .iter()
+        .zip(generic.base_parameter_names())
+    {
+        assert!(
+            same_combination(a, b),
+            "{file}: base parameter `{a}` vs `{b}`"
+        );
+    }
     assert_eq!(
         generated.base_parameter_indices(),
         generic.base_parameter_indices()
     );
-    assert_eq!(
+    let (a, b) = (
         generated.base_parameter_map::<P>(),
-        generic.base_parameter_map::<P>()
+        generic.base_parameter_map::<P>(),
     );
+    let e = rel_err(a.as_slice(), b.as_slice(), 1.0);
+    assert!(e < CONSTANTS_TOL, "{file}: K: relative error {e:e}");
     assert_eq!(
         RegressorModel::<N, P>::actuators(generated),
         RegressorModel::<N, P>::actuators(&generic)
