@@ -2,7 +2,7 @@
 //! the URDF specification's defaults for what is left out.
 
 use super::checks::components;
-use super::{child, pose, Version, Xml};
+use super::{child, pose, Xml};
 use crate::description::error::{Error, ErrorKind};
 use crate::description::tree::{RawInertial, RawJoint, RawKind, RawLink};
 use dynctl_runtime::model::snap;
@@ -24,12 +24,11 @@ fn number(e: Option<Node<'_, '_>>, attr: &str, default: f64) -> f64 {
     numbers::<1>(e, attr).map_or(default, |[x]| x)
 }
 
-/// The placement an `<origin>` gives (identity when absent): `xyz`, and `rpy` or, from URDF
-/// 1.1 on, `quat_xyzw`.
-fn origin(xml: Xml<'_, '_>, o: Option<Node<'_, '_>>) -> Pose<f64> {
+/// The placement an `<origin>` gives (identity when absent): `xyz`, and `rpy` or `quat_xyzw`
+/// (`checks` has rejected a `quat_xyzw` before URDF 1.1 and one beside `rpy`).
+fn origin(o: Option<Node<'_, '_>>) -> Pose<f64> {
     let xyz = numbers(o, "xyz").unwrap_or_default();
-    let quat = numbers::<4>(o, "quat_xyzw").filter(|_| xml.version >= Version::QUATERNIONS);
-    match quat {
+    match numbers::<4>(o, "quat_xyzw") {
         Some(q) => Pose {
             rot: quaternion_matrix(q),
             trans: Vec3(xyz),
@@ -66,7 +65,7 @@ fn quaternion_matrix(q: [f64; 4]) -> Mat3<f64> {
 /// A checked `<link>`.
 pub(super) fn link(xml: Xml<'_, '_>, n: Node<'_, '_>) -> RawLink {
     let inertial = child(n, "inertial").map(|i| {
-        let at = origin(xml, child(i, "origin"));
+        let at = origin(child(i, "origin"));
         let inertia = child(i, "inertia");
         RawInertial {
             mass: number(child(i, "mass"), "value", 0.0),
@@ -118,7 +117,7 @@ pub(super) fn joint(xml: Xml<'_, '_>, n: Node<'_, '_>) -> Result<RawJoint, Error
         kind,
         parent: link("parent"),
         child: link("child"),
-        origin: origin(xml, child(n, "origin")),
+        origin: origin(child(n, "origin")),
         axis: numbers(child(n, "axis"), "xyz").unwrap_or(DEFAULT_AXIS),
         limits: match kind {
             RawKind::Moving(_) => limits(child(n, "limit"), ty == "continuous"),
