@@ -19,52 +19,44 @@ extern crate alloc;
 pub use nalgebra;
 
 pub mod algorithms;
-pub mod base_parameters;
-mod centroidal_model;
-mod contract;
 pub mod control;
-mod derivative_model;
-mod dual;
 mod error;
-mod floating_model;
-mod frames_model;
-pub mod free_flyer;
-pub mod friction;
-mod generic_floating_model;
-mod generic_model;
+mod generic;
 #[cfg(feature = "std")]
 pub mod identification;
-pub mod linearization;
 pub mod model;
-mod real;
 pub mod registry;
-mod regressor_model;
-mod robot_model;
+mod scalar;
 mod seeded;
 pub mod sim;
 pub mod spatial;
 pub mod storage;
+mod traits;
 pub mod trajectory;
-mod trig;
+
+// Modules that live in a folder of their layer but keep their top-level user paths.
+pub use algorithms::base_parameters;
+pub use control::linearization;
+pub use model::{free_flyer, friction};
 
 pub use base_parameters::BaseParameters;
-pub use centroidal_model::CentroidalModel;
-pub use contract::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
 pub use control::Controller;
-pub use derivative_model::DerivativeModel;
-pub use dual::Dual;
 pub use error::{Error, ErrorKind};
-pub use floating_model::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
-pub use frames_model::{FrameId, FramesDynamicsTerms, FramesModel};
-pub use generic_floating_model::{GenericFloatingFramesModel, GenericFloatingModel};
-pub use generic_model::{GenericBaseModel, GenericFramesModel, GenericModel};
+pub use generic::{GenericBaseModel, GenericFramesModel, GenericModel};
+pub use generic::{GenericFloatingFramesModel, GenericFloatingModel};
 pub use model::{
     Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root, DEFAULT_GRAVITY,
 };
-pub use real::{Float, Real};
 pub use registry::Function;
-pub use regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
-pub use robot_model::{DynamicsTerms, RobotModel};
+pub use scalar::Dual;
+pub use scalar::{Float, Real};
 pub use sim::{Record, Simulator};
 pub use storage::{Bounded, BoundedArray, BoundedSquare, Dynamic, Fixed, SquareArray, Storage};
+pub use traits::CentroidalModel;
+pub use traits::DerivativeModel;
+pub use traits::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
+pub use traits::{BaseRegressorModel, ParameterModel, RegressorModel};
+pub use traits::{DynamicsTerms, RobotModel};
+pub use traits::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
+pub use traits::{FrameId, FramesDynamicsTerms, FramesModel};
 pub use trajectory::{JointReference, TaskJointReference, TaskReference, Trajectory};

@@ -41,7 +41,7 @@ fn allocations<R>(f: impl FnOnce() -> R) -> (usize, R) {
 fn fused_frames_terms_do_not_allocate() {
     // The counter sees an allocation.
     assert_eq!(allocations(|| Vec::<u8>::with_capacity(8)).0, 1);
-    let model = dynctl_runtime::sim::models::planar_2r();
+    let model = dynctl_runtime::model::examples::planar_2r();
     let arm = GenericModel::<2>::new(model.clone(), None)
         .and_then(|g| g.with_frames(["j2_link", "tip"]))
         .unwrap();

@@ -11,8 +11,11 @@ use dynctl_runtime::control::{
     PdFeedforward, PdGains, PdGravity, PidGains, PidGravity, Saturated,
 };
 use dynctl_runtime::nalgebra::{Matrix4, SMatrix, SVector, Vector2};
-use dynctl_runtime::sim::{models, ControlMode, PayloadExt, Simulator};
 use dynctl_runtime::trajectory::{Polynomial, Trajectory};
+use dynctl_runtime::{
+    model::examples,
+    sim::{ControlMode, PayloadExt, Simulator},
+};
 use dynctl_runtime::{GenericModel, JointReference, RobotModel};
 
 /// `e(t) = (e₀ + (ė₀ + ωe₀)t)e^{−ωt}`, per joint.
@@ -297,7 +300,7 @@ fn feedforward_drifts_off_an_upright_set_point_as_linearisation_predicts() {
 /// `K_p e = M̂⁻¹(g − ĝ)`; PD + g settles at `K_p e = g − ĝ`; PID's integral removes it.
 #[test]
 fn payload_mismatch_bounded_for_computed_torque_and_removed_by_pid() {
-    let nominal = models::planar_2r();
+    let nominal = examples::planar_2r();
     let plant = GenericModel::<2>::new(nominal.with_tip_payload(0.2).unwrap(), None).unwrap();
     let model = GenericModel::<2>::new(nominal, None).unwrap();
     let (q_a, q_b) = (Vector2::new(-0.2, 0.3), Vector2::new(0.9, -0.6));
@@ -404,7 +407,7 @@ fn saturation_limits_the_recorded_efforts() {
     assert!(max[0] == 15.0, "the limit was reached: {max}");
     // Gravity needs far less than the limits at the goal, so it still gets there.
     assert!(rec.final_error(0..2) < 1e-3, "{}", rec.final_error(0..2));
-    let _ = models::pendulum();
+    let _ = examples::pendulum();
 }
 
 /// A limiter that clamps without telling the law (no anti-windup), for comparison.
@@ -437,7 +440,7 @@ fn saturation_limits_are_validated_and_matched_by_name() {
     }
     assert!(Saturated::new(law(), Vector2::new(0.0, f64::INFINITY)).is_ok());
     // A description listing the joints in another order, with different limits.
-    let mut description = models::planar_2r();
+    let mut description = examples::planar_2r();
     description.joints.reverse();
     let limit = |effort| {
         Some(dynctl_runtime::JointLimits {

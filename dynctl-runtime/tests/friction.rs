@@ -4,11 +4,14 @@
 use dynctl_runtime::algorithms::{kinetic_energy, potential_energy};
 use dynctl_runtime::friction::Coulomb;
 use dynctl_runtime::nalgebra::{SMatrix, SVector, Vector2};
-use dynctl_runtime::sim::{models, Integrator, Simulator};
+use dynctl_runtime::{
+    model::examples,
+    sim::{Integrator, Simulator},
+};
 use dynctl_runtime::{Actuator, Dynamic, GenericModel, RegressorModel};
 
 fn planar_with_friction() -> GenericModel<2> {
-    let mut m = models::planar_2r();
+    let mut m = examples::planar_2r();
     m.joints[0].actuator = Actuator {
         armature: 0.0,
         viscous: 0.7,
@@ -60,7 +63,7 @@ fn friction_regressor_times_parameters_is_the_friction_effort() {
 fn viscous_friction_in_the_plant_dissipates_its_power() {
     // Free motion of the planar 2R under gravity with viscous friction only: the energy lost
     // over the run equals ∫ q̇ᵀ F_v q̇ dt (trapezoid rule), and never grows.
-    let mut m = models::planar_2r();
+    let mut m = examples::planar_2r();
     let fv = [0.3, 0.15];
     for (j, f) in m.joints.iter_mut().zip(fv) {
         j.actuator.viscous = f;

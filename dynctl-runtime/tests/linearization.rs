@@ -4,7 +4,7 @@
 use dynctl_runtime::control::{lqr, Lqr};
 use dynctl_runtime::linearization::{linearize, linearize_along, state, Continuous, Discrete};
 use dynctl_runtime::nalgebra::{DMatrix, SMatrix, SVector, Vector2};
-use dynctl_runtime::sim::{models, Simulator};
+use dynctl_runtime::{model::examples, sim::Simulator};
 use dynctl_runtime::{GenericModel, JointReference, RobotModel};
 use dynctl_test_rng::Rng;
 use std::f64::consts::FRAC_PI_2;
@@ -12,7 +12,7 @@ use std::f64::consts::FRAC_PI_2;
 type Arm = GenericModel<2>;
 
 fn arm() -> Arm {
-    GenericModel::new(models::planar_2r(), None).unwrap()
+    GenericModel::new(examples::planar_2r(), None).unwrap()
 }
 
 fn random_point(rng: &mut Rng) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {

@@ -245,7 +245,7 @@ mod tests {
     #[test]
     fn configuration_respects_the_limits() {
         use dynctl_runtime::JointLimits;
-        let mut model = dynctl_runtime::sim::models::planar_2r();
+        let mut model = dynctl_runtime::model::examples::planar_2r();
         model.joints[0].limits = Some(JointLimits {
             lower: 0.5,
             upper: 0.6,

@@ -12,8 +12,8 @@
 //! `computeABADerivatives`. Matrices are written column-major, n×n.
 
 use super::{aba, at, crba, ltdl_factor, ltdl_solve, mass_matrix_inverse_aba, rnea};
-use crate::dual::Dual;
 use crate::model::Model;
+use crate::scalar::dual::Dual;
 use crate::{Real, Storage};
 
 /// The inputs as duals with zero derivative.

@@ -16,6 +16,7 @@
 
 mod aba;
 mod analytical_derivatives;
+pub mod base_parameters;
 mod centroidal;
 mod coriolis;
 mod crba;

@@ -2,7 +2,7 @@
 
 use super::gains::check_limits;
 use super::{Controller, JointReference};
-use crate::friction::{JointFriction, FRICTION_PARAMETERS};
+use crate::model::friction::{JointFriction, FRICTION_PARAMETERS};
 use crate::nalgebra::SVector;
 use crate::{BaseRegressorModel, Error, ErrorKind};
 
@@ -101,9 +101,9 @@ fn check_finite_nonnegative<const D: usize>(v: &SVector<f64, D>, what: &str) -> 
 /// ```
 /// use dynctl_runtime::control::{AdaptiveGains, Controller, SlotineLi};
 /// use dynctl_runtime::nalgebra::{SVector, Vector2};
-/// use dynctl_runtime::sim::{models, Simulator};
+/// use dynctl_runtime::{model::examples, sim::Simulator};
 /// use dynctl_runtime::{BaseRegressorModel, GenericModel, JointReference};
-/// let robot = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
+/// let robot = GenericModel::<2>::new(examples::planar_2r(), None).unwrap();
 /// let model = robot.clone().with_base_parameters::<6>().unwrap();
 /// let gains = AdaptiveGains::new(
 ///     Vector2::new(5.0, 5.0),

@@ -4,7 +4,7 @@
 //! `gains` and `friction` (the friction model compensated, none by default), the constructor
 //! `new(model, gains)` and the builder `with_friction_compensation`. Each law's file keeps its
 //! struct (the fields' meaning for that law) and its `Controller` impl (the law itself, which
-//! adds [`JointFriction::effort_of`](crate::friction::JointFriction) at the velocity it
+//! adds [`JointFriction::effort_of`](crate::model::friction::JointFriction) at the velocity it
 //! chooses); this macro writes the constructor and the builder once.
 
 /// Implements `new` and `with_friction_compensation` for `$law<R, N>`, a struct with exactly
@@ -26,7 +26,7 @@ macro_rules! friction_compensated_law {
             $(#[$builder_doc])*
             pub fn with_friction_compensation(
                 mut self,
-                friction: $crate::friction::JointFriction<N>,
+                friction: $crate::model::friction::JointFriction<N>,
             ) -> Self {
                 self.friction = Some(friction);
                 self

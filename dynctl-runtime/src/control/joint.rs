@@ -3,7 +3,7 @@
 use super::compensated::friction_compensated_law;
 use super::integral::ErrorIntegral;
 use super::{Controller, JointReference, PdGains, PidGains};
-use crate::friction::JointFriction;
+use crate::model::friction::JointFriction;
 use crate::nalgebra::SVector;
 use crate::RobotModel;
 
@@ -16,7 +16,7 @@ use crate::RobotModel;
 /// ```
 /// use dynctl_runtime::control::{Controller, InverseDynamicsFeedforward, JointReference};
 /// # use dynctl_runtime::{GenericModel, RobotModel, nalgebra::Vector1};
-/// # let model = dynctl_runtime::sim::models::pendulum();
+/// # let model = dynctl_runtime::model::examples::pendulum();
 /// let robot = GenericModel::<1>::new(model, None).unwrap();
 /// let mut ff = InverseDynamicsFeedforward::new(robot.clone());
 /// let r = JointReference::hold(Vector1::new(0.3));

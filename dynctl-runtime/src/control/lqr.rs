@@ -1,7 +1,7 @@
 //! Infinite-horizon discrete LQR about an equilibrium, from a [`Discrete`] linearisation.
 
 use super::{Controller, JointReference};
-use crate::linearization::{state, Discrete};
+use crate::control::linearization::{state, Discrete};
 use crate::nalgebra::{SMatrix, SVector};
 use crate::{Error, ErrorKind};
 

@@ -42,7 +42,7 @@
 //!
 //! Friction: the model-based joint laws ([`ComputedTorque`], [`PdGravity`], [`PdFeedforward`],
 //! [`SlidingMode`], [`SlotineLi`]) add a friction model's effort with `with_friction_compensation`
-//! ([`JointFriction`](crate::friction::JointFriction), e.g. the description's actuators): at
+//! ([`JointFriction`](crate::model::friction::JointFriction), e.g. the description's actuators): at
 //! the measured velocity, except [`PdFeedforward`], which stays a feed-forward (`q̇_d`).
 //!
 //! [`Saturated`] wraps any controller with symmetric torque limits and tells it when the
@@ -57,6 +57,7 @@ mod integral;
 mod joint;
 mod limits;
 mod linalg;
+pub mod linearization;
 mod lqr;
 mod operational;
 mod sliding;

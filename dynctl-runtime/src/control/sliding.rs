@@ -3,7 +3,7 @@
 use super::compensated::friction_compensated_law;
 use super::gains::check_limits;
 use super::{Controller, JointReference};
-use crate::friction::JointFriction;
+use crate::model::friction::JointFriction;
 use crate::nalgebra::SVector;
 use crate::{Error, ErrorKind, RobotModel};
 
@@ -101,10 +101,10 @@ pub struct SlidingModeBound<const N: usize> {
 /// ```
 /// use dynctl_runtime::control::{SlidingMode, SlidingModeGains};
 /// use dynctl_runtime::nalgebra::Vector2;
-/// use dynctl_runtime::sim::{models, PayloadExt, Simulator};
+/// use dynctl_runtime::{model::examples, sim::{PayloadExt, Simulator}};
 /// use dynctl_runtime::{GenericModel, JointReference};
-/// let nominal = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
-/// let plant = GenericModel::<2>::new(models::planar_2r().with_tip_payload(0.3).unwrap(), None).unwrap();
+/// let nominal = GenericModel::<2>::new(examples::planar_2r(), None).unwrap();
+/// let plant = GenericModel::<2>::new(examples::planar_2r().with_tip_payload(0.3).unwrap(), None).unwrap();
 /// let gains = SlidingModeGains::uniform(5.0, 5.0, 8.0, 0.05).unwrap();
 /// let mut law = SlidingMode::new(nominal, gains);
 /// let set = JointReference::hold(Vector2::new(0.5, -0.3));

@@ -2,7 +2,7 @@
 
 use super::filter::SavitzkyGolay;
 use super::linear::{condition_number, solve_normal};
-use crate::friction::{Coulomb, FRICTION_PARAMETERS};
+use crate::model::friction::{Coulomb, FRICTION_PARAMETERS};
 use crate::nalgebra::{DMatrix, DVector, SVector};
 use crate::{BaseRegressorModel, Error, ErrorKind};
 use alloc::vec::Vec;
@@ -312,8 +312,8 @@ fn residual_std<const N: usize>(
 /// ```
 /// use dynctl_runtime::identification::{identify, ExcitationLimits, FourierTrajectory, IdentificationOptions, Samples};
 /// use dynctl_runtime::nalgebra::SVector;
-/// use dynctl_runtime::{sim::models, BaseRegressorModel, GenericModel, RobotModel};
-/// let robot = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
+/// use dynctl_runtime::{model::examples, BaseRegressorModel, GenericModel, RobotModel};
+/// let robot = GenericModel::<2>::new(examples::planar_2r(), None).unwrap();
 /// let model = robot.with_base_parameters::<6>().unwrap();
 /// let r = SVector::repeat;
 /// let limits = ExcitationLimits::new(r(-1.0), r(1.0), r(1.5), r(4.0)).unwrap();

@@ -31,7 +31,7 @@ pub struct FloatingSample<const NQ: usize, const NV: usize> {
 /// use dynctl_runtime::{FloatingModel, GenericFloatingModel};
 ///
 /// // The planar arm on a free-flying base, in free fall.
-/// let mut model = dynctl_runtime::sim::models::planar_2r();
+/// let mut model = dynctl_runtime::model::examples::planar_2r();
 /// let inertia = body_inertia(2.0, [0.0; 3], rpy_matrix([0.0; 3]), [0.1, 0.1, 0.1, 0.0, 0.0, 0.0]);
 /// model.root = Root::FreeFlyer { inertia };
 /// let robot = GenericFloatingModel::<9, 8>::new(model)?;

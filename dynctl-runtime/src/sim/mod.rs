@@ -7,11 +7,11 @@
 //! ```
 //! use dynctl_runtime::control::{ComputedTorque, PdGains};
 //! use dynctl_runtime::nalgebra::Vector2;
-//! use dynctl_runtime::sim::{models, Simulator};
+//! use dynctl_runtime::{model::examples, sim::Simulator};
 //! use dynctl_runtime::trajectory::{Polynomial, Trajectory};
 //! use dynctl_runtime::{GenericModel, JointReference};
 //!
-//! let robot = GenericModel::<2>::new(models::planar_2r(), None).unwrap();
+//! let robot = GenericModel::<2>::new(examples::planar_2r(), None).unwrap();
 //! let traj = Polynomial::quintic(
 //!     &JointReference::hold(Vector2::new(0.0, 0.0)),
 //!     &JointReference::hold(Vector2::new(1.0, -0.5)),
@@ -27,7 +27,6 @@
 //! ```
 
 mod floating;
-pub mod models;
 mod payload;
 #[cfg(feature = "plot")]
 pub mod plot;
@@ -38,7 +37,7 @@ pub use payload::PayloadExt;
 pub use record::Record;
 
 use crate::control::{task_error, Controller, JointReference, TaskJointReference, TaskReference};
-use crate::friction::{Coulomb, JointFriction};
+use crate::model::friction::{Coulomb, JointFriction};
 use crate::model::Actuator;
 use crate::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use crate::RobotModel;
@@ -220,7 +219,7 @@ pub struct Simulator<P, const N: usize> {
 }
 
 /// Friction in the simulated plant: the joint torque that moves it is the controller's (and
-/// the disturbance's) minus the friction effort of [`crate::friction::effort`].
+/// the disturbance's) minus the friction effort of [`crate::model::friction::effort`].
 pub type PlantFriction<const N: usize> = JointFriction<N>;
 
 impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {

@@ -7,8 +7,8 @@ use crate::{Error, ErrorKind};
 /// Adds payloads to a [`Model`] (an extension of the shared model type).
 ///
 /// ```
-/// use dynctl_runtime::sim::{models, PayloadExt};
-/// let model = models::planar_2r();
+/// use dynctl_runtime::{model::examples, sim::PayloadExt};
+/// let model = examples::planar_2r();
 /// let heavy = model.with_tip_payload(0.5).unwrap();
 /// let last = model.dof() - 1;
 /// assert_eq!(heavy.joints[last].inertia.mass, model.joints[last].inertia.mass + 0.5);

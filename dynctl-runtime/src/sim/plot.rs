@@ -392,10 +392,10 @@ fn effort_panel<const N: usize>(record: &Record<N>, limits: Option<&SVector<f64,
 /// with the effort limits drawn.
 ///
 /// ```
-/// # use dynctl_runtime::{sim::{models, plot, Simulator}, GenericModel, JointReference};
+/// # use dynctl_runtime::{model::examples, sim::{plot, Simulator}, GenericModel, JointReference};
 /// # use dynctl_runtime::control::{PdGains, PdGravity};
 /// # use dynctl_runtime::nalgebra::Vector1;
-/// let robot = GenericModel::<1>::new(models::pendulum(), None).unwrap();
+/// let robot = GenericModel::<1>::new(examples::pendulum(), None).unwrap();
 /// let mut pd = PdGravity::new(robot.clone(), PdGains::critically_damped(5.0));
 /// let rec = Simulator::new(robot, 1e-3)
 ///     .run(&mut pd, |_| JointReference::hold(Vector1::new(0.5)), &Vector1::zeros(), &Vector1::zeros(), 1.0)
@@ -449,10 +449,10 @@ pub fn write_svg<const N: usize>(
 /// Several runs side by side: panels of the error norm (log scale) of each run against time.
 ///
 /// ```
-/// # use dynctl_runtime::{sim::{models, plot, Simulator}, GenericModel, JointReference};
+/// # use dynctl_runtime::{model::examples, sim::{plot, Simulator}, GenericModel, JointReference};
 /// # use dynctl_runtime::control::{ComputedTorque, PdGains, PdGravity};
 /// # use dynctl_runtime::nalgebra::Vector1;
-/// let robot = GenericModel::<1>::new(models::pendulum(), None).unwrap();
+/// let robot = GenericModel::<1>::new(examples::pendulum(), None).unwrap();
 /// let sim = Simulator::new(robot.clone(), 1e-3);
 /// let hold = |_| JointReference::hold(Vector1::new(0.5));
 /// let z = Vector1::zeros();

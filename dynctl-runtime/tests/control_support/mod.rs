@@ -10,7 +10,7 @@ use dynctl_runtime::{GenericModel, JointKind, Model};
 mod tree_support;
 use tree_support::{add_frame, empty_model, push_joint};
 
-pub use dynctl_runtime::sim::models::planar_2r;
+pub use dynctl_runtime::model::examples::planar_2r;
 
 pub use dynctl_test_rng::Rng;
 

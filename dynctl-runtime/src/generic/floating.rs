@@ -1,11 +1,11 @@
 //! [`GenericFloatingModel`]: the run-time algorithms behind [`FloatingModel`] and
 //! [`FloatingFramesModel`].
 
-use crate::floating_model::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
-use crate::generic_model::frames_dynamics_terms;
+use super::fixed::frames_dynamics_terms;
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
 use crate::registry::{Context, Function};
+use crate::traits::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
 use crate::{Bounded, Error, ErrorKind, Float, FrameId, FramesDynamicsTerms};
 use alloc::format;
 

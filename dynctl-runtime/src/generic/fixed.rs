@@ -1,14 +1,14 @@
 //! [`GenericModel`]: the run-time algorithms behind the [`RobotModel`] trait.
 
+use crate::algorithms::base_parameters::BaseParameters;
 use crate::algorithms::{self, BODY_PARAMETERS};
-use crate::base_parameters::BaseParameters;
 use crate::model::{Actuator, Model};
 use crate::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
 use crate::registry::{Context, Function, Method};
-use crate::regressor_model::{BaseRegressorModel, ParameterModel, RegressorModel};
-use crate::robot_model::{DynamicsTerms, RobotModel};
+use crate::traits::{BaseRegressorModel, ParameterModel, RegressorModel};
+use crate::traits::{DynamicsTerms, RobotModel};
 use crate::{CentroidalModel, FrameId, FramesDynamicsTerms, FramesModel};
 use crate::{DerivativeModel, Fixed, Float, Storage};
 use crate::{Error, ErrorKind};

@@ -1,7 +1,7 @@
 //! [`FloatingModel`] and [`FloatingFramesModel`]: robots on a free-flying base (quadrupeds,
 //! humanoids), in Pinocchio's `JointModelFreeFlyer` conventions.
 
-use crate::free_flyer;
+use crate::model::free_flyer;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::{Float, FrameId, FramesDynamicsTerms};
 
@@ -33,7 +33,7 @@ const JOINT_RANGE: f64 = core::f64::consts::TAU;
 /// use dynctl_runtime::{FloatingModel, GenericFloatingModel};
 ///
 /// // The planar arm on a free-flying base of 2 kg.
-/// let mut model = dynctl_runtime::sim::models::planar_2r();
+/// let mut model = dynctl_runtime::model::examples::planar_2r();
 /// let inertia = body_inertia(2.0, [0.0; 3], rpy_matrix([0.0; 3]), [0.1, 0.1, 0.1, 0.0, 0.0, 0.0]);
 /// model.root = Root::FreeFlyer { inertia };
 /// let robot = GenericFloatingModel::<9, 8>::new(model)?;

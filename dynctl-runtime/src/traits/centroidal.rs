@@ -16,7 +16,7 @@ use crate::{Float, RobotModel};
 /// use dynctl_runtime::nalgebra::SVector;
 /// use dynctl_runtime::{CentroidalModel, GenericModel};
 ///
-/// let arm = GenericModel::<2>::new(dynctl_runtime::sim::models::planar_2r(), None)?;
+/// let arm = GenericModel::<2>::new(dynctl_runtime::model::examples::planar_2r(), None)?;
 /// let (q, qd) = (SVector::from([0.3, -0.5]), SVector::from([1.0, 2.0]));
 /// // The linear momentum is the total mass times the centre of mass's velocity.
 /// let p = arm.centroidal_momentum_matrix(&q) * qd;

@@ -10,6 +10,9 @@ use crate::{Error, ErrorKind, Real};
 use alloc::string::String;
 use alloc::vec::Vec;
 
+pub mod examples;
+pub mod free_flyer;
+pub mod friction;
 pub mod transform;
 
 /// How a joint moves its body relative to the joint frame.
@@ -49,7 +52,7 @@ pub struct Mimic {
 /// The drive of a joint: rotor inertia and friction, parameters of the actuator rather than of
 /// the rigid body. The rigid-body functions (`M`, `C`, `g`, `τ`, `q̈`) include the armature only,
 /// as Pinocchio does with `model.armature` (0 by default, so they are Pinocchio's rigid-body
-/// dynamics); the friction effort is its own function ([`crate::friction`]).
+/// dynamics); the friction effort is its own function ([`crate::model::friction`]).
 ///
 /// Sign convention: the friction effort `τ_f = F_v q̇ + F_c sign(q̇) + τ_o` is what the
 /// actuator must supply on top of the rigid-body effort, `τ = M q̈ + C q̇ + g + τ_f`, so `F_v`

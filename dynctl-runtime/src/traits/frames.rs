@@ -48,7 +48,7 @@ impl<const F: usize> FrameId<F> {
 /// use dynctl_runtime::nalgebra::SVector;
 /// use dynctl_runtime::{FramesModel, GenericModel};
 ///
-/// let model = dynctl_runtime::sim::models::planar_2r();
+/// let model = dynctl_runtime::model::examples::planar_2r();
 /// let arm = GenericModel::<2>::new(model, None)?.with_frames(["j2_link", "tip"])?;
 /// let elbow = arm.frame_id("j2_link").expect("a frame of the model");
 /// let q = SVector::<f64, 2>::zeros();

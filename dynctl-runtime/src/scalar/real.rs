@@ -81,7 +81,7 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn sin_cos_array<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
-        crate::trig::sin_cos_array_f64(x)
+        crate::scalar::trig::sin_cos_array_f64(x)
     }
     #[inline(always)]
     fn zero() -> Self {

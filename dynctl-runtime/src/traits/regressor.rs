@@ -1,7 +1,7 @@
 //! [`RegressorModel`] and [`BaseRegressorModel`]: the dynamics linear in the inertial
 //! parameters, for identification and adaptive control.
 
-use crate::friction::{self, Coulomb, FRICTION_PARAMETERS};
+use crate::model::friction::{self, Coulomb, FRICTION_PARAMETERS};
 use crate::model::Actuator;
 use crate::nalgebra::{SMatrix, SVector};
 use crate::{Float, RobotModel};
@@ -13,7 +13,7 @@ use crate::{Float, RobotModel};
 /// `[m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]`: mass, first moment and the
 /// rotational inertia about the body (joint) frame origin in body axes. The standard names of
 /// body `j` (1-based) are `m{j} MX{j} MY{j} MZ{j} XX{j} XY{j} YY{j} XZ{j} YZ{j} ZZ{j}`
-/// ([`crate::base_parameters::standard_names`]).
+/// ([`crate::algorithms::base_parameters::standard_names`]).
 ///
 /// The armature is not an inertial parameter: with one, `inverse_dynamics = Y π + I_a q̈`.
 /// Friction has its own columns ([`friction_regressor`](Self::friction_regressor)).

@@ -12,14 +12,14 @@
 //! (plus its arm of [`Function::invoke`] for the tests and benchmarks).
 
 use crate::algorithms::{self, Parameters};
-use crate::centroidal_model::CentroidalModel;
-use crate::derivative_model::DerivativeModel;
-use crate::frames_model::{FrameId, FramesDynamicsTerms, FramesModel};
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
-use crate::regressor_model::{BaseRegressorModel, RegressorModel};
-use crate::robot_model::{DynamicsTerms, RobotModel};
 use crate::spatial::Pose;
+use crate::traits::CentroidalModel;
+use crate::traits::DerivativeModel;
+use crate::traits::{BaseRegressorModel, RegressorModel};
+use crate::traits::{DynamicsTerms, RobotModel};
+use crate::traits::{FrameId, FramesDynamicsTerms, FramesModel};
 use crate::{Float, Real, Storage};
 
 /// An argument vector of a dynamics function.
@@ -104,7 +104,7 @@ impl Dims {
     /// use dynctl_runtime::registry::{Dims, InputKind};
     /// use dynctl_runtime::spatial::Inertia;
     /// use dynctl_runtime::Root;
-    /// let mut model = dynctl_runtime::sim::models::planar_2r();
+    /// let mut model = dynctl_runtime::model::examples::planar_2r();
     /// let fixed = Dims::of(&model);
     /// assert_eq!((fixed.dof, fixed.nq, fixed.nv), (2, 2, 2));
     /// model.root = Root::FreeFlyer { inertia: Inertia::zero() };

@@ -52,10 +52,10 @@ pub fn state<T: Float, const N: usize, const X: usize>(
 /// ```
 /// use dynctl_runtime::linearization::linearize;
 /// use dynctl_runtime::nalgebra::Vector1;
-/// use dynctl_runtime::{sim::models, GenericModel};
+/// use dynctl_runtime::{model::examples, GenericModel};
 ///
 /// // The pendulum upright (q = π/2): q̈ = (τ − m g l_c cos q) / I₀, so ∂q̈/∂q = m g l_c / I₀.
-/// let pendulum = GenericModel::<1>::new(models::pendulum(), None).unwrap();
+/// let pendulum = GenericModel::<1>::new(examples::pendulum(), None).unwrap();
 /// let up = Vector1::new(std::f64::consts::FRAC_PI_2);
 /// let (zero, i0) = (Vector1::zeros(), 0.1 + 1.0 * 0.5 * 0.5);
 /// let lin = linearize::<f64, 1, 2, _>(&pendulum, &up, &zero, &zero);
