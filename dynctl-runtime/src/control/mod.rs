@@ -21,6 +21,17 @@
 //! | `τ = M̂q̈_r + Ĉq̇_r + ĝ + K_D s + K sat(s/φ)` | [`SlidingMode`] | [`JointReference`] |
 //! | `τ = Y_b(q, q̇, q̇_r, q̈_r) π̂_b + K_D s`, `π̂̇_b = Γ Y_bᵀ s` | [`SlotineLi`] | [`JointReference`] |
 //! | `τ = τ* − K(x − x*)`, `K` from [`lqr`] | [`Lqr`] | [`JointReference`] |
+//! | `τ = M q̈_d + C q̇_d + g + K e + D ė` | [`PadenPanja`], [`JointImpedance::new`] | [`JointReference`] |
+//! | `τ = M q̈_r + C q̇_r + g + K_D s` | [`PassivityBased`] | [`JointReference`] |
+//! | `τ = M(q̈_d + M_d⁻¹(Ke + Dė + τ_ext)) + n − τ_ext` | [`JointImpedance::with_inertia`] | [`JointReference`] |
+//! | `F = Λẍ_d + n_μ + Ke + Dė` | [`TaskImpedance::new`] | [`TaskReference`] |
+//! | `F = Λ(ẍ_d + M_d⁻¹(Ke + Dė + w)) + n_μ − w` | [`TaskImpedance::with_inertia`] | [`TaskReference`] |
+//! | `M_d ẍ_c + D ẋ_c + K x_c = f`, inner law on `x_d + x_c` | [`Admittance`] | [`TaskReference`] |
+//! | `F = ΛΩa_m + Ω̃f_d + ΛΩ̃a_f + n_μ` | [`HybridForceMotion`] | [`HybridReference`] |
+//!
+//! Interaction: the laws that read a force/torque sensor implement [`ForceFeedback`]
+//! ([`Simulator::run_with_sensor`](crate::sim::Simulator::run_with_sensor) feeds it); the
+//! guide's `interaction.md` page gives each law's closed loop and what its test shows.
 //!
 //! Joint errors are `e = q_d − q`, `ė = q̇_d − q̇`. The task error is
 //! `ẽ = [p_d − p; log(R_d Rᵀ)]` (the orientation part is the rotation vector taking the
@@ -53,6 +64,8 @@ mod adaptive;
 mod backstepping;
 mod compensated;
 mod gains;
+mod hybrid;
+mod impedance;
 mod integral;
 mod joint;
 mod limits;
@@ -60,6 +73,7 @@ mod linalg;
 pub mod linearization;
 mod lqr;
 mod operational;
+mod passivity;
 mod sliding;
 mod task;
 mod task_ct;
@@ -67,11 +81,14 @@ mod task_ct;
 pub use adaptive::{AdaptiveGains, SlotineLi};
 pub use backstepping::{Backstepping, DualLoopGains, TaskBackstepping, VelocityPosture};
 pub use gains::{PdGains, PidGains};
+pub use hybrid::{HybridForceMotion, HybridGains, HybridReference};
+pub use impedance::{Admittance, ForceFeedback, JointImpedance, TaskImpedance};
 pub use joint::{ComputedTorque, InverseDynamicsFeedforward, PdFeedforward, PdGravity, PidGravity};
 pub use limits::Saturated;
 pub use linalg::DampedPseudoInverse;
 pub use lqr::{lqr, Lqr, LqrGain};
 pub use operational::{OperationalSpace, OperationalSpaceControl};
+pub use passivity::{ImpedanceGains, PadenPanja, PassivityBased, PassivityGains};
 pub use sliding::{SlidingMode, SlidingModeBound, SlidingModeGains};
 pub use task::{orientation_error, task_error, NullSpacePosture, TaskPdGravity, TaskPidGravity};
 pub use task_ct::{AtDesiredState, AtMeasuredState, TaskComputedTorque};

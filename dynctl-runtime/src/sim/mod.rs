@@ -27,12 +27,14 @@
 //! ```
 
 mod floating;
+mod interaction;
 mod payload;
 #[cfg(feature = "plot")]
 pub mod plot;
 mod record;
 
 pub use floating::{FloatingSample, FloatingSimulator};
+pub use interaction::{CompliantWall, Environment, Push};
 pub use payload::PayloadExt;
 pub use record::Record;
 

@@ -31,6 +31,11 @@ pub struct Record<const N: usize> {
     /// The plant's joint names, in the order of `q` (for legends and headers; empty when
     /// unknown).
     pub joint_names: Vec<String>,
+    /// The external wrench `[f; n]` on the plant's tip at each sample (N, N·m, base frame),
+    /// for runs with an environment
+    /// ([`Simulator::run_with_environment`](super::Simulator::run_with_environment)); else
+    /// empty.
+    pub wrench: Vec<SVector<f64, 6>>,
 }
 
 impl<const N: usize> Record<N> {

@@ -10,13 +10,24 @@
 //! - Task space ([`TaskReference`]): [`LinearPath`] (a straight line with quintic time
 //!   scaling), [`Slerp`] (the geodesic on SO(3) with quintic time scaling) and [`PoseTrajectory`]
 //!   (both together).
+//! - Timing under limits: [`Trapezoidal`] (a synchronised trapezoidal velocity profile,
+//!   [`Lspb`]) and [`MinimumTimeScaling`] (the fastest timing of a [`JointPath`] under joint
+//!   velocity and acceleration limits); [`first_violation`] checks a planned trajectory
+//!   against [`JointBounds`] and names the first joint, time and value out of bounds.
 
+mod lspb;
 mod polynomial;
 mod task;
+mod time_scaling;
 mod via_points;
 
+pub use lspb::{Lspb, Trapezoidal};
 pub use polynomial::{Polynomial, QuinticScaling};
 pub use task::{LinearPath, PoseTrajectory, Slerp, TaskJointReference, TaskReference};
+pub use time_scaling::{
+    first_violation, JointBounds, JointPath, LimitKind, LimitViolation, MinimumTimeScaling,
+    TrajectoryPath,
+};
 pub use via_points::{Interpolation, ViaPoints};
 
 use crate::nalgebra::SVector;
