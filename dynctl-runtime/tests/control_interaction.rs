@@ -289,13 +289,13 @@ fn hybrid_control_brings_the_contact_force_to_the_commanded_one() {
     let gains = HybridGains::new(
         SVector::repeat(900.0),
         SVector::repeat(60.0),
-        SVector::repeat(0.05),
-        SVector::repeat(60.0),
+        SVector::repeat(0.2),
+        SVector::repeat(80.0),
     )
     .unwrap();
     let sim = Simulator::new(robot.clone(), 1e-3);
     // Walls 1 cm in front of the tip, outward normal −x, soft and stiff; two force levels.
-    for (k, c, fd) in [(5e3, 20.0, 10.0), (5e4, 50.0, 4.0)] {
+    for (k, c, fd) in [(5e3, 20.0, 10.0), (5e4, 50.0, 6.0)] {
         let wall =
             CompliantWall::new(p0 + Vector3::new(0.01, 0.0, 0.0), -Vector3::x(), k, c).unwrap();
         let mut law = HybridForceMotion::<_, 6, 3>::new(robot.clone(), gains, [false, true, true])
@@ -317,9 +317,9 @@ fn hybrid_control_brings_the_contact_force_to_the_commanded_one() {
             force_err < 0.02 * fd,
             "k = {k}: contact force off −{fd} N by {force_err:.3} N"
         );
-        let motion_err = settled
-            .iter()
-            .map(|&i| rec.error(i)[1].abs().max(rec.error(i)[2].abs()))
+        // Decoupled: the motion axes track through the approach and the impact too.
+        let motion_err = (0..rec.len())
+            .map(|i| rec.error(i)[1].abs().max(rec.error(i)[2].abs()))
             .fold(0.0, f64::max);
         assert!(
             motion_err < 1e-3,

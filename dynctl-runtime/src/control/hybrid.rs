@@ -42,7 +42,16 @@ impl<const N: usize, const D: usize> TrackingReference<N> for HybridReference<D>
 /// The gains of [`HybridForceMotion`], per task axis, each finite and > 0: the motion loop's
 /// `K_p` (1/s²) and `K_d` (1/s) per unit task inertia, and the force loop's `K_f`
 /// ((m/s²)/N: the acceleration asked per newton of force error) and velocity damping `K_v`
-/// (1/s).
+/// (1/s). Against a surface of stiffness `k_e` the force loop has natural frequency
+/// `√(k_e K_f)` and damping ratio `K_v / (2√(k_e K_f))`.
+///
+/// ```
+/// use dynctl_runtime::control::HybridGains;
+/// use dynctl_runtime::nalgebra::Vector3;
+/// let ok = Vector3::repeat(1.0);
+/// assert!(HybridGains::new(ok * 400.0, ok * 40.0, ok * 0.1, ok * 50.0).is_ok());
+/// assert!(HybridGains::new(ok, ok, Vector3::new(0.1, 0.0, 0.1), ok).is_err());
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HybridGains<const D: usize> {
     /// Motion stiffness `K_p`.
@@ -71,23 +80,28 @@ impl<const D: usize> HybridGains<D> {
     }
 }
 
-/// Hybrid force/motion control, Khatib's operational-space form (the "unified approach",
-/// 1987). A selection `Ω = diag(σ)` (σᵢ = 1: axis i is motion-controlled, 0: force-
+/// Hybrid force/motion control in the operational-space formulation (Khatib's "unified
+/// approach", 1987), in its dynamically consistent form with the measured wrench
+/// compensated. A selection `Ω = diag(σ)` (σᵢ = 1: axis i is motion-controlled, 0: force-
 /// controlled, base-frame task axes) and its complement `Ω̃ = I − Ω` split the task:
 ///
-/// `F = Λ Ω a_m + Ω̃ f_d + Λ Ω̃ a_f + n_μ`, `τ = J_Dᵀ F + Nᵀ(u₀ + n)`,
+/// `F = Λ (Ω a_m + Ω̃ a_f) + n_μ − w_D`, `τ = J_Dᵀ F + Nᵀ(u₀ + n)`,
 ///
-/// with `a_m = ẍ_d + K_d ė + K_p e` (the motion loop of
-/// [`OperationalSpaceControl`](super::OperationalSpaceControl)),
+/// with the motion loop `a_m = ẍ_d + K_d ė + K_p e` (that of
+/// [`OperationalSpaceControl`](super::OperationalSpaceControl)), the force loop
 /// `a_f = K_f (f_d − f) − K_v ẋ` (`f = −w_D` the force the tip applies, from the sensor;
-/// `ẋ = J_D q̇`), `Λ`, `n_μ` and the dynamically consistent `Nᵀ` of [`OperationalSpace`]
-/// and the optional [`NullSpacePosture`] `u₀`. Each loop is mapped through the task
-/// inertia `Λ`, so the commanded accelerations of the two subspaces do not disturb each
-/// other on a perfect model: `Λ ẍ + n_μ = F + w` gives
-/// `ẍ = Ω a_m + Ω̃ a_f + Λ⁻¹ Ω̃ (f_d − f)` — the only coupling is through the force error.
-/// Against a compliant surface of stiffness `k_e` along a force axis the force obeys, to
-/// first order, `f̈ + K_v ḟ + k_e (K_f + Λ⁻¹) f = k_e (K_f + Λ⁻¹) f_d`: `f → f_d` whatever
-/// `k_e > 0`, and the motion axes track `x_d`.
+/// `ẋ = J_D q̇`), `Λ`, `n_μ` and the dynamically consistent `Nᵀ` of [`OperationalSpace`],
+/// and the optional [`NullSpacePosture`] `u₀`.
+///
+/// Closed loop on a perfect model: `Λ ẍ + n_μ = F + w` gives exactly
+/// `ẍ = Ω a_m + Ω̃ a_f` — both commands pass through `Λ` and the contact wrench is
+/// cancelled, so neither subspace disturbs the other (Khatib's original adds `Ω̃ f_d`
+/// without `Λ`, which makes a force error accelerate the motion axes through the
+/// off-diagonal terms of `Λ⁻¹`, in free flight before contact above all). The motion axes
+/// obey `ë + K_d ė + K_p e = 0`. Along a force axis, against a surface of stiffness `k_e`
+/// (`f = k_e δ`), `f̈ + K_v ḟ + k_e K_f f = k_e K_f f_d`: at rest `f = f_d` exactly, for any
+/// `k_e > 0` (no integral needed: at rest `a_f = 0`), with natural frequency `√(k_e K_f)`;
+/// in free space the tip approaches at `K_f f_d / K_v`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HybridForceMotion<R, const N: usize, const D: usize> {
     /// The controller's model of the robot.
@@ -170,9 +184,8 @@ impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N>
         let a_m = s.acc_d + g.kd.component_mul(&s.ed) + g.kp.component_mul(&s.e);
         let applied = -head::<D>(&self.measured);
         let a_f = g.kf.component_mul(&(r.force - applied)) - g.kv.component_mul(&(s.j * qd));
-        let f = os.inertia * (omega.component_mul(&a_m) + free.component_mul(&a_f))
-            + free.component_mul(&r.force)
-            + mu;
+        let f = os.inertia * (omega.component_mul(&a_m) + free.component_mul(&a_f)) + mu
+            - head::<D>(&self.measured);
         os.jacobian.transpose() * f + posture_effort(&os, &self.posture, q, qd, n)
     }
 }

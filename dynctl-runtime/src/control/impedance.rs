@@ -17,6 +17,13 @@ pub trait ForceFeedback {
     fn measure(&mut self, wrench: &SVector<f64, 6>);
 }
 
+/// A limiter passes the reading on to the law it wraps.
+impl<C: ForceFeedback, const N: usize> ForceFeedback for super::Saturated<C, N> {
+    fn measure(&mut self, wrench: &SVector<f64, 6>) {
+        self.inner.measure(wrench);
+    }
+}
+
 /// Checks a desired inertia (finite, > 0).
 fn check_inertia<const D: usize>(inertia: &SVector<f64, D>) -> Result<(), Error> {
     check_positive(inertia, "desired inertia")

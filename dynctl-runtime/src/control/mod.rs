@@ -27,7 +27,7 @@
 //! | `F = Λẍ_d + n_μ + Ke + Dė` | [`TaskImpedance::new`] | [`TaskReference`] |
 //! | `F = Λ(ẍ_d + M_d⁻¹(Ke + Dė + w)) + n_μ − w` | [`TaskImpedance::with_inertia`] | [`TaskReference`] |
 //! | `M_d ẍ_c + D ẋ_c + K x_c = f`, inner law on `x_d + x_c` | [`Admittance`] | [`TaskReference`] |
-//! | `F = ΛΩa_m + Ω̃f_d + ΛΩ̃a_f + n_μ` | [`HybridForceMotion`] | [`HybridReference`] |
+//! | `F = Λ(Ωa_m + Ω̃a_f) + n_μ − w` | [`HybridForceMotion`] | [`HybridReference`] |
 //!
 //! Interaction: the laws that read a force/torque sensor implement [`ForceFeedback`]
 //! ([`Simulator::run_with_sensor`](crate::sim::Simulator::run_with_sensor) feeds it); the

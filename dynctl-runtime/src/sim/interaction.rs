@@ -39,7 +39,8 @@ impl<A: Environment, B: Environment> Environment for (A, B) {
 /// use dynctl_runtime::sim::{Environment, Push};
 /// let push = Push::new(Vector3::new(0.0, 0.0, -5.0), 1.0, 3.0, 0.2).unwrap();
 /// let at = |t| push.wrench(t, &IsometryMatrix3::identity(), &SVector::zeros())[2];
-/// assert_eq!((at(0.5), at(1.1), at(2.0), at(3.5)), (0.0, -2.5, -5.0, 0.0));
+/// assert_eq!((at(0.5), at(2.0), at(3.5)), (0.0, -5.0, 0.0));
+/// assert!((at(1.1) + 2.5).abs() < 1e-12); // half way up the ramp
 /// assert!(Push::new(Vector3::x(), 1.0, 0.5, 0.0).is_err()); // ends before it starts
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
