@@ -230,3 +230,22 @@ fn first_violation_names_joint_time_and_value() {
     assert!(first_violation(&traj, &loose, 0.0).is_err());
     assert!(first_violation(&traj, &loose, f64::NAN).is_err());
 }
+
+#[test]
+fn joint_bounds_read_the_model_and_check_its_size() {
+    let model = dynctl_runtime::model::examples::planar_2r();
+    let a = SVector::<f64, 2>::repeat(3.0);
+    let b = JointBounds::<2>::from_model(&model, a).unwrap();
+    for (i, j) in model.joints.iter().enumerate() {
+        match j.limits {
+            Some(l) => assert_eq!(
+                (b.lower[i], b.upper[i], b.velocity[i]),
+                (l.lower, l.upper, l.velocity)
+            ),
+            None => assert!(b.lower[i] == f64::NEG_INFINITY && b.upper[i] == f64::INFINITY),
+        }
+    }
+    assert_eq!(b.acceleration, a);
+    let err = JointBounds::<3>::from_model(&model, SVector::repeat(1.0)).unwrap_err();
+    assert!(err.to_string().contains("has 2"), "{err}");
+}

@@ -235,7 +235,10 @@ impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N> for TaskImp
 /// and the inner law tracks `p_d + x_c` (velocity `ṗ_d + ẋ_c`, acceleration `p̈_d + ẍ_c`; the
 /// orientation unchanged). With a stiff inner loop the tip follows `x_c`: the robot yields
 /// to a push like the desired mass–spring–damper (at rest `p − p_d = K⁻¹ f`), however heavy
-/// it is. The offset is integrated inside the law with the time between calls
+/// it is. The inner loop's own stiffness (`Λ K_p` for
+/// [`OperationalSpaceControl`](super::OperationalSpaceControl)) is in series with `K`: the
+/// tip's compliance is `K⁻¹ + (Λ K_p)⁻¹`, so keep the inner loop much stiffer (the test uses
+/// 150 rad/s inside 8–12 rad/s). The offset is integrated inside the law with the time between calls
 /// (semi-implicit Euler; 0 on the first call, after [`reset`](Controller::reset), or for a
 /// non-increasing time), a step that is not finite is skipped.
 #[derive(Clone, Debug, PartialEq)]
