@@ -59,13 +59,169 @@ fn force_error(force: &[(f64, f64)], reference: &[(f64, f64)]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// What both phases share: the robot, its start, the surface and the posture.
+struct Setup<const N: usize> {
+    model: Model,
+    robot: GenericModel<N>,
+    q0: SVector<f64, N>,
+    p0: Vector3<f64>,
+    hold: TaskReference,
+    wall: CompliantWall,
+    posture: NullSpacePosture<N>,
+    sim: Simulator<GenericModel<N>, N>,
+}
+
+/// Phase 1: impedance with the robot's own inertia, the reference 2 cm into the surface.
+/// The record and the series-spring prediction of the force.
+fn impedance_phase<const N: usize>(s: &Setup<N>) -> (Record<N>, Vec<(f64, f64)>) {
+    let down = Lspb::new(GAP + INTO_WALL, 0.05, 0.2).expect("valid limits");
+    let stiffness = SVector::<f64, 6>::from([1000.0, 1000.0, IMPEDANCE_Z, 60.0, 60.0, 60.0]);
+    let inertia = SVector::<f64, 6>::from([3.0, 3.0, 3.0, 0.05, 0.05, 0.05]);
+    let gains = ImpedanceGains::damping_ratio(stiffness, &inertia, 1.0).expect("positive gains");
+    let law = TaskImpedance::<_, N, 6>::new(s.robot.clone(), gains).with_posture(s.posture);
+    let mut law = Saturated::from_effort_limits(law, &s.robot, &s.model).expect("effort limits");
+    let reference = |t: f64| {
+        let (x, xd, xdd) = down.sample(t);
+        TaskReference {
+            position: s.p0 - Vector3::z() * x,
+            linear_velocity: -Vector3::z() * xd,
+            linear_acceleration: -Vector3::z() * xdd,
+            ..s.hold
+        }
+    };
+    let rec = s
+        .sim
+        .run_with_environment(
+            &mut law,
+            reference,
+            &s.wall,
+            &s.q0,
+            &SVector::zeros(),
+            DURATION,
+        )
+        .expect("valid settings");
+    // Springs in series: f = K k/(K + k) · (depth of the reference in the surface).
+    let series = IMPEDANCE_Z * WALL_STIFFNESS / (IMPEDANCE_Z + WALL_STIFFNESS);
+    let prediction = rec
+        .t
+        .iter()
+        .map(|&t| (t, series * (down.position(t) - GAP).max(0.0)))
+        .collect();
+    (rec, prediction)
+}
+
+/// Phase 2: hybrid force/motion, z force-controlled, x, y and the orientation tracked. The
+/// record and the commanded force.
+fn hybrid_phase<const N: usize>(s: &Setup<N>) -> (Record<N>, Vec<(f64, f64)>) {
+    let ramp = Lspb::new(1.0, 1.0, 2.0).expect("valid limits"); // force ramp over 1.5 s
+    let slide = Lspb::new(SLIDE, 0.04, 0.1).expect("valid limits");
+    let gains = HybridGains::new(
+        SVector::repeat(400.0),
+        SVector::repeat(40.0),
+        SVector::repeat(0.1),
+        SVector::repeat(50.0),
+    )
+    .expect("positive gains");
+    let axes = [true, true, false, true, true, true];
+    let law = HybridForceMotion::<_, N, 6>::new(s.robot.clone(), gains, axes)
+        .expect("one force axis")
+        .with_posture(s.posture);
+    let mut law = Saturated::from_effort_limits(law, &s.robot, &s.model).expect("effort limits");
+    let pressing = |t: f64| PRESS * ramp.position(t);
+    let reference = |t: f64| {
+        let (x, xd, xdd) = slide.sample(t - 1.0);
+        HybridReference {
+            motion: TaskReference {
+                position: s.p0 + Vector3::x() * x,
+                linear_velocity: Vector3::x() * xd,
+                linear_acceleration: Vector3::x() * xdd,
+                ..s.hold
+            },
+            force: SVector::from([0.0, 0.0, -pressing(t), 0.0, 0.0, 0.0]),
+        }
+    };
+    let rec = s
+        .sim
+        .run_with_sensor(
+            &mut law,
+            reference,
+            &s.wall,
+            &s.q0,
+            &SVector::zeros(),
+            DURATION,
+        )
+        .expect("valid settings");
+    let commanded = rec.t.iter().map(|&t| (t, pressing(t))).collect();
+    (rec, commanded)
+}
+
+/// The largest tangential (x, y) position error after [`SETTLED`] (m).
+fn tangential<const N: usize>(rec: &Record<N>) -> f64 {
+    (0..rec.len())
+        .filter(|&k| rec.t[k] >= SETTLED)
+        .map(|k| rec.error(k)[0].abs().max(rec.error(k)[1].abs()))
+        .fold(0.0, f64::max)
+}
+
+/// Writes the four panels: each phase's force against its reference and position error.
+fn plot<const N: usize>(
+    imp: &Record<N>,
+    imp_ref: &[(f64, f64)],
+    hyb: &Record<N>,
+    hyb_ref: &[(f64, f64)],
+) {
+    let path = output_path("interaction.svg");
+    let (imp_f, hyb_f) = (contact_force(imp), contact_force(hyb));
+    let (ix, iz) = (error_mm(imp, 0), error_mm(imp, 2));
+    let (hx, hy) = (error_mm(hyb, 0), error_mm(hyb, 1));
+    let line = |name, color, dashed, points| Curve {
+        name,
+        color,
+        dashed,
+        points,
+    };
+    let figure = Signals::new("Panda on a compliant surface: impedance, then hybrid force/motion")
+        .panel(
+            "impedance: contact force",
+            "f_z [N]",
+            &[
+                line("measured", 0, false, &imp_f),
+                line("series-spring prediction", 1, true, imp_ref),
+            ],
+        )
+        .panel(
+            "impedance: position error p_d − p",
+            "error [mm]",
+            &[
+                line("x", 0, false, &ix),
+                line("z (into the surface)", 2, false, &iz),
+            ],
+        )
+        .panel(
+            "hybrid: contact force",
+            "f_z [N]",
+            &[
+                line("measured", 0, false, &hyb_f),
+                line("commanded", 1, true, hyb_ref),
+            ],
+        )
+        .panel(
+            "hybrid: position error p_d − p along the surface",
+            "error [mm]",
+            &[line("x (sliding)", 0, false, &hx), line("y", 2, false, &hy)],
+        );
+    match figure.write(&path) {
+        Ok(()) => println!("  plot written to {}", path.display()),
+        Err(e) => eprintln!("error: {e}"),
+    }
+}
+
 fn run<const N: usize>(model: Model) {
     let tip = panda_tip(&model);
     let robot: GenericModel<N> = generic::<N>(model.clone(), tip);
     let q0 = panda_ready::<N>();
     let start = robot.forward_kinematics(&q0);
     let p0 = start.translation.vector;
-    let hold = TaskReference::hold(&start);
     let wall = CompliantWall::new(
         p0 - Vector3::z() * GAP,
         Vector3::z(),
@@ -78,74 +234,19 @@ fn run<const N: usize>(model: Model) {
         gains: PdGains::critically_damped(5.0).scaled(&mass_diagonal(&robot, &q0)),
     };
     let sim = Simulator::new(robot.clone(), 1e-3);
-    let down = Lspb::new(GAP + INTO_WALL, 0.05, 0.2).expect("valid limits");
-
-    // Phase 1: impedance, the robot's own inertia, the reference 2 cm into the surface.
-    let stiffness = SVector::<f64, 6>::from([1000.0, 1000.0, IMPEDANCE_Z, 60.0, 60.0, 60.0]);
-    let inertia = SVector::<f64, 6>::from([3.0, 3.0, 3.0, 0.05, 0.05, 0.05]);
-    let gains = ImpedanceGains::damping_ratio(stiffness, &inertia, 1.0).expect("positive gains");
-    let law = TaskImpedance::<_, N, 6>::new(robot.clone(), gains).with_posture(posture);
-    let mut law = Saturated::from_effort_limits(law, &robot, &model).expect("effort limits");
-    let reference = |t: f64| {
-        let (s, sd, sdd) = down.sample(t);
-        TaskReference {
-            position: p0 - Vector3::z() * s,
-            linear_velocity: -Vector3::z() * sd,
-            linear_acceleration: -Vector3::z() * sdd,
-            ..hold
-        }
+    let setup = Setup {
+        model,
+        robot,
+        q0,
+        p0,
+        hold: TaskReference::hold(&start),
+        wall,
+        posture,
+        sim,
     };
-    let imp = sim
-        .run_with_environment(&mut law, reference, &wall, &q0, &SVector::zeros(), DURATION)
-        .expect("valid settings");
-    // Springs in series: f = K k/(K + k) · (depth of the reference in the surface).
-    let series = IMPEDANCE_Z * WALL_STIFFNESS / (IMPEDANCE_Z + WALL_STIFFNESS);
-    let imp_ref: Vec<(f64, f64)> = imp
-        .t
-        .iter()
-        .map(|&t| (t, series * (down.position(t) - GAP).max(0.0)))
-        .collect();
-
-    // Phase 2: hybrid force/motion: z force-controlled, x, y and the orientation tracked.
-    let ramp = Lspb::new(1.0, 1.0, 2.0).expect("valid limits"); // force ramp over 1.5 s
-    let slide = Lspb::new(SLIDE, 0.04, 0.1).expect("valid limits");
-    let hybrid_gains = HybridGains::new(
-        SVector::from([400.0, 400.0, 400.0, 400.0, 400.0, 400.0]),
-        SVector::from([40.0, 40.0, 40.0, 40.0, 40.0, 40.0]),
-        SVector::repeat(0.1),
-        SVector::repeat(50.0),
-    )
-    .expect("positive gains");
-    let axes = [true, true, false, true, true, true];
-    let law = HybridForceMotion::<_, N, 6>::new(robot.clone(), hybrid_gains, axes)
-        .expect("one force axis")
-        .with_posture(posture);
-    let mut law = Saturated::from_effort_limits(law, &robot, &model).expect("effort limits");
-    let pressing = |t: f64| PRESS * ramp.position(t);
-    let reference = |t: f64| {
-        let (s, sd, sdd) = slide.sample(t - 1.0);
-        HybridReference {
-            motion: TaskReference {
-                position: p0 + Vector3::x() * s,
-                linear_velocity: Vector3::x() * sd,
-                linear_acceleration: Vector3::x() * sdd,
-                ..hold
-            },
-            force: SVector::from([0.0, 0.0, -pressing(t), 0.0, 0.0, 0.0]),
-        }
-    };
-    let hyb = sim
-        .run_with_sensor(&mut law, reference, &wall, &q0, &SVector::zeros(), DURATION)
-        .expect("valid settings");
-    let hyb_ref: Vec<(f64, f64)> = hyb.t.iter().map(|&t| (t, pressing(t))).collect();
-
+    let (imp, imp_ref) = impedance_phase(&setup);
+    let (hyb, hyb_ref) = hybrid_phase(&setup);
     let (imp_f, hyb_f) = (contact_force(&imp), contact_force(&hyb));
-    let tangential = |rec: &Record<N>| {
-        (0..rec.len())
-            .filter(|&k| rec.t[k] >= SETTLED)
-            .map(|k| rec.error(k)[0].abs().max(rec.error(k)[1].abs()))
-            .fold(0.0, f64::max)
-    };
     println!("Panda ({N} joints) on a compliant surface (k = {WALL_STIFFNESS} N/m, {GAP} m below the tool):");
     println!("  impedance (K_z = {IMPEDANCE_Z} N/m, reference {INTO_WALL} m into the surface):");
     println!(
@@ -170,50 +271,7 @@ fn run<const N: usize>(model: Model) {
         tangential(&hyb),
         hyb.max_error_after(SETTLED, 3..6)
     );
-
-    let path = output_path("interaction.svg");
-    let (ix, iz) = (error_mm(&imp, 0), error_mm(&imp, 2));
-    let (hx, hy) = (error_mm(&hyb, 0), error_mm(&hyb, 1));
-    let line = |name, color, dashed, points| Curve {
-        name,
-        color,
-        dashed,
-        points,
-    };
-    let figure = Signals::new("Panda on a compliant surface: impedance, then hybrid force/motion")
-        .panel(
-            "impedance: contact force",
-            "f_z [N]",
-            &[
-                line("measured", 0, false, &imp_f),
-                line("series-spring prediction", 1, true, &imp_ref),
-            ],
-        )
-        .panel(
-            "impedance: position error p_d − p",
-            "error [mm]",
-            &[
-                line("x", 0, false, &ix),
-                line("z (into the surface)", 2, false, &iz),
-            ],
-        )
-        .panel(
-            "hybrid: contact force",
-            "f_z [N]",
-            &[
-                line("measured", 0, false, &hyb_f),
-                line("commanded", 1, true, &hyb_ref),
-            ],
-        )
-        .panel(
-            "hybrid: position error p_d − p along the surface",
-            "error [mm]",
-            &[line("x (sliding)", 0, false, &hx), line("y", 2, false, &hy)],
-        );
-    match figure.write(&path) {
-        Ok(()) => println!("  plot written to {}", path.display()),
-        Err(e) => eprintln!("error: {e}"),
-    }
+    plot(&imp, &imp_ref, &hyb, &hyb_ref);
 }
 
 fn main() {
