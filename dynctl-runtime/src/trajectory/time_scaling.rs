@@ -92,7 +92,11 @@ fn largest_feasible(upper: f64, feasible: impl Fn(f64) -> bool) -> f64 {
 ///    points.
 ///
 /// `s̈` is constant on each interval; between grid points the limits hold to `O(1/K)` (the
-/// tests sample 1 000 intervals densely and find them within 1 %). The result is a
+/// tests sample 1 000 intervals densely and find them within 1 %). Where the path's tangent
+/// vanishes (`q′ = 0`, e.g. the ends of a rest-to-rest trajectory used through
+/// [`TrajectoryPath`]) nothing bounds `s̈` at that grid point, and the interval next to it is
+/// only bounded at its other end: there the `O(1/K)` bound is weaker; prefer a path whose
+/// tangent does not vanish (a straight line, a spline in arc length). The result is a
 /// [`Trajectory`] of [`JointReference`]s.
 ///
 /// ```
