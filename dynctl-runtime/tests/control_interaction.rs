@@ -4,15 +4,16 @@
 //! time; admittance control's tip follows its mass–spring–damper; hybrid force/motion
 //! control brings the contact force on a compliant wall to the commanded one while the
 //! tangential motion tracks; the passivity-based laws' storage functions never increase
-//! (and a law with the Coriolis term dropped breaks that); gains are validated.
+//! (and a law with the Coriolis term dropped breaks that); at seeded random states each
+//! law's closed loop is exactly the stated one; gains are validated.
 
 mod control_support;
 
 use control_support::{q6_nominal, robot_6, vector, Rng};
 use dynctl_runtime::control::{
-    Admittance, Controller, HybridForceMotion, HybridGains, HybridReference, ImpedanceGains,
-    JointImpedance, NullSpacePosture, OperationalSpaceControl, PadenPanja, PassivityBased,
-    PassivityGains, PdGains, TaskImpedance,
+    Admittance, Controller, ForceFeedback, HybridForceMotion, HybridGains, HybridReference,
+    ImpedanceGains, JointImpedance, NullSpacePosture, OperationalSpaceControl, PadenPanja,
+    PassivityBased, PassivityGains, PdGains, TaskImpedance,
 };
 use dynctl_runtime::nalgebra::{SVector, Vector3};
 use dynctl_runtime::sim::{CompliantWall, ControlMode, Environment, Push, Simulator};
@@ -459,4 +460,142 @@ fn interaction_gains_and_environments_are_validated() {
         wall.wrench(0.0, &inside, &leaving),
         SVector::<f64, 6>::zeros()
     );
+}
+
+/// A random task reference near the tip at `q` (desired velocity and acceleration too).
+fn random_task_reference(
+    rng: &mut Rng,
+    robot: &GenericModel<6>,
+    q: &SVector<f64, 6>,
+) -> TaskReference {
+    let mut r = TaskReference::hold(&robot.forward_kinematics(q));
+    r.position += vector::<3>(rng, 0.02);
+    r.linear_velocity = vector::<3>(rng, 0.2);
+    r.linear_acceleration = vector::<3>(rng, 1.0);
+    r
+}
+
+/// The plant's joint acceleration under `tau` and the wrench `w` on the tip, and the tip's
+/// linear acceleration `J q̈ + J̇q̇`.
+fn plant_response(
+    robot: &GenericModel<6>,
+    q: &SVector<f64, 6>,
+    qd: &SVector<f64, 6>,
+    tau: &SVector<f64, 6>,
+    w: &SVector<f64, 6>,
+) -> (SVector<f64, 6>, Vector3<f64>) {
+    let j = robot.jacobian(q);
+    let qdd = robot.forward_dynamics(q, qd, &(tau + j.transpose() * w));
+    let xdd = j * qdd + robot.jacobian_dot_qdot(q, qd);
+    (qdd, Vector3::new(xdd[0], xdd[1], xdd[2]))
+}
+
+#[test]
+fn closed_loops_are_the_stated_ones_at_random_states() {
+    let robot = robot_6();
+    let mut rng = Rng::new(290);
+    let g6 = joint_gains(10.0);
+    let g3 = task_gains();
+    let md3 = Vector3::new(1.5, 2.5, 4.0);
+    let md6 = inertia_diagonal() * 2.0;
+    let pg = PassivityGains::new(SVector::repeat(3.0), inertia_diagonal() * 10.0).unwrap();
+    let hg = HybridGains::new(
+        Vector3::repeat(400.0),
+        Vector3::repeat(40.0),
+        Vector3::repeat(0.1),
+        Vector3::repeat(50.0),
+    )
+    .unwrap();
+    for _ in 0..5 {
+        let q = q6_nominal() + vector::<6>(&mut rng, 0.3);
+        let qd = vector::<6>(&mut rng, 0.8);
+        let w = SVector::<f64, 6>::new(
+            rng.uniform(-8.0, 8.0),
+            rng.uniform(-8.0, 8.0),
+            rng.uniform(-8.0, 8.0),
+            0.0,
+            0.0,
+            0.0,
+        );
+        let tau_ext = robot.jacobian(&q).transpose() * w;
+        let jr = JointReference {
+            pos: q + vector::<6>(&mut rng, 0.1),
+            vel: vector::<6>(&mut rng, 0.5),
+            acc: vector::<6>(&mut rng, 2.0),
+        };
+        let (e, ed) = (jr.pos - q, jr.vel - qd);
+        let (m, c) = (robot.mass_matrix(&q), robot.coriolis_matrix(&q, &qd));
+        let spring = g6.stiffness.component_mul(&e) + g6.damping.component_mul(&ed);
+
+        // Joint impedance, robot's inertia: M ë + (C + D) ė + K e = −τ_ext.
+        let mut law = JointImpedance::new(robot.clone(), g6);
+        let (qdd, _) = plant_response(&robot, &q, &qd, &law.torque(0.0, &q, &qd, &jr), &w);
+        let residual = m * (jr.acc - qdd) + c * ed + spring + tau_ext;
+        assert!(
+            residual.amax() < 1e-9 * tau_ext.amax(),
+            "joint impedance (kept): {residual:?}"
+        );
+        // Joint impedance, shaped: M_d ë + D ė + K e = −τ_ext.
+        let mut law = JointImpedance::with_inertia(robot.clone(), g6, md6).unwrap();
+        law.measure(&w);
+        let (qdd, _) = plant_response(&robot, &q, &qd, &law.torque(0.0, &q, &qd, &jr), &w);
+        let residual = md6.component_mul(&(jr.acc - qdd)) + spring + tau_ext;
+        assert!(
+            residual.amax() < 1e-9 * tau_ext.amax(),
+            "joint impedance (shaped): {residual:?}"
+        );
+        // Slotine–Li without adaptation: M ṡ + (C + K_D) s = 0.
+        let mut law = PassivityBased::new(robot.clone(), pg);
+        let (qdd, _) = plant_response(
+            &robot,
+            &q,
+            &qd,
+            &law.torque(0.0, &q, &qd, &jr),
+            &SVector::zeros(),
+        );
+        let s = ed + pg.lambda.component_mul(&e);
+        let sd = jr.acc + pg.lambda.component_mul(&ed) - qdd;
+        let residual = m * sd + c * s + pg.kd.component_mul(&s);
+        assert!(
+            residual.amax() < 1e-9 * (pg.kd.component_mul(&s)).amax(),
+            "Slotine–Li: {residual:?}"
+        );
+
+        // Task impedance, shaped: M_d ë + D ė + K e = −f (position rows), posture untouched.
+        let tr = random_task_reference(&mut rng, &robot, &q);
+        let tip = robot.forward_kinematics(&q).translation.vector;
+        let v = (robot.jacobian(&q) * qd).fixed_rows::<3>(0).into_owned();
+        let (te, ted) = (tr.position - tip, tr.linear_velocity - v);
+        let f = Vector3::new(w[0], w[1], w[2]);
+        let mut law = TaskImpedance::<_, 6, 3>::with_inertia(robot.clone(), g3, md3)
+            .unwrap()
+            .with_posture(posture());
+        law.measure(&w);
+        let (_, xdd) = plant_response(&robot, &q, &qd, &law.torque(0.0, &q, &qd, &tr), &w);
+        let residual = md3.component_mul(&(tr.linear_acceleration - xdd))
+            + g3.stiffness.component_mul(&te)
+            + g3.damping.component_mul(&ted)
+            + f;
+        assert!(
+            residual.amax() < 1e-8 * f.amax(),
+            "task impedance (shaped): {residual:?}"
+        );
+        // Hybrid: ẍ = Ω a_m + Ω̃ a_f exactly, the contact wrench cancelled.
+        let mut law = HybridForceMotion::<_, 6, 3>::new(robot.clone(), hg, [false, true, true])
+            .unwrap()
+            .with_posture(posture());
+        law.measure(&w);
+        let hr = HybridReference {
+            motion: tr,
+            force: Vector3::new(5.0, 0.0, 0.0),
+        };
+        let (_, xdd) = plant_response(&robot, &q, &qd, &law.torque(0.0, &q, &qd, &hr), &w);
+        let a_m = tr.linear_acceleration + hg.kd.component_mul(&ted) + hg.kp.component_mul(&te);
+        let a_f = hg.kf[0] * (5.0 + w[0]) - hg.kv[0] * v[0];
+        let expected = Vector3::new(a_f, a_m[1], a_m[2]);
+        assert!(
+            (xdd - expected).amax() < 1e-8 * expected.amax(),
+            "hybrid: {xdd:?} against {expected:?}"
+        );
+    }
 }
