@@ -85,7 +85,7 @@ fn adaptive_learns_what_computed_torque_with_the_same_wrong_parameters_misses() 
     let q0 = sines::<2>(0.0).pos;
     let v0 = sines::<2>(0.0).vel;
     let duration = 30.0;
-    let mut ct = ComputedTorque::new(wrong, PdGains::critically_damped(5.0));
+    let mut ct = ComputedTorque::new(wrong, PdGains::critically_damped(5.0).unwrap());
     let ct_rec = sim.run(&mut ct, sines, &q0, &v0, duration).unwrap();
     let pi0 = plant.base_parameters() * WRONG;
     let mut ad = SlotineLi::new(plant.clone(), gains_2r(5.0), pi0).unwrap();
@@ -305,6 +305,11 @@ fn bad_gains_bounds_and_states_are_errors_not_panics() {
     assert!(
         AdaptiveGains::<2, 6>::new(g.lambda, Vector2::new(f64::INFINITY, 1.0), g.gamma).is_err()
     );
+    // Λ = 0 (s → 0 no longer implies e → 0) and K_D = 0 (V̇ = 0) are errors naming the gain.
+    let e = AdaptiveGains::<2, 6>::new(Vector2::new(1.0, 0.0), g.kd, g.gamma).unwrap_err();
+    assert!(e.to_string().contains("Λ of axis 1"), "{e}");
+    let e = AdaptiveGains::<2, 6>::new(g.lambda, Vector2::zeros(), g.gamma).unwrap_err();
+    assert!(e.to_string().contains("K_D of axis 0"), "{e}");
     let none = JointFriction::new([Actuator::default(); 2], Coulomb::Sign);
     assert!(law
         .clone()

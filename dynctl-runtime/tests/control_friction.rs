@@ -60,7 +60,7 @@ fn track<C: Controller<2, Reference = JointReference<2>>>(mut law: C, duration: 
 
 #[test]
 fn pd_gravity_with_compensation_removes_the_friction_offset() {
-    let gains = PdGains::critically_damped(6.0);
+    let gains = PdGains::critically_damped(6.0).unwrap();
     let set = JointReference::hold(Vector2::new(0.5, -0.3));
     let run = |law: &mut PdGravity<GenericModel<2>, 2>| {
         let rec = plant_sim()
@@ -87,7 +87,7 @@ fn pd_gravity_with_compensation_removes_the_friction_offset() {
 
 #[test]
 fn computed_torque_with_compensation_is_exact_again() {
-    let gains = PdGains::critically_damped(8.0);
+    let gains = PdGains::critically_damped(8.0).unwrap();
     let plain = track(ComputedTorque::new(robot(), gains), 6.0);
     let comp = track(
         ComputedTorque::new(robot(), gains).with_friction_compensation(friction()),
@@ -102,7 +102,10 @@ fn computed_torque_with_compensation_is_exact_again() {
 
 #[test]
 fn pd_feedforward_with_compensation_tracks_better() {
-    let gains = PdGains::critically_damped(8.0).scaled(&Vector2::new(2.0, 0.3));
+    let gains = PdGains::critically_damped(8.0)
+        .unwrap()
+        .scaled(&Vector2::new(2.0, 0.3))
+        .unwrap();
     let plain = track(PdFeedforward::new(robot(), gains), 6.0);
     let comp = track(
         PdFeedforward::new(robot(), gains).with_friction_compensation(friction()),

@@ -34,7 +34,10 @@ fn computed_torque_follows_error_law<const N: usize>(
 ) -> f64 {
     let traj =
         Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 1.5).unwrap();
-    let mut ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped_per_axis(&omega));
+    let mut ct = ComputedTorque::new(
+        robot.clone(),
+        PdGains::critically_damped_per_axis(&omega).unwrap(),
+    );
     let e0: SVector<f64, N> = vector(rng, 0.1);
     let ed0: SVector<f64, N> = vector(rng, 0.3);
     let r0 = traj.sample(0.0);
@@ -102,7 +105,7 @@ fn zero_order_hold_deviation_is_first_order_in_the_period() {
     )
     .unwrap();
     let dev = |period: f64| {
-        let mut ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped(10.0));
+        let mut ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped(10.0).unwrap());
         let sim = Simulator::new(robot.clone(), 1e-4).with_control_period(period);
         let e0 = Vector2::new(0.1, -0.1);
         let rec = sim
@@ -132,7 +135,10 @@ fn mass_diagonal<const N: usize, R: RobotModel<N>>(r: &R, q: &SVector<f64, N>) -
 fn pd_gravity_converges_to_a_set_point() {
     let robot = robot_2r();
     let qd = Vector2::new(0.8, -0.5);
-    let gains = PdGains::critically_damped(6.0).scaled(&mass_diagonal(&robot, &qd));
+    let gains = PdGains::critically_damped(6.0)
+        .unwrap()
+        .scaled(&mass_diagonal(&robot, &qd))
+        .unwrap();
     let mut pd = PdGravity::new(robot.clone(), gains);
     let rec = Simulator::new(robot, 1e-3)
         .run(
@@ -159,7 +165,7 @@ fn pid_removes_the_steady_error_pd_leaves_under_a_constant_disturbance() {
     let sim = Simulator::new(robot.clone(), 1e-3).with_control_period(2e-3);
     let reference = |_| JointReference::hold(q_set);
 
-    let pd_gains = PdGains::critically_damped(6.0).scaled(&m);
+    let pd_gains = PdGains::critically_damped(6.0).unwrap().scaled(&m).unwrap();
     let mut pd = PdGravity::new(robot.clone(), pd_gains);
     let rec = sim
         .run_with_disturbance(
@@ -179,7 +185,10 @@ fn pid_removes_the_steady_error_pd_leaves_under_a_constant_disturbance() {
     );
     assert!(predicted.norm() > 0.02);
 
-    let pid_gains = PidGains::critically_damped(4.0).scaled(&m);
+    let pid_gains = PidGains::critically_damped(4.0)
+        .unwrap()
+        .scaled(&m)
+        .unwrap();
     let mut pid = PidGravity::new(robot.clone(), pid_gains);
     let rec = sim
         .run_with_disturbance(
@@ -205,9 +214,13 @@ fn pid_removes_the_steady_error_pd_leaves_under_a_constant_disturbance() {
 fn pid_integral_is_clamped_and_reset() {
     let robot = robot_2r();
     let limit = Vector2::new(0.5, 2.0);
-    let gains = PidGains::from_pd(&PdGains::critically_damped(1.0), &Vector2::new(2.0, 0.0))
-        .with_integral_limit(&limit)
-        .unwrap();
+    let gains = PidGains::from_pd(
+        &PdGains::critically_damped(1.0).unwrap(),
+        &Vector2::new(2.0, 0.0),
+    )
+    .unwrap()
+    .with_integral_limit(&limit)
+    .unwrap();
     let mut pid = PidGravity::new(robot, gains);
     let r = JointReference::hold(Vector2::new(1.0, 1.0));
     let q = Vector2::zeros();
@@ -308,7 +321,7 @@ fn payload_mismatch_bounded_for_computed_torque_and_removed_by_pid() {
         Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 1.5).unwrap();
     let sim = Simulator::new(plant.clone(), 1e-3);
 
-    let gains = PdGains::critically_damped(15.0);
+    let gains = PdGains::critically_damped(15.0).unwrap();
     let mut ct = ComputedTorque::new(model.clone(), gains);
     let rec = sim
         .run(&mut ct, |t| traj.sample(t), &q_a, &Vector2::zeros(), 5.0)
@@ -330,7 +343,7 @@ fn payload_mismatch_bounded_for_computed_torque_and_removed_by_pid() {
 
     let m = mass_diagonal(&model, &q_b);
     let hold = |_| JointReference::hold(q_b);
-    let pd_gains = PdGains::critically_damped(6.0).scaled(&m);
+    let pd_gains = PdGains::critically_damped(6.0).unwrap().scaled(&m).unwrap();
     let mut pd = PdGravity::new(model.clone(), pd_gains);
     let rec = sim
         .run(&mut pd, hold, &q_b, &Vector2::zeros(), 8.0)
@@ -343,7 +356,13 @@ fn payload_mismatch_bounded_for_computed_torque_and_removed_by_pid() {
         "{e_pd} vs {predicted}"
     );
 
-    let mut pid = PidGravity::new(model, PidGains::critically_damped(4.0).scaled(&m));
+    let mut pid = PidGravity::new(
+        model,
+        PidGains::critically_damped(4.0)
+            .unwrap()
+            .scaled(&m)
+            .unwrap(),
+    );
     let rec = sim
         .run(&mut pid, hold, &q_b, &Vector2::zeros(), 12.0)
         .unwrap();
@@ -361,7 +380,7 @@ fn payload_mismatch_bounded_for_computed_torque_and_removed_by_pid() {
 fn rise_time_gains_give_that_rise_time() {
     let robot = robot_2r();
     let tr = 0.25;
-    let mut ct = ComputedTorque::new(robot.clone(), PdGains::from_rise_time(tr));
+    let mut ct = ComputedTorque::new(robot.clone(), PdGains::from_rise_time(tr).unwrap());
     let step = Vector2::new(0.2, -0.1);
     let sim = Simulator::new(robot, 1e-4).with_control(ControlMode::Continuous);
     let rec = sim
@@ -389,7 +408,7 @@ fn saturation_limits_the_recorded_efforts() {
     let robot = robot_2r();
     let limit = Vector2::new(15.0, 4.0);
     let mut ct = Saturated::new(
-        ComputedTorque::new(robot.clone(), PdGains::critically_damped(10.0)),
+        ComputedTorque::new(robot.clone(), PdGains::critically_damped(10.0).unwrap()),
         limit,
     )
     .unwrap();
@@ -432,7 +451,7 @@ impl<C: Controller<2>> Controller<2> for ClampOnly<C> {
 #[test]
 fn saturation_limits_are_validated_and_matched_by_name() {
     let robot = robot_2r();
-    let law = || PdGravity::new(robot.clone(), PdGains::<2>::critically_damped(1.0));
+    let law = || PdGravity::new(robot.clone(), PdGains::<2>::critically_damped(1.0).unwrap());
     for bad in [-1.0, f64::NAN, f64::NEG_INFINITY] {
         let e = Saturated::new(law(), Vector2::new(1.0, bad)).unwrap_err();
         assert_eq!(e.kind(), dynctl_runtime::ErrorKind::Control);
@@ -464,6 +483,7 @@ fn saturation_limits_are_validated_and_matched_by_name() {
     let e = Saturated::from_effort_limits(law(), &robot, &description).unwrap_err();
     assert!(e.to_string().contains("no joint `j2`"), "{e}");
     let e = PidGains::<2>::critically_damped(1.0)
+        .unwrap()
         .with_integral_limit(&Vector2::new(f64::NAN, 1.0))
         .unwrap_err();
     assert!(e.to_string().contains("integral limit of axis 0"), "{e}");
@@ -478,7 +498,10 @@ fn saturated_pid_does_not_wind_up() {
     let robot = robot_2r();
     let (q0, q_set) = (Vector2::new(-0.6, 0.0), Vector2::new(0.6, 0.3));
     let m = mass_diagonal(&robot, &q_set);
-    let gains = PidGains::critically_damped(6.0).scaled(&m);
+    let gains = PidGains::critically_damped(6.0)
+        .unwrap()
+        .scaled(&m)
+        .unwrap();
     // 1.5× the holding effort: the motion saturates, the goal is reachable.
     let limit = robot.gravity(&q_set).abs() * 1.5 + Vector2::repeat(0.5);
     let sim = Simulator::new(robot.clone(), 1e-3);
@@ -602,7 +625,13 @@ fn pd_feedforward_removes_the_initial_error_feedforward_keeps() {
     let m = mass_diagonal(&robot, &q_a);
     let sim = Simulator::new(robot.clone(), 1e-3);
     let e0 = SVector::from([0.02, -0.02, 0.02, 0.0, 0.01, 0.0]);
-    let mut pdff = PdFeedforward::new(robot.clone(), PdGains::critically_damped(15.0).scaled(&m));
+    let mut pdff = PdFeedforward::new(
+        robot.clone(),
+        PdGains::critically_damped(15.0)
+            .unwrap()
+            .scaled(&m)
+            .unwrap(),
+    );
     let a = sim
         .run(
             &mut pdff,
@@ -686,4 +715,75 @@ fn backstepping_error_follows_the_cascade() {
     eprintln!("backstepping: max |e - e_theory| = {worst:e}");
     assert!(rec.max_error(0..6) > 0.05);
     assert!(worst < 1e-6, "{worst:e}");
+}
+
+/// A NaN measurement makes `PdGravity` return NaN (`g(NaN)`); `Saturated` must not forward
+/// it: zero effort on every joint, the call recorded, and the next finite call clamped as
+/// usual with the flag cleared.
+#[test]
+fn saturated_replaces_a_non_finite_command_by_zero_and_reports_it() {
+    let robot = robot_2r();
+    let law = PdGravity::new(robot.clone(), PdGains::critically_damped(5.0).unwrap());
+    let mut sat = Saturated::new(law, Vector2::new(3.0, 3.0)).unwrap();
+    let hold = JointReference::hold(Vector2::new(0.3, -0.2));
+    let nan = Vector2::new(f64::NAN, 0.0);
+    let raw = sat.inner.torque(0.0, &nan, &Vector2::zeros(), &hold);
+    assert!(raw.iter().any(|x| x.is_nan()), "the inner law fails: {raw}");
+    let tau = sat.torque(0.0, &nan, &Vector2::zeros(), &hold);
+    assert_eq!(tau, Vector2::zeros());
+    assert!(sat.output_substituted());
+    assert_eq!(sat.substitutions(), 1);
+    // An infinite velocity too.
+    let inf = Vector2::new(0.0, f64::INFINITY);
+    assert_eq!(
+        sat.torque(0.001, &Vector2::zeros(), &inf, &hold),
+        Vector2::zeros()
+    );
+    assert_eq!(sat.substitutions(), 2);
+    let q = Vector2::new(0.1, 0.0);
+    let tau = sat.torque(0.002, &q, &Vector2::zeros(), &hold);
+    let expected = sat
+        .inner
+        .torque(0.002, &q, &Vector2::zeros(), &hold)
+        .map(|x| x.clamp(-3.0, 3.0));
+    assert_eq!(tau, expected);
+    assert!(!sat.output_substituted() && sat.substitutions() == 2);
+    // Nested limiters: the inner one's zero is finite, the outer passes it on.
+    let mut outer = Saturated::new(sat, Vector2::new(1.0, 1.0)).unwrap();
+    assert_eq!(
+        outer.torque(0.003, &nan, &Vector2::zeros(), &hold),
+        Vector2::zeros()
+    );
+    assert!(outer.inner.output_substituted() && !outer.output_substituted());
+}
+
+/// The gain constructors reject what the theory forbids, naming the gain and the value:
+/// a negative or zero natural frequency (negative damping), a zero rise time (infinite
+/// stiffness), a non-positive inertia, PID without damping.
+#[test]
+fn gain_constructors_reject_non_positive_or_non_finite_values() {
+    let message = |r: Result<PdGains<2>, dynctl_runtime::Error>| {
+        let e = r.unwrap_err();
+        assert_eq!(e.kind(), dynctl_runtime::ErrorKind::Control);
+        e.to_string()
+    };
+    assert!(message(PdGains::critically_damped(-5.0)).contains("-5"));
+    for bad in [0.0, f64::NAN, f64::INFINITY] {
+        assert!(PdGains::<2>::critically_damped(bad).is_err(), "{bad}");
+        assert!(PidGains::<2>::critically_damped(bad).is_err(), "{bad}");
+    }
+    assert!(message(PdGains::from_rise_time(0.0)).contains("rise time"));
+    assert!(PdGains::<2>::from_rise_time(-0.1).is_err());
+    // ω = 3.36/1e-300 overflows ω²: an error, not an infinite stiffness.
+    assert!(message(PdGains::from_rise_time(1e-300)).contains("K_p"));
+    let per_axis = PdGains::critically_damped_per_axis(&Vector2::new(2.0, -1.0));
+    assert!(message(per_axis).contains("axis 1"));
+    let g = PdGains::<2>::critically_damped(2.0).unwrap();
+    assert!(message(g.scaled(&Vector2::new(1.0, 0.0))).contains("inertia of axis 1"));
+    assert!(g.scaled(&Vector2::new(f64::NAN, 1.0)).is_err());
+    let e = PidGains::new(Vector2::repeat(1.0), Vector2::repeat(1.0), Vector2::zeros());
+    assert!(e.unwrap_err().to_string().contains("K_d of axis 0"));
+    let e = PidGains::from_pd(&g, &Vector2::new(1.0, -1.0)).unwrap_err();
+    assert!(e.to_string().contains("K_i of axis 1"), "{e}");
+    assert!(PidGains::from_pd(&g, &Vector2::zeros()).is_ok()); // K_i = 0: no integral action
 }

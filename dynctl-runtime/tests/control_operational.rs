@@ -82,7 +82,8 @@ fn task_computed_torque_error_is_critically_damped() {
     let traj = pose_trajectory(&robot, &offset);
     let (e0, ed0) = initial_error(&robot, &traj.sample(0.0));
     let w = 9.0;
-    let mut ct = TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(w));
+    let mut ct =
+        TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(w).unwrap());
     let rec = Simulator::new(robot, 1e-3)
         .with_control(ControlMode::Continuous)
         .run(
@@ -115,7 +116,7 @@ fn task_computed_torque_error_is_critically_damped() {
 fn operational_space_collapses_to_computed_torque_for_a_square_jacobian() {
     let mut rng = Rng::new(40);
     let robot = robot_6();
-    let gains = PdGains::<6>::critically_damped(7.0);
+    let gains = PdGains::<6>::critically_damped(7.0).unwrap();
     let mut osc = OperationalSpaceControl::new(robot.clone(), gains);
     let mut ct = TaskComputedTorque::new(robot.clone(), gains);
     let rel = |a: &SVector<f64, 6>, b: &SVector<f64, 6>| (a - b).norm() / b.norm();
@@ -157,9 +158,9 @@ fn torque_level_posture_does_not_accelerate_the_task() {
     let q_rest = q6_nominal() + SVector::from([0.3, 0.0, 0.0, 0.2, -0.3, 0.4]);
     let posture = NullSpacePosture {
         q_rest,
-        gains: PdGains::critically_damped(4.0),
+        gains: PdGains::critically_damped(4.0).unwrap(),
     };
-    let gains = PdGains::<3>::critically_damped(10.0);
+    let gains = PdGains::<3>::critically_damped(10.0).unwrap();
     let mut plain = TaskPdGravity::new(robot.clone(), gains);
     let mut with = TaskPdGravity::new(robot.clone(), gains).with_posture(posture);
     for _ in 0..10 {
@@ -192,10 +193,13 @@ fn operational_space_task_converges_at_its_rate_while_the_posture_moves() {
     goal.position += Vector3::new(-0.05, 0.08, 0.04);
     let posture = NullSpacePosture {
         q_rest: q0 + SVector::from([0.4, 0.0, 0.0, 0.3, -0.4, 0.5]),
-        gains: PdGains::critically_damped(5.0).scaled(&robot.mass_matrix(&q0).diagonal()),
+        gains: PdGains::critically_damped(5.0)
+            .unwrap()
+            .scaled(&robot.mass_matrix(&q0).diagonal())
+            .unwrap(),
     };
     let w = 8.0;
-    let gains = PdGains::<3>::critically_damped(w);
+    let gains = PdGains::<3>::critically_damped(w).unwrap();
     let sim = Simulator::new(robot.clone(), 1e-3).with_control(ControlMode::Continuous);
     let mut plain = OperationalSpaceControl::new(robot.clone(), gains);
     let a = sim
@@ -305,7 +309,7 @@ fn task_computed_torque_at_the_desired_state() {
         / (2.0 * h);
     assert!((fd - r.task.linear_acceleration).norm() < 1e-6);
 
-    let gains = PdGains::<6>::critically_damped(10.0);
+    let gains = PdGains::<6>::critically_damped(10.0).unwrap();
     let sim = Simulator::new(robot.clone(), 1e-3).with_control(ControlMode::Continuous);
     // Both laws from `q_a + dq` along `reference` (or holding its start): the desired-state
     // run and the largest difference of their errors.

@@ -109,7 +109,7 @@ fn semi_implicit_euler_energy_error_is_first_order() {
 #[test]
 fn bad_settings_are_errors() {
     let robot = GenericModel::<2>::new(planar_2r(), None).unwrap();
-    let mut pd = PdGravity::new(robot.clone(), PdGains::critically_damped(1.0));
+    let mut pd = PdGravity::new(robot.clone(), PdGains::critically_damped(1.0).unwrap());
     let r = |_| JointReference::hold(Vector2::zeros());
     let z = Vector2::zeros();
     let e = Simulator::new(robot.clone(), 1e-3)

@@ -187,7 +187,12 @@ fn error_stays_within_the_boundary_layer_bound() {
             worst_si <= layer,
             "max |sᵢ| {worst_si} outside the layer {layer}"
         );
-        let mut plain = SlidingMode::new(s.model.clone(), gains(&SVector::zeros(), layer));
+        // K = 0 is refused by the constructor (it is no sliding-mode law): set the field.
+        let no_switching = SlidingModeGains {
+            switching: SVector::zeros(),
+            ..gains(&rho, layer)
+        };
+        let mut plain = SlidingMode::new(s.model.clone(), no_switching);
         let rec = run(&s, &mut plain, ControlMode::Continuous, duration);
         let plain_s = (0..rec.len())
             .map(|k| {
@@ -267,4 +272,63 @@ fn bound_rejects_a_switching_gain_below_the_model_error() {
     assert!(law.bound(&rho, (0.1, 1.0)).is_err());
     assert!(law.bound(&(rho * 0.5), (0.0, 1.0)).is_err());
     assert!(SlidingModeGains::<2>::uniform(f64::NAN, 1.0, 1.0, 1.0).is_err());
+    // Zeros where the theory needs positive gains: Λ (the surface), K (the robust term).
+    let e = SlidingModeGains::<2>::uniform(0.0, 1.0, 1.0, 1.0).unwrap_err();
+    assert!(e.to_string().contains("Λ of axis 0"), "{e}");
+    let e = SlidingModeGains::<2>::uniform(1.0, 1.0, 0.0, 1.0).unwrap_err();
+    assert!(e.to_string().contains("switching gain K of axis 0"), "{e}");
+    // K_D = 0 (Slotine's original law) and φ = 0 (sign) are laws; the bound needs K_D > 0.
+    let classic = SlidingModeGains::<2>::uniform(1.0, 0.0, 1.0, 0.0).unwrap();
+    let law = SlidingMode::new(s.model.clone(), classic);
+    assert!(law.bound(&Vector2::new(0.5, 0.5), (0.1, 1.0)).is_err());
+}
+
+/// The largest `‖s‖` and `max |sᵢ|` of a run.
+fn worst_sliding(law: &SlidingMode<GenericModel<2>, 2>, rec: &Record<2>) -> (f64, f64) {
+    (0..rec.len())
+        .map(|k| law.sliding_variable(&rec.q[k], &rec.qd[k], &sines(rec.t[k])))
+        .fold((0.0, 0.0), |(n, a), s| (s.norm().max(n), s.amax().max(a)))
+}
+
+/// The bound is proved for the law evaluated in continuous time, started inside (here on the
+/// reference, `s₀ = 0`). Sampled at 1 kHz with a zero-order hold, as a real loop runs it,
+/// what holds on this arm: the sign law (`φ = 0`, continuous bound `s ≡ 0`) chatters at
+/// `‖s‖` of a few 1e-2 — the per-sample kick `M⁻¹ K h`; a thin layer (`φ = 2e-3`) is left
+/// (`|sᵢ| > φ`), though `‖s‖` stays within `s̄`; layers whose sampled gain `K h / φ` is small
+/// (`φ ≥ 0.02`: `K h/φ ≤ 0.33`) keep every `|sᵢ| ≤ φ` and match the continuous run.
+#[test]
+fn sampled_law_holds_the_bound_only_with_a_wide_enough_layer() {
+    let s = setup();
+    let duration = 10.0;
+    let rho = rho(&s, duration);
+    let inertia = inertia_range(&s.plant);
+    let sampled = ControlMode::ZeroOrderHold { period: 1e-3 };
+    for layer in [0.0, 0.002, 0.02, 0.2] {
+        let mut law = SlidingMode::new(s.model.clone(), gains(&rho, layer));
+        let bound = law.bound(&rho, inertia).unwrap();
+        let rec = run(&s, &mut law, sampled, duration);
+        let (norm, per_joint) = worst_sliding(&law, &rec);
+        let rec = run(&s, &mut law, ControlMode::Continuous, duration);
+        let (norm_c, _) = worst_sliding(&law, &rec);
+        eprintln!(
+            "φ = {layer}: sampled ‖s‖ ≤ {norm:.3e}, max |sᵢ| {per_joint:.3e}; continuous \
+             ‖s‖ ≤ {norm_c:.3e}; bound s̄ = {:.3e}",
+            bound.sliding
+        );
+        if layer == 0.0 {
+            assert!(bound.sliding == 0.0 && norm > 1e-2, "sign law: ‖s‖ {norm}");
+            continue;
+        }
+        assert!(
+            norm <= bound.sliding,
+            "‖s‖ {norm} beyond s̄ {}",
+            bound.sliding
+        );
+        if layer < 0.01 {
+            assert!(per_joint > 2.0 * layer, "a thin layer held: {per_joint}");
+        } else {
+            assert!(per_joint <= layer, "max |sᵢ| {per_joint} outside φ {layer}");
+            assert!((norm - norm_c).abs() <= 0.01 * norm_c, "{norm} vs {norm_c}");
+        }
+    }
 }

@@ -34,7 +34,10 @@ fn task_computed_torque_converges_in_position_and_orientation() {
     // The trajectory starts 3 cm and 0.1 rad away from where the tip is.
     let offset = IsometryMatrix3::new(Vector3::new(0.03, 0.0, -0.01), Vector3::new(0.0, 0.1, 0.0));
     let traj = PoseTrajectory::new(&(offset * start), &target(&start), 2.0).unwrap();
-    let mut ct = TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(12.0));
+    let mut ct = TaskComputedTorque::new(
+        robot.clone(),
+        PdGains::<6>::critically_damped(12.0).unwrap(),
+    );
     let rec = Simulator::new(robot, 1e-3)
         .run(&mut ct, |t| traj.sample(t), &q0, &SVector::zeros(), 4.0)
         .unwrap();
@@ -55,7 +58,10 @@ fn task_computed_torque_tracks_exactly_from_the_trajectory() {
     let q0 = q6_nominal();
     let start = robot.forward_kinematics(&q0);
     let traj = PoseTrajectory::new(&start, &target(&start), 1.5).unwrap();
-    let mut ct = TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(10.0));
+    let mut ct = TaskComputedTorque::new(
+        robot.clone(),
+        PdGains::<6>::critically_damped(10.0).unwrap(),
+    );
     let rec = Simulator::new(robot, 1e-3)
         .with_control(ControlMode::Continuous)
         .run(&mut ct, |t| traj.sample(t), &q0, &SVector::zeros(), 2.0)
@@ -81,10 +87,10 @@ fn position_task_with_null_space_posture() {
     let q_rest = q0 + SVector::from([0.3, 0.0, 0.0, 0.2, -0.3, 0.4]);
     let posture = NullSpacePosture {
         q_rest,
-        gains: PdGains::critically_damped(4.0),
+        gains: PdGains::critically_damped(4.0).unwrap(),
     };
     let sim = Simulator::new(robot.clone(), 1e-3).with_control(ControlMode::Continuous);
-    let gains = PdGains::<3>::critically_damped(10.0);
+    let gains = PdGains::<3>::critically_damped(10.0).unwrap();
 
     let mut plain = TaskComputedTorque::new(robot.clone(), gains);
     let a = sim
@@ -160,7 +166,8 @@ fn task_pid_removes_the_steady_error_of_a_constant_disturbance() {
     let mut gains = PidGains::from_pd(
         &pd_task_gains(),
         &SVector::from([2000.0, 2000.0, 2000.0, 60.0, 60.0, 60.0]),
-    );
+    )
+    .unwrap();
     gains = gains.with_integral_limit(&SVector::repeat(50.0)).unwrap();
     let mut pid = TaskPidGravity::new(robot, gains);
     let b = sim
@@ -241,7 +248,8 @@ fn saturated_task_pid_does_not_wind_up() {
     let gains = PidGains::from_pd(
         &pd_task_gains(),
         &SVector::from([1000.0, 1000.0, 1000.0, 60.0, 60.0, 60.0]),
-    );
+    )
+    .unwrap();
     // Enough to hold the goal, not to move there at full speed.
     let limit = robot.gravity(&q0).abs() * 1.3 + SVector::repeat(1.0);
     let sim = Simulator::new(robot.clone(), 1e-3);

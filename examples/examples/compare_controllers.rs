@@ -64,9 +64,15 @@ fn joint_runs<const N: usize>(
     let r = |t| traj.sample(t);
     // PD laws at OMEGA and PID with a triple pole at OMEGA/1.5, scaled by diag M(q0).
     let m = nominal.mass_matrix(&q0).diagonal();
-    let pd = PdGains::critically_damped(OMEGA).scaled(&m);
-    let pid = PidGains::critically_damped(OMEGA / 1.5).scaled(&m);
-    let ct = PdGains::critically_damped(OMEGA);
+    let pd = PdGains::critically_damped(OMEGA)
+        .expect("valid gains")
+        .scaled(&m)
+        .expect("valid gains");
+    let pid = PidGains::critically_damped(OMEGA / 1.5)
+        .expect("valid gains")
+        .scaled(&m)
+        .expect("valid gains");
+    let ct = PdGains::critically_damped(OMEGA).expect("valid gains");
     let dual = DualLoopGains::uniform(DUAL_LOOP.0, DUAL_LOOP.1);
     let n = nominal.clone();
     vec![
@@ -121,10 +127,10 @@ fn task_runs<const N: usize>(
     let os = OperationalSpace::<6, N>::new(&m, &j, &DampedPseudoInverse::default())
         .expect("M positive definite");
     let lambda = os.inertia.diagonal();
-    let unit = PdGains::critically_damped(POSTURE_OMEGA);
+    let unit = PdGains::critically_damped(POSTURE_OMEGA).expect("valid gains");
     let torque_posture = NullSpacePosture {
         q_rest: *q0,
-        gains: unit.scaled(&m.diagonal()),
+        gains: unit.scaled(&m.diagonal()).expect("valid gains"),
     };
     let accel_posture = NullSpacePosture {
         q_rest: *q0,
@@ -134,9 +140,15 @@ fn task_runs<const N: usize>(
         q_rest: *q0,
         rate: SVector::repeat(POSTURE_OMEGA),
     };
-    let pd = PdGains::<6>::critically_damped(OMEGA).scaled(&lambda);
-    let pid = PidGains::<6>::critically_damped(OMEGA / 1.5).scaled(&lambda);
-    let ct = PdGains::<6>::critically_damped(OMEGA);
+    let pd = PdGains::<6>::critically_damped(OMEGA)
+        .expect("valid gains")
+        .scaled(&lambda)
+        .expect("valid gains");
+    let pid = PidGains::<6>::critically_damped(OMEGA / 1.5)
+        .expect("valid gains")
+        .scaled(&lambda)
+        .expect("valid gains");
+    let ct = PdGains::<6>::critically_damped(OMEGA).expect("valid gains");
     let n = nominal.clone();
     vec![
         (

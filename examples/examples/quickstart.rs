@@ -22,7 +22,10 @@ fn run<const N: usize, R: RobotModel<N> + Clone>(robot: R, model: Model) {
     let traj = Polynomial::quintic(&JointReference::hold(q_a), &JointReference::hold(q_b), 2.0)
         .expect("valid duration");
     // Computed torque, critically damped at 20 rad/s, within the Panda's effort limits.
-    let ct = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0));
+    let ct = ComputedTorque::new(
+        robot.clone(),
+        PdGains::critically_damped(20.0).expect("valid gains"),
+    );
     let mut controller =
         Saturated::from_effort_limits(ct, &robot, &model).expect("the model's effort limits");
     let limits = *controller.limit();

@@ -25,10 +25,13 @@ fn run<const N: usize>(model: Model) {
     let traj = PoseTrajectory::new(&start, &end, 2.5).expect("valid duration");
     let posture = NullSpacePosture {
         q_rest: q0,
-        gains: PdGains::critically_damped(5.0),
+        gains: PdGains::critically_damped(5.0).expect("valid gains"),
     };
-    let ct = TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(20.0))
-        .with_posture(posture);
+    let ct = TaskComputedTorque::new(
+        robot.clone(),
+        PdGains::<6>::critically_damped(20.0).expect("valid gains"),
+    )
+    .with_posture(posture);
     let mut controller =
         Saturated::from_effort_limits(ct, &robot, &model).expect("the model's effort limits");
     let limits = *controller.limit();

@@ -97,7 +97,10 @@ pub fn run() -> Runs {
     let heavy = nominal.with_tip_payload(PAYLOAD_KG).expect("a tool frame");
     let plant = GenericModel::<N>::new(heavy, Some("tool0")).expect("the UR5");
     let wrong = GenericModel::<N>::new(scaled(&nominal, WRONG), Some("tool0")).expect("the UR5");
-    let mut ct = ComputedTorque::new(wrong, PdGains::critically_damped(OMEGA));
+    let mut ct = ComputedTorque::new(
+        wrong,
+        PdGains::critically_damped(OMEGA).expect("valid gains"),
+    );
     let computed_torque = simulate(&plant, &mut ct);
     // The regressor depends on the kinematics only; the plant's own base parameters are the
     // truth the estimate should approach.

@@ -133,7 +133,10 @@ fn record(
 ) -> Samples<N> {
     let a = RegressorModel::<N, P>::actuators(plant);
     let sim = Simulator::new(plant.clone(), DT).with_friction(a, COULOMB);
-    let mut law = ComputedTorque::new(plant.clone(), PdGains::critically_damped(20.0));
+    let mut law = ComputedTorque::new(
+        plant.clone(),
+        PdGains::critically_damped(20.0).expect("valid gains"),
+    );
     let r0 = traj.sample(0.0);
     let rec = sim
         .run(&mut law, |t| traj.sample(t), &r0.pos, &r0.vel, duration)

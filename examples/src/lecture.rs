@@ -106,9 +106,15 @@ pub fn lecture() -> Lecture {
     )
     .expect("a 2-joint model");
     let m = Planar2r.mass_matrix(&Vector2::from(Q_B)).diagonal();
-    let pd = PdGains::critically_damped(OMEGA).scaled(&m);
-    let pid = PidGains::critically_damped(OMEGA / 1.5).scaled(&m);
-    let ct = PdGains::critically_damped(OMEGA);
+    let pd = PdGains::critically_damped(OMEGA)
+        .expect("valid gains")
+        .scaled(&m)
+        .expect("valid gains");
+    let pid = PidGains::critically_damped(OMEGA / 1.5)
+        .expect("valid gains")
+        .scaled(&m)
+        .expect("valid gains");
+    let ct = PdGains::critically_damped(OMEGA).expect("valid gains");
     let perfect = vec![
         (
             "feed-forward",

@@ -55,11 +55,14 @@ fn panda_operational_space_rate_with_moving_posture() {
     let e0 = task_error(&r0, &start);
     let ed0 = [0.0; 6]; // the trajectory and the arm start at rest
     let w = 10.0;
-    let gains = PdGains::<6>::critically_damped(w);
+    let gains = PdGains::<6>::critically_damped(w).unwrap();
     let q_rest = q0 + SVector::from([0.5, 0.0, -0.5, 0.0, 0.4, 0.0, -0.4, 0.01, 0.01]);
     let posture = NullSpacePosture {
         q_rest,
-        gains: PdGains::critically_damped(4.0).scaled(&Panda.mass_matrix(&q0).diagonal()),
+        gains: PdGains::critically_damped(4.0)
+            .unwrap()
+            .scaled(&Panda.mass_matrix(&q0).diagonal())
+            .unwrap(),
     };
     let sim = Simulator::new(Panda, 1e-3).with_control(ControlMode::Continuous);
     let mut plain = OperationalSpaceControl::new(Panda, gains);

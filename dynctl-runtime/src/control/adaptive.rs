@@ -1,6 +1,6 @@
 //! The Slotine–Li adaptive law on the base parameters.
 
-use super::gains::check_limits;
+use super::gains::check_positive;
 use super::{Controller, JointReference};
 use crate::model::friction::{JointFriction, FRICTION_PARAMETERS};
 use crate::nalgebra::SVector;
@@ -20,6 +20,8 @@ use crate::{BaseRegressorModel, Error, ErrorKind};
 /// .unwrap();
 /// assert_eq!(g.gamma[2], 0.5);
 /// assert!(AdaptiveGains::<2, 3>::new(g.lambda, g.kd, SVector::repeat(0.0)).is_err());
+/// assert!(AdaptiveGains::<2, 3>::new(SVector::zeros(), g.kd, g.gamma).is_err()); // Λ = 0
+/// assert!(AdaptiveGains::<2, 3>::new(g.lambda, SVector::zeros(), g.gamma).is_err()); // K_D = 0
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AdaptiveGains<const N: usize, const B: usize> {
@@ -33,15 +35,18 @@ pub struct AdaptiveGains<const N: usize, const B: usize> {
 }
 
 impl<const N: usize, const B: usize> AdaptiveGains<N, B> {
-    /// Checks the gains: `Λ`, `K_D` finite and ≥ 0; `Γ` finite and > 0 (the Lyapunov function
-    /// needs `Γ⁻¹`).
+    /// Checks the gains: `Λ`, `K_D` and `Γ` finite and > 0 — `Λ > 0` so that `s → 0` implies
+    /// `e → 0` (with `Λᵢ = 0`, `s = ė` and the position error is free), `K_D > 0` so that
+    /// `V̇ = −sᵀK_D s` is negative (with `K_D = 0`, `V̇ = 0` and nothing converges), `Γ > 0`
+    /// because the Lyapunov function needs `Γ⁻¹`. An error names the gain, the axis and the
+    /// value.
     pub fn new(
         lambda: SVector<f64, N>,
         kd: SVector<f64, N>,
         gamma: SVector<f64, B>,
     ) -> Result<Self, Error> {
-        check_finite_nonnegative(&lambda, "Λ")?;
-        check_finite_nonnegative(&kd, "K_D")?;
+        check_positive(&lambda, "Λ")?;
+        check_positive(&kd, "K_D")?;
         if let Some(k) = gamma.iter().position(|g| !(g.is_finite() && *g > 0.0)) {
             return Err(Error::new(
                 ErrorKind::Control,
@@ -52,17 +57,6 @@ impl<const N: usize, const B: usize> AdaptiveGains<N, B> {
             ));
         }
         Ok(AdaptiveGains { lambda, kd, gamma })
-    }
-}
-
-fn check_finite_nonnegative<const D: usize>(v: &SVector<f64, D>, what: &str) -> Result<(), Error> {
-    check_limits(v, what)?;
-    match v.iter().position(|x| x.is_infinite()) {
-        None => Ok(()),
-        Some(i) => Err(Error::new(
-            ErrorKind::Control,
-            alloc::format!("{what} of axis {i} must be finite"),
-        )),
     }
 }
 

@@ -7,11 +7,23 @@ use crate::nalgebra::SVector;
 use crate::{Error, ErrorKind, RobotModel};
 
 /// A controller whose efforts are clamped to `[−limit, limit]`, joint by joint:
-/// `τ = clamp(τ_inner, −τ_max, τ_max)`, with anti-windup.
+/// `τ = clamp(τ_inner, −τ_max, τ_max)`, with anti-windup, and a safe output when the inner
+/// law fails.
 ///
 /// After every call it reports the clamp to the inner law through
 /// [`Controller::effort_limited`], so that laws with an integral ([`PidGravity`],
 /// [`TaskPidGravity`]) stop it winding up while the output saturates.
+///
+/// A non-finite command (NaN or ±∞ on any joint — the laws' failure signal, e.g. for a NaN
+/// measurement or an `M` that cannot be factored) is never forwarded: the whole output is
+/// then **zero effort** on every joint, and the call is recorded
+/// ([`output_substituted`](Self::output_substituted),
+/// [`substitutions`](Self::substitutions); plain fields, no allocation). Zero rather than a
+/// hold of the last finite command: zero effort is the one command that puts no energy into
+/// the arm (the drives do no work), whereas a held command was computed for a state the arm
+/// has since left and keeps pushing; and the wrapper has no model to compute `g(q)` — the
+/// measurement itself may be what is NaN. The caller decides what comes next (brakes, a
+/// supervisor); the inner law is not told of a clamp on that call (its report would be NaN).
 ///
 /// [`PidGravity`]: super::PidGravity
 /// [`TaskPidGravity`]: super::TaskPidGravity
@@ -37,8 +49,13 @@ pub struct Saturated<C, const N: usize> {
     /// The law whose output is clamped.
     pub inner: C,
     limit: SVector<f64, N>,
-    /// The inner law's last output, for passing on an outer limiter's report.
+    /// The inner law's last output, for passing on an outer limiter's report (zero after a
+    /// non-finite one).
     commanded: SVector<f64, N>,
+    /// Whether the last call's command was non-finite (and zero was applied).
+    substituted: bool,
+    /// How many calls had a non-finite command since construction.
+    substitutions: u64,
 }
 
 impl<C, const N: usize> Saturated<C, N> {
@@ -50,6 +67,8 @@ impl<C, const N: usize> Saturated<C, N> {
             inner,
             limit,
             commanded: SVector::zeros(),
+            substituted: false,
+            substitutions: 0,
         })
     }
 
@@ -96,6 +115,18 @@ impl<C, const N: usize> Saturated<C, N> {
     pub fn limit(&self) -> &SVector<f64, N> {
         &self.limit
     }
+
+    /// Whether the last [`torque`](Controller::torque) call's command was not finite, so that
+    /// zero effort was applied instead.
+    pub fn output_substituted(&self) -> bool {
+        self.substituted
+    }
+
+    /// How many calls since construction had a non-finite command (replaced by zero effort);
+    /// [`reset`](Controller::reset) does not clear it.
+    pub fn substitutions(&self) -> u64 {
+        self.substitutions
+    }
 }
 
 impl<C: Controller<N>, const N: usize> Controller<N> for Saturated<C, N> {
@@ -109,6 +140,12 @@ impl<C: Controller<N>, const N: usize> Controller<N> for Saturated<C, N> {
         reference: &Self::Reference,
     ) -> SVector<f64, N> {
         let commanded = self.inner.torque(t, q, qd, reference);
+        self.substituted = !commanded.iter().all(|x| x.is_finite());
+        if self.substituted {
+            self.substitutions += 1;
+            self.commanded = SVector::zeros();
+            return SVector::zeros(); // the safe output, see the type's docs
+        }
         // The limits are validated (≥ 0, no NaN), so clamp cannot panic.
         let applied = commanded.zip_map(&self.limit, |x, l| x.clamp(-l, l));
         self.inner.effort_limited(&commanded, &applied, &self.limit);

@@ -1,7 +1,7 @@
 //! Robust (sliding-mode) computed torque with a boundary layer.
 
 use super::compensated::friction_compensated_law;
-use super::gains::check_limits;
+use super::gains::{check_nonnegative, check_positive};
 use super::{Controller, JointReference};
 use crate::model::friction::JointFriction;
 use crate::nalgebra::SVector;
@@ -16,6 +16,8 @@ use crate::{Error, ErrorKind, RobotModel};
 /// let g = SlidingModeGains::<2>::uniform(5.0, 10.0, 3.0, 0.05).unwrap();
 /// assert_eq!(g.layer[1], 0.05);
 /// assert!(SlidingModeGains::<2>::uniform(5.0, 10.0, 3.0, -1.0).is_err());
+/// assert!(SlidingModeGains::<2>::uniform(0.0, 10.0, 3.0, 0.05).is_err()); // Λ = 0
+/// assert!(SlidingModeGains::<2>::uniform(5.0, 10.0, 0.0, 0.05).is_err()); // K = 0
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SlidingModeGains<const N: usize> {
@@ -31,27 +33,21 @@ pub struct SlidingModeGains<const N: usize> {
 }
 
 impl<const N: usize> SlidingModeGains<N> {
-    /// Checks the gains: every entry finite and ≥ 0.
+    /// Checks the gains: `Λ` and the switching gain `K` finite and > 0 (`Λᵢ = 0` leaves the
+    /// position error free on the surface `s = 0`; `K = 0` rejects no model error), `K_D`
+    /// and the layer `φ` finite and ≥ 0 (`K_D = 0` is Slotine's original law, which reaches
+    /// the layer through `K` alone — [`SlidingMode::bound`] needs `K_D > 0`; `φ = 0` is the
+    /// discontinuous `sign(s)`). An error names the gain, the axis and the value.
     pub fn new(
         lambda: SVector<f64, N>,
         kd: SVector<f64, N>,
         switching: SVector<f64, N>,
         layer: SVector<f64, N>,
     ) -> Result<Self, Error> {
-        for (v, what) in [
-            (&lambda, "Λ"),
-            (&kd, "K_D"),
-            (&switching, "switching gain"),
-            (&layer, "boundary layer"),
-        ] {
-            check_limits(v, what)?;
-            if let Some(i) = v.iter().position(|x| x.is_infinite()) {
-                return Err(Error::new(
-                    ErrorKind::Control,
-                    alloc::format!("{what} of joint {i} must be finite"),
-                ));
-            }
-        }
+        check_positive(&lambda, "Λ")?;
+        check_nonnegative(&kd, "K_D")?;
+        check_positive(&switching, "switching gain K")?;
+        check_nonnegative(&layer, "boundary layer φ")?;
         Ok(SlidingModeGains {
             lambda,
             kd,
@@ -97,6 +93,14 @@ pub struct SlidingModeBound<const N: usize> {
 /// ([`bound`](Self::bound)). A wider layer raises the bound (∝ √φ) and lowers the chattering
 /// of the discontinuous `K sign(s)`; with `φ → 0` and no `K_D`, `s` reaches 0 in finite time
 /// in continuous time but a sampled controller chatters at the switching gain.
+///
+/// The premises of the bound: the law is evaluated in continuous time, the run starts inside
+/// (`½ s₀ᵀ M s₀ ≤ V*`, e.g. on the reference), `|Δᵢ| ≤ ρᵢ` along the actual motion and the
+/// inertia within `(m₋, m₊)`. A sampled law (zero-order hold, period `h`) is not covered:
+/// each sample adds a kick of order `M⁻¹ K h` to `s`. On the planar 2R at 1 kHz (the test
+/// `sampled_law_holds_the_bound_only_with_a_wide_enough_layer`) the sign law (`s̄ = 0`) chatters
+/// at `‖s‖ ≈ 5e-2`, a layer `φ = 2e-3` is left (`|sᵢ| ≈ 4e-2`) while `‖s‖` stays within
+/// `s̄`, and layers with a small sampled gain `K h / φ` (`≤ 0.33`) behave as in continuous time.
 ///
 /// ```
 /// use dynctl_runtime::control::{SlidingMode, SlidingModeGains};

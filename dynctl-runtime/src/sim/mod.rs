@@ -18,7 +18,7 @@
 //!     1.0,
 //! )
 //! .unwrap();
-//! let mut ctrl = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0));
+//! let mut ctrl = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0).unwrap());
 //! let sim = Simulator::new(robot, 1e-3).with_control_period(2e-3);
 //! let rec = sim
 //!     .run(&mut ctrl, |t| traj.sample(t), &Vector2::new(0.05, 0.0), &Vector2::zeros(), 1.5)

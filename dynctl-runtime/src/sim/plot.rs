@@ -396,7 +396,7 @@ fn effort_panel<const N: usize>(record: &Record<N>, limits: Option<&SVector<f64,
 /// # use dynctl_runtime::control::{PdGains, PdGravity};
 /// # use dynctl_runtime::nalgebra::Vector1;
 /// let robot = GenericModel::<1>::new(examples::pendulum(), None).unwrap();
-/// let mut pd = PdGravity::new(robot.clone(), PdGains::critically_damped(5.0));
+/// let mut pd = PdGravity::new(robot.clone(), PdGains::critically_damped(5.0).unwrap());
 /// let rec = Simulator::new(robot, 1e-3)
 ///     .run(&mut pd, |_| JointReference::hold(Vector1::new(0.5)), &Vector1::zeros(), &Vector1::zeros(), 1.0)
 ///     .unwrap();
@@ -456,7 +456,7 @@ pub fn write_svg<const N: usize>(
 /// let sim = Simulator::new(robot.clone(), 1e-3);
 /// let hold = |_| JointReference::hold(Vector1::new(0.5));
 /// let z = Vector1::zeros();
-/// let gains = PdGains::critically_damped(5.0);
+/// let gains = PdGains::critically_damped(5.0).unwrap();
 /// let a = sim.run(&mut PdGravity::new(robot.clone(), gains), hold, &z, &z, 1.0).unwrap();
 /// let b = sim.run(&mut ComputedTorque::new(robot, gains), hold, &z, &z, 1.0).unwrap();
 /// let path = std::env::temp_dir().join("dynctl_comparison_doc.svg");
