@@ -12,7 +12,7 @@ use dynctl_runtime::control::{
     OperationalSpaceControl, PdGains, TaskBackstepping, TaskComputedTorque, TaskPdGravity,
     VelocityPosture,
 };
-use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, Vector3};
+use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector, Vector3};
 use dynctl_runtime::sim::{ControlMode, Simulator};
 use dynctl_runtime::trajectory::{Polynomial, PoseTrajectory, Trajectory};
 use dynctl_runtime::{
@@ -359,4 +359,61 @@ fn task_computed_torque_at_the_desired_state() {
         "second order at rest: ratio {}",
         d1 / d2
     );
+}
+
+/// `arm6` with every inertial parameter (masses, first moments, inertias) times `factor`.
+fn arm6_scaled(factor: f64) -> GenericModel<6> {
+    let mut m = control_support::arm6();
+    for j in &mut m.joints {
+        let p = j.inertia.to_parameters().map(|x| x * factor);
+        j.inertia = dynctl_runtime::spatial::Inertia::from_parameters(&p);
+    }
+    GenericModel::new(m, Some("tool")).unwrap()
+}
+
+/// The damping of `Λ` is a property of the Jacobian, not of the mass unit: at regular
+/// configurations `J J̄ = I` for the arm's inertias scaled from grams to tonnes (1e-3 to
+/// 1e3), for the position and the full-pose task, and `Λ` scales with the mass,
+/// `Λ(kM) = k Λ(M)`, everywhere — near a singularity too, where the damping engages.
+#[test]
+fn operational_space_damping_does_not_depend_on_the_mass_unit() {
+    let dls = DampedPseudoInverse::default();
+    let mut rng = Rng::new(29);
+    let reference = robot_6();
+    let mut configurations = vec![q6_nominal()];
+    while configurations.len() < 6 {
+        let q = q6_nominal() + vector::<6>(&mut rng, 0.6);
+        let j = reference.jacobian(&q);
+        if dls.damping(&j) == 0.0 {
+            configurations.push(q); // regular for the full pose, so for the position too
+        }
+    }
+    for factor in [1e-3, 1e-1, 1.0, 1e1, 1e3] {
+        let robot = arm6_scaled(factor);
+        for q in &configurations {
+            let (m, j) = (robot.mass_matrix(q), robot.jacobian(q));
+            let pose = OperationalSpace::<6, 6>::new(&m, &j, &dls).unwrap();
+            let e = (j * pose.inverse - SMatrix::<f64, 6, 6>::identity()).norm();
+            assert!(e < 1e-8, "×{factor}: ‖J J̄ − I‖ = {e:e}");
+            let j3 = j.fixed_rows::<3>(0).into_owned();
+            let position = OperationalSpace::<3, 6>::new(&m, &j3, &dls).unwrap();
+            let e = (j3 * position.inverse - SMatrix::<f64, 3, 3>::identity()).norm();
+            assert!(e < 1e-8, "×{factor}, position: ‖J J̄ − I‖ = {e:e}");
+        }
+    }
+    // Near a singularity: the stretched arm (q = 0), where the full-pose Jacobian loses rank.
+    let q_sing = SVector::<f64, 6>::zeros();
+    let j = reference.jacobian(&q_sing);
+    assert!(dls.damping(&j) > 0.0, "the stretched arm is singular");
+    let unit = OperationalSpace::<6, 6>::new(&reference.mass_matrix(&q_sing), &j, &dls).unwrap();
+    let off = (j * unit.inverse - SMatrix::<f64, 6, 6>::identity()).norm();
+    assert!(off > 1e-3, "the damping engaged: ‖J J̄ − I‖ = {off:e}");
+    for factor in [1e-3, 1e3] {
+        let m = arm6_scaled(factor).mass_matrix(&q_sing);
+        let os = OperationalSpace::<6, 6>::new(&m, &j, &dls).unwrap();
+        let rel = (os.inertia - unit.inertia * factor).norm() / (unit.inertia * factor).norm();
+        assert!(rel < 1e-9, "×{factor}: Λ(kM) vs kΛ(M): {rel:e}");
+        let e = (j * os.inverse - SMatrix::<f64, 6, 6>::identity()).norm();
+        assert!((e - off).abs() < 1e-9, "×{factor}: {e:e} vs {off:e}");
+    }
 }

@@ -73,6 +73,30 @@ impl DampedPseudoInverse {
         damped.cholesky().map(|c| c.inverse())
     }
 
+    /// `(A + λ² μ I)⁻¹` for a weighted Gram matrix `A = J W Jᵀ` (`W = M⁻¹`: `A = Λ⁻¹`): the
+    /// damping is decided by `J` alone (`λ²` of [`damping`](Self::damping), zero unless
+    /// `σ_min(J) < ε`) and carried into `A`'s unit by `μ = tr A / tr(J Jᵀ)`, the mean of `W`
+    /// along `J`'s rows (1/kg for `W = M⁻¹`). So the switch does not depend on the weight's
+    /// unit (grams or tonnes), `J J̄ = I` holds exactly wherever `J` is regular, and the
+    /// damped inverse scales with the weight: `W → W/k` gives `(A + λ²μI)⁻¹ → k (…)⁻¹`. For
+    /// `J = 0` (`tr(J Jᵀ) = 0`, then `A = 0`) `μ = 1`. `None` if even the damped matrix
+    /// cannot be factored.
+    pub(crate) fn damped_weighted_gram_inverse<const D: usize, const N: usize>(
+        &self,
+        j: &SMatrix<f64, D, N>,
+        a: &SMatrix<f64, D, D>,
+    ) -> Option<SMatrix<f64, D, D>> {
+        let lambda2 = self.damping(j);
+        let damped = if lambda2 > 0.0 {
+            let scale = j.norm_squared(); // tr(J Jᵀ)
+            let mu = if scale > 0.0 { a.trace() / scale } else { 1.0 };
+            a + SMatrix::<f64, D, D>::identity() * (lambda2 * mu)
+        } else {
+            *a
+        };
+        damped.cholesky().map(|c| c.inverse())
+    }
+
     /// `J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹` (zero if even the damped matrix cannot be factored, which
     /// only happens for non-finite input or `λ_max = 0` at a singularity).
     pub fn inverse<const D: usize, const N: usize>(

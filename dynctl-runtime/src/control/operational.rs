@@ -19,9 +19,12 @@ use crate::{DynamicsTerms, RobotModel};
 ///   so that the task dynamics read `Λ ẍ + n_μ = F` under `τ = Jᵀ F`.
 ///
 /// Near a singularity of the task `Λ⁻¹ = J M⁻¹ Jᵀ` loses rank; `Λ` is then computed as
-/// `(J M⁻¹ Jᵀ + λ² I)⁻¹` with the damping `λ²` of [`DampedPseudoInverse`] applied to the
-/// mass-weighted Jacobian `J L⁻ᵀ` (`M = L Lᵀ`, whose Gram matrix is `J M⁻¹ Jᵀ`): zero away
-/// from singularities, so the identities above hold exactly there. Allocation-free.
+/// `(J M⁻¹ Jᵀ + λ² μ I)⁻¹`: the damping `λ²` of [`DampedPseudoInverse`] is decided by the
+/// Jacobian's smallest singular value (`σ_min(J) < ε`, a kinematic property: the switch does
+/// not depend on the mass unit) and carried into the unit of `J M⁻¹ Jᵀ` (1/kg) by
+/// `μ = tr(J M⁻¹ Jᵀ) / tr(J Jᵀ)`. Zero away from singularities, so the identities above hold
+/// exactly there for any mass (grams or tonnes), and `Λ` scales with the mass everywhere
+/// (`M → kM` gives `Λ → kΛ`). Allocation-free.
 ///
 /// ```
 /// use dynctl_runtime::control::{DampedPseudoInverse, OperationalSpace};
@@ -57,7 +60,8 @@ impl<const D: usize, const N: usize> OperationalSpace<D, N> {
         damping: &DampedPseudoInverse,
     ) -> Option<Self> {
         let m_inv_jt = m.cholesky()?.solve(&j.transpose()); // M⁻¹ Jᵀ
-        let lambda = damping.damped_gram_inverse(&(j * m_inv_jt))?; // (J M⁻¹ Jᵀ + λ²I)⁻¹
+                                                            // (J M⁻¹ Jᵀ + λ²μ I)⁻¹, the damping decided by σ_min(J)
+        let lambda = damping.damped_weighted_gram_inverse(j, &(j * m_inv_jt))?;
         Some(OperationalSpace {
             jacobian: *j,
             inertia: lambda,
