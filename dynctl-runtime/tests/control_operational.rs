@@ -161,8 +161,11 @@ fn torque_level_posture_does_not_accelerate_the_task() {
         gains: PdGains::critically_damped(4.0).unwrap(),
     };
     let gains = PdGains::<3>::critically_damped(10.0).unwrap();
-    let mut plain = TaskPdGravity::new(robot.clone(), gains);
-    let mut with = TaskPdGravity::new(robot.clone(), gains).with_posture(posture);
+    let joint_damping = SVector::repeat(0.5);
+    let mut plain = TaskPdGravity::new(robot.clone(), gains, joint_damping).unwrap();
+    let mut with = TaskPdGravity::new(robot.clone(), gains, joint_damping)
+        .unwrap()
+        .with_posture(posture);
     for _ in 0..10 {
         let q = q6_nominal() + vector::<6>(&mut rng, 0.4);
         let qd: SVector<f64, 6> = vector(&mut rng, 1.0);

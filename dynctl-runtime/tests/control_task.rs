@@ -5,7 +5,7 @@
 
 mod control_support;
 
-use control_support::{q6_nominal, robot_6, Rng};
+use control_support::{q6_nominal, robot_4, robot_6, Rng};
 use dynctl_runtime::control::{
     Controller, DampedPseudoInverse, NullSpacePosture, PdGains, PidGains, Saturated,
     TaskComputedTorque, TaskPdGravity, TaskPidGravity,
@@ -129,7 +129,7 @@ fn task_pd_gravity_converges_to_a_pose() {
     let robot = robot_6();
     let q0 = q6_nominal();
     let goal = TaskReference::hold(&target(&robot.forward_kinematics(&q0)));
-    let mut pd = TaskPdGravity::new(robot.clone(), pd_task_gains());
+    let mut pd = TaskPdGravity::new(robot.clone(), pd_task_gains(), SVector::zeros()).unwrap();
     let rec = Simulator::new(robot, 1e-3)
         .run(&mut pd, |_| goal, &q0, &SVector::zeros(), 8.0)
         .unwrap();
@@ -150,7 +150,7 @@ fn task_pid_removes_the_steady_error_of_a_constant_disturbance() {
     let goal = TaskReference::hold(&robot.forward_kinematics(&q0));
     let d = SVector::from([1.0, -2.0, 1.5, 0.5, -0.3, 0.2]);
     let sim = Simulator::new(robot.clone(), 1e-3);
-    let mut pd = TaskPdGravity::new(robot.clone(), pd_task_gains());
+    let mut pd = TaskPdGravity::new(robot.clone(), pd_task_gains(), SVector::zeros()).unwrap();
     let a = sim
         .run_with_disturbance(&mut pd, |_| goal, |_, _, _| d, &q0, &SVector::zeros(), 8.0)
         .unwrap();
@@ -169,7 +169,7 @@ fn task_pid_removes_the_steady_error_of_a_constant_disturbance() {
     )
     .unwrap();
     gains = gains.with_integral_limit(&SVector::repeat(50.0)).unwrap();
-    let mut pid = TaskPidGravity::new(robot, gains);
+    let mut pid = TaskPidGravity::new(robot, gains, SVector::zeros()).unwrap();
     let b = sim
         .run_with_disturbance(
             &mut pid,
@@ -259,15 +259,22 @@ fn saturated_task_pid_does_not_wind_up() {
             .map(|k| -Vector3::from_column_slice(&rec.error(k)[..3]).dot(&step.normalize()))
             .fold(0.0, f64::max)
     };
-    let mut free = TaskPidGravity::new(robot.clone(), gains);
+    let mut free = TaskPidGravity::new(robot.clone(), gains, SVector::zeros()).unwrap();
     let f = sim
         .run(&mut free, |_| goal, &q0, &SVector::zeros(), 6.0)
         .unwrap();
-    let mut plain = ClampOnly(TaskPidGravity::new(robot.clone(), gains), limit);
+    let mut plain = ClampOnly(
+        TaskPidGravity::new(robot.clone(), gains, SVector::zeros()).unwrap(),
+        limit,
+    );
     let a = sim
         .run(&mut plain, |_| goal, &q0, &SVector::zeros(), 6.0)
         .unwrap();
-    let mut aw = Saturated::new(TaskPidGravity::new(robot, gains), limit).unwrap();
+    let mut aw = Saturated::new(
+        TaskPidGravity::new(robot, gains, SVector::zeros()).unwrap(),
+        limit,
+    )
+    .unwrap();
     let b = sim
         .run(&mut aw, |_| goal, &q0, &SVector::zeros(), 6.0)
         .unwrap();
@@ -290,4 +297,62 @@ fn saturated_task_pid_does_not_wind_up() {
     assert!(ob <= of + 1e-3, "{ob} vs {of}");
     assert!(b.final_error(0..3) <= 1.2 * f.final_error(0..3) + 1e-6);
     assert!(a.final_error(0..3) > 3.0 * f.final_error(0..3));
+}
+
+/// Task PD + g on a redundant arm (4 joints, position task): started at the set point with a
+/// pure self-motion, `q̇₀ ∈ null J`, `|q̇₀| = 1 rad/s`. The task damping `Jᵀ K_d J` does not
+/// see it; the joint damping `D` does: after 20 s it has decayed (`|q̇| < 1e-6`) and the tip
+/// is back at the set point. The same law with `D = 0` (the field set by hand: `new` refuses
+/// it for `N > D`) keeps most of the self-motion and drifts the joints.
+#[test]
+fn task_pd_gravity_damps_the_self_motion_of_a_redundant_arm() {
+    let robot = robot_4();
+    let q0 = SVector::<f64, 4>::from([0.3, 0.6, -1.2, 0.8]);
+    let goal = TaskReference::hold(&robot.forward_kinematics(&q0));
+    let j = robot.jacobian(&q0).fixed_rows::<3>(0).into_owned();
+    // null(J) of a 3×4 J: the signed 3×3 minors, n_k = (−1)^k det(J without column k).
+    let minor = |k: usize| {
+        let cols: Vec<usize> = (0..4).filter(|&c| c != k).collect();
+        let m = dynctl_runtime::nalgebra::Matrix3::from_fn(|r, c| j[(r, cols[c])]);
+        if k % 2 == 0 {
+            m.determinant()
+        } else {
+            -m.determinant()
+        }
+    };
+    let qd0 = SVector::<f64, 4>::from_fn(|k, _| minor(k)).normalize();
+    assert!((j * qd0).norm() < 1e-12 && (qd0.norm() - 1.0).abs() < 1e-12);
+    let gains = PdGains::<3>::critically_damped(10.0)
+        .unwrap()
+        .scaled(&SVector::repeat(2.0))
+        .unwrap();
+    let joint_damping = SVector::repeat(2.0);
+    assert!(TaskPdGravity::new(robot.clone(), gains, SVector::<f64, 4>::zeros()).is_err());
+    let sim = Simulator::new(robot.clone(), 1e-3);
+    let mut law = TaskPdGravity::new(robot.clone(), gains, joint_damping).unwrap();
+    let rec = sim.run(&mut law, |_| goal, &q0, &qd0, 20.0).unwrap();
+    let (qd_end, q_end) = (rec.qd.last().unwrap(), rec.q.last().unwrap());
+    let tip = robot.forward_kinematics(q_end).translation.vector - goal.position;
+    eprintln!(
+        "with D: |q̇(20)| = {:.3e}, drift {:.3e} rad, tip {:.3e} m",
+        qd_end.norm(),
+        (q_end - q0).norm(),
+        tip.norm()
+    );
+    assert!(qd_end.norm() < 1e-6, "|q̇(20)| = {}", qd_end.norm());
+    assert!(tip.norm() < 1e-5, "tip error {}", tip.norm());
+    let mut old = TaskPdGravity::new(robot.clone(), gains, joint_damping).unwrap();
+    old.joint_damping = SVector::zeros();
+    let rec = sim.run(&mut old, |_| goal, &q0, &qd0, 20.0).unwrap();
+    let (qd_end, q_end) = (rec.qd.last().unwrap(), rec.q.last().unwrap());
+    eprintln!(
+        "without D: |q̇(20)| = {:.3e}, drift {:.3e} rad",
+        qd_end.norm(),
+        (q_end - q0).norm()
+    );
+    assert!(
+        qd_end.norm() > 0.3,
+        "undamped self-motion decayed: {}",
+        qd_end.norm()
+    );
 }

@@ -155,7 +155,9 @@ fn task_runs<const N: usize>(
             "task PD + gravity",
             simulate(
                 plant,
-                TaskPdGravity::new(n.clone(), pd).with_posture(torque_posture),
+                TaskPdGravity::new(n.clone(), pd, torque_posture.gains.kd)
+                    .expect("valid gains")
+                    .with_posture(torque_posture),
                 model,
                 r,
                 q0,
@@ -166,7 +168,9 @@ fn task_runs<const N: usize>(
             "task PID + gravity",
             simulate(
                 plant,
-                TaskPidGravity::new(n.clone(), pid).with_posture(torque_posture),
+                TaskPidGravity::new(n.clone(), pid, torque_posture.gains.kd)
+                    .expect("valid gains")
+                    .with_posture(torque_posture),
                 model,
                 r,
                 q0,

@@ -12,8 +12,8 @@
 //! | `τ = K_p e + K_i ∫e + K_d ė + g(q)` | [`PidGravity`] | [`JointReference`] |
 //! | `τ = M(q)(q̈_d + K_d ė + K_p e) + n(q, q̇)` | [`ComputedTorque`] | [`JointReference`] |
 //! | `q̇_r = q̇_d + Λe`, `τ = M(q̈_r + K(q̇_r − q̇)) + n` | [`Backstepping`] | [`JointReference`] |
-//! | `τ = Jᵀ(K_p ẽ + K_d ė̃) + g(q)` | [`TaskPdGravity`] | [`TaskReference`] |
-//! | `τ = Jᵀ(K_p ẽ + K_i ∫ẽ + K_d ė̃) + g(q)` | [`TaskPidGravity`] | [`TaskReference`] |
+//! | `τ = Jᵀ(K_p ẽ + K_d ė̃) + g(q) − D q̇` | [`TaskPdGravity`] | [`TaskReference`] |
+//! | `τ = Jᵀ(K_p ẽ + K_i ∫ẽ + K_d ė̃) + g(q) − D q̇` | [`TaskPidGravity`] | [`TaskReference`] |
 //! | `τ = M J⁺(ẍ_d − J̇q̇ + K_d ė̃ + K_p ẽ) + n` | [`TaskComputedTorque`] | [`TaskReference`] |
 //! | the same with `J`, `J̇q̇` at `(q_d, q̇_d)` | [`TaskComputedTorque::at_desired_state`] | [`TaskJointReference`] |
 //! | `F = M_μ(μ̈_d + Γ₁ė + Γ₂e) + n_μ`, `τ = JᵀF` | [`OperationalSpaceControl`] | [`TaskReference`] |

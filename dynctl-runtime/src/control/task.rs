@@ -1,10 +1,11 @@
 //! Task-space laws on the tip: position only (`D = 3`) or full pose (`D = 6`).
 
+use super::gains::{check_nonnegative, check_positive};
 use super::integral::ErrorIntegral;
 use super::linalg::{head, rows};
 use super::{Controller, DampedPseudoInverse, OperationalSpace, PdGains, PidGains, TaskReference};
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector, UnitQuaternion, Vector3};
-use crate::RobotModel;
+use crate::{Error, RobotModel};
 
 /// The orientation error `log(R_d Rᵀ)`: the rotation vector (axis × angle, angle in
 /// `[0, π]`, base frame) of the rotation taking the actual orientation `actual` to `desired`.
@@ -102,6 +103,19 @@ impl<const N: usize> NullSpacePosture<N> {
     }
 }
 
+/// Checks a joint damping: finite and ≥ 0 on every joint, and > 0 on every joint when the
+/// arm is redundant (`N > D`), where it alone damps the self-motion.
+fn check_joint_damping<const N: usize, const D: usize>(d: &SVector<f64, N>) -> Result<(), Error> {
+    if N > D {
+        check_positive(
+            d,
+            "joint damping D (a redundant arm's self-motion needs it)",
+        )
+    } else {
+        check_nonnegative(d, "joint damping D")
+    }
+}
+
 /// The null-space effort `Nᵀ τ₀ = (I − J_Dᵀ J̄ᵀ) τ₀` of a posture (zero without one), with
 /// the dynamically consistent `J̄ = M⁻¹ J_Dᵀ Λ` of [`OperationalSpace`] (so the posture never
 /// accelerates the task, unlike the kinematic projector `I − J_Dᵀ J_D⁺ᵀ`).
@@ -122,23 +136,36 @@ fn null_space_effort<R: RobotModel<N>, const D: usize, const N: usize>(
     }
 }
 
-/// Task-space PD with gravity compensation: `τ = J_Dᵀ (K_p ẽ + K_d ė̃) + g(q)`, plus the
-/// optional [`NullSpacePosture`] effort `Nᵀ τ₀ = (I − J_Dᵀ J̄ᵀ) τ₀` for redundant arms, with
-/// `τ₀ = K_p (q_rest − q) − K_d q̇` (stiffnesses in N·m/rad) and the dynamically consistent
-/// `J̄ = M⁻¹ J_Dᵀ Λ` of [`OperationalSpace`].
+/// Task-space PD with gravity compensation and joint damping (Takegaki and Arimoto):
+/// `τ = J_Dᵀ (K_p ẽ + K_d ė̃) + g(q) − D q̇`, plus the optional [`NullSpacePosture`] effort
+/// `Nᵀ τ₀ = (I − J_Dᵀ J̄ᵀ) τ₀` for redundant arms, with `τ₀ = K_p (q_rest − q) − K_d q̇`
+/// (stiffnesses in N·m/rad) and the dynamically consistent `J̄ = M⁻¹ J_Dᵀ Λ` of
+/// [`OperationalSpace`].
 ///
-/// A set point is asymptotically stable where `J_D` has full row rank (Takegaki and Arimoto in
-/// task space): for a position set point, `V = ½ q̇ᵀ M q̇ + ½ ẽᵀ K_p ẽ` gives
-/// `V̇ = −q̇ᵀ J_Dᵀ K_d J_D q̇ ≤ 0` and LaSalle's principle does the rest — the tip behaves like
-/// a spring–damper `K_p`, `K_d` (N/m and N·m/rad). The posture torque produces no task
-/// acceleration (`J M⁻¹ Nᵀ = 0`), so it moves the arm in the null space without pushing the
-/// tip. `M` is evaluated only when there is a posture.
+/// Stability, for a position set point (`D = 3`, `ẋ_d = 0`) on a perfect gravity model and
+/// without a posture: `V = ½ q̇ᵀ M q̇ + ½ ẽᵀ K_p ẽ` gives `V̇ = −q̇ᵀ (J_Dᵀ K_d J_D + D) q̇`.
+/// The task damping `J_Dᵀ K_d J_D` alone is only semi-definite when `N > D`: it leaves the
+/// self-motion (`q̇ ∈ null J_D`) undamped, so a redundant arm started with a self-motion
+/// keeps it. With the joint damping `D > 0` (diagonal, N·m·s/rad) `V̇ < 0` for every
+/// `q̇ ≠ 0`, and LaSalle's principle gives `q̇ → 0`, and then `J_Dᵀ K_p ẽ = 0`, i.e. `ẽ → 0`
+/// where `J_D` has full row rank along the motion. What is asymptotically stable is the
+/// *set* `{q̇ = 0, x(q) = x_d}` (the self-motion manifold at rest): the arm stops at some
+/// configuration on it, each of them stable but none attractive on its own (the posture
+/// picks one; its torque is not covered by this `V`, it is a local, tested property). For
+/// `N = D` the set is the isolated configuration and `D = 0` is allowed (`J_D` of full rank
+/// makes `J_Dᵀ K_d J_D` definite). For the full pose (`D = 6`) the orientation error is the
+/// rotation vector, and the argument holds to first order in it. The tip behaves like a
+/// spring–damper `K_p`, `K_d` (N/m and N·m/rad), plus the share of `D` it feels. The posture
+/// torque produces no task acceleration (`J M⁻¹ Nᵀ = 0`), so it moves the arm in the null
+/// space without pushing the tip. `M` is evaluated only when there is a posture.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TaskPdGravity<R, const N: usize, const D: usize> {
     /// The controller's model (uses `J`, the tip pose and `g`; `M` with a posture).
     pub model: R,
     /// The task gains, per task axis.
     pub gains: PdGains<D>,
+    /// The joint damping `D` (N·m·s/rad, per joint), checked by [`new`](Self::new).
+    pub joint_damping: SVector<f64, N>,
     /// The posture for the redundant directions, if any.
     pub posture: Option<NullSpacePosture<N>>,
     /// The damping of the projector's `Λ` near singularities.
@@ -146,15 +173,19 @@ pub struct TaskPdGravity<R, const N: usize, const D: usize> {
 }
 
 impl<R, const N: usize, const D: usize> TaskPdGravity<R, N, D> {
-    /// The law on `model` with `gains`, no posture.
-    pub fn new(model: R, gains: PdGains<D>) -> Self {
+    /// The law on `model` with the task `gains` and the `joint_damping` `D`, no posture. `D`
+    /// must be finite and ≥ 0, and > 0 on every joint of a redundant arm (`N > D`: the task
+    /// damping leaves the self-motion free, see the type's docs); an error names the joint.
+    pub fn new(model: R, gains: PdGains<D>, joint_damping: SVector<f64, N>) -> Result<Self, Error> {
         let () = TaskDim::<D>::VALID;
-        TaskPdGravity {
+        check_joint_damping::<N, D>(&joint_damping)?;
+        Ok(TaskPdGravity {
             model,
             gains,
+            joint_damping,
             posture: None,
             damping: Default::default(),
-        }
+        })
     }
 
     /// The same law with a null-space posture.
@@ -178,15 +209,16 @@ impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N> for TaskPdG
         let jac = self.model.jacobian(q);
         let s = task_state::<D, N>(r, &tip, &jac, qd);
         let f = self.gains.kp.component_mul(&s.e) + self.gains.kd.component_mul(&s.ed);
-        s.j.transpose() * f
-            + self.model.gravity(q)
+        s.j.transpose() * f + self.model.gravity(q) - self.joint_damping.component_mul(qd)
             + null_space_effort(&self.model, &self.posture, &self.damping, &s.j, q, qd)
     }
 }
 
-/// Task-space PID with gravity compensation:
-/// `τ = J_Dᵀ (K_p ẽ + K_i z + K_d ė̃) + g(q)` with `ż = ẽ`, plus the optional posture effort
-/// of [`TaskPdGravity`]. The integral is advanced as in [`PidGravity`](super::PidGravity).
+/// Task-space PID with gravity compensation and joint damping:
+/// `τ = J_Dᵀ (K_p ẽ + K_i z + K_d ė̃) + g(q) − D q̇` with `ż = ẽ`, plus the optional posture
+/// effort of [`TaskPdGravity`]. The integral is advanced as in [`PidGravity`](super::PidGravity).
+/// The joint damping `D` plays the part it plays in [`TaskPdGravity`]: on a redundant arm it
+/// is what damps the self-motion, so `new` requires it > 0 there.
 ///
 /// Anti-windup under a limiter ([`Saturated`](super::Saturated)): the joint torque the limiter
 /// removed, `w_τ = τ_applied − τ_cmd`, is mapped to the task wrench `w = J_D⁺ᵀ w_τ` (the
@@ -199,6 +231,8 @@ pub struct TaskPidGravity<R, const N: usize, const D: usize> {
     pub model: R,
     /// The task gains, per task axis.
     pub gains: PidGains<D>,
+    /// The joint damping `D` (N·m·s/rad, per joint), checked by [`new`](Self::new).
+    pub joint_damping: SVector<f64, N>,
     /// The posture for the redundant directions, if any.
     pub posture: Option<NullSpacePosture<N>>,
     /// The damping of the projector's `Λ` and of the anti-windup's `J_D⁺` near
@@ -210,17 +244,24 @@ pub struct TaskPidGravity<R, const N: usize, const D: usize> {
 }
 
 impl<R, const N: usize, const D: usize> TaskPidGravity<R, N, D> {
-    /// The law on `model` with `gains`, no posture, integral zero.
-    pub fn new(model: R, gains: PidGains<D>) -> Self {
+    /// The law on `model` with the task `gains` and the `joint_damping` `D` (checked as in
+    /// [`TaskPdGravity::new`]), no posture, integral zero.
+    pub fn new(
+        model: R,
+        gains: PidGains<D>,
+        joint_damping: SVector<f64, N>,
+    ) -> Result<Self, Error> {
         let () = TaskDim::<D>::VALID;
-        TaskPidGravity {
+        check_joint_damping::<N, D>(&joint_damping)?;
+        Ok(TaskPidGravity {
             model,
             gains,
+            joint_damping,
             posture: None,
             damping: Default::default(),
             integral: ErrorIntegral::new(),
             last_jacobian: SMatrix::zeros(),
-        }
+        })
     }
 
     /// The same law with a null-space posture.
@@ -254,8 +295,7 @@ impl<R: RobotModel<N>, const N: usize, const D: usize> Controller<N> for TaskPid
         let f = g.kp.component_mul(&s.e)
             + g.ki.component_mul(&self.integral.value)
             + g.kd.component_mul(&s.ed);
-        s.j.transpose() * f
-            + self.model.gravity(q)
+        s.j.transpose() * f + self.model.gravity(q) - self.joint_damping.component_mul(qd)
             + null_space_effort(&self.model, &self.posture, &self.damping, &s.j, q, qd)
     }
 

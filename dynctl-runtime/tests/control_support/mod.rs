@@ -97,6 +97,53 @@ pub fn arm6() -> Model {
     m
 }
 
+/// A 4-DoF spatial arm built in code: base yaw and three parallel pitch joints, a tool frame
+/// 15 cm past the last; with a position task (D = 3) it has one redundant direction (the
+/// self-motion of the three pitch joints that keeps the tool still).
+pub fn arm4() -> Model {
+    let (y, z) = ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+    let joints = vec![
+        revolute(
+            "a1",
+            None,
+            z,
+            pose([0.0, 0.0, 0.3], [0.0; 3]),
+            link(2.0, [0.0, 0.0, 0.05], 0.02),
+        ),
+        revolute(
+            "a2",
+            Some(0),
+            y,
+            pose([0.0, 0.0, 0.1], [0.0; 3]),
+            link(2.0, [0.17, 0.0, 0.0], 0.03),
+        ),
+        revolute(
+            "a3",
+            Some(1),
+            y,
+            pose([0.35, 0.0, 0.0], [0.0; 3]),
+            link(1.2, [0.15, 0.0, 0.0], 0.015),
+        ),
+        revolute(
+            "a4",
+            Some(2),
+            y,
+            pose([0.3, 0.0, 0.0], [0.0; 3]),
+            link(0.5, [0.07, 0.0, 0.0], 0.004),
+        ),
+    ];
+    let mut m = empty_model("arm4");
+    for j in joints {
+        push_joint(&mut m, j);
+    }
+    add_frame(&mut m, "tool", 3, pose([0.15, 0.0, 0.0], [0.0; 3]));
+    m
+}
+
+pub fn robot_4() -> GenericModel<4> {
+    GenericModel::new(arm4(), Some("tool")).unwrap()
+}
+
 pub fn robot_2r() -> GenericModel<2> {
     GenericModel::new(planar_2r(), Some("tip")).unwrap()
 }
