@@ -8,7 +8,8 @@ use core::fmt;
 #[non_exhaustive]
 pub enum ErrorKind {
     /// A model that breaks an invariant of [`Model::validate`](crate::Model::validate), or a
-    /// frame, tip or payload a model does not have or cannot take.
+    /// frame, tip or payload a model does not have or cannot take, or a configuration that
+    /// defines no pose (a zero free-flyer quaternion).
     Model,
     /// Data that define no trajectory (a non-positive duration, too few or unordered points).
     Trajectory,

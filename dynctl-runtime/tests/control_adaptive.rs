@@ -149,8 +149,8 @@ fn lyapunov_run<const N: usize, const B: usize>(
     let mut sim = Simulator::new(plant.clone(), h);
     if let Some((f, gamma)) = friction {
         // The plant has `f`; the law starts from no friction at all.
-        sim = sim.with_friction(f.actuators, f.coulomb);
-        let none = JointFriction::new([Actuator::default(); N], f.coulomb);
+        sim = sim.with_friction(f.actuators, f.coulomb).unwrap();
+        let none = JointFriction::new([Actuator::default(); N], f.coulomb).unwrap();
         law = law.with_friction_adaptation(none, gamma).unwrap();
     }
     let (mut q, mut qd) = (sines::<N>(0.0).pos.add_scalar(offset), sines::<N>(0.0).vel);
@@ -310,7 +310,7 @@ fn bad_gains_bounds_and_states_are_errors_not_panics() {
     assert!(e.to_string().contains("Λ of axis 1"), "{e}");
     let e = AdaptiveGains::<2, 6>::new(g.lambda, Vector2::zeros(), g.gamma).unwrap_err();
     assert!(e.to_string().contains("K_D of axis 0"), "{e}");
-    let none = JointFriction::new([Actuator::default(); 2], Coulomb::Sign);
+    let none = JointFriction::new([Actuator::default(); 2], Coulomb::Sign).unwrap();
     assert!(law
         .clone()
         .with_friction_adaptation(none, [0.0, 1.0, 1.0])
@@ -355,7 +355,8 @@ fn lyapunov_function_with_adapted_friction_decreases_by_the_dissipation() {
     let plant_friction = JointFriction::new(
         [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
         Coulomb::Smooth { velocity: 0.05 },
-    );
+    )
+    .unwrap();
     let run = lyapunov_run(
         &base_2r(),
         gains_2r(5.0),

@@ -26,6 +26,7 @@ fn friction() -> JointFriction<2> {
         [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
         Coulomb::Smooth { velocity: 0.05 },
     )
+    .unwrap()
 }
 
 fn robot() -> GenericModel<2> {
@@ -36,6 +37,7 @@ fn plant_sim() -> Simulator<GenericModel<2>, 2> {
     let f = friction();
     Simulator::new(robot(), 1e-3)
         .with_friction(f.actuators, f.coulomb)
+        .unwrap()
         .with_control(ControlMode::Continuous)
 }
 
@@ -136,7 +138,7 @@ fn adaptive_with_compensation_tracks_better() {
         40.0,
     ));
     // Adapting the friction from none (with the plant's Coulomb shape) also removes it.
-    let none = JointFriction::new([Actuator::default(); 2], friction().coulomb);
+    let none = JointFriction::new([Actuator::default(); 2], friction().coulomb).unwrap();
     let adapted = law
         .with_friction_adaptation(none, [20.0, 20.0, 20.0])
         .unwrap();

@@ -32,6 +32,7 @@ fn friction() -> JointFriction<2> {
         [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
         Coulomb::Smooth { velocity: 0.05 },
     )
+    .unwrap()
 }
 
 fn scaled(model: &Model, factor: f64) -> Model {
@@ -126,6 +127,7 @@ fn run(
     let r0 = sines(0.0);
     Simulator::new(s.plant.clone(), 1e-3)
         .with_friction(f.actuators, f.coulomb)
+        .unwrap()
         .with_control(mode)
         .run(law, sines, &r0.pos, &r0.vel, t)
         .unwrap()

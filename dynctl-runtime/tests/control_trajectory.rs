@@ -116,6 +116,38 @@ fn bad_durations_are_errors() {
     assert!(ViaPoints::new(&pts, &[1.0, 0.0], Interpolation::Cubic).is_err());
 }
 
+/// Durations that are positive but so short that the coefficients overflow (`1/T⁵` for a
+/// quintic over 1e-70 s, `1/T²` for the scaling over 1e-200 s) are errors, not ∞/NaN
+/// references; short but representable ones still work.
+#[test]
+fn tiny_durations_whose_coefficients_overflow_are_errors() {
+    let a = JointReference::hold(SVector::<f64, 2>::zeros());
+    let b = JointReference::hold(SVector::<f64, 2>::new(0.5, -0.2));
+    for (from, to) in [(&a, &b), (&a, &a)] {
+        let e = Polynomial::quintic(from, to, 1e-70).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::Trajectory);
+        assert!(
+            e.message().contains("1e-70") && e.message().contains("not finite"),
+            "{e}"
+        );
+        assert!(Polynomial::cubic(from, to, 1e-170).is_err());
+    }
+    let e = QuinticScaling::new(1e-200).unwrap_err();
+    assert!(e.message().contains("1e-200"), "{e}");
+    assert!(LinearPath::new(Vector3::zeros(), Vector3::x(), 1e-200).is_err());
+    // Short but representable: every sample finite.
+    let fast = Polynomial::quintic(&a, &b, 1e-6).unwrap();
+    let r = fast.sample(0.3e-6);
+    assert!(r
+        .pos
+        .iter()
+        .chain(&r.vel)
+        .chain(&r.acc)
+        .all(|x| x.is_finite()));
+    let (s, sd, sdd) = QuinticScaling::new(1e-100).unwrap().eval(0.3e-100);
+    assert!(s.is_finite() && sd.is_finite() && sdd.is_finite());
+}
+
 /// Via points: passes every point at its time with the heuristic velocity, continuous in
 /// position and velocity (cubic) or also acceleration (quintic), at rest at both ends.
 #[test]

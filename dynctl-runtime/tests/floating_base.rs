@@ -303,7 +303,8 @@ fn frames_in_the_world_match_finite_differences() {
             // The base frame's pose is the free flyer's.
             if m.frames[k].body.is_none() {
                 let base =
-                    free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+                    free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]))
+                        .unwrap();
                 assert!((p - base.translation.vector).norm() < TOL);
                 assert!((r - base.rotation.to_rotation_matrix().matrix()).norm() < TOL);
             }
@@ -317,7 +318,7 @@ fn frames_in_the_world_match_finite_differences() {
 fn momentum_and_energy(m: &Model, q: &DVector<f64>, v: &DVector<f64>) -> (DVector<f64>, f64) {
     let mm = mass_matrix(m, q);
     let h = (&mm * v).rows(0, 6).clone_owned();
-    let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+    let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7])).unwrap();
     let r = base.rotation.to_rotation_matrix().into_inner();
     let p = r * Vector3::new(h[0], h[1], h[2]);
     let l = r * Vector3::new(h[3], h[4], h[5]) + base.translation.vector.cross(&p);
@@ -330,7 +331,7 @@ fn momentum_and_energy(m: &Model, q: &DVector<f64>, v: &DVector<f64>) -> (DVecto
 
 /// The potential energy `−Σ mᵢ g · cᵢ` in the world at `q`.
 fn potential(m: &Model, q: &DVector<f64>) -> f64 {
-    let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+    let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7])).unwrap();
     let g = Vector3::from(m.gravity);
     bodies_in_base(m, q)
         .iter()
@@ -575,7 +576,8 @@ fn centroidal_momentum_in_the_world() {
         let (q, v) = (random_q(&mut rng, &m), random_v(&mut rng, &m));
         let (a_g, j_c, c) = centroidal(&m, &q);
         // The centre of mass from the bodies alone, in the world.
-        let base = free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7]));
+        let base =
+            free_flyer::pose(&SVector::<f64, 7>::from_column_slice(&q.as_slice()[..7])).unwrap();
         let bodies = bodies_in_base(&m, &q);
         let mass: f64 = bodies.iter().map(|b| b.0).sum();
         assert!((alg::total_mass(&m) - mass).abs() < 1e-12);

@@ -23,7 +23,7 @@ fn random_v(rng: &mut Rng, scale: f64) -> SVector<f64, NV> {
 
 /// Distance between two configurations' poses (a quaternion and its negative are one pose).
 fn pose_distance(a: &SVector<f64, NQ>, b: &SVector<f64, NQ>) -> f64 {
-    let (ma, mb) = (pose(a), pose(b));
+    let (ma, mb) = (pose(a).unwrap(), pose(b).unwrap());
     (ma.translation.vector - mb.translation.vector).norm() + ma.rotation.angle_to(&mb.rotation)
 }
 
@@ -81,7 +81,7 @@ fn exp6_is_the_flow_of_the_constant_body_twist() {
         // Many small steps of the first-order update M ← M (1 + [v] h) agree to O(h).
         let steps = 20000;
         let h = 1.0 / steps as f64;
-        let mut m = pose(&q0);
+        let mut m = pose(&q0).unwrap();
         let (lin, ang) = (
             v.fixed_rows::<3>(0).into_owned(),
             v.fixed_rows::<3>(3).into_owned(),
@@ -91,7 +91,7 @@ fn exp6_is_the_flow_of_the_constant_body_twist() {
             m *= exp6(&Vector3::zeros(), &(ang * h));
         }
         let q1 = integrate(&q0, &v, 1.0);
-        let m1 = pose(&q1);
+        let m1 = pose(&q1).unwrap();
         let err = (m.translation.vector - m1.translation.vector).norm()
             + m.rotation.angle_to(&m1.rotation);
         assert!(err < 1e-3, "{err}");
@@ -115,13 +115,53 @@ fn random_configurations_are_unit_and_cover_the_rotations() {
             .fixed_rows::<3>(0)
             .iter()
             .all(|x| (-2.0..=2.0).contains(x)));
-        mean_z += pose(&q).rotation * Vector3::z();
+        mean_z += pose(&q).unwrap().rotation * Vector3::z();
     }
     // Uniform rotations: the rotated z axis averages to 0 (σ of the mean ≈ 0.01).
     assert!((mean_z / count as f64).norm() < 0.05);
-    // normalize: a scaled quaternion becomes unit, a zero one the identity.
+    // normalize: a scaled quaternion becomes unit.
     let q = SVector::<f64, NQ>::from([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.0]);
-    assert_eq!(normalize(&q)[6], 1.0);
+    assert_eq!(normalize(&q).unwrap()[6], 1.0);
+}
+
+/// A zero (or non-finite) quaternion defines no rotation: `pose`, `normalize` and the floating
+/// simulator's `run` reject it with an error naming it (it used to become the identity), and
+/// `integrate` gives NaN rather than the identity.
+#[test]
+fn a_zero_quaternion_is_an_error_not_the_identity() {
     let zero = SVector::<f64, NQ>::zeros();
-    assert_eq!(normalize(&zero)[6], 1.0);
+    let e = normalize(&zero).unwrap_err();
+    assert_eq!(e.kind(), dynctl_runtime::ErrorKind::Model);
+    assert!(
+        e.message()
+            .contains("quaternion (x, y, z, w) = (0, 0, 0, 0)"),
+        "{e}"
+    );
+    assert!(pose(&zero).is_err());
+    let mut nan = zero;
+    nan[6] = f64::NAN;
+    assert!(pose(&nan).is_err());
+    let moved = integrate(&zero, &SVector::<f64, NV>::repeat(0.1), 0.01);
+    assert!(
+        moved.fixed_rows::<4>(3).iter().all(|x| x.is_nan()),
+        "{moved}"
+    );
+    // The simulator checks the initial configuration.
+    let mut model = dynctl_runtime::model::examples::planar_2r();
+    let inertia = dynctl_runtime::model::body_inertia(
+        2.0,
+        [0.0; 3],
+        dynctl_runtime::model::rpy_matrix([0.0; 3]),
+        [0.1, 0.1, 0.1, 0.0, 0.0, 0.0],
+    );
+    model.root = dynctl_runtime::Root::FreeFlyer { inertia };
+    let robot = dynctl_runtime::GenericFloatingModel::<9, 8>::new(model).unwrap();
+    let sim = dynctl_runtime::sim::FloatingSimulator::new(robot, 1e-3);
+    let run =
+        |q0: &SVector<f64, 9>| sim.run(q0, &SVector::zeros(), 0.01, |_, _, _| SVector::zeros());
+    let e = run(&SVector::zeros()).unwrap_err();
+    assert!(e.message().contains("quaternion"), "{e}");
+    let mut q0 = SVector::<f64, 9>::zeros();
+    q0[6] = 1.0;
+    assert!(run(&q0).is_ok());
 }

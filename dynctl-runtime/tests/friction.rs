@@ -57,6 +57,20 @@ fn friction_regressor_times_parameters_is_the_friction_effort() {
     assert!((smooth.factor(-0.005f64) + 0.5f64.tanh()).abs() < 1e-15);
     assert_eq!(smooth.factor(0.0f64), 0.0);
     assert_eq!(Coulomb::Sign.factor(f64::NAN), 0.0);
+    // v_s ≤ 0 (or NaN) defines no smooth term: an error at every constructor, and never
+    // `sign` in its place when built by hand.
+    for bad in [0.0, -0.01, f64::NAN, f64::INFINITY] {
+        let e = Coulomb::smooth(bad).unwrap_err();
+        assert!(e.message().contains("v_s"), "{e}");
+        let by_hand = Coulomb::Smooth { velocity: bad };
+        assert!(dynctl_runtime::friction::JointFriction::new(
+            [dynctl_runtime::Actuator::default(); 1],
+            by_hand
+        )
+        .is_err());
+        assert!(by_hand.factor(0.5f64).is_nan(), "{bad}");
+    }
+    assert_eq!(Coulomb::smooth(0.01).unwrap(), smooth);
 }
 
 #[test]
@@ -72,7 +86,8 @@ fn viscous_friction_in_the_plant_dissipates_its_power() {
     let robot = GenericModel::<2>::new(m.clone(), None).unwrap();
     let sim = Simulator::new(robot, 1e-3)
         .with_integrator(Integrator::Rk4)
-        .with_friction(actuators, Coulomb::Sign);
+        .with_friction(actuators, Coulomb::Sign)
+        .unwrap();
     let energy = |q: &Vector2<f64>, qd: &Vector2<f64>| {
         kinetic_energy::<f64, Dynamic>(&m, q.as_slice(), qd.as_slice())
             + potential_energy::<f64, Dynamic>(&m, q.as_slice(), m.gravity)

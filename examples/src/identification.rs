@@ -132,7 +132,9 @@ fn record(
     rng: &mut Rng,
 ) -> Samples<N> {
     let a = RegressorModel::<N, P>::actuators(plant);
-    let sim = Simulator::new(plant.clone(), DT).with_friction(a, COULOMB);
+    let sim = Simulator::new(plant.clone(), DT)
+        .with_friction(a, COULOMB)
+        .expect("valid friction");
     let mut law = ComputedTorque::new(
         plant.clone(),
         PdGains::critically_damped(20.0).expect("valid gains"),

@@ -14,7 +14,7 @@
 use crate::nalgebra::{
     Isometry3, Matrix3, Quaternion, SVector, Translation3, UnitQuaternion, Vector3,
 };
-use crate::{Float, Real};
+use crate::{Error, ErrorKind, Float, Real};
 
 /// Entries of the free flyer's configuration: position (3) and quaternion (4).
 pub const NQ: usize = 7;
@@ -26,20 +26,47 @@ pub const NV: usize = 6;
 /// near 0, while the series' first omitted term is below 1e-17 here.
 const SMALL_ANGLE: f64 = 1e-4;
 
-/// The pose `M(q)` of configuration `q` (its quaternion normalised; a zero quaternion is the
-/// identity rotation).
-pub fn pose<T: Float>(q: &SVector<T, NQ>) -> Isometry3<T> {
+/// The pose `M(q)` of configuration `q`, its quaternion normalised. A quaternion that is zero
+/// or not finite defines no rotation: an error ([`ErrorKind::Model`]) naming it, never the
+/// identity.
+pub fn pose<T: Float>(q: &SVector<T, NQ>) -> Result<Isometry3<T>, Error> {
+    check_quaternion(q)?;
     let t = Translation3::new(q[0], q[1], q[2]);
-    Isometry3::from_parts(t, rotation(q))
+    Ok(Isometry3::from_parts(t, rotation(q)))
 }
 
-/// The unit quaternion of `q` (the identity for a zero quaternion).
-fn rotation<T: Float>(q: &SVector<T, NQ>) -> UnitQuaternion<T> {
+/// Checks that `q`'s quaternion `(x, y, z, w)` is finite and non-zero (it is normalised where
+/// it is used), naming it otherwise.
+pub fn check_quaternion<T: Float>(q: &SVector<T, NQ>) -> Result<(), Error> {
     let quat = Quaternion::new(q[6], q[3], q[4], q[5]);
-    match quat.norm() > <T as Real>::zero() {
-        true => UnitQuaternion::from_quaternion(quat),
-        false => UnitQuaternion::identity(),
+    let norm = quat.norm();
+    if norm.clone().is_finite() && norm > <T as Real>::zero() {
+        Ok(())
+    } else {
+        Err(Error::new(
+            ErrorKind::Model,
+            alloc::format!(
+                "free-flyer quaternion (x, y, z, w) = ({}, {}, {}, {}) must be finite and \
+                 non-zero",
+                q[3],
+                q[4],
+                q[5],
+                q[6]
+            ),
+        ))
     }
+}
+
+/// The unit quaternion of `q`: NaN for a zero quaternion (never the identity; the public
+/// entry points check it first).
+fn rotation<T: Float>(q: &SVector<T, NQ>) -> UnitQuaternion<T> {
+    UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]))
+}
+
+/// The pose of `q` without the check (NaN for a zero quaternion).
+fn unchecked_pose<T: Float>(q: &SVector<T, NQ>) -> Isometry3<T> {
+    let t = Translation3::new(q[0], q[1], q[2]);
+    Isometry3::from_parts(t, rotation(q))
 }
 
 /// The configuration of pose `m` with quaternion `r` (scalar last).
@@ -48,9 +75,11 @@ fn configuration<T: Float>(p: &Vector3<T>, r: &UnitQuaternion<T>) -> SVector<T, 
     SVector::<T, NQ>::from([p[0], p[1], p[2], c[0], c[1], c[2], c[3]])
 }
 
-/// `q` with its quaternion normalised (the identity rotation for a zero quaternion).
-pub fn normalize<T: Float>(q: &SVector<T, NQ>) -> SVector<T, NQ> {
-    configuration(&Vector3::new(q[0], q[1], q[2]), &rotation(q))
+/// `q` with its quaternion normalised; a zero or non-finite quaternion is an error (see
+/// [`check_quaternion`]).
+pub fn normalize<T: Float>(q: &SVector<T, NQ>) -> Result<SVector<T, NQ>, Error> {
+    check_quaternion(q)?;
+    Ok(configuration(&Vector3::new(q[0], q[1], q[2]), &rotation(q)))
 }
 
 /// The coefficients `(sin θ / θ, (1 − cos θ)/θ², (θ − sin θ)/θ³)` of `θ = |ω|`.
@@ -109,9 +138,11 @@ pub fn log6<T: Float>(m: &Isometry3<T>) -> (Vector3<T>, Vector3<T>) {
 
 /// `q ⊕ v dt`: the configuration after moving for `dt` at the constant base velocity `v`
 /// (linear, angular, in the base frame), `M(q) · exp₆(v dt)`. The quaternion stays on the
-/// hemisphere of `q`'s.
+/// hemisphere of `q`'s. `q`'s quaternion must be non-zero (the integrator's own output always
+/// is; [`check_quaternion`] and the floating simulator's `run` check a user's): a zero one
+/// gives NaN, never the identity.
 pub fn integrate<T: Float>(q: &SVector<T, NQ>, v: &SVector<T, NV>, dt: T) -> SVector<T, NQ> {
-    let m0 = pose(q);
+    let m0 = unchecked_pose(q);
     let lin = Vector3::new(v[0], v[1], v[2]) * dt;
     let ang = Vector3::new(v[3], v[4], v[5]) * dt;
     let m1 = m0 * exp6(&lin, &ang);
@@ -123,9 +154,10 @@ pub fn integrate<T: Float>(q: &SVector<T, NQ>, v: &SVector<T, NV>, dt: T) -> SVe
 }
 
 /// `q₁ ⊖ q₀`: the base velocity (linear, angular, in the base frame) that takes `q₀` to `q₁`
-/// in unit time, `log₆(M(q₀)⁻¹ M(q₁))`.
+/// in unit time, `log₆(M(q₀)⁻¹ M(q₁))`. Both quaternions must be non-zero (NaN otherwise, as
+/// for [`integrate`]).
 pub fn difference<T: Float>(q0: &SVector<T, NQ>, q1: &SVector<T, NQ>) -> SVector<T, NV> {
-    let (v, w) = log6(&(pose(q0).inverse() * pose(q1)));
+    let (v, w) = log6(&(unchecked_pose(q0).inverse() * unchecked_pose(q1)));
     SVector::<T, NV>::from([v[0], v[1], v[2], w[0], w[1], w[2]])
 }
 

@@ -12,7 +12,7 @@
 
 use crate::model::Actuator;
 use crate::nalgebra::{SMatrix, SVector};
-use crate::{Float, Real};
+use crate::{Error, ErrorKind, Float, Real};
 
 /// The friction parameters of one joint, in this order: `[F_v, F_c, τ_o]`.
 pub const FRICTION_PARAMETERS: usize = 3;
@@ -23,7 +23,9 @@ pub enum Coulomb {
     /// `sign(q̇)`, with `sign(0) = 0` (and 0 for a NaN velocity).
     #[default]
     Sign,
-    /// `tanh(q̇ / v_s)` with the transition velocity `v_s > 0` (rad/s or m/s).
+    /// `tanh(q̇ / v_s)` with the transition velocity `v_s > 0` (rad/s or m/s). Build it with
+    /// [`Coulomb::smooth`] (which checks `v_s`); [`JointFriction::new`] and the simulator's
+    /// `with_friction` reject a `v_s` that is not finite and > 0.
     Smooth {
         /// The transition velocity `v_s`.
         velocity: f64,
@@ -31,12 +33,38 @@ pub enum Coulomb {
 }
 
 impl Coulomb {
-    /// The Coulomb factor at velocity `qd`: `sign(qd)` or `tanh(qd / v_s)`.
+    /// `tanh(q̇ / v_s)`; a transition velocity that is not finite and > 0 is an error (it
+    /// used to become `sign` silently).
+    pub fn smooth(velocity: f64) -> Result<Self, Error> {
+        Coulomb::Smooth { velocity }.validated()
+    }
+
+    /// `self` if it defines a Coulomb term: `Sign`, or `Smooth` with `v_s` finite and > 0;
+    /// otherwise an error naming `v_s`.
+    pub fn validated(self) -> Result<Self, Error> {
+        match self {
+            Coulomb::Smooth { velocity } if !(velocity.is_finite() && velocity > 0.0) => {
+                Err(Error::new(
+                    ErrorKind::Model,
+                    alloc::format!(
+                        "Coulomb::Smooth: the transition velocity v_s must be finite and > 0, \
+                         got {velocity}"
+                    ),
+                ))
+            }
+            c => Ok(c),
+        }
+    }
+
+    /// The Coulomb factor at velocity `qd`: `sign(qd)` or `tanh(qd / v_s)`; NaN for a
+    /// `Smooth` whose `v_s` is not finite and > 0 (never `sign` in its place; the
+    /// constructors reject it, see [`validated`](Self::validated)).
     pub fn factor<T: Float>(self, qd: T) -> T {
         match self {
-            Coulomb::Smooth { velocity } if velocity > 0.0 => {
+            Coulomb::Smooth { velocity } if velocity.is_finite() && velocity > 0.0 => {
                 (qd / nalgebra::convert::<f64, T>(velocity)).tanh()
             }
+            Coulomb::Smooth { .. } => nalgebra::convert::<f64, T>(f64::NAN),
             _ if qd > <T as Real>::zero() => <T as Real>::one(),
             _ if qd < <T as Real>::zero() => -<T as Real>::one(),
             _ => <T as Real>::zero(),
@@ -52,8 +80,9 @@ impl Coulomb {
 /// use dynctl_runtime::friction::{Coulomb, JointFriction};
 /// use dynctl_runtime::{nalgebra::Vector1, Actuator};
 /// let a = Actuator { armature: 0.0, viscous: 0.5, coulomb: 0.2, offset: 0.1 };
-/// let f = JointFriction::new([a], Coulomb::Sign);
+/// let f = JointFriction::new([a], Coulomb::Sign).unwrap();
 /// assert_eq!(f.effort(&Vector1::new(2.0))[0], 0.5 * 2.0 + 0.2 + 0.1);
+/// assert!(JointFriction::new([a], Coulomb::Smooth { velocity: 0.0 }).is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointFriction<const N: usize> {
@@ -67,9 +96,12 @@ pub struct JointFriction<const N: usize> {
 
 impl<const N: usize> JointFriction<N> {
     /// The friction of `actuators` (e.g. `RegressorModel::actuators` of a description) with
-    /// the Coulomb term `coulomb`.
-    pub fn new(actuators: [Actuator; N], coulomb: Coulomb) -> Self {
-        JointFriction { actuators, coulomb }
+    /// the Coulomb term `coulomb` (checked: [`Coulomb::validated`]).
+    pub fn new(actuators: [Actuator; N], coulomb: Coulomb) -> Result<Self, Error> {
+        Ok(JointFriction {
+            actuators,
+            coulomb: coulomb.validated()?,
+        })
     }
 
     /// The friction effort at velocities `qd` ([`effort`]).

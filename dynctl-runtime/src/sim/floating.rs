@@ -93,7 +93,8 @@ impl<P: FloatingModel<NQ, NV>, const NQ: usize, const NV: usize> FloatingSimulat
 
     /// Simulates `duration` seconds from `(q0, v0)` at `t = 0` under `effort(t, q, v)`: one
     /// sample per step, the initial and the final state included. Fails for a non-positive
-    /// step or a negative or non-finite duration.
+    /// step, a negative or non-finite duration, or an initial base quaternion that is zero or
+    /// not finite ([`free_flyer::check_quaternion`](crate::free_flyer::check_quaternion)).
     pub fn run(
         &self,
         q0: &SVector<f64, NQ>,
@@ -111,6 +112,10 @@ impl<P: FloatingModel<NQ, NV>, const NQ: usize, const NV: usize> FloatingSimulat
                 "simulation duration must be finite and non-negative, got {duration}"
             );
             return Err(Error::new(ErrorKind::Sim, msg));
+        }
+        if NQ >= crate::free_flyer::NQ {
+            let base = q0.fixed_rows::<{ crate::free_flyer::NQ }>(0).into_owned();
+            crate::free_flyer::check_quaternion(&base)?;
         }
         let steps = libm::ceil(duration / h - STEP_ROUNDING).max(0.0) as usize;
         let mut out = Vec::with_capacity(steps + 1);

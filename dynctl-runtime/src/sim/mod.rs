@@ -235,10 +235,16 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
     }
 
     /// The same simulator with joint friction in the plant: `M q̈ = τ − C q̇ − g − τ_f(q̇)`
-    /// (e.g. the description's, `RegressorModel::actuators`).
-    pub fn with_friction(mut self, actuators: [Actuator; N], coulomb: Coulomb) -> Self {
+    /// (e.g. the description's, `RegressorModel::actuators`). A `Coulomb::Smooth` whose
+    /// transition velocity is not finite and > 0 is an error ([`Coulomb::validated`]).
+    pub fn with_friction(
+        mut self,
+        actuators: [Actuator; N],
+        coulomb: Coulomb,
+    ) -> Result<Self, Error> {
+        let coulomb = coulomb.validated()?;
         self.friction = Some(PlantFriction { actuators, coulomb });
-        self
+        Ok(self)
     }
 
     /// The same simulator with the controller sampled every `period` seconds (zero-order

@@ -69,3 +69,22 @@ pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
         ))
     }
 }
+
+/// Checks that a segment's derived quantities (polynomial coefficients, scaling factors) are
+/// finite: a duration that is positive but so short that they overflow (e.g. `1/T⁵` for
+/// `T = 1e-70`) or lose all precision defines no trajectory.
+pub(crate) fn check_finite_terms<'a>(
+    terms: impl IntoIterator<Item = &'a f64>,
+    duration: f64,
+) -> Result<(), Error> {
+    if terms.into_iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::new(
+            ErrorKind::Trajectory,
+            alloc::format!(
+                "trajectory duration {duration:e} s is too short: its coefficients are not finite"
+            ),
+        ))
+    }
+}

@@ -1,6 +1,6 @@
 //! Cubic and quintic polynomials between two joint states, and the quintic time scaling.
 
-use super::{check_duration, JointReference, Trajectory};
+use super::{check_duration, check_finite_terms, JointReference, Trajectory};
 use crate::nalgebra::SVector;
 use crate::Error;
 
@@ -26,6 +26,7 @@ use crate::Error;
 /// let mid = p.sample(1.0);
 /// assert!((mid.pos - Vector2::new(0.5, 0.0)).norm() < 1e-12); // symmetric profile
 /// assert_eq!(p.sample(5.0).pos, b.pos); // holds the end
+/// assert!(Polynomial::quintic(&a, &b, 1e-70).is_err()); // 1/T⁵ overflows
 /// // A cubic ends with its own acceleration, but holding the end asks for none.
 /// let c = Polynomial::cubic(&a, &b, 2.0).unwrap();
 /// assert!(c.sample(2.0).acc.norm() > 1.0);
@@ -41,7 +42,8 @@ pub struct Polynomial<const N: usize> {
 
 impl<const N: usize> Polynomial<N> {
     /// The cubic from `start` to `end` in `duration` seconds (positions and velocities;
-    /// accelerations ignored):
+    /// accelerations ignored; a duration that is not finite and > 0, or so short that a
+    /// coefficient is not finite, is an error):
     /// `c₀ = p₀, c₁ = v₀, c₂ = (3h − (2v₀ + v₁)T)/T², c₃ = (−2h + (v₀ + v₁)T)/T³`, `h = p₁ − p₀`.
     pub fn cubic(
         start: &JointReference<N>,
@@ -59,6 +61,7 @@ impl<const N: usize> Polynomial<N> {
             vel: end.vel,
             acc: c2 * 2.0 + c3 * (6.0 * t),
         };
+        check_finite_terms(c2.iter().chain(&c3).chain(&end.acc), duration)?;
         Ok(Polynomial {
             coeffs: [start.pos, start.vel, c2, c3, z, z],
             duration,
@@ -67,7 +70,9 @@ impl<const N: usize> Polynomial<N> {
     }
 
     /// The quintic from `start` to `end` in `duration` seconds, meeting positions, velocities
-    /// and accelerations at both ends: with `h = p₁ − p₀`,
+    /// and accelerations at both ends (a duration that is not finite and > 0, or so short that
+    /// a coefficient is not finite — `1/T⁵` overflows below `T ≈ 1e-62` s — is an error): with
+    /// `h = p₁ − p₀`,
     /// `c₃ = (20h − (8v₁ + 12v₀)T − (3a₀ − a₁)T²) / 2T³`,
     /// `c₄ = (−30h + (14v₁ + 16v₀)T + (3a₀ − 2a₁)T²) / 2T⁴`,
     /// `c₅ = (12h − 6(v₁ + v₀)T + (a₁ − a₀)T²) / 2T⁵`.
@@ -86,6 +91,7 @@ impl<const N: usize> Polynomial<N> {
         let c4 =
             (h * -30.0 + (v1 * 14.0 + v0 * 16.0) * t + (a0 * 3.0 - a1 * 2.0) * t2) / (2.0 * t3 * t);
         let c5 = (h * 12.0 - (v1 + v0) * (6.0 * t) + (a1 - a0) * t2) / (2.0 * t3 * t2);
+        check_finite_terms(c3.iter().chain(&c4).chain(&c5), duration)?;
         let end = JointReference {
             pos: end.pos,
             vel: v1,
@@ -140,6 +146,7 @@ impl<const N: usize> Trajectory for Polynomial<N> {
 /// assert_eq!(s.eval(0.0), (0.0, 0.0, 0.0));
 /// assert_eq!(s.eval(1.0).0, 0.5);
 /// assert_eq!(s.eval(3.0), (1.0, 0.0, 0.0));
+/// assert!(QuinticScaling::new(1e-200).is_err()); // 1/T² overflows
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct QuinticScaling {
@@ -147,9 +154,12 @@ pub struct QuinticScaling {
 }
 
 impl QuinticScaling {
-    /// The scaling over `duration` seconds.
+    /// The scaling over `duration` seconds: finite and > 0, and long enough that the
+    /// acceleration's factor `1/T²` is finite (below `T ≈ 1e-154` s it overflows), else an
+    /// error.
     pub fn new(duration: f64) -> Result<Self, Error> {
         check_duration(duration)?;
+        check_finite_terms(&[180.0 / (duration * duration)], duration)?;
         Ok(QuinticScaling { duration })
     }
 
