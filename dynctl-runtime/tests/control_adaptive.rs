@@ -97,8 +97,10 @@ fn adaptive_learns_what_computed_torque_with_the_same_wrong_parameters_misses() 
         ad.estimate(),
         plant.base_parameters()
     );
-    // The adaptive law tracks within a small bound; computed torque keeps its error.
-    assert!(ad_err < 2e-3, "adaptive error {ad_err}");
+    // The adaptive law tracks within a small bound; computed torque keeps its error (the
+    // README's figures: 7e-4 rad RMS against 0.7 rad).
+    assert!(ad_err < 8e-4, "adaptive error {ad_err}");
+    assert!(ct_err > 0.65, "computed torque error {ct_err}");
     assert!(
         ct_err > 10.0 * ad_err,
         "computed torque {ct_err} vs adaptive {ad_err}"

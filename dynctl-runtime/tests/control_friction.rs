@@ -99,7 +99,8 @@ fn computed_torque_with_compensation_is_exact_again() {
     eprintln!("computed torque max error: plain {p:.3e}, compensated {c:.3e}");
     // The same friction model at the measured velocity cancels the plant's exactly: the
     // closed loop is ë + K_d ė + K_p e = 0 from e = 0 again (integration error only).
-    assert!(c < 1e-8 && p > 1e-3, "plain {p}, compensated {c}");
+    // The README's figures: 0.18 rad → 2e-12.
+    assert!(c < 1e-11 && p > 0.15, "plain {p}, compensated {c}");
 }
 
 #[test]

@@ -174,6 +174,9 @@ fn error_stays_within_the_boundary_layer_bound() {
             "‖s‖ {worst_s} beyond {}",
             bound.sliding
         );
+        // The README: the runs reach 3–7 % of the (conservative) bound.
+        let share = worst_s / bound.sliding;
+        assert!((0.025..0.08).contains(&share), "‖s‖ reaches {share} of s̄");
         for i in 0..2 {
             assert!(
                 worst_e[i] <= bound.error[i],
@@ -250,6 +253,8 @@ fn a_wider_layer_chatters_less() {
         first.1,
         last.1
     );
+    // The README's figures: 23 000 N·m/s with sign(s), 4 N·m/s with a wide layer.
+    assert!(first.1 > 2.0e4 && last.1 < 5.0, "{} → {}", first.1, last.1);
     // The price: in the smooth regime the error grows with the layer (∝ φ).
     let smooth: Vec<_> = runs.iter().filter(|r| r.1 < 10.0 * last.1).collect();
     assert!(smooth.len() >= 3);

@@ -52,7 +52,11 @@ const STEP_ROUNDING: f64 = 1e-9;
 pub enum Integrator {
     /// Classical fourth-order Runge–Kutta on `(q, q̇)`.
     Rk4,
-    /// Semi-implicit (symplectic) Euler: `q̇ ← q̇ + h q̈(q, q̇)`, then `q ← q + h q̇`.
+    /// Semi-implicit Euler: `q̇ ← q̇ + h q̈(q, q̇)`, then `q ← q + h q̇`. First order, one
+    /// evaluation per step. It is symplectic only in canonical coordinates `(q, p)` with a
+    /// separable Hamiltonian; in `(q, q̇)` with a configuration-dependent `M(q)` (any arm but
+    /// a chain of prismatic joints) it is not, so its energy error is first order in the
+    /// step, not bounded (see the test `semi_implicit_euler_energy_error_is_first_order`).
     SemiImplicitEuler,
 }
 
