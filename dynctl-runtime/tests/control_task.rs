@@ -314,11 +314,7 @@ fn task_pd_gravity_damps_the_self_motion_of_a_redundant_arm() {
     let minor = |k: usize| {
         let cols: Vec<usize> = (0..4).filter(|&c| c != k).collect();
         let m = dynctl_runtime::nalgebra::Matrix3::from_fn(|r, c| j[(r, cols[c])]);
-        if k % 2 == 0 {
-            m.determinant()
-        } else {
-            -m.determinant()
-        }
+        (-1.0f64).powi(k as i32) * m.determinant()
     };
     let qd0 = SVector::<f64, 4>::from_fn(|k, _| minor(k)).normalize();
     assert!((j * qd0).norm() < 1e-12 && (qd0.norm() - 1.0).abs() < 1e-12);

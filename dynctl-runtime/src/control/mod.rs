@@ -46,8 +46,11 @@
 //! the measured velocity, except [`PdFeedforward`], which stays a feed-forward (`q̇_d`).
 //!
 //! [`Saturated`] wraps any controller with symmetric torque limits and tells it when the
-//! output saturated (anti-windup for the integral laws); [`PdGains`] and [`PidGains`] build
-//! critically damped gains from a natural frequency or a rise time.
+//! output saturated (anti-windup for the integral laws); a non-finite command becomes zero
+//! effort, and the wrapper records it. [`PdGains`] and [`PidGains`] build critically damped
+//! gains from a natural frequency or a rise time; every gain constructor returns an error for
+//! a value the law's stability argument does not allow (not finite, or not positive where
+//! it must be).
 
 mod adaptive;
 mod backstepping;
