@@ -99,7 +99,7 @@ impl<const D: usize> PdGains<D> {
 /// assert!((g.tracking_time[0] - (6.0f64 / 8.0).sqrt()).abs() < 1e-15);
 /// assert!(g.with_integral_limit(&SVector::repeat(f64::NAN)).is_err());
 /// assert!(PidGains::<1>::critically_damped(0.0).is_err());
-/// let no_damping = PidGains::new(SVector::repeat(1.0), SVector::repeat(1.0), SVector::repeat(0.0));
+/// let no_damping = PidGains::<1>::new(SVector::repeat(1.0), SVector::repeat(1.0), SVector::zeros());
 /// assert!(no_damping.unwrap_err().to_string().contains("K_d"));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
