@@ -26,6 +26,7 @@ fn friction() -> JointFriction<2> {
         [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
         Coulomb::Smooth { velocity: 0.05 },
     )
+    .unwrap()
 }
 
 fn robot() -> GenericModel<2> {
@@ -36,6 +37,7 @@ fn plant_sim() -> Simulator<GenericModel<2>, 2> {
     let f = friction();
     Simulator::new(robot(), 1e-3)
         .with_friction(f.actuators, f.coulomb)
+        .unwrap()
         .with_control(ControlMode::Continuous)
 }
 
@@ -60,7 +62,7 @@ fn track<C: Controller<2, Reference = JointReference<2>>>(mut law: C, duration: 
 
 #[test]
 fn pd_gravity_with_compensation_removes_the_friction_offset() {
-    let gains = PdGains::critically_damped(6.0);
+    let gains = PdGains::critically_damped(6.0).unwrap();
     let set = JointReference::hold(Vector2::new(0.5, -0.3));
     let run = |law: &mut PdGravity<GenericModel<2>, 2>| {
         let rec = plant_sim()
@@ -87,7 +89,7 @@ fn pd_gravity_with_compensation_removes_the_friction_offset() {
 
 #[test]
 fn computed_torque_with_compensation_is_exact_again() {
-    let gains = PdGains::critically_damped(8.0);
+    let gains = PdGains::critically_damped(8.0).unwrap();
     let plain = track(ComputedTorque::new(robot(), gains), 6.0);
     let comp = track(
         ComputedTorque::new(robot(), gains).with_friction_compensation(friction()),
@@ -97,12 +99,16 @@ fn computed_torque_with_compensation_is_exact_again() {
     eprintln!("computed torque max error: plain {p:.3e}, compensated {c:.3e}");
     // The same friction model at the measured velocity cancels the plant's exactly: the
     // closed loop is ë + K_d ė + K_p e = 0 from e = 0 again (integration error only).
-    assert!(c < 1e-8 && p > 1e-3, "plain {p}, compensated {c}");
+    // The README's figures: 0.18 rad → 2e-12.
+    assert!(c < 1e-11 && p > 0.15, "plain {p}, compensated {c}");
 }
 
 #[test]
 fn pd_feedforward_with_compensation_tracks_better() {
-    let gains = PdGains::critically_damped(8.0).scaled(&Vector2::new(2.0, 0.3));
+    let gains = PdGains::critically_damped(8.0)
+        .unwrap()
+        .scaled(&Vector2::new(2.0, 0.3))
+        .unwrap();
     let plain = track(PdFeedforward::new(robot(), gains), 6.0);
     let comp = track(
         PdFeedforward::new(robot(), gains).with_friction_compensation(friction()),
@@ -133,7 +139,7 @@ fn adaptive_with_compensation_tracks_better() {
         40.0,
     ));
     // Adapting the friction from none (with the plant's Coulomb shape) also removes it.
-    let none = JointFriction::new([Actuator::default(); 2], friction().coulomb);
+    let none = JointFriction::new([Actuator::default(); 2], friction().coulomb).unwrap();
     let adapted = law
         .with_friction_adaptation(none, [20.0, 20.0, 20.0])
         .unwrap();

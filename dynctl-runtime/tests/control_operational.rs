@@ -12,7 +12,7 @@ use dynctl_runtime::control::{
     OperationalSpaceControl, PdGains, TaskBackstepping, TaskComputedTorque, TaskPdGravity,
     VelocityPosture,
 };
-use dynctl_runtime::nalgebra::{IsometryMatrix3, SVector, Vector3};
+use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector, Vector3};
 use dynctl_runtime::sim::{ControlMode, Simulator};
 use dynctl_runtime::trajectory::{Polynomial, PoseTrajectory, Trajectory};
 use dynctl_runtime::{
@@ -82,7 +82,8 @@ fn task_computed_torque_error_is_critically_damped() {
     let traj = pose_trajectory(&robot, &offset);
     let (e0, ed0) = initial_error(&robot, &traj.sample(0.0));
     let w = 9.0;
-    let mut ct = TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(w));
+    let mut ct =
+        TaskComputedTorque::new(robot.clone(), PdGains::<6>::critically_damped(w).unwrap());
     let rec = Simulator::new(robot, 1e-3)
         .with_control(ControlMode::Continuous)
         .run(
@@ -115,7 +116,7 @@ fn task_computed_torque_error_is_critically_damped() {
 fn operational_space_collapses_to_computed_torque_for_a_square_jacobian() {
     let mut rng = Rng::new(40);
     let robot = robot_6();
-    let gains = PdGains::<6>::critically_damped(7.0);
+    let gains = PdGains::<6>::critically_damped(7.0).unwrap();
     let mut osc = OperationalSpaceControl::new(robot.clone(), gains);
     let mut ct = TaskComputedTorque::new(robot.clone(), gains);
     let rel = |a: &SVector<f64, 6>, b: &SVector<f64, 6>| (a - b).norm() / b.norm();
@@ -157,11 +158,14 @@ fn torque_level_posture_does_not_accelerate_the_task() {
     let q_rest = q6_nominal() + SVector::from([0.3, 0.0, 0.0, 0.2, -0.3, 0.4]);
     let posture = NullSpacePosture {
         q_rest,
-        gains: PdGains::critically_damped(4.0),
+        gains: PdGains::critically_damped(4.0).unwrap(),
     };
-    let gains = PdGains::<3>::critically_damped(10.0);
-    let mut plain = TaskPdGravity::new(robot.clone(), gains);
-    let mut with = TaskPdGravity::new(robot.clone(), gains).with_posture(posture);
+    let gains = PdGains::<3>::critically_damped(10.0).unwrap();
+    let joint_damping = SVector::repeat(0.5);
+    let mut plain = TaskPdGravity::new(robot.clone(), gains, joint_damping).unwrap();
+    let mut with = TaskPdGravity::new(robot.clone(), gains, joint_damping)
+        .unwrap()
+        .with_posture(posture);
     for _ in 0..10 {
         let q = q6_nominal() + vector::<6>(&mut rng, 0.4);
         let qd: SVector<f64, 6> = vector(&mut rng, 1.0);
@@ -192,10 +196,13 @@ fn operational_space_task_converges_at_its_rate_while_the_posture_moves() {
     goal.position += Vector3::new(-0.05, 0.08, 0.04);
     let posture = NullSpacePosture {
         q_rest: q0 + SVector::from([0.4, 0.0, 0.0, 0.3, -0.4, 0.5]),
-        gains: PdGains::critically_damped(5.0).scaled(&robot.mass_matrix(&q0).diagonal()),
+        gains: PdGains::critically_damped(5.0)
+            .unwrap()
+            .scaled(&robot.mass_matrix(&q0).diagonal())
+            .unwrap(),
     };
     let w = 8.0;
-    let gains = PdGains::<3>::critically_damped(w);
+    let gains = PdGains::<3>::critically_damped(w).unwrap();
     let sim = Simulator::new(robot.clone(), 1e-3).with_control(ControlMode::Continuous);
     let mut plain = OperationalSpaceControl::new(robot.clone(), gains);
     let a = sim
@@ -305,7 +312,7 @@ fn task_computed_torque_at_the_desired_state() {
         / (2.0 * h);
     assert!((fd - r.task.linear_acceleration).norm() < 1e-6);
 
-    let gains = PdGains::<6>::critically_damped(10.0);
+    let gains = PdGains::<6>::critically_damped(10.0).unwrap();
     let sim = Simulator::new(robot.clone(), 1e-3).with_control(ControlMode::Continuous);
     // Both laws from `q_a + dq` along `reference` (or holding its start): the desired-state
     // run and the largest difference of their errors.
@@ -355,4 +362,61 @@ fn task_computed_torque_at_the_desired_state() {
         "second order at rest: ratio {}",
         d1 / d2
     );
+}
+
+/// `arm6` with every inertial parameter (masses, first moments, inertias) times `factor`.
+fn arm6_scaled(factor: f64) -> GenericModel<6> {
+    let mut m = control_support::arm6();
+    for j in &mut m.joints {
+        let p = j.inertia.to_parameters().map(|x| x * factor);
+        j.inertia = dynctl_runtime::spatial::Inertia::from_parameters(&p);
+    }
+    GenericModel::new(m, Some("tool")).unwrap()
+}
+
+/// The damping of `Λ` is a property of the Jacobian, not of the mass unit: at regular
+/// configurations `J J̄ = I` for the arm's inertias scaled from grams to tonnes (1e-3 to
+/// 1e3), for the position and the full-pose task, and `Λ` scales with the mass,
+/// `Λ(kM) = k Λ(M)`, everywhere — near a singularity too, where the damping engages.
+#[test]
+fn operational_space_damping_does_not_depend_on_the_mass_unit() {
+    let dls = DampedPseudoInverse::default();
+    let mut rng = Rng::new(29);
+    let reference = robot_6();
+    let mut configurations = vec![q6_nominal()];
+    while configurations.len() < 6 {
+        let q = q6_nominal() + vector::<6>(&mut rng, 0.6);
+        let j = reference.jacobian(&q);
+        if dls.damping(&j) == 0.0 {
+            configurations.push(q); // regular for the full pose, so for the position too
+        }
+    }
+    for factor in [1e-3, 1e-1, 1.0, 1e1, 1e3] {
+        let robot = arm6_scaled(factor);
+        for q in &configurations {
+            let (m, j) = (robot.mass_matrix(q), robot.jacobian(q));
+            let pose = OperationalSpace::<6, 6>::new(&m, &j, &dls).unwrap();
+            let e = (j * pose.inverse - SMatrix::<f64, 6, 6>::identity()).norm();
+            assert!(e < 1e-8, "×{factor}: ‖J J̄ − I‖ = {e:e}");
+            let j3 = j.fixed_rows::<3>(0).into_owned();
+            let position = OperationalSpace::<3, 6>::new(&m, &j3, &dls).unwrap();
+            let e = (j3 * position.inverse - SMatrix::<f64, 3, 3>::identity()).norm();
+            assert!(e < 1e-8, "×{factor}, position: ‖J J̄ − I‖ = {e:e}");
+        }
+    }
+    // Near a singularity: the stretched arm (q = 0), where the full-pose Jacobian loses rank.
+    let q_sing = SVector::<f64, 6>::zeros();
+    let j = reference.jacobian(&q_sing);
+    assert!(dls.damping(&j) > 0.0, "the stretched arm is singular");
+    let unit = OperationalSpace::<6, 6>::new(&reference.mass_matrix(&q_sing), &j, &dls).unwrap();
+    let off = (j * unit.inverse - SMatrix::<f64, 6, 6>::identity()).norm();
+    assert!(off > 1e-3, "the damping engaged: ‖J J̄ − I‖ = {off:e}");
+    for factor in [1e-3, 1e3] {
+        let m = arm6_scaled(factor).mass_matrix(&q_sing);
+        let os = OperationalSpace::<6, 6>::new(&m, &j, &dls).unwrap();
+        let rel = (os.inertia - unit.inertia * factor).norm() / (unit.inertia * factor).norm();
+        assert!(rel < 1e-9, "×{factor}: Λ(kM) vs kΛ(M): {rel:e}");
+        let e = (j * os.inverse - SMatrix::<f64, 6, 6>::identity()).norm();
+        assert!((e - off).abs() < 1e-9, "×{factor}: {e:e} vs {off:e}");
+    }
 }

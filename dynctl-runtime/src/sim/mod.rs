@@ -18,7 +18,7 @@
 //!     1.0,
 //! )
 //! .unwrap();
-//! let mut ctrl = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0));
+//! let mut ctrl = ComputedTorque::new(robot.clone(), PdGains::critically_damped(20.0).unwrap());
 //! let sim = Simulator::new(robot, 1e-3).with_control_period(2e-3);
 //! let rec = sim
 //!     .run(&mut ctrl, |t| traj.sample(t), &Vector2::new(0.05, 0.0), &Vector2::zeros(), 1.5)
@@ -54,7 +54,11 @@ const STEP_ROUNDING: f64 = 1e-9;
 pub enum Integrator {
     /// Classical fourth-order Runge–Kutta on `(q, q̇)`.
     Rk4,
-    /// Semi-implicit (symplectic) Euler: `q̇ ← q̇ + h q̈(q, q̇)`, then `q ← q + h q̇`.
+    /// Semi-implicit Euler: `q̇ ← q̇ + h q̈(q, q̇)`, then `q ← q + h q̇`. First order, one
+    /// evaluation per step. It is symplectic only in canonical coordinates `(q, p)` with a
+    /// separable Hamiltonian; in `(q, q̇)` with a configuration-dependent `M(q)` (any arm but
+    /// a chain of prismatic joints) it is not, so its energy error is first order in the
+    /// step, not bounded (see the test `semi_implicit_euler_energy_error_is_first_order`).
     SemiImplicitEuler,
 }
 
@@ -237,10 +241,16 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
     }
 
     /// The same simulator with joint friction in the plant: `M q̈ = τ − C q̇ − g − τ_f(q̇)`
-    /// (e.g. the description's, `RegressorModel::actuators`).
-    pub fn with_friction(mut self, actuators: [Actuator; N], coulomb: Coulomb) -> Self {
+    /// (e.g. the description's, `RegressorModel::actuators`). A `Coulomb::Smooth` whose
+    /// transition velocity is not finite and > 0 is an error ([`Coulomb::validated`]).
+    pub fn with_friction(
+        mut self,
+        actuators: [Actuator; N],
+        coulomb: Coulomb,
+    ) -> Result<Self, Error> {
+        let coulomb = coulomb.validated()?;
         self.friction = Some(PlantFriction { actuators, coulomb });
-        self
+        Ok(self)
     }
 
     /// The same simulator with the controller sampled every `period` seconds (zero-order
