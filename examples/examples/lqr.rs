@@ -2,7 +2,7 @@
 //!
 //! The generated closed-form `forward_dynamics_derivatives` of `robots/planar_2r.urdf` give the
 //! linearisation at the upright equilibrium; it is discretised by zero-order hold at 100 Hz,
-//! the gain comes from the discrete Riccati iteration, and the nonlinear generated plant is
+//! the gain comes from the discrete Riccati equation, and the nonlinear generated plant is
 //! simulated at 1 kHz from 0.2 rad / −0.3 rad off upright. Prints the open- and closed-loop
 //! eigenvalues and the settling time, and writes an SVG plot of the errors and torques.
 //!
@@ -15,7 +15,7 @@ use dynctl_runtime::sim::plot;
 fn main() {
     let b = balance();
     println!(
-        "planar 2R upright (q* = ({:.4}, {:.4}) rad), ZOH at 100 Hz, LQR by {} Riccati iterations",
+        "planar 2R upright (q* = ({:.4}, {:.4}) rad), ZOH at 100 Hz, LQR by {} doubling steps",
         b.upright[0], b.upright[1], b.solution.iterations
     );
     println!("  gain K =\n{:.3}", b.solution.k);

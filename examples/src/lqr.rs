@@ -4,7 +4,7 @@
 //!
 //! The arm is linearised at the upright equilibrium `q* = (π/2, 0)`, `q̇* = 0`, `τ* = g(q*) = 0`
 //! by the generated `forward_dynamics_derivatives`, discretised by zero-order hold at the
-//! control period, and the gain comes from the discrete Riccati iteration
+//! control period, and the gain comes from the discrete Riccati equation
 //! ([`dynctl_runtime::control::lqr`]).
 
 use dynctl_runtime::control::{lqr, Lqr, LqrGain};

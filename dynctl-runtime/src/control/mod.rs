@@ -2,7 +2,8 @@
 //!
 //! Every law implements [`Controller`]: given the time, the measured state `(q, q̇)` and a
 //! reference, it returns the joint efforts `τ`. The laws work on `f64`, keep their state in
-//! fixed-size nalgebra types and never allocate.
+//! fixed-size nalgebra types and never allocate in `torque` ([`TimeVaryingLqr`] holds its
+//! gains in a vector allocated when it is built).
 //!
 //! | law | type | reference |
 //! | --- | --- | --- |
@@ -21,6 +22,7 @@
 //! | `τ = M̂q̈_r + Ĉq̇_r + ĝ + K_D s + K sat(s/φ)` | [`SlidingMode`] | [`JointReference`] |
 //! | `τ = Y_b(q, q̇, q̇_r, q̈_r) π̂_b + K_D s`, `π̂̇_b = Γ Y_bᵀ s` | [`SlotineLi`] | [`JointReference`] |
 //! | `τ = τ* − K(x − x*)`, `K` from [`lqr`] | [`Lqr`] | [`JointReference`] |
+//! | `τ = τ_k − K_k(x − x_d)`, `K_k` from [`time_varying_lqr`] | [`TimeVaryingLqr`] | [`JointReference`] |
 //!
 //! Joint errors are `e = q_d − q`, `ė = q̇_d − q̇`. The task error is
 //! `ẽ = [p_d − p; log(R_d Rᵀ)]` (the orientation part is the rotation vector taking the
@@ -63,6 +65,7 @@ mod operational;
 mod sliding;
 mod task;
 mod task_ct;
+mod tv_lqr;
 
 pub use adaptive::{AdaptiveGains, SlotineLi};
 pub use backstepping::{Backstepping, DualLoopGains, TaskBackstepping, VelocityPosture};
@@ -75,6 +78,7 @@ pub use operational::{OperationalSpace, OperationalSpaceControl};
 pub use sliding::{SlidingMode, SlidingModeBound, SlidingModeGains};
 pub use task::{orientation_error, task_error, NullSpacePosture, TaskPdGravity, TaskPidGravity};
 pub use task_ct::{AtDesiredState, AtMeasuredState, TaskComputedTorque};
+pub use tv_lqr::{finite_horizon_lqr, time_varying_lqr, TimeVaryingLqr};
 
 pub use crate::trajectory::{JointReference, TaskJointReference, TaskReference};
 
