@@ -8,7 +8,8 @@ use control_support::{arm6, planar_2r, Rng};
 use dynctl_runtime::friction::Coulomb;
 use dynctl_runtime::identification::{
     excitation_condition, identify, optimise_excitation, parse_samples, samples_to_csv,
-    ExcitationLimits, FourierTrajectory, IdentificationOptions, Samples, SavitzkyGolay,
+    Butterworth, ExcitationLimits, FourierTrajectory, IdentificationOptions, Samples,
+    SavitzkyGolay,
 };
 use dynctl_runtime::nalgebra::{SVector, Vector1};
 use dynctl_runtime::{Actuator, BaseRegressorModel, ErrorKind, GenericBaseModel, GenericModel};
@@ -258,7 +259,7 @@ fn bad_samples_are_errors() {
     s.t[50] += 0.003;
     let e = identify(&model, &s, &opts).unwrap_err();
     assert_eq!(e.kind(), ErrorKind::Identification);
-    assert!(e.to_string().contains("before sample 50"), "{e}");
+    assert!(e.to_string().contains("sample 50 at t = 0.503 s"), "{e}");
     // Too few samples.
     let s = record(&model, &traj, 0.01, 3, true, 0.0, &mut rng);
     assert!(identify(&model, &s, &opts)
@@ -325,6 +326,173 @@ fn csv_round_trip_and_errors_with_line_and_column() {
     );
     assert!(err(&format!("{header},q_{a}\n")).contains("duplicate column"));
     assert_eq!(err(""), "the CSV has no header line");
+}
+
+/// Gaussian noise of `sq` rad on the positions and `sqd` rad/s on the velocities of `s`.
+fn with_state_noise<const N: usize>(
+    mut s: Samples<N>,
+    sq: f64,
+    sqd: f64,
+    rng: &mut Rng,
+) -> Samples<N> {
+    for (q, qd) in s.q.iter_mut().zip(s.qd.iter_mut()) {
+        *q += SVector::from_fn(|_, _| sq * rng.normal());
+        *qd += SVector::from_fn(|_, _| sqd * rng.normal());
+    }
+    s
+}
+
+/// The processing of a 1 kHz log: a 10 Hz order-4 zero-phase low-pass (the excitation's
+/// highest harmonic is 0.5 Hz), q̈ over 2·20 + 1 samples, decimation by 10.
+fn processed() -> IdentificationOptions {
+    IdentificationOptions {
+        low_pass: Some(Butterworth::new(4, 10.0).unwrap()),
+        filter: SavitzkyGolay::new(20).unwrap(),
+        decimation: 10,
+        ..IdentificationOptions::default()
+    }
+}
+
+#[test]
+fn butterworth_is_zero_phase_with_its_predicted_gain_and_noise_gain() {
+    let h = 1e-3;
+    for order in 1..=5 {
+        let f = Butterworth::new(order, 20.0).unwrap();
+        for hz in [1.0, 10.0, 20.0, 45.0] {
+            let w = 2.0 * std::f64::consts::PI * hz;
+            let x: Vec<f64> = (0..4000).map(|k| (w * k as f64 * h).sin()).collect();
+            let y = f.filter(&x, h).unwrap();
+            // Fit y ≈ a sin + b cos away from the ends: a is the gain, b the phase.
+            let (mut ss, mut sc, mut cc, mut ys, mut yc) = (0.0, 0.0, 0.0, 0.0, 0.0);
+            for (k, v) in y.iter().enumerate().take(3000).skip(1000) {
+                let (s, c) = (w * k as f64 * h).sin_cos();
+                (ss, sc, cc) = (ss + s * s, sc + s * c, cc + c * c);
+                (ys, yc) = (ys + v * s, yc + v * c);
+            }
+            let det = ss * cc - sc * sc;
+            let (a, b) = ((ys * cc - yc * sc) / det, (yc * ss - ys * sc) / det);
+            let gain = f.gain(hz, h);
+            assert!(
+                (a - gain).abs() < 1e-9 && b.abs() < 1e-9,
+                "order {order}, {hz} Hz: {a} {b} vs {gain}"
+            );
+        }
+        assert!((f.gain(20.0, h) - 0.5).abs() < 1e-12);
+        // Filtered white noise: its variance over the noise's is the noise gain.
+        let mut rng = Rng::new(order as u64);
+        let noise: Vec<f64> = (0..200_000).map(|_| rng.normal()).collect();
+        let y = f.filter(&noise, h).unwrap();
+        let variance = y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64;
+        let gain = f.noise_gain(h).unwrap();
+        assert!(
+            (variance / gain - 1.0).abs() < 0.05,
+            "order {order}: {variance} vs {gain}"
+        );
+    }
+    for (order, cutoff) in [(0, 10.0), (9, 10.0), (2, 0.0), (2, f64::NAN)] {
+        assert!(Butterworth::new(order, cutoff).is_err());
+    }
+    let e = Butterworth::new(2, 600.0)
+        .unwrap()
+        .filter(&[0.0; 10], h)
+        .unwrap_err();
+    assert!(e.to_string().contains("Nyquist"), "{e}");
+}
+
+#[test]
+fn jittered_timestamps_are_accepted_and_a_gap_is_refused() {
+    let model = robot_2r();
+    let traj = excitation::<2>(21);
+    let mut rng = Rng::new(22);
+    let s = record(&model, &traj, 1e-3, 6000, false, 0.02, &mut rng);
+    let opts = IdentificationOptions::default();
+    let uniform = identify(&model, &s, &opts).unwrap();
+    for jitter in [1e-6, 5e-5] {
+        // Every timestamp off by up to ±jitter (1 µs, then 50 µs at 1 kHz).
+        let mut j = s.clone();
+        for t in j.t.iter_mut().skip(1) {
+            *t += rng.uniform(-jitter, jitter);
+        }
+        let id = identify(&model, &j, &opts).unwrap();
+        let shift = (id.base - uniform.base)
+            .component_div(&uniform.base_std)
+            .amax();
+        eprintln!("jitter {jitter:e} s: estimate moved by {shift:.2e} σ");
+        assert!(shift < 0.1, "{shift}");
+        // The full processing (low-pass, decimation) takes it too.
+        assert!(identify(&model, &j, &processed()).is_ok());
+    }
+    // Three missing samples: a gap, named.
+    let mut gap = s.slice(0..s.len());
+    gap.t.drain(500..503);
+    gap.q.drain(500..503);
+    gap.qd.drain(500..503);
+    gap.tau.drain(500..503);
+    let e = identify(&model, &gap, &opts).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Identification);
+    assert!(
+        e.to_string().contains("a gap of") && e.to_string().contains("before sample 500"),
+        "{e}"
+    );
+    // Jitter beyond a tenth of a step is refused, naming the sample.
+    let mut late = s.clone();
+    late.t[700] += 2e-4;
+    let e = identify(&model, &late, &opts).unwrap_err();
+    assert!(
+        e.to_string().contains("sample 700") && e.to_string().contains("off the uniform grid"),
+        "{e}"
+    );
+    // With measured q̈ and no filtering, any increasing times are fine.
+    let mut measured = record(&model, &traj, 1e-3, 600, true, 0.0, &mut rng);
+    measured.t[300] += 4e-4;
+    assert!(identify(&model, &measured, &opts).is_ok());
+}
+
+#[test]
+fn processed_noisy_logs_give_estimates_within_their_stated_standard_deviations() {
+    // Noise on q (1e-5 rad), q̇ (1e-3 rad/s) and τ (0.05 N·m) at 1 kHz, q̈ differentiated:
+    // over seeded trials, the fraction of the 12 unknowns (base parameters and friction)
+    // within 1 σ and 2 σ of the truth is the normal distribution's 68.3 % and 95.4 %.
+    let model = robot_2r();
+    let traj = excitation::<2>(31);
+    let truth = model.base_parameters();
+    let friction: Vec<[f64; 3]> = (0..2)
+        .map(|i| {
+            let a = model.model().joints[i].actuator;
+            [a.viscous, a.coulomb, a.offset]
+        })
+        .collect();
+    let opts = processed();
+    let (mut inside1, mut inside2, mut total) = (0, 0, 0);
+    let trials = 30;
+    for trial in 0..trials {
+        let mut rng = Rng::new(100 + trial);
+        let s = record(&model, &traj, 1e-3, 10_000, false, 0.05, &mut rng);
+        let s = with_state_noise(s, 1e-5, 1e-3, &mut rng);
+        let id = identify(&model, &s, &opts).unwrap();
+        let mut z: Vec<f64> = (0..6)
+            .map(|b| (id.base[b] - truth[b]) / id.base_std[b])
+            .collect();
+        for (i, truth) in friction.iter().enumerate() {
+            for (k, t) in truth.iter().enumerate() {
+                z.push((id.friction[i][k] - t) / id.friction_std[i][k]);
+            }
+        }
+        if trial == 0 {
+            eprintln!("trial 0: {} samples used, z = {z:.2?}", id.samples);
+        }
+        inside1 += z.iter().filter(|z| z.abs() < 1.0).count();
+        inside2 += z.iter().filter(|z| z.abs() < 2.0).count();
+        total += z.len();
+    }
+    let (f1, f2) = (inside1 as f64 / total as f64, inside2 as f64 / total as f64);
+    eprintln!(
+        "{total} estimates: {:.1} % within 1 σ, {:.1} % within 2 σ",
+        100.0 * f1,
+        100.0 * f2
+    );
+    assert!((0.60..0.77).contains(&f1), "{f1}");
+    assert!((0.92..0.985).contains(&f2), "{f2}");
 }
 
 /// The smallest pseudo-inertia eigenvalue of body parameters `p` (10 entries).

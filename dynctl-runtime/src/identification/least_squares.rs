@@ -1,9 +1,9 @@
 //! Weighted least squares on the base parameters and the joint friction.
 
-use super::filter::SavitzkyGolay;
-use super::linear::{condition_number, solve_normal};
+use super::filter::{noise_gain, Butterworth, SavitzkyGolay};
+use super::linear::least_squares;
 use crate::model::friction::{Coulomb, FRICTION_PARAMETERS};
-use crate::nalgebra::{DMatrix, DVector, SVector};
+use crate::nalgebra::{DVector, SVector};
 use crate::{BaseRegressorModel, Error, ErrorKind};
 use alloc::vec::Vec;
 use core::cmp::Ordering;
@@ -71,9 +71,50 @@ impl<const N: usize> Samples<N> {
         Ok(())
     }
 
+    /// The sampling step of these samples, which must be uniform up to jitter: the mean step
+    /// `h = (t_last − t_0)/(n − 1)`, after checking that no step exceeds 1.5 median steps
+    /// (a missing sample: a gap, an error naming it) and that every sample lies within
+    /// `0.1 h` of the uniform grid `t_0 + k h` (treating jittered samples as uniform changes a signal `x` by `ẋ δt`:
+    /// for `δt ≤ 0.1 h` = 100 µs at 1 kHz, 4e-4 rad/s on a velocity accelerating at
+    /// 4 rad/s², below an encoder-differentiated velocity's noise).
+    pub fn sampling_step(&self) -> Result<f64, Error> {
+        self.check()?;
+        let n = self.len();
+        if n < 2 {
+            return Err(fail(alloc::format!(
+                "samples: {n} samples define no sampling step"
+            )));
+        }
+        let mut steps: Vec<f64> = self.t.windows(2).map(|w| w[1] - w[0]).collect();
+        steps.sort_by(f64::total_cmp);
+        let median = steps[steps.len() / 2];
+        if let Some(k) = (1..n).find(|&k| self.t[k] - self.t[k - 1] > GAP * median) {
+            let step = self.t[k] - self.t[k - 1];
+            return Err(fail(alloc::format!(
+                "samples: a gap of {step} s before sample {k} (t = {} s), {:.1} median steps of \
+                 {median} s: samples are missing; identify the parts on either side separately \
+                 (Samples::slice)",
+                self.t[k],
+                step / median
+            )));
+        }
+        let h = (self.t[n - 1] - self.t[0]) / (n - 1) as f64;
+        if let Some(k) = (0..n).find(|&k| (self.t[k] - self.t[0] - k as f64 * h).abs() > JITTER * h)
+        {
+            return Err(fail(alloc::format!(
+                "samples: sample {k} at t = {} s is {:.3e} s off the uniform grid of step {h} s \
+                 (more than {JITTER} of a step): filtering needs uniformly sampled data (or give \
+                 q̈ and no low-pass or decimation)",
+                self.t[k],
+                self.t[k] - self.t[0] - k as f64 * h
+            )));
+        }
+        Ok(h)
+    }
+
     /// The samples with accelerations: as measured, or `q̈` by `filter` from `q̇` (the first
-    /// and last `m` samples dropped). Fails for non-uniform times (beyond 1e-6 of the mean
-    /// step) when filtering.
+    /// and last `m` samples dropped). Fails when filtering samples that are not uniform
+    /// ([`sampling_step`](Self::sampling_step)).
     pub fn with_accelerations(&self, filter: &SavitzkyGolay) -> Result<Samples<N>, Error> {
         self.check()?;
         if self.qdd.is_some() {
@@ -86,22 +127,43 @@ impl<const N: usize> Samples<N> {
                 2 * m + 1
             )));
         }
-        let h = (self.t[n - 1] - self.t[0]) / (n - 1) as f64;
-        if let Some(k) = (1..n).find(|&k| ((self.t[k] - self.t[k - 1]) - h).abs() > UNIFORM * h) {
-            return Err(fail(alloc::format!(
-                "samples: step {} s before sample {k} differs from the mean {h} s; q̈ can only be \
-                 filtered from uniform samples (or give q̈)",
-                self.t[k] - self.t[k - 1]
-            )));
-        }
+        let h = self.sampling_step()?;
         let mut out = self.slice(m..n - m);
         out.qdd = Some(filter.differentiate(&self.qd, h));
         Ok(out)
     }
+
+    /// The samples with the state `q`, `q̇` (and `q̈`, if measured) through the zero-phase
+    /// low-pass `filter` (uniform samples, [`sampling_step`](Self::sampling_step)); `τ` as
+    /// it was (see [`IdentificationOptions::low_pass`]).
+    pub fn low_passed(&self, filter: &Butterworth) -> Result<Samples<N>, Error> {
+        let h = self.sampling_step()?;
+        Ok(Samples {
+            t: self.t.clone(),
+            q: filter.filter_vectors(&self.q, h)?,
+            qd: filter.filter_vectors(&self.qd, h)?,
+            qdd: match &self.qdd {
+                Some(a) => Some(filter.filter_vectors(a, h)?),
+                None => None,
+            },
+            tau: self.tau.clone(),
+        })
+    }
 }
 
-/// Uniform sampling: every step within this fraction of the mean step.
-const UNIFORM: f64 = 1e-6;
+/// A step longer than this many median steps is a gap (at least one sample missing).
+const GAP: f64 = 1.5;
+/// Jitter: every sample within this fraction of the mean step of the uniform grid (see
+/// [`Samples::sampling_step`]).
+const JITTER: f64 = 0.1;
+/// The parallel filter of [`IdentificationOptions::decimation`]: Butterworth of this order
+/// at [`DECIMATION_CUTOFF`] of the decimated Nyquist frequency, run forward and backward:
+/// the decimated Nyquist frequency is attenuated to `1/(1 + 1.25⁸) = 0.14` and twice it to
+/// `3e-4`, while the band below half the cutoff passes within `1 − 2⁻⁸`.
+const DECIMATION_ORDER: usize = 4;
+/// The parallel filter's cutoff as a fraction of the decimated Nyquist frequency `1/(2Dh)`
+/// (as Gautier, and Matlab's `decimate`).
+const DECIMATION_CUTOFF: f64 = 0.8;
 
 /// A residual's standard deviation is at least this fraction of the joint's RMS effort, so
 /// that noise-free data (zero residual) give finite weights.
@@ -123,16 +185,35 @@ pub struct IdentificationOptions {
     pub weighted: bool,
     /// The differentiator for `q̈` when the samples have none.
     pub filter: SavitzkyGolay,
+    /// A zero-phase low-pass applied to the measured state `q`, `q̇` (and a measured `q̈`)
+    /// before `q̈` is differentiated and the regressor formed (Gautier: removes the
+    /// measurement noise that would enter the regressor and bias the estimate); its
+    /// settling at each end is dropped. Its cutoff must lie well above the excitation's
+    /// band (where it is flat: 10× its highest harmonic keeps the order-4 gain within
+    /// `1e-8` of one) and below the Nyquist frequency. `None`: no low-pass. The efforts are
+    /// filtered only together with the regressor ([`decimation`](Self::decimation)):
+    /// low-passing `τ` alone would break `τ = Y π` wherever the regressor has content above
+    /// the cutoff (the Coulomb column `sign(q̇)` jumps).
+    pub low_pass: Option<Butterworth>,
+    /// Decimation by this factor (1: none): the regressor's columns and `τ` both go through
+    /// the same zero-phase parallel filter (Butterworth of order 4 at 0.8 of the decimated
+    /// Nyquist frequency; `τ = Y π` stays exact because π is constant and the filter
+    /// linear), its settling at each end is dropped and every `decimation`-th sample is
+    /// kept (Gautier & Khalil's parallel filtering).
+    pub decimation: usize,
 }
 
 impl Default for IdentificationOptions {
-    /// Friction with `sign`, weighted, `q̈` over 2·10 + 1 samples.
+    /// Friction with `sign`, weighted, `q̈` over 2·10 + 1 samples, no low-pass, no
+    /// decimation.
     fn default() -> Self {
         IdentificationOptions {
             friction: true,
             coulomb: Coulomb::Sign,
             weighted: true,
             filter: SavitzkyGolay::new(10).expect("a positive half-width"),
+            low_pass: None,
+            decimation: 1,
         }
     }
 }
@@ -150,11 +231,12 @@ pub struct Identified<const N: usize, const B: usize> {
     pub friction_std: [[f64; FRICTION_PARAMETERS]; N],
     /// The Coulomb shape the friction was identified with.
     pub coulomb: Coulomb,
-    /// Each joint's residual standard deviation (N·m), after the final fit.
+    /// Each joint's residual standard deviation (N·m), after the final fit, on the
+    /// processed (filtered, decimated) data.
     pub residual_std: SVector<f64, N>,
     /// The condition number of the stacked (unweighted) regressor `[Y_b  Y_f]`.
     pub condition: f64,
-    /// The samples used (after the filter's ends were dropped).
+    /// The samples used (after the differentiator's ends were dropped, and decimation).
     pub samples: usize,
 }
 
@@ -223,53 +305,63 @@ fn rows<R: BaseRegressorModel<N, B>, const N: usize, const B: usize>(
     out
 }
 
-/// `(Σ wᵢ φᵢφᵢᵀ, Σ wᵢ φᵢ τᵢ)` over the rows, row `r` weighted by joint `r mod N`'s weight.
-fn normal_equations<const N: usize>(
-    rows: &[f64],
-    tau: &[SVector<f64, N>],
-    weights: &SVector<f64, N>,
-    cols: usize,
-) -> (DMatrix<f64>, DVector<f64>) {
-    let mut a = DMatrix::zeros(cols, cols);
-    let mut b = DVector::zeros(cols);
-    for (r, phi) in rows.chunks_exact(cols).enumerate() {
-        let (k, i) = (r / N, r % N);
-        let w = weights[i];
-        for p in 0..cols {
-            let wp = w * phi[p];
-            if wp == 0.0 {
-                continue;
-            }
-            b[p] += wp * tau[k][i];
-            for q in p..cols {
-                a[(p, q)] += wp * phi[q];
-            }
-        }
-    }
-    for p in 0..cols {
-        for q in 0..p {
-            a[(p, q)] = a[(q, p)];
-        }
-    }
-    (a, b)
-}
-
-/// Each joint's residual sum of squares `Σₖ rₖᵢ²` of the fit `x` and its mean square effort.
+/// Each joint's residual sum of squares `Σₖ rₖᵢ²` of the fit `x` and its mean square effort
+/// (`tau` one entry per row, rows `k N + i`).
 fn residual_squares<const N: usize>(
     rows: &[f64],
-    tau: &[SVector<f64, N>],
+    tau: &[f64],
     x: &DVector<f64>,
     cols: usize,
 ) -> (SVector<f64, N>, SVector<f64, N>) {
     let mut sq = SVector::<f64, N>::zeros();
     let mut scale = SVector::<f64, N>::zeros();
     for (r, phi) in rows.chunks_exact(cols).enumerate() {
-        let (k, i) = (r / N, r % N);
+        let i = r % N;
         let pred: f64 = phi.iter().zip(x.iter()).map(|(a, b)| a * b).sum();
-        sq[i] += (tau[k][i] - pred).powi(2);
-        scale[i] += tau[k][i].powi(2);
+        sq[i] += (tau[r] - pred).powi(2);
+        scale[i] += tau[r].powi(2);
     }
-    (sq, scale / tau.len().max(1) as f64)
+    (sq, scale / (tau.len() / N).max(1) as f64)
+}
+
+/// Gautier's parallel filtering and decimation by `factor`: each column of each joint's
+/// regressor rows and each joint's `τ` through the same zero-phase `filter`, then every
+/// `factor`-th sample kept. Returns the decimated rows and efforts.
+fn decimate<const N: usize>(
+    (rows, tau): (&[f64], &[f64]),
+    cols: usize,
+    factor: usize,
+    filter: &Butterworth,
+    h: f64,
+) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    let samples = tau.len() / N;
+    let kept = samples.div_ceil(factor);
+    let mut out_rows = alloc::vec![0.0; kept * N * cols];
+    let mut out_tau = alloc::vec![0.0; kept * N];
+    let mut signal = alloc::vec![0.0; samples];
+    for i in 0..N {
+        for c in 0..=cols {
+            // Column c of joint i's rows (c = cols: τ).
+            for (k, v) in signal.iter_mut().enumerate() {
+                let r = k * N + i;
+                *v = if c < cols { rows[r * cols + c] } else { tau[r] };
+            }
+            for (j, v) in filter
+                .filter(&signal, h)?
+                .into_iter()
+                .step_by(factor)
+                .enumerate()
+            {
+                let r = j * N + i;
+                if c < cols {
+                    out_rows[r * cols + c] = v;
+                } else {
+                    out_tau[r] = v;
+                }
+            }
+        }
+    }
+    Ok((out_rows, out_tau))
 }
 
 /// The weight `1/σ²` of a joint with residual standard deviation `σ` (1 for a joint whose
@@ -293,21 +385,121 @@ fn residual_std<const N: usize>(
     SVector::from_fn(|i, _| libm::sqrt(sq[i] / n).max(SIGMA_FLOOR * libm::sqrt(mean_square[i])))
 }
 
+/// `samples` without `e` samples at each end (a filter's settling), or an error if none
+/// would remain.
+fn trim<const N: usize>(samples: &Samples<N>, e: usize) -> Result<Samples<N>, Error> {
+    let n = samples.len();
+    if n <= 2 * e {
+        return Err(fail(alloc::format!(
+            "identification: {n} samples are too few for the low-pass's {e} settling samples at \
+             each end"
+        )));
+    }
+    Ok(samples.slice(e..n - e))
+}
+
+/// The processed equations: the regressor rows `[Y_b  Y_f]` (row-major, rows `k N + i`),
+/// the efforts (one per row), the samples they come from and the noise ratio `ρ` of the
+/// filters on `τ` (see [`identify`]).
+struct Equations {
+    rows: Vec<f64>,
+    tau: Vec<f64>,
+    samples: usize,
+    noise_ratio: f64,
+}
+
+/// Low-pass, differentiation, the regressor, parallel filtering and decimation, as the
+/// options say.
+fn equations<R, const N: usize, const B: usize>(
+    model: &R,
+    samples: &Samples<N>,
+    opts: &IdentificationOptions,
+    cols: usize,
+) -> Result<Equations, Error>
+where
+    R: BaseRegressorModel<N, B>,
+{
+    if opts.decimation == 0 {
+        return Err(fail(
+            "identification: the decimation factor must be at least 1".into(),
+        ));
+    }
+    let mut chain = Vec::new();
+    let s = match &opts.low_pass {
+        Some(f) => {
+            let e = f.settling(samples.sampling_step()?);
+            trim(&samples.low_passed(f)?, e)?
+        }
+        None => samples.clone(),
+    };
+    let s = s.with_accelerations(&opts.filter)?;
+    let qdd = s.qdd.as_deref().unwrap_or_default();
+    let mut rows = rows(model, &s, qdd, opts, cols);
+    let mut tau: Vec<f64> = s.tau.iter().flat_map(|t| t.iter().copied()).collect();
+    let mut used = s.len();
+    if opts.decimation > 1 {
+        let h = s.sampling_step()?;
+        let parallel = Butterworth::new(
+            DECIMATION_ORDER,
+            DECIMATION_CUTOFF * 0.5 / (opts.decimation as f64 * h),
+        )?;
+        chain.push(parallel);
+        (rows, tau) = decimate::<N>((&rows, &tau), cols, opts.decimation, &parallel, h)?;
+        // Drop the parallel filter's end transients (in decimated samples).
+        let e = parallel.settling(h).div_ceil(opts.decimation);
+        let kept = tau.len() / N;
+        if kept <= 2 * e {
+            return Err(fail(alloc::format!(
+                "identification: {kept} decimated samples are too few for the parallel filter's \
+                 {e} settling samples at each end"
+            )));
+        }
+        rows = rows[e * N * cols..(kept - e) * N * cols].to_vec();
+        tau = tau[e * N..(kept - e) * N].to_vec();
+        used = kept - 2 * e;
+    }
+    // ρ = D Σ gₖ²: white noise of variance σ² on τ leaves a decimated residual of variance
+    // σ² Σ gₖ² whose spectrum at the excitation's low frequencies is that of white noise of
+    // variance σ²/D.
+    let noise_ratio = if chain.is_empty() {
+        1.0
+    } else {
+        opts.decimation as f64 * noise_gain(&chain, samples.sampling_step()?)?
+    };
+    Ok(Equations {
+        rows,
+        tau,
+        samples: used,
+        noise_ratio,
+    })
+}
+
 /// Identifies the base parameters (and, with [`IdentificationOptions::friction`], the
 /// friction) of `model` from `samples` by weighted least squares.
 ///
-/// Each sample gives N equations `τ = Y_b(q, q̇, q̈) π_b + Y_f(q̇) π_f` (`q̈` measured, or by
-/// the options' zero-phase [`SavitzkyGolay`] differentiator from `q̇`). An ordinary fit gives
-/// each joint's residual variance `σᵢ²`; the weighted fit then solves
-/// `min Σ (τᵢ − φᵢᵀx)²/σᵢ²` (Gautier & Khalil's weighting: joints with noisier efforts count
-/// less). The standard deviations are the square roots of the diagonal of
-/// `σ_w² (Φᵀ W Φ)⁻¹` with `σ_w²` the weighted residual variance per degree of freedom
-/// (`rows − unknowns`): the usual estimate for independent zero-mean noise, which shrinks as
-/// `1/√samples`.
+/// Each sample gives N equations `τ = Y_b(q, q̇, q̈) π_b + Y_f(q̇) π_f`. The processing, as
+/// the options say: the zero-phase [`low_pass`](IdentificationOptions::low_pass) of `q`,
+/// `q̇`, `τ`; `q̈` measured, or by the zero-phase [`SavitzkyGolay`] differentiator from `q̇`;
+/// the regressor; the parallel filter and [`decimation`](IdentificationOptions::decimation)
+/// of the regressor and `τ`. An ordinary fit gives each joint's residual variance `σᵢ²`;
+/// the weighted fit then solves `min Σ (τᵢ − φᵢᵀx)²/σᵢ²` (Gautier & Khalil's weighting:
+/// joints with noisier efforts count less). Both by Householder QR of the column-scaled
+/// stacked regressor (never the normal equations, which square its condition number).
 ///
-/// Fails when the samples are inconsistent (lengths, times), too few (fewer equations than
-/// unknowns) or do not excite every unknown (the scaled normal matrix is singular: choose a
-/// richer excitation, or drop the friction columns).
+/// The standard deviations are the square roots of the diagonal of `σ_w² (Φᵀ W Φ)⁻¹` with
+/// `σ_w²` the weighted residual variance per degree of freedom (`rows − unknowns`) divided
+/// by the filters' noise ratio `ρ = D Σ gₖ²` (`g` the impulse response of the filters on
+/// `τ`, `D` the decimation; `ρ = 1` without filters): filtered noise is correlated from
+/// sample to sample, and at the excitation's frequencies (where the filters are flat and
+/// the regressor lives) it acts as white noise of `1/ρ` times its variance. That is the
+/// usual estimate for independent zero-mean effort noise, which shrinks as `1/√samples`;
+/// noise on `q`, `q̇` is covered to the extent the low-pass removes it from the regressor.
+///
+/// Fails when the samples are inconsistent (lengths, times), not uniform where filtering
+/// needs them to be ([`Samples::sampling_step`]: a gap or jitter beyond a tenth of a step),
+/// too few (fewer equations than unknowns) or do not excite every unknown (the scaled
+/// regressor is numerically rank-deficient: choose a richer excitation, or drop the friction
+/// columns).
 ///
 /// ```
 /// use dynctl_runtime::identification::{identify, ExcitationLimits, FourierTrajectory, IdentificationOptions, Samples};
@@ -339,27 +531,22 @@ pub fn identify<R, const N: usize, const B: usize>(
 where
     R: BaseRegressorModel<N, B>,
 {
-    let s = samples.with_accelerations(&opts.filter)?;
-    let qdd = s.qdd.as_deref().unwrap_or_default();
     let cols = B + if opts.friction {
         FRICTION_PARAMETERS * N
     } else {
         0
     };
-    let equations = s.len() * N;
+    let eq = equations::<R, N, B>(model, samples, opts, cols)?;
+    let equations = eq.tau.len();
     if equations <= cols {
         return Err(fail(alloc::format!(
             "identification: {equations} equations for {cols} unknowns; record more samples"
         )));
     }
-    let phi = rows(model, &s, qdd, opts, cols);
-    let ones = SVector::<f64, N>::repeat(1.0);
-    let (a, b) = normal_equations(&phi, &s.tau, &ones, cols);
-    let condition = libm::sqrt(condition_number(&a));
     let not_excited = || {
         fail(alloc::format!(
-            "identification: the data do not excite every unknown (the stacked regressor's \
-             condition number is {condition:.3e}); use a richer excitation{}",
+            "identification: the data do not excite every unknown (the stacked regressor is \
+             numerically rank-deficient); use a richer excitation{}",
             if opts.friction {
                 " or identify without friction"
             } else {
@@ -367,27 +554,29 @@ where
             }
         ))
     };
-    let (mut x, mut inv) = solve_normal(&a, &b).ok_or_else(not_excited)?;
-    let mut res = residual_squares(&phi, &s.tau, &x, cols);
+    let ones = SVector::<f64, N>::repeat(1.0);
+    let ordinary = least_squares(&eq.rows, &eq.tau, |_| 1.0, cols).ok_or_else(not_excited)?;
+    let (condition, mut fit) = (ordinary.condition, ordinary);
+    let mut res = residual_squares::<N>(&eq.rows, &eq.tau, &fit.x, cols);
     let mut w = ones;
     if opts.weighted {
-        w = residual_std(&res, s.len()).map(weight);
-        let (aw, bw) = normal_equations(&phi, &s.tau, &w, cols);
-        (x, inv) = solve_normal(&aw, &bw).ok_or_else(not_excited)?;
-        res = residual_squares(&phi, &s.tau, &x, cols);
+        w = residual_std(&res, eq.samples).map(weight);
+        fit = least_squares(&eq.rows, &eq.tau, |r| w[r % N], cols).ok_or_else(not_excited)?;
+        res = residual_squares::<N>(&eq.rows, &eq.tau, &fit.x, cols);
     }
-    // σ_w²: the weighted residual sum of squares per degree of freedom.
-    let sw2 = w.dot(&res.0) / (equations - cols) as f64;
-    let std = |k: usize| libm::sqrt((sw2 * inv[(k, k)]).max(0.0));
+    // σ_w²: the weighted residual sum of squares per degree of freedom, as white noise.
+    let sw2 = w.dot(&res.0) / (equations - cols) as f64 / eq.noise_ratio;
+    let std = |k: usize| libm::sqrt((sw2 * fit.inverse_diagonal[k]).max(0.0));
+    let x = &fit.x;
     let mut out = Identified {
         base: SVector::from_fn(|k, _| x[k]),
         base_std: SVector::from_fn(|k, _| std(k)),
         friction: [[0.0; FRICTION_PARAMETERS]; N],
         friction_std: [[0.0; FRICTION_PARAMETERS]; N],
         coulomb: opts.coulomb,
-        residual_std: residual_std(&res, s.len()),
+        residual_std: residual_std(&res, eq.samples),
         condition,
-        samples: s.len(),
+        samples: eq.samples,
     };
     if opts.friction {
         for i in 0..N {

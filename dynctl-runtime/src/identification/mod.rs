@@ -27,5 +27,5 @@ pub use excitation::{
     excitation_condition, optimise_excitation, stacked_base_regressor, ExcitationLimits,
     FourierTrajectory,
 };
-pub use filter::SavitzkyGolay;
+pub use filter::{Butterworth, SavitzkyGolay};
 pub use least_squares::{identify, IdentificationOptions, Identified, Samples};
