@@ -73,10 +73,10 @@ where
 /// `Σ_{k < len} (δxₖᵀ Q δxₖ + δuₖᵀ R δuₖ) + δx_lenᵀ Q_f δx_len` under `δuₖ = −K_k δxₖ`, by
 /// the backward Riccati recursion from `P_len = Q_f` (`terminal`); returns `P_0`, the
 /// cost-to-go of the whole horizon. As the horizon grows, `K_0` and `P_0` converge to the
-/// infinite-horizon [`lqr`](super::lqr) solution (when it exists).
+/// infinite-horizon [`lqr`](super::lqr()) solution (when it exists).
 ///
 /// `Q`, `Q_f` symmetric positive semi-definite, `R` symmetric positive definite (errors
-/// otherwise, as for [`lqr`](super::lqr)); no stabilisability is needed over a finite
+/// otherwise, as for [`lqr`](super::lqr())); no stabilisability is needed over a finite
 /// horizon. Allocation-free: the caller owns `gains`.
 ///
 /// ```
@@ -191,7 +191,7 @@ impl<const N: usize, const X: usize> TimeVaryingLqr<N, X> {
     /// The law along the nominal trajectory `points` (`(q, q̇, τ)` at knots `step` apart):
     /// [`linearize_along`], zero-order hold at `step`, [`time_varying_lqr`] with the costs
     /// `q`, `r` and `terminal` (after the last knot; e.g. the infinite-horizon
-    /// [`lqr`](super::lqr)'s `P` at the final state, so the last gains approach its `K`).
+    /// [`lqr`](super::lqr())'s `P` at the final state, so the last gains approach its `K`).
     /// Allocates the linearisations and the gains (once, at design time).
     pub fn along<R: DerivativeModel<N>>(
         model: &R,
