@@ -1,9 +1,14 @@
 //! The generic models' fused terms over all frames run without allocating (a real-time path):
 //! `frames_dynamics_terms` of `GenericFramesModel` and `GenericFloatingFramesModel` under a
-//! counting global allocator. One test in this binary, so no other test allocates meanwhile.
+//! counting global allocator; so do the LQR designs on stack matrices and the time-varying
+//! LQR law. One test in this binary, so no other test allocates meanwhile.
 
+use dynctl_runtime::control::{finite_horizon_lqr, lqr, time_varying_lqr, TimeVaryingLqr};
+use dynctl_runtime::linearization::linearize;
 use dynctl_runtime::model::{body_inertia, rpy_matrix, Root};
+use dynctl_runtime::nalgebra::SMatrix;
 use dynctl_runtime::nalgebra::SVector;
+use dynctl_runtime::{Controller, JointReference};
 use dynctl_runtime::{FloatingFramesModel, FramesModel, GenericFloatingModel, GenericModel};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -70,4 +75,39 @@ fn fused_frames_terms_do_not_allocate() {
     let (n, terms) = allocations(|| robot.frames_dynamics_terms(&q, &v));
     assert_eq!(n, 0, "floating base: {n} allocations");
     assert!(terms.mass_matrix[(0, 0)] > 0.0);
+
+    lqr_design_and_laws();
+}
+
+/// The LQR designs on stack matrices (infinite horizon, finite horizon and time-varying into
+/// a caller's slice) and the time-varying law's `torque` do not allocate.
+fn lqr_design_and_laws() {
+    let arm = GenericModel::<2>::new(dynctl_runtime::model::examples::planar_2r(), None).unwrap();
+    let up = SVector::<f64, 2>::from([std::f64::consts::FRAC_PI_2, 0.0]);
+    let zero = SVector::<f64, 2>::zeros();
+    let sys = linearize::<f64, 2, 4, _>(&arm, &up, &zero, &zero).zoh(1e-3);
+    let (q, r) = (
+        SMatrix::<f64, 4, 4>::identity(),
+        SMatrix::<f64, 2, 2>::identity(),
+    );
+    let (n, sol) = allocations(|| lqr(&sys, &q, &r));
+    assert_eq!(n, 0, "lqr: {n} allocations");
+    let sol = sol.unwrap();
+    let mut gains = [SMatrix::<f64, 2, 4>::zeros(); 8];
+    let systems = [sys; 8];
+    let (n, p) = allocations(|| finite_horizon_lqr(&sys, &q, &r, &sol.p, &mut gains));
+    assert_eq!(n, 0, "finite_horizon_lqr: {n} allocations");
+    assert!((p.unwrap() - sol.p).amax() < 1e-9 * sol.p.amax());
+    let (n, p) = allocations(|| time_varying_lqr(&systems, &q, &r, &sol.p, &mut gains));
+    assert_eq!(
+        (n, p.is_ok()),
+        (0, true),
+        "time_varying_lqr: {n} allocations"
+    );
+    let mut law = TimeVaryingLqr::new(gains.to_vec(), vec![zero; 8], 1e-3).unwrap();
+    let reference = JointReference::hold(up);
+    let (n, tau) =
+        allocations(|| law.torque(3e-3, &(up + SVector::from([0.1, 0.0])), &zero, &reference));
+    assert_eq!(n, 0, "TimeVaryingLqr::torque: {n} allocations");
+    assert!((tau + sol.k.column(0) * 0.1).amax() < 1e-9 * sol.k.amax());
 }
