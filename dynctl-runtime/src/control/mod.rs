@@ -2,7 +2,8 @@
 //!
 //! Every law implements [`Controller`]: given the time, the measured state `(q, q̇)` and a
 //! reference, it returns the joint efforts `τ`. The laws work on `f64`, keep their state in
-//! fixed-size nalgebra types and never allocate.
+//! fixed-size nalgebra types and never allocate in `torque` ([`TimeVaryingLqr`] holds its
+//! gains in a vector allocated when it is built).
 //!
 //! | law | type | reference |
 //! | --- | --- | --- |
@@ -21,6 +22,7 @@
 //! | `τ = M̂q̈_r + Ĉq̇_r + ĝ + K_D s + K sat(s/φ)` | [`SlidingMode`] | [`JointReference`] |
 //! | `τ = Y_b(q, q̇, q̇_r, q̈_r) π̂_b + K_D s`, `π̂̇_b = Γ Y_bᵀ s` | [`SlotineLi`] | [`JointReference`] |
 //! | `τ = τ* − K(x − x*)`, `K` from [`lqr`] | [`Lqr`] | [`JointReference`] |
+//! | `τ = τ_k − K_k(x − x_d)`, `K_k` from [`time_varying_lqr`] | [`TimeVaryingLqr`] | [`JointReference`] |
 //! | `τ = M q̈_d + C q̇_d + g + K e + D ė` | [`PadenPanja`], [`JointImpedance::new`] | [`JointReference`] |
 //! | `τ = M q̈_r + C q̇_r + g + K_D s` | [`PassivityBased`] | [`JointReference`] |
 //! | `τ = M(q̈_d + M_d⁻¹(Ke + Dė + τ_ext)) + n − τ_ext` | [`JointImpedance::with_inertia`] | [`JointReference`] |
@@ -80,6 +82,7 @@ mod passivity;
 mod sliding;
 mod task;
 mod task_ct;
+mod tv_lqr;
 
 pub use adaptive::{AdaptiveGains, SlotineLi};
 pub use backstepping::{Backstepping, DualLoopGains, TaskBackstepping, VelocityPosture};
@@ -95,6 +98,7 @@ pub use passivity::{ImpedanceGains, PadenPanja, PassivityBased, PassivityGains};
 pub use sliding::{SlidingMode, SlidingModeBound, SlidingModeGains};
 pub use task::{orientation_error, task_error, NullSpacePosture, TaskPdGravity, TaskPidGravity};
 pub use task_ct::{AtDesiredState, AtMeasuredState, TaskComputedTorque};
+pub use tv_lqr::{finite_horizon_lqr, time_varying_lqr, TimeVaryingLqr};
 
 pub use crate::trajectory::{JointReference, TaskJointReference, TaskReference};
 
