@@ -32,7 +32,7 @@ pub mod free_flyer;
 pub mod friction;
 mod generic_floating_model;
 mod generic_model;
-#[cfg(feature = "std")]
+#[cfg(feature = "identification")]
 pub mod identification;
 pub mod linearization;
 pub mod model;

@@ -20,7 +20,7 @@ impl SplitMix {
     }
 
     /// Standard normal (Box–Muller).
-    #[cfg_attr(not(feature = "std"), allow(dead_code))]
+    #[cfg_attr(not(feature = "identification"), allow(dead_code))]
     pub(crate) fn normal(&mut self) -> f64 {
         let u = 1.0 - self.uniform(0.0, 1.0); // (0, 1]
         let v = self.uniform(0.0, 1.0);

@@ -1,5 +1,5 @@
 //! Identification of the base inertial parameters and the joint friction from data
-//! (feature `std`).
+//! (feature `identification`, which implies `std`).
 //!
 //! The workflow (Swevers et al.; Gautier & Khalil), each step usable alone:
 //! 1. an excitation: a [`FourierTrajectory`] within [`ExcitationLimits`], scored by the
