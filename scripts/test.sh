@@ -29,6 +29,12 @@ if bash scripts/has-x86-64-v3.sh; then
 fi
 # The runtime (and so generated code) builds without std.
 step cargo build -q -p dynctl-runtime --no-default-features
+# The description parser builds without the code generator, and without syn or prettyplease.
+step cargo build -q -p dynctl-codegen --no-default-features
+if cargo tree -q -p dynctl-codegen --no-default-features -e normal | grep -E '^.* (syn|prettyplease) v'; then
+  echo "test.sh: dynctl-codegen --no-default-features depends on syn or prettyplease" >&2
+  exit 1
+fi
 step cargo clippy --workspace --all-targets -- -D warnings
 # Fuzz smoke: every cargo-fuzz target for DYNCTL_FUZZ_SECONDS (default 10 s; 0 skips) from a
 # debug, sanitizer-free build; skipped with a message without nightly or cargo-fuzz.
