@@ -2,6 +2,7 @@
 //! build-script [`Builder`].
 
 use crate::emit::{emit, EmitOptions};
+use crate::naming::{type_name_for, valid_ident};
 use crate::trace::{self, TraceOptions};
 use crate::{load_model_with, Error, ErrorKind, Model, ParseOptions};
 use dynctl_runtime::registry::Group;
@@ -42,36 +43,9 @@ pub struct Generated {
     pub dof: usize,
 }
 
-/// The type name derived from a robot name: `CamelCase` of its alphanumeric words, prefixed
-/// with `Robot` when it would start with a digit.
-pub fn type_name_for(robot: &str) -> String {
-    let mut out = String::new();
-    for word in robot
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|w| !w.is_empty())
-    {
-        let mut cs = word.chars();
-        if let Some(c) = cs.next() {
-            out.push(c.to_ascii_uppercase());
-            out.extend(cs);
-        }
-    }
-    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
-        out.insert_str(0, "Robot");
-    }
-    out
-}
-
 /// An error about generation (not about the description's content) in `file`.
 fn err(kind: ErrorKind, file: &str, detail: impl Into<String>) -> Error {
     Error::new(kind, file, None, detail)
-}
-
-fn valid_ident(s: &str) -> bool {
-    let mut cs = s.chars();
-    matches!(cs.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
-        && cs.all(|c| c.is_ascii_alphanumeric() || c == '_')
-        && syn::parse_str::<syn::Ident>(s).is_ok()
 }
 
 /// Generates the Rust source for `model`; `source` names the description in the stamp and in

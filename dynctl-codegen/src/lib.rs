@@ -61,6 +61,8 @@ pub mod emit;
 #[cfg(feature = "generate")]
 pub mod generate;
 #[cfg(feature = "generate")]
+pub mod naming;
+#[cfg(feature = "generate")]
 pub mod stats;
 #[cfg(feature = "generate")]
 pub mod sym;

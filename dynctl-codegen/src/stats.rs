@@ -42,10 +42,7 @@ pub struct OpTable {
 impl OpRow {
     /// The generated function's name: the function's, with `_{index}` for a frame's.
     pub fn code_name(&self) -> String {
-        match &self.frame {
-            Some((k, _)) => format!("{}_{k}", self.function),
-            None => self.function.to_string(),
-        }
+        crate::naming::code_name(self.function, self.frame.as_ref().map(|f| f.0))
     }
 }
 

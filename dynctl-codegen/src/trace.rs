@@ -91,10 +91,7 @@ impl TracedFunction {
     /// The name of its generated code: the trait method's, with `_{frame}` for a per-frame
     /// function (`frame_jacobian_1`).
     pub fn code_name(&self) -> String {
-        match self.frame {
-            Some(k) => format!("{}_{k}", self.name),
-            None => self.name.to_string(),
-        }
+        crate::naming::code_name(self.name, self.frame)
     }
 }
 

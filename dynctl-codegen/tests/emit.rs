@@ -157,13 +157,13 @@ fn bad_options_are_errors() {
 
 #[test]
 fn type_names_derive_from_robot_names() {
-    assert_eq!(dynctl_codegen::generate::type_name_for("ur5"), "Ur5");
+    assert_eq!(dynctl_codegen::naming::type_name_for("ur5"), "Ur5");
     assert_eq!(
-        dynctl_codegen::generate::type_name_for("planar_2r"),
+        dynctl_codegen::naming::type_name_for("planar_2r"),
         "Planar2r"
     );
     assert_eq!(
-        dynctl_codegen::generate::type_name_for("6dof-arm"),
+        dynctl_codegen::naming::type_name_for("6dof-arm"),
         "Robot6dofArm"
     );
 }

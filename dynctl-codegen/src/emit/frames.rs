@@ -4,7 +4,7 @@
 //! frames.
 
 use super::{return_type, trait_of, RT};
-use crate::generate::type_name_for;
+use crate::naming::{code_name, type_name_for};
 use crate::trace::FunctionSet;
 use dynctl_runtime::registry::Group;
 use std::collections::BTreeSet;
@@ -41,8 +41,8 @@ pub(super) fn dispatch(set: &FunctionSet) -> String {
             };
             let _ = writeln!(
                 arms,
-                "{pattern} => Self::{}_{k}({}),",
-                spec.name,
+                "{pattern} => Self::{}({}),",
+                code_name(spec.name, Some(k)),
                 call.join(", ")
             );
         }
