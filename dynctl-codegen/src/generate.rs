@@ -78,22 +78,7 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         }
         None => type_name_for(&model.name),
     };
-    let mut groups = vec![Group::Robot];
-    for &g in &opts.groups {
-        for &g in std::iter::once(&g).chain(g.companions()) {
-            if !groups.contains(&g) {
-                groups.push(g);
-            }
-        }
-    }
-    if !frames.is_empty() {
-        groups.push(Group::Frames);
-    }
-    let trace_opts = TraceOptions {
-        groups,
-        frames,
-        ..TraceOptions::default()
-    };
+    let trace_opts = TraceOptions::with_groups(&opts.groups, frames);
     // The tip is a frame of the model: tracing fails only when the model does not validate.
     let set = trace::trace_with(&model, tip, trace_opts)
         .map_err(|e| err(ErrorKind::InvalidModel, source, e.to_string()))?;

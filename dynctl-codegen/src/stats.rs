@@ -62,22 +62,7 @@ pub fn op_table_with(
     groups: &[Group],
     frames: &[usize],
 ) -> Result<(OpTable, FunctionSet), Error> {
-    let mut all = vec![Group::Robot];
-    let listed = (!frames.is_empty()).then_some(&Group::Frames);
-    for g in groups
-        .iter()
-        .chain(listed)
-        .flat_map(|g| std::iter::once(g).chain(g.companions()))
-    {
-        if !all.contains(g) {
-            all.push(*g);
-        }
-    }
-    let opts = TraceOptions {
-        groups: all,
-        frames: frames.to_vec(),
-        ..TraceOptions::default()
-    };
+    let opts = TraceOptions::with_groups(groups, frames.to_vec());
     let set = trace_with(model, tip.unwrap_or_else(|| model.default_tip()), opts)?;
     Ok((table_of(&set), set))
 }

@@ -182,6 +182,30 @@ pub struct TraceOptions {
     pub frames: Vec<usize>,
 }
 
+impl TraceOptions {
+    /// The options that trace [`Group::Robot`], each of the opt-in `groups` with its
+    /// [`companions`](Group::companions), and [`Group::Frames`] for `frames` (indices into
+    /// `model.frames`) when any are listed; each group once (`generate`, `stats`).
+    pub fn with_groups(groups: &[Group], frames: Vec<usize>) -> Self {
+        let listed = (!frames.is_empty()).then_some(&Group::Frames);
+        let mut all = vec![Group::Robot];
+        for &g in groups
+            .iter()
+            .chain(listed)
+            .flat_map(|g| std::iter::once(g).chain(g.companions()))
+        {
+            if !all.contains(&g) {
+                all.push(g);
+            }
+        }
+        TraceOptions {
+            groups: all,
+            frames,
+            ..TraceOptions::default()
+        }
+    }
+}
+
 impl Default for TraceOptions {
     fn default() -> Self {
         TraceOptions {
