@@ -79,9 +79,9 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         None => type_name_for(&model.name),
     };
     let trace_opts = TraceOptions::with_groups(&opts.groups, frames);
-    // The tip is a frame of the model: tracing fails only when the model does not validate.
-    let set = trace::trace_with(&model, tip, trace_opts)
-        .map_err(|e| err(ErrorKind::InvalidModel, source, e.to_string()))?;
+    // The tip is a frame of the model: tracing fails only when the model does not validate or
+    // has a group without a floating form.
+    let set = trace::trace_with(&model, tip, trace_opts).map_err(|e| e.in_file(source))?;
     let code = emit(
         &set,
         &EmitOptions {

@@ -2,8 +2,8 @@
 
 use crate::sym::OpCounts;
 use crate::trace::{trace, trace_with, FunctionSet, TraceOptions};
+use crate::Error;
 use dynctl_runtime::registry::Group;
-use dynctl_runtime::Error;
 use dynctl_runtime::Model;
 use std::fmt::Write;
 

@@ -20,10 +20,11 @@
 //! per step of the critical path.
 
 use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym};
+use crate::{Error, ErrorKind};
 use dynctl_runtime::algorithms::{model_parameters, BODY_PARAMETERS};
 use dynctl_runtime::model::transform::regroup_inertias;
 use dynctl_runtime::registry::{Context, Dims, Function, Group, Layout, Method};
-use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Error, ErrorKind, Model, Real};
+use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Model, Real};
 use std::collections::BTreeMap;
 
 /// A named block of consecutive outputs of a [`TracedFunction`].
@@ -219,12 +220,16 @@ impl Default for TraceOptions {
 /// Traces every function of `model` for the tip frame `tip` (an index into `model.frames`),
 /// with the default [`TraceOptions`].
 ///
-/// Fails when the model does not validate or `tip` is not a frame of it.
+/// Fails when the model does not validate ([`ErrorKind::InvalidModel`]), has more than
+/// [`MAX_DOF`] joints ([`ErrorKind::TooLarge`]) or `tip` is not a frame of it
+/// ([`ErrorKind::UnknownTip`]); the error names no file.
 pub fn trace(model: &Model, tip: usize) -> Result<FunctionSet, Error> {
     trace_with(model, tip, TraceOptions::default())
 }
 
-/// Traces the functions of `options.groups` of `model` for the tip frame `tip`.
+/// Traces the functions of `options.groups` of `model` for the tip frame `tip`; fails as
+/// [`trace`] does, and with [`ErrorKind::InvalidModel`] for a group without a floating form on
+/// a model with a free-flying base.
 pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<FunctionSet, Error> {
     check(model, tip)?;
     if let Some(g) = options
@@ -232,8 +237,8 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
         .iter()
         .find(|g| model.is_floating() && !g.supports_floating_base())
     {
-        return Err(Error::new(
-            ErrorKind::Model,
+        return Err(Error::in_memory(
+            ErrorKind::InvalidModel,
             format!(
                 "model `{}` has a free-flying base: the `{}` functions are not generated for a \
                  floating base yet (the floating model has its dynamics and frames)",
@@ -365,15 +370,18 @@ pub fn too_many_joints(model: &Model) -> Option<String> {
 
 /// The model validates, is small enough ([`MAX_DOF`]) and `tip` is one of its frames.
 fn check(model: &Model, tip: usize) -> Result<(), Error> {
-    model
-        .validate()
-        .map_err(|e| Error::new(ErrorKind::Model, format!("model `{}`: {e}", model.name)))?;
+    model.validate().map_err(|e| {
+        Error::in_memory(
+            ErrorKind::InvalidModel,
+            format!("model `{}`: {e}", model.name),
+        )
+    })?;
     if let Some(why) = too_many_joints(model) {
-        return Err(Error::new(ErrorKind::Model, why));
+        return Err(Error::in_memory(ErrorKind::TooLarge, why));
     }
     if tip >= model.frames.len() {
-        return Err(Error::new(
-            ErrorKind::Model,
+        return Err(Error::in_memory(
+            ErrorKind::UnknownTip,
             format!(
                 "model `{}` has {} frames; tip index {tip} does not exist",
                 model.name,

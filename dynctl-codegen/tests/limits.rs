@@ -45,6 +45,8 @@ fn too_many_joints_are_refused_before_tracing() {
             assert!(msg.contains(&part), "{part:?} not in {msg}");
         }
         let e = trace(&m, m.default_tip()).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::TooLarge);
+        assert!(e.to_string().starts_with("model `big` has"), "{e}");
         assert!(e.to_string().contains("MAX_DOF"), "{e}");
     }
 }

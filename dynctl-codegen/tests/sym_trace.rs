@@ -242,8 +242,15 @@ fn op_table_json_lists_every_function_with_its_counts() {
     assert!(json.contains("\"method\": \"crba+ltdl\"") || json.contains("\"method\": \"aba\""));
     let text = table.render_text();
     assert_eq!(text.lines().count(), 2 + robot_functions().len());
-    // Unknown tips are errors, not panics.
-    assert!(trace(&model, model.frames.len()).is_err());
+    // Unknown tips are errors, not panics: the crate's error, naming no file (a model in memory).
+    let e = trace(&model, model.frames.len()).unwrap_err();
+    assert_eq!(e.kind(), dynctl_codegen::ErrorKind::UnknownTip);
+    assert_eq!(e.file(), "");
+    assert!(
+        e.to_string()
+            .starts_with(&format!("model `{}` has", model.name)),
+        "{e}"
+    );
 }
 
 #[test]

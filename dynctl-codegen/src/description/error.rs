@@ -64,7 +64,8 @@ pub enum ErrorKind {
 /// An error reading or validating a robot description, or generating code from it.
 ///
 /// Displays as `FILE:LINE: ELEMENT: PROBLEM` (or `FILE: ...` when no line is known), e.g.
-/// ``robots/arm.urdf:42: joint `elbow`: axis is zero``.
+/// ``robots/arm.urdf:42: joint `elbow`: axis is zero``; an error about a model in memory
+/// (from the tracer, which knows no file) displays as the problem alone.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Error {
     kind: ErrorKind,
@@ -89,12 +90,27 @@ impl Error {
         }
     }
 
+    /// An error about a model in memory, not about a file (the tracer's): no file, no line.
+    pub(crate) fn in_memory(kind: ErrorKind, detail: impl Into<String>) -> Self {
+        Error::new(kind, "", None, detail)
+    }
+
+    /// The error naming `file` when it names none yet (the description an in-memory model
+    /// came from).
+    pub(crate) fn in_file(mut self, file: &str) -> Self {
+        if self.file.is_empty() {
+            self.file = file.to_string();
+        }
+        self
+    }
+
     /// The class of the problem.
     pub fn kind(&self) -> ErrorKind {
         self.kind
     }
 
-    /// The file the description came from, as given by the caller.
+    /// The file the description came from, as given by the caller (empty for an error about
+    /// a model in memory).
     pub fn file(&self) -> &str {
         &self.file
     }
@@ -118,6 +134,7 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.line {
+            _ if self.file.is_empty() => f.write_str(&self.detail),
             Some(line) => write!(f, "{}:{}: {}", self.file, line, self.detail),
             None => write!(f, "{}: {}", self.file, self.detail),
         }
