@@ -51,9 +51,6 @@ fn err(kind: ErrorKind, file: &str, detail: impl Into<String>) -> Error {
 /// Generates the Rust source for `model`; `source` names the description in the stamp and in
 /// errors.
 pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated, Error> {
-    if let Some(why) = trace::too_many_joints(model) {
-        return Err(err(ErrorKind::TooLarge, source, why));
-    }
     let mut model = model.clone();
     if let Some(g) = opts.gravity {
         if g.iter().any(|x| !x.is_finite()) {

@@ -355,20 +355,8 @@ fn instances(f: Function, frames: &[usize]) -> Vec<(Option<usize>, Option<usize>
 /// `GenericModel`, whose cost is linear (RNEA, ABA) to quadratic (CRBA) in N.
 pub const MAX_DOF: usize = 100;
 
-/// The refusal of a model with more than [`MAX_DOF`] joints (before any tracing).
-pub fn too_many_joints(model: &Model) -> Option<String> {
-    (model.dof() > MAX_DOF).then(|| {
-        format!(
-            "model `{}` has {} joints; dynctl generates code for at most {MAX_DOF} \
-             (dynctl_codegen::trace::MAX_DOF: the code grows as N² to N³ and rustc cannot compile \
-             it in reasonable time beyond); use dynctl_runtime::GenericModel for it",
-            model.name,
-            model.dof()
-        )
-    })
-}
-
-/// The model validates, is small enough ([`MAX_DOF`]) and `tip` is one of its frames.
+/// The model validates, is small enough (the one check of [`MAX_DOF`], before any tracing)
+/// and `tip` is one of its frames.
 fn check(model: &Model, tip: usize) -> Result<(), Error> {
     model.validate().map_err(|e| {
         Error::in_memory(
@@ -376,7 +364,14 @@ fn check(model: &Model, tip: usize) -> Result<(), Error> {
             format!("model `{}`: {e}", model.name),
         )
     })?;
-    if let Some(why) = too_many_joints(model) {
+    if model.dof() > MAX_DOF {
+        let why = format!(
+            "model `{}` has {} joints; dynctl generates code for at most {MAX_DOF} \
+             (dynctl_codegen::trace::MAX_DOF: the code grows as N² to N³ and rustc cannot compile \
+             it in reasonable time beyond); use dynctl_runtime::GenericModel for it",
+            model.name,
+            model.dof()
+        );
         return Err(Error::in_memory(ErrorKind::TooLarge, why));
     }
     if tip >= model.frames.len() {
