@@ -23,38 +23,35 @@ use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym}
 use crate::{Error, ErrorKind};
 use dynctl_runtime::algorithms::{model_parameters, BODY_PARAMETERS};
 use dynctl_runtime::model::transform::regroup_inertias;
-use dynctl_runtime::registry::{Context, Dims, Function, Group, Layout, Method};
+use dynctl_runtime::registry::{Block, Context, Dims, Function, Group, Method};
 use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Model, Real};
 use std::collections::BTreeMap;
 
-/// A named block of consecutive outputs of a [`TracedFunction`].
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// A block of consecutive outputs of a [`TracedFunction`]: the registry's [`Block`] (its name,
+/// shape, element order and count) at an offset.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Part {
-    /// What the block is: its [`Block`](dynctl_runtime::registry::Block) name (a function's
-    /// or a field's, or `translation` / `rotation` for the halves of a pose).
-    pub name: &'static str,
+    /// What the block is and its shape: a function's or a field's, or `translation` /
+    /// `rotation` for the halves of a pose.
+    pub block: Block,
     /// Index of its first output.
     pub offset: usize,
-    /// Rows.
-    pub rows: usize,
-    /// Columns.
-    pub cols: usize,
-    /// Element order within each value of the block.
-    pub layout: Layout,
-    /// How many `rows × cols` values the block holds one after another (F for a per-frame
-    /// field, [`Block::count`](dynctl_runtime::registry::Block::count); 1 otherwise).
-    pub count: usize,
 }
 
 impl Part {
     /// Number of outputs in the block.
     pub fn len(&self) -> usize {
-        self.rows * self.cols * self.count
+        self.block.len()
     }
 
-    /// Index of the first output of the block's value `k` (below [`count`](Self::count)).
+    /// The indices of its outputs (into [`TracedFunction::outputs`]).
+    pub fn range(&self) -> std::ops::Range<usize> {
+        self.offset..self.offset + self.len()
+    }
+
+    /// Index of the first output of the block's value `k` (below [`Block::count`]).
     pub fn value_offset(&self, k: usize) -> usize {
-        self.offset + k * self.rows * self.cols
+        self.offset + k * self.block.rows * self.block.cols
     }
 
     /// Whether the block is empty (a 0-DoF model's matrices).
@@ -433,16 +430,9 @@ fn choose(
     let parts = f
         .blocks(dims)
         .into_iter()
-        .map(|b| {
-            let part = Part {
-                name: b.name,
-                offset,
-                rows: b.rows,
-                cols: b.cols,
-                layout: b.layout,
-                count: b.count,
-            };
-            offset += b.len();
+        .map(|block| {
+            let part = Part { block, offset };
+            offset += block.len();
             part
         })
         .collect();

@@ -78,13 +78,13 @@ pub(super) fn assemble(
         // The block's value `k` as the local `var`.
         let one = |a: &mut Assembler<'_>, var: &str, k: usize| match rotation {
             Some(r) => a.pose(var, p.value_offset(k), r.value_offset(k)),
-            None => a.matrix(var, p.value_offset(k), p.rows, p.cols),
+            None => a.matrix(var, p.value_offset(k), p.block.rows, p.block.cols),
         };
         if !per_frame {
             return one(a, var, 0);
         }
         // One local per frame, `{var}_{k}`, then the array of them.
-        let vars: Vec<String> = (0..p.count).map(|k| format!("{var}_{k}")).collect();
+        let vars: Vec<String> = (0..p.block.count).map(|k| format!("{var}_{k}")).collect();
         for (k, name) in vars.iter().enumerate() {
             one(a, name, k);
         }

@@ -51,7 +51,7 @@ impl<'a> Split<'a> {
         let mut needs_slot = vec![false; g.len()];
         let mut direct: BTreeMap<NodeId, Vec<(String, usize)>> = BTreeMap::new();
         for (part, var) in f.parts.iter().zip(results) {
-            let entries = f.outputs[part.offset..part.offset + part.len()].iter();
+            let entries = f.outputs[part.range()].iter();
             for (i, &id) in entries.enumerate() {
                 match var {
                     _ if g.node(id).is_leaf() => {}
@@ -186,19 +186,16 @@ pub(super) fn print_split(
     };
     for (part, var) in f.parts.iter().zip(&results) {
         let Some(var) = var else { continue };
-        let ty = format!("{RT}::nalgebra::SMatrix<T, {}, {}>", part.rows, part.cols);
+        let (rows, cols) = (part.block.rows, part.block.cols);
+        let ty = format!("{RT}::nalgebra::SMatrix<T, {rows}, {cols}>");
         let _ = writeln!(
             out,
-            "let mut {var} = {RT}::nalgebra::SMatrix::<T, {}, {}>::zeros();",
-            part.rows, part.cols
+            "let mut {var} = {RT}::nalgebra::SMatrix::<T, {rows}, {cols}>::zeros();"
         );
         args.push(format!("{var}: &mut {ty}"));
         call_args.push(format!("&mut {var}"));
         written.declared.insert(var.clone());
-        for (i, &id) in f.outputs[part.offset..part.offset + part.len()]
-            .iter()
-            .enumerate()
-        {
+        for (i, &id) in f.outputs[part.range()].iter().enumerate() {
             written.outputs[part.offset + i] = split.direct.contains_key(&id);
         }
     }
@@ -385,14 +382,14 @@ mod tests {
         }
         let outputs = rec.nodes(&[x, Sym::zero(), x, q[1]]);
         let g = rec.finish();
-        let part = crate::trace::Part {
+        let block = dynctl_runtime::registry::Block {
             name: "mass_matrix_with",
-            offset: 0,
             rows: 2,
             cols: 2,
             layout: dynctl_runtime::registry::Layout::ColMajor,
             count: 1,
         };
+        let part = crate::trace::Part { block, offset: 0 };
         let f = mass_matrix_with(outputs, vec![part]);
         let plan = Plan::new(&g, &f.outputs);
         let mut places = vec![Place::Inline; g.len()];
