@@ -1,7 +1,7 @@
 //! From a description file to generated Rust: [`generate`] (a model in memory) and the
 //! build-script [`Builder`].
 
-use crate::emit::{emit, EmitOptions};
+use crate::emit::{emit, EmitOptions, RUNTIME};
 use crate::naming::{type_name_for, valid_ident};
 use crate::trace::{self, TraceOptions};
 use crate::{load_model_with, Error, ErrorKind, Model, ParseOptions};
@@ -28,6 +28,10 @@ pub struct Options {
     /// Frames (link or frame names) of the generated `FramesModel<N, F>`: each frame's pose,
     /// Jacobian and `J̇q̇`, in this order; empty (the default) generates no `FramesModel`.
     pub frames: Vec<String>,
+    /// The path the generated code names the runtime by; `None`: `::dynctl_runtime`
+    /// ([`emit::RUNTIME`](crate::emit::RUNTIME)). `::dynctl` for a crate that depends on the
+    /// facade only.
+    pub runtime: Option<String>,
 }
 
 /// Generated code and what went into it.
@@ -86,6 +90,7 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
             source: source.to_string(),
             joint_names: model.joints.iter().map(|j| j.name.clone()).collect(),
             gravity: model.gravity,
+            runtime: opts.runtime.clone().unwrap_or_else(|| RUNTIME.to_string()),
         },
     );
     Ok(Generated {
@@ -251,6 +256,12 @@ impl Builder {
     /// `frames_dynamics_terms` over all of them.
     pub fn frames<S: Into<String>>(&mut self, frames: impl IntoIterator<Item = S>) -> &mut Self {
         self.opts.frames = frames.into_iter().map(Into::into).collect();
+        self
+    }
+    /// The path the generated code names the runtime by (default `::dynctl_runtime`; `::dynctl`
+    /// when the crate depends on the `dynctl` facade only).
+    pub fn runtime(&mut self, path: impl Into<String>) -> &mut Self {
+        self.opts.runtime = Some(path.into());
         self
     }
     /// Each joint's armature (rotor inertia, kg·m² or kg), in joint order (default: the

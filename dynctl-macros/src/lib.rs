@@ -46,8 +46,8 @@ pub fn robot_model(input: TokenStream) -> TokenStream {
 }
 
 struct Args {
-    /// The path generated code names the runtime by (`::dynctl_runtime` unless the facade
-    /// passes its own `$crate` through the hidden `@runtime PATH,` prefix).
+    /// The path of the runtime crate when the facade passes its own `$crate` through the hidden
+    /// `@runtime PATH,` prefix; `None`: generated code names `::dynctl_runtime`.
     runtime: Option<proc_macro2::TokenStream>,
     path: LitStr,
     name: Option<Ident>,
@@ -217,9 +217,18 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
         .map_err(|e| syn::Error::new(args.path.span(), e.to_string()))?;
     let warnings = warnings_at(args.path.span(), &parsed.warnings);
     let model = parsed.model;
+    let name = args.name.as_ref().map(Ident::to_string);
+    // A `$crate` has no text to print: the code names the runtime by an alias of the path, one
+    // per type (two models in one module do not collide), bound by a `use` next to it.
+    let alias = args.runtime.as_ref().map(|_| {
+        let type_name = name
+            .clone()
+            .unwrap_or_else(|| dynctl_codegen::naming::type_name_for(&model.name));
+        format!("__dynctl_runtime_{type_name}")
+    });
     let opts = dynctl_codegen::Options {
         tip: args.tip.as_ref().map(LitStr::value),
-        name: args.name.as_ref().map(Ident::to_string),
+        name,
         gravity: args.gravity.map(|(g, _)| g),
         groups: args.groups.clone(),
         armature: args.armature.as_ref().map(|(a, _)| a.clone()),
@@ -227,6 +236,7 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
             .frames
             .as_ref()
             .map_or_else(Vec::new, |(f, _)| f.clone()),
+        runtime: alias.clone(),
     };
     let generated = dynctl_codegen::generate(&model, &rel, &opts).map_err(|e| {
         // Point at the option the error is about when there is one.
@@ -246,12 +256,17 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
     let code: proc_macro2::TokenStream = generated.code.parse().map_err(|e| {
         syn::Error::new(args.path.span(), format!("generated code did not lex: {e}"))
     })?;
-    let code = match &args.runtime {
-        Some(runtime) => replace_runtime_path(code, runtime),
-        None => code,
+    // The alias is a valid identifier: generation accepted the type name it ends with.
+    let runtime_alias = match (&args.runtime, &alias) {
+        (Some(path), Some(alias)) => {
+            let alias = Ident::new(alias, Span::call_site());
+            quote! { use #path as #alias; }
+        }
+        _ => proc_macro2::TokenStream::new(),
     };
     let abs = path.to_string_lossy().into_owned();
     Ok(quote! {
+        #runtime_alias
         #code
         const _: &[u8] = include_bytes!(#abs);
         #warnings
@@ -274,37 +289,4 @@ fn warnings_at(span: Span, warnings: &[dynctl_codegen::Warning]) -> proc_macro2:
             }
         })
         .collect()
-}
-
-/// Replaces every `::dynctl_runtime` in `ts` by `runtime` (the facade's `$crate`).
-fn replace_runtime_path(
-    ts: proc_macro2::TokenStream,
-    runtime: &proc_macro2::TokenStream,
-) -> proc_macro2::TokenStream {
-    use proc_macro2::{Group, TokenTree};
-    let tokens: Vec<TokenTree> = ts.into_iter().collect();
-    let mut out = Vec::with_capacity(tokens.len());
-    let mut i = 0;
-    while i < tokens.len() {
-        let is_path = matches!(
-            (&tokens[i], tokens.get(i + 1), tokens.get(i + 2)),
-            (TokenTree::Punct(a), Some(TokenTree::Punct(b)), Some(TokenTree::Ident(id)))
-                if a.as_char() == ':' && b.as_char() == ':' && id == "dynctl_runtime"
-        );
-        if is_path {
-            out.extend(runtime.clone());
-            i += 3;
-            continue;
-        }
-        match &tokens[i] {
-            TokenTree::Group(g) => {
-                let mut ng = Group::new(g.delimiter(), replace_runtime_path(g.stream(), runtime));
-                ng.set_span(g.span());
-                out.push(TokenTree::Group(ng));
-            }
-            t => out.push(t.clone()),
-        }
-        i += 1;
-    }
-    out.into_iter().collect()
 }

@@ -124,6 +124,7 @@ fn emit_code(model: &Model, set: &trace::FunctionSet) {
             source: "fuzz".into(),
             joint_names: model.joints.iter().map(|j| j.name.clone()).collect(),
             gravity: model.gravity,
+            runtime: dynctl_codegen::emit::RUNTIME.into(),
         },
     );
 }

@@ -41,6 +41,10 @@ pub struct Args {
     /// description's).
     #[arg(long, value_delimiter = ',')]
     pub armature: Option<Vec<f64>>,
+    /// The path the generated code names the runtime by (default `::dynctl_runtime`;
+    /// `::dynctl` for a crate that depends on the facade only).
+    #[arg(long, value_name = "PATH")]
+    pub runtime: Option<String>,
     /// How the description is read.
     #[command(flatten)]
     pub parse: super::ParseArgs,
@@ -94,6 +98,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         groups: args.groups(),
         armature: args.armature.clone(),
         frames: args.frames.clone(),
+        runtime: args.runtime.clone(),
     };
     let source = args.robot.display().to_string();
     let generated = generate(&model, &source, &opts)?;

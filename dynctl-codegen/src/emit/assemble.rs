@@ -2,7 +2,6 @@
 //! [`Returns`] describes it.
 
 use super::print::{expr, Place};
-use super::RT;
 use crate::sym::{Graph, NodeId};
 use crate::trace::TracedFunction;
 use dynctl_runtime::registry::{Returns, Value};
@@ -58,9 +57,11 @@ pub(super) fn assemble(
     places: &[Place],
     fuse: &[Option<NodeId>],
     written: &Written,
+    rt: &str,
 ) -> String {
     let mut a = Assembler {
         g,
+        rt,
         outputs: &f.outputs,
         places,
         fuse,
@@ -103,7 +104,7 @@ pub(super) fn assemble(
                 value(&mut a, &format!("v{k}"), v);
                 inits.push(format!("{field}: v{k}"));
             }
-            let _ = write!(a.out, "{RT}::{name} {{ {} }}", inits.join(", "));
+            let _ = write!(a.out, "{}::{name} {{ {} }}", a.rt, inits.join(", "));
         }
         Returns::Tuple(fields) => {
             let vars: Vec<String> = (0..fields.len()).map(|k| format!("v{k}")).collect();
@@ -119,6 +120,8 @@ pub(super) fn assemble(
 /// Prints `let` statements for the blocks of a result.
 struct Assembler<'a> {
     g: &'a Graph,
+    /// The runtime's path ([`EmitOptions::runtime`](super::EmitOptions::runtime)).
+    rt: &'a str,
     outputs: &'a [NodeId],
     places: &'a [Place],
     fuse: &'a [Option<NodeId>],
@@ -142,7 +145,8 @@ impl Assembler<'_> {
     /// assigned again.
     fn fill(&mut self, var: &str, ty: &str, off: usize, len: usize, rows_of: Option<usize>) {
         if !self.written.declared.contains(var) {
-            let _ = writeln!(self.out, "let mut {var} = {RT}::nalgebra::{ty}::zeros();");
+            let rt = self.rt;
+            let _ = writeln!(self.out, "let mut {var} = {rt}::nalgebra::{ty}::zeros();");
         }
         let written = self.written;
         let done = |i: usize| written.outputs.get(off + i).copied().unwrap_or(false);
@@ -169,13 +173,14 @@ impl Assembler<'_> {
     fn pose(&mut self, var: &str, translation: usize, rotation: usize) {
         self.fill("t", "Vector3::<T>", translation, 3, None);
         self.fill("r", "Matrix3::<T>", rotation, 9, Some(3));
+        let rt = self.rt;
         let _ = writeln!(
             self.out,
-            "let r = {RT}::nalgebra::Rotation3::from_matrix_unchecked(r);"
+            "let r = {rt}::nalgebra::Rotation3::from_matrix_unchecked(r);"
         );
         let _ = writeln!(
             self.out,
-            "let {var} = {RT}::nalgebra::IsometryMatrix3::from_parts(t.into(), r);"
+            "let {var} = {rt}::nalgebra::IsometryMatrix3::from_parts(t.into(), r);"
         );
     }
 }

@@ -3,7 +3,7 @@
 //! [`FrameId`](dynctl_runtime::FrameId), the `FRAME_NAMES` constant and the enum of the
 //! frames.
 
-use super::{return_type, trait_of, RT};
+use super::{return_type, trait_of};
 use crate::naming::{code_name, type_name_for};
 use crate::trace::FunctionSet;
 use dynctl_runtime::registry::Group;
@@ -12,7 +12,7 @@ use std::fmt::Write;
 
 /// The trait methods of the per-frame functions: `match frame.index()` over the frames'
 /// functions (the last frame's as the catch-all arm, a `FrameId<F>` being below F).
-pub(super) fn dispatch(set: &FunctionSet) -> String {
+pub(super) fn dispatch(set: &FunctionSet, rt: &str) -> String {
     let per_frame: BTreeSet<_> = set
         .functions
         .iter()
@@ -27,7 +27,7 @@ pub(super) fn dispatch(set: &FunctionSet) -> String {
             .iter()
             .map(|k| {
                 let len = k.len(&set.dims);
-                format!("{}: &{RT}::nalgebra::SVector<T, {len}>", k.name())
+                format!("{}: &{rt}::nalgebra::SVector<T, {len}>", k.name())
             })
             .collect();
         let call: Vec<&str> = spec.inputs.iter().map(|k| k.name()).collect();
@@ -48,13 +48,13 @@ pub(super) fn dispatch(set: &FunctionSet) -> String {
         }
         let _ = write!(
             out,
-            "/// {doc}\n#[inline]\nfn {name}<T: {RT}::Float>(&self, frame: {RT}::FrameId<{f}>, {params}) -> {ret} {{\n\
+            "/// {doc}\n#[inline]\nfn {name}<T: {rt}::Float>(&self, frame: {rt}::FrameId<{f}>, {params}) -> {ret} {{\n\
              match frame.index() {{\n{arms}}}\n}}\n",
             doc = spec.doc,
             name = spec.name,
             f = set.frames.len(),
             params = params.join(", "),
-            ret = return_type(set, function),
+            ret = return_type(set, function, rt),
         );
     }
     out
@@ -62,7 +62,7 @@ pub(super) fn dispatch(set: &FunctionSet) -> String {
 
 /// The inherent items of the frames (`FRAME_NAMES`, the per-frame functions) and the frame
 /// enum `{Type}Frame`; nothing when no frame was traced.
-pub(super) fn items(set: &FunctionSet, type_name: &str, per_frame: &str) -> String {
+pub(super) fn items(set: &FunctionSet, (type_name, rt): (&str, &str), per_frame: &str) -> String {
     if set.frames.is_empty() || !set.functions.iter().any(|f| f.frame.is_some()) {
         return String::new();
     }
@@ -81,12 +81,12 @@ pub(super) fn items(set: &FunctionSet, type_name: &str, per_frame: &str) -> Stri
         r#"
 #[allow(clippy::all, clippy::pedantic, clippy::nursery, unused_variables, unused_mut, unused_parens)]
 impl {type_name} {{
-    /// The frames of [`{frames_trait}`]({RT}::{frames_trait}), in [`FrameId`]({RT}::FrameId) order.
+    /// The frames of [`{frames_trait}`]({rt}::{frames_trait}), in [`FrameId`]({rt}::FrameId) order.
     pub const FRAME_NAMES: [&'static str; {f}] = [{names}];
     {per_frame}
 }}
 
-/// The frames of [`{type_name}`]'s [`{frames_trait}`]({RT}::{frames_trait}):
+/// The frames of [`{type_name}`]'s [`{frames_trait}`]({rt}::{frames_trait}):
 /// `model.frame_jacobian({enum_name}::{first}.into(), &q)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum {enum_name} {{
@@ -97,9 +97,9 @@ impl {enum_name} {{
     pub const ALL: [{enum_name}; {f}] = [{all}];
 }}
 
-impl From<{enum_name}> for {RT}::FrameId<{f}> {{
+impl From<{enum_name}> for {rt}::FrameId<{f}> {{
     fn from(frame: {enum_name}) -> Self {{
-        {RT}::FrameId::all()[frame as usize]
+        {rt}::FrameId::all()[frame as usize]
     }}
 }}
 "#,

@@ -2,7 +2,6 @@
 //! (values, names, the map `K`) and the actuators, as constants of the generated type, and the
 //! trait members that return them.
 
-use super::RT;
 use crate::trace::FunctionSet;
 use dynctl_runtime::algorithms::BODY_PARAMETERS;
 use dynctl_runtime::registry::{Dims, Group};
@@ -10,7 +9,7 @@ use std::fmt::Write;
 
 /// `impl Type { const … }` with the parameter constants, or nothing when no regressor group
 /// was traced.
-pub(super) fn constants(set: &FunctionSet, name: &str) -> String {
+pub(super) fn constants(set: &FunctionSet, name: &str, rt: &str) -> String {
     let Some(data) = &set.parameters else {
         return String::new();
     };
@@ -33,7 +32,7 @@ pub(super) fn constants(set: &FunctionSet, name: &str) -> String {
     }
     let actuators = list(&mut data.actuators.iter().map(|a| {
         format!(
-            "{RT}::Actuator {{ armature: {:?}, viscous: {:?}, coulomb: {:?}, offset: {:?} }}",
+            "{rt}::Actuator {{ armature: {:?}, viscous: {:?}, coulomb: {:?}, offset: {:?} }}",
             a.armature, a.viscous, a.coulomb, a.offset
         )
     }));
@@ -60,7 +59,7 @@ impl {name} {{
     /// The nonzero entries `(row, column, value)` of the map K ({b} × {p}), π_b = K π.
     pub const BASE_PARAMETER_MAP: [(usize, usize, f64); {m}] = [{map}];
     /// Each joint's armature and friction ({n}).
-    pub const ACTUATORS: [{RT}::Actuator; {n}] = [{actuators}];
+    pub const ACTUATORS: [{rt}::Actuator; {n}] = [{actuators}];
 }}
 "#,
         m = map.len(),
@@ -78,14 +77,14 @@ fn standard_names_doc(set: &FunctionSet) -> String {
 }
 
 /// The trait members of `group` that return the constants.
-pub(super) fn trait_items(group: Group, dims: &Dims) -> String {
+pub(super) fn trait_items(group: Group, dims: &Dims, rt: &str) -> String {
     let (n, p, b) = (dims.dof, dims.params, dims.base);
-    let na = format!("{RT}::nalgebra");
+    let na = format!("{rt}::nalgebra");
     match group {
         Group::Regressor => format!(
             "fn parameters(&self) -> {na}::SVector<f64, {p}> {{\n\
              {na}::SVector::from_column_slice(&Self::PARAMETERS)\n}}\n\
-             fn actuators(&self) -> [{RT}::Actuator; {n}] {{\n    Self::ACTUATORS\n}}\n"
+             fn actuators(&self) -> [{rt}::Actuator; {n}] {{\n    Self::ACTUATORS\n}}\n"
         ),
         Group::BaseRegressor => format!(
             "fn base_parameters(&self) -> {na}::SVector<f64, {b}> {{\n\

@@ -7,7 +7,7 @@
 use super::assemble::{matrix_results, Written};
 use super::plan::Plan;
 use super::print::{expr, slot, workspace, Place, WORKSPACE_CHUNK};
-use super::{sin_cos_array, RT};
+use super::sin_cos_array;
 use crate::sym::{Graph, Node, NodeId};
 use crate::trace::TracedFunction;
 use dynctl_runtime::registry::Dims;
@@ -149,7 +149,7 @@ pub(super) fn print_split(
     f: &TracedFunction,
     plan: &Plan,
     places: &mut [Place],
-    (type_name, dims): (&str, &Dims),
+    (type_name, rt, dims): (&str, &str, &Dims),
     out: &mut String,
     pieces: &mut String,
 ) -> Written {
@@ -160,7 +160,7 @@ pub(super) fn print_split(
     let mut args: Vec<String> = f
         .inputs
         .iter()
-        .map(|k| format!("{}: &{RT}::nalgebra::SVector<T, {}>", arg(k), k.len(dims)))
+        .map(|k| format!("{}: &{rt}::nalgebra::SVector<T, {}>", arg(k), k.len(dims)))
         .collect();
     let mut call_args: Vec<String> = f.inputs.iter().map(|k| arg(k).to_string()).collect();
     call_args.push("&sc".to_string());
@@ -175,7 +175,7 @@ pub(super) fn print_split(
         );
         let _ = writeln!(
             workspace_lets,
-            "let mut {name} = [<T as {RT}::Real>::zero(); {len}];"
+            "let mut {name} = [<T as {rt}::Real>::zero(); {len}];"
         );
         call_args.push(format!("&mut {name}"));
         args.push(format!("{name}: &mut [T; {len}]"));
@@ -187,10 +187,10 @@ pub(super) fn print_split(
     for (part, var) in f.parts.iter().zip(&results) {
         let Some(var) = var else { continue };
         let (rows, cols) = (part.block.rows, part.block.cols);
-        let ty = format!("{RT}::nalgebra::SMatrix<T, {rows}, {cols}>");
+        let ty = format!("{rt}::nalgebra::SMatrix<T, {rows}, {cols}>");
         let _ = writeln!(
             out,
-            "let mut {var} = {RT}::nalgebra::SMatrix::<T, {rows}, {cols}>::zeros();"
+            "let mut {var} = {rt}::nalgebra::SMatrix::<T, {rows}, {cols}>::zeros();"
         );
         args.push(format!("{var}: &mut {ty}"));
         call_args.push(format!("&mut {var}"));
@@ -204,15 +204,15 @@ pub(super) fn print_split(
     // cosine of `q[i]` (the `Sin(i)`/`Cos(i)` leaves index the whole `q`).
     let nq = dims.nq;
     let _ = writeln!(out, "let mut sc = [(z, z); {nq}];");
-    for (j, i) in sin_cos_array(out, &plan.sincos) {
+    for (j, i) in sin_cos_array(out, &plan.sincos, rt) {
         let _ = writeln!(out, "sc[{i}] = (s[{j}], c[{j}]);");
     }
     for (p, chunk) in split.chunks.iter().enumerate() {
-        let body = piece_body(g, chunk, plan, places, &split);
+        let body = piece_body(g, chunk, plan, places, &split, rt);
         let fname = format!("{}_piece{}", f.code_name(), p);
         let _ = writeln!(
             pieces,
-            "#[doc(hidden)]\n#[inline(never)]\n#[allow(clippy::all, clippy::pedantic, unused_variables)]\nfn {fname}<T: {RT}::Float>({}) {{\n{body}\n}}\n",
+            "#[doc(hidden)]\n#[inline(never)]\n#[allow(clippy::all, clippy::pedantic, unused_variables)]\nfn {fname}<T: {rt}::Float>({}) {{\n{body}\n}}\n",
             args.join(", ")
         );
         let _ = writeln!(out, "{type_name}::{fname}({});", call_args.join(", "));
@@ -233,10 +233,11 @@ fn piece_body(
     plan: &Plan,
     places: &mut [Place],
     split: &Split<'_>,
+    rt: &str,
 ) -> String {
     let mut body = String::new();
-    let _ = writeln!(body, "let k = <T as {RT}::Real>::from_f64;");
-    let _ = writeln!(body, "let fma = <T as {RT}::Real>::mul_add;");
+    let _ = writeln!(body, "let k = <T as {rt}::Real>::from_f64;");
+    let _ = writeln!(body, "let fma = <T as {rt}::Real>::mul_add;");
     let piece_sincos: BTreeSet<u32> = chunk
         .iter()
         .flat_map(|&id| leaves_of(g, id, &split.piece_of))
@@ -293,6 +294,7 @@ fn leaves_of(g: &Graph, id: NodeId, piece_of: &[usize]) -> Vec<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::emit::RUNTIME as RT;
     use crate::sym::{InputKind, Recorder, Sym};
     use dynctl_runtime::registry::Function;
     use dynctl_runtime::Real;
@@ -351,7 +353,7 @@ mod tests {
             &f,
             &plan,
             &mut places,
-            ("Robot", &dims),
+            ("Robot", RT, &dims),
             &mut out,
             &mut pieces,
         );
@@ -394,7 +396,7 @@ mod tests {
         let plan = Plan::new(&g, &f.outputs);
         let mut places = vec![Place::Inline; g.len()];
         let (mut out, mut pieces) = (String::new(), String::new());
-        let ctx = ("Robot", &dims);
+        let ctx = ("Robot", RT, &dims);
         let written = print_split(&g, &f, &plan, &mut places, ctx, &mut out, &mut pieces);
         assert_eq!(written.outputs, [true, false, true, false]);
         let id = f.outputs[0].0;
@@ -406,7 +408,7 @@ mod tests {
         let declared = format!("let mut out = {RT}::nalgebra::SMatrix::<T, 2, 2>::zeros();");
         assert!(out.starts_with(&declared), "{out}");
         assert!(out.contains("&mut w, &mut out);"), "{out}");
-        let result = super::super::assemble::assemble(&g, &f, &places, &plan.fuse, &written);
+        let result = super::super::assemble::assemble(&g, &f, &places, &plan.fuse, &written, RT);
         assert_eq!(result, "out[3] = q[1];\nout", "{result}");
     }
 }
