@@ -2,10 +2,19 @@
 //! validated, ordered depth-first and turned into a [`Model`], fixed joints merged.
 
 use super::error::{Ctx, Error, ErrorKind};
-use dynctl_runtime::model::body_inertia;
-use dynctl_runtime::spatial::{Inertia, Mat3, Pose};
+use dynctl_runtime::model::{body_inertia, rpy_matrix};
+use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root};
 use std::collections::HashMap;
+
+/// A placement from `xyz` and `rpy` (roll, pitch, yaw about the fixed x, y, z axes): URDF's
+/// origins and the YAML format's.
+pub(crate) fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose<f64> {
+    Pose {
+        rot: rpy_matrix(rpy),
+        trans: Vec3(xyz),
+    }
+}
 
 /// Smallest accepted joint-axis norm before normalisation: below it the direction is noise.
 const MIN_AXIS_NORM: f64 = 1e-12;

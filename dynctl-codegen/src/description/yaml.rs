@@ -4,8 +4,7 @@
 
 use super::error::{Ctx, Error, ErrorKind};
 use super::options::Policy;
-use super::tree::{self, RawInertial, RawJoint, RawKind, RawLink, RawRobot};
-use super::urdf::pose;
+use super::tree::{self, pose, RawInertial, RawJoint, RawKind, RawLink, RawRobot};
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, JointKind, JointLimits, Model, DEFAULT_GRAVITY};
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};

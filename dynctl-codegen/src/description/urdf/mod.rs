@@ -9,8 +9,6 @@ mod read;
 use super::error::{Ctx, Error, ErrorKind};
 use super::options::Policy;
 use super::tree::{self, RawRobot};
-use dynctl_runtime::model::rpy_matrix;
-use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Model, DEFAULT_GRAVITY};
 use roxmltree::{Document, Node};
 
@@ -113,15 +111,6 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
             gravity: DEFAULT_GRAVITY,
         },
     )
-}
-
-/// A placement from URDF `xyz` and `rpy`.
-pub(crate) fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose<f64> {
-    let rot: Mat3<f64> = rpy_matrix(rpy);
-    Pose {
-        rot,
-        trans: Vec3(xyz),
-    }
 }
 
 /// The child elements of `n` named `tag`.

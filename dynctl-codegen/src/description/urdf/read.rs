@@ -2,9 +2,9 @@
 //! the URDF specification's defaults for what is left out.
 
 use super::checks::components;
-use super::{child, pose, Xml};
+use super::{child, Xml};
 use crate::description::error::{Error, ErrorKind};
-use crate::description::tree::{RawInertial, RawJoint, RawKind, RawLink};
+use crate::description::tree::{pose, RawInertial, RawJoint, RawKind, RawLink};
 use dynctl_runtime::model::snap;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, JointKind, JointLimits, Mimic};
