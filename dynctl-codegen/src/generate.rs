@@ -59,7 +59,7 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
     if let Some(g) = opts.gravity {
         if g.iter().any(|x| !x.is_finite()) {
             let detail = format!("gravity {g:?} is not finite");
-            return Err(err(ErrorKind::InvalidOption, source, detail));
+            return Err(err(ErrorKind::InvalidGravity, source, detail));
         }
         model.gravity = g;
     }
@@ -153,7 +153,7 @@ fn set_armature(model: &mut Model, armature: &[f64], source: &str) -> Result<(),
                 .collect::<Vec<_>>()
                 .join(", ")
         );
-        return Err(err(ErrorKind::InvalidOption, source, detail));
+        return Err(err(ErrorKind::InvalidArmature, source, detail));
     }
     for (j, &a) in model.joints.iter_mut().zip(armature) {
         if !(a.is_finite() && a >= 0.0) {
@@ -161,7 +161,7 @@ fn set_armature(model: &mut Model, armature: &[f64], source: &str) -> Result<(),
                 "armature of joint `{}`: {a} is not finite and non-negative",
                 j.name
             );
-            return Err(err(ErrorKind::InvalidOption, source, detail));
+            return Err(err(ErrorKind::InvalidArmature, source, detail));
         }
         j.actuator.armature = a;
     }

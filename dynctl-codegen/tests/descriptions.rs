@@ -1185,7 +1185,7 @@ fn error_non_finite_gravity() {
         };
         expect_gen_err(
             generate_2r(opts),
-            ErrorKind::InvalidOption,
+            ErrorKind::InvalidGravity,
             "two_link.urdf",
             &["gravity", "is not finite"],
         );

@@ -322,7 +322,7 @@ fn the_armature_option_sets_every_joint_and_rejects_a_wrong_count() {
     let code = generate(&m, "ur5", &opts(vec![0.5; 6])).unwrap().code;
     assert_eq!(code.matches("armature: 0.5,").count(), 6);
     let e = generate(&m, "ur5", &opts(vec![0.5; 5])).unwrap_err();
-    assert_eq!(e.kind(), ErrorKind::InvalidOption);
+    assert_eq!(e.kind(), ErrorKind::InvalidArmature);
     assert!(e.to_string().contains("armature has 5 values"), "{e}");
     let e = generate(&m, "ur5", &opts(vec![-1.0; 6])).unwrap_err();
     assert!(e.to_string().contains("not finite and non-negative"), "{e}");

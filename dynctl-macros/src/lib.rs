@@ -239,19 +239,17 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
         runtime: alias.clone(),
     };
     let generated = dynctl_codegen::generate(&model, &rel, &opts).map_err(|e| {
-        // Point at the option the error is about when there is one.
+        // Point at the option the error is about (by its kind) when there is one.
         use dynctl_codegen::ErrorKind;
-        let span = match (e.kind(), &args.tip, &args.name, &args.gravity) {
-            (ErrorKind::UnknownTip, Some(tip), _, _) => tip.span(),
-            (ErrorKind::UnknownFrame, ..) => args.frames.as_ref().map_or(args.path.span(), |f| f.1),
-            (ErrorKind::InvalidName, _, Some(name), _) => name.span(),
-            (ErrorKind::InvalidOption, ..) if e.to_string().contains("armature") => {
-                args.armature.as_ref().map_or(args.path.span(), |(_, s)| *s)
-            }
-            (ErrorKind::InvalidOption, _, _, Some((_, gravity))) => *gravity,
-            _ => args.path.span(),
+        let option = match e.kind() {
+            ErrorKind::UnknownTip => args.tip.as_ref().map(LitStr::span),
+            ErrorKind::UnknownFrame => args.frames.as_ref().map(|(_, s)| *s),
+            ErrorKind::InvalidName => args.name.as_ref().map(Ident::span),
+            ErrorKind::InvalidGravity => args.gravity.as_ref().map(|(_, s)| *s),
+            ErrorKind::InvalidArmature => args.armature.as_ref().map(|(_, s)| *s),
+            _ => None,
         };
-        syn::Error::new(span, e.to_string())
+        syn::Error::new(option.unwrap_or(args.path.span()), e.to_string())
     })?;
     let code: proc_macro2::TokenStream = generated.code.parse().map_err(|e| {
         syn::Error::new(args.path.span(), format!("generated code did not lex: {e}"))

@@ -1,8 +1,9 @@
 //! `robot_model!` turns bad input into compile errors: a missing file and a malformed
-//! description at the path literal, an unknown tip or frame, an invalid type name and non-finite
-//! gravity at the option they are about; a non-physical inertia is refused, and accepted with
-//! `allow_nonphysical_inertia = true` as a warning at the path literal; generated code whose
-//! contract differs from the runtime's fails to compile, saying so.
+//! description at the path literal, an unknown tip or frame, an invalid type name, non-finite
+//! gravity and a wrong armature at the option they are about; a non-physical inertia is
+//! refused, and accepted with `allow_nonphysical_inertia = true` as a warning at the path
+//! literal; generated code whose contract differs from the runtime's fails to compile, saying
+//! so.
 
 #[test]
 fn robot_model_compile_errors() {

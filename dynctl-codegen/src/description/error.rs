@@ -49,8 +49,11 @@ pub enum ErrorKind {
     UnknownFrame,
     /// The requested type name is not a Rust identifier ([`Options::name`](crate::Options::name)).
     InvalidName,
-    /// An option has an invalid value (a non-finite [`Options::gravity`](crate::Options::gravity)).
-    InvalidOption,
+    /// A non-finite [`Options::gravity`](crate::Options::gravity).
+    InvalidGravity,
+    /// An [`Options::armature`](crate::Options::armature) with the wrong count of values, or a
+    /// negative or non-finite one.
+    InvalidArmature,
     /// [`Builder::generate`](crate::Builder::generate) has no output directory: `OUT_DIR` is
     /// not set (outside a build script) and none was given.
     OutDirNotSet,
