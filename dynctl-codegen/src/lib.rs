@@ -47,7 +47,8 @@
 //! let pendulum = GenericModel::<1>::new(model, None)?;
 //! // The centre of mass 0.5 m from the axis: M = I_yy + m d² in every position; hanging,
 //! // no gravity torque; horizontal, m g d.
-//! let (down, level) = (SVector::<f64, 1>::zeros(), SVector::<f64, 1>::new(0.5 * std::f64::consts::PI));
+//! let down = SVector::<f64, 1>::zeros();
+//! let level = SVector::<f64, 1>::new(0.5 * std::f64::consts::PI);
 //! assert!((pendulum.mass_matrix(&level)[(0, 0)] - (0.1 + 0.25)).abs() < 1e-12);
 //! assert!(pendulum.gravity(&down)[0].abs() < 1e-12);
 //! assert!((pendulum.gravity(&level)[0].abs() - 0.5 * 9.81).abs() < 1e-12);
