@@ -1,7 +1,8 @@
 //! From a description file to generated Rust: [`generate`] (a model in memory) and the
 //! build-script [`Builder`].
 
-use crate::emit::{emit, EmitOptions};
+use crate::emit::{emit, EmitOptions, RUNTIME};
+use crate::naming::{type_name_for, valid_ident};
 use crate::trace::{self, TraceOptions};
 use crate::{load_model_with, Error, ErrorKind, Model, ParseOptions};
 use dynctl_runtime::registry::Group;
@@ -27,6 +28,10 @@ pub struct Options {
     /// Frames (link or frame names) of the generated `FramesModel<N, F>`: each frame's pose,
     /// Jacobian and `J̇q̇`, in this order; empty (the default) generates no `FramesModel`.
     pub frames: Vec<String>,
+    /// The path the generated code names the runtime by; `None`: `::dynctl_runtime`
+    /// ([`emit::RUNTIME`](crate::emit::RUNTIME)). `::dynctl` for a crate that depends on the
+    /// facade only.
+    pub runtime: Option<String>,
 }
 
 /// Generated code and what went into it.
@@ -42,49 +47,19 @@ pub struct Generated {
     pub dof: usize,
 }
 
-/// The type name derived from a robot name: `CamelCase` of its alphanumeric words, prefixed
-/// with `Robot` when it would start with a digit.
-pub fn type_name_for(robot: &str) -> String {
-    let mut out = String::new();
-    for word in robot
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|w| !w.is_empty())
-    {
-        let mut cs = word.chars();
-        if let Some(c) = cs.next() {
-            out.push(c.to_ascii_uppercase());
-            out.extend(cs);
-        }
-    }
-    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
-        out.insert_str(0, "Robot");
-    }
-    out
-}
-
 /// An error about generation (not about the description's content) in `file`.
 fn err(kind: ErrorKind, file: &str, detail: impl Into<String>) -> Error {
     Error::new(kind, file, None, detail)
 }
 
-fn valid_ident(s: &str) -> bool {
-    let mut cs = s.chars();
-    matches!(cs.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
-        && cs.all(|c| c.is_ascii_alphanumeric() || c == '_')
-        && syn::parse_str::<syn::Ident>(s).is_ok()
-}
-
 /// Generates the Rust source for `model`; `source` names the description in the stamp and in
 /// errors.
 pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated, Error> {
-    if let Some(why) = trace::too_many_joints(model) {
-        return Err(err(ErrorKind::TooLarge, source, why));
-    }
     let mut model = model.clone();
     if let Some(g) = opts.gravity {
         if g.iter().any(|x| !x.is_finite()) {
             let detail = format!("gravity {g:?} is not finite");
-            return Err(err(ErrorKind::InvalidOption, source, detail));
+            return Err(err(ErrorKind::InvalidGravity, source, detail));
         }
         model.gravity = g;
     }
@@ -104,25 +79,10 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         }
         None => type_name_for(&model.name),
     };
-    let mut groups = vec![Group::Robot];
-    for &g in &opts.groups {
-        for &g in std::iter::once(&g).chain(g.companions()) {
-            if !groups.contains(&g) {
-                groups.push(g);
-            }
-        }
-    }
-    if !frames.is_empty() {
-        groups.push(Group::Frames);
-    }
-    let trace_opts = TraceOptions {
-        groups,
-        frames,
-        ..TraceOptions::default()
-    };
-    // The tip is a frame of the model: tracing fails only when the model does not validate.
-    let set = trace::trace_with(&model, tip, trace_opts)
-        .map_err(|e| err(ErrorKind::InvalidModel, source, e.to_string()))?;
+    let trace_opts = TraceOptions::with_groups(&opts.groups, frames);
+    // The tip is a frame of the model: tracing fails only when the model does not validate or
+    // has a group without a floating form.
+    let set = trace::trace_with(&model, tip, trace_opts).map_err(|e| e.in_file(source))?;
     let code = emit(
         &set,
         &EmitOptions {
@@ -130,6 +90,7 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
             source: source.to_string(),
             joint_names: model.joints.iter().map(|j| j.name.clone()).collect(),
             gravity: model.gravity,
+            runtime: opts.runtime.clone().unwrap_or_else(|| RUNTIME.to_string()),
         },
     );
     Ok(Generated {
@@ -192,7 +153,7 @@ fn set_armature(model: &mut Model, armature: &[f64], source: &str) -> Result<(),
                 .collect::<Vec<_>>()
                 .join(", ")
         );
-        return Err(err(ErrorKind::InvalidOption, source, detail));
+        return Err(err(ErrorKind::InvalidArmature, source, detail));
     }
     for (j, &a) in model.joints.iter_mut().zip(armature) {
         if !(a.is_finite() && a >= 0.0) {
@@ -200,7 +161,7 @@ fn set_armature(model: &mut Model, armature: &[f64], source: &str) -> Result<(),
                 "armature of joint `{}`: {a} is not finite and non-negative",
                 j.name
             );
-            return Err(err(ErrorKind::InvalidOption, source, detail));
+            return Err(err(ErrorKind::InvalidArmature, source, detail));
         }
         j.actuator.armature = a;
     }
@@ -295,6 +256,12 @@ impl Builder {
     /// `frames_dynamics_terms` over all of them.
     pub fn frames<S: Into<String>>(&mut self, frames: impl IntoIterator<Item = S>) -> &mut Self {
         self.opts.frames = frames.into_iter().map(Into::into).collect();
+        self
+    }
+    /// The path the generated code names the runtime by (default `::dynctl_runtime`; `::dynctl`
+    /// when the crate depends on the `dynctl` facade only).
+    pub fn runtime(&mut self, path: impl Into<String>) -> &mut Self {
+        self.opts.runtime = Some(path.into());
         self
     }
     /// Each joint's armature (rotor inertia, kg·m² or kg), in joint order (default: the

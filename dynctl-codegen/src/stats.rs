@@ -2,8 +2,8 @@
 
 use crate::sym::OpCounts;
 use crate::trace::{trace, trace_with, FunctionSet, TraceOptions};
+use crate::Error;
 use dynctl_runtime::registry::Group;
-use dynctl_runtime::Error;
 use dynctl_runtime::Model;
 use std::fmt::Write;
 
@@ -42,10 +42,7 @@ pub struct OpTable {
 impl OpRow {
     /// The generated function's name: the function's, with `_{index}` for a frame's.
     pub fn code_name(&self) -> String {
-        match &self.frame {
-            Some((k, _)) => format!("{}_{k}", self.function),
-            None => self.function.to_string(),
-        }
+        crate::naming::code_name(self.function, self.frame.as_ref().map(|f| f.0))
     }
 }
 
@@ -65,22 +62,7 @@ pub fn op_table_with(
     groups: &[Group],
     frames: &[usize],
 ) -> Result<(OpTable, FunctionSet), Error> {
-    let mut all = vec![Group::Robot];
-    let listed = (!frames.is_empty()).then_some(&Group::Frames);
-    for g in groups
-        .iter()
-        .chain(listed)
-        .flat_map(|g| std::iter::once(g).chain(g.companions()))
-    {
-        if !all.contains(g) {
-            all.push(*g);
-        }
-    }
-    let opts = TraceOptions {
-        groups: all,
-        frames: frames.to_vec(),
-        ..TraceOptions::default()
-    };
+    let opts = TraceOptions::with_groups(groups, frames.to_vec());
     let set = trace_with(model, tip.unwrap_or_else(|| model.default_tip()), opts)?;
     Ok((table_of(&set), set))
 }

@@ -20,40 +20,38 @@
 //! per step of the critical path.
 
 use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym};
+use crate::{Error, ErrorKind};
 use dynctl_runtime::algorithms::{model_parameters, BODY_PARAMETERS};
 use dynctl_runtime::model::transform::regroup_inertias;
-use dynctl_runtime::registry::{Context, Dims, Function, Group, Layout, Method};
-use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Error, ErrorKind, Model, Real};
+use dynctl_runtime::registry::{Block, Context, Dims, Function, Group, Method};
+use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Model, Real};
 use std::collections::BTreeMap;
 
-/// A named block of consecutive outputs of a [`TracedFunction`].
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// A block of consecutive outputs of a [`TracedFunction`]: the registry's [`Block`] (its name,
+/// shape, element order and count) at an offset.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Part {
-    /// What the block is: its [`Block`](dynctl_runtime::registry::Block) name (a function's
-    /// or a field's, or `translation` / `rotation` for the halves of a pose).
-    pub name: &'static str,
+    /// What the block is and its shape: a function's or a field's, or `translation` /
+    /// `rotation` for the halves of a pose.
+    pub block: Block,
     /// Index of its first output.
     pub offset: usize,
-    /// Rows.
-    pub rows: usize,
-    /// Columns.
-    pub cols: usize,
-    /// Element order within each value of the block.
-    pub layout: Layout,
-    /// How many `rows × cols` values the block holds one after another (F for a per-frame
-    /// field, [`Block::count`](dynctl_runtime::registry::Block::count); 1 otherwise).
-    pub count: usize,
 }
 
 impl Part {
     /// Number of outputs in the block.
     pub fn len(&self) -> usize {
-        self.rows * self.cols * self.count
+        self.block.len()
     }
 
-    /// Index of the first output of the block's value `k` (below [`count`](Self::count)).
+    /// The indices of its outputs (into [`TracedFunction::outputs`]).
+    pub fn range(&self) -> std::ops::Range<usize> {
+        self.offset..self.offset + self.len()
+    }
+
+    /// Index of the first output of the block's value `k` (below [`Block::count`]).
     pub fn value_offset(&self, k: usize) -> usize {
-        self.offset + k * self.rows * self.cols
+        self.offset + k * self.block.rows * self.block.cols
     }
 
     /// Whether the block is empty (a 0-DoF model's matrices).
@@ -91,10 +89,7 @@ impl TracedFunction {
     /// The name of its generated code: the trait method's, with `_{frame}` for a per-frame
     /// function (`frame_jacobian_1`).
     pub fn code_name(&self) -> String {
-        match self.frame {
-            Some(k) => format!("{}_{k}", self.name),
-            None => self.name.to_string(),
-        }
+        crate::naming::code_name(self.name, self.frame)
     }
 }
 
@@ -185,6 +180,30 @@ pub struct TraceOptions {
     pub frames: Vec<usize>,
 }
 
+impl TraceOptions {
+    /// The options that trace [`Group::Robot`], each of the opt-in `groups` with its
+    /// [`companions`](Group::companions), and [`Group::Frames`] for `frames` (indices into
+    /// `model.frames`) when any are listed; each group once (`generate`, `stats`).
+    pub fn with_groups(groups: &[Group], frames: Vec<usize>) -> Self {
+        let listed = (!frames.is_empty()).then_some(&Group::Frames);
+        let mut all = vec![Group::Robot];
+        for &g in groups
+            .iter()
+            .chain(listed)
+            .flat_map(|g| std::iter::once(g).chain(g.companions()))
+        {
+            if !all.contains(&g) {
+                all.push(g);
+            }
+        }
+        TraceOptions {
+            groups: all,
+            frames,
+            ..TraceOptions::default()
+        }
+    }
+}
+
 impl Default for TraceOptions {
     fn default() -> Self {
         TraceOptions {
@@ -198,12 +217,16 @@ impl Default for TraceOptions {
 /// Traces every function of `model` for the tip frame `tip` (an index into `model.frames`),
 /// with the default [`TraceOptions`].
 ///
-/// Fails when the model does not validate or `tip` is not a frame of it.
+/// Fails when the model does not validate ([`ErrorKind::InvalidModel`]), has more than
+/// [`MAX_DOF`] joints ([`ErrorKind::TooLarge`]) or `tip` is not a frame of it
+/// ([`ErrorKind::UnknownTip`]); the error names no file.
 pub fn trace(model: &Model, tip: usize) -> Result<FunctionSet, Error> {
     trace_with(model, tip, TraceOptions::default())
 }
 
-/// Traces the functions of `options.groups` of `model` for the tip frame `tip`.
+/// Traces the functions of `options.groups` of `model` for the tip frame `tip`; fails as
+/// [`trace`] does, and with [`ErrorKind::InvalidModel`] for a group without a floating form on
+/// a model with a free-flying base.
 pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<FunctionSet, Error> {
     check(model, tip)?;
     if let Some(g) = options
@@ -211,8 +234,8 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
         .iter()
         .find(|g| model.is_floating() && !g.supports_floating_base())
     {
-        return Err(Error::new(
-            ErrorKind::Model,
+        return Err(Error::in_memory(
+            ErrorKind::InvalidModel,
             format!(
                 "model `{}` has a free-flying base: the `{}` functions are not generated for a \
                  floating base yet (the floating model has its dynamics and frames)",
@@ -329,30 +352,28 @@ fn instances(f: Function, frames: &[usize]) -> Vec<(Option<usize>, Option<usize>
 /// `GenericModel`, whose cost is linear (RNEA, ABA) to quadratic (CRBA) in N.
 pub const MAX_DOF: usize = 100;
 
-/// The refusal of a model with more than [`MAX_DOF`] joints (before any tracing).
-pub fn too_many_joints(model: &Model) -> Option<String> {
-    (model.dof() > MAX_DOF).then(|| {
-        format!(
+/// The model validates, is small enough (the one check of [`MAX_DOF`], before any tracing)
+/// and `tip` is one of its frames.
+fn check(model: &Model, tip: usize) -> Result<(), Error> {
+    model.validate().map_err(|e| {
+        Error::in_memory(
+            ErrorKind::InvalidModel,
+            format!("model `{}`: {e}", model.name),
+        )
+    })?;
+    if model.dof() > MAX_DOF {
+        let why = format!(
             "model `{}` has {} joints; dynctl generates code for at most {MAX_DOF} \
              (dynctl_codegen::trace::MAX_DOF: the code grows as N² to N³ and rustc cannot compile \
              it in reasonable time beyond); use dynctl_runtime::GenericModel for it",
             model.name,
             model.dof()
-        )
-    })
-}
-
-/// The model validates, is small enough ([`MAX_DOF`]) and `tip` is one of its frames.
-fn check(model: &Model, tip: usize) -> Result<(), Error> {
-    model
-        .validate()
-        .map_err(|e| Error::new(ErrorKind::Model, format!("model `{}`: {e}", model.name)))?;
-    if let Some(why) = too_many_joints(model) {
-        return Err(Error::new(ErrorKind::Model, why));
+        );
+        return Err(Error::in_memory(ErrorKind::TooLarge, why));
     }
     if tip >= model.frames.len() {
-        return Err(Error::new(
-            ErrorKind::Model,
+        return Err(Error::in_memory(
+            ErrorKind::UnknownTip,
             format!(
                 "model `{}` has {} frames; tip index {tip} does not exist",
                 model.name,
@@ -409,16 +430,9 @@ fn choose(
     let parts = f
         .blocks(dims)
         .into_iter()
-        .map(|b| {
-            let part = Part {
-                name: b.name,
-                offset,
-                rows: b.rows,
-                cols: b.cols,
-                layout: b.layout,
-                count: b.count,
-            };
-            offset += b.len();
+        .map(|block| {
+            let part = Part { block, offset };
+            offset += block.len();
             part
         })
         .collect();

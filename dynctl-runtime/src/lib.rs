@@ -22,7 +22,7 @@ pub mod algorithms;
 pub mod control;
 mod error;
 mod generic;
-#[cfg(feature = "std")]
+#[cfg(feature = "identification")]
 pub mod identification;
 pub mod model;
 pub mod registry;
