@@ -18,12 +18,12 @@ use dynctl_codegen::{load_model, load_model_with, ParseOptions};
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Group;
-use dynctl_runtime::registry::{Arguments, FloatingArguments};
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FrameId,
     FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel, ParameterModel,
     RegressorModel, RobotModel,
 };
+use dynctl_test_dispatch::{Arguments, Dispatch, FloatingArguments};
 use dynctl_tests::{workspace_path, Rng};
 
 robot_model!(

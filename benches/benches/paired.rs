@@ -33,10 +33,11 @@ use std::time::Instant;
 use dynctl_codegen::{load_model, load_model_with, ParseOptions};
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::{Arguments, FloatingArguments, Group};
+use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     DerivativeModel, FloatingModel, Function, GenericFloatingModel, GenericModel,
 };
+use dynctl_test_dispatch::{Arguments, Dispatch, FloatingArguments};
 use dynctl_tests::{workspace_path, Rng};
 use serde_json::{json, Value};
 

@@ -22,7 +22,7 @@
 use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym};
 use dynctl_runtime::algorithms::{model_parameters, BODY_PARAMETERS};
 use dynctl_runtime::model::transform::regroup_inertias;
-use dynctl_runtime::registry::{Context, Dims, Function, Group, Layout, Method};
+use dynctl_runtime::registry::{Context, Dims, Function, Group, Inputs, Layout, Method};
 use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Error, ErrorKind, Model, Real};
 use std::collections::BTreeMap;
 
@@ -380,7 +380,7 @@ fn trace_function(
         .map(|b| vec![Sym::zero(); b.len()])
         .collect();
     let mut out: Vec<&mut [Sym]> = blocks.iter_mut().map(Vec::as_mut_slice).collect();
-    f.evaluate::<Sym, Dynamic>(method, cx, &args, &mut out);
+    f.evaluate::<Sym, Dynamic>(method, cx, &Inputs::new(f.spec().inputs, &args), &mut out);
     blocks.concat()
 }
 

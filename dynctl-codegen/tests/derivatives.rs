@@ -188,7 +188,15 @@ fn traced_derivatives_equal_the_numeric_ones() {
             ..TraceOptions::default()
         };
         let set = trace_with(&model, tip, opts).unwrap();
-        assert_eq!(set.functions.len(), 4);
+        let group: Vec<Function> = Function::ALL
+            .into_iter()
+            .filter(|f| f.spec().group == Group::Derivatives)
+            .collect();
+        let functions: Vec<Function> = set.functions.iter().map(|f| f.function).collect();
+        assert_eq!(
+            functions, group,
+            "every derivative function traced, nothing else"
+        );
         let worst = check_against_numeric(&model, &set, 5, 5, 1e-12);
         eprintln!("{}: worst traced vs numeric {worst:e}", model.name);
         traced.extend(set.functions.iter().map(|f| (f.function, f.method)));

@@ -7,8 +7,9 @@ use dynctl_codegen::stats::table_of;
 use dynctl_codegen::sym::{Graph, InputKind, InputValues, NodeId};
 use dynctl_codegen::trace::{trace, FunctionSet};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::{Arguments, Function as F};
+use dynctl_runtime::registry::Function as F;
 use dynctl_runtime::{GenericModel, Model};
+use dynctl_test_dispatch::{expect_arm, Arguments, Dispatch};
 use std::time::Instant;
 use sym_support::*;
 
@@ -65,7 +66,7 @@ fn generic_model_agrees_for_the_ur5() {
             tau: svec::<6>(x.vector(InputKind::Tau)),
         };
         for f in &set.functions {
-            let want = f.function.invoke(&gm, &args).to_vec();
+            let want = expect_arm(f.function, f.function.invoke(&gm, &args)).to_vec();
             let got = set.eval(f, &x);
             // M⁻¹ and q̈ may be computed by another algorithm than GenericModel's:
             // conditioning-level tolerance.

@@ -12,7 +12,7 @@
 use dynctl_codegen::emit::{emit, EmitOptions};
 use dynctl_codegen::sym::InputValues;
 use dynctl_codegen::{parse_urdf, parse_yaml, trace, Model};
-use dynctl_runtime::registry::{Context, Dims, Function, InputKind, Method};
+use dynctl_runtime::registry::{Context, Dims, Function, InputKind, Inputs, Method};
 use dynctl_runtime::Dynamic;
 use dynctl_test_rng::Rng;
 
@@ -134,6 +134,6 @@ fn generic(model: &Model, tip: usize, f: Function, method: Method, x: &InputValu
     let args: Vec<&[f64]> = f.spec().inputs.iter().map(|&k| x.vector(k)).collect();
     let mut blocks: Vec<Vec<f64>> = f.blocks(&dims).iter().map(|b| vec![0.0; b.len()]).collect();
     let mut out: Vec<&mut [f64]> = blocks.iter_mut().map(|b| b.as_mut_slice()).collect();
-    f.evaluate::<f64, Dynamic>(method, &Context::new(model, tip), &args, &mut out);
+    f.evaluate::<f64, Dynamic>(method, &Context::new(model, tip), &Inputs::new(f.spec().inputs, &args), &mut out);
     blocks.concat()
 }

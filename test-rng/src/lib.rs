@@ -2,7 +2,8 @@
 //!
 //! The seeded pseudo-random generator every dynctl test draws its random states from, in a
 //! crate of its own with no dependencies so that any crate of the workspace (the runtime
-//! included) can take it as a dev-dependency without a cycle. Helpers that need dynctl's types
+//! included) can take it as a dev-dependency without a cycle. Its bits are the runtime's
+//! SplitMix64 (`dynctl-runtime/src/seeded.rs`, included here by `#[path]`): one generator. Helpers that need dynctl's types
 //! (a random configuration of a model) live in the crates that have them (`dynctl-tests`).
 //!
 //! ```
@@ -14,12 +15,15 @@
 //! ```
 #![warn(missing_docs)]
 
+#[path = "../../dynctl-runtime/src/seeded.rs"]
+mod seeded;
+
 /// A small, fast, seeded pseudo-random generator (SplitMix64): the same seed gives the same
 /// sequence on every platform, so a failing random state can be reproduced from its seed.
 /// Not for cryptography.
 #[derive(Clone, Debug)]
 pub struct Rng {
-    state: u64,
+    state: seeded::SplitMix,
     /// The second normal deviate of the last Box–Muller pair, if not used yet.
     spare: Option<f64>,
 }
@@ -28,28 +32,24 @@ impl Rng {
     /// A generator seeded with `seed`.
     pub fn new(seed: u64) -> Self {
         Rng {
-            state: seed ^ 0x853C_49E6_748F_EA9B,
+            state: seeded::SplitMix(seed ^ 0x853C_49E6_748F_EA9B),
             spare: None,
         }
     }
 
     /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.state.next_u64()
     }
 
     /// Uniform in `[0, 1)`, 53 random bits.
     pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+        self.state.unit()
     }
 
     /// Uniform in `[lo, hi)`.
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
+        self.state.uniform(lo, hi)
     }
 
     /// `n` numbers uniform in `[lo, hi)`.
@@ -110,6 +110,15 @@ mod tests {
         assert!(lo < -1.99 && hi > 2.99, "[{lo}, {hi}]");
         let mean = x.iter().sum::<f64>() / x.len() as f64;
         assert!((mean - 0.5).abs() < 0.05, "mean {mean}");
+    }
+
+    /// The sequence is SplitMix64's: the first outputs of seed 0 (Vigna's reference values)
+    /// after the seed's fixed mask.
+    #[test]
+    fn bits_are_splitmix64() {
+        let mut rng = Rng::new(0x853C_49E6_748F_EA9B);
+        let first = [rng.next_u64(), rng.next_u64()];
+        assert_eq!(first, [0xE220_A839_7B1D_CDAF, 0x6E78_9E6A_A1B9_65F4]);
     }
 
     #[test]

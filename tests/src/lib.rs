@@ -18,8 +18,8 @@ use std::ops::{Deref, DerefMut};
 use std::path::{Path, PathBuf};
 
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::FloatingArguments;
 use dynctl_runtime::{FloatingModel, Model};
+use dynctl_test_dispatch::FloatingArguments;
 
 /// The tests' seeded generator ([`dynctl_test_rng::Rng`], whose methods it has through
 /// `Deref`) with one more draw that needs dynctl's types: [`configuration`](Self::configuration).

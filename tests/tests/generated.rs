@@ -4,12 +4,13 @@
 use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::registry::{Arguments, Group};
+use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
     FrameId, FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel,
     ParameterModel, RegressorModel, RobotModel,
 };
+use dynctl_test_dispatch::{expect_arm, group, Arguments, Dispatch};
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
@@ -83,11 +84,9 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
             qdd: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
             tau: SVector::<f64, N>::from_column_slice(&rng.normal_vec(N)),
         };
-        let robot_group = Function::ALL
-            .into_iter()
-            .filter(|f| f.spec().group == Group::Robot);
-        for f in robot_group {
-            let (a, b) = (f.invoke(generated, &args), f.invoke(&generic, &args));
+        for f in group(Group::Robot) {
+            let a = expect_arm(f, f.invoke(generated, &args));
+            let b = expect_arm(f, f.invoke(&generic, &args));
             let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
             assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
         }
@@ -175,13 +174,10 @@ fn compare_regressors<const N: usize, const P: usize, const B: usize, R>(
             x[3],
             x[4],
         ];
-        for f in Function::ALL {
-            let (Some(a), Some(b)) = (
-                f.invoke_regressor::<f64, R, N, P, B>(generated, &x),
-                f.invoke_regressor::<f64, GenericBaseModel<N, B>, N, P, B>(&generic, &x),
-            ) else {
-                continue;
-            };
+        for f in group(Group::Regressor).chain(group(Group::BaseRegressor)) {
+            let a = expect_arm(f, f.invoke_regressor::<f64, R, N, P, B>(generated, &x));
+            let out = f.invoke_regressor::<f64, GenericBaseModel<N, B>, N, P, B>(&generic, &x);
+            let b = expect_arm(f, out);
             let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
             assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
         }
@@ -198,29 +194,22 @@ fn compare_derivatives<const N: usize, R: DerivativeModel<N>>(
     let model = load_model(workspace_path(file)).unwrap();
     let generic = GenericModel::<N>::new(model.clone(), None).unwrap();
     let mut rng = Rng::new(seed);
-    let mut checked = 0;
     for _ in 0..10 {
         let mut v = || SVector::<f64, N>::from_column_slice(&rng.normal_vec(N));
         let (qd, qdd, tau) = (v(), v(), v());
         let q = SVector::<f64, N>::from_column_slice(&rng.configuration(&model));
         let args = Arguments { q, qd, qdd, tau };
-        for f in Function::ALL {
-            let (Some(a), Some(b)) = (
-                f.invoke_derivatives(generated, &args),
-                f.invoke_derivatives(&generic, &args),
-            ) else {
-                continue;
-            };
+        for f in group(Group::Derivatives) {
+            let a = expect_arm(f, f.invoke_derivatives(generated, &args));
+            let b = expect_arm(f, f.invoke_derivatives(&generic, &args));
             let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
             assert!(
                 e < DERIVATIVE_TOL,
                 "{file}: {}: relative error {e:e}",
                 f.name()
             );
-            checked += 1;
         }
     }
-    assert_eq!(checked, 40, "{file}: every derivative function compared");
 }
 
 /// Generated against generic derivatives (the bound: the traced model is the
@@ -264,25 +253,20 @@ fn compare_frames<const N: usize, const F: usize, R>(
     let mut rng = Rng::new(seed);
     for _ in 0..10 {
         let args = arguments::<N>(&mut rng, &model);
-        for f in Function::ALL {
+        for f in group(Group::Frames) {
             for frame in FrameId::<F>::all() {
-                let (Some(a), Some(b)) = (
-                    f.invoke_frames(generated, frame, &args),
-                    f.invoke_frames(&generic, frame, &args),
-                ) else {
-                    continue;
-                };
+                let a = expect_arm(f, f.invoke_frames(generated, frame, &args));
+                let b = expect_arm(f, f.invoke_frames(&generic, frame, &args));
                 let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
                 let name = frames[frame.index()];
                 assert!(e < TOL, "{file}: {} of {name}: error {e:e}", f.name());
             }
-            if let (Some(a), Some(b)) = (
-                f.invoke_centroidal(generated, &args),
-                f.invoke_centroidal(&generic, &args),
-            ) {
-                let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
-                assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
-            }
+        }
+        for f in group(Group::Centroidal) {
+            let a = expect_arm(f, f.invoke_centroidal(generated, &args));
+            let b = expect_arm(f, f.invoke_centroidal(&generic, &args));
+            let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+            assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
         }
     }
 }
@@ -395,6 +379,17 @@ fn panda() {
 
 #[test]
 fn quad_panda_split_into_pieces() {
+    // The type has the pieces (private items of its impl, visible in this module): the last
+    // piece of each split function, named here, fails to compile if the emitter did not
+    // split it that far (`emit::PIECE_STATEMENTS`).
+    let last_pieces = [
+        QuadPanda::mass_matrix_inverse_piece4::<f64> as usize,
+        QuadPanda::coriolis_matrix_piece3::<f64> as usize,
+        QuadPanda::forward_dynamics_piece2::<f64> as usize,
+        QuadPanda::inverse_dynamics_piece1::<f64> as usize,
+        QuadPanda::dynamics_terms_piece1::<f64> as usize,
+    ];
+    assert!(last_pieces.iter().all(|&p| p != 0));
     compare(&QuadPanda, "robots/quad_panda.urdf", QuadPanda::TIP, 7);
 }
 
@@ -421,27 +416,21 @@ fn solo12_floating_base() {
     let mut rng = Rng::new(12);
     for _ in 0..20 {
         let args = rng.floating_arguments(&generic);
-        let mut compared = 0;
-        for f in Function::ALL {
+        // The dynamics, centroidal and frame functions and the fused terms over all frames
+        // (the same for every `frame`), for each frame.
+        for f in Function::ALL.into_iter().filter(|f| f.on_floating_base()) {
             for frame in FrameId::<5>::all() {
-                if let (Some(a), Some(b)) = (
-                    f.invoke_floating(&Solo12, frame, &args),
-                    f.invoke_floating(&generic, frame, &args),
-                ) {
-                    let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
-                    let name = Solo12::FRAME_NAMES[frame.index()];
-                    assert!(
-                        e < TOL,
-                        "{file}: {} ({name}): relative error {e:e}",
-                        f.name()
-                    );
-                    compared += 1;
-                }
+                let a = expect_arm(f, f.invoke_floating(&Solo12, frame, &args));
+                let b = expect_arm(f, f.invoke_floating(&generic, frame, &args));
+                let e = rel_err(&a.to_vec(), &b.to_vec(), 1.0);
+                let name = Solo12::FRAME_NAMES[frame.index()];
+                assert!(
+                    e < TOL,
+                    "{file}: {} ({name}): relative error {e:e}",
+                    f.name()
+                );
             }
         }
-        // The eight dynamics, four centroidal and three frame functions and the fused terms
-        // over all frames (the same for every `frame`), for each frame.
-        assert_eq!(compared, (8 + 4 + 3 + 1) * 5);
     }
 }
 
@@ -460,10 +449,8 @@ fn slots<const N: usize>(args: &mut Arguments<f64, N>) -> [&mut SVector<f64, N>;
 
 /// Every `RobotModel` function of `robot` at `args`, each output flattened.
 fn outputs<const N: usize, R: RobotModel<N>>(robot: &R, args: &Arguments<f64, N>) -> Vec<Vec<f64>> {
-    Function::ALL
-        .into_iter()
-        .filter(|f| f.spec().group == Group::Robot)
-        .map(|f| f.invoke(robot, args).to_vec())
+    group(Group::Robot)
+        .map(|f| expect_arm(f, f.invoke(robot, args)).to_vec())
         .collect()
 }
 

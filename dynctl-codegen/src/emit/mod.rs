@@ -124,11 +124,19 @@ fn stamp(set: &FunctionSet, opts: &EmitOptions) -> String {
 }
 
 /// The trait a group's impl implements and the trait's name alone (`RobotModel<6>`,
-/// `RobotModel`): chosen by the model's root ([`Group::trait_path`]).
+/// `RobotModel`): the registry's [`Group::trait_id`] (chosen by the model's root) with its
+/// generic arguments' values for `dims`.
 fn trait_of(group: Group, dims: &Dims) -> (String, String) {
-    let path = group.trait_path(dims);
-    let name = path.split('<').next().unwrap_or_default().to_string();
-    (path, name)
+    let id = group.trait_id(dims);
+    let args: Vec<String> = id
+        .generics
+        .iter()
+        .map(|d| d.eval(dims).to_string())
+        .collect();
+    (
+        format!("{}<{}>", id.name, args.join(", ")),
+        id.name.to_string(),
+    )
 }
 
 /// The unit struct, its constants and the pieces of split functions.
@@ -237,7 +245,7 @@ impl {RT}::{path} for {name} {{
     {methods}
 }}
 "#,
-        path = group.trait_path(dims),
+        path = trait_of(group, dims).0,
     )
 }
 

@@ -24,9 +24,9 @@ pub(super) enum Place {
 }
 
 /// The most slots one workspace array of a split function holds (2 KiB of `f64`): glibc's
-/// `memset`, which zeroes a larger local array, switches to `rep stosb` from 2 KiB, and that
-/// costs ~100 cycles more than its vector loop on AMD Zen 3 (measured: the Panda's ∂τ, 280
-/// slots in one array, 4 % of its time). Slot k is entry `k % WORKSPACE_CHUNK` of array
+/// `memset`, which zeroes a larger local array, switches to `rep stosb` from 2 KiB, slower
+/// than its vector loop on AMD Zen 3 (docs/benchmarks.md, "Split functions write their
+/// results"). Slot k is entry `k % WORKSPACE_CHUNK` of array
 /// `k / WORKSPACE_CHUNK` (`w`, `w1`, `w2`, …).
 pub(super) const WORKSPACE_CHUNK: usize = 256;
 

@@ -6,7 +6,7 @@
 use dynctl_codegen::sym::InputValues;
 use dynctl_codegen::trace::FunctionSet;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
-use dynctl_runtime::registry::{Context, Dims, Function, InputKind::*, Method};
+use dynctl_runtime::registry::{Context, Dims, Function, InputKind::*, Inputs, Method};
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Dynamic, Joint, JointKind, Model};
 use std::f64::consts::FRAC_PI_2;
@@ -420,7 +420,7 @@ pub fn reference_over(
         frames,
         ..Context::new(model, tip)
     };
-    f.evaluate::<f64, Dynamic>(method, &cx, &args, &mut out);
+    f.evaluate::<f64, Dynamic>(method, &cx, &Inputs::new(f.spec().inputs, &args), &mut out);
     blocks.concat()
 }
 

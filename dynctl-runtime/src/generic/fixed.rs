@@ -6,7 +6,7 @@ use crate::model::{Actuator, Model};
 use crate::nalgebra::{
     IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3, Vector3,
 };
-use crate::registry::{Context, Function, Method};
+use crate::registry::{Context, Function, Inputs, Method};
 use crate::traits::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::traits::{DynamicsTerms, RobotModel};
 use crate::{CentroidalModel, FrameId, FramesDynamicsTerms, FramesModel};
@@ -82,7 +82,12 @@ impl<const N: usize> GenericModel<N> {
     #[inline(always)]
     fn eval<T: Float>(&self, f: Function, inputs: &[&[T]], out: &mut [&mut [T]]) {
         let cx = Context::new(&self.model, self.tip);
-        f.evaluate::<T, Fixed<N>>(f.spec().methods[0], &cx, inputs, out);
+        f.evaluate::<T, Fixed<N>>(
+            f.spec().methods[0],
+            &cx,
+            &Inputs::new(f.spec().inputs, inputs),
+            out,
+        );
     }
 
     /// `f`'s one N×N (or 6×N, N-vector, 6-vector) result.
@@ -132,7 +137,12 @@ pub(crate) fn frames_dynamics_terms<T: Float, S: Storage, const C: usize, const 
         nonlinear_effects.as_mut_slice(),
     ];
     let f = Function::FramesDynamicsTerms;
-    f.evaluate::<T, S>(f.spec().methods[0], cx, x, &mut out);
+    f.evaluate::<T, S>(
+        f.spec().methods[0],
+        cx,
+        &Inputs::new(f.spec().inputs, x),
+        &mut out,
+    );
     FramesDynamicsTerms {
         poses: core::array::from_fn(|k| isometry(t[k], &r[k])),
         jacobians: j.map(SMatrix::from),
@@ -341,7 +351,12 @@ impl<const N: usize, const B: usize> GenericBaseModel<N, B> {
             ..Context::new(&g.model, g.tip)
         };
         let mut m = SMatrix::<T, N, B>::zeros();
-        f.evaluate::<T, Fixed<N>>(Method::Direct, &cx, inputs, &mut [m.as_mut_slice()]);
+        f.evaluate::<T, Fixed<N>>(
+            Method::Direct,
+            &cx,
+            &Inputs::new(f.spec().inputs, inputs),
+            &mut [m.as_mut_slice()],
+        );
         m
     }
 }
@@ -596,7 +611,12 @@ impl<const N: usize, const F: usize> GenericFramesModel<N, F> {
     ) -> SMatrix<T, R, C> {
         let cx = Context::new(&self.generic.model, self.frame_index(frame));
         let mut m = SMatrix::<T, R, C>::zeros();
-        f.evaluate::<T, Fixed<N>>(Method::Direct, &cx, inputs, &mut [m.as_mut_slice()]);
+        f.evaluate::<T, Fixed<N>>(
+            Method::Direct,
+            &cx,
+            &Inputs::new(f.spec().inputs, inputs),
+            &mut [m.as_mut_slice()],
+        );
         m
     }
 }
@@ -618,7 +638,12 @@ impl<const N: usize, const F: usize> FramesModel<N, F> for GenericFramesModel<N,
         let (mut t, mut r) = ([zero; 3], [zero; 9]);
         let cx = Context::new(&self.generic.model, self.frame_index(frame));
         let f = Function::FramePose;
-        f.evaluate::<T, Fixed<N>>(Method::Direct, &cx, &[q.as_slice()], &mut [&mut t, &mut r]);
+        f.evaluate::<T, Fixed<N>>(
+            Method::Direct,
+            &cx,
+            &Inputs::new(f.spec().inputs, &[q.as_slice()]),
+            &mut [&mut t, &mut r],
+        );
         isometry(t, &r)
     }
 

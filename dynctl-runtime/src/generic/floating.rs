@@ -4,7 +4,7 @@
 use super::fixed::frames_dynamics_terms;
 use crate::model::Model;
 use crate::nalgebra::{IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
-use crate::registry::{Context, Function};
+use crate::registry::{Context, Function, Inputs};
 use crate::traits::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
 use crate::{Bounded, Error, ErrorKind, Float, FrameId, FramesDynamicsTerms};
 use alloc::format;
@@ -72,7 +72,12 @@ impl<const NQ: usize, const NV: usize> GenericFloatingModel<NQ, NV> {
     ) -> SMatrix<T, R, C> {
         let cx = Context::new(&self.model, tip);
         let mut m = SMatrix::<T, R, C>::zeros();
-        f.evaluate::<T, Bounded<NV>>(f.spec().methods[0], &cx, inputs, &mut [m.as_mut_slice()]);
+        f.evaluate::<T, Bounded<NV>>(
+            f.spec().methods[0],
+            &cx,
+            &Inputs::new(f.spec().inputs, inputs),
+            &mut [m.as_mut_slice()],
+        );
         m
     }
 }
@@ -255,7 +260,12 @@ impl<const NQ: usize, const NV: usize, const F: usize> FloatingFramesModel<NQ, N
         let cx = Context::new(&self.generic.model, self.frame_index(frame));
         let f = Function::FramePose;
         let out: &mut [&mut [T]] = &mut [&mut t, &mut r];
-        f.evaluate::<T, Bounded<NV>>(f.spec().methods[0], &cx, &[q.as_slice()], out);
+        f.evaluate::<T, Bounded<NV>>(
+            f.spec().methods[0],
+            &cx,
+            &Inputs::new(f.spec().inputs, &[q.as_slice()]),
+            out,
+        );
         IsometryMatrix3::from_parts(
             Translation3::new(t[0], t[1], t[2]),
             Rotation3::from_matrix_unchecked(Matrix3::from_row_slice(&r)),

@@ -257,7 +257,7 @@ where
         };
         let s = step * scale(&best.a).max(scale(&best.b)).max(f64::MIN_POSITIVE);
         for x in cand.a.iter_mut().chain(cand.b.iter_mut()).flatten() {
-            *x += s * rng.normal();
+            *x += s * normal(&mut rng);
         }
         cand.fit_to_limits(limits);
         let c = excitation_condition::<R, N, B>(model, &cand, samples);
@@ -268,4 +268,11 @@ where
         }
     }
     (best, best_cond)
+}
+
+/// A standard normal draw from `rng` (Box–Muller).
+fn normal(rng: &mut SplitMix) -> f64 {
+    let u = 1.0 - rng.unit(); // (0, 1]
+    let v = rng.unit();
+    libm::sqrt(-2.0 * libm::log(u)) * libm::cos(core::f64::consts::TAU * v)
 }

@@ -41,14 +41,11 @@ const LIMIT: f64 = 524_288.0;
 /// Lanes per range check of the library fallback. Where a check's branch rejoins, each lane's
 /// sin and cos become a φ-node, and LLVM's SLP vectoriser sizes a group of φ-nodes by their
 /// number, not by the preferred vector width: one check over all K lanes gave 2K of them, and
-/// on AVX-512 targets (`-C target-cpu=native` on such CPUs) 512-bit instructions. A single
-/// 512-bit instruction among scalar FMAs halves their throughput on this machine (measured:
-/// 96 scalar FMAs 13.7 ns, with one 512-bit shuffle added 29 ns): the generated xArm7 mass
-/// matrix took 153 ns instead of 81 ns (x86-64-v3), the Panda's 119 ns instead of 66 ns. In
-/// groups of 4 lanes (8 values per join) no 512-bit instruction appears in any generated
-/// function of the UR5, xArm7 and Panda, and the other builds stay within ±4 % (groups of 2:
-/// ≈ 5 % slower UR5 and Panda M at x86-64-v3). docs/benchmarks.md, "Build flags", has the
-/// measurements.
+/// on AVX-512 targets (`-C target-cpu=native` on such CPUs) 512-bit instructions, and a single
+/// 512-bit instruction among scalar FMAs slows them all down. In groups of 4 lanes (8 values
+/// per join) no 512-bit instruction appears in any generated function of the UR5, xArm7 and
+/// Panda, and the other builds are not slower (groups of 2 are). The measurements are in
+/// docs/benchmarks.md ("Build flags", "The sine/cosine kernel").
 const FALLBACK_LANES: usize = 4;
 
 /// sin r ≈ r + r·z·(S1 + z·S2 + z²·S3), z = r², minimax (Remez) for the relative error on
@@ -103,8 +100,8 @@ const fn sin_k(k: usize) -> f64 {
 
 /// `[sin(kπ/32), cos(kπ/32)]` for k = 0..64: 1 KiB, aligned to cache lines. Pairs, so that a
 /// lane's two entries are one 16-byte load: with split arrays LLVM turns the lookups into
-/// gather instructions on AVX-512 targets (`-C target-cpu=native` on such CPUs), which made the
-/// kernel, and a generated Panda inverse dynamics with it, about 1.5× slower there.
+/// gather instructions on AVX-512 targets (`-C target-cpu=native` on such CPUs), which are
+/// slower there (docs/benchmarks.md, "The sine/cosine kernel").
 #[repr(C, align(64))]
 struct Table([[f64; 2]; 64]);
 
@@ -135,8 +132,8 @@ fn each_lane<const K: usize>(mut f: impl FnMut(usize)) {
 ///
 /// Each stage runs over all lanes before the next, so that the chains of the lanes are
 /// interleaved and their latencies overlap. The multiply-adds are [`Real::mul_add`]: FMA
-/// instructions where the target has them (10.0 instead of 12.3 ns for six angles with
-/// `-C target-cpu=x86-64-v3` here), bit-identical to the unfused expressions elsewhere.
+/// instructions where the target has them (faster: docs/benchmarks.md, "The sine/cosine
+/// kernel"), bit-identical to the unfused expressions elsewhere.
 #[inline(always)]
 pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     let mut s = [0.0; K];

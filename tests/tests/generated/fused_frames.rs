@@ -6,11 +6,11 @@
 use super::{arguments, Panda, Scara, Solo12, TOL};
 use dynctl_codegen::{load_model, load_model_with, ParseOptions};
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector};
-use dynctl_runtime::registry::FramesOutput;
 use dynctl_runtime::{
     Float, FloatingFramesModel, FloatingModel, FrameId, FramesModel, GenericFloatingModel,
     GenericModel, RobotModel,
 };
+use dynctl_test_dispatch::FramesOutput;
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
 /// A model forwarding every method but `frames_dynamics_terms`, whose
