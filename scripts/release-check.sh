@@ -7,8 +7,8 @@
 # missing docs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Not published: tests, examples, benchmarks and the test-only RNG (publish = false).
+# Not published: tests, examples, benchmarks, the test-only RNG and dispatch (publish = false).
 cargo package --workspace \
   --exclude dynctl-tests --exclude dynctl-examples --exclude dynctl-benches \
-  --exclude dynctl-test-rng "$@"
+  --exclude dynctl-test-rng --exclude dynctl-test-dispatch "$@"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
