@@ -383,13 +383,13 @@ fn quad_panda_split_into_pieces() {
     // piece of each split function, named here, fails to compile if the emitter did not
     // split it that far (`emit::PIECE_STATEMENTS`).
     let last_pieces = [
-        QuadPanda::mass_matrix_inverse_piece4::<f64> as usize,
-        QuadPanda::coriolis_matrix_piece3::<f64> as usize,
-        QuadPanda::forward_dynamics_piece2::<f64> as usize,
-        QuadPanda::inverse_dynamics_piece1::<f64> as usize,
-        QuadPanda::dynamics_terms_piece1::<f64> as usize,
+        QuadPanda::mass_matrix_inverse_piece4::<f64> as *const (),
+        QuadPanda::coriolis_matrix_piece3::<f64> as *const (),
+        QuadPanda::forward_dynamics_piece2::<f64> as *const (),
+        QuadPanda::inverse_dynamics_piece1::<f64> as *const (),
+        QuadPanda::dynamics_terms_piece1::<f64> as *const (),
     ];
-    assert!(last_pieces.iter().all(|&p| p != 0));
+    assert!(last_pieces.iter().all(|p| !p.is_null()));
     compare(&QuadPanda, "robots/quad_panda.urdf", QuadPanda::TIP, 7);
 }
 
