@@ -76,7 +76,7 @@ impl<'a, T> Inputs<'a, T> {
     /// ```
     /// use dynctl_runtime::registry::{Inputs, InputKind::{Q, Qd, Tau}};
     /// let x = Inputs::new(&[Q, Tau], &[&[1.0, 2.0], &[3.0, 4.0]]);
-    /// assert_eq!((x[Q], x[Tau]), (&[1.0, 2.0][..], &[3.0, 4.0][..]));
+    /// assert_eq!((&x[Q], &x[Tau]), (&[1.0, 2.0][..], &[3.0, 4.0][..]));
     /// assert!(x[Qd].is_empty());
     /// ```
     pub fn new(kinds: &[InputKind], vectors: &[&'a [T]]) -> Self {
