@@ -16,7 +16,7 @@ fn main() -> Result<(), dynctl::Error> {
     let desired = Polynomial::quintic(&hold(start), &hold(goal), 2.0)?;
     // τ = M(q)(q̈_d + K_d ė + K_p e) + n(q, q̇), critically damped at 20 rad/s, clamped to the
     // UR5's effort limits (N·m, in the order of Ur5::JOINT_NAMES).
-    let law = ComputedTorque::new(Ur5, PdGains::critically_damped(20.0));
+    let law = ComputedTorque::new(Ur5, PdGains::critically_damped(20.0)?);
     let limits = SVector::from([150.0, 150.0, 150.0, 28.0, 28.0, 28.0]);
     let mut controller = Saturated::new(law, limits)?;
     let q0 = start + SVector::from([0.0, 0.05, 0.0, 0.0, 0.0, 0.0]); // 0.05 rad off
