@@ -13,9 +13,26 @@
 # For a campaign with cargo-fuzz (`cargo install cargo-fuzz --locked`):
 #   cargo +nightly fuzz run TARGET fuzz/corpus/TARGET -- -max_total_time=600
 # (findings land in fuzz/artifacts/TARGET/).
+#
+# Time budgets. Every case runs under libFuzzer's `-timeout` of DYNCTL_FUZZ_CASE_SECONDS
+# (default 60 s of wall time, about 10x the slowest case seen on a machine loaded about
+# tenfold; libFuzzer's default, 1200 s, would let a hang sit for 20 minutes). A timeout cannot
+# see a quadratic path at the mutations' 64 KiB (it costs a fraction of a second there), so the
+# parser targets first run a scaling check: the CPU time (user + sys: other load on the machine
+# counts little) of two serial chains (scripts/chain-urdf.sh), the second with 4x the joints,
+# may grow at most SCALING_RATIO times (linear: 4, quadratic: 16). URDF: 1,000 and 4,000 joints
+# (0.5 and 2.0 s of CPU in this build); YAML, a `parent` field per joint: 250 and 1,000 (0.6
+# and 2.4 s: the YAML parser is slower per joint in the debug build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs="${DYNCTL_FUZZ_SECONDS:-10}"
+case_secs="${DYNCTL_FUZZ_CASE_SECONDS:-60}"
+# The scaling check: its smaller size per parser target, and the growth of CPU time it
+# accepts for 4x the joints (4x when linear, 16x when quadratic; 8 leaves room for noise); its
+# runs are judged by CPU time, their wall timeout (SCALING_TIMEOUT s) only stops a hang.
+declare -A scaling_small=([urdf]=1000 [yaml]=250)
+SCALING_RATIO=8
+SCALING_TIMEOUT=600
 targets="${DYNCTL_FUZZ_TARGETS:-urdf yaml pipeline}"
 if [ "$secs" = 0 ]; then
   echo "fuzz: skipped (DYNCTL_FUZZ_SECONDS=0)"
@@ -47,11 +64,42 @@ sancov=(
 )
 RUSTFLAGS="${sancov[*]}" cargo "${toolchain[@]}" build -q --manifest-path fuzz/Cargo.toml \
   --target "$host" --bins
+scaling=fuzz/target/scaling
+mkdir -p "$scaling"
+for t in "${!scaling_small[@]}"; do
+  for n in "${scaling_small[$t]}" $((4 * scaling_small[$t])); do
+    flag=()
+    [ "$t" = yaml ] && flag=(--yaml)
+    bash scripts/chain-urdf.sh "${flag[@]}" "$n" >"$scaling/$t-$n"
+  done
+done
+# cpu_of TARGET FILE: the CPU seconds (user + sys) of one run of TARGET on FILE; exits on a
+# failure.
+cpu_of() {
+  local TIMEFORMAT='%U %S' t
+  if ! t=$( { time "fuzz/target/$host/debug/$1" -timeout="$SCALING_TIMEOUT" \
+      -artifact_prefix="fuzz/artifacts/$1/" "$2" >"$2.log" 2>&1; } 2>&1 ); then
+    tail -n 20 "$2.log" >&2
+    echo "fuzz: $1 failed on $2" >&2
+    exit 1
+  fi
+  awk -v t="$t" 'BEGIN { split(t, a, " "); printf "%.3f", a[1] + a[2] }'
+}
 for t in $targets; do
-  echo "fuzz: $t for ${secs}s"
   mkdir -p "fuzz/artifacts/$t"
-  "fuzz/target/$host/debug/$t" -artifact_prefix="fuzz/artifacts/$t/" \
+  if [ -n "${scaling_small[$t]:-}" ]; then
+    n=${scaling_small[$t]}
+    small=$(cpu_of "$t" "$scaling/$t-$n")
+    large=$(cpu_of "$t" "$scaling/$t-$((4 * n))")
+    echo "fuzz: $t: $n joints ${small}s, $((4 * n)) joints ${large}s of CPU"
+    if awk -v s="$small" -v l="$large" -v r="$SCALING_RATIO" 'BEGIN { exit !(l > r * s) }'; then
+      echo "fuzz: $t: the load time grew more than ${SCALING_RATIO}x for 4x the joints (super-linear)"
+      exit 1
+    fi
+  fi
+  echo "fuzz: $t for ${secs}s, at most ${case_secs}s a case"
+  "fuzz/target/$host/debug/$t" -artifact_prefix="fuzz/artifacts/$t/" -timeout="$case_secs" \
     -max_total_time="$secs" -max_len=65536 -print_final_stats=1 "fuzz/corpus/$t" 2>&1 |
-    grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==|SUMMARY|INFO: Running)" || true
+    grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::slowest_unit_time_sec|stat::peak_rss|==[0-9]+==|SUMMARY|INFO: Running)" || true
   [ "${PIPESTATUS[0]}" = 0 ] || { echo "fuzz: $t found a failure (fuzz/artifacts/$t/)"; exit 1; }
 done

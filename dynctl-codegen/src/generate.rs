@@ -3,7 +3,7 @@
 
 use crate::emit::{emit, EmitOptions};
 use crate::trace::{self, TraceOptions};
-use crate::{load_model_with, Error, ErrorKind, Model, ParseOptions};
+use crate::{load_model_with, Error, ErrorKind, Limits, Model, ParseOptions};
 use dynctl_runtime::registry::Group;
 use std::path::{Path, PathBuf};
 
@@ -314,6 +314,12 @@ impl Builder {
     /// `floating` joint makes it one); see [`ParseOptions::floating_base`].
     pub fn floating_base(&mut self, on: bool) -> &mut Self {
         self.parse.floating_base = on;
+        self
+    }
+    /// The ceilings on the description's size, document nodes and nesting depth (default:
+    /// [`Limits::DEFAULT`]); see [`ParseOptions::limits`].
+    pub fn limits(&mut self, limits: Limits) -> &mut Self {
+        self.parse.limits = limits;
         self
     }
     /// Where to write (default: the `OUT_DIR` environment variable).

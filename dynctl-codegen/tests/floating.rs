@@ -15,6 +15,7 @@ use std::process::Command;
 const FLOATING: ParseOptions = ParseOptions {
     allow_nonphysical_inertia: false,
     floating_base: true,
+    limits: dynctl_codegen::Limits::DEFAULT,
 };
 
 /// A trunk with its own inertia, an IMU fixed to it (with mass, rotated and offset), and one

@@ -1,9 +1,15 @@
 //! Size limits: a model with more than `trace::MAX_DOF` joints is refused before any tracing,
 //! with a message naming the limit, by `generate`, the tracer and the CLI; the run-time
-//! `GenericModel` still takes it.
+//! `GenericModel` still takes it. A description over a limit of `ParseOptions::limits` (bytes,
+//! document nodes, nesting depth) is refused with an error naming the limit and the file, and
+//! raising the limit loads it.
 
+use dynctl_codegen::description::{MAX_BYTES, MAX_DEPTH, MAX_NODES};
 use dynctl_codegen::trace::{trace, MAX_DOF};
-use dynctl_codegen::{generate, parse_urdf, ErrorKind, Model, Options};
+use dynctl_codegen::{
+    generate, load_model_with, parse_urdf, parse_with, Error, ErrorKind, Format, Limits, Model,
+    Options, ParseOptions,
+};
 use dynctl_runtime::{GenericModel, RobotModel};
 
 /// A URDF of `n` revolute joints; `branch` children per link (1: a chain, 2: a binary tree).
@@ -105,4 +111,166 @@ fn overflowing_constants_print_as_valid_rust() {
     );
     assert!(!code.contains("k(inf)") && !code.contains("k(NaN)"));
     syn::parse_file(&code).expect("valid Rust");
+}
+
+/// A small valid URDF followed by `filler` inside `<robot>` (elements the reader ignores).
+fn padded_urdf(filler: &str) -> String {
+    format!("<robot name=\"r\">\n<link name=\"base\"/>\n{filler}\n</robot>\n")
+}
+
+/// `options` with the limits `limits`.
+fn with(limits: Limits) -> ParseOptions {
+    ParseOptions {
+        limits,
+        ..ParseOptions::default()
+    }
+}
+
+/// Parses `text` as `file` (format by its extension) with `options`.
+fn load(text: &str, file: &str, options: ParseOptions) -> Result<dynctl_codegen::Parsed, Error> {
+    let format = Format::detect(std::path::Path::new(file), text);
+    parse_with(text, file, format, options)
+}
+
+/// Asserts `e` is the limit error naming `file`, the limit's field and its value.
+fn assert_limit(e: &Error, file: &str, field: &str, max: usize) {
+    assert_eq!(e.kind(), ErrorKind::LimitExceeded, "{e}");
+    let msg = e.to_string();
+    for part in [
+        format!("{file}:"),
+        format!("`{field}`"),
+        format!("limit of {max}"),
+        format!("ParseOptions::limits.{field}"),
+    ] {
+        assert!(msg.contains(&part), "{part:?} not in {msg}");
+    }
+}
+
+/// Each default limit refuses a description just over it, naming the limit and the file, and
+/// raising that limit (alone) loads it.
+#[test]
+fn the_default_limits_refuse_and_raising_them_loads() {
+    // Bytes: a comment pads the file past MAX_BYTES.
+    let big = padded_urdf(&format!("<!--{}-->", "x".repeat(MAX_BYTES)));
+    let e = load(&big, "big.urdf", ParseOptions::default()).unwrap_err();
+    assert_limit(&e, "big.urdf", "max_bytes", MAX_BYTES);
+    assert!(e.to_string().contains(&big.len().to_string()), "{e}");
+    let raised = Limits {
+        max_bytes: big.len(),
+        ..Limits::DEFAULT
+    };
+    assert_eq!(load(&big, "big.urdf", with(raised)).unwrap().model.dof(), 0);
+    // Nodes: more ignored elements than MAX_NODES.
+    let many = padded_urdf(&"<x/>".repeat(MAX_NODES));
+    let e = load(&many, "many.urdf", ParseOptions::default()).unwrap_err();
+    assert_limit(&e, "many.urdf", "max_nodes", MAX_NODES);
+    let raised = Limits {
+        max_nodes: 2 * MAX_NODES + 10,
+        ..Limits::DEFAULT
+    };
+    assert_eq!(
+        load(&many, "many.urdf", with(raised)).unwrap().model.dof(),
+        0
+    );
+    // Depth: elements nested one deeper than MAX_DEPTH (with <robot>), the error at the line
+    // of the element that is too deep.
+    let nested = MAX_DEPTH;
+    let deep = padded_urdf(&format!(
+        "{}\n{}",
+        "<x>\n".repeat(nested),
+        "</x>".repeat(nested)
+    ));
+    let e = load(&deep, "deep.urdf", ParseOptions::default()).unwrap_err();
+    assert_limit(&e, "deep.urdf", "max_depth", MAX_DEPTH);
+    assert_eq!(e.line(), Some(2 + MAX_DEPTH), "{e}");
+    let raised = Limits {
+        max_depth: MAX_DEPTH + 1,
+        ..Limits::DEFAULT
+    };
+    assert_eq!(
+        load(&deep, "deep.urdf", with(raised)).unwrap().model.dof(),
+        0
+    );
+}
+
+/// The YAML reader applies the same limits (through its parser's budget).
+#[test]
+fn yaml_descriptions_have_the_same_limits() {
+    let rows: String = (1..=40)
+        .map(|k| format!("  - {{name: j{k}, type: revolute, a: 0.1, alpha: 0, d: 0, theta: 0}}\n"))
+        .collect();
+    let text = format!("name: chain\nconvention: dh\njoints:\n{rows}");
+    let file = "chain.yaml";
+    assert_eq!(
+        load(&text, file, ParseOptions::default())
+            .unwrap()
+            .model
+            .dof(),
+        40
+    );
+    let tight = Limits {
+        max_bytes: text.len() - 1,
+        ..Limits::DEFAULT
+    };
+    let e = load(&text, file, with(tight)).unwrap_err();
+    assert_limit(&e, file, "max_bytes", text.len() - 1);
+    // 40 rows of 13 nodes each (the row, 6 keys and 6 values): over 500.
+    let tight = Limits {
+        max_nodes: 500,
+        ..Limits::DEFAULT
+    };
+    let e = load(&text, file, with(tight)).unwrap_err();
+    assert_limit(&e, file, "max_nodes", 500);
+    // Nesting past the default depth (in a field that is then refused as the wrong type once
+    // the limit is raised).
+    let nested = MAX_DEPTH + 1;
+    let deep = format!(
+        "name: {}{}\nconvention: dh\njoints: []\n",
+        "[".repeat(nested),
+        "]".repeat(nested)
+    );
+    let e = load(&deep, "deep.yaml", ParseOptions::default()).unwrap_err();
+    assert_limit(&e, "deep.yaml", "max_depth", MAX_DEPTH);
+    let raised = Limits {
+        max_depth: 2 * nested,
+        ..Limits::DEFAULT
+    };
+    let e = load(&deep, "deep.yaml", with(raised)).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Schema, "{e}");
+}
+
+/// `load_model_with` refuses an oversized file from its size, and the CLI's `--limits` sets
+/// the limits (an error naming the limit and the file, exit status 1; a malformed value is a
+/// usage error).
+#[test]
+fn files_and_the_cli_take_the_limits() {
+    let path = std::env::temp_dir().join(format!("dynctl-limits-{}.urdf", std::process::id()));
+    let text = robot(3, 1);
+    std::fs::write(&path, &text).unwrap();
+    let tight = Limits {
+        max_bytes: 100,
+        ..Limits::DEFAULT
+    };
+    let e = load_model_with(&path, with(tight)).unwrap_err();
+    assert_limit(&e, &path.display().to_string(), "max_bytes", 100);
+    assert!(e.to_string().contains(&text.len().to_string()), "{e}");
+    let cli = |limits: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+            .args(["check", "--limits", limits])
+            .arg(&path)
+            .output()
+            .unwrap()
+    };
+    let refused = cli("depth=3,nodes=1000000");
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(1), "{stderr}");
+    for part in ["max_depth", "limit of 3", &path.display().to_string()] {
+        assert!(stderr.contains(part), "{part:?} not in {stderr}");
+    }
+    let accepted = cli("depth=4");
+    assert!(accepted.status.success(), "{accepted:?}");
+    assert!(String::from_utf8_lossy(&accepted.stdout).contains("dof: 3"));
+    let malformed = cli("depth=many");
+    assert_eq!(malformed.status.code(), Some(2), "{malformed:?}");
+    std::fs::remove_file(&path).unwrap();
 }

@@ -222,19 +222,19 @@ impl Model {
     /// (a flange or tool frame), else the body's own frame. The base frame for a model without
     /// joints.
     pub fn default_tip(&self) -> usize {
-        let children = |b: Option<usize>| {
-            self.joints
-                .iter()
-                .enumerate()
-                .filter(move |(_, j)| j.parent == b)
-        };
-        let mut body = None;
-        loop {
-            let mut next = children(body);
-            match (next.next(), next.next()) {
-                (Some((i, _)), None) => body = Some(i),
-                _ => break,
+        // Each body's count of moving children and its first (slot 0: the base, i + 1: body
+        // i), counted once: linear in the joints, where a search per body is quadratic.
+        let mut children = alloc::vec![(0_usize, 0_usize); self.joints.len() + 1];
+        for (i, j) in self.joints.iter().enumerate() {
+            let slot = &mut children[j.parent.map_or(0, |p| p + 1)];
+            if slot.0 == 0 {
+                slot.1 = i;
             }
+            slot.0 += 1;
+        }
+        let mut body = None;
+        while let (1, i) = children[body.map_or(0, |b| b + 1)] {
+            body = Some(i);
         }
         let own = match body {
             Some(b) => self.joints[b].body.as_str(),

@@ -407,6 +407,7 @@ fn solo12_floating_base() {
     const FLOATING: ParseOptions = ParseOptions {
         allow_nonphysical_inertia: false,
         floating_base: true,
+        limits: dynctl_codegen::Limits::DEFAULT,
     };
     let file = "robots/solo12.urdf";
     let model = load_model_with(workspace_path(file), FLOATING)

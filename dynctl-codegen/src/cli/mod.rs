@@ -40,6 +40,28 @@ pub struct ParseArgs {
     /// joints). A URDF `floating` joint at the root means the same without this flag.
     #[arg(long)]
     pub floating_base: bool,
+    /// Raise (or lower) the ceilings on the description: `bytes=N,nodes=N,depth=N`, any of
+    /// them (default: bytes=67108864, nodes=1000000, depth=64).
+    #[arg(long, value_name = "LIMITS", value_parser = parse_limits)]
+    pub limits: Option<dynctl_codegen::Limits>,
+}
+
+/// Parses `--limits`: comma-separated `bytes=N`, `nodes=N`, `depth=N`, the rest the defaults.
+fn parse_limits(text: &str) -> Result<dynctl_codegen::Limits, String> {
+    let mut limits = dynctl_codegen::Limits::DEFAULT;
+    for part in text.split(',') {
+        let (key, value) = part
+            .split_once('=')
+            .ok_or_else(|| format!("`{part}`: expected NAME=N (bytes, nodes or depth)"))?;
+        let n: usize = value.trim().parse().map_err(|e| format!("`{part}`: {e}"))?;
+        match key.trim() {
+            "bytes" => limits.max_bytes = n,
+            "nodes" => limits.max_nodes = n,
+            "depth" => limits.max_depth = n,
+            other => return Err(format!("unknown limit `{other}` (bytes, nodes or depth)")),
+        }
+    }
+    Ok(limits)
 }
 
 impl ParseArgs {
@@ -48,6 +70,7 @@ impl ParseArgs {
         dynctl_codegen::ParseOptions {
             allow_nonphysical_inertia: self.allow_nonphysical_inertia,
             floating_base: self.floating_base,
+            limits: self.limits.unwrap_or_default(),
         }
     }
 }

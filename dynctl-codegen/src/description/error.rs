@@ -59,6 +59,9 @@ pub enum ErrorKind {
     /// The model has more joints than code is generated for
     /// ([`trace::MAX_DOF`](crate::trace::MAX_DOF)).
     TooLarge,
+    /// The description is larger, has more document nodes or nests deeper than
+    /// [`ParseOptions::limits`](crate::ParseOptions::limits) allows.
+    LimitExceeded,
 }
 
 /// An error reading or validating a robot description, or generating code from it.

@@ -8,12 +8,15 @@
 //! enforced: mimic joints remain independent coordinates.
 
 mod error;
+mod limits;
+mod lines;
 mod options;
 mod tree;
 mod urdf;
 mod yaml;
 
 pub use error::{Error, ErrorKind};
+pub use limits::{Limits, MAX_BYTES, MAX_DEPTH, MAX_NODES};
 pub use options::{ParseOptions, Parsed, Warning};
 
 use options::Policy;
@@ -112,6 +115,15 @@ pub fn load_model(path: impl AsRef<Path>) -> Result<Model, Error> {
 pub fn load_model_with(path: impl AsRef<Path>, options: ParseOptions) -> Result<Parsed, Error> {
     let path = path.as_ref();
     let file = path.display().to_string();
+    // Refuse an oversized file before reading it (`parse_with` checks the text again).
+    if let Ok(meta) = std::fs::metadata(path) {
+        let policy = Policy::new(options);
+        let ctx = error::Ctx {
+            file: &file,
+            policy: &policy,
+        };
+        limits::check_bytes(ctx, usize::try_from(meta.len()).unwrap_or(usize::MAX))?;
+    }
     let text = std::fs::read_to_string(path).map_err(|e| {
         Error::new(
             ErrorKind::Io,

@@ -1,6 +1,7 @@
 //! How strictly a description is checked ([`ParseOptions`]) and what was accepted anyway
 //! ([`Warning`], returned with the model in [`Parsed`]).
 
+use super::limits::Limits;
 use dynctl_runtime::Model;
 use std::cell::RefCell;
 use std::fmt;
@@ -22,6 +23,10 @@ pub struct ParseOptions {
     /// world). A URDF `floating` joint from a massless root link to the base makes the base
     /// free-flying whatever this says.
     pub floating_base: bool,
+    /// The ceilings on the description's size, document nodes and nesting depth (default:
+    /// [`Limits::DEFAULT`]); a description over one is refused with
+    /// [`ErrorKind::LimitExceeded`](super::ErrorKind::LimitExceeded).
+    pub limits: Limits,
 }
 
 /// A description problem accepted because a [`ParseOptions`] relaxed the check.

@@ -5,7 +5,7 @@ use super::error::{Ctx, Error, ErrorKind};
 use dynctl_runtime::model::body_inertia;
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose};
 use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// Smallest accepted joint-axis norm before normalisation: below it the direction is noise.
 const MIN_AXIS_NORM: f64 = 1e-12;
@@ -618,9 +618,11 @@ fn check_mimics(
     moving: &[Joint],
     joint_index: &HashMap<&str, usize>,
 ) -> Result<(), Error> {
+    // A set, not a search of `moving` per mimic: linear in the joints.
+    let moving: HashSet<&str> = moving.iter().map(|mj| mj.name.as_str()).collect();
     for j in joints {
         let Some(m) = &j.mimic else { continue };
-        if !moving.iter().any(|mj| mj.name == m.joint) {
+        if !moving.contains(m.joint.as_str()) {
             let why = if joint_index.contains_key(m.joint.as_str()) {
                 "is a fixed joint"
             } else {

@@ -3,12 +3,14 @@
 //! nodes; the schema is checked here so that every message names the line, joint and field.
 
 use super::error::{Ctx, Error, ErrorKind};
+use super::limits::{self, Limit};
 use super::options::Policy;
 use super::tree::{self, RawInertial, RawJoint, RawKind, RawLink, RawRobot};
 use super::urdf::pose;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, JointKind, JointLimits, Model, DEFAULT_GRAVITY};
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+use std::collections::HashMap;
 use std::fmt;
 
 /// A YAML value with the line it starts on.
@@ -408,22 +410,44 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
     )
 }
 
-/// Parses the text into spanned nodes.
+/// Parses the text into spanned nodes, within the size, node and depth limits of the parse's
+/// options (the parser's own budget counts the nodes and the depth as it reads).
 fn read_document(ctx: Ctx<'_>, text: &str) -> Result<Node, Error> {
-    serde_saphyr::from_str(text).map_err(|e| {
+    let limits = ctx.policy.options.limits;
+    limits::check_bytes(ctx, text.len())?;
+    let mut budget = serde_saphyr::Budget::default();
+    budget.max_nodes = limits.max_nodes;
+    budget.max_depth = limits.max_depth;
+    // An event opens or closes a collection or is a scalar: at most two per node (its
+    // default, a million, would refuse a document within the node limit).
+    budget.max_events = limits.max_nodes.saturating_mul(2).max(budget.max_events);
+    budget.max_total_scalar_bytes = limits.max_bytes;
+    budget.max_reader_input_bytes = Some(limits.max_bytes);
+    let mut options = serde_saphyr::Options::default();
+    options.budget = Some(budget);
+    serde_saphyr::from_str_with_options(text, options).map_err(|e| {
+        use serde_saphyr::budget::BudgetBreach;
         use serde_saphyr::MessageFormatter;
-        let mut msg = serde_saphyr::DefaultMessageFormatter
-            .format_message(e.without_snippet())
-            .into_owned();
-        // Drop advice meant for programmers using serde-saphyr.
-        if let Some(cut) = msg.find(", set DuplicateKeyPolicy") {
-            msg.truncate(cut);
-        }
+        let e = e.without_snippet();
         let line = e
             .location()
             .map(|l| l.line())
             .filter(|&l| l > 0)
             .and_then(|l| usize::try_from(l).ok());
+        if let serde_saphyr::Error::Budget { breach, .. } = e {
+            match breach {
+                BudgetBreach::Nodes { .. } => return Limit::Nodes.exceeded(ctx, line, None),
+                BudgetBreach::Depth { .. } => return Limit::Depth.exceeded(ctx, line, None),
+                _ => {}
+            }
+        }
+        let mut msg = serde_saphyr::DefaultMessageFormatter
+            .format_message(e)
+            .into_owned();
+        // Drop advice meant for programmers using serde-saphyr.
+        if let Some(cut) = msg.find(", set DuplicateKeyPolicy") {
+            msg.truncate(cut);
+        }
         ctx.err(ErrorKind::Syntax, line, format!("malformed YAML: {msg}"))
     })
 }
@@ -456,6 +480,12 @@ fn raw_tree(
         .last()
         .map_or(base.name.clone(), |r| r.link_name.clone());
     links.push(base);
+    // Each row's index by joint name (the first row of a name: `tree::build` refuses a second),
+    // so that resolving the `parent` fields is linear in the rows.
+    let mut by_name: HashMap<&str, usize> = HashMap::with_capacity(rows.len());
+    for (k, r) in rows.iter().enumerate() {
+        by_name.entry(r.name.as_str()).or_insert(k);
+    }
     for (k, r) in rows.iter().enumerate() {
         links.push(RawLink {
             name: r.link_name.clone(),
@@ -467,7 +497,7 @@ fn raw_tree(
             name: r.name.clone(),
             line: Some(r.line),
             kind: RawKind::Moving(r.kind),
-            parent: parent_link(ctx, rows, k, &links[0].name)?,
+            parent: parent_link(ctx, rows, &by_name, k, &links[0].name)?,
             child: r.link_name.clone(),
             origin: r.origin,
             axis: r.axis,
@@ -478,7 +508,7 @@ fn raw_tree(
     }
     // Fixed joints leave no trace in the model: any name no row has will do.
     let mut fixed = format!("{}_fixed", tip.name);
-    while rows.iter().any(|r| r.name == fixed) {
+    while by_name.contains_key(fixed.as_str()) {
         fixed.push('_');
     }
     links.push(RawLink {
@@ -504,7 +534,13 @@ fn raw_tree(
 
 /// The parent link of row `k`'s joint: the link of the joint its `parent` field names, else
 /// the previous row's link, else the base.
-fn parent_link(ctx: Ctx<'_>, rows: &[Row<'_>], k: usize, base: &str) -> Result<String, Error> {
+fn parent_link(
+    ctx: Ctx<'_>,
+    rows: &[Row<'_>],
+    by_name: &HashMap<&str, usize>,
+    k: usize,
+    base: &str,
+) -> Result<String, Error> {
     let r = &rows[k];
     let Some((p, line)) = r.parent else {
         return Ok(match k {
@@ -512,7 +548,7 @@ fn parent_link(ctx: Ctx<'_>, rows: &[Row<'_>], k: usize, base: &str) -> Result<S
             _ => rows[k - 1].link_name.clone(),
         });
     };
-    match rows.iter().position(|o| o.name == p) {
+    match by_name.get(p).copied() {
         Some(pi) if pi == k => Err(ctx.err(
             ErrorKind::Cycle,
             Some(line),

@@ -54,7 +54,7 @@ const INERTIAL_SINGLES: &[&str] = &["origin", "mass", "inertia"];
 const RATES: &[&str] = &["effort", "velocity", "acceleration", "deceleration", "jerk"];
 
 /// Checks a `<link>` or `<joint>` element (`tag`) `n`.
-pub(super) fn element(xml: Xml<'_, '_>, tag: &str, n: Node<'_, '_>) -> Result<(), Error> {
+pub(super) fn element(xml: Xml<'_>, tag: &str, n: Node<'_, '_>) -> Result<(), Error> {
     let Some(name) = n.attribute("name") else {
         return Err(xml.err(
             ErrorKind::Schema,
@@ -85,7 +85,7 @@ pub(super) fn components(text: &str, count: usize) -> Option<Vec<f64>> {
 
 /// Strict parsing of every numeric attribute under `n` (finite, with the exact number of
 /// components: `nan`, `inf` and stray words are errors, not dropped).
-fn numbers(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
+fn numbers(xml: Xml<'_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
     for d in n.descendants().filter(Node::is_element) {
         let tag = d.tag_name().name();
         for &(_, attr, count) in NUMERIC.iter().filter(|(t, _, _)| *t == tag) {
@@ -110,7 +110,7 @@ fn numbers(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> 
 /// Every `<origin quat_xyzw>` under `n`: URDF 1.1 or later (a 1.0 reader, Pinocchio's
 /// included, would take the orientation as the identity), four finite numbers of non-zero
 /// norm, and no `rpy` beside it.
-fn origins(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
+fn origins(xml: Xml<'_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
     for o in n.descendants().filter(|d| d.has_tag_name("origin")) {
         let Some(v) = o.attribute("quat_xyzw") else {
             continue;
@@ -147,7 +147,7 @@ fn origins(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> 
 }
 
 /// At most one child element of `n` of each tag in `tags`.
-fn single(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>, tags: &[&str]) -> Result<(), Error> {
+fn single(xml: Xml<'_>, owner: &str, n: Node<'_, '_>, tags: &[&str]) -> Result<(), Error> {
     for &tag in tags {
         let mut found = children(n, tag);
         if let (Some(first), Some(second)) = (found.next(), found.next()) {
@@ -165,7 +165,7 @@ fn single(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>, tags: &[&str]) -> Resu
 }
 
 /// Required parts and supported types of a joint.
-fn joint(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
+fn joint(xml: Xml<'_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
     let ty = n.attribute("type").ok_or_else(|| {
         xml.err(
             ErrorKind::Schema,
@@ -219,12 +219,7 @@ fn joint(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
 }
 
 /// `attr` on element `e`, when there is one.
-fn required(
-    xml: Xml<'_, '_>,
-    owner: &str,
-    e: Option<Node<'_, '_>>,
-    attr: &str,
-) -> Result<(), Error> {
+fn required(xml: Xml<'_>, owner: &str, e: Option<Node<'_, '_>>, attr: &str) -> Result<(), Error> {
     match e {
         Some(e) if !e.has_attribute(attr) => {
             let tag = e.tag_name().name();
@@ -240,7 +235,7 @@ fn required(
 }
 
 /// URDF 1.2's rules for a `<limit>`: `lower` ≤ `upper`, and no negative rate.
-fn limit(xml: Xml<'_, '_>, owner: &str, lim: Node<'_, '_>) -> Result<(), Error> {
+fn limit(xml: Xml<'_>, owner: &str, lim: Node<'_, '_>) -> Result<(), Error> {
     if xml.version < Version::CHECKED_LIMITS {
         return Ok(());
     }
@@ -275,7 +270,7 @@ fn limit(xml: Xml<'_, '_>, owner: &str, lim: Node<'_, '_>) -> Result<(), Error> 
 }
 
 /// Required parts of a link's `<inertial>`.
-fn link(xml: Xml<'_, '_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
+fn link(xml: Xml<'_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
     let Some(inertial) = child(n, "inertial") else {
         return Ok(());
     };

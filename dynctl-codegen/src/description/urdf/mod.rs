@@ -7,12 +7,14 @@ mod checks;
 mod read;
 
 use super::error::{Ctx, Error, ErrorKind};
+use super::limits::{self, Limit};
+use super::lines::LineIndex;
 use super::options::Policy;
 use super::tree::{self, RawRobot};
 use dynctl_runtime::model::rpy_matrix;
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Model, DEFAULT_GRAVITY};
-use roxmltree::{Document, Node};
+use roxmltree::{Document, Node, ParsingOptions};
 
 /// The URDF version a `<robot version="MAJOR.MINOR">` declares (1.0 when absent).
 /// Later versions add `quat_xyzw` origins (1.1) and checked limits (1.2).
@@ -40,16 +42,18 @@ impl Version {
 
 /// The document being read: errors, line numbers and the declared version.
 #[derive(Clone, Copy)]
-pub(super) struct Xml<'a, 'i> {
+pub(super) struct Xml<'a> {
     pub(super) ctx: Ctx<'a>,
-    pub(super) doc: &'a Document<'i>,
+    /// The line starts of the text (roxmltree's `text_pos_at` rescans the text from its start
+    /// at each call: quadratic over a document's elements).
+    pub(super) lines: &'a LineIndex,
     pub(super) version: Version,
 }
 
-impl Xml<'_, '_> {
+impl Xml<'_> {
     /// The 1-based line where `n` starts.
     pub(super) fn line(&self, n: Node<'_, '_>) -> Option<usize> {
-        Some(self.doc.text_pos_at(n.range().start).row as usize)
+        Some(self.lines.line(n.range().start))
     }
 
     /// An error located at `n`.
@@ -61,15 +65,10 @@ impl Xml<'_, '_> {
 /// Parses URDF text; `file` names it in errors and warnings (collected in `policy`).
 pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Error> {
     let ctx = Ctx { file, policy };
-    let doc = Document::parse(text).map_err(|e| {
-        ctx.err(
-            ErrorKind::Syntax,
-            Some(e.pos().row as usize),
-            format!("malformed XML: {e}"),
-        )
-    })?;
+    let doc = read_document(ctx, text)?;
+    let lines = LineIndex::new(text);
     let robot = doc.root_element();
-    let line = Some(doc.text_pos_at(robot.range().start).row as usize);
+    let line = Some(lines.line(robot.range().start));
     let version = Version::of(robot).map_err(|v| {
         ctx.err(
             ErrorKind::Schema,
@@ -79,7 +78,7 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
     })?;
     let xml = Xml {
         ctx,
-        doc: &doc,
+        lines: &lines,
         version,
     };
     if robot.tag_name().name() != "robot" {
@@ -113,6 +112,37 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
             gravity: DEFAULT_GRAVITY,
         },
     )
+}
+
+/// Parses the XML within the size, node and depth limits of the parse's options.
+fn read_document<'i>(ctx: Ctx<'_>, text: &'i str) -> Result<Document<'i>, Error> {
+    let limits = ctx.policy.options.limits;
+    limits::check_bytes(ctx, text.len())?;
+    let options = ParsingOptions {
+        nodes_limit: u32::try_from(limits.max_nodes).unwrap_or(u32::MAX),
+        ..ParsingOptions::default()
+    };
+    let doc = Document::parse_with_options(text, options).map_err(|e| match e {
+        roxmltree::Error::NodesLimitReached => Limit::Nodes.exceeded(ctx, None, None),
+        e => ctx.err(
+            ErrorKind::Syntax,
+            Some(e.pos().row as usize),
+            format!("malformed XML: {e}"),
+        ),
+    })?;
+    // The depth of elements in elements, in one pass over the nodes in document order (each
+    // parent before its children; roxmltree parses without recursion, and the ceiling refuses
+    // what no description looks like, as the YAML parser does).
+    let mut depth = vec![0_usize; doc.descendants().count()];
+    for n in doc.descendants().filter(Node::is_element) {
+        let above = n.parent().map_or(0, |p| depth[p.id().get_usize()]);
+        depth[n.id().get_usize()] = above + 1;
+        if above + 1 > limits.max_depth {
+            let line = LineIndex::new(text).line(n.range().start);
+            return Err(Limit::Depth.exceeded(ctx, Some(line), None));
+        }
+    }
+    Ok(doc)
 }
 
 /// A placement from URDF `xyz` and `rpy`.

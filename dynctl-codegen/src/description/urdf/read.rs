@@ -63,7 +63,7 @@ fn quaternion_matrix(q: [f64; 4]) -> Mat3<f64> {
 }
 
 /// A checked `<link>`.
-pub(super) fn link(xml: Xml<'_, '_>, n: Node<'_, '_>) -> RawLink {
+pub(super) fn link(xml: Xml<'_>, n: Node<'_, '_>) -> RawLink {
     let inertial = child(n, "inertial").map(|i| {
         let at = origin(child(i, "origin"));
         let inertia = child(i, "inertia");
@@ -83,7 +83,7 @@ pub(super) fn link(xml: Xml<'_, '_>, n: Node<'_, '_>) -> RawLink {
 }
 
 /// A checked `<joint>`.
-pub(super) fn joint(xml: Xml<'_, '_>, n: Node<'_, '_>) -> Result<RawJoint, Error> {
+pub(super) fn joint(xml: Xml<'_>, n: Node<'_, '_>) -> Result<RawJoint, Error> {
     let name = n.attribute("name").unwrap_or_default();
     let ty = n.attribute("type").unwrap_or_default();
     let kind = match ty {
