@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The compile-cost table: for each robot, generation time and size of the generated file, and
 # the debug and release compile time of a crate holding only that file (dependencies prebuilt).
-# Usage: scripts/compile-cost.sh [--regressor] [--derivatives] [--floating-base] [ROBOT[:TIP] ...]
+# Usage: scripts/compile-cost.sh [--cpu-time] [--regressor] [--derivatives] [--floating-base] [ROBOT[:TIP] ...]
+#   (--cpu-time: generation and builds in CPU seconds, user + sys of the process and its
+#   children, rather than wall time: on a machine loaded by other builds wall time measures the
+#   load; serial chains of N joints for the rows of larger N: scripts/chain-urdf.sh N)
 #   (default: UR5, Panda, PUMA 560, quad_panda; --regressor also generates and instantiates the
 #   regressor traits: RegressorModel, BaseRegressorModel; --derivatives the DerivativeModel trait;
 #   --floating-base loads the robots on a free-flying base and instantiates FloatingModel, e.g.
@@ -13,9 +16,11 @@ root=$PWD
 regressor=""
 derivatives=""
 floating=""
+cpu=""
 while [ "${1:-}" = "--regressor" ] || [ "${1:-}" = "--derivatives" ] \
-    || [ "${1:-}" = "--floating-base" ]; do
+    || [ "${1:-}" = "--floating-base" ] || [ "${1:-}" = "--cpu-time" ]; do
   case "$1" in
+    --cpu-time) cpu=1 ;;
     --regressor) regressor="--regressor" ;;
     --derivatives) derivatives="--derivatives" ;;
     --floating-base) floating="--floating-base" ;;
@@ -127,15 +132,29 @@ pub fn run_derivatives(x: &[f64]) -> f64 {
 }
 RS
 fi
-printf '| robot | DoF | generate (s) | size (KiB) | lines | debug build (s) | release build (s) |\n|---|---|---|---|---|---|---|\n'
+# clock VAR: sets VAR to the seconds so far, wall or (--cpu-time) the CPU time of this shell's
+# finished children (`times` must run in this shell: a subshell counts only its own).
+clock() {
+  if [ -n "$cpu" ]; then
+    times >"$work/times"
+    printf -v "$1" '%s' "$(awk 'NR == 2 { s = 0
+      for (k = 1; k <= 2; k++) { split($k, m, "m"); s += m[1] * 60 + m[2] }; print s }' \
+      "$work/times")"
+  else
+    printf -v "$1" '%s' "$(date +%s.%N)"
+  fi
+}
+unit="s"
+[ -n "$cpu" ] && unit="CPU s"
+printf '| robot | DoF | generate (%s) | size (KiB) | lines | debug build (%s) | release build (%s) |\n|---|---|---|---|---|---|---|\n' "$unit" "$unit" "$unit"
 for spec in "${robots[@]}"; do
   file=${spec%%:*}
   tip=""
   [[ $spec == *:* ]] && tip="--tip ${spec#*:}"
-  t0=$(date +%s.%N)
+  clock t0
   # shellcheck disable=SC2086
   "$gen" generate "$file" $tip $regressor $derivatives $floating --name Robot -o "$work/src/robot.rs"
-  t1=$(date +%s.%N)
+  clock t1
   dof=$(grep -m1 -o 'pub const DOF: usize = [0-9]*' "$work/src/robot.rs" | tr -dc 0-9)
   size=$(( $(stat -c %s "$work/src/robot.rs") / 1024 ))
   lines=$(wc -l < "$work/src/robot.rs")
@@ -150,9 +169,9 @@ for spec in "${robots[@]}"; do
       exit 1
     fi
     touch "$work/src/robot.rs" "$work/src/lib.rs"
-    s=$(date +%s.%N)
+    clock s
     (cd "$work" && cargo build -q --profile "$profile")
-    e=$(date +%s.%N)
+    clock e
     times+=("$(awk "BEGIN{print $e - $s}")")
   done
   printf '| %s | %s | %.2f | %s | %s | %.1f | %.1f |\n' "$file" "$dof" "$(awk "BEGIN{print $t1 - $t0}")" "$size" "$lines" "${times[0]}" "${times[1]}"
