@@ -5,7 +5,7 @@ use super::error::{Ctx, Error, ErrorKind};
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// A placement from `xyz` and `rpy` (roll, pitch, yaw about the fixed x, y, z axes): URDF's
 /// origins and the YAML format's.
@@ -627,9 +627,11 @@ fn check_mimics(
     moving: &[Joint],
     joint_index: &HashMap<&str, usize>,
 ) -> Result<(), Error> {
+    // A set, not a search of `moving` per mimic: linear in the joints.
+    let moving: HashSet<&str> = moving.iter().map(|mj| mj.name.as_str()).collect();
     for j in joints {
         let Some(m) = &j.mimic else { continue };
-        if !moving.iter().any(|mj| mj.name == m.joint) {
+        if !moving.contains(m.joint.as_str()) {
             let why = if joint_index.contains_key(m.joint.as_str()) {
                 "is a fixed joint"
             } else {

@@ -25,8 +25,8 @@ pub(super) enum Place {
 
 /// The most slots one workspace array of a split function holds (2 KiB of `f64`): glibc's
 /// `memset`, which zeroes a larger local array, switches to `rep stosb` from 2 KiB, slower
-/// than its vector loop on AMD Zen 3 (docs/benchmarks.md, "Split functions write their
-/// results"). Slot k is entry `k % WORKSPACE_CHUNK` of array
+/// than its vector loop on AMD Zen 3 (docs/benchmarks.md, "The sine/cosine kernel", its
+/// `WORKSPACE_CHUNK` entry). Slot k is entry `k % WORKSPACE_CHUNK` of array
 /// `k / WORKSPACE_CHUNK` (`w`, `w1`, `w2`, …).
 pub(super) const WORKSPACE_CHUNK: usize = 256;
 
