@@ -77,8 +77,10 @@ fn interaction_path_does_not_allocate() {
     .unwrap();
     let mut hyb =
         HybridForceMotion::<_, 6, 3>::new(robot.clone(), hg, [false, true, true]).unwrap();
-    let inner =
-        OperationalSpaceControl::<_, 6, 3>::new(robot.clone(), PdGains::critically_damped(50.0));
+    let inner = OperationalSpaceControl::<_, 6, 3>::new(
+        robot.clone(),
+        PdGains::critically_damped(50.0).unwrap(),
+    );
     let mut adm = Admittance::new(inner, g3, Vector3::repeat(2.0)).unwrap();
     let pg = PassivityGains::new(SVector::repeat(4.0), SVector::repeat(1.0)).unwrap();
     let mut pb = PassivityBased::new(robot.clone(), pg);

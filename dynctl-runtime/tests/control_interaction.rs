@@ -38,7 +38,9 @@ fn joint_gains(omega: f64) -> ImpedanceGains<6> {
 fn posture() -> NullSpacePosture<6> {
     NullSpacePosture {
         q_rest: q6_nominal(),
-        gains: PdGains::critically_damped(6.0).scaled(&inertia_diagonal()),
+        gains: PdGains::critically_damped(6.0)
+            .and_then(|g| g.scaled(&inertia_diagonal()))
+            .unwrap(),
     }
 }
 
@@ -245,7 +247,7 @@ fn admittance_tip_follows_the_desired_mass_spring_damper() {
     let md = Vector3::repeat(3.0);
     let inner = OperationalSpaceControl::<_, 6, 3>::new(
         robot.clone(),
-        PdGains::critically_damped(INNER_OMEGA),
+        PdGains::critically_damped(INNER_OMEGA).unwrap(),
     )
     .with_posture(posture());
     let mut law = Admittance::new(inner, g, md).unwrap();
