@@ -287,3 +287,22 @@ fn generic_model_matches_algorithms() {
     let g32 = gm.gravity(&q32);
     assert!((g32.map(|x| x as f64) - gm.gravity(&q)).norm() < 1e-3 * (1.0 + gm.gravity(&q).norm()));
 }
+
+#[test]
+fn joints_are_found_by_name_and_the_neutral_configuration_is_zero() {
+    let mut rng = Rng::new(25);
+    let m = random_tree(&mut rng, 5);
+    let gm = GenericModel::<5>::new(m.clone(), Some("tip")).unwrap();
+    for (i, joint) in m.joints.iter().enumerate() {
+        assert_eq!(gm.joint_index(&joint.name), Some(i), "{}", joint.name);
+    }
+    // Exact names only: no prefix, case folding or frame names.
+    for unknown in ["j", "J1", "j1 ", "tip", ""] {
+        assert_eq!(gm.joint_index(unknown), None, "{unknown:?}");
+    }
+    assert_eq!(gm.neutral(), SVector::<f64, 5>::zeros());
+    // At the neutral configuration the tip is where the placements alone put it.
+    let p = alg::frame_placement(&m, m.frame_index("tip").unwrap(), &[0.0; 5]);
+    let tip = gm.forward_kinematics(&gm.neutral()).translation.vector;
+    assert!((tip - dynctl_runtime::nalgebra::Vector3::from(p.trans.0)).norm() < 1e-14);
+}

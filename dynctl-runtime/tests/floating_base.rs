@@ -669,3 +669,39 @@ fn invoke_floating_dispatches_every_floating_method_as_the_registry_evaluates_it
     // M, M⁻¹, C, C v, g, n, τ, q̈, the frame's three, the fused terms and the centroidal four.
     assert_eq!(dispatched, 16);
 }
+
+#[test]
+fn floating_joints_are_found_by_name_and_the_neutral_configuration_is_the_identity() {
+    use dynctl_runtime::{FloatingModel, GenericFloatingModel};
+    let mut rng = Rng::new(2506);
+    let m = floating_tree(&mut rng, 4);
+    let robot = GenericFloatingModel::<11, 10>::new(m.clone()).unwrap();
+    for (i, joint) in m.joints.iter().enumerate() {
+        assert_eq!(robot.joint_index(&joint.name), Some(i), "{}", joint.name);
+    }
+    for unknown in ["j", "J0", "base", ""] {
+        assert_eq!(robot.joint_index(unknown), None, "{unknown:?}");
+    }
+    let q0 = robot.neutral();
+    let expected = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+    assert_eq!(q0.as_slice(), &expected);
+    // The base pose is the identity: the base wrench of gravity is −m g in world axes,
+    // the moment that of the centre of mass about the origin, and moving from the neutral
+    // configuration by v in unit time is exp₆(v) itself.
+    let mass = robot.total_mass();
+    let up = -mass * Vector3::from(m.gravity);
+    let g = robot.gravity(&q0);
+    assert!(up.norm() > 1.0 && (g.fixed_rows::<3>(0) - up).norm() < 1e-9 * up.norm());
+    let c = robot.centre_of_mass(&q0);
+    assert!((g.fixed_rows::<3>(3) - c.cross(&up)).norm() < 1e-9 * up.norm());
+    let v = SVector::<f64, 10>::from_fn(|_, _| rng.normal());
+    let q1 = robot.integrate(&q0, &v, 1.0);
+    let (lin, ang) = (
+        v.fixed_rows::<3>(0).into_owned(),
+        v.fixed_rows::<3>(3).into_owned(),
+    );
+    let exp = free_flyer::exp6(&lin, &ang);
+    let pose = free_flyer::pose(&q1.fixed_rows::<7>(0).into_owned());
+    assert!((pose.to_homogeneous() - exp.to_homogeneous()).norm() < 1e-12);
+    assert!((q1.fixed_rows::<4>(7) - v.fixed_rows::<4>(6)).norm() < 1e-15);
+}

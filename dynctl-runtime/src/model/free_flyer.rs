@@ -129,6 +129,11 @@ pub fn difference<T: Float>(q0: &SVector<T, NQ>, q1: &SVector<T, NQ>) -> SVector
     SVector::<T, NV>::from([v[0], v[1], v[2], w[0], w[1], w[2]])
 }
 
+/// The identity configuration: the base at the origin, the quaternion `(0, 0, 0, 1)`.
+pub fn neutral() -> SVector<f64, NQ> {
+    configuration(&Vector3::zeros(), &UnitQuaternion::identity())
+}
+
 /// A configuration from six numbers `u` uniform in `[0, 1)`: the position uniform in the box
 /// `[lower, upper]`, the orientation uniform over the rotations (Shoemake's quaternion).
 pub fn random_configuration(u: [f64; 6], lower: [f64; 3], upper: [f64; 3]) -> SVector<f64, NQ> {

@@ -48,6 +48,25 @@ pub trait FloatingModel<const NQ: usize, const NV: usize> {
     /// The joint names (`NV − 6` of them), in the order of `q[7..]` and `v[6..]`.
     fn joint_names(&self) -> impl ExactSizeIterator<Item = &str>;
 
+    /// The index `i` of the joint called `name` among the joints (its position in
+    /// [`joint_names`](Self::joint_names)), `None` if the model has no joint of that name
+    /// (exact match). Its coordinate is `q[7 + i]` and its velocity `v[6 + i]`
+    /// ([`free_flyer::NQ`], [`free_flyer::NV`]). Siblings are in file order, where Pinocchio
+    /// sorts them by name (a quadruped's `FR, FL, RR, RL` legs against Pinocchio's
+    /// `FL, FR, RL, RR`): look joints up by name rather than assume an order.
+    fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joint_names().position(|n| n == name)
+    }
+
+    /// The neutral configuration, Pinocchio's `neutral`: the base at the world origin with
+    /// the identity orientation (the quaternion `(x, y, z, w) = (0, 0, 0, 1)` at `q[3..7]`,
+    /// [`free_flyer::neutral`]), every joint at zero, also where a joint's limits exclude zero
+    /// (the trait carries no limits; a continuous joint is one angle, zero).
+    fn neutral(&self) -> SVector<f64, NQ> {
+        let base = free_flyer::neutral();
+        SVector::from_fn(|k, _| if k < free_flyer::NQ { base[k] } else { 0.0 })
+    }
+
     /// Mass matrix `M(q)`, NV×NV, symmetric positive definite; `M[0..6, 0..6]` is the whole
     /// robot's spatial inertia about the base origin in base coordinates, `[lin; ang]`.
     fn mass_matrix<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, NV, NV>;

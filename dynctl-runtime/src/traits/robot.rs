@@ -20,6 +20,31 @@ pub trait RobotModel<const N: usize> {
     /// The joint names, in the order of `q`.
     fn joint_names(&self) -> [&str; N];
 
+    /// The position in `q` of the joint called `name` (the description's name, e.g. the URDF
+    /// joint's), `None` if the model has no joint of that name (names match exactly, no
+    /// prefix or case folding). Joints are in depth-first order of the description, siblings
+    /// in file order (Pinocchio sorts them by name), so look joints up by name rather than
+    /// assume an order:
+    ///
+    /// ```
+    /// use dynctl_runtime::{GenericModel, RobotModel};
+    /// let arm = GenericModel::<2>::new(dynctl_runtime::model::examples::planar_2r(), None)?;
+    /// assert_eq!(arm.joint_index("j2"), Some(1));
+    /// assert_eq!(arm.joint_index("elbow"), None);
+    /// # Ok::<(), dynctl_runtime::Error>(())
+    /// ```
+    fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joint_names().iter().position(|n| *n == name)
+    }
+
+    /// The neutral configuration, Pinocchio's `neutral`: every joint at zero, revolute and
+    /// prismatic alike, also where a joint's limits exclude zero (the trait carries no
+    /// limits; clamp with the description's `Model::joints[i].limits` where that matters). A
+    /// continuous joint is one angle here, so zero (Pinocchio: `(cos, sin) = (1, 0)`).
+    fn neutral(&self) -> SVector<f64, N> {
+        SVector::zeros()
+    }
+
     /// Pose of the tip frame in the base frame: rotation matrix (the tip's axes as columns, in
     /// base coordinates) and the tip origin. Like Pinocchio's `SE3`, the rotation is kept as a
     /// matrix, exactly as the kinematic chain produces it; convert with
