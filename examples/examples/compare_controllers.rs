@@ -6,20 +6,20 @@
 //!
 //! `cargo run --release -p dynctl-examples --example compare_controllers [plot.svg]`
 
-use dynctl_examples::{
-    arm_offset, generic, load_robot, named, output_path, panda_ready, panda_tip,
-};
-use dynctl_runtime::control::{
+use dynctl::control::{
     Backstepping, ComputedTorque, Controller, DampedPseudoInverse, DualLoopGains,
     InverseDynamicsFeedforward, NullSpacePosture, OperationalSpace, OperationalSpaceControl,
     PdFeedforward, PdGains, PdGravity, PidGains, PidGravity, Saturated, TaskBackstepping,
     TaskComputedTorque, TaskPdGravity, TaskPidGravity, VelocityPosture,
 };
-use dynctl_runtime::nalgebra::{IsometryMatrix3, Rotation3, SVector, Translation3, Vector3};
-use dynctl_runtime::sim::plot::Comparison;
-use dynctl_runtime::sim::{PayloadExt, Simulator, TrackingReference};
-use dynctl_runtime::trajectory::{Interpolation, PoseTrajectory, Trajectory, ViaPoints};
-use dynctl_runtime::{GenericModel, Model, Record, RobotModel};
+use dynctl::nalgebra::{IsometryMatrix3, Rotation3, SVector, Translation3, Vector3};
+use dynctl::sim::plot::Comparison;
+use dynctl::sim::{PayloadExt, Simulator, TrackingReference};
+use dynctl::trajectory::{Interpolation, PoseTrajectory, Trajectory, ViaPoints};
+use dynctl::{GenericModel, Model, Record, RobotModel};
+use dynctl_examples::{
+    arm_offset, generic, load_robot, named, output_path, panda_ready, panda_tip,
+};
 
 const PAYLOAD_KG: f64 = 1.5;
 /// Closed-loop natural frequency of the laws (rad/s).

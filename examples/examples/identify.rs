@@ -2,15 +2,16 @@
 //! measurement noise: an optimised Fourier excitation, weighted least squares, validation on
 //! another trajectory, and the closest physically consistent parameters. Prints estimated
 //! against true base parameters with their standard deviations, the condition numbers, and
-//! as its last line the validation torque error; writes a plot of measured against
-//! predicted torque on the validation run, and the samples it identified from as CSV (the
-//! format a robot's own log takes) next to the plot.
+//! as its last line the validation torque error; writes a plot of the torque residual
+//! (measured − predicted) on the validation run against the measurement noise, and the
+//! samples it identified from as CSV (the format a robot's own log takes) next to the plot.
 //!
 //! `cargo run --release -p dynctl-examples --example identify [plot.svg]`
 
+use dynctl::sim::plot::{Curve, Ink, Signals};
+use dynctl_examples::identification::Report;
 use dynctl_examples::identification::{run, PERIOD_S};
 use dynctl_examples::output_path;
-use dynctl_runtime::sim::plot::{Curve, Signals};
 
 fn main() {
     let r = run();
@@ -50,35 +51,7 @@ fn main() {
         r.consistent_error
     );
     let path = output_path("identify.svg");
-    let series = |i: usize, predicted: bool| -> Vec<(f64, f64)> {
-        r.validation
-            .iter()
-            .map(|(t, m, p)| (*t, if predicted { p[i] } else { m[i] }))
-            .collect()
-    };
-    let mut plot = Signals::new("UR5 identification: validation run, measured vs predicted torque");
-    for (i, j) in r.joints.iter().enumerate() {
-        let (m, p) = (series(i, false), series(i, true));
-        plot = plot.panel(
-            j,
-            "τ [N·m]",
-            &[
-                Curve {
-                    name: "measured",
-                    color: i,
-                    dashed: false,
-                    points: &m,
-                },
-                Curve {
-                    name: "predicted",
-                    color: i,
-                    dashed: true,
-                    points: &p,
-                },
-            ],
-        );
-    }
-    match plot.write(&path) {
+    match residual_plot(&r).write(&path) {
         Ok(()) => println!("plot written to {}", path.display()),
         Err(e) => eprintln!("error: {e}"),
     }
@@ -91,4 +64,64 @@ fn main() {
         Err(e) => eprintln!("error: {}: {e}", log.display()),
     }
     println!("validation torque error: {:.2} %", r.validation_error);
+}
+
+/// Panels per row of the residual plot.
+const COLUMNS: usize = 3;
+
+/// The validation run's residual `τ_measured − τ_predicted` per joint, with `±σ` of the
+/// effort measurement noise: at the noise level the model explains the torque.
+fn residual_plot(r: &Report) -> Signals {
+    let residual = |i: usize| -> Vec<(f64, f64)> {
+        r.validation
+            .iter()
+            .map(|(t, m, p)| (*t, m[i] - p[i]))
+            .collect()
+    };
+    let level = |i: usize, sign: f64| -> Vec<(f64, f64)> {
+        r.validation
+            .iter()
+            .map(|(t, _, _)| (*t, sign * r.effort_noise[i]))
+            .collect()
+    };
+    let mut plot = Signals::new(
+        "UR5 identification, validation run: torque residual τ_measured − τ_predicted",
+    )
+    .with_caption(
+        "Predicted by the base parameters and friction identified on another excitation; \
+             grey: ±σ of the simulated effort measurement noise.\nA residual at the noise level \
+             means the identified model explains the torque; structure above it is model error.",
+    )
+    .with_columns(COLUMNS);
+    for (i, joint) in r.joints.iter().enumerate() {
+        let res = residual(i);
+        let rms = (res.iter().map(|p| p.1 * p.1).sum::<f64>() / res.len().max(1) as f64).sqrt();
+        let sigma = format!("±σ = {:.3} N·m", r.effort_noise[i]);
+        let (up, down) = (level(i, 1.0), level(i, -1.0));
+        plot = plot.panel(
+            &format!("{joint}: RMS {rms:.3} N·m"),
+            "residual [N·m]",
+            &[
+                Curve {
+                    name: "",
+                    color: Ink::Palette(i),
+                    dashed: false,
+                    points: &res,
+                },
+                Curve {
+                    name: &sigma,
+                    color: Ink::Grey,
+                    dashed: true,
+                    points: &up,
+                },
+                Curve {
+                    name: "",
+                    color: Ink::Grey,
+                    dashed: true,
+                    points: &down,
+                },
+            ],
+        );
+    }
+    plot
 }

@@ -5,10 +5,10 @@
 //!
 //! `cargo run --release -p dynctl-examples --example lecture_2r [plot.svg]`
 
+use dynctl::sim::plot::Comparison;
+use dynctl::Record;
 use dynctl_examples::lecture::{lecture, MOTION_S, OMEGA, PAYLOAD_KG};
 use dynctl_examples::{named, output_path};
-use dynctl_runtime::sim::plot::Comparison;
-use dynctl_runtime::Record;
 
 fn table(title: &str, runs: &[(&str, Record<2>)]) {
     println!("{title}");

@@ -5,12 +5,12 @@
 //!
 //! `cargo run --release -p dynctl-examples --example task_space [plot.svg]`
 
+use dynctl::control::{NullSpacePosture, PdGains, Saturated, TaskComputedTorque};
+use dynctl::nalgebra::{IsometryMatrix3, Rotation3, SVector, Translation3, Vector3};
+use dynctl::sim::{plot, Simulator};
+use dynctl::trajectory::{PoseTrajectory, Trajectory};
+use dynctl::{Model, RobotModel};
 use dynctl_examples::{generic, load_robot, output_path, panda_ready, panda_tip};
-use dynctl_runtime::control::{NullSpacePosture, PdGains, Saturated, TaskComputedTorque};
-use dynctl_runtime::nalgebra::{IsometryMatrix3, Rotation3, SVector, Translation3, Vector3};
-use dynctl_runtime::sim::{plot, Simulator};
-use dynctl_runtime::trajectory::{PoseTrajectory, Trajectory};
-use dynctl_runtime::{Model, RobotModel};
 
 fn run<const N: usize>(model: Model) {
     let tip = panda_tip(&model);
@@ -63,6 +63,13 @@ fn run<const N: usize>(model: Model) {
     );
     let path = output_path("task_space.svg");
     let figure = plot::Figure::new("Panda: task-space computed torque, 20 cm line + 0.5 rad turn")
+        .with_caption(
+            "Idealised: the plant is the controller's own generic model (no model error, noise \
+             or delay), RK4 at 1 kHz, efforts saturated at the URDF limits.\nTask gains \
+             critically damped at ω = 20 rad/s (K_p = ω², K_d = 2ω), null-space posture at \
+             5 rad/s; start 0.02 rad off on panda_joint1.",
+        )
+        .with_joint_kinds(&model)
         .with_effort_limits(&limits);
     match figure.write(&rec, &path) {
         Ok(()) => println!("  plot written to {}", path.display()),

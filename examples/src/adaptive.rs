@@ -6,13 +6,11 @@
 //! checks that the adaptive law ends far below computed torque.
 
 use crate::load_robot;
-use dynctl_runtime::control::{AdaptiveGains, ComputedTorque, Controller, PdGains, SlotineLi};
-use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::sim::{PayloadExt, Simulator};
-use dynctl_runtime::spatial::Inertia;
-use dynctl_runtime::{
-    BaseRegressorModel, GenericBaseModel, GenericModel, JointReference, Model, Record,
-};
+use dynctl::control::{AdaptiveGains, ComputedTorque, Controller, PdGains, SlotineLi};
+use dynctl::nalgebra::SVector;
+use dynctl::sim::{PayloadExt, Simulator};
+use dynctl::spatial::Inertia;
+use dynctl::{BaseRegressorModel, GenericBaseModel, GenericModel, JointReference, Model, Record};
 
 /// The UR5's joints and base parameters.
 const N: usize = 6;
@@ -70,6 +68,9 @@ fn scaled(model: &Model, factor: f64) -> Model {
     m
 }
 
+/// The adaptive law's estimate is logged every this many control steps (100 ms).
+const LOG_EVERY: usize = 100;
+
 /// The runs: computed torque, then the adaptive law.
 pub struct Runs {
     /// Computed torque on the wrong parameters.
@@ -79,6 +80,54 @@ pub struct Runs {
     /// The adaptive law's final estimate against the plant's base parameters: the relative
     /// distance at the start and at the end.
     pub estimate_error: (f64, f64),
+    /// The adaptive law's estimate `π̂_b(t)`, every [`LOG_EVERY`] steps.
+    pub estimates: Vec<(f64, SVector<f64, B>)>,
+    /// The plant's base parameters (the payload included): what `π̂_b` should approach.
+    pub truth: SVector<f64, B>,
+    /// The base parameters' names and the standard parameter each starts from (its index
+    /// modulo 10: 0 a mass, 1–3 a first moment, 4–9 an inertia).
+    pub names: Vec<(String, usize)>,
+}
+
+/// The unit of base parameter `index` (a standard parameter's index into π).
+pub fn parameter_unit(index: usize) -> &'static str {
+    match index % 10 {
+        0 => "kg",
+        1..=3 => "kg·m",
+        _ => "kg·m²",
+    }
+}
+
+/// A law logging the adaptive law's estimate every [`LOG_EVERY`] calls.
+struct Logged<L> {
+    law: L,
+    calls: usize,
+    log: Vec<(f64, SVector<f64, B>)>,
+}
+
+impl<R> Controller<N> for Logged<SlotineLi<R, N, B>>
+where
+    SlotineLi<R, N, B>: Controller<N, Reference = JointReference<N>>,
+{
+    type Reference = JointReference<N>;
+
+    fn torque(
+        &mut self,
+        t: f64,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        reference: &JointReference<N>,
+    ) -> SVector<f64, N> {
+        if self.calls.is_multiple_of(LOG_EVERY) {
+            self.log.push((t, *self.law.estimate()));
+        }
+        self.calls += 1;
+        self.law.torque(t, q, qd, reference)
+    }
+
+    fn reset(&mut self) {
+        self.law.reset();
+    }
 }
 
 fn simulate<C: Controller<N, Reference = JointReference<N>>>(
@@ -116,13 +165,26 @@ pub fn run() -> Runs {
         .map(|p| GAMMA * (p.abs() + GAMMA_FLOOR).powi(2));
     let gains =
         AdaptiveGains::new(SVector::repeat(LAMBDA), SVector::from(KD), gamma).expect("valid gains");
-    let mut ad = SlotineLi::new(model, gains, start).expect("finite start");
+    let names = model
+        .base_parameter_names()
+        .iter()
+        .zip(model.base_parameter_indices())
+        .map(|(n, i)| (n.to_string(), i))
+        .collect();
+    let mut ad = Logged {
+        law: SlotineLi::new(model, gains, start).expect("finite start"),
+        calls: 0,
+        log: Vec::new(),
+    };
     let adaptive = simulate(&plant, &mut ad);
     let rel = |x: &SVector<f64, B>| (x - truth).norm() / truth.norm();
     Runs {
         computed_torque,
         adaptive,
-        estimate_error: (rel(&start), rel(ad.estimate())),
+        estimate_error: (rel(&start), rel(ad.law.estimate())),
+        estimates: ad.log,
+        truth,
+        names,
     }
 }
 

@@ -6,16 +6,16 @@
 //! The `identify` example prints the report; the crate's test checks it.
 
 use crate::load_robot;
-use dynctl_runtime::control::{ComputedTorque, PdGains};
-use dynctl_runtime::friction::Coulomb;
-use dynctl_runtime::identification::{
+use dynctl::control::{ComputedTorque, PdGains};
+use dynctl::friction::Coulomb;
+use dynctl::identification::{
     excitation_condition, identify, optimise_excitation, parse_samples, physically_consistent,
     samples_to_csv, ConsistencyOptions, ExcitationLimits, FourierTrajectory, IdentificationOptions,
     Identified, Samples, SavitzkyGolay,
 };
-use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::sim::Simulator;
-use dynctl_runtime::{
+use dynctl::nalgebra::SVector;
+use dynctl::sim::Simulator;
+use dynctl::{
     Actuator, BaseRegressorModel, GenericBaseModel, GenericModel, Model, RegressorModel, RobotModel,
 };
 use dynctl_test_rng::Rng;
@@ -82,6 +82,8 @@ pub struct Report {
     pub validation: Vec<(f64, SVector<f64, N>, SVector<f64, N>)>,
     /// The joint names.
     pub joints: Vec<String>,
+    /// The standard deviation of each joint's effort measurement noise (N·m).
+    pub effort_noise: Vec<f64>,
     /// The identification run's log in the CSV format (`identification::csv`).
     pub log: String,
 }
@@ -123,6 +125,12 @@ fn limits() -> ExcitationLimits<N> {
     .expect("valid limits")
 }
 
+/// Joint `i`'s effort limit (N·m; 100 where the description has none): the scale of its
+/// measurement noise.
+fn effort_limit(model: &Model, i: usize) -> f64 {
+    model.joints[i].limits.map_or(100.0, |l| l.effort)
+}
+
 /// Runs the plant along `traj` for `duration` under computed torque on its own model and logs
 /// `(t, q, q̇, τ)` with measurement noise.
 fn record(
@@ -138,8 +146,7 @@ fn record(
     let rec = sim
         .run(&mut law, |t| traj.sample(t), &r0.pos, &r0.vel, duration)
         .expect("valid settings");
-    let limit: SVector<f64, N> =
-        SVector::from_fn(|i, _| plant.model().joints[i].limits.map_or(100.0, |l| l.effort));
+    let limit: SVector<f64, N> = SVector::from_fn(|i, _| effort_limit(plant.model(), i));
     let mut noise = |s: f64| SVector::<f64, N>::from_fn(|_, _| s * rng.normal());
     let mut s = Samples::default();
     for k in 0..rec.len() {
@@ -234,6 +241,9 @@ pub fn run() -> Report {
         consistent_converged: (consistent.converged, consistent.iterations),
         validation: points,
         joints: plant.joint_names().iter().map(|s| s.to_string()).collect(),
+        effort_noise: (0..N)
+            .map(|i| TAU_NOISE * effort_limit(&model, i))
+            .collect(),
         log: logged,
     }
 }

@@ -14,16 +14,16 @@
 //! claim.
 
 use crate::load_robot;
-use dynctl_runtime::control::{
+use dynctl::control::{
     ComputedTorque, Controller, InverseDynamicsFeedforward, PdGains, PdGravity, PidGains,
     PidGravity,
 };
-use dynctl_runtime::nalgebra::Vector2;
-use dynctl_runtime::sim::{ControlMode, PayloadExt, Simulator};
-use dynctl_runtime::trajectory::{Polynomial, Trajectory};
-use dynctl_runtime::{GenericModel, JointReference, Record, RobotModel};
+use dynctl::nalgebra::Vector2;
+use dynctl::sim::{ControlMode, PayloadExt, Simulator};
+use dynctl::trajectory::{Polynomial, Trajectory};
+use dynctl::{GenericModel, JointReference, Record, RobotModel};
 
-dynctl_macros::robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
+dynctl::robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
 
 /// The payload at the tip that the controllers do not know (kg).
 pub const PAYLOAD_KG: f64 = 0.2;
@@ -163,7 +163,7 @@ pub fn lecture() -> Lecture {
 }
 
 /// Claim 1: feed-forward's error grows under gravity, and not without it.
-fn feedforward_claim(model: &dynctl_runtime::Model, rec: &Record<2>) -> Claim {
+fn feedforward_claim(model: &dynctl::Model, rec: &Record<2>) -> Claim {
     let e0 = Vector2::from(INITIAL_ERROR).norm();
     let growth = rec.final_error(0..2) / e0;
     let mut weightless = model.clone();

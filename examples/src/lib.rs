@@ -7,8 +7,8 @@ pub mod identification;
 pub mod lecture;
 pub mod lqr;
 
-use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{GenericModel, Model, Record, RobotModel};
+use dynctl::nalgebra::SVector;
+use dynctl::{GenericModel, Model, Record, RobotModel};
 use std::path::{Path, PathBuf};
 
 /// The workspace root (where `robots/` lives), independent of the current directory.
@@ -74,7 +74,7 @@ pub fn output_path(default: &str) -> PathBuf {
         .unwrap_or_else(|| Path::new("target").join(default))
 }
 
-/// Named runs as [`Comparison::panel`](dynctl_runtime::sim::plot::Comparison::panel) takes
+/// Named runs as [`Comparison::panel`](dynctl::sim::plot::Comparison::panel) takes
 /// them.
 pub fn named<'a, const N: usize>(
     runs: &'a [(&'static str, Record<N>)],

@@ -5,16 +5,16 @@
 //! The arm is linearised at the upright equilibrium `q* = (π/2, 0)`, `q̇* = 0`, `τ* = g(q*) = 0`
 //! by the generated `forward_dynamics_derivatives`, discretised by zero-order hold at the
 //! control period, and the gain comes from the discrete Riccati iteration
-//! ([`dynctl_runtime::control::lqr`]).
+//! ([`dynctl::control::lqr`]).
 
-use dynctl_runtime::control::{lqr, Lqr, LqrGain};
-use dynctl_runtime::linearization::{linearize, Discrete};
-use dynctl_runtime::nalgebra::{Complex, SMatrix, SVector, Vector2};
-use dynctl_runtime::sim::Simulator;
-use dynctl_runtime::{JointReference, Record, RobotModel};
+use dynctl::control::{lqr, Lqr, LqrGain};
+use dynctl::linearization::{linearize, Discrete};
+use dynctl::nalgebra::{Complex, SMatrix, SVector, Vector2};
+use dynctl::sim::Simulator;
+use dynctl::{JointReference, Record, RobotModel};
 use std::f64::consts::FRAC_PI_2;
 
-dynctl_macros::robot_model!(
+dynctl::robot_model!(
     "../robots/planar_2r.urdf",
     name = Planar2r,
     tip = "tool",

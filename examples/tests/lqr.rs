@@ -5,9 +5,8 @@ use dynctl_examples::lqr::{balance, DURATION};
 #[test]
 fn lqr_balances_the_2r_arm_upright() {
     let b = balance();
-    let radius = |e: &[dynctl_runtime::nalgebra::Complex<f64>]| {
-        e.iter().map(|e| e.norm()).fold(0.0, f64::max)
-    };
+    let radius =
+        |e: &[dynctl::nalgebra::Complex<f64>]| e.iter().map(|e| e.norm()).fold(0.0, f64::max);
     // Upright is unstable open loop and stable closed loop.
     assert!(radius(&b.open_loop) > 1.0, "{:?}", b.open_loop);
     assert!(radius(&b.closed_loop) < 1.0, "{:?}", b.closed_loop);
