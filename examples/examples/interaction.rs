@@ -7,16 +7,16 @@
 //!
 //! `cargo run --release -p dynctl-examples --example interaction [plot.svg]`
 
-use dynctl_examples::{generic, load_robot, mass_diagonal, output_path, panda_ready, panda_tip};
-use dynctl_runtime::control::{
+use dynctl::control::{
     HybridForceMotion, HybridGains, HybridReference, ImpedanceGains, NullSpacePosture, PdGains,
     Saturated, TaskImpedance, TaskReference,
 };
-use dynctl_runtime::nalgebra::{SVector, Vector3};
-use dynctl_runtime::sim::plot::{Curve, Signals};
-use dynctl_runtime::sim::{CompliantWall, Simulator};
-use dynctl_runtime::trajectory::Lspb;
-use dynctl_runtime::{GenericModel, Model, Record, RobotModel};
+use dynctl::nalgebra::{SVector, Vector3};
+use dynctl::sim::plot::{Curve, Ink, Signals};
+use dynctl::sim::{CompliantWall, Simulator};
+use dynctl::trajectory::Lspb;
+use dynctl::{GenericModel, Model, Record, RobotModel};
+use dynctl_examples::{generic, load_robot, mass_diagonal, output_path, panda_ready, panda_tip};
 
 /// The surface's stiffness (N/m) and damping (N·s/m): a soft rubber pad.
 const WALL_STIFFNESS: f64 = 1e4;
@@ -185,30 +185,33 @@ fn plot<const N: usize>(
             "impedance: contact force",
             "f_z [N]",
             &[
-                line("measured", 0, false, &imp_f),
-                line("series-spring prediction", 1, true, imp_ref),
+                line("measured", Ink::Palette(0), false, &imp_f),
+                line("series-spring prediction", Ink::Black, true, imp_ref),
             ],
         )
         .panel(
             "impedance: position error p_d − p",
             "error [mm]",
             &[
-                line("x", 0, false, &ix),
-                line("z (into the surface)", 2, false, &iz),
+                line("x", Ink::Palette(0), false, &ix),
+                line("z (into the surface)", Ink::Palette(2), false, &iz),
             ],
         )
         .panel(
             "hybrid: contact force",
             "f_z [N]",
             &[
-                line("measured", 0, false, &hyb_f),
-                line("commanded", 1, true, hyb_ref),
+                line("measured", Ink::Palette(0), false, &hyb_f),
+                line("commanded", Ink::Black, true, hyb_ref),
             ],
         )
         .panel(
             "hybrid: position error p_d − p along the surface",
             "error [mm]",
-            &[line("x (sliding)", 0, false, &hx), line("y", 2, false, &hy)],
+            &[
+                line("x (sliding)", Ink::Palette(0), false, &hx),
+                line("y", Ink::Palette(2), false, &hy),
+            ],
         );
     match figure.write(&path) {
         Ok(()) => println!("  plot written to {}", path.display()),
