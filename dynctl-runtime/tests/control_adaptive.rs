@@ -85,7 +85,7 @@ fn adaptive_learns_what_computed_torque_with_the_same_wrong_parameters_misses() 
     let q0 = sines::<2>(0.0).pos;
     let v0 = sines::<2>(0.0).vel;
     let duration = 30.0;
-    let mut ct = ComputedTorque::new(wrong, PdGains::critically_damped(5.0));
+    let mut ct = ComputedTorque::new(wrong, PdGains::critically_damped(5.0).unwrap());
     let ct_rec = sim.run(&mut ct, sines, &q0, &v0, duration).unwrap();
     let pi0 = plant.base_parameters() * WRONG;
     let mut ad = SlotineLi::new(plant.clone(), gains_2r(5.0), pi0).unwrap();
@@ -97,8 +97,10 @@ fn adaptive_learns_what_computed_torque_with_the_same_wrong_parameters_misses() 
         ad.estimate(),
         plant.base_parameters()
     );
-    // The adaptive law tracks within a small bound; computed torque keeps its error.
-    assert!(ad_err < 2e-3, "adaptive error {ad_err}");
+    // The adaptive law tracks within a small bound; computed torque keeps its error (the
+    // README's figures: 7e-4 rad RMS against 0.7 rad).
+    assert!(ad_err < 8e-4, "adaptive error {ad_err}");
+    assert!(ct_err > 0.65, "computed torque error {ct_err}");
     assert!(
         ct_err > 10.0 * ad_err,
         "computed torque {ct_err} vs adaptive {ad_err}"
@@ -149,8 +151,8 @@ fn lyapunov_run<const N: usize, const B: usize>(
     let mut sim = Simulator::new(plant.clone(), h);
     if let Some((f, gamma)) = friction {
         // The plant has `f`; the law starts from no friction at all.
-        sim = sim.with_friction(f.actuators, f.coulomb);
-        let none = JointFriction::new([Actuator::default(); N], f.coulomb);
+        sim = sim.with_friction(f.actuators, f.coulomb).unwrap();
+        let none = JointFriction::new([Actuator::default(); N], f.coulomb).unwrap();
         law = law.with_friction_adaptation(none, gamma).unwrap();
     }
     let (mut q, mut qd) = (sines::<N>(0.0).pos.add_scalar(offset), sines::<N>(0.0).vel);
@@ -305,7 +307,12 @@ fn bad_gains_bounds_and_states_are_errors_not_panics() {
     assert!(
         AdaptiveGains::<2, 6>::new(g.lambda, Vector2::new(f64::INFINITY, 1.0), g.gamma).is_err()
     );
-    let none = JointFriction::new([Actuator::default(); 2], Coulomb::Sign);
+    // Λ = 0 (s → 0 no longer implies e → 0) and K_D = 0 (V̇ = 0) are errors naming the gain.
+    let e = AdaptiveGains::<2, 6>::new(Vector2::new(1.0, 0.0), g.kd, g.gamma).unwrap_err();
+    assert!(e.to_string().contains("Λ of axis 1"), "{e}");
+    let e = AdaptiveGains::<2, 6>::new(g.lambda, Vector2::zeros(), g.gamma).unwrap_err();
+    assert!(e.to_string().contains("K_D of axis 0"), "{e}");
+    let none = JointFriction::new([Actuator::default(); 2], Coulomb::Sign).unwrap();
     assert!(law
         .clone()
         .with_friction_adaptation(none, [0.0, 1.0, 1.0])
@@ -350,7 +357,8 @@ fn lyapunov_function_with_adapted_friction_decreases_by_the_dissipation() {
     let plant_friction = JointFriction::new(
         [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
         Coulomb::Smooth { velocity: 0.05 },
-    );
+    )
+    .unwrap();
     let run = lyapunov_run(
         &base_2r(),
         gains_2r(5.0),

@@ -234,7 +234,9 @@ fn run<const N: usize>(model: Model) {
     .expect("a valid surface");
     let posture = NullSpacePosture {
         q_rest: q0,
-        gains: PdGains::critically_damped(5.0).scaled(&mass_diagonal(&robot, &q0)),
+        gains: PdGains::critically_damped(5.0)
+            .and_then(|g| g.scaled(&mass_diagonal(&robot, &q0)))
+            .expect("valid gains"),
     };
     let sim = Simulator::new(robot.clone(), 1e-3);
     let setup = Setup {
