@@ -13,8 +13,7 @@ dynctl::robot_model!(
 fn main() {
     // q: base position (world), quaternion x y z w at q[3..7], 12 joints: NQ = 19.
     // v: base linear and angular velocity (base frame), 12 joint rates: NV = 18.
-    let mut q = SVector::<f64, { Solo::NQ }>::zeros();
-    q[6] = 1.0; // the identity quaternion (w last)
+    let q = Solo.neutral(); // base at the origin, identity quaternion (w last), joints at 0
     let v = SVector::<f64, { Solo::NV }>::repeat(0.1);
     let m = Solo.mass_matrix(&q); // 18 × 18; τ[0..6] is the wrench on the base
     let foot = Solo.frame_id("FL_FOOT").expect("a listed frame");
