@@ -9,15 +9,17 @@
 
 mod control_support;
 
-use control_support::{q6_nominal, robot_6, vector, Rng};
+use control_support::{add_frame, arm6, pose, q6_nominal, robot_6, vector, Rng};
 use dynctl_runtime::control::{
     Admittance, Controller, ForceFeedback, HybridForceMotion, HybridGains, HybridReference,
     ImpedanceGains, JointImpedance, NullSpacePosture, OperationalSpaceControl, PadenPanja,
     PassivityBased, PassivityGains, PdGains, TaskImpedance,
 };
 use dynctl_runtime::nalgebra::{SVector, Vector3};
-use dynctl_runtime::sim::{CompliantWall, ControlMode, Environment, Push, Simulator};
-use dynctl_runtime::{GenericModel, JointReference, Record, RobotModel, TaskReference};
+use dynctl_runtime::sim::{AtFrame, CompliantWall, ControlMode, Environment, Push, Simulator};
+use dynctl_runtime::{
+    FrameId, FramesModel, GenericModel, JointReference, Record, RobotModel, TaskReference,
+};
 
 /// Relative tolerance of a steady-state displacement against `K⁻¹ f`: the push is held for
 /// 3 s, 15+ time constants of the slowest axis, so the transient is below 1e-6 of it.
@@ -227,6 +229,80 @@ fn joint_impedance_stiffness_from_a_push_is_the_commanded_one() {
         );
         assert!((q - q0).amax() > 1e-3, "{name}: the push moved nothing");
     }
+}
+
+#[test]
+fn a_push_at_a_frame_acts_through_that_frame_s_jacobian() {
+    // arm6 with a frame 5 cm along its third body (the elbow) next to the tool.
+    let mut m = arm6();
+    add_frame(&mut m, "elbow", 2, pose([0.05, 0.02, 0.0], [0.0; 3]));
+    let robot = GenericModel::<6>::new(m, Some("tool"))
+        .unwrap()
+        .with_frames(["elbow", "tool"])
+        .unwrap();
+    let [elbow, tool] = FrameId::<2>::all();
+    let q0 = q6_nominal();
+    let hold = JointReference::hold(q0);
+    let sim = Simulator::new(robot.clone(), 1e-3);
+    let omega = SVector::<f64, 6>::from([8.0, 10.0, 12.0, 14.0, 16.0, 20.0]);
+    let m = inertia_diagonal();
+    let k = m.component_mul(&omega.component_mul(&omega));
+    let g = ImpedanceGains::damping_ratio(k, &m, 1.0).unwrap();
+    let f = Vector3::new(3.0, -5.0, 4.0);
+    let rest = SVector::zeros();
+    let mut law = JointImpedance::new(robot.clone(), g);
+    let rec = sim
+        .run_with_environment_at(
+            &AtFrame(elbow),
+            &mut law,
+            |_| hold,
+            &push(f),
+            &q0,
+            &rest,
+            4.0,
+        )
+        .unwrap();
+    let q = rec.q.last().unwrap();
+    // At rest K (q − q_d) = J_elbow(q)ᵀ f: the joints past the elbow carry none of it.
+    let tau_ext = robot
+        .frame_jacobian(elbow, q)
+        .fixed_rows::<3>(0)
+        .transpose()
+        * f;
+    let err = (k.component_mul(&(q - q0)) - tau_ext).amax() / tau_ext.amax();
+    assert!(
+        err < STATIC_TOLERANCE,
+        "K(q − q_d) off J_elbowᵀf by {err:.2e}"
+    );
+    assert!(tau_ext.rows(3, 3).amax() < 1e-12 * tau_ext.amax());
+    let last = rec.wrench.last().unwrap();
+    assert!(
+        (last.fixed_rows::<3>(0) - f).amax() < 1e-12,
+        "recorded {last:?}"
+    );
+    // At the tool frame the run is the tip's.
+    let mut law = JointImpedance::new(robot.clone(), g);
+    let at_tool = sim
+        .run_with_environment_at(
+            &AtFrame(tool),
+            &mut law,
+            |_| hold,
+            &push(f),
+            &q0,
+            &rest,
+            1.0,
+        )
+        .unwrap();
+    let mut law = JointImpedance::new(robot.clone(), g);
+    let at_tip = sim
+        .run_with_environment(&mut law, |_| hold, &push(f), &q0, &rest, 1.0)
+        .unwrap();
+    let gap = at_tool
+        .q
+        .iter()
+        .zip(&at_tip.q)
+        .fold(0.0_f64, |e, (a, b)| e.max((a - b).amax()));
+    assert!(gap < 1e-12, "tool frame and tip differ by {gap:e} rad");
 }
 
 /// The inner motion loop's natural frequency (rad/s): stiff against the outer loop's.

@@ -1,10 +1,11 @@
-//! External wrenches on the plant's tip: a push, a compliant wall, and the simulator runs
-//! that apply them (`M q̈ + n = τ + Jᵀ w`) and hand them to a force/torque sensor.
+//! External wrenches on the plant, at its tip or at any listed frame ([`Site`]): a push, a
+//! compliant wall, and the simulator runs that apply them (`M q̈ + n = τ + J_sᵀ w`, `J_s` the
+//! site's Jacobian) and hand them to a force/torque sensor.
 
 use super::{Simulator, TrackingReference};
 use crate::control::{Controller, ForceFeedback};
-use crate::nalgebra::{IsometryMatrix3, SVector, Unit, Vector3};
-use crate::{Error, ErrorKind, Record, RobotModel};
+use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector, Unit, Vector3};
+use crate::{Error, ErrorKind, FrameId, FramesModel, Record, RobotModel};
 
 /// A wrench `w = [f; n]` (N, N·m, base frame; `n` about the frame's origin) that the
 /// environment exerts on the plant's tip frame.
@@ -188,31 +189,75 @@ impl Environment for CompliantWall {
     }
 }
 
-/// A law behind a force/torque sensor at the tip: before each evaluation the sensor reads the
-/// environment's wrench on the plant and hands it to the law ([`ForceFeedback::measure`]).
-struct Sensed<'a, C, P, E> {
+/// Where an environment's wrench acts on a plant `P`: a frame of the robot whose pose and
+/// Jacobian (6 × N, rows `[v; ω]` of its origin in the base frame) the plant gives at `q`.
+pub trait Site<P, const N: usize> {
+    /// The site's pose in the base frame and its Jacobian at `q`.
+    fn pose_and_jacobian(
+        &self,
+        plant: &P,
+        q: &SVector<f64, N>,
+    ) -> (IsometryMatrix3<f64>, SMatrix<f64, 6, N>);
+}
+
+/// The plant's tip ([`RobotModel::forward_kinematics`], [`RobotModel::jacobian`]): where
+/// [`Simulator::run_with_environment`] applies the wrench.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Tip;
+
+impl<P: RobotModel<N>, const N: usize> Site<P, N> for Tip {
+    fn pose_and_jacobian(
+        &self,
+        plant: &P,
+        q: &SVector<f64, N>,
+    ) -> (IsometryMatrix3<f64>, SMatrix<f64, 6, N>) {
+        (plant.forward_kinematics(q), plant.jacobian(q))
+    }
+}
+
+/// A listed frame of a plant with frames ([`FramesModel::frame_pose`],
+/// [`FramesModel::frame_jacobian`]): a push on a link, a wall met by the elbow.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AtFrame<const F: usize>(pub FrameId<F>);
+
+impl<P: FramesModel<N, F>, const N: usize, const F: usize> Site<P, N> for AtFrame<F> {
+    fn pose_and_jacobian(
+        &self,
+        plant: &P,
+        q: &SVector<f64, N>,
+    ) -> (IsometryMatrix3<f64>, SMatrix<f64, 6, N>) {
+        (plant.frame_pose(self.0, q), plant.frame_jacobian(self.0, q))
+    }
+}
+
+/// A law behind a force/torque sensor at a site: before each evaluation the sensor reads the
+/// environment's wrench on the plant there and hands it to the law
+/// ([`ForceFeedback::measure`]).
+struct Sensed<'a, C, P, S, E> {
     law: &'a mut C,
     plant: &'a P,
+    site: &'a S,
     environment: &'a E,
 }
 
-/// The environment's wrench on `plant`'s tip at `(t, q, q̇)`, and the tip Jacobian.
-fn tip_wrench<P: RobotModel<N>, E: Environment, const N: usize>(
+/// The environment's wrench on `plant` at `site` at `(t, q, q̇)`, and the site's Jacobian.
+fn site_wrench<P, S: Site<P, N>, E: Environment, const N: usize>(
     plant: &P,
+    site: &S,
     environment: &E,
     t: f64,
     q: &SVector<f64, N>,
     qd: &SVector<f64, N>,
-) -> (SVector<f64, 6>, crate::nalgebra::SMatrix<f64, 6, N>) {
-    let j = plant.jacobian(q);
-    let w = environment.wrench(t, &plant.forward_kinematics(q), &(j * qd));
+) -> (SVector<f64, 6>, SMatrix<f64, 6, N>) {
+    let (pose, j) = site.pose_and_jacobian(plant, q);
+    let w = environment.wrench(t, &pose, &(j * qd));
     (w, j)
 }
 
-impl<C, P, E, const N: usize> Controller<N> for Sensed<'_, C, P, E>
+impl<C, P, S, E, const N: usize> Controller<N> for Sensed<'_, C, P, S, E>
 where
     C: Controller<N> + ForceFeedback,
-    P: RobotModel<N>,
+    S: Site<P, N>,
     E: Environment,
 {
     type Reference = C::Reference;
@@ -224,7 +269,7 @@ where
         qd: &SVector<f64, N>,
         reference: &C::Reference,
     ) -> SVector<f64, N> {
-        let (w, _) = tip_wrench(self.plant, self.environment, t, q, qd);
+        let (w, _) = site_wrench(self.plant, self.site, self.environment, t, q, qd);
         self.law.measure(&w);
         self.law.torque(t, q, qd, reference)
     }
@@ -254,7 +299,19 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         q: &SVector<f64, N>,
         qd: &SVector<f64, N>,
     ) -> SVector<f64, N> {
-        let (w, j) = tip_wrench(&self.plant, environment, t, q, qd);
+        self.external_effort_at(&Tip, environment, t, q, qd)
+    }
+
+    /// [`external_effort`](Self::external_effort) with the wrench at `site`: `J_sᵀ w`.
+    pub fn external_effort_at<S: Site<P, N>, E: Environment>(
+        &self,
+        site: &S,
+        environment: &E,
+        t: f64,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        let (w, j) = site_wrench(&self.plant, site, environment, t, q, qd);
         j.transpose() * w
     }
 
@@ -278,13 +335,39 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         F: FnMut(f64) -> C::Reference,
         E: Environment,
     {
+        self.run_with_environment_at(&Tip, controller, reference, environment, q0, qd0, duration)
+    }
+
+    /// [`run_with_environment`](Self::run_with_environment) with the wrench at `site`, e.g.
+    /// [`AtFrame`] of a listed frame: `M q̈ + n = τ + J_sᵀ w(t, p_s, J_s q̇)`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_with_environment_at<S, C, F, E>(
+        &self,
+        site: &S,
+        controller: &mut C,
+        reference: F,
+        environment: &E,
+        q0: &SVector<f64, N>,
+        qd0: &SVector<f64, N>,
+        duration: f64,
+    ) -> Result<Record<N>, Error>
+    where
+        S: Site<P, N>,
+        C: Controller<N>,
+        C::Reference: TrackingReference<N>,
+        F: FnMut(f64) -> C::Reference,
+        E: Environment,
+    {
         let external = |t: f64, q: &SVector<f64, N>, qd: &SVector<f64, N>| {
-            self.external_effort(environment, t, q, qd)
+            self.external_effort_at(site, environment, t, q, qd)
         };
         let mut rec =
             self.run_with_disturbance(controller, reference, external, q0, qd0, duration)?;
         rec.wrench = (0..rec.len())
-            .map(|k| tip_wrench(&self.plant, environment, rec.t[k], &rec.q[k], &rec.qd[k]).0)
+            .map(|k| {
+                let (t, q, qd) = (rec.t[k], &rec.q[k], &rec.qd[k]);
+                site_wrench(&self.plant, site, environment, t, q, qd).0
+            })
             .collect();
         Ok(rec)
     }
@@ -308,11 +391,34 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         F: FnMut(f64) -> C::Reference,
         E: Environment,
     {
+        self.run_with_sensor_at(&Tip, controller, reference, environment, q0, qd0, duration)
+    }
+
+    /// [`run_with_sensor`](Self::run_with_sensor) with the wrench, and the sensor, at `site`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_with_sensor_at<S, C, F, E>(
+        &self,
+        site: &S,
+        controller: &mut C,
+        reference: F,
+        environment: &E,
+        q0: &SVector<f64, N>,
+        qd0: &SVector<f64, N>,
+        duration: f64,
+    ) -> Result<Record<N>, Error>
+    where
+        S: Site<P, N>,
+        C: Controller<N> + ForceFeedback,
+        C::Reference: TrackingReference<N>,
+        F: FnMut(f64) -> C::Reference,
+        E: Environment,
+    {
         let mut sensed = Sensed {
             law: controller,
             plant: &self.plant,
+            site,
             environment,
         };
-        self.run_with_environment(&mut sensed, reference, environment, q0, qd0, duration)
+        self.run_with_environment_at(site, &mut sensed, reference, environment, q0, qd0, duration)
     }
 }

@@ -34,7 +34,7 @@ pub mod plot;
 mod record;
 
 pub use floating::{FloatingSample, FloatingSimulator};
-pub use interaction::{CompliantWall, Environment, Push};
+pub use interaction::{AtFrame, CompliantWall, Environment, Push, Site, Tip};
 pub use payload::PayloadExt;
 pub use record::Record;
 

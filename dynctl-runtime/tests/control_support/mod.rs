@@ -8,7 +8,8 @@ use dynctl_runtime::{GenericModel, JointKind, Model};
 
 #[path = "../tree_support/mod.rs"]
 mod tree_support;
-use tree_support::{add_frame, empty_model, push_joint};
+pub use tree_support::add_frame;
+use tree_support::{empty_model, push_joint};
 
 pub use dynctl_runtime::model::examples::planar_2r;
 
@@ -19,7 +20,7 @@ pub fn vector<const N: usize>(rng: &mut Rng, s: f64) -> SVector<f64, N> {
     SVector::from_fn(|_, _| rng.uniform(-s, s))
 }
 
-fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose<f64> {
+pub fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose<f64> {
     Pose {
         rot: rpy_matrix(rpy),
         trans: Vec3(xyz),
