@@ -3,6 +3,8 @@
 //! counting global allocator; so do the LQR designs on stack matrices and the time-varying
 //! LQR law. One test in this binary, so no other test allocates meanwhile.
 
+mod alloc_support;
+use alloc_support::allocations;
 use dynctl_runtime::control::{finite_horizon_lqr, lqr, time_varying_lqr, TimeVaryingLqr};
 use dynctl_runtime::linearization::linearize;
 use dynctl_runtime::model::{body_inertia, rpy_matrix, Root};
@@ -10,37 +12,6 @@ use dynctl_runtime::nalgebra::SMatrix;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::{Controller, JointReference};
 use dynctl_runtime::{FloatingFramesModel, FramesModel, GenericFloatingModel, GenericModel};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// The system allocator, counting allocations.
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: forwards to `System`, only counting.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-/// How many allocations `f` makes.
-fn allocations<R>(f: impl FnOnce() -> R) -> (usize, R) {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    let r = f();
-    (ALLOCATIONS.load(Ordering::Relaxed) - before, r)
-}
 
 #[test]
 fn fused_frames_terms_do_not_allocate() {

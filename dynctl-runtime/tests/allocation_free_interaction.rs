@@ -5,6 +5,8 @@
 
 mod control_support;
 
+mod alloc_support;
+use alloc_support::allocations;
 use control_support::{q6_nominal, robot_6};
 use dynctl_runtime::control::{
     Admittance, Controller, ForceFeedback, HybridForceMotion, HybridGains, HybridReference,
@@ -14,37 +16,6 @@ use dynctl_runtime::control::{
 use dynctl_runtime::nalgebra::{SVector, Vector3};
 use dynctl_runtime::sim::{CompliantWall, Simulator};
 use dynctl_runtime::{JointReference, RobotModel, TaskReference};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// The system allocator, counting allocations.
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: forwards to `System`, only counting.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-/// How many allocations `f` makes.
-fn allocations<R>(f: impl FnOnce() -> R) -> (usize, R) {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    let r = f();
-    (ALLOCATIONS.load(Ordering::Relaxed) - before, r)
-}
 
 #[test]
 fn interaction_path_does_not_allocate() {
