@@ -11,7 +11,7 @@ dynctl::robot_model!(
 );
 
 fn main() {
-    // q: base position (world), quaternion x y z w at q[3..7], 12 joints: NQ = 19.
+    // q (Solo::NQ = 19): base position (world), quaternion x y z w at q[3..7], 12 joints.
     // v: base linear and angular velocity (base frame), 12 joint rates: NV = 18.
     let q = Solo.neutral(); // base at the origin, identity quaternion (w last), joints at 0
     let v = SVector::<f64, { Solo::NV }>::repeat(0.1);
