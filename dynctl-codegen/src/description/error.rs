@@ -97,12 +97,14 @@ impl Error {
     }
 
     /// An error about a model in memory, not about a file (the tracer's): no file, no line.
+    #[cfg(feature = "generate")]
     pub(crate) fn in_memory(kind: ErrorKind, detail: impl Into<String>) -> Self {
         Error::new(kind, "", None, detail)
     }
 
     /// The error naming `file` when it names none yet (the description an in-memory model
     /// came from).
+    #[cfg(feature = "generate")]
     pub(crate) fn in_file(mut self, file: &str) -> Self {
         if self.file.is_empty() {
             self.file = file.to_string();
