@@ -25,6 +25,8 @@ pub enum ErrorKind {
     /// samples that are not uniform in time, too few samples, limits that define no
     /// excitation, data that do not excite every parameter.
     Identification,
+    /// A batch call (`<function>_batch`) whose slices hold different numbers of states.
+    Batch,
 }
 
 /// An error of the runtime: its [`ErrorKind`] and a human-readable message naming what is

@@ -48,7 +48,9 @@ pub use model::{
     Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root, DEFAULT_GRAVITY,
 };
 pub use registry::Function;
+pub use scalar::batch;
 pub use scalar::Dual;
+pub use scalar::{BatchScalar, F32x8, F64x4, F64x8, Lanes};
 pub use scalar::{Float, Real};
 pub use sim::{Record, Simulator};
 pub use storage::{Bounded, BoundedArray, BoundedSquare, Dynamic, Fixed, SquareArray, Storage};

@@ -1,7 +1,7 @@
 //! The generic models' fused terms over all frames run without allocating (a real-time path):
 //! `frames_dynamics_terms` of `GenericFramesModel` and `GenericFloatingFramesModel` under a
 //! counting global allocator; so do the LQR designs on stack matrices and the time-varying
-//! LQR law. One test in this binary, so no other test allocates meanwhile.
+//! LQR law, and the batch calls (lanes and the scalar tail). One test in this binary, so no other test allocates meanwhile.
 
 mod alloc_support;
 use alloc_support::allocations;
@@ -48,6 +48,7 @@ fn fused_frames_terms_do_not_allocate() {
     assert!(terms.mass_matrix[(0, 0)] > 0.0);
 
     lqr_design_and_laws();
+    batch_calls_do_not_allocate();
 }
 
 /// The LQR designs on stack matrices (infinite horizon, finite horizon and time-varying into
@@ -81,4 +82,25 @@ fn lqr_design_and_laws() {
         allocations(|| law.torque(3e-3, &(up + SVector::from([0.1, 0.0])), &zero, &reference));
     assert_eq!(n, 0, "TimeVaryingLqr::torque: {n} allocations");
     assert!((tau + sol.k.column(0) * 0.1).amax() < 1e-9 * sol.k.amax());
+}
+
+/// `_batch` calls (whole lane packs and a scalar tail, `f64` and `f32`) do not allocate.
+fn batch_calls_do_not_allocate() {
+    use dynctl_runtime::RobotModel;
+    let arm = GenericModel::<2>::new(dynctl_runtime::model::examples::planar_2r(), None).unwrap();
+    let q: Vec<SVector<f64, 2>> = (0..11)
+        .map(|k| SVector::from([0.1 * k as f64, -0.2]))
+        .collect();
+    let qd = vec![SVector::<f64, 2>::from([0.5, 1.0]); 11];
+    let mut tau = vec![SVector::<f64, 2>::zeros(); 11];
+    let (n, r) = allocations(|| arm.inverse_dynamics_batch(&q, &qd, &qd, &mut tau));
+    assert_eq!(n, 0, "inverse_dynamics_batch: {n} allocations");
+    r.unwrap();
+    assert_eq!(tau[10], arm.inverse_dynamics(&q[10], &qd[10], &qd[10]));
+    let q32: Vec<SVector<f32, 2>> = q.iter().map(|q| q.cast()).collect();
+    let mut m = vec![SMatrix::<f32, 2, 2>::zeros(); 11];
+    let (n, r) = allocations(|| arm.mass_matrix_batch(&q32, &mut m));
+    assert_eq!(n, 0, "mass_matrix_batch (f32): {n} allocations");
+    r.unwrap();
+    assert!(m[3][(0, 0)] > 0.0);
 }

@@ -10,7 +10,7 @@
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{BaseRegressorModel, CentroidalModel, DerivativeModel, DynamicsTerms};
-use dynctl_runtime::{Float, FloatingCentroidalModel, FloatingFramesModel, FrameId};
+use dynctl_runtime::{FloatingCentroidalModel, FloatingFramesModel, FrameId, Real};
 use dynctl_runtime::{FramesDynamicsTerms, FramesModel, Function, RegressorModel, RobotModel};
 
 /// The functions of `group`, in [`Function::ALL`] order.
@@ -22,7 +22,7 @@ pub fn group(group: Group) -> impl Iterator<Item = Function> {
 
 /// The numeric arguments of [`Dispatch::invoke`]: the joint-space vectors of a fixed-base model.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Arguments<T: Float, const N: usize> {
+pub struct Arguments<T: Real, const N: usize> {
     /// Joint positions.
     pub q: SVector<T, N>,
     /// Joint velocities.
@@ -34,8 +34,8 @@ pub struct Arguments<T: Float, const N: usize> {
 }
 
 /// What [`Dispatch::invoke`] returns: the trait method's result.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Output<T: Float, const N: usize> {
+#[derive(Clone, Copy, Debug)]
+pub enum Output<T: Real, const N: usize> {
     /// A pose.
     Pose(IsometryMatrix3<T>),
     /// A 6-vector.
@@ -59,13 +59,13 @@ pub enum Output<T: Float, const N: usize> {
 }
 
 /// A pose in the layout of `Value::Pose`: translation, rotation row-major.
-fn pose_vec<T: Float>(p: &IsometryMatrix3<T>) -> Vec<T> {
+fn pose_vec<T: Real>(p: &IsometryMatrix3<T>) -> Vec<T> {
     let mut v = p.translation.vector.as_slice().to_vec();
     v.extend(p.rotation.matrix().transpose().as_slice());
     v
 }
 
-impl<T: Float, const N: usize> Output<T, N> {
+impl<T: Real, const N: usize> Output<T, N> {
     /// The values in the layout of [`Function::blocks`], concatenated.
     pub fn to_vec(&self) -> Vec<T> {
         let pose = pose_vec;
@@ -93,15 +93,15 @@ impl<T: Float, const N: usize> Output<T, N> {
 
 /// What [`Dispatch::invoke_frames`] and [`Dispatch::invoke_floating`] return: one value of
 /// size N (one frame's, or the model's), or the terms over all F frames.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum FramesOutput<T: Float, const N: usize, const F: usize> {
+#[derive(Clone, Copy, Debug)]
+pub enum FramesOutput<T: Real, const N: usize, const F: usize> {
     /// A frame's (or a joint-space function's) result.
     One(Output<T, N>),
     /// [`Function::FramesDynamicsTerms`]'s result (the `frame` argument is not used).
     Terms(FramesDynamicsTerms<T, N, F>),
 }
 
-impl<T: Float, const N: usize, const F: usize> FramesOutput<T, N, F> {
+impl<T: Real, const N: usize, const F: usize> FramesOutput<T, N, F> {
     /// The values in the layout of [`Function::blocks`], concatenated (the per-frame fields
     /// frame by frame).
     pub fn to_vec(&self) -> Vec<T> {
@@ -122,14 +122,14 @@ impl<T: Float, const N: usize, const F: usize> FramesOutput<T, N, F> {
 
 /// What [`Dispatch::invoke_regressor`] returns.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum RegressorOutput<T: Float, const N: usize, const P: usize, const B: usize> {
+pub enum RegressorOutput<T: Real, const N: usize, const P: usize, const B: usize> {
     /// An N × P regressor.
     Full(SMatrix<T, N, P>),
     /// An N × B base regressor.
     Base(SMatrix<T, N, B>),
 }
 
-impl<T: Float, const N: usize, const P: usize, const B: usize> RegressorOutput<T, N, P, B> {
+impl<T: Real, const N: usize, const P: usize, const B: usize> RegressorOutput<T, N, P, B> {
     /// The entries, column-major.
     pub fn to_vec(&self) -> Vec<T> {
         match self {
@@ -142,7 +142,7 @@ impl<T: Float, const N: usize, const P: usize, const B: usize> RegressorOutput<T
 /// The numeric arguments of [`Dispatch::invoke_floating`]: the configuration (NQ) and the
 /// velocity-like vectors (NV) of a free-flying-base model.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FloatingArguments<T: Float, const NQ: usize, const NV: usize> {
+pub struct FloatingArguments<T: Real, const NQ: usize, const NV: usize> {
     /// Configuration: base position, quaternion `(x, y, z, w)`, joints.
     pub q: SVector<T, NQ>,
     /// Velocity: base twist in the base frame, joints.
@@ -157,14 +157,14 @@ pub struct FloatingArguments<T: Float, const NQ: usize, const NV: usize> {
 /// gives `None` for the functions of other traits.
 pub trait Dispatch: Copy {
     /// The [`RobotModel`] method ([`Group::Robot`]).
-    fn invoke<T: Float, const N: usize, R: RobotModel<N>>(
+    fn invoke<T: Real, const N: usize, R: RobotModel<N>>(
         self,
         model: &R,
         x: &Arguments<T, N>,
     ) -> Option<Output<T, N>>;
 
     /// The [`DerivativeModel`] method ([`Group::Derivatives`]).
-    fn invoke_derivatives<T: Float, const N: usize, R: DerivativeModel<N>>(
+    fn invoke_derivatives<T: Real, const N: usize, R: DerivativeModel<N>>(
         self,
         model: &R,
         x: &Arguments<T, N>,
@@ -178,11 +178,11 @@ pub trait Dispatch: Copy {
         x: &[SVector<T, N>; 5],
     ) -> Option<RegressorOutput<T, N, P, B>>
     where
-        T: Float,
+        T: Real,
         R: RegressorModel<N, P> + BaseRegressorModel<N, B>;
 
     /// The [`FramesModel`] method ([`Group::Frames`]) for `frame`.
-    fn invoke_frames<T: Float, const N: usize, const F: usize, R: FramesModel<N, F>>(
+    fn invoke_frames<T: Real, const N: usize, const F: usize, R: FramesModel<N, F>>(
         self,
         model: &R,
         frame: FrameId<F>,
@@ -190,7 +190,7 @@ pub trait Dispatch: Copy {
     ) -> Option<FramesOutput<T, N, F>>;
 
     /// The [`CentroidalModel`] method ([`Group::Centroidal`]).
-    fn invoke_centroidal<T: Float, const N: usize, R: CentroidalModel<N>>(
+    fn invoke_centroidal<T: Real, const N: usize, R: CentroidalModel<N>>(
         self,
         model: &R,
         x: &Arguments<T, N>,
@@ -206,7 +206,7 @@ pub trait Dispatch: Copy {
         x: &FloatingArguments<T, NQ, NV>,
     ) -> Option<FramesOutput<T, NV, F>>
     where
-        T: Float,
+        T: Real,
         R: FloatingFramesModel<NQ, NV, F> + FloatingCentroidalModel<NQ, NV>;
 }
 
@@ -223,7 +223,7 @@ pub fn expect_arm<O>(f: Function, out: Option<O>) -> O {
 
 impl Dispatch for Function {
     #[inline(always)]
-    fn invoke<T: Float, const N: usize, R: RobotModel<N>>(
+    fn invoke<T: Real, const N: usize, R: RobotModel<N>>(
         self,
         model: &R,
         x: &Arguments<T, N>,
@@ -247,7 +247,7 @@ impl Dispatch for Function {
     }
 
     #[inline(always)]
-    fn invoke_derivatives<T: Float, const N: usize, R: DerivativeModel<N>>(
+    fn invoke_derivatives<T: Real, const N: usize, R: DerivativeModel<N>>(
         self,
         model: &R,
         x: &Arguments<T, N>,
@@ -275,7 +275,7 @@ impl Dispatch for Function {
         x: &[SVector<T, N>; 5],
     ) -> Option<RegressorOutput<T, N, P, B>>
     where
-        T: Float,
+        T: Real,
         R: RegressorModel<N, P> + BaseRegressorModel<N, B>,
     {
         let [q, qd, qdd, qd_r, qdd_r] = x;
@@ -293,7 +293,7 @@ impl Dispatch for Function {
     }
 
     #[inline(always)]
-    fn invoke_frames<T: Float, const N: usize, const F: usize, R: FramesModel<N, F>>(
+    fn invoke_frames<T: Real, const N: usize, const F: usize, R: FramesModel<N, F>>(
         self,
         model: &R,
         frame: FrameId<F>,
@@ -314,7 +314,7 @@ impl Dispatch for Function {
     }
 
     #[inline(always)]
-    fn invoke_centroidal<T: Float, const N: usize, R: CentroidalModel<N>>(
+    fn invoke_centroidal<T: Real, const N: usize, R: CentroidalModel<N>>(
         self,
         model: &R,
         x: &Arguments<T, N>,
@@ -339,7 +339,7 @@ impl Dispatch for Function {
         x: &FloatingArguments<T, NQ, NV>,
     ) -> Option<FramesOutput<T, NV, F>>
     where
-        T: Float,
+        T: Real,
         R: FloatingFramesModel<NQ, NV, F> + FloatingCentroidalModel<NQ, NV>,
     {
         let (q, v) = (&x.q, &x.v);

@@ -139,14 +139,17 @@ impl Assembler<'_> {
         }
     }
 
-    /// `let mut VAR = zeros();` and one assignment per nonzero entry of the block at `off`
+    /// `let mut VAR = from_element(z);` and one assignment per nonzero entry of the block at `off`
     /// (indexed as `VAR[i]`, or `VAR[(row, col)]` when `rows_of` is given).
     /// A local the pieces already wrote into is not declared again, and what they wrote is not
     /// assigned again.
     fn fill(&mut self, var: &str, ty: &str, off: usize, len: usize, rows_of: Option<usize>) {
         if !self.written.declared.contains(var) {
             let rt = self.rt;
-            let _ = writeln!(self.out, "let mut {var} = {rt}::nalgebra::{ty}::zeros();");
+            let _ = writeln!(
+                self.out,
+                "let mut {var} = {rt}::nalgebra::{ty}::from_element(z);"
+            );
         }
         let written = self.written;
         let done = |i: usize| written.outputs.get(off + i).copied().unwrap_or(false);
@@ -176,11 +179,8 @@ impl Assembler<'_> {
         let rt = self.rt;
         let _ = writeln!(
             self.out,
-            "let r = {rt}::nalgebra::Rotation3::from_matrix_unchecked(r);"
-        );
-        let _ = writeln!(
-            self.out,
-            "let {var} = {rt}::nalgebra::IsometryMatrix3::from_parts(t.into(), r);"
+            "let {var} = {rt}::nalgebra::IsometryMatrix3 {{ rotation: \
+             {rt}::nalgebra::Rotation3::from_matrix_unchecked(r), translation: t.into() }};"
         );
     }
 }

@@ -48,7 +48,7 @@ pub(super) fn dispatch(set: &FunctionSet, rt: &str) -> String {
         }
         let _ = write!(
             out,
-            "/// {doc}\n#[inline]\nfn {name}<T: {rt}::Float>(&self, frame: {rt}::FrameId<{f}>, {params}) -> {ret} {{\n\
+            "/// {doc}\n#[inline]\nfn {name}<T: {rt}::Real>(&self, frame: {rt}::FrameId<{f}>, {params}) -> {ret} {{\n\
              match frame.index() {{\n{arms}}}\n}}\n",
             doc = spec.doc,
             name = spec.name,

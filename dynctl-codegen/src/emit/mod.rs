@@ -311,7 +311,7 @@ fn function(
         }))
         .collect();
     format!(
-        "/// {}.\n#[inline]\nfn {}<T: {rt}::Float>({}) -> {} {{\n{body}\n}}\n",
+        "/// {}.\n#[inline]\nfn {}<T: {rt}::Real>({}) -> {} {{\n{body}\n}}\n",
         counts_text(&set.op_counts(f)),
         f.code_name(),
         args.join(", "),

@@ -190,7 +190,7 @@ pub(super) fn print_split(
         let ty = format!("{rt}::nalgebra::SMatrix<T, {rows}, {cols}>");
         let _ = writeln!(
             out,
-            "let mut {var} = {rt}::nalgebra::SMatrix::<T, {rows}, {cols}>::zeros();"
+            "let mut {var} = {rt}::nalgebra::SMatrix::<T, {rows}, {cols}>::from_element(z);"
         );
         args.push(format!("{var}: &mut {ty}"));
         call_args.push(format!("&mut {var}"));
@@ -212,7 +212,7 @@ pub(super) fn print_split(
         let fname = format!("{}_piece{}", f.code_name(), p);
         let _ = writeln!(
             pieces,
-            "#[doc(hidden)]\n#[inline(never)]\n#[allow(clippy::all, clippy::pedantic, unused_variables)]\nfn {fname}<T: {rt}::Float>({}) {{\n{body}\n}}\n",
+            "#[doc(hidden)]\n#[inline(never)]\n#[allow(clippy::all, clippy::pedantic, unused_variables)]\nfn {fname}<T: {rt}::Real>({}) {{\n{body}\n}}\n",
             args.join(", ")
         );
         let _ = writeln!(out, "{type_name}::{fname}({});", call_args.join(", "));
@@ -358,7 +358,7 @@ mod tests {
             &mut pieces,
         );
         let piece0 = format!(
-            "fn mass_matrix_with_piece0<T: {RT}::Float>(q: &{RT}::nalgebra::SVector<T, 9>, \
+            "fn mass_matrix_with_piece0<T: {RT}::Real>(q: &{RT}::nalgebra::SVector<T, 9>, \
              pi: &{RT}::nalgebra::SVector<T, 30>, sc: &[(T, T); 9], w: &mut [T; "
         );
         assert!(pieces.contains(&piece0), "{}", &pieces[..400]);
@@ -405,7 +405,8 @@ mod tests {
             "{pieces}"
         );
         assert!(pieces.contains(&format!("out: &mut {RT}::nalgebra::SMatrix<T, 2, 2>")));
-        let declared = format!("let mut out = {RT}::nalgebra::SMatrix::<T, 2, 2>::zeros();");
+        let declared =
+            format!("let mut out = {RT}::nalgebra::SMatrix::<T, 2, 2>::from_element(z);");
         assert!(out.starts_with(&declared), "{out}");
         assert!(out.contains("&mut w, &mut out);"), "{out}");
         let result = super::super::assemble::assemble(&g, &f, &places, &plan.fuse, &written, RT);

@@ -8,7 +8,7 @@
 //! Nothing here allocates except [`linearize_along`]'s result.
 
 use crate::nalgebra::{SMatrix, SVector};
-use crate::{DerivativeModel, Float, Real};
+use crate::{BatchScalar, DerivativeModel, Float, Real};
 use alloc::vec::Vec;
 
 /// Largest `‖A h‖₁` the Taylor series of [`Continuous::zoh`] is summed at; larger steps are
@@ -72,6 +72,15 @@ pub fn linearize<T: Float, const N: usize, const X: usize, R: DerivativeModel<N>
 ) -> Continuous<T, N, X> {
     const { assert!(X == 2 * N, "X must be 2 N") };
     let (dq, dqd, minv) = model.forward_dynamics_derivatives(q, qd, tau);
+    assemble(&dq, &dqd, &minv)
+}
+
+/// `A = [0 I; ∂q̈/∂q ∂q̈/∂q̇]`, `B = [0; M⁻¹]` from the forward dynamics derivatives.
+fn assemble<T: Float, const N: usize, const X: usize>(
+    dq: &SMatrix<T, N, N>,
+    dqd: &SMatrix<T, N, N>,
+    minv: &SMatrix<T, N, N>,
+) -> Continuous<T, N, X> {
     let mut a = SMatrix::<T, X, X>::zeros();
     let mut b = SMatrix::<T, X, N>::zeros();
     for i in 0..N {
@@ -87,14 +96,26 @@ pub fn linearize<T: Float, const N: usize, const X: usize, R: DerivativeModel<N>
 }
 
 /// [`linearize`] at every `(q, q̇, τ)` of `points` (a nominal trajectory, for time-varying
-/// LQR or MPC).
-pub fn linearize_along<T: Float, const N: usize, const X: usize, R: DerivativeModel<N>>(
+/// LQR or MPC). The derivatives of all points come from one
+/// [`forward_dynamics_derivatives_batch`](DerivativeModel::forward_dynamics_derivatives_batch)
+/// call (the points packed into SIMD lanes), so the scalar is `f64` or `f32`.
+pub fn linearize_along<T, const N: usize, const X: usize, R: DerivativeModel<N>>(
     model: &R,
     points: &[(SVector<T, N>, SVector<T, N>, SVector<T, N>)],
-) -> Vec<Continuous<T, N, X>> {
-    points
-        .iter()
-        .map(|(q, qd, tau)| linearize(model, q, qd, tau))
+) -> Vec<Continuous<T, N, X>>
+where
+    T: Float + BatchScalar,
+{
+    const { assert!(X == 2 * N, "X must be 2 N") };
+    let (q, (qd, tau)): (Vec<_>, (Vec<_>, Vec<_>)) =
+        points.iter().map(|(q, qd, tau)| (*q, (*qd, *tau))).unzip();
+    let zero = SMatrix::<T, N, N>::zeros();
+    let mut d = alloc::vec![(zero, zero, zero); points.len()];
+    model
+        .forward_dynamics_derivatives_batch(&q, &qd, &tau, &mut d)
+        .expect("the three slices come from the same points");
+    d.iter()
+        .map(|(dq, dqd, minv)| assemble(dq, dqd, minv))
         .collect()
 }
 

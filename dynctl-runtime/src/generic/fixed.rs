@@ -10,7 +10,7 @@ use crate::registry::{Context, Function, Inputs, Method};
 use crate::traits::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::traits::{DynamicsTerms, RobotModel};
 use crate::{CentroidalModel, FrameId, FramesDynamicsTerms, FramesModel};
-use crate::{DerivativeModel, Fixed, Float, Storage};
+use crate::{DerivativeModel, Fixed, Real, Storage};
 use crate::{Error, ErrorKind};
 use alloc::format;
 
@@ -80,7 +80,7 @@ impl<const N: usize> GenericModel<N> {
 
     /// Evaluates `f` by its first method (the registry's composition, on the stack).
     #[inline(always)]
-    fn eval<T: Float>(&self, f: Function, inputs: &[&[T]], out: &mut [&mut [T]]) {
+    fn eval<T: Real>(&self, f: Function, inputs: &[&[T]], out: &mut [&mut [T]]) {
         let cx = Context::new(&self.model, self.tip);
         f.evaluate::<T, Fixed<N>>(
             f.spec().methods[0],
@@ -92,31 +92,31 @@ impl<const N: usize> GenericModel<N> {
 
     /// `f`'s one N×N (or 6×N, N-vector, 6-vector) result.
     #[inline(always)]
-    fn matrix<T: Float, const R: usize, const C: usize>(
+    fn matrix<T: Real, const R: usize, const C: usize>(
         &self,
         f: Function,
         inputs: &[&[T]],
     ) -> SMatrix<T, R, C> {
-        let mut m = SMatrix::<T, R, C>::zeros();
+        let mut m = SMatrix::<T, R, C>::from_element(T::zero());
         self.eval(f, inputs, &mut [m.as_mut_slice()]);
         m
     }
 }
 
 /// The isometry of the two blocks of a pose: translation and row-major rotation.
-pub(crate) fn isometry<T: Float>(t: [T; 3], r: &[T]) -> IsometryMatrix3<T> {
-    let m = Matrix3::from_row_slice(r);
-    IsometryMatrix3::from_parts(
-        Translation3::from(Vector3::from(t)),
-        Rotation3::from_matrix_unchecked(m),
-    )
+pub(crate) fn isometry<T: Real>(t: [T; 3], r: &[T]) -> IsometryMatrix3<T> {
+    // The fields, not `from_parts`: that wants a `RealField`, which lane scalars are not.
+    IsometryMatrix3 {
+        rotation: Rotation3::from_matrix_unchecked(Matrix3::from_row_slice(r)),
+        translation: Translation3::from(Vector3::from(t)),
+    }
 }
 
 /// [`Function::FramesDynamicsTerms`] by the registry's composition on the stack (storage `S`)
 /// in `cx`, whose [`frames`](Context::frames) are the `F` frames: the generic models'
 /// `frames_dynamics_terms`, `C` the velocity entries (N, or NV on a free-flying base). `x` is
 /// `[q, q̇]`.
-pub(crate) fn frames_dynamics_terms<T: Float, S: Storage, const C: usize, const F: usize>(
+pub(crate) fn frames_dynamics_terms<T: Real, S: Storage, const C: usize, const F: usize>(
     cx: &Context<'_>,
     x: &[&[T]],
 ) -> FramesDynamicsTerms<T, C, F> {
@@ -126,8 +126,8 @@ pub(crate) fn frames_dynamics_terms<T: Float, S: Storage, const C: usize, const 
     let (mut t, mut r) = ([[zero; 3]; F], [[zero; 9]; F]);
     let mut j = [[[zero; 6]; C]; F];
     let mut jdq = [[zero; 6]; F];
-    let mut mass_matrix = SMatrix::<T, C, C>::zeros();
-    let mut nonlinear_effects = SVector::<T, C>::zeros();
+    let mut mass_matrix = SMatrix::<T, C, C>::from_element(T::zero());
+    let mut nonlinear_effects = SVector::<T, C>::from_element(T::zero());
     let mut out: [&mut [T]; 6] = [
         t.as_flattened_mut(),
         r.as_flattened_mut(),
@@ -157,7 +157,7 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
         core::array::from_fn(|i| self.model.joints[i].name.as_str())
     }
 
-    fn forward_kinematics<T: Float>(&self, q: &SVector<T, N>) -> IsometryMatrix3<T> {
+    fn forward_kinematics<T: Real>(&self, q: &SVector<T, N>) -> IsometryMatrix3<T> {
         let zero = <T as crate::Real>::zero();
         let (mut t, mut r) = ([zero; 3], [zero; 9]);
         self.eval(
@@ -168,39 +168,39 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
         isometry(t, &r)
     }
 
-    fn jacobian<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
+    fn jacobian<T: Real>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
         self.matrix(Function::Jacobian, &[q.as_slice()])
     }
 
-    fn jacobian_dot_qdot<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, 6> {
+    fn jacobian_dot_qdot<T: Real>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, 6> {
         self.matrix(Function::JacobianDotQdot, &[q.as_slice(), qd.as_slice()])
     }
 
-    fn mass_matrix<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+    fn mass_matrix<T: Real>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
         self.matrix(Function::MassMatrix, &[q.as_slice()])
     }
 
-    fn mass_matrix_inverse<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+    fn mass_matrix_inverse<T: Real>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
         self.matrix(Function::MassMatrixInverse, &[q.as_slice()])
     }
 
-    fn coriolis_matrix<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
+    fn coriolis_matrix<T: Real>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
         self.matrix(Function::CoriolisMatrix, &[q.as_slice(), qd.as_slice()])
     }
 
-    fn coriolis<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N> {
+    fn coriolis<T: Real>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N> {
         self.matrix(Function::Coriolis, &[q.as_slice(), qd.as_slice()])
     }
 
-    fn gravity<T: Float>(&self, q: &SVector<T, N>) -> SVector<T, N> {
+    fn gravity<T: Real>(&self, q: &SVector<T, N>) -> SVector<T, N> {
         self.matrix(Function::Gravity, &[q.as_slice()])
     }
 
-    fn nonlinear_effects<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N> {
+    fn nonlinear_effects<T: Real>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N> {
         self.matrix(Function::NonlinearEffects, &[q.as_slice(), qd.as_slice()])
     }
 
-    fn inverse_dynamics<T: Float>(
+    fn inverse_dynamics<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -210,7 +210,7 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
         self.matrix(Function::InverseDynamics, &x)
     }
 
-    fn forward_dynamics<T: Float>(
+    fn forward_dynamics<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -220,17 +220,17 @@ impl<const N: usize> RobotModel<N> for GenericModel<N> {
         self.matrix(Function::ForwardDynamics, &x)
     }
 
-    fn dynamics_terms<T: Float>(
+    fn dynamics_terms<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
     ) -> DynamicsTerms<T, N> {
         let zero = <T as crate::Real>::zero();
         let (mut t, mut r) = ([zero; 3], [zero; 9]);
-        let mut jacobian = SMatrix::<T, 6, N>::zeros();
-        let mut jacobian_dot_qdot = SVector::<T, 6>::zeros();
-        let mut mass_matrix = SMatrix::<T, N, N>::zeros();
-        let mut nonlinear_effects = SVector::<T, N>::zeros();
+        let mut jacobian = SMatrix::<T, 6, N>::from_element(T::zero());
+        let mut jacobian_dot_qdot = SVector::<T, 6>::from_element(T::zero());
+        let mut mass_matrix = SMatrix::<T, N, N>::from_element(T::zero());
+        let mut nonlinear_effects = SVector::<T, N>::from_element(T::zero());
         let mut out: [&mut [T]; 6] = [
             &mut t,
             &mut r,
@@ -262,7 +262,7 @@ impl<const N: usize, const P: usize> RegressorModel<N, P> for GenericModel<N> {
         pi
     }
 
-    fn regressor<T: Float>(
+    fn regressor<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -273,7 +273,7 @@ impl<const N: usize, const P: usize> RegressorModel<N, P> for GenericModel<N> {
         self.matrix(Function::Regressor, &x)
     }
 
-    fn regressor_reference<T: Float>(
+    fn regressor_reference<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -344,13 +344,13 @@ impl<const N: usize, const B: usize> GenericBaseModel<N, B> {
     }
 
     /// `f`'s N × B result.
-    fn base_matrix<T: Float>(&self, f: Function, inputs: &[&[T]]) -> SMatrix<T, N, B> {
+    fn base_matrix<T: Real>(&self, f: Function, inputs: &[&[T]]) -> SMatrix<T, N, B> {
         let g = &self.generic;
         let cx = Context {
             base: self.base.independent(),
             ..Context::new(&g.model, g.tip)
         };
-        let mut m = SMatrix::<T, N, B>::zeros();
+        let mut m = SMatrix::<T, N, B>::from_element(T::zero());
         f.evaluate::<T, Fixed<N>>(
             Method::Direct,
             &cx,
@@ -373,7 +373,7 @@ impl<const N: usize, const B: usize> BaseRegressorModel<N, B> for GenericBaseMod
         self.nominal
     }
 
-    fn base_regressor<T: Float>(
+    fn base_regressor<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -383,7 +383,7 @@ impl<const N: usize, const B: usize> BaseRegressorModel<N, B> for GenericBaseMod
         self.base_matrix(Function::BaseRegressor, &x)
     }
 
-    fn base_regressor_reference<T: Float>(
+    fn base_regressor_reference<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -417,7 +417,7 @@ impl<const N: usize, const B: usize> BaseRegressorModel<N, B> for GenericBaseMod
 macro_rules! delegate {
     ($($name:ident($($arg:ident),*) -> $ret:ty;)*) => {
         $(
-            fn $name<T: Float>(&self, $($arg: &SVector<T, N>),*) -> $ret {
+            fn $name<T: Real>(&self, $($arg: &SVector<T, N>),*) -> $ret {
                 self.generic.$name($($arg),*)
             }
         )*
@@ -468,16 +468,12 @@ impl<const N: usize, const B: usize, const P: usize> RegressorModel<N, P>
 }
 
 impl<const N: usize, const P: usize> ParameterModel<N, P> for GenericModel<N> {
-    fn mass_matrix_with<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        pi: &SVector<T, P>,
-    ) -> SMatrix<T, N, N> {
+    fn mass_matrix_with<T: Real>(&self, q: &SVector<T, N>, pi: &SVector<T, P>) -> SMatrix<T, N, N> {
         const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
         self.matrix(Function::MassMatrixWith, &[q.as_slice(), pi.as_slice()])
     }
 
-    fn nonlinear_effects_with<T: Float>(
+    fn nonlinear_effects_with<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -488,7 +484,7 @@ impl<const N: usize, const P: usize> ParameterModel<N, P> for GenericModel<N> {
         self.matrix(Function::NonlinearEffectsWith, &x)
     }
 
-    fn inverse_dynamics_with<T: Float>(
+    fn inverse_dynamics_with<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -502,13 +498,13 @@ impl<const N: usize, const P: usize> ParameterModel<N, P> for GenericModel<N> {
 }
 
 impl<const N: usize> DerivativeModel<N> for GenericModel<N> {
-    fn inverse_dynamics_derivatives<T: Float>(
+    fn inverse_dynamics_derivatives<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
         qdd: &SVector<T, N>,
     ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
-        let mut dq = SMatrix::<T, N, N>::zeros();
+        let mut dq = SMatrix::<T, N, N>::from_element(T::zero());
         let mut dqd = dq;
         let x = [q.as_slice(), qd.as_slice(), qdd.as_slice()];
         let out = &mut [dq.as_mut_slice(), dqd.as_mut_slice()];
@@ -516,13 +512,13 @@ impl<const N: usize> DerivativeModel<N> for GenericModel<N> {
         (dq, dqd)
     }
 
-    fn forward_dynamics_derivatives<T: Float>(
+    fn forward_dynamics_derivatives<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
         tau: &SVector<T, N>,
     ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>, SMatrix<T, N, N>) {
-        let mut dq = SMatrix::<T, N, N>::zeros();
+        let mut dq = SMatrix::<T, N, N>::from_element(T::zero());
         let (mut dqd, mut minv) = (dq, dq);
         let x = [q.as_slice(), qd.as_slice(), tau.as_slice()];
         let out = &mut [dq.as_mut_slice(), dqd.as_mut_slice(), minv.as_mut_slice()];
@@ -530,11 +526,11 @@ impl<const N: usize> DerivativeModel<N> for GenericModel<N> {
         (dq, dqd, minv)
     }
 
-    fn mass_matrix_dot<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
+    fn mass_matrix_dot<T: Real>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
         self.matrix(Function::MassMatrixDot, &[q.as_slice(), qd.as_slice()])
     }
 
-    fn gravity_derivative<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+    fn gravity_derivative<T: Real>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
         self.matrix(Function::GravityDerivative, &[q.as_slice()])
     }
 }
@@ -544,19 +540,19 @@ impl<const N: usize> CentroidalModel<N> for GenericModel<N> {
         algorithms::total_mass(&self.model)
     }
 
-    fn centre_of_mass<T: Float>(&self, q: &SVector<T, N>) -> SVector<T, 3> {
+    fn centre_of_mass<T: Real>(&self, q: &SVector<T, N>) -> SVector<T, 3> {
         self.matrix(Function::CentreOfMass, &[q.as_slice()])
     }
 
-    fn centre_of_mass_jacobian<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 3, N> {
+    fn centre_of_mass_jacobian<T: Real>(&self, q: &SVector<T, N>) -> SMatrix<T, 3, N> {
         self.matrix(Function::CentreOfMassJacobian, &[q.as_slice()])
     }
 
-    fn centroidal_momentum_matrix<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
+    fn centroidal_momentum_matrix<T: Real>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
         self.matrix(Function::CentroidalMomentumMatrix, &[q.as_slice()])
     }
 
-    fn centroidal_momentum_bias<T: Float>(
+    fn centroidal_momentum_bias<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,
@@ -603,14 +599,14 @@ impl<const N: usize, const F: usize> GenericFramesModel<N, F> {
 
     /// `f`'s result for `frame`.
     #[inline(always)]
-    fn frame_matrix<T: Float, const R: usize, const C: usize>(
+    fn frame_matrix<T: Real, const R: usize, const C: usize>(
         &self,
         f: Function,
         frame: FrameId<F>,
         inputs: &[&[T]],
     ) -> SMatrix<T, R, C> {
         let cx = Context::new(&self.generic.model, self.frame_index(frame));
-        let mut m = SMatrix::<T, R, C>::zeros();
+        let mut m = SMatrix::<T, R, C>::from_element(T::zero());
         f.evaluate::<T, Fixed<N>>(
             Method::Direct,
             &cx,
@@ -633,7 +629,7 @@ impl<const N: usize, const F: usize> FramesModel<N, F> for GenericFramesModel<N,
         core::array::from_fn(|k| self.generic.model.frames[self.frames[k]].name.as_str())
     }
 
-    fn frame_pose<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> IsometryMatrix3<T> {
+    fn frame_pose<T: Real>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> IsometryMatrix3<T> {
         let zero = <T as crate::Real>::zero();
         let (mut t, mut r) = ([zero; 3], [zero; 9]);
         let cx = Context::new(&self.generic.model, self.frame_index(frame));
@@ -647,11 +643,11 @@ impl<const N: usize, const F: usize> FramesModel<N, F> for GenericFramesModel<N,
         isometry(t, &r)
     }
 
-    fn frame_jacobian<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
+    fn frame_jacobian<T: Real>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> SMatrix<T, 6, N> {
         self.frame_matrix(Function::FrameJacobian, frame, &[q.as_slice()])
     }
 
-    fn frame_jacobian_dot_qdot<T: Float>(
+    fn frame_jacobian_dot_qdot<T: Real>(
         &self,
         frame: FrameId<F>,
         q: &SVector<T, N>,
@@ -661,7 +657,7 @@ impl<const N: usize, const F: usize> FramesModel<N, F> for GenericFramesModel<N,
         self.frame_matrix(Function::FrameJacobianDotQdot, frame, &x)
     }
 
-    fn frames_dynamics_terms<T: Float>(
+    fn frames_dynamics_terms<T: Real>(
         &self,
         q: &SVector<T, N>,
         qd: &SVector<T, N>,

@@ -3,10 +3,10 @@
 
 use super::fixed::frames_dynamics_terms;
 use crate::model::Model;
-use crate::nalgebra::{IsometryMatrix3, Matrix3, Rotation3, SMatrix, SVector, Translation3};
+use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::registry::{Context, Function, Inputs};
 use crate::traits::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
-use crate::{Bounded, Error, ErrorKind, Float, FrameId, FramesDynamicsTerms};
+use crate::{Bounded, Error, ErrorKind, FrameId, FramesDynamicsTerms, Real};
 use alloc::format;
 
 /// A free-flying-base model evaluated by the generic algorithms at run time (the registry's
@@ -64,14 +64,14 @@ impl<const NQ: usize, const NV: usize> GenericFloatingModel<NQ, NV> {
 
     /// `f`'s one result (a matrix or vector of `R × C`) at `inputs`, with `tip` as the frame.
     #[inline(always)]
-    fn matrix<T: Float, const R: usize, const C: usize>(
+    fn matrix<T: Real, const R: usize, const C: usize>(
         &self,
         f: Function,
         tip: usize,
         inputs: &[&[T]],
     ) -> SMatrix<T, R, C> {
         let cx = Context::new(&self.model, tip);
-        let mut m = SMatrix::<T, R, C>::zeros();
+        let mut m = SMatrix::<T, R, C>::from_element(T::zero());
         f.evaluate::<T, Bounded<NV>>(
             f.spec().methods[0],
             &cx,
@@ -90,15 +90,15 @@ impl<const NQ: usize, const NV: usize> FloatingModel<NQ, NV> for GenericFloating
         self.model.joints.iter().map(|j| j.name.as_str())
     }
 
-    fn mass_matrix<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, NV, NV> {
+    fn mass_matrix<T: Real>(&self, q: &SVector<T, NQ>) -> SMatrix<T, NV, NV> {
         self.matrix(Function::MassMatrix, NO_TIP, &[q.as_slice()])
     }
 
-    fn mass_matrix_inverse<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, NV, NV> {
+    fn mass_matrix_inverse<T: Real>(&self, q: &SVector<T, NQ>) -> SMatrix<T, NV, NV> {
         self.matrix(Function::MassMatrixInverse, NO_TIP, &[q.as_slice()])
     }
 
-    fn coriolis_matrix<T: Float>(
+    fn coriolis_matrix<T: Real>(
         &self,
         q: &SVector<T, NQ>,
         v: &SVector<T, NV>,
@@ -107,24 +107,20 @@ impl<const NQ: usize, const NV: usize> FloatingModel<NQ, NV> for GenericFloating
         self.matrix(Function::CoriolisMatrix, NO_TIP, &x)
     }
 
-    fn coriolis<T: Float>(&self, q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV> {
+    fn coriolis<T: Real>(&self, q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV> {
         self.matrix(Function::Coriolis, NO_TIP, &[q.as_slice(), v.as_slice()])
     }
 
-    fn gravity<T: Float>(&self, q: &SVector<T, NQ>) -> SVector<T, NV> {
+    fn gravity<T: Real>(&self, q: &SVector<T, NQ>) -> SVector<T, NV> {
         self.matrix(Function::Gravity, NO_TIP, &[q.as_slice()])
     }
 
-    fn nonlinear_effects<T: Float>(
-        &self,
-        q: &SVector<T, NQ>,
-        v: &SVector<T, NV>,
-    ) -> SVector<T, NV> {
+    fn nonlinear_effects<T: Real>(&self, q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV> {
         let x = [q.as_slice(), v.as_slice()];
         self.matrix(Function::NonlinearEffects, NO_TIP, &x)
     }
 
-    fn inverse_dynamics<T: Float>(
+    fn inverse_dynamics<T: Real>(
         &self,
         q: &SVector<T, NQ>,
         v: &SVector<T, NV>,
@@ -134,7 +130,7 @@ impl<const NQ: usize, const NV: usize> FloatingModel<NQ, NV> for GenericFloating
         self.matrix(Function::InverseDynamics, NO_TIP, &x)
     }
 
-    fn forward_dynamics<T: Float>(
+    fn forward_dynamics<T: Real>(
         &self,
         q: &SVector<T, NQ>,
         v: &SVector<T, NV>,
@@ -152,19 +148,19 @@ impl<const NQ: usize, const NV: usize> FloatingCentroidalModel<NQ, NV>
         crate::algorithms::total_mass(&self.model)
     }
 
-    fn centre_of_mass<T: Float>(&self, q: &SVector<T, NQ>) -> SVector<T, 3> {
+    fn centre_of_mass<T: Real>(&self, q: &SVector<T, NQ>) -> SVector<T, 3> {
         self.matrix(Function::CentreOfMass, NO_TIP, &[q.as_slice()])
     }
 
-    fn centre_of_mass_jacobian<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 3, NV> {
+    fn centre_of_mass_jacobian<T: Real>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 3, NV> {
         self.matrix(Function::CentreOfMassJacobian, NO_TIP, &[q.as_slice()])
     }
 
-    fn centroidal_momentum_matrix<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV> {
+    fn centroidal_momentum_matrix<T: Real>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV> {
         self.matrix(Function::CentroidalMomentumMatrix, NO_TIP, &[q.as_slice()])
     }
 
-    fn centroidal_momentum_bias<T: Float>(
+    fn centroidal_momentum_bias<T: Real>(
         &self,
         q: &SVector<T, NQ>,
         v: &SVector<T, NV>,
@@ -207,7 +203,7 @@ impl<const NQ: usize, const NV: usize, const F: usize> core::ops::Deref
 /// Forwards the [`FloatingModel`] methods to the wrapped generic model.
 macro_rules! forward {
     ($($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
-        $(fn $name<T: Float>(&self, $($arg: $ty),*) -> $ret {
+        $(fn $name<T: Real>(&self, $($arg: $ty),*) -> $ret {
             self.generic.$name($($arg),*)
         })*
     };
@@ -254,7 +250,7 @@ impl<const NQ: usize, const NV: usize, const F: usize> FloatingFramesModel<NQ, N
         core::array::from_fn(|k| self.generic.model.frames[self.frames[k]].name.as_str())
     }
 
-    fn frame_pose<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, NQ>) -> IsometryMatrix3<T> {
+    fn frame_pose<T: Real>(&self, frame: FrameId<F>, q: &SVector<T, NQ>) -> IsometryMatrix3<T> {
         let zero = <T as crate::Real>::zero();
         let (mut t, mut r) = ([zero; 3], [zero; 9]);
         let cx = Context::new(&self.generic.model, self.frame_index(frame));
@@ -266,19 +262,16 @@ impl<const NQ: usize, const NV: usize, const F: usize> FloatingFramesModel<NQ, N
             &Inputs::new(f.spec().inputs, &[q.as_slice()]),
             out,
         );
-        IsometryMatrix3::from_parts(
-            Translation3::new(t[0], t[1], t[2]),
-            Rotation3::from_matrix_unchecked(Matrix3::from_row_slice(&r)),
-        )
+        crate::generic::fixed::isometry(t, &r)
     }
 
-    fn frame_jacobian<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV> {
+    fn frame_jacobian<T: Real>(&self, frame: FrameId<F>, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV> {
         let tip = self.frame_index(frame);
         self.generic
             .matrix(Function::FrameJacobian, tip, &[q.as_slice()])
     }
 
-    fn frame_jacobian_dot_qdot<T: Float>(
+    fn frame_jacobian_dot_qdot<T: Real>(
         &self,
         frame: FrameId<F>,
         q: &SVector<T, NQ>,
@@ -288,7 +281,7 @@ impl<const NQ: usize, const NV: usize, const F: usize> FloatingFramesModel<NQ, N
         self.generic.matrix(Function::FrameJacobianDotQdot, tip, &x)
     }
 
-    fn frames_dynamics_terms<T: Float>(
+    fn frames_dynamics_terms<T: Real>(
         &self,
         q: &SVector<T, NQ>,
         v: &SVector<T, NV>,

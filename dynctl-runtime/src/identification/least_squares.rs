@@ -3,7 +3,7 @@
 use super::filter::{noise_gain, Butterworth, SavitzkyGolay};
 use super::linear::least_squares;
 use crate::model::friction::{Coulomb, FRICTION_PARAMETERS};
-use crate::nalgebra::{DVector, SVector};
+use crate::nalgebra::{DVector, SMatrix, SVector};
 use crate::{BaseRegressorModel, Error, ErrorKind};
 use alloc::vec::Vec;
 use core::cmp::Ordering;
@@ -287,9 +287,14 @@ fn rows<R: BaseRegressorModel<N, B>, const N: usize, const B: usize>(
     opts: &IdentificationOptions,
     cols: usize,
 ) -> Vec<f64> {
-    let mut out = alloc::vec![0.0; s.len() * N * cols];
-    for k in 0..s.len() {
-        let y = model.base_regressor(&s.q[k], &s.qd[k], &qdd[k]);
+    let n = s.len();
+    let mut out = alloc::vec![0.0; n * N * cols];
+    // All samples' Y_b at once, packed into lanes (lengths were checked with the samples).
+    let mut ys = alloc::vec![SMatrix::<f64, N, B>::zeros(); n];
+    model
+        .base_regressor_batch(&s.q[..n], &s.qd[..n], &qdd[..n], &mut ys)
+        .expect("the samples' slices were checked to have one entry per sample");
+    for (k, y) in ys.iter().enumerate() {
         for i in 0..N {
             let row = &mut out[(k * N + i) * cols..(k * N + i + 1) * cols];
             for b in 0..B {

@@ -1,7 +1,8 @@
 //! [`CentroidalModel`]: the centre of mass and the centroidal momentum.
 
+use super::batched::batched;
 use crate::nalgebra::{SMatrix, SVector};
-use crate::{Float, RobotModel};
+use crate::RobotModel;
 
 /// The centre of mass and the centroidal momentum of a robot with `N` joints (Pinocchio's
 /// `centerOfMass`, `jacobianCenterOfMass`, `ccrba` and
@@ -28,19 +29,36 @@ pub trait CentroidalModel<const N: usize>: RobotModel<N> {
     /// The total mass M of the bodies (kg).
     fn total_mass(&self) -> f64;
 
-    /// The centre of mass `c(q)` in the base frame.
-    fn centre_of_mass<T: Float>(&self, q: &SVector<T, N>) -> SVector<T, 3>;
+    batched! {
+        /// The centre of mass `c(q)` in the base frame.
+        fn centre_of_mass, centre_of_mass_batch, centre_of_mass_batch_par(
+            &self,
+            q: SVector<T, N>,
+        ) -> SVector<T, 3>;
 
-    /// The Jacobian of the centre of mass, 3×N: `ċ = J_c q̇`.
-    fn centre_of_mass_jacobian<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 3, N>;
+        /// The Jacobian of the centre of mass, 3×N: `ċ = J_c q̇`.
+        fn centre_of_mass_jacobian,
+            centre_of_mass_jacobian_batch,
+            centre_of_mass_jacobian_batch_par(
+            &self,
+            q: SVector<T, N>,
+        ) -> SMatrix<T, 3, N>;
 
-    /// The centroidal momentum matrix `A_G(q)`, 6×N: `[p; L_G] = A_G q̇`.
-    fn centroidal_momentum_matrix<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N>;
+        /// The centroidal momentum matrix `A_G(q)`, 6×N: `[p; L_G] = A_G q̇`.
+        fn centroidal_momentum_matrix,
+            centroidal_momentum_matrix_batch,
+            centroidal_momentum_matrix_batch_par(
+            &self,
+            q: SVector<T, N>,
+        ) -> SMatrix<T, 6, N>;
 
-    /// `Ȧ_G(q, q̇) q̇`: the rate of the centroidal momentum at `q̈ = 0`.
-    fn centroidal_momentum_bias<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-    ) -> SVector<T, 6>;
+        /// `Ȧ_G(q, q̇) q̇`: the rate of the centroidal momentum at `q̈ = 0`.
+        fn centroidal_momentum_bias,
+            centroidal_momentum_bias_batch,
+            centroidal_momentum_bias_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> SVector<T, 6>;
+    }
 }

@@ -6,7 +6,7 @@
 /// it at compile time with [`check_generated_code_contract`]; the value changes whenever that
 /// interface does, so stale generated code (an old `build.rs` output, a checked-in file) fails
 /// to compile with a message saying so instead of silently mismatching.
-pub const GENERATED_CODE_CONTRACT: u32 = 1;
+pub const GENERATED_CODE_CONTRACT: u32 = 2;
 
 /// The compile-time check generated code makes, as
 /// `const _: () = check_generated_code_contract(N);` with the contract it was generated for.

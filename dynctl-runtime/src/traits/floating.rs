@@ -1,6 +1,7 @@
 //! [`FloatingModel`] and [`FloatingFramesModel`]: robots on a free-flying base (quadrupeds,
 //! humanoids), in Pinocchio's `JointModelFreeFlyer` conventions.
 
+use super::batched::batched;
 use crate::model::free_flyer;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use crate::{Float, FrameId, FramesDynamicsTerms};
@@ -67,46 +68,61 @@ pub trait FloatingModel<const NQ: usize, const NV: usize> {
         SVector::from_fn(|k, _| if k < free_flyer::NQ { base[k] } else { 0.0 })
     }
 
-    /// Mass matrix `M(q)`, NV×NV, symmetric positive definite; `M[0..6, 0..6]` is the whole
-    /// robot's spatial inertia about the base origin in base coordinates, `[lin; ang]`.
-    fn mass_matrix<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, NV, NV>;
+    batched! {
+        /// Mass matrix `M(q)`, NV×NV, symmetric positive definite; `M[0..6, 0..6]` is the whole
+        /// robot's spatial inertia about the base origin in base coordinates, `[lin; ang]`.
+        fn mass_matrix, mass_matrix_batch, mass_matrix_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+        ) -> SMatrix<T, NV, NV>;
 
-    /// `M(q)⁻¹`.
-    fn mass_matrix_inverse<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, NV, NV>;
+        /// `M(q)⁻¹`.
+        fn mass_matrix_inverse, mass_matrix_inverse_batch, mass_matrix_inverse_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+        ) -> SMatrix<T, NV, NV>;
 
-    /// Christoffel-consistent Coriolis matrix `C(q, v)`, NV×NV, with `Ṁ − 2C` skew.
-    fn coriolis_matrix<T: Float>(
-        &self,
-        q: &SVector<T, NQ>,
-        v: &SVector<T, NV>,
-    ) -> SMatrix<T, NV, NV>;
+        /// Christoffel-consistent Coriolis matrix `C(q, v)`, NV×NV, with `Ṁ − 2C` skew.
+        fn coriolis_matrix, coriolis_matrix_batch, coriolis_matrix_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+        ) -> SMatrix<T, NV, NV>;
 
-    /// Coriolis and centrifugal effort `C(q, v) v`.
-    fn coriolis<T: Float>(&self, q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV>;
+        /// Coriolis and centrifugal effort `C(q, v) v`.
+        fn coriolis, coriolis_batch, coriolis_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+        ) -> SVector<T, NV>;
 
-    /// Gravity effort `g(q)` (its first six entries the base wrench that holds the robot up).
-    fn gravity<T: Float>(&self, q: &SVector<T, NQ>) -> SVector<T, NV>;
+        /// Gravity effort `g(q)` (its first six entries the base wrench that holds the robot up).
+        fn gravity, gravity_batch, gravity_batch_par(&self, q: SVector<T, NQ>) -> SVector<T, NV>;
 
-    /// Nonlinear effects `n = C(q, v) v + g(q)`.
-    fn nonlinear_effects<T: Float>(&self, q: &SVector<T, NQ>, v: &SVector<T, NV>)
-        -> SVector<T, NV>;
+        /// Nonlinear effects `n = C(q, v) v + g(q)`.
+        fn nonlinear_effects, nonlinear_effects_batch, nonlinear_effects_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+        ) -> SVector<T, NV>;
 
-    /// Inverse dynamics `τ = M(q) a + n(q, v)`, `τ[0..6]` the base wrench.
-    fn inverse_dynamics<T: Float>(
-        &self,
-        q: &SVector<T, NQ>,
-        v: &SVector<T, NV>,
-        a: &SVector<T, NV>,
-    ) -> SVector<T, NV>;
+        /// Inverse dynamics `τ = M(q) a + n(q, v)`, `τ[0..6]` the base wrench.
+        fn inverse_dynamics, inverse_dynamics_batch, inverse_dynamics_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+            a: SVector<T, NV>,
+        ) -> SVector<T, NV>;
 
-    /// Forward dynamics `a = M(q)⁻¹ (τ − n(q, v))`, `a[0..6]` the base's spatial acceleration
-    /// (`v̇` in the base frame).
-    fn forward_dynamics<T: Float>(
-        &self,
-        q: &SVector<T, NQ>,
-        v: &SVector<T, NV>,
-        tau: &SVector<T, NV>,
-    ) -> SVector<T, NV>;
+        /// Forward dynamics `a = M(q)⁻¹ (τ − n(q, v))`, `a[0..6]` the base's spatial acceleration
+        /// (`v̇` in the base frame).
+        fn forward_dynamics, forward_dynamics_batch, forward_dynamics_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+            tau: SVector<T, NV>,
+        ) -> SVector<T, NV>;
+    }
 
     /// `q ⊕ v dt`: the base moved by the SE(3) exponential of its twist
     /// ([`free_flyer::integrate`], quaternion kept unit), the joints by `v dt`.
@@ -171,41 +187,53 @@ pub trait FloatingFramesModel<const NQ: usize, const NV: usize, const F: usize>:
         FrameId::new(k)
     }
 
-    /// Pose of `frame` in the world.
-    fn frame_pose<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, NQ>) -> IsometryMatrix3<T>;
+    batched! {
+        /// Pose of `frame` in the world.
+        fn frame_pose, frame_pose_batch, frame_pose_batch_par(
+            &self,
+            frame: FrameId<F>;
+            q: SVector<T, NQ>,
+        ) -> IsometryMatrix3<T>;
 
-    /// Geometric Jacobian of `frame`, 6×NV, rows `[v; ω]` in the world.
-    fn frame_jacobian<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV>;
+        /// Geometric Jacobian of `frame`, 6×NV, rows `[v; ω]` in the world.
+        fn frame_jacobian, frame_jacobian_batch, frame_jacobian_batch_par(
+            &self,
+            frame: FrameId<F>;
+            q: SVector<T, NQ>,
+        ) -> SMatrix<T, 6, NV>;
 
-    /// `J̇(q, v) v` of `frame`: its acceleration at `a = 0`, `[a; α]` in the world.
-    fn frame_jacobian_dot_qdot<T: Float>(
-        &self,
-        frame: FrameId<F>,
-        q: &SVector<T, NQ>,
-        v: &SVector<T, NV>,
-    ) -> SVector<T, 6>;
+        /// `J̇(q, v) v` of `frame`: its acceleration at `a = 0`, `[a; α]` in the world.
+        fn frame_jacobian_dot_qdot,
+            frame_jacobian_dot_qdot_batch,
+            frame_jacobian_dot_qdot_batch_par(
+            &self,
+            frame: FrameId<F>;
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+        ) -> SVector<T, 6>;
 
-    /// Every frame's pose, Jacobian (6×NV) and `J̇ v` in the world with `M(q)` and `n(q, v)`,
-    /// at one `(q, v)`: the terms of a whole-body controller for all feet (the floating
-    /// form of [`FramesModel::frames_dynamics_terms`](crate::FramesModel::frames_dynamics_terms),
-    /// same name and result type with NV columns; a floating model has no single-tip
-    /// `dynamics_terms`).
-    ///
-    /// The default calls the separate functions; generated code overrides it with one fused
-    /// function sharing the sines and cosines, the kinematic chain and the common
-    /// subexpressions.
-    fn frames_dynamics_terms<T: Float>(
-        &self,
-        q: &SVector<T, NQ>,
-        v: &SVector<T, NV>,
-    ) -> FramesDynamicsTerms<T, NV, F> {
-        let frames = FrameId::<F>::all();
-        FramesDynamicsTerms {
-            poses: frames.map(|k| self.frame_pose(k, q)),
-            jacobians: frames.map(|k| self.frame_jacobian(k, q)),
-            jacobian_dot_qdots: frames.map(|k| self.frame_jacobian_dot_qdot(k, q, v)),
-            mass_matrix: self.mass_matrix(q),
-            nonlinear_effects: self.nonlinear_effects(q, v),
+        /// Every frame's pose, Jacobian (6×NV) and `J̇ v` in the world with `M(q)` and `n(q, v)`,
+        /// at one `(q, v)`: the terms of a whole-body controller for all feet (the floating
+        /// form of [`FramesModel::frames_dynamics_terms`](crate::FramesModel::frames_dynamics_terms),
+        /// same name and result type with NV columns; a floating model has no single-tip
+        /// `dynamics_terms`).
+        ///
+        /// The default calls the separate functions; generated code overrides it with one fused
+        /// function sharing the sines and cosines, the kinematic chain and the common
+        /// subexpressions.
+        fn frames_dynamics_terms, frames_dynamics_terms_batch, frames_dynamics_terms_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+        ) -> FramesDynamicsTerms<T, NV, F> {
+            let frames = FrameId::<F>::all();
+            FramesDynamicsTerms {
+                poses: frames.map(|k| self.frame_pose(k, q)),
+                jacobians: frames.map(|k| self.frame_jacobian(k, q)),
+                jacobian_dot_qdots: frames.map(|k| self.frame_jacobian_dot_qdot(k, q, v)),
+                mass_matrix: self.mass_matrix(q),
+                nonlinear_effects: self.nonlinear_effects(q, v),
+            }
         }
     }
 }
@@ -220,19 +248,36 @@ pub trait FloatingCentroidalModel<const NQ: usize, const NV: usize>: FloatingMod
     /// The total mass of the bodies, the base's included (kg).
     fn total_mass(&self) -> f64;
 
-    /// The centre of mass `c(q)` in the world.
-    fn centre_of_mass<T: Float>(&self, q: &SVector<T, NQ>) -> SVector<T, 3>;
+    batched! {
+        /// The centre of mass `c(q)` in the world.
+        fn centre_of_mass, centre_of_mass_batch, centre_of_mass_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+        ) -> SVector<T, 3>;
 
-    /// The Jacobian of the centre of mass, 3×NV: `ċ = J_c v`.
-    fn centre_of_mass_jacobian<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 3, NV>;
+        /// The Jacobian of the centre of mass, 3×NV: `ċ = J_c v`.
+        fn centre_of_mass_jacobian,
+            centre_of_mass_jacobian_batch,
+            centre_of_mass_jacobian_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+        ) -> SMatrix<T, 3, NV>;
 
-    /// The centroidal momentum matrix `A_G(q)`, 6×NV: `[p; L_G] = A_G v`.
-    fn centroidal_momentum_matrix<T: Float>(&self, q: &SVector<T, NQ>) -> SMatrix<T, 6, NV>;
+        /// The centroidal momentum matrix `A_G(q)`, 6×NV: `[p; L_G] = A_G v`.
+        fn centroidal_momentum_matrix,
+            centroidal_momentum_matrix_batch,
+            centroidal_momentum_matrix_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+        ) -> SMatrix<T, 6, NV>;
 
-    /// `Ȧ_G(q, v) v`: the rate of the centroidal momentum at `a = 0`.
-    fn centroidal_momentum_bias<T: Float>(
-        &self,
-        q: &SVector<T, NQ>,
-        v: &SVector<T, NV>,
-    ) -> SVector<T, 6>;
+        /// `Ȧ_G(q, v) v`: the rate of the centroidal momentum at `a = 0`.
+        fn centroidal_momentum_bias,
+            centroidal_momentum_bias_batch,
+            centroidal_momentum_bias_batch_par(
+            &self,
+            q: SVector<T, NQ>,
+            v: SVector<T, NV>,
+        ) -> SVector<T, 6>;
+    }
 }

@@ -2,8 +2,9 @@
 //! grippers of a dual-arm one), each addressed by a [`FrameId`], and
 //! [`FramesDynamicsTerms`], every frame's kinematics with `M` and `n` at one state.
 
+use super::batched::batched;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
-use crate::{Float, RobotModel};
+use crate::{Real, RobotModel};
 
 /// One of the `F` frames of a [`FramesModel`]: an index below `F`, checked when it is made,
 /// so addressing a frame cannot fail. Generated models also define an enum of their frames
@@ -67,38 +68,50 @@ pub trait FramesModel<const N: usize, const F: usize>: RobotModel<N> {
         FrameId::new(k)
     }
 
-    /// Pose of `frame` in the base frame (as [`RobotModel::forward_kinematics`]).
-    fn frame_pose<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> IsometryMatrix3<T>;
+    batched! {
+        /// Pose of `frame` in the base frame (as [`RobotModel::forward_kinematics`]).
+        fn frame_pose, frame_pose_batch, frame_pose_batch_par(
+            &self,
+            frame: FrameId<F>;
+            q: SVector<T, N>,
+        ) -> IsometryMatrix3<T>;
 
-    /// Geometric Jacobian of `frame`, 6×N, rows `[v; ω]` in the base frame.
-    fn frame_jacobian<T: Float>(&self, frame: FrameId<F>, q: &SVector<T, N>) -> SMatrix<T, 6, N>;
+        /// Geometric Jacobian of `frame`, 6×N, rows `[v; ω]` in the base frame.
+        fn frame_jacobian, frame_jacobian_batch, frame_jacobian_batch_par(
+            &self,
+            frame: FrameId<F>;
+            q: SVector<T, N>,
+        ) -> SMatrix<T, 6, N>;
 
-    /// `J̇(q, q̇) q̇` of `frame`: its acceleration at `q̈ = 0`, `[a; α]` in the base frame.
-    fn frame_jacobian_dot_qdot<T: Float>(
-        &self,
-        frame: FrameId<F>,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-    ) -> SVector<T, 6>;
+        /// `J̇(q, q̇) q̇` of `frame`: its acceleration at `q̈ = 0`, `[a; α]` in the base frame.
+        fn frame_jacobian_dot_qdot,
+            frame_jacobian_dot_qdot_batch,
+            frame_jacobian_dot_qdot_batch_par(
+            &self,
+            frame: FrameId<F>;
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> SVector<T, 6>;
 
-    /// Every frame's pose, Jacobian and `J̇ q̇` with `M(q)` and `n(q, q̇)`, at one `(q, q̇)`:
-    /// what a computed-torque or whole-body controller needs for all its feet or hands.
-    ///
-    /// The default calls the separate functions; generated code overrides it with one fused
-    /// function, which shares the sines and cosines, the kinematic chain and the common
-    /// subexpressions between the frames and the dynamics.
-    fn frames_dynamics_terms<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-    ) -> FramesDynamicsTerms<T, N, F> {
-        let frames = FrameId::<F>::all();
-        FramesDynamicsTerms {
-            poses: frames.map(|k| self.frame_pose(k, q)),
-            jacobians: frames.map(|k| self.frame_jacobian(k, q)),
-            jacobian_dot_qdots: frames.map(|k| self.frame_jacobian_dot_qdot(k, q, qd)),
-            mass_matrix: self.mass_matrix(q),
-            nonlinear_effects: self.nonlinear_effects(q, qd),
+        /// Every frame's pose, Jacobian and `J̇ q̇` with `M(q)` and `n(q, q̇)`, at one `(q, q̇)`:
+        /// what a computed-torque or whole-body controller needs for all its feet or hands.
+        ///
+        /// The default calls the separate functions; generated code overrides it with one fused
+        /// function, which shares the sines and cosines, the kinematic chain and the common
+        /// subexpressions between the frames and the dynamics.
+        fn frames_dynamics_terms, frames_dynamics_terms_batch, frames_dynamics_terms_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> FramesDynamicsTerms<T, N, F> {
+            let frames = FrameId::<F>::all();
+            FramesDynamicsTerms {
+                poses: frames.map(|k| self.frame_pose(k, q)),
+                jacobians: frames.map(|k| self.frame_jacobian(k, q)),
+                jacobian_dot_qdots: frames.map(|k| self.frame_jacobian_dot_qdot(k, q, qd)),
+                mass_matrix: self.mass_matrix(q),
+                nonlinear_effects: self.nonlinear_effects(q, qd),
+            }
         }
     }
 }
@@ -107,8 +120,8 @@ pub trait FramesModel<const N: usize, const F: usize>: RobotModel<N> {
 /// entries, and the world for the base) of
 /// [`FloatingFramesModel::frames_dynamics_terms`](crate::FloatingFramesModel::frames_dynamics_terms):
 /// the `F` frames' kinematics, each array in [`FrameId`] order, with the joint-space dynamics.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FramesDynamicsTerms<T: Float, const N: usize, const F: usize> {
+#[derive(Clone, Copy, Debug)]
+pub struct FramesDynamicsTerms<T: Real, const N: usize, const F: usize> {
     /// Each frame's pose (as [`FramesModel::frame_pose`]).
     pub poses: [IsometryMatrix3<T>; F],
     /// Each frame's Jacobian, 6×N, rows `[v; ω]` (as [`FramesModel::frame_jacobian`]).
@@ -119,4 +132,19 @@ pub struct FramesDynamicsTerms<T: Float, const N: usize, const F: usize> {
     pub mass_matrix: SMatrix<T, N, N>,
     /// `n(q, q̇) = C(q, q̇) q̇ + g(q)`.
     pub nonlinear_effects: SVector<T, N>,
+}
+
+// By hand: nalgebra compares isometries only for a `RealField` scalar, which lane scalars are
+// not, so a derive (which would demand it of every `T`) cannot be used.
+impl<T: Real, const N: usize, const F: usize> PartialEq for FramesDynamicsTerms<T, N, F>
+where
+    IsometryMatrix3<T>: PartialEq,
+{
+    fn eq(&self, other: &Self) -> bool {
+        self.poses == other.poses
+            && self.jacobians == other.jacobians
+            && self.jacobian_dot_qdots == other.jacobian_dot_qdots
+            && self.mass_matrix == other.mass_matrix
+            && self.nonlinear_effects == other.nonlinear_effects
+    }
 }

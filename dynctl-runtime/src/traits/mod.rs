@@ -1,6 +1,7 @@
 //! The traits generated code implements, one file per group, and the contract version that
 //! generated code checks.
 
+mod batched;
 mod centroidal;
 mod contract;
 mod derivatives;

@@ -1,6 +1,7 @@
 //! [`RegressorModel`] and [`BaseRegressorModel`]: the dynamics linear in the inertial
 //! parameters, for identification and adaptive control.
 
+use super::batched::batched;
 use crate::model::friction::{self, Coulomb, FRICTION_PARAMETERS};
 use crate::model::Actuator;
 use crate::nalgebra::{SMatrix, SVector};
@@ -21,25 +22,27 @@ pub trait RegressorModel<const N: usize, const P: usize>: RobotModel<N> {
     /// The nominal π of the description (the physical parameters; see the trait docs).
     fn parameters(&self) -> SVector<f64, P>;
 
-    /// The joint-torque regressor `Y(q, q̇, q̈)`, N × P, with `Y π = τ` (Pinocchio's
-    /// `computeJointTorqueRegressor`; without the armature term).
-    fn regressor<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        qdd: &SVector<T, N>,
-    ) -> SMatrix<T, N, P>;
+    batched! {
+        /// The joint-torque regressor `Y(q, q̇, q̈)`, N × P, with `Y π = τ` (Pinocchio's
+        /// `computeJointTorqueRegressor`; without the armature term).
+        fn regressor, regressor_batch, regressor_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            qdd: SVector<T, N>,
+        ) -> SMatrix<T, N, P>;
 
-    /// The Slotine–Li regressor `Y_r(q, q̇, q̇_r, q̈_r)`, N × P, with
-    /// `Y_r π = M(q) q̈_r + C(q, q̇) q̇_r + g(q)`, `C` the Christoffel matrix of
-    /// [`RobotModel::coriolis_matrix`] (so `Ṁ − 2C` skew, as the adaptive law's proof needs).
-    fn regressor_reference<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        qd_r: &SVector<T, N>,
-        qdd_r: &SVector<T, N>,
-    ) -> SMatrix<T, N, P>;
+        /// The Slotine–Li regressor `Y_r(q, q̇, q̇_r, q̈_r)`, N × P, with
+        /// `Y_r π = M(q) q̈_r + C(q, q̇) q̇_r + g(q)`, `C` the Christoffel matrix of
+        /// [`RobotModel::coriolis_matrix`] (so `Ṁ − 2C` skew, as the adaptive law's proof needs).
+        fn regressor_reference, regressor_reference_batch, regressor_reference_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            qd_r: SVector<T, N>,
+            qdd_r: SVector<T, N>,
+        ) -> SMatrix<T, N, P>;
+    }
 
     /// Each joint's armature and friction coefficients, as described.
     fn actuators(&self) -> [Actuator; N];
@@ -77,23 +80,27 @@ pub trait BaseRegressorModel<const N: usize, const B: usize>: RobotModel<N> {
     /// The nominal `π_b = K π` of the description.
     fn base_parameters(&self) -> SVector<f64, B>;
 
-    /// The base regressor `Y_b(q, q̇, q̈)`, N × B, with `Y_b π_b = τ` (the regressor's
-    /// independent columns).
-    fn base_regressor<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        qdd: &SVector<T, N>,
-    ) -> SMatrix<T, N, B>;
+    batched! {
+        /// The base regressor `Y_b(q, q̇, q̈)`, N × B, with `Y_b π_b = τ` (the regressor's
+        /// independent columns).
+        fn base_regressor, base_regressor_batch, base_regressor_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            qdd: SVector<T, N>,
+        ) -> SMatrix<T, N, B>;
 
-    /// The Slotine–Li base regressor, N × B, with `Y_rb π_b = M q̈_r + C(q, q̇) q̇_r + g`.
-    fn base_regressor_reference<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        qd_r: &SVector<T, N>,
-        qdd_r: &SVector<T, N>,
-    ) -> SMatrix<T, N, B>;
+        /// The Slotine–Li base regressor, N × B, with `Y_rb π_b = M q̈_r + C(q, q̇) q̇_r + g`.
+        fn base_regressor_reference,
+            base_regressor_reference_batch,
+            base_regressor_reference_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            qd_r: SVector<T, N>,
+            qdd_r: SVector<T, N>,
+        ) -> SMatrix<T, N, B>;
+    }
 
     /// Each base parameter as its combination of standard ones, e.g. `ZZ2 + 0.180625·m3`
     /// (names as in [`RegressorModel`]).
@@ -116,24 +123,29 @@ pub trait BaseRegressorModel<const N: usize, const B: usize>: RobotModel<N> {
 /// regenerating code. The kinematics and the armature stay the description's. With
 /// π = the nominal parameters they equal the [`RobotModel`] functions.
 pub trait ParameterModel<const N: usize, const P: usize>: RobotModel<N> {
-    /// `M(q)` with parameters π.
-    fn mass_matrix_with<T: Float>(&self, q: &SVector<T, N>, pi: &SVector<T, P>)
-        -> SMatrix<T, N, N>;
+    batched! {
+        /// `M(q)` with parameters π.
+        fn mass_matrix_with, mass_matrix_with_batch, mass_matrix_with_batch_par(
+            &self,
+            q: SVector<T, N>,
+            pi: SVector<T, P>,
+        ) -> SMatrix<T, N, N>;
 
-    /// `n(q, q̇) = C(q, q̇) q̇ + g(q)` with parameters π.
-    fn nonlinear_effects_with<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        pi: &SVector<T, P>,
-    ) -> SVector<T, N>;
+        /// `n(q, q̇) = C(q, q̇) q̇ + g(q)` with parameters π.
+        fn nonlinear_effects_with, nonlinear_effects_with_batch, nonlinear_effects_with_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            pi: SVector<T, P>,
+        ) -> SVector<T, N>;
 
-    /// `τ = M(q) q̈ + n(q, q̇)` with parameters π.
-    fn inverse_dynamics_with<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        qdd: &SVector<T, N>,
-        pi: &SVector<T, P>,
-    ) -> SVector<T, N>;
+        /// `τ = M(q) q̈ + n(q, q̇)` with parameters π.
+        fn inverse_dynamics_with, inverse_dynamics_with_batch, inverse_dynamics_with_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            qdd: SVector<T, N>,
+            pi: SVector<T, P>,
+        ) -> SVector<T, N>;
+    }
 }

@@ -1,7 +1,8 @@
 //! The [`RobotModel`] trait: the interface generated code and the generic model share.
 
+use super::batched::batched;
 use crate::nalgebra::{IsometryMatrix3, SMatrix, SVector};
-use crate::Float;
+use crate::Real;
 
 /// The dynamics of a fixed-base robot with `N` joints and one tip frame.
 ///
@@ -45,75 +46,105 @@ pub trait RobotModel<const N: usize> {
         SVector::zeros()
     }
 
-    /// Pose of the tip frame in the base frame: rotation matrix (the tip's axes as columns, in
-    /// base coordinates) and the tip origin. Like Pinocchio's `SE3`, the rotation is kept as a
-    /// matrix, exactly as the kinematic chain produces it; convert with
-    /// `UnitQuaternion::from_rotation_matrix(&pose.rotation)` where a quaternion is wanted.
-    fn forward_kinematics<T: Float>(&self, q: &SVector<T, N>) -> IsometryMatrix3<T>;
+    batched! {
+        /// Pose of the tip frame in the base frame: rotation matrix (the tip's axes as columns, in
+        /// base coordinates) and the tip origin. Like Pinocchio's `SE3`, the rotation is kept as a
+        /// matrix, exactly as the kinematic chain produces it; convert with
+        /// `UnitQuaternion::from_rotation_matrix(&pose.rotation)` where a quaternion is wanted.
+        fn forward_kinematics, forward_kinematics_batch, forward_kinematics_batch_par(
+            &self,
+            q: SVector<T, N>,
+        ) -> IsometryMatrix3<T>;
 
-    /// Geometric Jacobian of the tip, 6×N, rows `[v; ω]` in the base frame.
-    fn jacobian<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, 6, N>;
+        /// Geometric Jacobian of the tip, 6×N, rows `[v; ω]` in the base frame.
+        fn jacobian, jacobian_batch, jacobian_batch_par(
+            &self,
+            q: SVector<T, N>,
+        ) -> SMatrix<T, 6, N>;
 
-    /// `J̇(q, q̇) q̇`: the tip's acceleration at `q̈ = 0`, `[a; α]` in the base frame, with the
-    /// classical linear acceleration of the tip origin.
-    fn jacobian_dot_qdot<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, 6>;
+        /// `J̇(q, q̇) q̇`: the tip's acceleration at `q̈ = 0`, `[a; α]` in the base frame, with the
+        /// classical linear acceleration of the tip origin.
+        fn jacobian_dot_qdot, jacobian_dot_qdot_batch, jacobian_dot_qdot_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> SVector<T, 6>;
 
-    /// Joint-space mass matrix `M(q)`, N×N, symmetric positive definite.
-    fn mass_matrix<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N>;
+        /// Joint-space mass matrix `M(q)`, N×N, symmetric positive definite.
+        fn mass_matrix, mass_matrix_batch, mass_matrix_batch_par(
+            &self,
+            q: SVector<T, N>,
+        ) -> SMatrix<T, N, N>;
 
-    /// `M(q)⁻¹`.
-    fn mass_matrix_inverse<T: Float>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N>;
+        /// `M(q)⁻¹`.
+        fn mass_matrix_inverse, mass_matrix_inverse_batch, mass_matrix_inverse_batch_par(
+            &self,
+            q: SVector<T, N>,
+        ) -> SMatrix<T, N, N>;
 
-    /// Christoffel-consistent Coriolis matrix `C(q, q̇)`, N×N, with `Ṁ − 2C` skew.
-    fn coriolis_matrix<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N>;
+        /// Christoffel-consistent Coriolis matrix `C(q, q̇)`, N×N, with `Ṁ − 2C` skew.
+        fn coriolis_matrix, coriolis_matrix_batch, coriolis_matrix_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> SMatrix<T, N, N>;
 
-    /// Coriolis and centrifugal effort `V = C(q, q̇) q̇`.
-    fn coriolis<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N>;
+        /// Coriolis and centrifugal effort `V = C(q, q̇) q̇`.
+        fn coriolis, coriolis_batch, coriolis_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> SVector<T, N>;
 
-    /// Gravity effort `g(q)`.
-    fn gravity<T: Float>(&self, q: &SVector<T, N>) -> SVector<T, N>;
+        /// Gravity effort `g(q)`.
+        fn gravity, gravity_batch, gravity_batch_par(&self, q: SVector<T, N>) -> SVector<T, N>;
 
-    /// Nonlinear effects `n = C(q, q̇) q̇ + g(q)`.
-    fn nonlinear_effects<T: Float>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SVector<T, N>;
+        /// Nonlinear effects `n = C(q, q̇) q̇ + g(q)`.
+        fn nonlinear_effects, nonlinear_effects_batch, nonlinear_effects_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> SVector<T, N>;
 
-    /// Inverse dynamics `τ = M(q) q̈ + n(q, q̇)`.
-    fn inverse_dynamics<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        qdd: &SVector<T, N>,
-    ) -> SVector<T, N>;
+        /// Inverse dynamics `τ = M(q) q̈ + n(q, q̇)`.
+        fn inverse_dynamics, inverse_dynamics_batch, inverse_dynamics_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            qdd: SVector<T, N>,
+        ) -> SVector<T, N>;
 
-    /// Forward dynamics `q̈ = M(q)⁻¹ (τ − n(q, q̇))`.
-    fn forward_dynamics<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        tau: &SVector<T, N>,
-    ) -> SVector<T, N>;
+        /// Forward dynamics `q̈ = M(q)⁻¹ (τ − n(q, q̇))`.
+        fn forward_dynamics, forward_dynamics_batch, forward_dynamics_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+            tau: SVector<T, N>,
+        ) -> SVector<T, N>;
 
-    /// Everything a computed-torque controller needs at one `(q, q̇)`, in one call.
-    ///
-    /// The default calls the separate functions; generated code overrides it with one fused
-    /// function sharing sin/cos and common subexpressions.
-    fn dynamics_terms<T: Float>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-    ) -> DynamicsTerms<T, N> {
-        DynamicsTerms {
-            tip_pose: self.forward_kinematics(q),
-            jacobian: self.jacobian(q),
-            jacobian_dot_qdot: self.jacobian_dot_qdot(q, qd),
-            mass_matrix: self.mass_matrix(q),
-            nonlinear_effects: self.nonlinear_effects(q, qd),
+        /// Everything a computed-torque controller needs at one `(q, q̇)`, in one call.
+        ///
+        /// The default calls the separate functions; generated code overrides it with one fused
+        /// function sharing sin/cos and common subexpressions.
+        fn dynamics_terms, dynamics_terms_batch, dynamics_terms_batch_par(
+            &self,
+            q: SVector<T, N>,
+            qd: SVector<T, N>,
+        ) -> DynamicsTerms<T, N> {
+            DynamicsTerms {
+                tip_pose: self.forward_kinematics(q),
+                jacobian: self.jacobian(q),
+                jacobian_dot_qdot: self.jacobian_dot_qdot(q, qd),
+                mass_matrix: self.mass_matrix(q),
+                nonlinear_effects: self.nonlinear_effects(q, qd),
+            }
         }
     }
 }
 
 /// The terms of [`RobotModel::dynamics_terms`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DynamicsTerms<T: Float, const N: usize> {
+#[derive(Clone, Copy, Debug)]
+pub struct DynamicsTerms<T: Real, const N: usize> {
     /// Tip pose in the base frame.
     pub tip_pose: IsometryMatrix3<T>,
     /// Tip Jacobian, 6×N.
@@ -124,4 +155,19 @@ pub struct DynamicsTerms<T: Float, const N: usize> {
     pub mass_matrix: SMatrix<T, N, N>,
     /// `n(q, q̇)`.
     pub nonlinear_effects: SVector<T, N>,
+}
+
+// By hand: nalgebra compares isometries only for a `RealField` scalar (see
+// `FramesDynamicsTerms`).
+impl<T: Real, const N: usize> PartialEq for DynamicsTerms<T, N>
+where
+    IsometryMatrix3<T>: PartialEq,
+{
+    fn eq(&self, other: &Self) -> bool {
+        self.tip_pose == other.tip_pose
+            && self.jacobian == other.jacobian
+            && self.jacobian_dot_qdot == other.jacobian_dot_qdot
+            && self.mass_matrix == other.mass_matrix
+            && self.nonlinear_effects == other.nonlinear_effects
+    }
 }

@@ -7,8 +7,8 @@ use super::{arguments, Panda, Scara, Solo12, TOL};
 use dynctl_codegen::{load_model, load_model_with, ParseOptions};
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use dynctl_runtime::{
-    Float, FloatingFramesModel, FloatingModel, FrameId, FramesModel, GenericFloatingModel,
-    GenericModel, RobotModel,
+    FloatingFramesModel, FloatingModel, FrameId, FramesModel, GenericFloatingModel, GenericModel,
+    Real, RobotModel,
 };
 use dynctl_test_dispatch::FramesOutput;
 use dynctl_tests::{rel_err, workspace_path, Rng};
@@ -20,7 +20,7 @@ struct Defaults<'a, R>(&'a R);
 /// Forwards the listed methods to the wrapped model.
 macro_rules! forward {
     ($($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
-        $(fn $name<T: Float>(&self, $($arg: $ty),*) -> $ret {
+        $(fn $name<T: Real>(&self, $($arg: $ty),*) -> $ret {
             self.0.$name($($arg),*)
         })*
     };

@@ -1,0 +1,214 @@
+//! Many states per call: the machinery behind every `<function>_batch` (and, with the
+//! `parallel` feature, `<function>_batch_par`) method of the model traits.
+//!
+//! A batch call takes slices of the scalar call's arguments, one entry per state, and writes
+//! the scalar call's result of state `i` into `out[i]`. It packs [`BatchScalar::Lanes`]
+//! consecutive states into the lanes of a lane scalar, runs the model's own function once per
+//! pack (the same generated or generic code as the scalar call), unpacks the lanes, and
+//! evaluates the states left over at the end (fewer than a pack) with the scalar call. It never
+//! allocates; slices of different lengths are an [`ErrorKind::Batch`] error naming them.
+
+use crate::nalgebra::{IsometryMatrix3, Rotation3, SMatrix, Translation3, Vector3};
+use crate::scalar::lanes::{F32x8, F64x4, F64x8, Lanes};
+use crate::{DynamicsTerms, Error, ErrorKind, FramesDynamicsTerms, Real};
+
+/// A scalar whose states a batch call packs into lanes: `f64` (into [`F64x8`] where the target
+/// has AVX-512, [`F64x4`] elsewhere) and `f32` (into [`F32x8`]).
+pub trait BatchScalar: Real + Send + Sync {
+    /// The lane scalar that carries [`Lanes::LANES`] states of `Self` at once.
+    type Lanes: Lanes<Self> + Send + Sync;
+}
+
+impl BatchScalar for f64 {
+    #[cfg(target_feature = "avx512f")]
+    type Lanes = F64x8;
+    #[cfg(not(target_feature = "avx512f"))]
+    type Lanes = F64x4;
+}
+
+impl BatchScalar for f32 {
+    type Lanes = F32x8;
+}
+
+// Keeps `F64x8` named on targets where `f64` packs into `F64x4` (and vice versa).
+const _: [usize; 2] = [<F64x4 as Lanes<f64>>::LANES, <F64x8 as Lanes<f64>>::LANES];
+
+/// A result type of a model function, read out of a lane result one state at a time.
+pub trait Lanewise<S: BatchScalar>: Sized {
+    /// The same result over the lane scalar.
+    type Packed;
+    /// The result of lane `k`.
+    fn lane(packed: &Self::Packed, k: usize) -> Self;
+}
+
+impl<S: BatchScalar, const R: usize, const C: usize> Lanewise<S> for SMatrix<S, R, C> {
+    type Packed = SMatrix<S::Lanes, R, C>;
+    #[inline(always)]
+    fn lane(packed: &Self::Packed, k: usize) -> Self {
+        packed.map(|x| x.lane(k))
+    }
+}
+
+impl<S: BatchScalar> Lanewise<S> for IsometryMatrix3<S> {
+    type Packed = IsometryMatrix3<S::Lanes>;
+    #[inline(always)]
+    fn lane(packed: &Self::Packed, k: usize) -> Self {
+        IsometryMatrix3 {
+            rotation: Rotation3::from_matrix_unchecked(Lanewise::lane(packed.rotation.matrix(), k)),
+            translation: Translation3::from(<Vector3<S> as Lanewise<S>>::lane(
+                &packed.translation.vector,
+                k,
+            )),
+        }
+    }
+}
+
+impl<S: BatchScalar, A: Lanewise<S>, const F: usize> Lanewise<S> for [A; F] {
+    type Packed = [A::Packed; F];
+    #[inline(always)]
+    fn lane(packed: &Self::Packed, k: usize) -> Self {
+        core::array::from_fn(|f| A::lane(&packed[f], k))
+    }
+}
+
+impl<S: BatchScalar, A: Lanewise<S>, B: Lanewise<S>> Lanewise<S> for (A, B) {
+    type Packed = (A::Packed, B::Packed);
+    #[inline(always)]
+    fn lane(packed: &Self::Packed, k: usize) -> Self {
+        (A::lane(&packed.0, k), B::lane(&packed.1, k))
+    }
+}
+
+impl<S: BatchScalar, A: Lanewise<S>, B: Lanewise<S>, C: Lanewise<S>> Lanewise<S> for (A, B, C) {
+    type Packed = (A::Packed, B::Packed, C::Packed);
+    #[inline(always)]
+    fn lane(packed: &Self::Packed, k: usize) -> Self {
+        (
+            A::lane(&packed.0, k),
+            B::lane(&packed.1, k),
+            C::lane(&packed.2, k),
+        )
+    }
+}
+
+impl<S: BatchScalar, const N: usize> Lanewise<S> for DynamicsTerms<S, N> {
+    type Packed = DynamicsTerms<S::Lanes, N>;
+    #[inline(always)]
+    fn lane(p: &Self::Packed, k: usize) -> Self {
+        DynamicsTerms {
+            tip_pose: Lanewise::lane(&p.tip_pose, k),
+            jacobian: Lanewise::lane(&p.jacobian, k),
+            jacobian_dot_qdot: Lanewise::lane(&p.jacobian_dot_qdot, k),
+            mass_matrix: Lanewise::lane(&p.mass_matrix, k),
+            nonlinear_effects: Lanewise::lane(&p.nonlinear_effects, k),
+        }
+    }
+}
+
+impl<S: BatchScalar, const N: usize, const F: usize> Lanewise<S> for FramesDynamicsTerms<S, N, F> {
+    type Packed = FramesDynamicsTerms<S::Lanes, N, F>;
+    #[inline(always)]
+    fn lane(p: &Self::Packed, k: usize) -> Self {
+        FramesDynamicsTerms {
+            poses: Lanewise::lane(&p.poses, k),
+            jacobians: Lanewise::lane(&p.jacobians, k),
+            jacobian_dot_qdots: Lanewise::lane(&p.jacobian_dot_qdots, k),
+            mass_matrix: Lanewise::lane(&p.mass_matrix, k),
+            nonlinear_effects: Lanewise::lane(&p.nonlinear_effects, k),
+        }
+    }
+}
+
+/// The first [`Lanes::LANES`] states of `states` packed into one lane matrix: lane `k` of
+/// every entry is `states[k]`'s.
+///
+/// # Panics
+///
+/// If `states` holds fewer than `LANES` states (the batch loop never passes fewer).
+#[inline(always)]
+pub fn gather<S: BatchScalar, const R: usize, const C: usize>(
+    states: &[SMatrix<S, R, C>],
+) -> SMatrix<S::Lanes, R, C> {
+    let states = &states[..S::Lanes::LANES];
+    SMatrix::from_fn(|i, j| S::Lanes::from_fn(|k| states[k][(i, j)]))
+}
+
+/// Checks that every input slice is as long as `out`; the error names each that is not.
+pub fn check_lengths(inputs: &[(&str, usize)], out: usize) -> Result<(), Error> {
+    if inputs.iter().all(|&(_, n)| n == out) {
+        return Ok(());
+    }
+    let mut message = alloc::format!("batch slices of different lengths: out has {out} states");
+    for &(name, n) in inputs.iter().filter(|&&(_, n)| n != out) {
+        message.push_str(&alloc::format!(", {name} has {n}"));
+    }
+    Err(Error::new(ErrorKind::Batch, message))
+}
+
+/// Writes the results of states `first..first + out.len()` into `out`: `lanes(i)` evaluates
+/// the pack of states `i..i + LANES`, `one(i)` state `i` alone (the tail).
+#[inline(always)]
+pub fn fill<S: BatchScalar, O: Lanewise<S>>(
+    first: usize,
+    out: &mut [O],
+    lanes: &impl Fn(usize) -> O::Packed,
+    one: &impl Fn(usize) -> O,
+) {
+    let width = S::Lanes::LANES;
+    let full = out.len() / width * width;
+    let (packs, tail) = out.split_at_mut(full);
+    for (c, pack) in packs.chunks_exact_mut(width).enumerate() {
+        let packed = lanes(first + c * width);
+        for (k, o) in pack.iter_mut().enumerate() {
+            *o = O::lane(&packed, k);
+        }
+    }
+    for (k, o) in tail.iter_mut().enumerate() {
+        *o = one(first + full + k);
+    }
+}
+
+/// A batch call: checks the lengths, then [`fill`]s `out`.
+#[inline(always)]
+pub fn run<S: BatchScalar, O: Lanewise<S>>(
+    inputs: &[(&str, usize)],
+    out: &mut [O],
+    lanes: impl Fn(usize) -> O::Packed,
+    one: impl Fn(usize) -> O,
+) -> Result<(), Error> {
+    check_lengths(inputs, out.len())?;
+    fill(0, out, &lanes, &one);
+    Ok(())
+}
+
+/// Packs of states per thread's share at the least: below it the threads' start-up costs more
+/// than the work they share.
+#[cfg(feature = "parallel")]
+const MIN_PACKS_PER_TASK: usize = 8;
+/// Tasks per thread: a few, so that a thread that finishes early takes another.
+#[cfg(feature = "parallel")]
+const TASKS_PER_THREAD: usize = 4;
+
+/// [`run`] over rayon's threads: `out` in chunks of whole packs, each filled by one task.
+#[cfg(feature = "parallel")]
+pub fn run_par<S: BatchScalar, O: Lanewise<S> + Send>(
+    inputs: &[(&str, usize)],
+    out: &mut [O],
+    lanes: impl Fn(usize) -> O::Packed + Sync,
+    one: impl Fn(usize) -> O + Sync,
+) -> Result<(), Error> {
+    use rayon::prelude::*;
+    check_lengths(inputs, out.len())?;
+    let width = S::Lanes::LANES;
+    let tasks = rayon::current_num_threads() * TASKS_PER_THREAD;
+    let packs = out
+        .len()
+        .div_ceil(width)
+        .div_ceil(tasks)
+        .max(MIN_PACKS_PER_TASK);
+    let chunk = packs * width;
+    out.par_chunks_mut(chunk)
+        .enumerate()
+        .for_each(|(c, o)| fill(c * chunk, o, &lanes, &one));
+    Ok(())
+}

@@ -1,0 +1,285 @@
+//! Lane scalars: several `f64` or `f32` values that every [`Real`] operation acts on at once,
+//! one SIMD register wide, so that the same (generated or generic) code evaluates one state per
+//! lane: a `SVector<F64x4, N>` holds four configurations, lane `k` of every entry being state
+//! `k` (structure of arrays).
+//!
+//! | type | lanes | register | where it is native |
+//! |---|---|---|---|
+//! | [`F64x4`] | 4 × `f64` | 256 bits | AVX (x86-64-v3), two SSE2 or NEON halves elsewhere |
+//! | [`F64x8`] | 8 × `f64` | 512 bits | AVX-512 (x86-64-v4), two [`F64x4`] elsewhere |
+//! | [`F32x8`] | 8 × `f32` | 256 bits | AVX, two halves elsewhere |
+//!
+//! The arithmetic is the `wide` crate's (stable Rust, `no_std`, an explicit instruction per
+//! operation where the target has it and a portable fallback where it has not). The `f64`
+//! lane types compute each lane exactly as `f64` computes it: the four field operations are
+//! IEEE operations, [`Real::mul_add`] is one FMA exactly where `f64`'s is (the target has FMA),
+//! [`Real::sin_cos_array`] runs `f64`'s own vectorised kernel on the lanes and
+//! [`Real::sin_cos`] the library `sin_cos` per lane, so lane `k` of a lane call is bit for bit
+//! the `f64` call on state `k`. [`F32x8`] takes `wide`'s vectorised `sin_cos` (a few ulp of
+//! `f32`), so it agrees with the `f32` call to `f32` precision, not bit for bit.
+//!
+//! ```
+//! use dynctl_runtime::nalgebra::SVector;
+//! use dynctl_runtime::{F64x4, GenericModel, Lanes, RobotModel};
+//!
+//! let arm = GenericModel::<2>::new(dynctl_runtime::model::examples::planar_2r(), None)?;
+//! // Four configurations, one per lane.
+//! let q = SVector::<F64x4, 2>::from_fn(|j, _| F64x4::from_fn(|k| 0.3 * k as f64 - 0.2 * j as f64));
+//! let g = arm.gravity(&q);
+//! for k in 0..F64x4::LANES {
+//!     let one = arm.gravity(&q.map(|x| x.lane(k)));
+//!     assert_eq!(g.map(|x| x.lane(k)), one);
+//! }
+//! # Ok::<(), dynctl_runtime::Error>(())
+//! ```
+
+use core::fmt;
+use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+
+use crate::scalar::trig;
+use crate::Real;
+
+/// A [`Real`] made of `LANES` values of the scalar `S`, each operation acting on every lane.
+pub trait Lanes<S: Real>: Real {
+    /// The number of lanes.
+    const LANES: usize;
+    /// Every lane `x`.
+    fn splat(x: S) -> Self;
+    /// Lane `k` is `f(k)`.
+    fn from_fn(f: impl FnMut(usize) -> S) -> Self;
+    /// Lane `k` (`k < LANES`; a larger `k` panics).
+    fn lane(self, k: usize) -> S;
+}
+
+/// Declares a lane type over a `wide` vector: its operators, [`Real`] and [`Lanes`].
+/// `$kernel` gives the sines and cosines of one vector, `$one` of one lane.
+macro_rules! lane_type {
+    ($(#[$doc:meta])* $name:ident($wide:ty, $scalar:ty, $lanes:literal),
+     kernel = $kernel:expr, one = $one:expr) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Default, PartialEq)]
+        #[repr(transparent)]
+        pub struct $name($wide);
+
+        impl $name {
+            /// The lanes as an array.
+            #[inline(always)]
+            pub fn to_array(self) -> [$scalar; $lanes] {
+                self.0.to_array()
+            }
+            /// The lanes of an array.
+            #[inline(always)]
+            pub fn new(lanes: [$scalar; $lanes]) -> Self {
+                $name(<$wide>::new(lanes))
+            }
+        }
+
+        impl fmt::Debug for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                write!(f, "{}{:?}", stringify!($name), self.to_array())
+            }
+        }
+
+        impl From<[$scalar; $lanes]> for $name {
+            #[inline(always)]
+            fn from(lanes: [$scalar; $lanes]) -> Self {
+                $name::new(lanes)
+            }
+        }
+
+        lane_type!(@binary $name, Add, add, AddAssign, add_assign, +);
+        lane_type!(@binary $name, Sub, sub, SubAssign, sub_assign, -);
+        lane_type!(@binary $name, Mul, mul, MulAssign, mul_assign, *);
+
+        impl Div for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, rhs: Self) -> Self {
+                $name(self.0 / rhs.0)
+            }
+        }
+
+        impl Neg for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                $name(-self.0)
+            }
+        }
+
+        impl Real for $name {
+            #[inline(always)]
+            fn zero() -> Self {
+                $name(<$wide>::splat(0.0))
+            }
+            #[inline(always)]
+            fn one() -> Self {
+                $name(<$wide>::splat(1.0))
+            }
+            #[inline(always)]
+            fn from_f64(x: f64) -> Self {
+                $name(<$wide>::splat(<$scalar as Real>::from_f64(x)))
+            }
+            #[inline(always)]
+            fn sin_cos(self) -> (Self, Self) {
+                let x = self.to_array();
+                let (mut s, mut c) = ([0.0; $lanes], [0.0; $lanes]);
+                for k in 0..$lanes {
+                    (s[k], c[k]) = $one(x[k]);
+                }
+                ($name::new(s), $name::new(c))
+            }
+            #[inline(always)]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                // `wide` fuses exactly where the target has FMA, as `f64`'s `mul_add` does.
+                $name(self.0.mul_add(a.0, b.0))
+            }
+            #[inline(always)]
+            fn sin_cos_array<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
+                let mut s = [Self::zero(); K];
+                let mut c = [Self::zero(); K];
+                for k in 0..K {
+                    let (sk, ck) = $kernel(x[k]);
+                    (s[k], c[k]) = (sk, ck);
+                }
+                (s, c)
+            }
+        }
+
+        impl Lanes<$scalar> for $name {
+            const LANES: usize = $lanes;
+            #[inline(always)]
+            fn splat(x: $scalar) -> Self {
+                $name(<$wide>::splat(x))
+            }
+            #[inline(always)]
+            fn from_fn(f: impl FnMut(usize) -> $scalar) -> Self {
+                $name::new(core::array::from_fn(f))
+            }
+            #[inline(always)]
+            fn lane(self, k: usize) -> $scalar {
+                self.to_array()[k]
+            }
+        }
+    };
+    (@binary $name:ident, $op:ident, $f:ident, $assign:ident, $fa:ident, $sym:tt) => {
+        impl $op for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, rhs: Self) -> Self {
+                $name(self.0 $sym rhs.0)
+            }
+        }
+        impl $assign for $name {
+            #[inline(always)]
+            fn $fa(&mut self, rhs: Self) {
+                *self = *self $sym rhs;
+            }
+        }
+    };
+}
+
+/// `f64`'s sine/cosine kernel on the lanes of one vector: the same operations as the `f64`
+/// path of generated code, so the same bits.
+#[inline(always)]
+fn kernel_f64<const L: usize, V: Into<[f64; L]> + From<[f64; L]>>(x: V) -> (V, V) {
+    let (s, c) = trig::sin_cos_array_f64::<L>(x.into());
+    (V::from(s), V::from(c))
+}
+
+impl From<F64x4> for [f64; 4] {
+    #[inline(always)]
+    fn from(x: F64x4) -> Self {
+        x.to_array()
+    }
+}
+
+impl From<F64x8> for [f64; 8] {
+    #[inline(always)]
+    fn from(x: F64x8) -> Self {
+        x.to_array()
+    }
+}
+
+lane_type! {
+    /// Four `f64` lanes (one AVX register): lane `k` of every result is, bit for bit, the `f64`
+    /// result of state `k` (see the [module documentation](self)).
+    F64x4(wide::f64x4, f64, 4),
+    kernel = kernel_f64::<4, F64x4>,
+    one = <f64 as Real>::sin_cos
+}
+
+lane_type! {
+    /// Eight `f64` lanes (one AVX-512 register; two AVX registers on other targets): lane `k`
+    /// of every result is, bit for bit, the `f64` result of state `k`.
+    F64x8(wide::f64x8, f64, 8),
+    kernel = kernel_f64::<8, F64x8>,
+    one = <f64 as Real>::sin_cos
+}
+
+lane_type! {
+    /// Eight `f32` lanes (one AVX register), with `wide`'s vectorised `sin_cos`: agrees with the
+    /// `f32` call on each state to `f32` precision.
+    F32x8(wide::f32x8, f32, 8),
+    kernel = |x: F32x8| {
+        let (s, c) = x.0.sin_cos();
+        (F32x8(s), F32x8(c))
+    },
+    one = |x: f32| {
+        let (s, c) = F32x8::splat(x).0.sin_cos();
+        (s.to_array()[0], c.to_array()[0])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every operation acts lane by lane, exactly as on the scalar.
+    #[test]
+    fn operations_are_lanewise_and_exact() {
+        let a = [0.3, -1.7, 2.5e3, 1e-300];
+        let b = [-4.1, 0.25, 7.0, 3.0];
+        let c = [1.0, 2.0, -3.0, 0.5];
+        let (x, y, z) = (F64x4::new(a), F64x4::new(b), F64x4::new(c));
+        for k in 0..4 {
+            assert_eq!((x + y).lane(k), a[k] + b[k]);
+            assert_eq!((x - y).lane(k), a[k] - b[k]);
+            assert_eq!((x * y).lane(k), a[k] * b[k]);
+            assert_eq!((x / y).lane(k), a[k] / b[k]);
+            assert_eq!((-x).lane(k), -a[k]);
+            assert_eq!(x.mul_add(y, z).lane(k), Real::mul_add(a[k], b[k], c[k]));
+            assert_eq!(x.sin_cos().0.lane(k), Real::sin_cos(a[k]).0);
+            let (s, cs) = F64x4::sin_cos_array([x, y]);
+            let (s1, c1) = f64::sin_cos_array([a[k], b[k]]);
+            assert_eq!([s[0].lane(k), s[1].lane(k)], s1);
+            assert_eq!([cs[0].lane(k), cs[1].lane(k)], c1);
+        }
+        let w = F64x8::from_fn(|k| k as f64 - 3.5);
+        let (s, _) = F64x8::sin_cos_array([w]);
+        for k in 0..8 {
+            assert_eq!(s[0].lane(k), f64::sin_cos_array([k as f64 - 3.5]).0[0]);
+        }
+        assert_eq!(F64x4::from_f64(2.0), F64x4::splat(2.0));
+        let mut m = x;
+        m *= y;
+        m += z;
+        m -= z;
+        assert_eq!(m, x * y);
+    }
+
+    #[test]
+    fn f32_lanes_agree_with_f32_to_its_precision() {
+        let x = F32x8::from_fn(|k| 0.9 * k as f32 - 3.0);
+        let (s, c) = F32x8::sin_cos_array([x]);
+        for k in 0..8 {
+            let (es, ec) = (0.9 * k as f64 - 3.0).sin_cos();
+            assert!((f64::from(s[0].lane(k)) - es).abs() < 4e-7, "sin lane {k}");
+            assert!((f64::from(c[0].lane(k)) - ec).abs() < 4e-7, "cos lane {k}");
+        }
+        assert_eq!(
+            format!("{:?}", F64x4::splat(1.0)),
+            "F64x4[1.0, 1.0, 1.0, 1.0]"
+        );
+    }
+}

@@ -1,0 +1,96 @@
+//! [`batched!`]: declares a model function of a trait once and derives from it the function's
+//! batch forms, so that every function has them and none is written by hand.
+
+/// Declares, inside a trait, each listed function `name` (generic over the scalar
+/// `T: Real`, its state arguments by reference) and its provided batch forms:
+///
+/// - `name_batch::<T: BatchScalar>(…slices…, out)`: the same function of many states, packed
+///   into lanes ([`batch::run`](crate::batch::run));
+/// - `name_batch_par` (feature `parallel`): the same over rayon's threads, each thread packing
+///   lanes ([`batch::run_par`](crate::batch::run_par)).
+///
+/// A row is `fn name, name_batch, name_batch_par(&self, consts; states) -> Return;` (or a default
+/// body instead of `;`): `consts` (such as a `FrameId`) are the same for every state and
+/// passed by value, `states` are `SVector`s of `T`, sliced in the batch forms; the `consts;`
+/// part may be left out. (`&self` is written out so that a default body may use `self`.)
+macro_rules! batched {
+    () => {};
+    ($(#[$doc:meta])* fn $name:ident, $batch:ident, $par:ident
+        (&$self:ident, $($c:ident: $cty:ty),+; $($a:ident: $aty:ty),+ $(,)?) -> $ret:ty; $($rest:tt)*) => {
+        batched!(@one [$(#[$doc])*] $self $name $batch $par [$($c: $cty),+] [$($a: $aty),+] $ret [;]);
+        batched!($($rest)*);
+    };
+    ($(#[$doc:meta])* fn $name:ident, $batch:ident, $par:ident
+        (&$self:ident, $($c:ident: $cty:ty),+; $($a:ident: $aty:ty),+ $(,)?) -> $ret:ty $body:block $($rest:tt)*) => {
+        batched!(@one [$(#[$doc])*] $self $name $batch $par [$($c: $cty),+] [$($a: $aty),+] $ret [$body]);
+        batched!($($rest)*);
+    };
+    ($(#[$doc:meta])* fn $name:ident, $batch:ident, $par:ident
+        (&$self:ident, $($a:ident: $aty:ty),+ $(,)?) -> $ret:ty; $($rest:tt)*) => {
+        batched!(@one [$(#[$doc])*] $self $name $batch $par [] [$($a: $aty),+] $ret [;]);
+        batched!($($rest)*);
+    };
+    ($(#[$doc:meta])* fn $name:ident, $batch:ident, $par:ident
+        (&$self:ident, $($a:ident: $aty:ty),+ $(,)?) -> $ret:ty $body:block $($rest:tt)*) => {
+        batched!(@one [$(#[$doc])*] $self $name $batch $par [] [$($a: $aty),+] $ret [$body]);
+        batched!($($rest)*);
+    };
+    (@one [$($doc:tt)*] $self:ident $name:ident $batch:ident $par:ident [$($c:ident: $cty:ty),*]
+        [$($a:ident: $aty:ty),+] $ret:ty [$($body:tt)*]) => {
+        $($doc)*
+        fn $name<T: $crate::Real>(&$self, $($c: $cty,)* $($a: &$aty),+) -> $ret $($body)*
+
+        #[doc = concat!(
+            "[`", stringify!($name), "`](Self::", stringify!($name), ") of many states: ",
+            "state `i` is entry `i` of each of the slices `", stringify!($($a),+), "`, ",
+            "and its result goes into `out[i]`.\n\n",
+            "Packs [`BatchScalar::Lanes`](crate::BatchScalar::Lanes) consecutive states into ",
+            "the lanes of a lane scalar and runs the same code once per pack, the states left ",
+            "over at the end one by one; without allocating. Results equal the one-state ",
+            "calls' (for `f64`, bit for bit).\n\n",
+            "# Errors\n\n",
+            "[`ErrorKind::Batch`](crate::ErrorKind::Batch) when the slices and `out` hold ",
+            "different numbers of states (nothing is written)."
+        )]
+        fn $batch<T: $crate::BatchScalar>(
+            &$self,
+            $($c: $cty,)*
+            $($a: &[$aty],)+
+            out: &mut [$ret],
+        ) -> Result<(), $crate::Error> {
+            $crate::batch::run::<T, $ret>(
+                &[$((stringify!($a), $a.len())),+],
+                out,
+                |i| $self.$name::<T::Lanes>($($c,)* $(&$crate::batch::gather(&$a[i..])),+),
+                |i| $self.$name::<T>($($c,)* $(&$a[i]),+),
+            )
+        }
+
+        #[cfg(feature = "parallel")]
+        #[doc = concat!(
+            "[`", stringify!($batch), "`](Self::", stringify!($batch), ") over rayon's ",
+            "threads (feature `parallel`): `out` in chunks of whole packs, each thread running ",
+            "lanes. Allocates only what rayon's scheduling does.\n\n",
+            "# Errors\n\n",
+            "As [`", stringify!($batch), "`](Self::", stringify!($batch), ")."
+        )]
+        fn $par<T: $crate::BatchScalar>(
+            &$self,
+            $($c: $cty,)*
+            $($a: &[$aty],)+
+            out: &mut [$ret],
+        ) -> Result<(), $crate::Error>
+        where
+            Self: Sync,
+        {
+            $crate::batch::run_par::<T, $ret>(
+                &[$((stringify!($a), $a.len())),+],
+                out,
+                |i| $self.$name::<T::Lanes>($($c,)* $(&$crate::batch::gather(&$a[i..])),+),
+                |i| $self.$name::<T>($($c,)* $(&$a[i]),+),
+            )
+        }
+    };
+}
+
+pub(crate) use batched;
