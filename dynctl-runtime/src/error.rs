@@ -25,6 +25,11 @@ pub enum ErrorKind {
     /// samples that are not uniform in time, too few samples, limits that define no
     /// excitation, data that do not excite every parameter.
     Identification,
+    /// Constraints or a constrained-dynamics problem that cannot be set up or solved: invalid
+    /// Baumgarte gains, proximal settings or restitution, a constraint frame a model does not
+    /// have, a constraint set whose rows are not `K`, a singular Delassus matrix without
+    /// damping, constraints that cannot be satisfied (`constraints`).
+    Constraint,
 }
 
 /// An error of the runtime: its [`ErrorKind`] and a human-readable message naming what is

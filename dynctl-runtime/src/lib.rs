@@ -19,6 +19,7 @@ extern crate alloc;
 pub use nalgebra;
 
 pub mod algorithms;
+pub mod constraints;
 pub mod control;
 mod error;
 mod generic;
@@ -40,6 +41,9 @@ pub use control::linearization;
 pub use model::{free_flyer, friction};
 
 pub use base_parameters::BaseParameters;
+pub use constraints::RigidConstraintModel;
+pub use constraints::{constraint_dynamics, contact_inverse_dynamics, impulse_dynamics};
+pub use constraints::{ConstraintSet, ContactType, ProximalSettings, ReferenceFrame};
 pub use control::Controller;
 pub use error::{Error, ErrorKind};
 pub use generic::{GenericBaseModel, GenericFramesModel, GenericModel};

@@ -31,6 +31,9 @@ use dynctl_runtime::{
 use dynctl_tests::{python, rel_err, workspace_path, WorstTable};
 use serde::Deserialize;
 
+/// The constrained dynamics (`constraintDynamics`, `impulseDynamics`).
+#[path = "pinocchio_conformance/constraints.rs"]
+mod constraints;
 /// The free-flying-base robots (Solo12, ANYmal, TALOS) against `JointModelFreeFlyer`.
 #[path = "pinocchio_conformance/floating.rs"]
 mod floating;

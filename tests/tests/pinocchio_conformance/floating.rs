@@ -77,7 +77,7 @@ struct FloatingState {
 
 /// `perm` (Pinocchio's joint k is ours at `perm[k]`) extended by the `base` entries ahead of
 /// the joints, which both order alike.
-fn with_base(base: usize, perm: &[usize]) -> Vec<usize> {
+pub(super) fn with_base(base: usize, perm: &[usize]) -> Vec<usize> {
     (0..base).chain(perm.iter().map(|p| p + base)).collect()
 }
 

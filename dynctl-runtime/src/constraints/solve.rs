@@ -1,0 +1,220 @@
+//! The linear algebra the constrained-dynamics functions share: the Cholesky factor of `M`,
+//! the Delassus matrix `D = Jc M⁻¹ Jcᵀ` and the solution of `D λ = b`, exactly (`μ = 0`) or by
+//! Pinocchio's proximal iterations for rank-deficient constraint sets. All on the stack.
+
+use crate::nalgebra::{Cholesky, Const, SMatrix, SVector};
+use crate::Real;
+use crate::{Error, ErrorKind, Float};
+use alloc::format;
+use alloc::string::String;
+
+/// A Delassus pivot below this fraction of its diagonal entry means the row is a combination
+/// of the rows before it to ten digits (its force is not determined by the dynamics): the
+/// exact solve refuses it rather than return forces of order `1/ε`.
+const DELASSUS_PIVOT_RATIO: f64 = 1e-10;
+
+/// Pinocchio's `ProximalSettings`: the damping `mu` and the stopping rule of the proximal
+/// iterations `λₖ₊₁ = (D + μ I)⁻¹ (b + μ λₖ)` from `λ₀ = 0`, which converge to the
+/// minimum-norm solution of `D λ = b` when one exists, also for a singular `D` (redundant
+/// constraints); they stop at the first `λ` with `‖D λ − b‖∞ ≤ accuracy` and fail (the
+/// constraints cannot be satisfied) if none of `max_iterations` gets there. `mu = 0` (the
+/// [`Default`], Pinocchio's too) is one exact solve (the iterations and accuracy unused),
+/// which fails on a singular Delassus matrix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProximalSettings {
+    mu: f64,
+    max_iterations: usize,
+    accuracy: f64,
+}
+
+impl Default for ProximalSettings {
+    /// The exact solve: `mu = 0`, one iteration, accuracy `1e-12`.
+    fn default() -> Self {
+        ProximalSettings {
+            mu: 0.0,
+            max_iterations: 1,
+            accuracy: 1e-12,
+        }
+    }
+}
+
+impl ProximalSettings {
+    /// Damping `mu` (≥ 0, in the unit of `D`: 1/kg for point contacts), at most
+    /// `max_iterations` (≥ 1) iterations, stopping when the constraint residual `‖D λ − b‖∞`
+    /// (the constraint acceleration's error, m/s², or the velocity's for an impulse) is at most
+    /// `accuracy` (> 0); fails naming the value that is out of range.
+    ///
+    /// ```
+    /// use dynctl_runtime::constraints::ProximalSettings;
+    /// assert!(ProximalSettings::new(1e-8, 20, 1e-12).is_ok());
+    /// assert!(ProximalSettings::new(-1.0, 20, 1e-12).is_err());
+    /// assert!(ProximalSettings::new(1e-8, 0, 1e-12).is_err());
+    /// ```
+    pub fn new(mu: f64, max_iterations: usize, accuracy: f64) -> Result<Self, Error> {
+        let fail = |what: &str| {
+            Err(Error::new(
+                ErrorKind::Constraint,
+                format!("ProximalSettings: {what}"),
+            ))
+        };
+        if !(mu.is_finite() && mu >= 0.0) {
+            return fail(&format!("mu must be finite and non-negative, got {mu}"));
+        }
+        if max_iterations == 0 {
+            return fail("max_iterations must be at least 1, got 0");
+        }
+        if !(accuracy.is_finite() && accuracy > 0.0) {
+            return fail(&format!(
+                "accuracy must be finite and positive, got {accuracy}"
+            ));
+        }
+        Ok(ProximalSettings {
+            mu,
+            max_iterations,
+            accuracy,
+        })
+    }
+
+    /// The damping `μ`.
+    pub fn mu(&self) -> f64 {
+        self.mu
+    }
+
+    /// The largest number of iterations.
+    pub fn max_iterations(&self) -> usize {
+        self.max_iterations
+    }
+
+    /// The residual at which the iterations stop.
+    pub fn accuracy(&self) -> f64 {
+        self.accuracy
+    }
+}
+
+/// How a solve of `D λ = b` ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Convergence<T> {
+    /// The iterations run (1 for the exact solve).
+    pub iterations: usize,
+    /// `‖D λ − b‖∞` at the solution.
+    pub residual: T,
+}
+
+/// `M`'s Cholesky factor, `M⁻¹ Jcᵀ` and the Delassus matrix `D = Jc M⁻¹ Jcᵀ`.
+pub(crate) struct Delassus<T: Float, const NV: usize, const K: usize> {
+    pub mass: Cholesky<T, Const<NV>>,
+    pub minv_jt: SMatrix<T, NV, K>,
+    pub matrix: SMatrix<T, K, K>,
+}
+
+impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
+    /// Factors `m` and forms `D` for `jc`; fails if `m` is not positive definite.
+    pub fn new(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Result<Self, Error> {
+        let mass = m.cholesky().ok_or_else(|| {
+            Error::new(
+                ErrorKind::Constraint,
+                "the mass matrix is not positive definite (or not finite): its Cholesky \
+                 factorisation fails",
+            )
+        })?;
+        let minv_jt = mass.solve(&jc.transpose());
+        let matrix = jc * minv_jt;
+        let matrix = (matrix + matrix.transpose()) * <T as Real>::from_f64(0.5);
+        Ok(Delassus {
+            mass,
+            minv_jt,
+            matrix,
+        })
+    }
+
+    /// `λ` with `D λ = b` by `settings` (see [`ProximalSettings`]).
+    pub fn solve(
+        &self,
+        b: &SVector<T, K>,
+        settings: &ProximalSettings,
+    ) -> Result<(SVector<T, K>, Convergence<T>), Error> {
+        let mu = <T as Real>::from_f64(settings.mu);
+        let damped = self.matrix + SMatrix::<T, K, K>::identity() * mu;
+        let chol = damped
+            .cholesky()
+            .ok_or_else(|| self.singular(settings, None))?;
+        if settings.mu == 0.0 {
+            self.check_pivots(&chol, settings)?;
+        }
+        let residual_of = |lambda: &SVector<T, K>| (self.matrix * lambda - b).amax();
+        if settings.mu == 0.0 {
+            let lambda = chol.solve(b);
+            let residual = residual_of(&lambda);
+            if !residual.is_finite() {
+                return Err(self.singular(settings, None));
+            }
+            return Ok((
+                lambda,
+                Convergence {
+                    iterations: 1,
+                    residual,
+                },
+            ));
+        }
+        let accuracy = <T as Real>::from_f64(settings.accuracy);
+        let mut lambda = SVector::<T, K>::zeros();
+        for iteration in 1..=settings.max_iterations {
+            lambda = chol.solve(&(b + lambda * mu));
+            let residual = residual_of(&lambda);
+            if !residual.is_finite() {
+                return Err(self.singular(settings, None));
+            }
+            if residual <= accuracy {
+                return Ok((
+                    lambda,
+                    Convergence {
+                        iterations: iteration,
+                        residual,
+                    },
+                ));
+            }
+        }
+        let residual = residual_of(&lambda);
+        Err(Error::new(
+            ErrorKind::Constraint,
+            format!(
+                "the constraints cannot be satisfied: after {} proximal iterations (mu = {:e}) \
+                 the constraint residual is {residual:?}, above the accuracy {:e} (contradictory \
+                 constraints, e.g. a loop that cannot close, or too few iterations)",
+                settings.max_iterations, settings.mu, settings.accuracy
+            ),
+        ))
+    }
+
+    /// Fails on a pivot of `D`'s factor that is a vanishing fraction of its diagonal entry.
+    fn check_pivots(
+        &self,
+        chol: &Cholesky<T, Const<K>>,
+        settings: &ProximalSettings,
+    ) -> Result<(), Error> {
+        let l = chol.l_dirty();
+        let scale = (0..K).fold(<T as Real>::zero(), |m, i| m.max(self.matrix[(i, i)]));
+        let ratio = <T as Real>::from_f64(DELASSUS_PIVOT_RATIO);
+        for i in 0..K {
+            let pivot = l[(i, i)] * l[(i, i)];
+            if !(pivot > ratio * self.matrix[(i, i)] && pivot > ratio * scale) {
+                return Err(self.singular(settings, Some(i)));
+            }
+        }
+        Ok(())
+    }
+
+    fn singular(&self, settings: &ProximalSettings, row: Option<usize>) -> Error {
+        let at = row.map_or(String::new(), |r| {
+            format!(" (row {r} depends on the rows before it)")
+        });
+        Error::new(
+            ErrorKind::Constraint,
+            format!(
+                "the Delassus matrix Jc M⁻¹ Jcᵀ is singular{at} with mu = {:e}: the constraints \
+                 are redundant (or the state is not finite); use ProximalSettings with mu > 0",
+                settings.mu
+            ),
+        )
+    }
+}

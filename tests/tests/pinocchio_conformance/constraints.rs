@@ -1,0 +1,491 @@
+//! Conformance of the constrained dynamics (`dynctl_runtime::constraints`) with Pinocchio:
+//! `tests/pinocchio/constraints.py` builds each case's `RigidConstraintModel`s (3D and 6D, both
+//! reference frames, with the world or between two frames, with placements and Baumgarte
+//! gains) and evaluates `constraintDynamics` (q̈ and `data.lambda_c`) and `impulseDynamics`
+//! (`dq_after`, `data.impulse_c`) at seeded random states; this side loads the same URDF,
+//! builds the same [`ConstraintSet`] on the generic frames model (fixed or floating base),
+//! and requires every value to agree to [`TOL`] relative to its norm.
+
+use super::floating::with_base;
+use super::record::{Conformance, Recorder};
+use super::{permutation, run_python, vec_ours, TOL};
+use dynctl_codegen::{load_model_with, ParseOptions};
+use dynctl_runtime::constraints::{
+    constraint_dynamics, impulse_dynamics, Baumgarte, ConstraintSet, ContactType, ProximalSettings,
+    ReferenceFrame, RigidConstraintModel,
+};
+use dynctl_runtime::nalgebra::{IsometryMatrix3, Rotation3, SVector, Translation3};
+use dynctl_runtime::{FloatingFramesModel, FramesDynamicsTerms, FramesModel, GenericFloatingModel};
+use dynctl_runtime::{FloatingModel, GenericModel, RobotModel};
+use dynctl_tests::python;
+use serde::Deserialize;
+use serde_json::json;
+use std::path::Path;
+
+/// Seed and number of the random states.
+const SEED: u64 = 20261225;
+const COUNT: usize = 10;
+
+/// One constraint of a case: its type, reference frame, frames, placements
+/// (`[x, y, z, roll, pitch, yaw]`: the contact frame in frame 1 and in frame 2, or the world
+/// anchor when `frame2` is `None`) and Baumgarte gains `(Kp, Kd)`.
+struct Spec {
+    kind: ContactType,
+    reference: ReferenceFrame,
+    frame1: &'static str,
+    frame2: Option<&'static str>,
+    placement1: [f64; 6],
+    placement2: [f64; 6],
+    gains: (f64, f64),
+}
+
+/// A robot, its constraints and the solver settings (`mu`, iterations, accuracy), and the
+/// restitution of the impulse (`None` skips `impulseDynamics`, whose velocity of a loop
+/// closure is frame 1's alone).
+struct Case {
+    label: &'static str,
+    urdf: &'static str,
+    floating: bool,
+    frames: &'static [&'static str],
+    constraints: Vec<Spec>,
+    settings: (f64, usize, f64),
+    restitution: Option<f64>,
+}
+
+const ORIGIN: [f64; 6] = [0.0; 6];
+/// Contact-frame offsets and anchors away from the identity, so every placement term counts.
+const OFFSET: [f64; 6] = [0.02, -0.01, 0.03, 0.2, -0.1, 0.3];
+const ANCHOR: [f64; 6] = [0.3, -0.2, 0.1, 0.1, 0.2, -0.3];
+
+/// A constraint of `frame` with the world.
+fn world(
+    kind: ContactType,
+    reference: ReferenceFrame,
+    frame: &'static str,
+    gains: (f64, f64),
+) -> Spec {
+    Spec {
+        kind,
+        reference,
+        frame1: frame,
+        frame2: None,
+        placement1: OFFSET,
+        placement2: ANCHOR,
+        gains,
+    }
+}
+
+/// A loop closure between `frame1` and `frame2`.
+fn between(
+    kind: ContactType,
+    reference: ReferenceFrame,
+    (frame1, frame2): (&'static str, &'static str),
+    (placement1, placement2): ([f64; 6], [f64; 6]),
+    gains: (f64, f64),
+) -> Spec {
+    Spec {
+        kind,
+        reference,
+        frame1,
+        frame2: Some(frame2),
+        placement1,
+        placement2,
+        gains,
+    }
+}
+
+const SOLO_FEET: &[&str] = &["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"];
+const TALOS_SOLES: &[&str] = &["left_sole_link", "right_sole_link"];
+const GRIPPERS: &[&str] = &["left_gripper", "right_gripper"];
+const FOUR_BAR_TIPS: &[&str] = &["coupler_tip", "rocker_tip"];
+/// The exact solve (Pinocchio's default `ProximalSettings`).
+const EXACT: (f64, usize, f64) = (0.0, 1, 1e-12);
+/// Proximal damping for the planar loop, whose out-of-plane row is redundant.
+const PROXIMAL: (f64, usize, f64) = (1e-6, 200, 1e-13);
+
+fn cases() -> Vec<Case> {
+    use ContactType::{Contact3D, Contact6D};
+    use ReferenceFrame::{Local, LocalWorldAligned};
+    let feet = |reference, gains| {
+        SOLO_FEET
+            .iter()
+            .map(|f| world(Contact3D, reference, f, gains))
+            .collect()
+    };
+    let soles = |reference, gains| {
+        TALOS_SOLES
+            .iter()
+            .map(|f| world(Contact6D, reference, f, gains))
+            .collect()
+    };
+    let grippers = |kind, reference| {
+        vec![between(
+            kind,
+            reference,
+            ("left_gripper", "right_gripper"),
+            (OFFSET, ANCHOR),
+            (20.0, 3.0),
+        )]
+    };
+    let tips = |reference, gains| {
+        vec![between(
+            Contact3D,
+            reference,
+            ("coupler_tip", "rocker_tip"),
+            (ORIGIN, ORIGIN),
+            gains,
+        )]
+    };
+    let case = |label, urdf, floating, frames, constraints, settings, restitution| Case {
+        label,
+        urdf,
+        floating,
+        frames,
+        constraints,
+        settings,
+        restitution,
+    };
+    let solo = "erd:solo_description/robots/solo12.urdf";
+    let talos = "erd:talos_data/robots/talos_reduced.urdf";
+    let baxter = "erd:baxter_description/urdf/baxter.urdf";
+    let panda = "erd:panda_description/urdf/panda.urdf";
+    vec![
+        case(
+            "solo12 3D local",
+            solo,
+            true,
+            SOLO_FEET,
+            feet(Local, (0.0, 0.0)),
+            EXACT,
+            Some(0.0),
+        ),
+        case(
+            "solo12 3D world-aligned",
+            solo,
+            true,
+            SOLO_FEET,
+            feet(LocalWorldAligned, (50.0, 10.0)),
+            EXACT,
+            Some(0.5),
+        ),
+        case(
+            "talos 6D local",
+            talos,
+            true,
+            TALOS_SOLES,
+            soles(Local, (30.0, 5.0)),
+            EXACT,
+            Some(0.2),
+        ),
+        case(
+            "talos 6D world-aligned",
+            talos,
+            true,
+            TALOS_SOLES,
+            soles(LocalWorldAligned, (0.0, 0.0)),
+            EXACT,
+            Some(1.0),
+        ),
+        case(
+            "baxter 6D loop local",
+            baxter,
+            false,
+            GRIPPERS,
+            grippers(Contact6D, Local),
+            EXACT,
+            None,
+        ),
+        case(
+            "baxter 6D loop world-aligned",
+            baxter,
+            false,
+            GRIPPERS,
+            grippers(Contact6D, LocalWorldAligned),
+            EXACT,
+            None,
+        ),
+        case(
+            "baxter 3D loop local",
+            baxter,
+            false,
+            GRIPPERS,
+            grippers(Contact3D, Local),
+            EXACT,
+            None,
+        ),
+        case(
+            "baxter 3D loop world-aligned",
+            baxter,
+            false,
+            GRIPPERS,
+            grippers(Contact3D, LocalWorldAligned),
+            EXACT,
+            None,
+        ),
+        case(
+            "four_bar 3D loop local",
+            "robots/four_bar.urdf",
+            false,
+            FOUR_BAR_TIPS,
+            tips(Local, (40.0, 8.0)),
+            PROXIMAL,
+            None,
+        ),
+        case(
+            "four_bar 3D loop world-aligned",
+            "robots/four_bar.urdf",
+            false,
+            FOUR_BAR_TIPS,
+            tips(LocalWorldAligned, (0.0, 0.0)),
+            PROXIMAL,
+            None,
+        ),
+        case(
+            "panda 6D hand local",
+            panda,
+            false,
+            &["panda_hand"],
+            vec![world(Contact6D, Local, "panda_hand", (10.0, 2.0))],
+            EXACT,
+            Some(0.3),
+        ),
+    ]
+}
+
+/// The JSON `constraints.py` prints.
+#[derive(Deserialize)]
+struct Reference {
+    joint_names: Vec<String>,
+    states: Vec<State>,
+}
+
+#[derive(Deserialize)]
+struct State {
+    q: Vec<f64>,
+    v: Vec<f64>,
+    tau: Vec<f64>,
+    ddq: Vec<f64>,
+    lambda: Vec<f64>,
+    v_after: Option<Vec<f64>>,
+    impulse: Option<Vec<f64>>,
+}
+
+/// The pose of `[x, y, z, roll, pitch, yaw]`.
+fn pose(p: [f64; 6]) -> IsometryMatrix3<f64> {
+    IsometryMatrix3::from_parts(
+        Translation3::new(p[0], p[1], p[2]),
+        Rotation3::from_euler_angles(p[3], p[4], p[5]),
+    )
+}
+
+/// The spec `constraints.py` reads, with the URDF at `path`.
+fn spec_json(case: &Case, path: &str) -> String {
+    let kind = |k| match k {
+        ContactType::Contact3D => "3D",
+        ContactType::Contact6D => "6D",
+    };
+    let reference = |r| match r {
+        ReferenceFrame::Local => "LOCAL",
+        ReferenceFrame::LocalWorldAligned => "LOCAL_WORLD_ALIGNED",
+    };
+    let constraints: Vec<_> = case
+        .constraints
+        .iter()
+        .map(|s| {
+            json!({"type": kind(s.kind), "reference": reference(s.reference), "frame1": s.frame1,
+                   "frame2": s.frame2, "placement1": s.placement1, "placement2": s.placement2,
+                   "kp": s.gains.0, "kd": s.gains.1})
+        })
+        .collect();
+    let (mu, max_iter, accuracy) = case.settings;
+    json!({"urdf": path, "floating": case.floating, "seed": SEED, "count": COUNT,
+           "constraints": constraints, "mu": mu, "max_iter": max_iter, "accuracy": accuracy,
+           "restitution": case.restitution})
+    .to_string()
+}
+
+/// The case's constraints on a model whose frames are `names`.
+fn constraint_set<const F: usize, const K: usize>(
+    case: &Case,
+    names: [&str; F],
+) -> Result<ConstraintSet<F, K>, String> {
+    let id = |name: &str| {
+        dynctl_runtime::constraints::constraint_frame(names, name).map_err(|e| e.to_string())
+    };
+    let mut set = Vec::new();
+    for s in &case.constraints {
+        let frame1 = id(s.frame1)?;
+        let c = match s.frame2 {
+            None => RigidConstraintModel::to_world(s.kind, frame1, s.reference)
+                .with_placements(pose(s.placement1), IsometryMatrix3::identity())
+                .anchored_at(pose(s.placement2)),
+            Some(f2) => RigidConstraintModel::between(s.kind, frame1, id(f2)?, s.reference)
+                .with_placements(pose(s.placement1), pose(s.placement2)),
+        };
+        let gains = Baumgarte::new(s.gains.0, s.gains.1).map_err(|e| e.to_string())?;
+        set.push(c.with_baumgarte(gains));
+    }
+    ConstraintSet::new(set).map_err(|e| e.to_string())
+}
+
+/// Compares one case: `terms(q, v)` are the model's frames terms at Pinocchio's state put in
+/// dynctl's order by `perm_q`, `perm_v`.
+fn compare<const NV: usize, const F: usize, const K: usize>(
+    case: &Case,
+    names: [&str; F],
+    terms: impl Fn(&[f64], &SVector<f64, NV>) -> FramesDynamicsTerms<f64, NV, F>,
+    (perm_q, perm_v): (&[usize], &[usize]),
+    reference: &Reference,
+    rec: &mut Recorder<'_>,
+) -> Result<(), String> {
+    let set = constraint_set::<F, K>(case, names)?;
+    let (mu, iterations, accuracy) = case.settings;
+    let settings = ProximalSettings::new(mu, iterations, accuracy).map_err(|e| e.to_string())?;
+    for s in &reference.states {
+        let q: Vec<f64> = {
+            let mut q = vec![0.0; s.q.len()];
+            for (k, &p) in perm_q.iter().enumerate() {
+                q[p] = s.q[k];
+            }
+            q
+        };
+        let [v, tau, ddq] = [&s.v, &s.tau, &s.ddq].map(|x| vec_ours::<NV>(x, perm_v));
+        let t = terms(&q, &v);
+        let out = constraint_dynamics(&t, &v, &tau, &set, &settings).map_err(|e| e.to_string())?;
+        rec.record("qdd", out.qdd.as_slice(), ddq.as_slice());
+        rec.record("lambda", out.lambda.as_slice(), &s.lambda);
+        if let (Some(e), Some(v_after), Some(impulse)) = (case.restitution, &s.v_after, &s.impulse)
+        {
+            let single = ProximalSettings::new(mu, 1, accuracy).map_err(|e| e.to_string())?;
+            let jump = impulse_dynamics(&t, &v, &set, e, &single).map_err(|e| e.to_string())?;
+            let v_after = vec_ours::<NV>(v_after, perm_v);
+            rec.record("v_after", jump.v_after.as_slice(), v_after.as_slice());
+            rec.record("impulse", jump.impulse.as_slice(), impulse);
+        }
+    }
+    Ok(())
+}
+
+/// The model of `case` (on a free flyer if it floats) and Pinocchio's reference values.
+fn load(python: &Path, case: &Case) -> Result<(dynctl_runtime::Model, Reference), String> {
+    let path = if case.urdf.starts_with("erd:") {
+        run_python(python, &["--resolve", case.urdf])?
+            .trim()
+            .to_owned()
+    } else {
+        dynctl_tests::workspace_path(case.urdf)
+            .to_string_lossy()
+            .into_owned()
+    };
+    let options = ParseOptions {
+        floating_base: case.floating,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(&path, options)
+        .map_err(|e| e.to_string())?
+        .model;
+    let script = dynctl_tests::workspace_path("tests/pinocchio/constraints.py");
+    let out = std::process::Command::new(python)
+        .arg(&script)
+        .arg(spec_json(case, &path))
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", script.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "constraints.py failed: {}",
+            String::from_utf8_lossy(&out.stderr).trim()
+        ));
+    }
+    let reference =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("constraints.py's JSON: {e}"))?;
+    Ok((model, reference))
+}
+
+/// A fixed-base case with `N` joints.
+fn fixed<const N: usize, const F: usize, const K: usize>(
+    case: &Case,
+    model: dynctl_runtime::Model,
+    reference: &Reference,
+    rec: &mut Recorder<'_>,
+) -> Result<(), String> {
+    let names: [&str; F] = case.frames.try_into().map_err(|_| "frame count")?;
+    let robot = GenericModel::<N>::new(model, None)
+        .and_then(|g| g.with_frames(names))
+        .map_err(|e| e.to_string())?;
+    let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
+    let terms = |q: &[f64], v: &SVector<f64, N>| {
+        robot.frames_dynamics_terms(&SVector::from_column_slice(q), v)
+    };
+    compare::<N, F, K>(
+        case,
+        robot.frame_names(),
+        terms,
+        (&perm, &perm),
+        reference,
+        rec,
+    )
+}
+
+/// A floating-base case with `NQ`, `NV` entries.
+fn floating<const NQ: usize, const NV: usize, const F: usize, const K: usize>(
+    case: &Case,
+    model: dynctl_runtime::Model,
+    reference: &Reference,
+    rec: &mut Recorder<'_>,
+) -> Result<(), String> {
+    let names: [&str; F] = case.frames.try_into().map_err(|_| "frame count")?;
+    let robot = GenericFloatingModel::<NQ, NV>::new(model)
+        .and_then(|g| g.with_frames(names))
+        .map_err(|e| e.to_string())?;
+    let ours: Vec<&str> = robot.joint_names().collect();
+    let perm = permutation(&ours, &reference.joint_names)?;
+    let (perm_q, perm_v) = (with_base(7, &perm), with_base(6, &perm));
+    let terms = |q: &[f64], v: &SVector<f64, NV>| {
+        robot.frames_dynamics_terms(&SVector::from_column_slice(q), v)
+    };
+    compare::<NV, F, K>(
+        case,
+        robot.frame_names(),
+        terms,
+        (&perm_q, &perm_v),
+        reference,
+        rec,
+    )
+}
+
+fn run(python: &Path, case: &Case, rec: &mut Recorder<'_>) -> Result<(), String> {
+    let (model, reference) = load(python, case)?;
+    let rows: usize = case.constraints.iter().map(|s| s.kind.dimension()).sum();
+    match (case.floating, model.dof(), case.frames.len(), rows) {
+        (true, 12, 4, 12) => floating::<19, 18, 4, 12>(case, model, &reference, rec),
+        (true, 32, 2, 12) => floating::<39, 38, 2, 12>(case, model, &reference, rec),
+        (false, 19, 2, 6) => fixed::<19, 2, 6>(case, model, &reference, rec),
+        (false, 19, 2, 3) => fixed::<19, 2, 3>(case, model, &reference, rec),
+        (false, 3, 2, 3) => fixed::<3, 2, 3>(case, model, &reference, rec),
+        (false, 9, 1, 6) => fixed::<9, 1, 6>(case, model, &reference, rec),
+        shape => Err(format!(
+            "no instantiation for (floating, joints, frames, rows) = {shape:?}"
+        )),
+    }
+}
+
+#[test]
+fn constrained_dynamics_agrees_with_pinocchio() {
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let mut run_all = Conformance::new(format!(
+        "constraintDynamics and impulseDynamics over {COUNT} random states (seed {SEED})"
+    ));
+    for case in cases() {
+        let result = run(
+            &python,
+            &case,
+            &mut Recorder::new(run_all.table(), case.label),
+        );
+        run_all.outcome(case.label, result);
+    }
+    run_all.verdict(|table| {
+        table.worst("solo12 3D local", "impulse").is_some()
+            && table.worst("four_bar 3D loop local", "lambda").is_some()
+            && table.worst("baxter 6D loop local", "qdd").is_some()
+    });
+}
