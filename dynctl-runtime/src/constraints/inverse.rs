@@ -17,6 +17,12 @@ const FORCE_REGULARISATION: f64 = 1e-12;
 /// constraints cannot produce the desired `q̈` of a floating base.
 const BASE_RESIDUAL: f64 = 1e-9;
 
+/// `ε` = [`FORCE_REGULARISATION`] times the mean diagonal entry, of a Gram matrix of trace
+/// `trace` and size `n`.
+fn regularisation<T: Float>(trace: T, n: usize) -> T {
+    <T as Real>::from_f64(FORCE_REGULARISATION) * trace / <T as Real>::from_f64(n as f64)
+}
+
 /// Number of unactuated entries of a floating base's `v` (the free flyer's twist).
 const BASE: usize = 6;
 
@@ -51,9 +57,10 @@ pub struct ContactInverseDynamics<T: Float, const NV: usize, const K: usize> {
 /// With `λ` of the layout of [`constraint_dynamics`](super::constraint_dynamics) this is its
 /// inverse: at the `q̈` it returns for some `τ`, this `τ` gives back the same `q̈` and `λ`.
 ///
-/// Solved on the stack: `G = Jc_a Jc_aᵀ + ε I`, and for a floating base the Lagrange
-/// multiplier `ν` of the base rows `Jc_uᵀ λ = (M q̈ + n)_u` from the 6×6
-/// `Jc_uᵀ G⁻¹ Jc_u ν = Jc_uᵀ G⁻¹ Jc_a h_a − h_u`, then `λ = G⁻¹ (Jc_a h_a − Jc_u ν)`.
+/// Solved on the stack by the null-space method: with `h = M q̈ + n`, `λ = λ_p + P y`, where
+/// `λ_p` solves the base rows `Jc_uᵀ λ = h_u` in the least-squares sense (the 6×6 normal
+/// equations, `Jc_u` the base columns), `P` projects on the null space of `Jc_uᵀ` (for a
+/// fixed base `λ_p = 0`, `P = I`), and `(P Jc_a Jc_aᵀ P + ε I) y = P Jc_a (h_a − Jc_aᵀ λ_p)`.
 ///
 /// Fails if no constraint row moves an actuated joint, if the base rows cannot be balanced
 /// (the constraints cannot support the desired base acceleration: a base wrench above 1e-9 of
@@ -96,36 +103,36 @@ pub fn contact_inverse_dynamics<T: Float, const NV: usize, const F: usize, const
             h[k]
         }
     });
-    let gram = jc_a * jc_a.transpose();
-    let eps = <T as Real>::from_f64(FORCE_REGULARISATION) * gram.trace()
-        / <T as Real>::from_f64(K as f64);
+    // λ = λ_p + P y: λ_p the least-squares (minimum-norm) solution of the base rows
+    // Jc_uᵀ λ = h_u, P the projector on the null space of Jc_uᵀ (for a fixed base λ_p = 0,
+    // P = I), y minimising ‖h_a − Jc_aᵀ λ‖² + ε ‖λ‖².
+    let (lambda_p, projector) = if unactuated == 0 {
+        (SVector::<T, K>::zeros(), SMatrix::<T, K, K>::identity())
+    } else {
+        let jc_u = SMatrix::<T, K, BASE>::from_fn(|i, k| kin.jacobian[(i, k)]);
+        let h_u = Vector6::from_fn(|k, _| h[k]);
+        let normal: Matrix6<T> = jc_u.transpose() * jc_u;
+        let delta = regularisation(normal.trace(), BASE);
+        let Some(normal) = (normal + Matrix6::identity() * delta).cholesky() else {
+            return fail(
+                "the constraints take no part of the base wrench (or the state is not finite)"
+                    .into(),
+            );
+        };
+        let lambda_p = jc_u * normal.solve(&h_u);
+        let projector = SMatrix::<T, K, K>::identity() - jc_u * normal.solve(&jc_u.transpose());
+        (lambda_p, projector)
+    };
+    let gram = projector * jc_a * jc_a.transpose() * projector;
+    let eps = regularisation((jc_a * jc_a.transpose()).trace(), K);
     let g = (gram + SMatrix::<T, K, K>::identity() * eps).cholesky();
     let Some(g) = g.filter(|_| eps > <T as Real>::zero()) else {
         return fail(
             "no constraint row moves an actuated joint (or the state is not finite)".into(),
         );
     };
-    let rhs = jc_a * h_a;
-    let lambda = if unactuated == 0 {
-        g.solve(&rhs)
-    } else {
-        let jc_u = SMatrix::<T, K, BASE>::from_fn(|i, k| kin.jacobian[(i, k)]);
-        let h_u = Vector6::from_fn(|k, _| h[k]);
-        let ginv_ju = g.solve(&jc_u);
-        let ginv_rhs = g.solve(&rhs);
-        let s: Matrix6<T> = jc_u.transpose() * ginv_ju;
-        let delta = <T as Real>::from_f64(FORCE_REGULARISATION) * s.trace()
-            / <T as Real>::from_f64(BASE as f64);
-        let s = (s + Matrix6::identity() * delta).cholesky();
-        let Some(s) = s else {
-            return fail(
-                "the constraints take no part of the base wrench (or the state is not finite)"
-                    .into(),
-            );
-        };
-        let nu = s.solve(&(jc_u.transpose() * ginv_rhs - h_u));
-        ginv_rhs - ginv_ju * nu
-    };
+    let y = g.solve(&(projector * jc_a * (h_a - jc_a.transpose() * lambda_p)));
+    let lambda = lambda_p + projector * y;
     let mut tau = h - kin.jacobian.transpose() * lambda;
     let residual = (0..unactuated).fold(<T as Real>::zero(), |m, k| m.max(tau[k].abs()));
     let scale = h.amax().max(<T as Real>::one());

@@ -4,11 +4,11 @@
 //! gains) and evaluates `constraintDynamics` (q̈ and `data.lambda_c`) and `impulseDynamics`
 //! (`dq_after`, `data.impulse_c`) at seeded random states; this side loads the same URDF,
 //! builds the same [`ConstraintSet`] on the generic frames model (fixed or floating base),
-//! and requires every value to agree to [`TOL`] relative to its norm.
+//! and requires every value to agree to [`TOL`](super::TOL) relative to its norm.
 
 use super::floating::with_base;
 use super::record::{Conformance, Recorder};
-use super::{permutation, run_python, vec_ours, TOL};
+use super::{permutation, run_python, vec_ours};
 use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_runtime::constraints::{
     constraint_dynamics, impulse_dynamics, Baumgarte, ConstraintSet, ContactType, ProximalSettings,
