@@ -39,14 +39,46 @@ struct Spec {
     gains: (f64, f64),
 }
 
+/// A robot: the URDF (`erd:REL` as in the other cases), whether it floats, and its frames
+/// (the model's `F`).
+struct Robot {
+    urdf: &'static str,
+    floating: bool,
+    frames: &'static [&'static str],
+}
+
+const SOLO: Robot = Robot {
+    urdf: "erd:solo_description/robots/solo12.urdf",
+    floating: true,
+    frames: &["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+};
+const TALOS: Robot = Robot {
+    urdf: "erd:talos_data/robots/talos_reduced.urdf",
+    floating: true,
+    frames: &["left_sole_link", "right_sole_link"],
+};
+const BAXTER: Robot = Robot {
+    urdf: "erd:baxter_description/urdf/baxter.urdf",
+    floating: false,
+    frames: &["left_gripper", "right_gripper"],
+};
+const FOUR_BAR: Robot = Robot {
+    urdf: "robots/four_bar.urdf",
+    floating: false,
+    frames: &["coupler_tip", "rocker_tip"],
+};
+const PANDA: Robot = Robot {
+    urdf: "erd:panda_description/urdf/panda.urdf",
+    floating: false,
+    frames: &["panda_hand"],
+};
+
 /// A robot, its constraints and the solver settings (`mu`, iterations, accuracy), and the
 /// restitution of the impulse (`None` skips `impulseDynamics`, whose velocity of a loop
 /// closure is frame 1's alone).
 struct Case {
-    label: &'static str,
-    urdf: &'static str,
-    floating: bool,
-    frames: &'static [&'static str],
+    label: String,
+    robot: &'static Robot,
     constraints: Vec<Spec>,
     settings: (f64, usize, f64),
     restitution: Option<f64>,
@@ -94,162 +126,125 @@ fn between(
     }
 }
 
-const SOLO_FEET: &[&str] = &["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"];
-const TALOS_SOLES: &[&str] = &["left_sole_link", "right_sole_link"];
-const GRIPPERS: &[&str] = &["left_gripper", "right_gripper"];
-const FOUR_BAR_TIPS: &[&str] = &["coupler_tip", "rocker_tip"];
 /// The exact solve (Pinocchio's default `ProximalSettings`).
 const EXACT: (f64, usize, f64) = (0.0, 1, 1e-12);
 /// Proximal damping for the planar loop, whose out-of-plane row is redundant.
 const PROXIMAL: (f64, usize, f64) = (1e-6, 200, 1e-13);
 
-fn cases() -> Vec<Case> {
+/// No Baumgarte term.
+const NO_GAINS: (f64, f64) = (0.0, 0.0);
+
+/// A constraint of each of `robot`'s frames with the world.
+fn all(
+    robot: &Robot,
+    kind: ContactType,
+    reference: ReferenceFrame,
+    gains: (f64, f64),
+) -> Vec<Spec> {
+    let frames = robot.frames.iter();
+    frames.map(|f| world(kind, reference, f, gains)).collect()
+}
+
+/// A case (see [`Case`]).
+fn case(
+    label: &str,
+    robot: &'static Robot,
+    constraints: Vec<Spec>,
+    settings: (f64, usize, f64),
+    restitution: Option<f64>,
+) -> Case {
+    Case {
+        label: label.to_owned(),
+        robot,
+        constraints,
+        settings,
+        restitution,
+    }
+}
+
+/// The contacts with the world: Solo12's feet, TALOS's soles, the Panda's hand.
+fn contact_cases() -> Vec<Case> {
     use ContactType::{Contact3D, Contact6D};
     use ReferenceFrame::{Local, LocalWorldAligned};
-    let feet = |reference, gains| {
-        SOLO_FEET
-            .iter()
-            .map(|f| world(Contact3D, reference, f, gains))
-            .collect()
-    };
-    let soles = |reference, gains| {
-        TALOS_SOLES
-            .iter()
-            .map(|f| world(Contact6D, reference, f, gains))
-            .collect()
-    };
+    let (solo_local, solo_aligned) = (
+        all(&SOLO, Contact3D, Local, NO_GAINS),
+        all(&SOLO, Contact3D, LocalWorldAligned, (50.0, 10.0)),
+    );
+    let (talos_local, talos_aligned) = (
+        all(&TALOS, Contact6D, Local, (30.0, 5.0)),
+        all(&TALOS, Contact6D, LocalWorldAligned, NO_GAINS),
+    );
+    let hand = all(&PANDA, Contact6D, Local, (10.0, 2.0));
+    vec![
+        case("solo12 3D local", &SOLO, solo_local, EXACT, Some(0.0)),
+        case(
+            "solo12 3D world-aligned",
+            &SOLO,
+            solo_aligned,
+            EXACT,
+            Some(0.5),
+        ),
+        case("talos 6D local", &TALOS, talos_local, EXACT, Some(0.2)),
+        case(
+            "talos 6D world-aligned",
+            &TALOS,
+            talos_aligned,
+            EXACT,
+            Some(1.0),
+        ),
+        case("panda 6D hand local", &PANDA, hand, EXACT, Some(0.3)),
+    ]
+}
+
+/// The loop closures: Baxter's grippers (3D and 6D, offset), the four-bar's tips.
+fn loop_cases() -> Vec<Case> {
+    use ContactType::{Contact3D, Contact6D};
+    use ReferenceFrame::{Local, LocalWorldAligned};
     let grippers = |kind, reference| {
+        let frames = ("left_gripper", "right_gripper");
         vec![between(
             kind,
             reference,
-            ("left_gripper", "right_gripper"),
+            frames,
             (OFFSET, ANCHOR),
             (20.0, 3.0),
         )]
     };
     let tips = |reference, gains| {
+        let frames = ("coupler_tip", "rocker_tip");
         vec![between(
             Contact3D,
             reference,
-            ("coupler_tip", "rocker_tip"),
+            frames,
             (ORIGIN, ORIGIN),
             gains,
         )]
     };
-    let case = |label, urdf, floating, frames, constraints, settings, restitution| Case {
-        label,
-        urdf,
-        floating,
-        frames,
-        constraints,
-        settings,
-        restitution,
-    };
-    let solo = "erd:solo_description/robots/solo12.urdf";
-    let talos = "erd:talos_data/robots/talos_reduced.urdf";
-    let baxter = "erd:baxter_description/urdf/baxter.urdf";
-    let panda = "erd:panda_description/urdf/panda.urdf";
-    vec![
-        case(
-            "solo12 3D local",
-            solo,
-            true,
-            SOLO_FEET,
-            feet(Local, (0.0, 0.0)),
-            EXACT,
-            Some(0.0),
-        ),
-        case(
-            "solo12 3D world-aligned",
-            solo,
-            true,
-            SOLO_FEET,
-            feet(LocalWorldAligned, (50.0, 10.0)),
-            EXACT,
-            Some(0.5),
-        ),
-        case(
-            "talos 6D local",
-            talos,
-            true,
-            TALOS_SOLES,
-            soles(Local, (30.0, 5.0)),
-            EXACT,
-            Some(0.2),
-        ),
-        case(
-            "talos 6D world-aligned",
-            talos,
-            true,
-            TALOS_SOLES,
-            soles(LocalWorldAligned, (0.0, 0.0)),
-            EXACT,
-            Some(1.0),
-        ),
-        case(
-            "baxter 6D loop local",
-            baxter,
-            false,
-            GRIPPERS,
-            grippers(Contact6D, Local),
-            EXACT,
-            None,
-        ),
-        case(
-            "baxter 6D loop world-aligned",
-            baxter,
-            false,
-            GRIPPERS,
-            grippers(Contact6D, LocalWorldAligned),
-            EXACT,
-            None,
-        ),
-        case(
-            "baxter 3D loop local",
-            baxter,
-            false,
-            GRIPPERS,
-            grippers(Contact3D, Local),
-            EXACT,
-            None,
-        ),
-        case(
-            "baxter 3D loop world-aligned",
-            baxter,
-            false,
-            GRIPPERS,
-            grippers(Contact3D, LocalWorldAligned),
-            EXACT,
-            None,
-        ),
-        case(
-            "four_bar 3D loop local",
-            "robots/four_bar.urdf",
-            false,
-            FOUR_BAR_TIPS,
-            tips(Local, (40.0, 8.0)),
+    let mut cases = Vec::new();
+    for (reference, name) in [(Local, "local"), (LocalWorldAligned, "world-aligned")] {
+        for (kind, dim) in [(Contact6D, "6D"), (Contact3D, "3D")] {
+            let label = format!("baxter {dim} loop {name}");
+            cases.push(case(
+                &label,
+                &BAXTER,
+                grippers(kind, reference),
+                EXACT,
+                None,
+            ));
+        }
+    }
+    let gains = [(Local, (40.0, 8.0)), (LocalWorldAligned, NO_GAINS)];
+    for ((reference, gains), name) in gains.into_iter().zip(["local", "world-aligned"]) {
+        let label = format!("four_bar 3D loop {name}");
+        cases.push(case(
+            &label,
+            &FOUR_BAR,
+            tips(reference, gains),
             PROXIMAL,
             None,
-        ),
-        case(
-            "four_bar 3D loop world-aligned",
-            "robots/four_bar.urdf",
-            false,
-            FOUR_BAR_TIPS,
-            tips(LocalWorldAligned, (0.0, 0.0)),
-            PROXIMAL,
-            None,
-        ),
-        case(
-            "panda 6D hand local",
-            panda,
-            false,
-            &["panda_hand"],
-            vec![world(Contact6D, Local, "panda_hand", (10.0, 2.0))],
-            EXACT,
-            Some(0.3),
-        ),
-    ]
+        ));
+    }
+    cases
 }
 
 /// The JSON `constraints.py` prints.
@@ -298,7 +293,7 @@ fn spec_json(case: &Case, path: &str) -> String {
         })
         .collect();
     let (mu, max_iter, accuracy) = case.settings;
-    json!({"urdf": path, "floating": case.floating, "seed": SEED, "count": COUNT,
+    json!({"urdf": path, "floating": case.robot.floating, "seed": SEED, "count": COUNT,
            "constraints": constraints, "mu": mu, "max_iter": max_iter, "accuracy": accuracy,
            "restitution": case.restitution})
     .to_string()
@@ -368,17 +363,17 @@ fn compare<const NV: usize, const F: usize, const K: usize>(
 
 /// The model of `case` (on a free flyer if it floats) and Pinocchio's reference values.
 fn load(python: &Path, case: &Case) -> Result<(dynctl_runtime::Model, Reference), String> {
-    let path = if case.urdf.starts_with("erd:") {
-        run_python(python, &["--resolve", case.urdf])?
+    let path = if case.robot.urdf.starts_with("erd:") {
+        run_python(python, &["--resolve", case.robot.urdf])?
             .trim()
             .to_owned()
     } else {
-        dynctl_tests::workspace_path(case.urdf)
+        dynctl_tests::workspace_path(case.robot.urdf)
             .to_string_lossy()
             .into_owned()
     };
     let options = ParseOptions {
-        floating_base: case.floating,
+        floating_base: case.robot.floating,
         ..ParseOptions::default()
     };
     let model = load_model_with(&path, options)
@@ -408,7 +403,7 @@ fn fixed<const N: usize, const F: usize, const K: usize>(
     reference: &Reference,
     rec: &mut Recorder<'_>,
 ) -> Result<(), String> {
-    let names: [&str; F] = case.frames.try_into().map_err(|_| "frame count")?;
+    let names: [&str; F] = case.robot.frames.try_into().map_err(|_| "frame count")?;
     let robot = GenericModel::<N>::new(model, None)
         .and_then(|g| g.with_frames(names))
         .map_err(|e| e.to_string())?;
@@ -433,7 +428,7 @@ fn floating<const NQ: usize, const NV: usize, const F: usize, const K: usize>(
     reference: &Reference,
     rec: &mut Recorder<'_>,
 ) -> Result<(), String> {
-    let names: [&str; F] = case.frames.try_into().map_err(|_| "frame count")?;
+    let names: [&str; F] = case.robot.frames.try_into().map_err(|_| "frame count")?;
     let robot = GenericFloatingModel::<NQ, NV>::new(model)
         .and_then(|g| g.with_frames(names))
         .map_err(|e| e.to_string())?;
@@ -456,7 +451,12 @@ fn floating<const NQ: usize, const NV: usize, const F: usize, const K: usize>(
 fn run(python: &Path, case: &Case, rec: &mut Recorder<'_>) -> Result<(), String> {
     let (model, reference) = load(python, case)?;
     let rows: usize = case.constraints.iter().map(|s| s.kind.dimension()).sum();
-    match (case.floating, model.dof(), case.frames.len(), rows) {
+    match (
+        case.robot.floating,
+        model.dof(),
+        case.robot.frames.len(),
+        rows,
+    ) {
         (true, 12, 4, 12) => floating::<19, 18, 4, 12>(case, model, &reference, rec),
         (true, 32, 2, 12) => floating::<39, 38, 2, 12>(case, model, &reference, rec),
         (false, 19, 2, 6) => fixed::<19, 2, 6>(case, model, &reference, rec),
@@ -475,13 +475,13 @@ fn constrained_dynamics_agrees_with_pinocchio() {
     let mut run_all = Conformance::new(format!(
         "constraintDynamics and impulseDynamics over {COUNT} random states (seed {SEED})"
     ));
-    for case in cases() {
+    for case in contact_cases().into_iter().chain(loop_cases()) {
         let result = run(
             &python,
             &case,
-            &mut Recorder::new(run_all.table(), case.label),
+            &mut Recorder::new(run_all.table(), &case.label),
         );
-        run_all.outcome(case.label, result);
+        run_all.outcome(&case.label, result);
     }
     run_all.verdict(|table| {
         table.worst("solo12 3D local", "impulse").is_some()
