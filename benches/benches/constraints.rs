@@ -1,0 +1,171 @@
+//! Per-call timings of the constrained dynamics (`dynctl_runtime::constraints`) on Solo12's
+//! four 3D feet: `constraint_dynamics` from a state (the fused `frames_dynamics_terms` plus
+//! the solve), generated and generic model, and the solve alone given the terms; the same for
+//! `impulse_dynamics` and `contact_inverse_dynamics`.
+//!
+//! `cargo bench -p dynctl-benches --bench constraints`
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use dynctl_codegen::{load_model_with, ParseOptions};
+use dynctl_macros::robot_model;
+use dynctl_runtime::constraints::{
+    constraint_dynamics, contact_inverse_dynamics, impulse_dynamics, Actuation, ConstraintSet,
+    ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
+};
+use dynctl_runtime::nalgebra::SVector;
+use dynctl_runtime::{FloatingFramesModel, FrameId, GenericFloatingModel};
+use dynctl_test_dispatch::FloatingArguments;
+use dynctl_tests::{workspace_path, Rng};
+
+robot_model!(
+    "../robots/solo12.urdf",
+    name = Solo12,
+    floating_base = true,
+    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+);
+
+/// Random states cycled through by each benchmark.
+const STATES: usize = 64;
+
+/// Each foot a 3D point contact in its local frame.
+fn feet() -> ConstraintSet<4, 12> {
+    let feet = FrameId::<4>::all()
+        .map(|f| RigidConstraintModel::to_world(ContactType::Contact3D, f, ReferenceFrame::Local));
+    ConstraintSet::new(feet).expect("12 rows")
+}
+
+/// `constraint_dynamics` from `(q, v, τ)` on `robot` (terms and solve).
+fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
+    c: &mut Criterion,
+    label: &str,
+    robot: &R,
+    states: &[FloatingArguments<f64, 19, 18>],
+) {
+    let (set, exact) = (feet(), ProximalSettings::default());
+    let mut k = 0;
+    let mut group = c.benchmark_group("solo12_feet");
+    group.bench_function(BenchmarkId::new("constraint_dynamics", label), |b| {
+        b.iter(|| {
+            let s = &states[k];
+            k = (k + 1) % STATES;
+            let terms = robot.frames_dynamics_terms(black_box(&s.q), black_box(&s.v));
+            black_box(constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact))
+        })
+    });
+    group.finish();
+}
+
+/// The solves alone, given the terms.
+fn bench_solves(c: &mut Criterion, states: &[FloatingArguments<f64, 19, 18>]) {
+    let (set, exact) = (feet(), ProximalSettings::default());
+    let proximal = ProximalSettings::new(1e-8, 10, 1e-10).expect("valid");
+    let terms: Vec<_> = states
+        .iter()
+        .map(|s| Solo12.frames_dynamics_terms(&s.q, &s.v))
+        .collect();
+    let qdd: Vec<SVector<f64, 18>> = states
+        .iter()
+        .zip(&terms)
+        .map(|(s, t)| {
+            constraint_dynamics(t, &s.v, &s.tau, &set, &exact)
+                .expect("solvable")
+                .qdd
+        })
+        .collect();
+    let mut group = c.benchmark_group("solo12_feet_solve");
+    let mut k = 0;
+    let mut next = || {
+        let i = k;
+        k = (k + 1) % STATES;
+        i
+    };
+    group.bench_function("constraint_dynamics", |b| {
+        b.iter(|| {
+            let i = next();
+            black_box(constraint_dynamics(
+                &terms[i],
+                &states[i].v,
+                &states[i].tau,
+                &set,
+                &exact,
+            ))
+        })
+    });
+    group.bench_function("kinematics", |b| {
+        b.iter(|| {
+            let i = next();
+            black_box(set.kinematics(&terms[i], &states[i].v))
+        })
+    });
+    group.bench_function("constraint_dynamics_proximal", |b| {
+        b.iter(|| {
+            let i = next();
+            let s = &states[i];
+            black_box(constraint_dynamics(
+                &terms[i], &s.v, &s.tau, &set, &proximal,
+            ))
+        })
+    });
+    group.bench_function("impulse_dynamics", |b| {
+        b.iter(|| {
+            let i = next();
+            black_box(impulse_dynamics(&terms[i], &states[i].v, &set, 0.0, &exact))
+        })
+    });
+    group.bench_function("contact_inverse_dynamics", |b| {
+        b.iter(|| {
+            let i = next();
+            let base = Actuation::UnactuatedBase;
+            black_box(contact_inverse_dynamics(
+                &terms[i],
+                &states[i].v,
+                &qdd[i],
+                &set,
+                base,
+            ))
+        })
+    });
+    group.finish();
+}
+
+fn benches(c: &mut Criterion) {
+    let floating = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(workspace_path("robots/solo12.urdf"), floating)
+        .expect("robot description loads")
+        .model;
+    let generic = GenericFloatingModel::<19, 18>::new(model)
+        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
+        .expect("generic model");
+    let mut rng = Rng::new(27);
+    let states: Vec<_> = (0..STATES)
+        .map(|_| {
+            let mut s = rng.floating_arguments(&generic);
+            s.tau.fixed_rows_mut::<6>(0).fill(0.0);
+            s
+        })
+        .collect();
+    bench_model(c, "generated", &Solo12, &states);
+    bench_model(c, "generic", &generic, &states);
+    bench_solves(c, &states);
+}
+
+fn config() -> Criterion {
+    Criterion::default()
+        .measurement_time(Duration::from_millis(1000))
+        .warm_up_time(Duration::from_millis(300))
+        .sample_size(30)
+        .without_plots()
+}
+
+criterion_group! {
+    name = constraints;
+    config = config();
+    targets = benches
+}
+criterion_main!(constraints);
