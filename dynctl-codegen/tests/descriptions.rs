@@ -653,6 +653,51 @@ fn error_unsupported_joint_types() {
     );
 }
 
+/// A misspelt joint type names the nearest type and every valid one; a word near none gets
+/// the list alone.
+#[test]
+fn error_misspelt_joint_type_names_the_nearest() {
+    let valid = "expected one of revolute, continuous, prismatic, fixed, floating";
+    for (typo, meant) in [
+        ("revolut", "revolute"),
+        ("Revolute", "revolute"),
+        ("contineous", "continuous"),
+        ("prismatc", "prismatic"),
+        ("fixd", "fixed"),
+    ] {
+        let e =
+            parse_urdf(&urdf_with(&J_OK.replace("revolute", typo)), "robots/t.urdf").unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::UnsupportedJoint);
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "robots/t.urdf:4: joint `j`: unknown joint type `{typo}` (did you mean \
+                 `{meant}`?); {valid}"
+            )
+        );
+    }
+    let e = parse_urdf(
+        &urdf_with(&J_OK.replace("revolute", "hinge")),
+        "robots/t.urdf",
+    )
+    .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        format!("robots/t.urdf:4: joint `j`: unknown joint type `hinge`; {valid}")
+    );
+    let e = parse_yaml(
+        &YAML_OK.replace("type: revolute", "type: revolut"),
+        "t.yaml",
+    )
+    .unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::UnsupportedJoint);
+    assert_eq!(
+        e.to_string(),
+        "t.yaml:5: joint `j1`: field `type`: unknown joint type `revolut` (did you mean \
+         `revolute`?); expected one of revolute, prismatic"
+    );
+}
+
 #[test]
 fn error_duplicate_names() {
     let text = "<robot name=\"t\">\n  <link name=\"a\"/>\n  <link name=\"a\"/>\n</robot>\n";

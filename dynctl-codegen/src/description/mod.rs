@@ -11,6 +11,7 @@ mod error;
 mod limits;
 mod lines;
 mod options;
+mod suggest;
 mod tree;
 mod urdf;
 mod yaml;

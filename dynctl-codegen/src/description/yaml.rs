@@ -5,6 +5,7 @@
 use super::error::{Ctx, Error, ErrorKind};
 use super::limits::{self, Limit};
 use super::options::Policy;
+use super::suggest;
 use super::tree::{self, pose, RawInertial, RawJoint, RawKind, RawLink, RawRobot};
 use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, JointKind, JointLimits, Model, DEFAULT_GRAVITY};
@@ -611,7 +612,10 @@ fn read_row<'a>(
             return Err(ctx.err(
                 ErrorKind::UnsupportedJoint,
                 Some(type_node.line),
-                format!("{owner}field `type`: unsupported joint type `{other}` (expected revolute or prismatic)"),
+                format!(
+                    "{owner}field `type`: {}",
+                    suggest::unknown_joint_type(other, &["revolute", "prismatic"])
+                ),
             ))
         }
     };

@@ -4,6 +4,7 @@
 
 use super::{child, children, Version, Xml};
 use crate::description::error::{Error, ErrorKind};
+use crate::description::suggest;
 use roxmltree::Node;
 
 /// Numeric attributes checked strictly: element, attribute, number of components.
@@ -33,6 +34,10 @@ const NUMERIC: &[(&str, &str, usize)] = &[
     ("safety_controller", "k_position", 1),
     ("safety_controller", "k_velocity", 1),
 ];
+
+/// The URDF joint types dynctl reads (`planar` and `spherical`, the others URDF defines, are
+/// refused as unsupported).
+const JOINT_TYPES: &[&str] = &["revolute", "continuous", "prismatic", "fixed", "floating"];
 
 /// The elements of which a joint has at most one.
 const JOINT_SINGLES: &[&str] = &[
@@ -175,7 +180,7 @@ fn joint(xml: Xml<'_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
     })?;
     match ty {
         // A floating joint is checked where the tree is known (only the base may float).
-        "revolute" | "continuous" | "prismatic" | "fixed" | "floating" => {}
+        _ if JOINT_TYPES.contains(&ty) => {}
         "planar" | "spherical" => {
             return Err(xml.err(
                 ErrorKind::UnsupportedJoint,
@@ -191,7 +196,7 @@ fn joint(xml: Xml<'_>, owner: &str, n: Node<'_, '_>) -> Result<(), Error> {
             return Err(xml.err(
                 ErrorKind::UnsupportedJoint,
                 n,
-                format!("{owner}: unknown joint type `{ty}`"),
+                format!("{owner}: {}", suggest::unknown_joint_type(ty, JOINT_TYPES)),
             ))
         }
     }
