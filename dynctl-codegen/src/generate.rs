@@ -277,6 +277,13 @@ impl Builder {
         self.parse.allow_nonphysical_inertia = on;
         self
     }
+    /// Whether to accept a model in which some joint's motion moves no mass or inertia, so M is
+    /// singular (default: no, the description is refused), for kinematics only; see
+    /// [`ParseOptions::allow_massless`].
+    pub fn allow_massless(&mut self, on: bool) -> &mut Self {
+        self.parse.allow_massless = on;
+        self
+    }
     /// Whether the description's root link is a free-flying base (default: no, unless a URDF
     /// `floating` joint makes it one); see [`ParseOptions::floating_base`].
     pub fn floating_base(&mut self, on: bool) -> &mut Self {

@@ -156,7 +156,8 @@ fn fixed_chain_from_the_root_merges_into_the_base() {
   <link name="world"/>
   <link name="pedestal"><inertial><mass value="50"/>
     <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="arm"/>
+  <link name="arm"><inertial><mass value="2"/>
+    <inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
   <joint name="bolt" type="fixed"><parent link="world"/><child link="pedestal"/>
     <origin xyz="0 0 0.5"/></joint>
   <joint name="j" type="prismatic"><parent link="pedestal"/><child link="arm"/>
@@ -422,9 +423,13 @@ fn expect_err(
     }
 }
 
-/// A URDF with two links `a` and `b`, and `joint` (a `<joint>` element) starting on line 4.
+/// Link `b` of [`urdf_with`]: a body with mass, so the joint moving it moves mass.
+const LINK_B: &str = r#"<link name="b"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>"#;
+
+/// A URDF with two links `a` and `b` (with mass), and `joint` (a `<joint>` element) starting
+/// on line 4.
 fn urdf_with(joint: &str) -> String {
-    format!("<robot name=\"t\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n  {joint}\n</robot>\n")
+    format!("<robot name=\"t\">\n  <link name=\"a\"/>\n  {LINK_B}\n  {joint}\n</robot>\n")
 }
 
 const J_OK: &str = r#"<joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>"#;
@@ -981,9 +986,14 @@ joints:
     theta: 0.0
 ";
 
+/// [`YAML_OK`] with mass on its link (without, the joint would move no mass: refused).
+fn yaml_with_mass(text: &str) -> String {
+    format!("{text}    link: {{mass: 1, com: [-0.05, 0, 0], inertia: {{ixx: 0.01, iyy: 0.01, izz: 0.01}}}}\n")
+}
+
 #[test]
 fn yaml_ok_baseline() {
-    let m = parse_yaml(YAML_OK, "t.yaml").expect("valid");
+    let m = parse_yaml(&yaml_with_mass(YAML_OK), "t.yaml").expect("valid");
     assert_eq!(
         (m.dof(), m.base.as_str(), m.joints[0].body.as_str()),
         (1, "base", "link1")
@@ -1148,7 +1158,7 @@ fn yaml_joint_may_be_named_like_the_tip_joint() {
         let text = YAML_OK
             .replace("convention: dh", &format!("convention: {conv}"))
             .replace("name: j1", "name: tool_fixed");
-        let m = parse_yaml(&text, "t.yaml").expect("valid");
+        let m = parse_yaml(&yaml_with_mass(&text), "t.yaml").expect("valid");
         assert_eq!(m.joints[0].name, "tool_fixed");
         assert_eq!(m.frames.last().map(|f| f.name.as_str()), Some("tool"));
     }

@@ -13,9 +13,8 @@ use std::path::PathBuf;
 use std::process::Command;
 
 const FLOATING: ParseOptions = ParseOptions {
-    allow_nonphysical_inertia: false,
     floating_base: true,
-    limits: dynctl_codegen::Limits::DEFAULT,
+    ..ParseOptions::DEFAULT
 };
 
 /// A trunk with its own inertia, an IMU fixed to it (with mass, rotated and offset), and one
@@ -253,7 +252,26 @@ fn yaml_descriptions_float_by_the_option() {
     let fixed = load_model_with(&path, ParseOptions::default())
         .unwrap()
         .model;
-    let floating = load_model_with(&path, FLOATING).unwrap().model;
+    // Its base link is massless, so the base's rotation about joint 1's axis can be undone by
+    // joint 1: M is singular, refused unless allowed.
+    let e = load_model_with(&path, FLOATING).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Massless);
+    assert!(
+        e.to_string().contains(
+            "free-flying base `base_link`: with the joints free, its rotation moves no mass"
+        ),
+        "{e}"
+    );
+    let allowed = ParseOptions {
+        allow_massless: true,
+        ..FLOATING
+    };
+    let parsed = load_model_with(&path, allowed).unwrap();
+    assert_eq!(parsed.warnings.len(), 1);
+    assert!(parsed.warnings[0]
+        .detail()
+        .contains("accepted (allow_massless)"));
+    let floating = parsed.model;
     assert_eq!(fixed.root, Root::Fixed);
     assert!(floating.is_floating());
     assert_eq!(floating.joints, fixed.joints);

@@ -199,7 +199,11 @@ fn the_default_limits_refuse_and_raising_them_loads() {
 #[test]
 fn yaml_descriptions_have_the_same_limits() {
     let rows: String = (1..=40)
-        .map(|k| format!("  - {{name: j{k}, type: revolute, a: 0.1, alpha: 0, d: 0, theta: 0}}\n"))
+        .map(|k| {
+            format!(
+                "  - {{name: j{k}, type: revolute, a: 0.1, alpha: 0, d: 0, theta: 0, link: {{mass: 1}}}}\n"
+            )
+        })
         .collect();
     let text = format!("name: chain\nconvention: dh\njoints:\n{rows}");
     let file = "chain.yaml";

@@ -11,8 +11,7 @@ use std::process::Command;
 
 const ALLOW: ParseOptions = ParseOptions {
     allow_nonphysical_inertia: true,
-    floating_base: false,
-    limits: dynctl_codegen::Limits::DEFAULT,
+    ..ParseOptions::DEFAULT
 };
 
 fn fixture(name: &str) -> PathBuf {

@@ -15,6 +15,9 @@
 //! - `allow_nonphysical_inertia = true`: accept an inertia that is not positive semi-definite
 //!   or breaks the triangle inequality, as written; each such link is reported as a compiler
 //!   warning (a `deprecated` note) at the path literal, and M may be indefinite;
+//! - `allow_massless = true`: accept a model in which some joint's motion moves no mass or
+//!   inertia (links without `<inertial>`, so M is singular), for kinematics only; each such
+//!   joint is reported as a compiler warning at the path literal;
 //! - `floating_base = true`: the description's root link is a free-flying base (Pinocchio's
 //!   free-flyer; a URDF `floating` joint from a massless root means the same without it);
 //! - `frames = ["left_gripper", "right_gripper"]`: also implement `FramesModel<N, F>` (pose,
@@ -59,7 +62,7 @@ struct Args {
     frames: Option<(Vec<String>, Span)>,
     /// Opt-in function groups (`NAME = true`).
     groups: Vec<dynctl_codegen::Group>,
-    /// `allow_nonphysical_inertia = true`, `floating_base = true`.
+    /// `allow_nonphysical_inertia = true`, `allow_massless = true`, `floating_base = true`.
     parse: dynctl_codegen::ParseOptions,
 }
 
@@ -117,6 +120,10 @@ impl Parse for Args {
                     let on: syn::LitBool = input.parse()?;
                     args.parse.allow_nonphysical_inertia = on.value;
                 }
+                "allow_massless" => {
+                    let on: syn::LitBool = input.parse()?;
+                    args.parse.allow_massless = on.value;
+                }
                 "floating_base" => {
                     let on: syn::LitBool = input.parse()?;
                     args.parse.floating_base = on.value;
@@ -158,6 +165,7 @@ fn unknown_option(key: &Ident) -> syn::Error {
         "armature",
         "frames",
         "allow_nonphysical_inertia",
+        "allow_massless",
         "floating_base",
     ];
     known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));

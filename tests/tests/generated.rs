@@ -400,9 +400,8 @@ fn quad_panda_split_into_pieces() {
 fn solo12_floating_base() {
     use dynctl_codegen::{load_model_with, ParseOptions};
     const FLOATING: ParseOptions = ParseOptions {
-        allow_nonphysical_inertia: false,
         floating_base: true,
-        limits: dynctl_codegen::Limits::DEFAULT,
+        ..ParseOptions::DEFAULT
     };
     let file = "robots/solo12.urdf";
     let model = load_model_with(workspace_path(file), FLOATING)

@@ -35,6 +35,11 @@ pub struct ParseArgs {
     /// as written, with a warning (M may then be indefinite).
     #[arg(long)]
     pub allow_nonphysical_inertia: bool,
+    /// Accept a model in which some joint's motion moves no mass or inertia (links without
+    /// `<inertial>`: M singular), with a warning, for kinematics only (q̈ and M⁻¹ are then
+    /// not finite).
+    #[arg(long)]
+    pub allow_massless: bool,
     /// Make the root link a free-flying base (Pinocchio's free-flyer: q = base position,
     /// quaternion x y z w, joints; v = base linear and angular velocity in the base frame,
     /// joints). A URDF `floating` joint at the root means the same without this flag.
@@ -69,6 +74,7 @@ impl ParseArgs {
     pub fn options(&self) -> dynctl_codegen::ParseOptions {
         dynctl_codegen::ParseOptions {
             allow_nonphysical_inertia: self.allow_nonphysical_inertia,
+            allow_massless: self.allow_massless,
             floating_base: self.floating_base,
             limits: self.limits.unwrap_or_default(),
         }

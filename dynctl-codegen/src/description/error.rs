@@ -38,6 +38,9 @@ pub enum ErrorKind {
     /// A rotational inertia that is not positive semi-definite or breaks the triangle
     /// inequality.
     InvalidInertia,
+    /// A motion that moves no mass or inertia (a joint whose links are massless): M(q) is
+    /// singular ([`ParseOptions::allow_massless`](crate::ParseOptions::allow_massless)).
+    Massless,
     /// A joint type dynctl does not model (floating, planar, spherical, unknown).
     UnsupportedJoint,
     /// The assembled model failed [`Model::validate`](dynctl_runtime::Model::validate).

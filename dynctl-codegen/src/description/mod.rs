@@ -11,6 +11,7 @@ mod error;
 mod limits;
 mod lines;
 mod options;
+mod singular;
 mod suggest;
 mod tree;
 mod urdf;

@@ -6,9 +6,9 @@ use dynctl_runtime::Model;
 use std::cell::RefCell;
 use std::fmt;
 
-/// Checks a caller may relax when parsing a description. The default refuses everything
-/// non-physical.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Checks a caller may relax when parsing a description. The default
+/// ([`ParseOptions::DEFAULT`]) refuses everything non-physical.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ParseOptions {
     /// Accept a rotational inertia that is not positive semi-definite or breaks the triangle
     /// inequality, as written, with a [`Warning`] naming the link and the violated condition
@@ -17,6 +17,15 @@ pub struct ParseOptions {
     /// there; τ, n, g, J and the pose are unaffected in meaning. Pinocchio loads such files
     /// unchanged, so results still agree with Pinocchio's.
     pub allow_nonphysical_inertia: bool,
+    /// Accept a model in which some motion moves no mass or inertia, so that the mass matrix
+    /// M(q) is singular at every configuration (default: refuse it,
+    /// [`ErrorKind::Massless`](super::ErrorKind::Massless), naming the joint): a joint whose
+    /// links carry no mass and no inertia (URDF links without `<inertial>`, as a xacro
+    /// file's inertial macros read unexpanded leave them), or whose links' mass is all on its
+    /// axis, or a massless link between coaxial joints. With it the model loads, with a
+    /// [`Warning`] naming the joint, for kinematics only: poses, J, J̇q̇ are right, g and τ
+    /// are those of the masses given, but q̈ and M⁻¹ are not finite.
+    pub allow_massless: bool,
     /// Make the description's root link a free-flying base (Pinocchio's
     /// `JointModelFreeFlyer`: [`Root::FreeFlyer`](dynctl_runtime::Root::FreeFlyer)), its
     /// inertia the root link's with the links fixed to it (default: the root is fixed in the
@@ -27,6 +36,23 @@ pub struct ParseOptions {
     /// [`Limits::DEFAULT`]); a description over one is refused with
     /// [`ErrorKind::LimitExceeded`](super::ErrorKind::LimitExceeded).
     pub limits: Limits,
+}
+
+impl ParseOptions {
+    /// The defaults, usable in a `const` (`..ParseOptions::DEFAULT`): every check on, a fixed
+    /// base, [`Limits::DEFAULT`].
+    pub const DEFAULT: ParseOptions = ParseOptions {
+        allow_nonphysical_inertia: false,
+        allow_massless: false,
+        floating_base: false,
+        limits: Limits::DEFAULT,
+    };
+}
+
+impl Default for ParseOptions {
+    fn default() -> Self {
+        ParseOptions::DEFAULT
+    }
 }
 
 /// A description problem accepted because a [`ParseOptions`] relaxed the check.

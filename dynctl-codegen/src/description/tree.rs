@@ -2,6 +2,7 @@
 //! validated, ordered depth-first and turned into a [`Model`], fixed joints merged.
 
 use super::error::{Ctx, Error, ErrorKind};
+use super::singular;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
 use dynctl_runtime::{Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root};
@@ -296,6 +297,8 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
     model
         .validate()
         .map_err(|e| ctx.err(ErrorKind::InvalidModel, None, e.message()))?;
+    let line_of = |name: &str| joint_index.get(name).and_then(|&k| joints[k].line);
+    singular::check(ctx, &model, line_of, links[start.base].line)?;
     Ok(model)
 }
 
