@@ -185,3 +185,85 @@ fn check_all_triages_a_directory() {
     );
     assert!(stdout.ends_with("1 refused\n"), "{stdout}");
 }
+
+/// `check --all` lists what it skipped and why (a xacro file, an MJCF and an SDF `.xml`),
+/// checks an `.xml` whose root is `<robot>` as URDF, leaves other XML (`package.xml`) out,
+/// prints the moving mass rounded, and on a free-flying base names no tip.
+#[test]
+fn check_all_says_what_it_skipped_and_names_no_tip_on_a_floating_base() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("check_all_skips");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("urdf")).unwrap();
+    let two_link = std::fs::read_to_string(fixture("two_link.urdf")).unwrap();
+    // Three links of 0.1 kg: a sum with round-off (0.30000000000000004).
+    let tenth = r#"<inertial><mass value="0.1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>"#;
+    let lumped = format!(
+        "<robot name=\"r\"><link name=\"base\"/><link name=\"a\">{tenth}</link>\
+         <link name=\"b\">{tenth}</link><link name=\"c\">{tenth}</link>\
+         <joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/>\
+         <origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/></joint>\
+         <joint name=\"f1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>\
+         <origin xyz=\"0.2 0 0\"/></joint>\
+         <joint name=\"f2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/>\
+         <origin xyz=\"0.2 0 0\"/></joint></robot>"
+    );
+    let floating = format!(
+        "<robot name=\"f\"><link name=\"world\"/><link name=\"trunk\">{tenth}</link>\
+         <link name=\"leg\">{tenth}</link>\
+         <joint name=\"root\" type=\"floating\"><parent link=\"world\"/><child link=\"trunk\"/></joint>\
+         <joint name=\"hip\" type=\"revolute\"><parent link=\"trunk\"/><child link=\"leg\"/>\
+         <origin xyz=\"0 0 -0.1\"/><axis xyz=\"0 1 0\"/>\
+         <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint></robot>"
+    );
+    let files = [
+        ("urdf/arm.urdf", two_link.as_str()),
+        (
+            "urdf/arm.urdf.xacro",
+            "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\"/>",
+        ),
+        ("lumped.xml", lumped.as_str()),
+        ("floating.urdf", floating.as_str()),
+        (
+            "scene.xml",
+            "<?xml version=\"1.0\"?>\n<!-- a scene -->\n<mujoco model=\"m\"/>",
+        ),
+        ("world.xml", "<sdf version=\"1.6\"/>"),
+        (
+            "package.xml",
+            "<package format=\"3\"><name>p</name></package>",
+        ),
+    ];
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    let (code, stdout, stderr) = cli(&["check", "--all", dir.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        lines,
+        [
+            "floating.urdf        accepted  dof 1  free-flying base, nq 8 nv 7 (2 frames)  moving \
+             mass 0.2 kg",
+            "lumped.xml           accepted  dof 1  tip c (4 frames)  moving mass 0.3 kg",
+            "scene.xml            skipped   MJCF",
+            "urdf/arm.urdf        accepted  dof 2  tip tool (4 frames)  moving mass 3 kg",
+            "urdf/arm.urdf.xacro  skipped   xacro, not expanded by check --all yet",
+            "world.xml            skipped   SDF, not read by dynctl",
+            "3 of 3 descriptions accepted, 0 refused; 3 skipped (1 xacro, 1 MJCF, 1 SDF)",
+        ],
+        "{stdout}"
+    );
+    // `check` alone: the lumped mass rounded, and no default tip marked on a floating base.
+    let (code, stdout, _) = cli(&["check", dir.join("lumped.xml").to_str().unwrap()]);
+    assert_eq!(code, Some(0));
+    assert!(stdout.contains("  0  a     0.3\n"), "{stdout}");
+    assert!(stdout.contains("<- default tip"), "{stdout}");
+    let (code, stdout, _) = cli(&["check", dir.join("floating.urdf").to_str().unwrap()]);
+    assert_eq!(code, Some(0));
+    assert!(stdout.contains("base mass 0.1 kg"), "{stdout}");
+    assert!(
+        !stdout.contains("<- default tip")
+            && stdout.contains("frames (a free-flying base has no default tip"),
+        "{stdout}"
+    );
+}

@@ -13,8 +13,10 @@ pub struct Args {
     /// The robot description: `.urdf`/`.xml` or `.yaml`/`.yml` (otherwise by content).
     #[arg(required_unless_present = "all", conflicts_with = "all")]
     pub robot: Option<PathBuf>,
-    /// Check every `.urdf`, `.yaml` and `.yml` file under this directory (recursively) and
-    /// print one line each: DOF, default tip and frame count, accepted or refused and why.
+    /// Check every `.urdf`, `.yaml` and `.yml` file (and `.xml` URDF) under this directory
+    /// (recursively) and print one line each: DOF, default tip (fixed base) or nq, nv
+    /// (free-flying base), frame count, total mass, accepted or refused and why; `.xacro` and
+    /// MJCF or SDF files are listed as skipped, with why.
     #[arg(long, value_name = "DIR")]
     pub all: Option<PathBuf>,
     /// How the description is read.
@@ -42,6 +44,19 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
 /// Formats a number without a negative zero.
 fn num(x: f64) -> String {
     format!("{}", x + 0.0)
+}
+
+/// Significant digits of the masses `check` prints: what descriptions' masses carry (10 g on
+/// a 10 kg link, 0.1 g on a 100 g one), without the round-off a lumped sum adds
+/// (`2.4000000000000004`).
+pub const MASS_DIGITS: usize = 4;
+
+/// `x` rounded to `digits` significant digits, trailing zeros dropped (`2.4`, `0.01235`,
+/// `43.82`, `12350`).
+pub fn significant(x: f64, digits: usize) -> String {
+    // Rounded in scientific notation, then printed as the shortest decimal that reads back.
+    let rounded = format!("{x:.*e}", digits.saturating_sub(1));
+    num(rounded.parse().unwrap_or(x))
 }
 
 /// Left-aligned columns, two spaces apart, each line indented by two spaces.
@@ -82,7 +97,7 @@ pub fn report(model: &Model) -> String {
         let _ = writeln!(
             out,
             "root: free-flyer (base mass {} kg; nq = {}, nv = {})",
-            num(inertia.mass),
+            significant(inertia.mass, MASS_DIGITS),
             model.nq(),
             model.nv()
         );
@@ -121,12 +136,23 @@ pub fn report(model: &Model) -> String {
     let _ = writeln!(out, "links (moving bodies, fixed children lumped in):");
     let mut rows = vec![["#", "name", "mass [kg]"].map(String::from).to_vec()];
     for (i, j) in model.joints.iter().enumerate() {
-        rows.push(vec![i.to_string(), j.body.clone(), num(j.inertia.mass)]);
+        rows.push(vec![
+            i.to_string(),
+            j.body.clone(),
+            significant(j.inertia.mass, MASS_DIGITS),
+        ]);
     }
     out.push_str(&table(&rows));
 
-    let tip = model.default_tip();
-    let _ = writeln!(out, "tip candidates (frames):");
+    // A floating model has frames, not a tip: no default is marked.
+    let tip = (!model.is_floating()).then(|| model.default_tip());
+    let _ = match tip {
+        Some(_) => writeln!(out, "tip candidates (frames):"),
+        None => writeln!(
+            out,
+            "frames (a free-flying base has no default tip: name frames with --frame):"
+        ),
+    };
     let mut rows = vec![["name", "on body"].map(String::from).to_vec()];
     for (k, f) in model.frames.iter().enumerate() {
         let body = match f.body {
@@ -134,7 +160,7 @@ pub fn report(model: &Model) -> String {
             None => format!("({})", model.base),
         };
         let mut row = vec![f.name.clone(), body];
-        if k == tip {
+        if Some(k) == tip {
             row.push("<- default tip".into());
         }
         rows.push(row);
