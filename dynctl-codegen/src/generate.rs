@@ -4,7 +4,7 @@
 use crate::emit::{emit, EmitOptions, RUNTIME};
 use crate::naming::{type_name_for, valid_ident};
 use crate::trace::{self, TraceOptions};
-use crate::{load_model_with, Error, ErrorKind, Limits, Model, ParseOptions};
+use crate::{load_model_with, Error, ErrorKind, JointOrder, Limits, Model, ParseOptions};
 use dynctl_runtime::registry::Group;
 use std::path::{Path, PathBuf};
 
@@ -288,6 +288,12 @@ impl Builder {
     /// `floating` joint makes it one); see [`ParseOptions::floating_base`].
     pub fn floating_base(&mut self, on: bool) -> &mut Self {
         self.parse.floating_base = on;
+        self
+    }
+    /// The order of sibling joints (default: [`JointOrder::File`], the description's;
+    /// [`JointOrder::Pinocchio`] orders them by name, as Pinocchio does).
+    pub fn joint_order(&mut self, order: JointOrder) -> &mut Self {
+        self.parse.joint_order = order;
         self
     }
     /// The ceilings on the description's size, document nodes and nesting depth (default:

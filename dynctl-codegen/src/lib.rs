@@ -72,7 +72,7 @@ pub mod trace;
 
 pub use description::{
     load_model, load_model_with, parse, parse_urdf, parse_with, parse_yaml, Error, ErrorKind,
-    Format, Limits, ParseOptions, Parsed, Warning,
+    Format, JointOrder, Limits, ParseOptions, Parsed, Warning,
 };
 pub use dynctl_runtime::registry::{Function, Group};
 pub use dynctl_runtime::Model;

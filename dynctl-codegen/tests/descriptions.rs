@@ -237,6 +237,63 @@ fn tree_joints_are_depth_first_in_document_order() {
     assert!(m.joints[0].limits.is_some());
 }
 
+/// `JointOrder::Pinocchio` orders each link's child joints by name, fixed ones included (as
+/// urdfdom does): the torso's children are `j_head` (fixed, carrying `j_camera`), `j_left`,
+/// `j_right`; parents still come before children. The CLI takes it as `--joint-order`.
+#[test]
+fn pinocchio_joint_order_sorts_siblings_by_joint_name() {
+    use dynctl_codegen::{load_model_with, JointOrder, ParseOptions};
+    let options = ParseOptions {
+        joint_order: JointOrder::Pinocchio,
+        ..ParseOptions::DEFAULT
+    };
+    let m = load_model_with(fixture("tree.urdf"), options)
+        .unwrap()
+        .model;
+    let names: Vec<_> = m.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["j_torso", "j_camera", "j_left", "j_left_hand", "j_right"]
+    );
+    assert_eq!(
+        m.parents().collect::<Vec<_>>(),
+        [None, Some(0), Some(0), Some(2), Some(0)]
+    );
+    // The same bodies, inertias and placements, in the new order.
+    let file = load("tree.urdf");
+    for j in &m.joints {
+        let f = file.joints.iter().find(|f| f.name == j.name).unwrap();
+        assert_eq!(
+            (j.inertia, j.placement, j.axis),
+            (f.inertia, f.placement, f.axis)
+        );
+    }
+    assert_eq!(JointOrder::default(), JointOrder::File);
+
+    let run = |order: &str| {
+        Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+            .arg("check")
+            .arg(fixture("tree.urdf"))
+            .args(["--joint-order", order])
+            .output()
+            .expect("run dynctl-codegen")
+    };
+    let out = run("pinocchio");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let order: Vec<&str> = stdout
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(1).filter(|n| n.starts_with("j_")))
+        .collect();
+    assert_eq!(order, names, "{stdout}");
+    let out = run("pinochio");
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("unknown joint order `pinochio` (expected file or pinocchio)"),
+        "{stderr}"
+    );
+}
+
 #[test]
 fn mimic_is_parsed_and_the_joint_stays_independent() {
     let m = load("tree.urdf");

@@ -20,6 +20,8 @@
 //!   joint is reported as a compiler warning at the path literal;
 //! - `floating_base = true`: the description's root link is a free-flying base (Pinocchio's
 //!   free-flyer; a URDF `floating` joint from a massless root means the same without it);
+//! - `joint_order = "pinocchio"`: sibling joints by name, as Pinocchio's URDF parser orders
+//!   them (default `"file"`: the description's order);
 //! - `frames = ["left_gripper", "right_gripper"]`: also implement `FramesModel<N, F>` (pose,
 //!   Jacobian and `J̇q̇` of each frame, addressed by `FrameId` or the generated `{Name}Frame`
 //!   enum, and the fused `frames_dynamics_terms` over all of them with `M` and `n`);
@@ -62,7 +64,8 @@ struct Args {
     frames: Option<(Vec<String>, Span)>,
     /// Opt-in function groups (`NAME = true`).
     groups: Vec<dynctl_codegen::Group>,
-    /// `allow_nonphysical_inertia = true`, `allow_massless = true`, `floating_base = true`.
+    /// `allow_nonphysical_inertia = true`, `allow_massless = true`, `floating_base = true`,
+    /// `joint_order = "pinocchio"`.
     parse: dynctl_codegen::ParseOptions,
 }
 
@@ -124,6 +127,20 @@ impl Parse for Args {
                     let on: syn::LitBool = input.parse()?;
                     args.parse.allow_massless = on.value;
                 }
+                "joint_order" => {
+                    let order: LitStr = input.parse()?;
+                    args.parse.joint_order = dynctl_codegen::JointOrder::from_name(&order.value())
+                        .ok_or_else(|| {
+                            syn::Error::new(
+                                order.span(),
+                                format!(
+                                    "unknown joint order `{}`; expected {}",
+                                    order.value(),
+                                    dynctl_codegen::JointOrder::NAMES.join(" or ")
+                                ),
+                            )
+                        })?;
+                }
                 "floating_base" => {
                     let on: syn::LitBool = input.parse()?;
                     args.parse.floating_base = on.value;
@@ -167,6 +184,7 @@ fn unknown_option(key: &Ident) -> syn::Error {
         "allow_nonphysical_inertia",
         "allow_massless",
         "floating_base",
+        "joint_order",
     ];
     known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));
     syn::Error::new(

@@ -5,11 +5,14 @@ Usage:
     reference.py URDF TIP SEED COUNT [FRAMES]
     reference.py --floating URDF SEED COUNT FRAMES
     reference.py --resolve URDF
+    reference.py --joint-names URDF...
 
 URDF is a path, or `erd:REL` for a file of PyPI's example-robot-data, REL being the path under
 its `robots/` folder (e.g. `erd:ur_description/urdf/ur5_robot.urdf`). TIP is the name of a link
 (or any frame) of the URDF; FRAMES, when given, a comma-separated list of frames. `--resolve`
-only prints the absolute path of URDF.
+only prints the absolute path of URDF. `--joint-names` prints, for each URDF, an object with
+`urdf` (the absolute path) and `joint_names` (Pinocchio's `model.names[1:]`: its joints in its
+order), as one JSON list.
 
 Prints one JSON object on stdout:
     urdf          absolute path of the file loaded
@@ -232,16 +235,33 @@ def floating_main(path, seed, count, frames):
     sys.stdout.write("\n")
 
 
+def joint_names_main(urdfs):
+    """Pinocchio's joint order for each URDF (fixed base), as a JSON list."""
+    out = []
+    for urdf in urdfs:
+        path = resolve(urdf)
+        model = pin.buildModelFromUrdf(path)
+        out.append({"urdf": path, "joint_names": list(model.names[1:])})
+    json.dump(out, sys.stdout)
+    sys.stdout.write("\n")
+
+
 def main(argv):
     if len(argv) == 3 and argv[1] == "--resolve":
         print(resolve(argv[2]))
+        return
+    if len(argv) >= 3 and argv[1] == "--joint-names":
+        joint_names_main(argv[2:])
         return
     if len(argv) == 6 and argv[1] == "--floating":
         frames = argv[5].split(",") if argv[5] else []
         floating_main(resolve(argv[2]), int(argv[3]), int(argv[4]), frames)
         return
     if len(argv) not in (5, 6):
-        fail("usage: reference.py URDF TIP SEED COUNT [FRAMES] | reference.py --resolve URDF")
+        fail(
+            "usage: reference.py URDF TIP SEED COUNT [FRAMES] | reference.py --resolve URDF"
+            " | reference.py --joint-names URDF..."
+        )
     path, tip, seed, count = resolve(argv[1]), argv[2], int(argv[3]), int(argv[4])
     frames = argv[5].split(",") if len(argv) == 6 else []
 

@@ -834,3 +834,80 @@ fn pr2_with_allow_nonphysical_inertia_agrees_with_pinocchio() {
     run.outcome(case.label, result);
     run.verdict(|_| true);
 }
+
+/// The example-robot-data robots whose sibling joints the `joint_order` test compares: the
+/// quadrupeds (Go1 and A1 list their legs FR, FL, RR, RL; Pinocchio orders them FL, FR, RL,
+/// RR), humanoids, dual arms and hands, most of them with a file order that is not
+/// Pinocchio's. PR2 and the ALEX and Romeo variants need the relaxing options.
+const SIBLING_CASES: &[&str] = &[
+    "erd:go1_description/urdf/go1.urdf",
+    "erd:a1_description/urdf/a1.urdf",
+    "erd:solo_description/robots/solo12.urdf",
+    "erd:anymal_b_simple_description/robots/anymal.urdf",
+    "erd:anymal_b_simple_description/robots/anymal-kinova.urdf",
+    "erd:hyq_description/robots/hyq_no_sensors.urdf",
+    "erd:b1_description/urdf/b1-z1.urdf",
+    "erd:talos_data/robots/talos_full_v2.urdf",
+    "erd:g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf",
+    "erd:centauro_description/urdf/centauro.urdf",
+    "erd:baxter_description/urdf/baxter.urdf",
+    "erd:tiago_description/robots/tiago_dual.urdf",
+    "erd:pr2_description/urdf/pr2.urdf",
+    "erd:romeo_description/urdf/romeo.urdf",
+    "erd:alex_description/urdf/alex_nub_hands.urdf",
+    "erd:allegro_hand_description/urdf/allegro_right_hand.urdf",
+    "erd:human_description/robots/human.urdf",
+];
+
+/// `JointOrder::Pinocchio` gives exactly Pinocchio's joint order (`model.names[1:]`, its URDF
+/// parser's: urdfdom lists each link's children by joint name) on every robot of
+/// [`SIBLING_CASES`], while the default file order differs on most of them (Go1 among them),
+/// so the option is what makes them agree.
+#[test]
+fn pinocchio_joint_order_matches_pinocchio() {
+    use dynctl_codegen::{load_model_with, JointOrder, ParseOptions};
+    #[derive(Deserialize)]
+    struct Names {
+        urdf: String,
+        joint_names: Vec<String>,
+    }
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let mut args = vec!["--joint-names"];
+    args.extend(SIBLING_CASES);
+    let json = run_python(&python, &args).unwrap_or_else(|e| panic!("{e}"));
+    let all: Vec<Names> = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(all.len(), SIBLING_CASES.len());
+    let options = |joint_order| ParseOptions {
+        allow_nonphysical_inertia: true,
+        allow_massless: true,
+        joint_order,
+        ..ParseOptions::DEFAULT
+    };
+    let names = |urdf: &str, order| -> Vec<String> {
+        let model = load_model_with(urdf, options(order))
+            .unwrap_or_else(|e| panic!("{e}"))
+            .model;
+        model.joints.into_iter().map(|j| j.name).collect()
+    };
+    let mut file_order_differs = Vec::new();
+    for (case, theirs) in SIBLING_CASES.iter().zip(&all) {
+        assert_eq!(
+            names(&theirs.urdf, JointOrder::Pinocchio),
+            theirs.joint_names,
+            "{case}"
+        );
+        if names(&theirs.urdf, JointOrder::File) != theirs.joint_names {
+            file_order_differs.push(*case);
+        }
+    }
+    println!(
+        "joint_order = pinocchio matches Pinocchio on {} robots; the file order differs on {}",
+        all.len(),
+        file_order_differs.len()
+    );
+    assert!(
+        file_order_differs.contains(&"erd:go1_description/urdf/go1.urdf")
+            && file_order_differs.len() >= SIBLING_CASES.len() - 2,
+        "{file_order_differs:?}"
+    );
+}

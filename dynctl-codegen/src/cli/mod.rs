@@ -45,10 +45,24 @@ pub struct ParseArgs {
     /// joints). A URDF `floating` joint at the root means the same without this flag.
     #[arg(long)]
     pub floating_base: bool,
+    /// The order of sibling joints: `file` (the description's, the default) or `pinocchio`
+    /// (by joint name, as Pinocchio's URDF parser orders them).
+    #[arg(long, value_name = "ORDER", value_parser = parse_joint_order)]
+    pub joint_order: Option<dynctl_codegen::JointOrder>,
     /// Raise (or lower) the ceilings on the description: `bytes=N,nodes=N,depth=N`, any of
     /// them (default: bytes=67108864, nodes=1000000, depth=64).
     #[arg(long, value_name = "LIMITS", value_parser = parse_limits)]
     pub limits: Option<dynctl_codegen::Limits>,
+}
+
+/// Parses `--joint-order`: `file` or `pinocchio`.
+fn parse_joint_order(text: &str) -> Result<dynctl_codegen::JointOrder, String> {
+    dynctl_codegen::JointOrder::from_name(text).ok_or_else(|| {
+        format!(
+            "unknown joint order `{text}` (expected {})",
+            dynctl_codegen::JointOrder::NAMES.join(" or ")
+        )
+    })
 }
 
 /// Parses `--limits`: comma-separated `bytes=N`, `nodes=N`, `depth=N`, the rest the defaults.
@@ -76,6 +90,7 @@ impl ParseArgs {
             allow_nonphysical_inertia: self.allow_nonphysical_inertia,
             allow_massless: self.allow_massless,
             floating_base: self.floating_base,
+            joint_order: self.joint_order.unwrap_or_default(),
             limits: self.limits.unwrap_or_default(),
         }
     }

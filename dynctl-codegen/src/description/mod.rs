@@ -1,8 +1,9 @@
 //! Robot descriptions: URDF and dynctl's YAML format, parsed and validated into a [`Model`].
 //!
 //! Both formats go through the same checks: names unique, one tree with a single root, unit
-//! axes, physical masses and inertias. Moving joints are numbered depth-first over the tree
-//! (children in document order); fixed joints are merged into their parent body with their
+//! axes, physical masses and inertias, and no motion that moves no mass. Moving joints are
+//! numbered depth-first over the tree (children in document order, or by joint name as
+//! Pinocchio orders them: [`JointOrder`]); fixed joints are merged into their parent body with their
 //! inertias lumped exactly, and every link stays addressable as a [`Frame`](dynctl_runtime::Frame).
 //! Mimic relations are read into [`Joint::mimic`](dynctl_runtime::Joint::mimic) but not
 //! enforced: mimic joints remain independent coordinates.
@@ -19,7 +20,7 @@ mod yaml;
 
 pub use error::{Error, ErrorKind};
 pub use limits::{Limits, MAX_BYTES, MAX_DEPTH, MAX_NODES};
-pub use options::{ParseOptions, Parsed, Warning};
+pub use options::{JointOrder, ParseOptions, Parsed, Warning};
 
 use options::Policy;
 

@@ -32,6 +32,9 @@ pub struct ParseOptions {
     /// world). A URDF `floating` joint from a massless root link to the base makes the base
     /// free-flying whatever this says.
     pub floating_base: bool,
+    /// How sibling joints (joints with the same parent link) are ordered in the model
+    /// (default: [`JointOrder::File`], the order of the description).
+    pub joint_order: JointOrder,
     /// The ceilings on the description's size, document nodes and nesting depth (default:
     /// [`Limits::DEFAULT`]); a description over one is refused with
     /// [`ErrorKind::LimitExceeded`](super::ErrorKind::LimitExceeded).
@@ -45,8 +48,57 @@ impl ParseOptions {
         allow_nonphysical_inertia: false,
         allow_massless: false,
         floating_base: false,
+        joint_order: JointOrder::File,
         limits: Limits::DEFAULT,
     };
+}
+
+/// The order of sibling joints. Joints are numbered depth-first over the tree, so a parent
+/// comes before its children either way; this chooses which child subtree comes first where a
+/// link has several (a quadruped's legs, a humanoid's arms and legs).
+///
+/// ```
+/// use dynctl_codegen::{parse_with, Format, JointOrder, ParseOptions};
+/// let leg = |name: &str| format!(
+///     r#"<link name="{name}"><inertial><mass value="1"/>
+///        <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+///        <joint name="{name}_hip" type="continuous"><parent link="trunk"/><child link="{name}"/>
+///        <axis xyz="0 1 0"/></joint>"#
+/// );
+/// let urdf = format!(r#"<robot name="q"><link name="trunk"/>{}{}</robot>"#, leg("FR"), leg("FL"));
+/// let names = |order| {
+///     let options = ParseOptions { joint_order: order, ..ParseOptions::DEFAULT };
+///     let model = parse_with(&urdf, "q.urdf", Format::Urdf, options).unwrap().model;
+///     model.joints.iter().map(|j| j.name.clone()).collect::<Vec<_>>()
+/// };
+/// assert_eq!(names(JointOrder::File), ["FR_hip", "FL_hip"]);
+/// assert_eq!(names(JointOrder::Pinocchio), ["FL_hip", "FR_hip"]);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum JointOrder {
+    /// Siblings in the order the description lists their joints (dynctl's convention).
+    #[default]
+    File,
+    /// Siblings by the name of their joint, in byte order: the order Pinocchio's URDF parser
+    /// gives, so `q`, `v` and every joint-space quantity line up with a Pinocchio model of the
+    /// same file (`model.names[1:]`). Pinocchio walks urdfdom's tree, whose links list their
+    /// children in the order `ModelInterface::initTree` meets them: it iterates the joints
+    /// from a `std::map` keyed by joint name.
+    Pinocchio,
+}
+
+impl JointOrder {
+    /// The names the CLI and the macro take: `file`, `pinocchio`.
+    pub const NAMES: [&'static str; 2] = ["file", "pinocchio"];
+
+    /// The order named `name` (`file` or `pinocchio`); `None` for another name.
+    pub fn from_name(name: &str) -> Option<JointOrder> {
+        match name {
+            "file" => Some(JointOrder::File),
+            "pinocchio" => Some(JointOrder::Pinocchio),
+            _ => None,
+        }
+    }
 }
 
 impl Default for ParseOptions {

@@ -2,6 +2,7 @@
 //! validated, ordered depth-first and turned into a [`Model`], fixed joints merged.
 
 use super::error::{Ctx, Error, ErrorKind};
+use super::options::JointOrder;
 use super::singular;
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Vec3};
@@ -234,7 +235,8 @@ pub(crate) fn check_pose(
     Ok(())
 }
 
-/// Validates the tree, numbers its moving joints depth-first (children in document order),
+/// Validates the tree, numbers its moving joints depth-first (children in document order, or
+/// by joint name under [`JointOrder::Pinocchio`]),
 /// merges fixed joints into their parent bodies and collects the frames.
 pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
     let RawRobot {
@@ -252,7 +254,13 @@ pub(crate) fn build(ctx: Ctx<'_>, robot: RawRobot) -> Result<Model, Error> {
     }
     let link_index = unique_names(ctx, "link", links.iter().map(|l| (&*l.name, l.line)))?;
     let joint_index = unique_names(ctx, "joint", joints.iter().map(|j| (&*j.name, j.line)))?;
-    let topology = Topology::connect(ctx, &links, &joints, &link_index)?;
+    let mut topology = Topology::connect(ctx, &links, &joints, &link_index)?;
+    if ctx.policy.options.joint_order == JointOrder::Pinocchio {
+        // Pinocchio's order: each link's child joints by name, byte-wise (a `std::map`).
+        for children in &mut topology.children {
+            children.sort_by(|&a, &b| joints[a].name.cmp(&joints[b].name));
+        }
+    }
     let root = topology.root(ctx, &links, &joints)?;
     // Inertias of the links about their own frames, validated.
     let mut link_inertia = Vec::with_capacity(links.len());
