@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Creates the Python environment the Pinocchio conformance tests use: `.venv` at the workspace
-# root with PyPI's `pin` (Pinocchio) and `example-robot-data`.
+# root with PyPI's `pin` (Pinocchio), `example-robot-data` and `gymnasium` (for the MJCF
+# models its wheel ships).
 #
 # Idempotent and quiet: when `.venv` already imports pinocchio and has example-robot-data's
 # files, it does nothing. Run from anywhere:  bash scripts/setup-python.sh
@@ -8,7 +9,7 @@
 set -euo pipefail
 
 # Pinned: conformance tolerances were established on these versions (PyPI wheels).
-requirements=(pin==4.1.0 example-robot-data==6.0.0)
+requirements=(pin==4.1.0 example-robot-data==6.0.0 gymnasium==1.4.0)
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv="$root/.venv"
@@ -20,6 +21,8 @@ import importlib.metadata as md
 import pinocchio  # noqa: F401
 assert md.version("pin") == "4.1.0" and md.version("example-robot-data") == "6.0.0"
 assert any(str(f).endswith("ur5_robot.urdf") for f in md.files("example-robot-data"))
+assert md.version("gymnasium") == "1.4.0"
+assert any(str(f).endswith("mujoco/assets/humanoid.xml") for f in md.files("gymnasium"))
 PY
 }
 

@@ -26,7 +26,7 @@
 //! ## The parser alone, for the run-time `GenericModel`
 //!
 //! With `dynctl-codegen = { version = "0.1", default-features = false }` the crate is the
-//! description parser: [`load_model`] (a file), [`parse_urdf`], [`parse_yaml`] and
+//! description parser: [`load_model`] (a file), [`parse_urdf`], [`parse_mjcf`], [`parse_yaml`] and
 //! [`parse_with`] (text, with [`ParseOptions`]) validate the description and return the
 //! runtime's [`Model`], with errors naming the file, line and element ([`Error`]). No code
 //! generator is compiled. The model drives `dynctl_runtime::GenericModel` (the generic
@@ -71,8 +71,8 @@ pub mod sym;
 pub mod trace;
 
 pub use description::{
-    load_model, load_model_with, parse, parse_urdf, parse_with, parse_yaml, Error, ErrorKind,
-    Format, Limits, ParseOptions, Parsed, Warning,
+    load_model, load_model_with, parse, parse_mjcf, parse_urdf, parse_with, parse_yaml, Constraint,
+    ConstraintKind, Error, ErrorKind, Format, Limits, ParseOptions, Parsed, Warning,
 };
 pub use dynctl_runtime::registry::{Function, Group};
 pub use dynctl_runtime::Model;

@@ -1,6 +1,7 @@
-//! Robot descriptions: URDF and dynctl's YAML format, parsed and validated into a [`Model`].
+//! Robot descriptions: URDF, MJCF (MuJoCo's XML) and dynctl's YAML format, parsed and
+//! validated into a [`Model`].
 //!
-//! Both formats go through the same checks: names unique, one tree with a single root, unit
+//! Every format goes through the same checks: names unique, one tree with a single root, unit
 //! axes, physical masses and inertias. Moving joints are numbered depth-first over the tree
 //! (children in document order); fixed joints are merged into their parent body with their
 //! inertias lumped exactly, and every link stays addressable as a [`Frame`](dynctl_runtime::Frame).
@@ -10,6 +11,7 @@
 mod error;
 mod limits;
 mod lines;
+mod mjcf;
 mod options;
 mod tree;
 mod urdf;
@@ -17,6 +19,7 @@ mod yaml;
 
 pub use error::{Error, ErrorKind};
 pub use limits::{Limits, MAX_BYTES, MAX_DEPTH, MAX_NODES};
+pub use mjcf::{Constraint, ConstraintKind};
 pub use options::{ParseOptions, Parsed, Warning};
 
 use options::Policy;
@@ -29,31 +32,78 @@ use std::path::Path;
 pub enum Format {
     /// URDF (XML).
     Urdf,
+    /// MJCF, MuJoCo's XML (root element `<mujoco>`).
+    Mjcf,
     /// dynctl's YAML format (`docs/yaml-format.md`).
     Yaml,
 }
 
 impl Format {
-    /// The format of `path` with contents `text`: by extension (`.urdf`/`.xml`,
-    /// `.yaml`/`.yml`), otherwise XML when the first non-blank character is `<`.
+    /// The format of `path` with contents `text`. XML (a `.urdf`, `.xml` or `.mjcf` file, or
+    /// any text whose first non-blank character is `<`) is MJCF when its root element is
+    /// `<mujoco>` and URDF otherwise, whatever the extension says (so an MJCF file is never
+    /// read as URDF, nor a URDF file as MJCF); `.yaml`/`.yml` and other text are YAML.
+    ///
+    /// ```
+    /// use dynctl_codegen::Format;
+    /// use std::path::Path;
+    /// let mjcf = "<?xml version=\"1.0\"?>\n<!-- a model -->\n<mujoco model=\"m\"/>";
+    /// assert_eq!(Format::detect(Path::new("robot.urdf"), mjcf), Format::Mjcf);
+    /// assert_eq!(Format::detect(Path::new("robot.xml"), "<robot name=\"r\"/>"), Format::Urdf);
+    /// ```
     pub fn detect(path: &Path, text: &str) -> Format {
         let ext = path
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
-            Some("urdf" | "xml") => Format::Urdf,
-            Some("yaml" | "yml") => Format::Yaml,
-            _ if text.trim_start().starts_with('<') => Format::Urdf,
-            _ => Format::Yaml,
+        let xml = match ext.as_deref() {
+            Some("urdf" | "xml" | "mjcf") => true,
+            Some("yaml" | "yml") => false,
+            _ => text.trim_start().starts_with('<'),
+        };
+        match (xml, root_tag(text)) {
+            (true, Some("mujoco")) => Format::Mjcf,
+            (true, _) => Format::Urdf,
+            (false, _) => Format::Yaml,
         }
     }
+}
+
+/// The name of the root element of an XML text: the first tag after the declaration,
+/// processing instructions, comments and a doctype; `None` when there is none.
+fn root_tag(text: &str) -> Option<&str> {
+    let mut rest = text.trim_start();
+    loop {
+        let (open, close) = if rest.starts_with("<?") {
+            ("<?", "?>")
+        } else if rest.starts_with("<!--") {
+            ("<!--", "-->")
+        } else if rest.starts_with("<!") {
+            ("<!", ">")
+        } else {
+            break;
+        };
+        let end = rest[open.len()..].find(close)? + open.len() + close.len();
+        rest = rest[end..].trim_start();
+    }
+    let name = rest.strip_prefix('<')?;
+    let len = name
+        .find(|c: char| c.is_whitespace() || c == '>' || c == '/')
+        .unwrap_or(name.len());
+    Some(&name[..len])
 }
 
 /// Parses a URDF document with the default (strict) [`ParseOptions`]. `file` is the name used
 /// in error messages.
 pub fn parse_urdf(text: &str, file: &str) -> Result<Model, Error> {
     urdf::parse(text, file, &Policy::default())
+}
+
+/// Parses an MJCF (MuJoCo XML) document with the default (strict) [`ParseOptions`]. `file`
+/// is the name used in error messages, and its directory is where `<include file>` names are
+/// resolved. The equality constraints are left out: [`parse_with`] returns them.
+pub fn parse_mjcf(text: &str, file: &str) -> Result<Model, Error> {
+    mjcf::parse(text, file, &Policy::default()).map(|(model, _)| model)
 }
 
 /// Parses a dynctl YAML description with the default (strict) [`ParseOptions`]. `file` is the
@@ -94,17 +144,19 @@ pub fn parse_with(
     options: ParseOptions,
 ) -> Result<Parsed, Error> {
     let policy = Policy::new(options);
-    let model = match format {
-        Format::Urdf => urdf::parse(text, file, &policy)?,
-        Format::Yaml => yaml::parse(text, file, &policy)?,
+    let (model, constraints) = match format {
+        Format::Urdf => (urdf::parse(text, file, &policy)?, Vec::new()),
+        Format::Mjcf => mjcf::parse(text, file, &policy)?,
+        Format::Yaml => (yaml::parse(text, file, &policy)?, Vec::new()),
     };
     Ok(Parsed {
         model,
         warnings: policy.into_warnings(),
+        constraints,
     })
 }
 
-/// Loads a robot description (URDF or YAML, chosen by [`Format::detect`]) with the default
+/// Loads a robot description (URDF, MJCF or YAML, chosen by [`Format::detect`]) with the default
 /// (strict) [`ParseOptions`]. Errors name the path as given.
 pub fn load_model(path: impl AsRef<Path>) -> Result<Model, Error> {
     load_model_with(path, ParseOptions::default()).map(|p| p.model)

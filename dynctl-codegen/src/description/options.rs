@@ -72,6 +72,10 @@ pub struct Parsed {
     pub model: Model,
     /// What [`ParseOptions`] let through, in document order (empty with the defaults).
     pub warnings: Vec<Warning>,
+    /// The description's equality constraints (MJCF `<equality>`), which the model, a tree,
+    /// has no place for: read and checked, for the constrained dynamics to come (empty for
+    /// URDF and YAML).
+    pub constraints: Vec<super::Constraint>,
 }
 
 /// The options of one parse and the warnings it collects (shared by the format parsers

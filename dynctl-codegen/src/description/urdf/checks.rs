@@ -75,7 +75,7 @@ pub(super) fn element(xml: Xml<'_>, tag: &str, n: Node<'_, '_>) -> Result<(), Er
 }
 
 /// The components of `text` when it is exactly `count` finite numbers.
-pub(super) fn components(text: &str, count: usize) -> Option<Vec<f64>> {
+pub(in crate::description) fn components(text: &str, count: usize) -> Option<Vec<f64>> {
     let parts: Vec<f64> = text
         .split_whitespace()
         .map(|s| s.parse::<f64>().ok().filter(|x| x.is_finite()))

@@ -6,6 +6,10 @@
 mod checks;
 mod read;
 
+// Shared with the MJCF reader: strict numbers, quaternions and the limited XML parse.
+pub(in crate::description) use checks::components;
+pub(in crate::description) use read::quaternion_matrix;
+
 use super::error::{Ctx, Error, ErrorKind};
 use super::limits::{self, Limit};
 use super::lines::LineIndex;
@@ -83,10 +87,13 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
         return Err(xml.err(
             ErrorKind::Schema,
             robot,
-            format!(
-                "root element is <{}>, expected <robot>",
-                robot.tag_name().name()
-            ),
+            match robot.tag_name().name() {
+                "mujoco" => "root element is <mujoco>: this is an MJCF (MuJoCo) file, not URDF \
+                             (load it as MJCF: `load_model` or `Format::detect` choose MJCF for \
+                             a `<mujoco>` root, or `Format::Mjcf`)"
+                    .to_string(),
+                other => format!("root element is <{other}>, expected <robot>"),
+            },
         ));
     }
     let x_links: Vec<Node<'_, '_>> = children(robot, "link").collect();
@@ -113,7 +120,10 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
 }
 
 /// Parses the XML within the size, node and depth limits of the parse's options.
-fn read_document<'i>(ctx: Ctx<'_>, text: &'i str) -> Result<Document<'i>, Error> {
+pub(in crate::description) fn read_document<'i>(
+    ctx: Ctx<'_>,
+    text: &'i str,
+) -> Result<Document<'i>, Error> {
     let limits = ctx.policy.options.limits;
     limits::check_bytes(ctx, text.len())?;
     let options = ParsingOptions {

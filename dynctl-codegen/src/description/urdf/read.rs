@@ -39,7 +39,7 @@ fn origin(o: Option<Node<'_, '_>>) -> Pose<f64> {
 
 /// The rotation of the quaternion `[x, y, z, w]` (normalised here; `checks` has rejected a
 /// zero one).
-fn quaternion_matrix(q: [f64; 4]) -> Mat3<f64> {
+pub(in crate::description) fn quaternion_matrix(q: [f64; 4]) -> Mat3<f64> {
     let norm = q.iter().map(|c| c * c).sum::<f64>().sqrt();
     let [x, y, z, w] = q.map(|c| c / norm);
     let m = [

@@ -1,0 +1,811 @@
+//! The `<worldbody>` tree read into raw links and joints: a link per body (and per site, fixed
+//! to its body), a joint per hinge or slide, a fixed joint for a body without joints, a
+//! `floating` joint for the free joint of a top-level body. Several joints in one body become
+//! a chain through massless links (`{body}:{joint}`, not frames of the model), each joint
+//! turning about its anchor as MuJoCo composes them.
+
+use super::defaults::{Item, Val, MAIN};
+use super::source::El;
+use super::{geom, FromGeom, Mj};
+use crate::description::error::{Ctx, Error, ErrorKind};
+use crate::description::options::Policy;
+use crate::description::tree::{self, RawInertial, RawJoint, RawKind, RawLink};
+use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Sym3, Vec3};
+use dynctl_runtime::{Actuator, JointKind, JointLimits, Model};
+use std::collections::{HashMap, HashSet};
+
+/// The name of the world body, MuJoCo's and the fixed base's.
+const WORLD: &str = "world";
+
+/// A body's children dynctl reads, or knows to play no part in the dynamics.
+const BODY_CHILDREN: &[&str] = &[
+    "inertial",
+    "joint",
+    "freejoint",
+    "geom",
+    "site",
+    "camera",
+    "light",
+    "body",
+    "plugin",
+];
+/// A body's children that would change the model and are not supported.
+const REFUSED: &[&str] = &["frame", "composite", "flexcomp", "attach", "replicate"];
+
+/// What the tree needs after [`tree::build`]: its own policy (every check that names a file
+/// has run here, at the element, so the build's repeats are not recorded twice) and the chain
+/// links that are no frames.
+pub(super) struct Scratch {
+    policy: Policy,
+    hidden: HashSet<String>,
+}
+
+impl Scratch {
+    /// The context [`tree::build`] runs in.
+    pub(super) fn ctx<'s>(&'s self, file: &'s str) -> Ctx<'s> {
+        Ctx {
+            file,
+            policy: &self.policy,
+        }
+    }
+
+    /// The model without the frames of the joint chains' massless links.
+    pub(super) fn finish(self, mut model: Model) -> Model {
+        model.frames.retain(|f| !self.hidden.contains(&f.name));
+        model
+    }
+}
+
+/// A hinge or slide joint as read.
+struct Hinge<'a> {
+    el: El<'a>,
+    name: String,
+    /// Whether the name is made up (the joint has none).
+    made: bool,
+    kind: JointKind,
+    /// The anchor in the body frame.
+    pos: [f64; 3],
+    axis: [f64; 3],
+    /// MuJoCo's `ref`: the coordinate at which the body is as written.
+    reference: f64,
+    limits: JointLimits,
+    actuator: Actuator,
+}
+
+/// The walk's output and bookkeeping.
+struct Walk<'m, 'a> {
+    mj: &'m Mj<'a>,
+    links: Vec<RawLink>,
+    joints: Vec<RawJoint>,
+    /// The element each link comes from (`None`: the world, a chain link).
+    origin: Vec<Option<El<'a>>>,
+    /// Names given in the file: bodies and sites (one namespace, the frames'), joints.
+    frames: HashMap<String, El<'a>>,
+    joint_names: HashMap<String, El<'a>>,
+    /// Names made up (unnamed elements, fixed joints, chain links): made unique at the end.
+    made_links: Vec<usize>,
+    made_joints: Vec<usize>,
+    /// Chain links.
+    hidden: Vec<usize>,
+    /// The top-level body with the free joint.
+    free: Option<El<'a>>,
+}
+
+/// Reads the bodies of every `<worldbody>` among `top`.
+pub(super) fn read<'a>(
+    mj: &Mj<'a>,
+    top: &[El<'a>],
+) -> Result<(Vec<RawLink>, Vec<RawJoint>, Scratch), Error> {
+    let mut w = Walk {
+        mj,
+        links: vec![link(WORLD.into(), None, None)],
+        joints: Vec::new(),
+        origin: vec![None],
+        frames: HashMap::new(),
+        joint_names: HashMap::new(),
+        made_links: Vec::new(),
+        made_joints: Vec::new(),
+        hidden: Vec::new(),
+        free: None,
+    };
+    // (body, parent link, inherited class)
+    let mut stack: Vec<(El<'a>, usize, &'a str)> = Vec::new();
+    let mut top_level = 0;
+    for &world in top.iter().filter(|e| e.tag() == "worldbody") {
+        let children = mj.src.children(world);
+        w.check_children(&children, "<worldbody>")?;
+        for (k, &c) in children.iter().enumerate() {
+            match c.tag() {
+                "joint" | "freejoint" => {
+                    return Err(mj.src.err(
+                        ErrorKind::Schema,
+                        c,
+                        "<worldbody> cannot have joints (the world does not move)",
+                    ))
+                }
+                "site" => w.site(mj.classes.item(&mj.src, c, MAIN)?, 0, k)?,
+                "body" => top_level += 1,
+                _ => {}
+            }
+        }
+        stack.extend(
+            children
+                .iter()
+                .rev()
+                .filter(|c| c.tag() == "body")
+                .map(|&c| (c, 0, MAIN)),
+        );
+    }
+    while let Some((el, parent, class)) = stack.pop() {
+        let (body, class, children) = w.body(el, parent, class)?;
+        stack.extend(children.into_iter().rev().map(|c| (c, body, class)));
+    }
+    if let Some(free) = w.free {
+        w.check_free(free, top_level)?;
+    }
+    w.finish()
+}
+
+/// A raw link.
+fn link(name: String, line: Option<usize>, inertial: Option<RawInertial>) -> RawLink {
+    RawLink {
+        name,
+        line,
+        inertial,
+        offset: None,
+    }
+}
+
+/// A rigid joint from `parent` to `child` at `origin`.
+fn fixed(parent: &str, child: &str, origin: Pose<f64>) -> RawJoint {
+    RawJoint {
+        name: format!("{child}_fixed"),
+        line: None,
+        kind: RawKind::Fixed,
+        parent: parent.into(),
+        child: child.into(),
+        origin,
+        axis: [0.0, 0.0, 1.0],
+        limits: None,
+        mimic: None,
+        actuator: Actuator::default(),
+    }
+}
+
+impl<'m, 'a> Walk<'m, 'a> {
+    /// Refuses the children of a body (or the world) `owner` dynctl does not know or support.
+    fn check_children(&self, children: &[El<'a>], owner: &str) -> Result<(), Error> {
+        for &c in children {
+            let tag = c.tag();
+            if REFUSED.contains(&tag) {
+                return Err(self.mj.src.err(
+                    ErrorKind::Schema,
+                    c,
+                    format!("{owner}: <{tag}> is not supported yet"),
+                ));
+            }
+            if !BODY_CHILDREN.contains(&tag) {
+                return Err(self.mj.src.err(
+                    ErrorKind::Schema,
+                    c,
+                    format!("{owner}: <{tag}> is not an element of a body"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Records a name written in the file; a second element with it is an error.
+    fn claim(&mut self, joint: bool, name: &str, el: El<'a>, what: &str) -> Result<(), Error> {
+        let names = match joint {
+            true => &mut self.joint_names,
+            false => &mut self.frames,
+        };
+        if let Some(&first) = names.get(name) {
+            let src = &self.mj.src;
+            return Err(src.err(
+                ErrorKind::Duplicate,
+                el,
+                format!(
+                    "{what} `{name}`: the name is taken (first at {}:{}){}",
+                    src.file(first),
+                    src.line(first),
+                    if joint {
+                        ""
+                    } else {
+                        "; bodies and sites are frames, which share one namespace"
+                    }
+                ),
+            ));
+        }
+        names.insert(name.to_string(), el);
+        Ok(())
+    }
+
+    /// The name of `el` (claimed), or `made` when it has none.
+    fn name(
+        &mut self,
+        el: El<'a>,
+        joint: bool,
+        what: &str,
+        made: String,
+    ) -> Result<(String, bool), Error> {
+        match el.attribute("name") {
+            Some(n) => {
+                self.claim(joint, n, el, what)?;
+                Ok((n.to_string(), false))
+            }
+            None => Ok((made, true)),
+        }
+    }
+
+    /// Adds a link (and the joint that attaches it, if any).
+    fn push(
+        &mut self,
+        l: RawLink,
+        made: bool,
+        origin: Option<El<'a>>,
+        j: Option<(RawJoint, bool)>,
+    ) -> usize {
+        if made {
+            self.made_links.push(self.links.len());
+        }
+        self.links.push(l);
+        self.origin.push(origin);
+        if let Some((j, made)) = j {
+            if made {
+                self.made_joints.push(self.joints.len());
+            }
+            self.joints.push(j);
+        }
+        self.links.len() - 1
+    }
+
+    /// A `<site>` (the `k`-th child of its body) as a massless link fixed to `parent`.
+    fn site(&mut self, item: Item<'a>, parent: usize, k: usize) -> Result<(), Error> {
+        let mj = self.mj;
+        let body = self.links[parent].name.clone();
+        let (name, made) = self.name(item.el, false, "site", format!("{body}Site_{k}"))?;
+        let owner = format!("site `{name}`");
+        let attr = |a: &'a str| mj.classes.attr(item, a);
+        let pose = match attr("fromto") {
+            Some(v) => {
+                let f = mj.numbers::<6>(v, &owner)?;
+                let d = [f[3] - f[0], f[4] - f[1], f[5] - f[2]];
+                Pose {
+                    rot: super::values::z_to(mj.direction(v, &owner, d)?),
+                    trans: Vec3([0, 1, 2].map(|i| (f[i] + f[i + 3]) / 2.0)),
+                }
+            }
+            None => mj.placement(item.el, &attr, &owner)?,
+        };
+        let line = Some(mj.src.line(item.el));
+        let mut j = fixed(&body, &name, pose);
+        j.line = line;
+        self.push(link(name, line, None), made, Some(item.el), Some((j, true)));
+        Ok(())
+    }
+
+    /// One `<body>` under link `parent`: its links and joints and its sites; returns its link,
+    /// the class its children inherit and its child bodies.
+    fn body(
+        &mut self,
+        el: El<'a>,
+        parent: usize,
+        class: &'a str,
+    ) -> Result<(usize, &'a str, Vec<El<'a>>), Error> {
+        let mj = self.mj;
+        let parent_name = self.links[parent].name.clone();
+        let (name, made) = self.name(el, false, "body", format!("{parent_name}Bis"))?;
+        let owner = format!("body `{name}`");
+        let class = match el.attribute("childclass") {
+            Some(c) => mj.classes.known(&mj.src, el, c)?,
+            None => class,
+        };
+        let pose = mj.placement(el, &|a| mj.own(el, a), &owner)?;
+        let children = mj.src.children(el);
+        self.check_children(&children, &owner)?;
+        let inertial = self.inertial(&children, class, &owner)?;
+        let line = Some(mj.src.line(el));
+        let mut hinges = Vec::new();
+        for &c in children
+            .iter()
+            .filter(|c| matches!(c.tag(), "joint" | "freejoint"))
+        {
+            let k = hinges.len() + usize::from(self.free == Some(el));
+            match self.joint(mj.classes.item(&mj.src, c, class)?, &name, k, parent == 0)? {
+                Some(h) => hinges.push(h),
+                None if self.free.is_some() => return Err(self.second_free(c)),
+                None => self.free = Some(el),
+            }
+        }
+        let body =
+            match (self.free == Some(el), hinges.is_empty()) {
+                (true, false) => return Err(mj.src.err(
+                    ErrorKind::UnsupportedJoint,
+                    hinges[0].el,
+                    format!(
+                        "{owner}: a free joint and other joints in one body (MuJoCo refuses it)"
+                    ),
+                )),
+                (true, true) => {
+                    let mut j = fixed(&parent_name, &name, Pose::identity());
+                    j.kind = RawKind::Floating;
+                    self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
+                }
+                (false, true) => {
+                    let j = fixed(&parent_name, &name, pose);
+                    self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
+                }
+                (false, false) => self.chain(el, parent, pose, (name, made), inertial, hinges),
+            };
+        for (k, &s) in children.iter().filter(|c| c.tag() == "site").enumerate() {
+            self.site(mj.classes.item(&mj.src, s, class)?, body, k)?;
+        }
+        let bodies = children.into_iter().filter(|c| c.tag() == "body").collect();
+        Ok((body, class, bodies))
+    }
+
+    /// The links and joints of a body with hinge and slide joints: joint i turns about its
+    /// anchor `pᵢ`, so from the body frame B₀ (the parent's frame composed with the body's
+    /// pose) the joint frames are Jᵢ = Jᵢ₋₁ T(pᵢ − pᵢ₋₁) Xᵢ(−refᵢ) Xᵢ(qᵢ) (J₀ = B₀, p₀ = 0) and
+    /// the body frame is Jₖ T(−pₖ): MuJoCo's Bᵢ = Bᵢ₋₁ T(pᵢ) Xᵢ(qᵢ − refᵢ) T(−pᵢ).
+    fn chain(
+        &mut self,
+        el: El<'a>,
+        parent: usize,
+        pose: Pose<f64>,
+        (name, made): (String, bool),
+        inertial: Option<RawInertial>,
+        hinges: Vec<Hinge<'a>>,
+    ) -> usize {
+        let line = Some(self.mj.src.line(el));
+        let count = hinges.len();
+        let mut from = self.links[parent].name.clone();
+        let mut frame = pose;
+        let mut anchor = [0.0; 3];
+        let mut body = parent;
+        for (k, h) in hinges.into_iter().enumerate() {
+            let step = Vec3(h.pos) - Vec3(anchor);
+            let origin = frame.compose(&Pose {
+                rot: Mat3::identity(),
+                trans: step,
+            });
+            let origin = origin.compose(&joint_pose(h.kind, h.axis, -h.reference));
+            let last = k + 1 == count;
+            let link_name = match last {
+                true => name.clone(),
+                false => format!("{name}:{}", h.name),
+            };
+            let mut l = link(link_name.clone(), line, None);
+            if last {
+                l.inertial = inertial.clone();
+                l.offset = (h.pos != [0.0; 3]).then(|| Pose {
+                    rot: Mat3::identity(),
+                    trans: -Vec3(h.pos),
+                });
+            }
+            let joint = RawJoint {
+                name: h.name,
+                line: Some(self.mj.src.line(h.el)),
+                kind: RawKind::Moving(h.kind),
+                parent: from,
+                child: link_name.clone(),
+                origin,
+                axis: h.axis,
+                limits: Some(h.limits),
+                mimic: None,
+                actuator: h.actuator,
+            };
+            let chain_link = !last;
+            let made_link = (last && made) || chain_link;
+            body = self.push(l, made_link, Some(el), Some((joint, h.made)));
+            if chain_link {
+                self.hidden.push(body);
+            }
+            from = link_name;
+            frame = Pose::identity();
+            anchor = h.pos;
+        }
+        body
+    }
+
+    /// The error for a second free joint.
+    fn second_free(&self, c: El<'a>) -> Error {
+        let first = self
+            .free
+            .map(|f| format!(" (body `{}`)", f.attribute("name").unwrap_or("?")));
+        self.mj.src.err(
+            ErrorKind::UnsupportedJoint,
+            c,
+            format!(
+                "a second free joint{}: dynctl models one free-flying base",
+                first.unwrap_or_default()
+            ),
+        )
+    }
+
+    /// A free base must be the world's one body, and the world carry no sites (a free-flying
+    /// model has no frames fixed in the world).
+    fn check_free(&self, free: El<'a>, top_level: usize) -> Result<(), Error> {
+        let why = if top_level > 1 {
+            Some(format!("the world has {top_level} bodies"))
+        } else if self
+            .joints
+            .iter()
+            .any(|j| j.parent == WORLD && j.kind == RawKind::Fixed)
+        {
+            Some("the world has sites".to_string())
+        } else {
+            None
+        };
+        match why {
+            Some(why) => Err(self.mj.src.err(
+                ErrorKind::UnsupportedJoint,
+                free,
+                format!(
+                    "a free joint makes its body the free-flying base, which must be the world's                      only body; {why} (dynctl models one robot on a free-flying base)"
+                ),
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// A `<joint>` or `<freejoint>` of body `body` (its `k`-th): `None` for a free joint (which
+    /// must be in a top-level body and carry no armature, damping or friction).
+    fn joint(
+        &mut self,
+        item: Item<'a>,
+        body: &str,
+        k: usize,
+        top: bool,
+    ) -> Result<Option<Hinge<'a>>, Error> {
+        let mj = self.mj;
+        let el = item.el;
+        let free_element = el.tag() == "freejoint";
+        let attr = |a: &'a str| match free_element {
+            true => mj.own(el, a),
+            false => mj.classes.attr(item, a),
+        };
+        let made = match free_element {
+            true => format!("{body}_free"),
+            false => format!("{body}Joint_{k}"),
+        };
+        let (name, made) = self.name(el, true, "joint", made)?;
+        let owner = format!("joint `{name}`");
+        let ty = if free_element {
+            "free"
+        } else {
+            attr("type").map_or("hinge", |v| v.text)
+        };
+        let kind = match ty {
+            "hinge" => JointKind::Revolute,
+            "slide" => JointKind::Prismatic,
+            "free" => return self.free_joint(el, &attr, &owner, top).map(|()| None),
+            "ball" => {
+                return Err(mj.src.err(
+                    ErrorKind::UnsupportedJoint,
+                    el,
+                    format!(
+                        "{owner}: type `ball` is not supported yet (dynctl models hinge and slide                          joints, and a free joint at the root)"
+                    ),
+                ))
+            }
+            other => {
+                return Err(mj.src.err(
+                    ErrorKind::UnsupportedJoint,
+                    el,
+                    format!("{owner}: unknown joint type `{other}` (MJCF's are free, ball, slide, hinge)"),
+                ))
+            }
+        };
+        let number = |a: &'a str| attr(a).map(|v| mj.non_negative(v, &owner)).transpose();
+        let actuator = Actuator {
+            armature: number("armature")?.unwrap_or(0.0),
+            viscous: number("damping")?.unwrap_or(0.0),
+            coulomb: number("frictionloss")?.unwrap_or(0.0),
+            offset: 0.0,
+        };
+        let axis = match attr("axis") {
+            Some(v) => mj.direction(v, &owner, mj.numbers::<3>(v, &owner)?)?,
+            None => [0.0, 0.0, 1.0],
+        };
+        let pos = attr("pos")
+            .map(|v| mj.numbers::<3>(v, &owner))
+            .transpose()?
+            .unwrap_or_default();
+        let angle = |x: f64| match kind {
+            JointKind::Revolute => mj.compiler.angle(x),
+            JointKind::Prismatic => x,
+        };
+        let reference = attr("ref")
+            .map(|v| mj.number(v, &owner))
+            .transpose()?
+            .map_or(0.0, angle);
+        Ok(Some(Hinge {
+            el,
+            name,
+            made,
+            kind,
+            pos,
+            axis,
+            reference,
+            limits: self.limits(&attr, &owner, angle)?,
+            actuator,
+        }))
+    }
+
+    /// A joint's position limits: `range` when `limited` is `true`, or `auto` (the default)
+    /// and a range is given; unbounded otherwise.
+    fn limits(
+        &self,
+        attr: &dyn Fn(&'a str) -> Option<Val<'a>>,
+        owner: &str,
+        angle: impl Fn(f64) -> f64,
+    ) -> Result<JointLimits, Error> {
+        let mj = self.mj;
+        let range = attr("range")
+            .map(|v| mj.numbers::<2>(v, owner).map(|r| (v, r)))
+            .transpose()?;
+        let limited = match attr("limited") {
+            None => range.is_some(),
+            Some(v) => match v.text {
+                "true" => true,
+                "false" => false,
+                "auto" => range.is_some(),
+                _ => return Err(mj.keyword_error(v, owner, &["true", "false", "auto"])),
+            },
+        };
+        let mut limits = JointLimits {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            velocity: f64::INFINITY,
+            effort: f64::INFINITY,
+        };
+        match (limited, range) {
+            (false, _) => {}
+            (true, Some((v, [lo, hi]))) => {
+                if hi < lo {
+                    return Err(mj.bad(v, owner, "a range `lower upper` with lower ≤ upper"));
+                }
+                (limits.lower, limits.upper) = (angle(lo), angle(hi));
+            }
+            (true, None) => {
+                return Err(mj.src.err(
+                    ErrorKind::Schema,
+                    attr("limited").map_or_else(|| mj.src.root(), |v| v.el),
+                    format!("{owner}: limited, without a `range`"),
+                ))
+            }
+        }
+        Ok(limits)
+    }
+
+    /// Checks a free joint: in a top-level body, without armature, damping or friction (the
+    /// free-flying base has no drive).
+    fn free_joint(
+        &self,
+        el: El<'a>,
+        attr: &dyn Fn(&'a str) -> Option<Val<'a>>,
+        owner: &str,
+        top: bool,
+    ) -> Result<(), Error> {
+        let mj = self.mj;
+        if !top {
+            return Err(mj.src.err(
+                ErrorKind::UnsupportedJoint,
+                el,
+                format!(
+                    "{owner}: a free joint must be in a top-level body (a child of <worldbody>)"
+                ),
+            ));
+        }
+        for a in ["armature", "damping", "frictionloss"] {
+            let Some(v) = attr(a) else { continue };
+            if mj.number(v, owner)? != 0.0 {
+                return Err(mj.src.err(
+                    ErrorKind::UnsupportedJoint,
+                    v.el,
+                    format!(
+                        "{owner}: {a} {} on the free joint is not supported (the free-flying base \
+                         has no drive); set it to 0",
+                        v.text
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// A body's mass data: its `<inertial>`, or the sum of its geoms' as the compiler's
+    /// `inertiafromgeom` says; `None` for a massless body.
+    fn inertial(
+        &self,
+        children: &[El<'a>],
+        class: &'a str,
+        owner: &str,
+    ) -> Result<Option<RawInertial>, Error> {
+        let mj = self.mj;
+        let mut given = children.iter().filter(|c| c.tag() == "inertial");
+        let inertial = given.next().copied();
+        if let Some(&second) = given.next() {
+            return Err(mj.src.err(
+                ErrorKind::Schema,
+                second,
+                format!("{owner}: a second <inertial>"),
+            ));
+        }
+        let from_geom = match mj.compiler.from_geom {
+            FromGeom::Always => true,
+            FromGeom::Auto => inertial.is_none(),
+            FromGeom::Never => false,
+        };
+        if !from_geom {
+            return inertial.map(|i| self.read_inertial(i, owner)).transpose();
+        }
+        let mut sum = Inertia::zero();
+        let mut any = false;
+        for &g in children.iter().filter(|c| c.tag() == "geom") {
+            if let Some(i) = geom::inertia(mj, mj.classes.item(&mj.src, g, class)?, owner)? {
+                sum += i;
+                any = true;
+            }
+        }
+        Ok(any.then(|| about_com(&sum)))
+    }
+
+    /// An `<inertial>`: `pos`, `mass`, `diaginertia` or `fullinertia`, an orientation.
+    fn read_inertial(&self, el: El<'a>, owner: &str) -> Result<RawInertial, Error> {
+        let mj = self.mj;
+        let get = |a: &'a str| mj.own(el, a);
+        let required = |a: &str| {
+            mj.src.err(
+                ErrorKind::Schema,
+                el,
+                format!("{owner}: <inertial> lacks `{a}`"),
+            )
+        };
+        let pos = mj.numbers::<3>(get("pos").ok_or_else(|| required("pos"))?, owner)?;
+        let mass = mj.number(get("mass").ok_or_else(|| required("mass"))?, owner)?;
+        let i =
+            match (get("diaginertia"), get("fullinertia")) {
+                (Some(v), None) => {
+                    let [a, b, c] = mj.numbers::<3>(v, owner)?;
+                    [a, b, c, 0.0, 0.0, 0.0]
+                }
+                (None, Some(v)) => mj.numbers::<6>(v, owner)?,
+                (Some(_), Some(_)) => return Err(mj.src.err(
+                    ErrorKind::Schema,
+                    el,
+                    format!(
+                        "{owner}: <inertial> has both `diaginertia` and `fullinertia`; give one"
+                    ),
+                )),
+                (None, None) => return Err(required("diaginertia` or `fullinertia")),
+            };
+        Ok(RawInertial {
+            mass,
+            com: pos,
+            rot: mj.orientation(el, &get, owner)?,
+            i,
+        })
+    }
+
+    /// The links and joints, made-up names made unique, `settotalmass` applied and every
+    /// inertia checked where it was written.
+    fn finish(mut self) -> Result<(Vec<RawLink>, Vec<RawJoint>, Scratch), Error> {
+        let mj = self.mj;
+        if let Some(total) = mj.compiler.total_mass {
+            let sum: f64 = self
+                .links
+                .iter()
+                .filter_map(|l| l.inertial.as_ref())
+                .map(|i| i.mass)
+                .sum();
+            if !(sum > 0.0) {
+                return Err(mj.src.err(
+                    ErrorKind::InvalidMass,
+                    mj.src.root(),
+                    format!(
+                        "<compiler settotalmass=\"{total}\">: the bodies have no mass to scale"
+                    ),
+                ));
+            }
+            let s = total / sum;
+            for i in self.links.iter_mut().filter_map(|l| l.inertial.as_mut()) {
+                i.mass *= s;
+                i.i = i.i.map(|x| x * s);
+            }
+        }
+        for (l, origin) in self.links.iter().zip(&self.origin) {
+            if let (Some(raw), Some(el)) = (&l.inertial, origin) {
+                tree::inertia(mj.src.ctx(*el), l.line, &format!("body `{}`", l.name), raw)?;
+            }
+        }
+        self.unique_names();
+        let hidden = self
+            .hidden
+            .iter()
+            .map(|&k| self.links[k].name.clone())
+            .collect();
+        let mut options = mj.src.policy.options;
+        options.allow_nonphysical_inertia = true;
+        let scratch = Scratch {
+            policy: Policy::new(options),
+            hidden,
+        };
+        Ok((self.links, self.joints, scratch))
+    }
+
+    /// Renames the made-up names that collide with a given or an earlier made-up one
+    /// (`NAME_2`, `NAME_3`, ...), in the links and in the joints that name them.
+    fn unique_names(&mut self) {
+        let mut taken: HashSet<String> = self.frames.keys().cloned().collect();
+        taken.insert(WORLD.into());
+        let mut renamed: HashMap<String, String> = HashMap::new();
+        for &k in &self.made_links {
+            let name = fresh(&mut taken, &self.links[k].name);
+            if name != self.links[k].name {
+                renamed.insert(self.links[k].name.clone(), name.clone());
+                self.links[k].name = name;
+            }
+        }
+        let mut taken: HashSet<String> = self.joint_names.keys().cloned().collect();
+        for &k in &self.made_joints {
+            self.joints[k].name = fresh(&mut taken, &self.joints[k].name);
+        }
+        for j in &mut self.joints {
+            for end in [&mut j.parent, &mut j.child] {
+                if let Some(new) = renamed.get(end.as_str()) {
+                    *end = new.clone();
+                }
+            }
+        }
+    }
+}
+
+/// `base`, or `base_2`, `base_3`, ... the first not in `taken`, which it joins.
+fn fresh(taken: &mut HashSet<String>, base: &str) -> String {
+    let mut name = base.to_string();
+    let mut k = 2;
+    while taken.contains(&name) {
+        name = format!("{base}_{k}");
+        k += 1;
+    }
+    taken.insert(name.clone());
+    name
+}
+
+/// The transform `X(q)` of a hinge (rotation about `axis`) or slide (translation along it).
+fn joint_pose(kind: JointKind, axis: [f64; 3], q: f64) -> Pose<f64> {
+    match kind {
+        JointKind::Revolute => {
+            let (s, c) = q.sin_cos();
+            Pose {
+                rot: dynctl_runtime::model::axis_rotation::<f64>(axis, s, c),
+                trans: Vec3::zero(),
+            }
+        }
+        JointKind::Prismatic => Pose {
+            rot: Mat3::identity(),
+            trans: Vec3(axis).scale(q),
+        },
+    }
+}
+
+/// Mass data about the centre of mass from an inertia about the body origin.
+fn about_com(i: &Inertia<f64>) -> RawInertial {
+    let m = i.mass;
+    let com = match m > 0.0 {
+        true => i.h.scale(1.0 / m),
+        false => Vec3::zero(),
+    };
+    // Ī = I_c + (the shift `from_com` adds for a point mass at c).
+    let shift = Inertia::from_com(m, com, Sym3::zero()).ibar.0;
+    RawInertial {
+        mass: m,
+        com: com.0,
+        rot: Mat3::identity(),
+        i: [0, 1, 2, 3, 4, 5].map(|k| i.ibar.0[k] - shift[k]),
+    }
+}
