@@ -34,6 +34,9 @@ use serde::Deserialize;
 /// The free-flying-base robots (Solo12, ANYmal, TALOS) against `JointModelFreeFlyer`.
 #[path = "pinocchio_conformance/floating.rs"]
 mod floating;
+/// gymnasium's MJCF models against `buildModelFromMJCF`.
+#[path = "pinocchio_conformance/mjcf.rs"]
+mod mjcf;
 /// How the tests record, report and judge the comparisons.
 #[path = "pinocchio_conformance/record.rs"]
 mod record;
