@@ -319,26 +319,27 @@ impl<'m, 'a> Walk<'m, 'a> {
                 None => self.free = Some(el),
             }
         }
-        let body =
-            match (self.free == Some(el), hinges.is_empty()) {
-                (true, false) => return Err(mj.src.err(
+        let body = match (self.free == Some(el), hinges.is_empty()) {
+            (true, false) => {
+                return Err(mj.src.err(
                     ErrorKind::UnsupportedJoint,
                     hinges[0].el,
                     format!(
                         "{owner}: a free joint and other joints in one body (MuJoCo refuses it)"
                     ),
-                )),
-                (true, true) => {
-                    let mut j = fixed(&parent_name, &name, Pose::identity());
-                    j.kind = RawKind::Floating;
-                    self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
-                }
-                (false, true) => {
-                    let j = fixed(&parent_name, &name, pose);
-                    self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
-                }
-                (false, false) => self.chain(el, parent, pose, (name, made), inertial, hinges),
-            };
+                ))
+            }
+            (true, true) => {
+                let mut j = fixed(&parent_name, &name, Pose::identity());
+                j.kind = RawKind::Floating;
+                self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
+            }
+            (false, true) => {
+                let j = fixed(&parent_name, &name, pose);
+                self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
+            }
+            (false, false) => self.chain(el, parent, pose, (name, made), inertial, hinges),
+        };
         for (k, &s) in children.iter().filter(|c| c.tag() == "site").enumerate() {
             self.site(mj.classes.item(&mj.src, s, class)?, body, k)?;
         }
@@ -667,22 +668,23 @@ impl<'m, 'a> Walk<'m, 'a> {
         };
         let pos = mj.numbers::<3>(get("pos").ok_or_else(|| required("pos"))?, owner)?;
         let mass = mj.number(get("mass").ok_or_else(|| required("mass"))?, owner)?;
-        let i =
-            match (get("diaginertia"), get("fullinertia")) {
-                (Some(v), None) => {
-                    let [a, b, c] = mj.numbers::<3>(v, owner)?;
-                    [a, b, c, 0.0, 0.0, 0.0]
-                }
-                (None, Some(v)) => mj.numbers::<6>(v, owner)?,
-                (Some(_), Some(_)) => return Err(mj.src.err(
+        let i = match (get("diaginertia"), get("fullinertia")) {
+            (Some(v), None) => {
+                let [a, b, c] = mj.numbers::<3>(v, owner)?;
+                [a, b, c, 0.0, 0.0, 0.0]
+            }
+            (None, Some(v)) => mj.numbers::<6>(v, owner)?,
+            (Some(_), Some(_)) => {
+                return Err(mj.src.err(
                     ErrorKind::Schema,
                     el,
                     format!(
                         "{owner}: <inertial> has both `diaginertia` and `fullinertia`; give one"
                     ),
-                )),
-                (None, None) => return Err(required("diaginertia` or `fullinertia")),
-            };
+                ))
+            }
+            (None, None) => return Err(required("diaginertia` or `fullinertia")),
+        };
         Ok(RawInertial {
             mass,
             com: pos,
