@@ -1504,3 +1504,40 @@ fn cli_output_into_a_closed_pipe_ends_quietly() {
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn cli_check_stats_and_generate_read_mjcf() {
+    let run = |args: &[&str], file: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+            .arg(args[0])
+            .arg(fixture(file))
+            .args(&args[1..])
+            .output()
+            .expect("run dynctl-codegen");
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert!(
+            out.status.success(),
+            "{args:?} {file}: {stdout}{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        stdout
+    };
+    let check = run(&["check"], "mjcf_closed_chain.xml");
+    assert!(
+        check.contains("robot: closed_chain\n") && check.contains("dof: 2\n"),
+        "{check}"
+    );
+    assert!(
+        check.contains("equality constraints (read, not part of the model's dynamics):\n")
+            && check.contains("connect `loop`: body `left` to `right`, anchor [0.0, 0.0, -1.0]"),
+        "{check}"
+    );
+    assert!(check.contains("left_tip"), "the site is a frame: {check}");
+    let stats = run(&["stats", "--frame", "tool"], "mjcf_included.xml");
+    assert!(
+        stats_row(&stats, "frame_pose", Some("tool")).is_some(),
+        "{stats}"
+    );
+    let code = run(&["generate", "--tip", "tool"], "mjcf_included.xml");
+    assert!(code.contains("impl") && code.contains("shoulder"), "{code}");
+}

@@ -485,3 +485,18 @@ fn what_is_not_supported_is_refused_at_the_element() {
         &["the world has 2 bodies"],
     );
 }
+
+#[test]
+fn floating_base_asks_for_a_free_joint() {
+    let floating = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    let fixed = "<mujoco><worldbody><body name=\"a\"><joint/><geom size=\"1\"/></body></worldbody></mujoco>";
+    let e = parse_with(fixed, "f.xml", Format::Mjcf, floating).expect_err("no free joint");
+    assert!(e.to_string().contains("<freejoint/>"), "{e}");
+    let free = "<mujoco><worldbody><body name=\"a\"><freejoint/><geom size=\"1\"/></body></worldbody></mujoco>";
+    let parsed =
+        parse_with(free, "f.xml", Format::Mjcf, floating).unwrap_or_else(|e| panic!("{e}"));
+    assert!(parsed.model.is_floating());
+}

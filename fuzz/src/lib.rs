@@ -1,7 +1,7 @@
 //! The bodies of dynctl's fuzz targets (`fuzz_targets/`), run by `scripts/fuzz.sh`.
 //!
-//! - [`urdf`], [`yaml`]: any text either parses into a model that validates or gives an error
-//!   with a message; never a panic.
+//! - [`urdf`], [`mjcf`], [`yaml`]: any text either parses into a model that validates or gives
+//!   an error with a message; never a panic.
 //! - [`pipeline`]: the first byte picks the format (`U`: URDF, anything else: YAML); every
 //!   accepted description with 1 to [`MAX_DOF`] joints traces, and every traced function's
 //!   interpreted graph equals the generic algorithm on `f64` at random states to [`TOL`]
@@ -11,7 +11,7 @@
 
 use dynctl_codegen::emit::{emit, EmitOptions};
 use dynctl_codegen::sym::InputValues;
-use dynctl_codegen::{parse_urdf, parse_yaml, trace, Model};
+use dynctl_codegen::{parse_mjcf, parse_urdf, parse_yaml, trace, Model};
 use dynctl_runtime::registry::{Context, Dims, Function, InputKind, Inputs, Method};
 use dynctl_runtime::Dynamic;
 use dynctl_test_rng::Rng;
@@ -30,6 +30,15 @@ const STATES: usize = 3;
 pub fn urdf(data: &[u8]) {
     if let Ok(text) = std::str::from_utf8(data) {
         check_parse(parse_urdf(text, "fuzz.urdf"));
+    }
+}
+
+/// Parses `data` as MJCF; an error must carry a message. (`<include file>` names resolve
+/// against the working directory: a name the mutations make is almost never a file, and one
+/// that is one is read within the parse's limits like any other.)
+pub fn mjcf(data: &[u8]) {
+    if let Ok(text) = std::str::from_utf8(data) {
+        check_parse(parse_mjcf(text, "fuzz.xml"));
     }
 }
 

@@ -2,7 +2,7 @@
 //! `check --all DIR`: one line per description found under a directory.
 
 use super::triage;
-use dynctl_codegen::{load_model_with, Model};
+use dynctl_codegen::{load_model_with, Constraint, Model};
 use dynctl_runtime::{JointKind, Root};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -10,7 +10,8 @@ use std::path::PathBuf;
 /// Arguments of `check`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: `.urdf`/`.xml` or `.yaml`/`.yml` (otherwise by content).
+    /// The robot description: URDF or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the root
+    /// element is `<mujoco>`) or `.yaml`/`.yml` (otherwise by content).
     #[arg(required_unless_present = "all", conflicts_with = "all")]
     pub robot: Option<PathBuf>,
     /// Check every `.urdf`, `.yaml` and `.yml` file under this directory (recursively) and
@@ -35,8 +36,26 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     };
     let parsed = load_model_with(robot, options)?;
     super::print_warnings(&parsed.warnings);
-    super::print_out(&report(&parsed.model))?;
+    let mut out = report(&parsed.model);
+    out.push_str(&constraints(&parsed.constraints));
+    super::print_out(&out)?;
     Ok(())
+}
+
+/// The equality constraints of an MJCF description, which the model (a tree) does not hold:
+/// listed for the constrained dynamics to come; nothing when there are none.
+fn constraints(list: &[Constraint]) -> String {
+    let mut out = String::new();
+    if !list.is_empty() {
+        let _ = writeln!(
+            out,
+            "equality constraints (read, not part of the model's dynamics):"
+        );
+        for c in list {
+            let _ = writeln!(out, "  {c}");
+        }
+    }
+    out
 }
 
 /// Formats a number without a negative zero.

@@ -8,7 +8,8 @@ use std::path::PathBuf;
 /// Arguments of `generate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: `.urdf`/`.xml` or `.yaml`/`.yml` (otherwise by content).
+    /// The robot description: URDF or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the root
+    /// element is `<mujoco>`) or `.yaml`/`.yml` (otherwise by content).
     pub robot: PathBuf,
     /// The tip frame (a link name); default: the model's default tip.
     #[arg(long)]

@@ -128,14 +128,55 @@ pub(super) fn inertia<'a>(
     let fromto = attr("fromto")
         .map(|v| mj.numbers::<6>(v, &owner))
         .transpose()?;
-    let size = match attr("size") {
-        Some(v) => mj.list(v, &owner, 1, 3)?,
-        None => Vec::new(),
-    };
     let length = fromto.map(|f| {
         let d = Vec3([f[3] - f[0], f[4] - f[1], f[5] - f[2]]);
         d.dot(d).sqrt()
     });
+    let solid = solid(mj, g, ty, length, &owner).map_err(|why| match why {
+        Refusal::Unsupported(why) => refuse(&why),
+        Refusal::Error(e) => e,
+    })?;
+    let pose = match fromto {
+        Some(f) if length.is_some_and(|l| l > 0.0) => {
+            let l = length.unwrap_or(1.0);
+            Pose {
+                rot: z_to([(f[3] - f[0]) / l, (f[4] - f[1]) / l, (f[5] - f[2]) / l]),
+                trans: Vec3([0, 1, 2].map(|i| (f[i] + f[i + 3]) / 2.0)),
+            }
+        }
+        _ => mj.placement(g.el, &attr, &owner)?,
+    };
+    let m = mass.unwrap_or_else(|| density * solid.volume());
+    let [ix, iy, iz] = solid.moments(m);
+    let own = Inertia::from_com(m, Vec3::zero(), Sym3([ix, iy, iz, 0.0, 0.0, 0.0]));
+    Ok(Some(pose.act_inertia(&own)))
+}
+
+/// Why a geom gives no solid: it is not a primitive (the message says why), or an error.
+enum Refusal {
+    Unsupported(String),
+    Error(Error),
+}
+
+impl From<Error> for Refusal {
+    fn from(e: Error) -> Self {
+        Refusal::Error(e)
+    }
+}
+
+/// The solid of geom `g` of type `ty` from its `size` (the half-length from `fromto` when it
+/// has a non-zero `length`).
+fn solid<'a>(
+    mj: &Mj<'a>,
+    g: Item<'a>,
+    ty: &str,
+    length: Option<f64>,
+    owner: &str,
+) -> Result<Solid, Refusal> {
+    let size = match mj.classes.attr(g, "size") {
+        Some(v) => mj.list(v, owner, 1, 3)?,
+        None => Vec::new(),
+    };
     let dim = |k: usize| -> Result<f64, Error> {
         match size.get(k).copied() {
             Some(x) if x > 0.0 => Ok(x),
@@ -152,7 +193,7 @@ pub(super) fn inertia<'a>(
         Some(l) if l > 0.0 => Ok(l / 2.0),
         _ => dim(k),
     };
-    let solid = match ty {
+    Ok(match ty {
         "sphere" => Solid::Sphere { r: dim(0)? },
         "capsule" => Solid::Capsule {
             r: dim(0)?,
@@ -169,34 +210,22 @@ pub(super) fn inertia<'a>(
             radii: [dim(0)?, dim(1)?, half_length(2)?],
         },
         "mesh" | "sdf" => {
-            return Err(refuse(&format!(
+            return Err(Refusal::Unsupported(format!(
                 "dynctl does not compute a `{ty}` geom's inertia"
             )))
         }
-        "plane" | "hfield" => return Err(refuse(&format!("a `{ty}` geom has no volume"))),
+        "plane" | "hfield" => {
+            return Err(Refusal::Unsupported(format!("a `{ty}` geom has no volume")))
+        }
         other => {
-            return Err(mj.src.err(
+            return Err(Refusal::Error(mj.src.err(
                 ErrorKind::Schema,
                 g.el,
                 format!(
                     "{owner}: unknown geom type `{other}` (MJCF's are plane, hfield, sphere, \
                      capsule, ellipsoid, cylinder, box, mesh, sdf)"
                 ),
-            ))
+            )))
         }
-    };
-    let pose = match fromto {
-        Some(f) if length.is_some_and(|l| l > 0.0) => {
-            let l = length.unwrap_or(1.0);
-            Pose {
-                rot: z_to([(f[3] - f[0]) / l, (f[4] - f[1]) / l, (f[5] - f[2]) / l]),
-                trans: Vec3([0, 1, 2].map(|i| (f[i] + f[i + 3]) / 2.0)),
-            }
-        }
-        _ => mj.placement(g.el, &attr, &owner)?,
-    };
-    let m = mass.unwrap_or_else(|| density * solid.volume());
-    let [ix, iy, iz] = solid.moments(m);
-    let own = Inertia::from_com(m, Vec3::zero(), Sym3([ix, iy, iz, 0.0, 0.0, 0.0]));
-    Ok(Some(pose.act_inertia(&own)))
+    })
 }

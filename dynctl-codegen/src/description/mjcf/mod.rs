@@ -175,6 +175,17 @@ pub(crate) fn parse(
         .unwrap_or("MuJoCo Model")
         .to_string();
     let (links, joints, scratch) = body::read(&mj, &top)?;
+    let free = joints
+        .iter()
+        .any(|j| j.kind == super::tree::RawKind::Floating);
+    if policy.options.floating_base && !free {
+        return Err(mj.src.err(
+            ErrorKind::Schema,
+            mj.src.root(),
+            "the `floating_base` option: an MJCF model's base is the world, which does not fly; \
+             a free-flying base is a <freejoint/> in the robot's top-level body",
+        ));
+    }
     let constraints = equality::read(&mj, &top, &links)?;
     let model = tree::build(
         scratch.ctx(file),

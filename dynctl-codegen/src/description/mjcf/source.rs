@@ -75,8 +75,7 @@ pub(super) fn collect_includes(
     let mut seen: HashMap<PathBuf, (String, usize)> = HashMap::new();
     let mut total = main.input_text().len();
     // Depth-first over the documents: (document index, the include elements still to read).
-    let mut pending: Vec<(usize, Vec<(usize, String, usize)>)> =
-        vec![(0, include_elements(main, file, policy)?)];
+    let mut pending: Vec<(usize, Includes)> = vec![(0, include_elements(main, file, policy)?)];
     while let Some((src, mut list)) = pending.pop() {
         let Some((node, name, line)) = list.pop() else {
             continue;
@@ -124,13 +123,12 @@ pub(super) fn collect_includes(
     Ok(included)
 }
 
+/// A document's `<include>` elements still to read: (node index, file, line).
+type Includes = Vec<(usize, String, usize)>;
+
 /// The `<include>` elements of a document (node index, file, line), last first (they are
 /// popped), each with its `file` attribute; the root must be `<mujoco>`.
-fn include_elements(
-    doc: &Document<'_>,
-    file: &str,
-    policy: &Policy,
-) -> Result<Vec<(usize, String, usize)>, Error> {
+fn include_elements(doc: &Document<'_>, file: &str, policy: &Policy) -> Result<Includes, Error> {
     let lines = LineIndex::new(doc.input_text());
     let ctx = Ctx { file, policy };
     let root = doc.root_element();

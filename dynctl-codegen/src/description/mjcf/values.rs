@@ -87,7 +87,7 @@ impl<'a> Mj<'a> {
         d: [f64; 3],
     ) -> Result<[f64; 3], Error> {
         let n = Vec3(d).dot(Vec3(d)).sqrt();
-        if !(n > MIN_NORM) {
+        if n <= MIN_NORM {
             return Err(self.src.err(
                 ErrorKind::ZeroAxis,
                 v.el,
@@ -153,7 +153,7 @@ impl<'a> Mj<'a> {
         let rot = match v.name {
             "quat" => {
                 let [w, x, y, z] = self.numbers::<4>(v, owner)?;
-                if !((w * w + x * x + y * y + z * z).sqrt() > MIN_NORM) {
+                if (w * w + x * x + y * y + z * z).sqrt() <= MIN_NORM {
                     return Err(self.bad(v, owner, "a quaternion `w x y z`, not all zero"));
                 }
                 quaternion_matrix([x, y, z, w])

@@ -4,14 +4,18 @@
 //! a chain through massless links (`{body}:{joint}`, not frames of the model), each joint
 //! turning about its anchor as MuJoCo composes them.
 
-use super::defaults::{Item, Val, MAIN};
+mod inertial;
+mod joint;
+
+use super::defaults::{Item, MAIN};
 use super::source::El;
-use super::{geom, FromGeom, Mj};
+use super::Mj;
 use crate::description::error::{Ctx, Error, ErrorKind};
 use crate::description::options::Policy;
 use crate::description::tree::{self, RawInertial, RawJoint, RawKind, RawLink};
-use dynctl_runtime::spatial::{Inertia, Mat3, Pose, Sym3, Vec3};
-use dynctl_runtime::{Actuator, JointKind, JointLimits, Model};
+use dynctl_runtime::spatial::{Mat3, Pose, Vec3};
+use dynctl_runtime::{Actuator, Model};
+use joint::{joint_pose, Hinge};
 use std::collections::{HashMap, HashSet};
 
 /// The name of the world body, MuJoCo's and the fixed base's.
@@ -54,22 +58,6 @@ impl Scratch {
         model.frames.retain(|f| !self.hidden.contains(&f.name));
         model
     }
-}
-
-/// A hinge or slide joint as read.
-struct Hinge<'a> {
-    el: El<'a>,
-    name: String,
-    /// Whether the name is made up (the joint has none).
-    made: bool,
-    kind: JointKind,
-    /// The anchor in the body frame.
-    pos: [f64; 3],
-    axis: [f64; 3],
-    /// MuJoCo's `ref`: the coordinate at which the body is as written.
-    reference: f64,
-    limits: JointLimits,
-    actuator: Actuator,
 }
 
 /// The walk's output and bookkeeping.
@@ -452,247 +440,6 @@ impl<'m, 'a> Walk<'m, 'a> {
         }
     }
 
-    /// A `<joint>` or `<freejoint>` of body `body` (its `k`-th): `None` for a free joint (which
-    /// must be in a top-level body and carry no armature, damping or friction).
-    fn joint(
-        &mut self,
-        item: Item<'a>,
-        body: &str,
-        k: usize,
-        top: bool,
-    ) -> Result<Option<Hinge<'a>>, Error> {
-        let mj = self.mj;
-        let el = item.el;
-        let free_element = el.tag() == "freejoint";
-        let attr = |a: &'a str| match free_element {
-            true => mj.own(el, a),
-            false => mj.classes.attr(item, a),
-        };
-        let made = match free_element {
-            true => format!("{body}_free"),
-            false => format!("{body}Joint_{k}"),
-        };
-        let (name, made) = self.name(el, true, "joint", made)?;
-        let owner = format!("joint `{name}`");
-        let ty = if free_element {
-            "free"
-        } else {
-            attr("type").map_or("hinge", |v| v.text)
-        };
-        let kind = match ty {
-            "hinge" => JointKind::Revolute,
-            "slide" => JointKind::Prismatic,
-            "free" => return self.free_joint(el, &attr, &owner, top).map(|()| None),
-            "ball" => {
-                return Err(mj.src.err(
-                    ErrorKind::UnsupportedJoint,
-                    el,
-                    format!(
-                        "{owner}: type `ball` is not supported yet (dynctl models hinge and slide                          joints, and a free joint at the root)"
-                    ),
-                ))
-            }
-            other => {
-                return Err(mj.src.err(
-                    ErrorKind::UnsupportedJoint,
-                    el,
-                    format!("{owner}: unknown joint type `{other}` (MJCF's are free, ball, slide, hinge)"),
-                ))
-            }
-        };
-        let number = |a: &'a str| attr(a).map(|v| mj.non_negative(v, &owner)).transpose();
-        let actuator = Actuator {
-            armature: number("armature")?.unwrap_or(0.0),
-            viscous: number("damping")?.unwrap_or(0.0),
-            coulomb: number("frictionloss")?.unwrap_or(0.0),
-            offset: 0.0,
-        };
-        let axis = match attr("axis") {
-            Some(v) => mj.direction(v, &owner, mj.numbers::<3>(v, &owner)?)?,
-            None => [0.0, 0.0, 1.0],
-        };
-        let pos = attr("pos")
-            .map(|v| mj.numbers::<3>(v, &owner))
-            .transpose()?
-            .unwrap_or_default();
-        let angle = |x: f64| match kind {
-            JointKind::Revolute => mj.compiler.angle(x),
-            JointKind::Prismatic => x,
-        };
-        let reference = attr("ref")
-            .map(|v| mj.number(v, &owner))
-            .transpose()?
-            .map_or(0.0, angle);
-        Ok(Some(Hinge {
-            el,
-            name,
-            made,
-            kind,
-            pos,
-            axis,
-            reference,
-            limits: self.limits(&attr, &owner, angle)?,
-            actuator,
-        }))
-    }
-
-    /// A joint's position limits: `range` when `limited` is `true`, or `auto` (the default)
-    /// and a range is given; unbounded otherwise.
-    fn limits(
-        &self,
-        attr: &dyn Fn(&'a str) -> Option<Val<'a>>,
-        owner: &str,
-        angle: impl Fn(f64) -> f64,
-    ) -> Result<JointLimits, Error> {
-        let mj = self.mj;
-        let range = attr("range")
-            .map(|v| mj.numbers::<2>(v, owner).map(|r| (v, r)))
-            .transpose()?;
-        let limited = match attr("limited") {
-            None => range.is_some(),
-            Some(v) => match v.text {
-                "true" => true,
-                "false" => false,
-                "auto" => range.is_some(),
-                _ => return Err(mj.keyword_error(v, owner, &["true", "false", "auto"])),
-            },
-        };
-        let mut limits = JointLimits {
-            lower: f64::NEG_INFINITY,
-            upper: f64::INFINITY,
-            velocity: f64::INFINITY,
-            effort: f64::INFINITY,
-        };
-        match (limited, range) {
-            (false, _) => {}
-            (true, Some((v, [lo, hi]))) => {
-                if hi < lo {
-                    return Err(mj.bad(v, owner, "a range `lower upper` with lower ≤ upper"));
-                }
-                (limits.lower, limits.upper) = (angle(lo), angle(hi));
-            }
-            (true, None) => {
-                return Err(mj.src.err(
-                    ErrorKind::Schema,
-                    attr("limited").map_or_else(|| mj.src.root(), |v| v.el),
-                    format!("{owner}: limited, without a `range`"),
-                ))
-            }
-        }
-        Ok(limits)
-    }
-
-    /// Checks a free joint: in a top-level body, without armature, damping or friction (the
-    /// free-flying base has no drive).
-    fn free_joint(
-        &self,
-        el: El<'a>,
-        attr: &dyn Fn(&'a str) -> Option<Val<'a>>,
-        owner: &str,
-        top: bool,
-    ) -> Result<(), Error> {
-        let mj = self.mj;
-        if !top {
-            return Err(mj.src.err(
-                ErrorKind::UnsupportedJoint,
-                el,
-                format!(
-                    "{owner}: a free joint must be in a top-level body (a child of <worldbody>)"
-                ),
-            ));
-        }
-        for a in ["armature", "damping", "frictionloss"] {
-            let Some(v) = attr(a) else { continue };
-            if mj.number(v, owner)? != 0.0 {
-                return Err(mj.src.err(
-                    ErrorKind::UnsupportedJoint,
-                    v.el,
-                    format!(
-                        "{owner}: {a} {} on the free joint is not supported (the free-flying base \
-                         has no drive); set it to 0",
-                        v.text
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    /// A body's mass data: its `<inertial>`, or the sum of its geoms' as the compiler's
-    /// `inertiafromgeom` says; `None` for a massless body.
-    fn inertial(
-        &self,
-        children: &[El<'a>],
-        class: &'a str,
-        owner: &str,
-    ) -> Result<Option<RawInertial>, Error> {
-        let mj = self.mj;
-        let mut given = children.iter().filter(|c| c.tag() == "inertial");
-        let inertial = given.next().copied();
-        if let Some(&second) = given.next() {
-            return Err(mj.src.err(
-                ErrorKind::Schema,
-                second,
-                format!("{owner}: a second <inertial>"),
-            ));
-        }
-        let from_geom = match mj.compiler.from_geom {
-            FromGeom::Always => true,
-            FromGeom::Auto => inertial.is_none(),
-            FromGeom::Never => false,
-        };
-        if !from_geom {
-            return inertial.map(|i| self.read_inertial(i, owner)).transpose();
-        }
-        let mut sum = Inertia::zero();
-        let mut any = false;
-        for &g in children.iter().filter(|c| c.tag() == "geom") {
-            if let Some(i) = geom::inertia(mj, mj.classes.item(&mj.src, g, class)?, owner)? {
-                sum += i;
-                any = true;
-            }
-        }
-        Ok(any.then(|| about_com(&sum)))
-    }
-
-    /// An `<inertial>`: `pos`, `mass`, `diaginertia` or `fullinertia`, an orientation.
-    fn read_inertial(&self, el: El<'a>, owner: &str) -> Result<RawInertial, Error> {
-        let mj = self.mj;
-        let get = |a: &'a str| mj.own(el, a);
-        let required = |a: &str| {
-            mj.src.err(
-                ErrorKind::Schema,
-                el,
-                format!("{owner}: <inertial> lacks `{a}`"),
-            )
-        };
-        let pos = mj.numbers::<3>(get("pos").ok_or_else(|| required("pos"))?, owner)?;
-        let mass = mj.number(get("mass").ok_or_else(|| required("mass"))?, owner)?;
-        let i = match (get("diaginertia"), get("fullinertia")) {
-            (Some(v), None) => {
-                let [a, b, c] = mj.numbers::<3>(v, owner)?;
-                [a, b, c, 0.0, 0.0, 0.0]
-            }
-            (None, Some(v)) => mj.numbers::<6>(v, owner)?,
-            (Some(_), Some(_)) => {
-                return Err(mj.src.err(
-                    ErrorKind::Schema,
-                    el,
-                    format!(
-                        "{owner}: <inertial> has both `diaginertia` and `fullinertia`; give one"
-                    ),
-                ))
-            }
-            (None, None) => return Err(required("diaginertia` or `fullinertia")),
-        };
-        Ok(RawInertial {
-            mass,
-            com: pos,
-            rot: mj.orientation(el, &get, owner)?,
-            i,
-        })
-    }
-
     /// The links and joints, made-up names made unique, `settotalmass` applied and every
     /// inertia checked where it was written.
     fn finish(mut self) -> Result<(Vec<RawLink>, Vec<RawJoint>, Scratch), Error> {
@@ -704,7 +451,7 @@ impl<'m, 'a> Walk<'m, 'a> {
                 .filter_map(|l| l.inertial.as_ref())
                 .map(|i| i.mass)
                 .sum();
-            if !(sum > 0.0) {
+            if sum <= 0.0 {
                 return Err(mj.src.err(
                     ErrorKind::InvalidMass,
                     mj.src.root(),
@@ -776,38 +523,4 @@ fn fresh(taken: &mut HashSet<String>, base: &str) -> String {
     }
     taken.insert(name.clone());
     name
-}
-
-/// The transform `X(q)` of a hinge (rotation about `axis`) or slide (translation along it).
-fn joint_pose(kind: JointKind, axis: [f64; 3], q: f64) -> Pose<f64> {
-    match kind {
-        JointKind::Revolute => {
-            let (s, c) = q.sin_cos();
-            Pose {
-                rot: dynctl_runtime::model::axis_rotation::<f64>(axis, s, c),
-                trans: Vec3::zero(),
-            }
-        }
-        JointKind::Prismatic => Pose {
-            rot: Mat3::identity(),
-            trans: Vec3(axis).scale(q),
-        },
-    }
-}
-
-/// Mass data about the centre of mass from an inertia about the body origin.
-fn about_com(i: &Inertia<f64>) -> RawInertial {
-    let m = i.mass;
-    let com = match m > 0.0 {
-        true => i.h.scale(1.0 / m),
-        false => Vec3::zero(),
-    };
-    // Ī = I_c + (the shift `from_com` adds for a point mass at c).
-    let shift = Inertia::from_com(m, com, Sym3::zero()).ibar.0;
-    RawInertial {
-        mass: m,
-        com: com.0,
-        rot: Mat3::identity(),
-        i: [0, 1, 2, 3, 4, 5].map(|k| i.ibar.0[k] - shift[k]),
-    }
 }
