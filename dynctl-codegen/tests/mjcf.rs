@@ -500,3 +500,63 @@ fn floating_base_asks_for_a_free_joint() {
         parse_with(free, "f.xml", Format::Mjcf, floating).unwrap_or_else(|e| panic!("{e}"));
     assert!(parsed.model.is_floating());
 }
+
+#[test]
+fn made_up_names_never_collide_with_given_ones() {
+    // Two unnamed children of `a` and a later body that is named `aBis`: the made-up names
+    // step aside, and each body keeps its own joint.
+    let m = model(
+        "<worldbody><body name=\"a\"><joint name=\"ja\"/><geom size=\"0.1\"/>\
+         <body pos=\"1 0 0\"><joint name=\"j1\"/><geom size=\"0.1\"/></body>\
+         <body pos=\"2 0 0\"><joint name=\"j2\"/><geom size=\"0.1\"/></body></body>\
+         <body name=\"aBis\" pos=\"3 0 0\"><joint name=\"j3\"/><geom size=\"0.1\"/></body></worldbody>",
+    );
+    let bodies: Vec<(&str, &str)> = m
+        .joints
+        .iter()
+        .map(|j| (j.name.as_str(), j.body.as_str()))
+        .collect();
+    assert_eq!(
+        bodies,
+        [
+            ("ja", "a"),
+            ("j1", "aBis_2"),
+            ("j2", "aBis_3"),
+            ("j3", "aBis")
+        ]
+    );
+    // Each frame where its body was written: x = 1, 2, 3 at q = 0.
+    for (name, x) in [("aBis_2", 1.0), ("aBis_3", 2.0), ("aBis", 3.0)] {
+        assert_eq!(placement(&m, name, &[0.0; 4]).trans.0[0], x, "{name}");
+    }
+}
+
+#[test]
+fn a_nonphysical_inertia_is_refused_or_accepted_with_one_warning_naming_the_body() {
+    let text = "<mujoco>\n<worldbody><body name=\"b\"><joint/>\n\
+        <inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.1 0.1 1\"/></body></worldbody></mujoco>";
+    let e = parse_with(text, "n.xml", Format::Mjcf, ParseOptions::default())
+        .expect_err("izz > ixx + iyy");
+    assert_eq!(
+        (e.kind(), e.line()),
+        (ErrorKind::InvalidInertia, Some(2)),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("body `b`") && e.to_string().contains("allow_nonphysical_inertia"),
+        "{e}"
+    );
+    let allow = ParseOptions {
+        allow_nonphysical_inertia: true,
+        ..ParseOptions::default()
+    };
+    let parsed = parse_with(text, "n.xml", Format::Mjcf, allow).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(parsed.warnings.len(), 1, "{:?}", parsed.warnings);
+    assert!(
+        parsed.warnings[0]
+            .to_string()
+            .starts_with("n.xml:2: body `b`: inertia"),
+        "{}",
+        parsed.warnings[0]
+    );
+}

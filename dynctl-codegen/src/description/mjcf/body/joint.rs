@@ -12,8 +12,6 @@ use dynctl_runtime::{Actuator, JointKind, JointLimits};
 pub(super) struct Hinge<'a> {
     pub(super) el: El<'a>,
     pub(super) name: String,
-    /// Whether the name is made up (the joint has none).
-    pub(super) made: bool,
     pub(super) kind: JointKind,
     /// The anchor in the body frame.
     pub(super) pos: [f64; 3],
@@ -45,7 +43,7 @@ impl<'a> Walk<'_, 'a> {
             true => format!("{body}_free"),
             false => format!("{body}Joint_{k}"),
         };
-        let (name, made) = self.name(el, true, "joint", made)?;
+        let name = self.name(el, true, "joint", made)?;
         let owner = format!("joint `{name}`");
         let ty = if free_element {
             "free"
@@ -99,7 +97,6 @@ impl<'a> Walk<'_, 'a> {
         Ok(Some(Hinge {
             el,
             name,
-            made,
             kind,
             pos,
             axis,

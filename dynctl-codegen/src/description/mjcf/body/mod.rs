@@ -70,9 +70,10 @@ struct Walk<'m, 'a> {
     /// Names given in the file: bodies and sites (one namespace, the frames'), joints.
     frames: HashMap<String, El<'a>>,
     joint_names: HashMap<String, El<'a>>,
-    /// Names made up (unnamed elements, fixed joints, chain links): made unique at the end.
-    made_links: Vec<usize>,
-    made_joints: Vec<usize>,
+    /// Every name given in the file and made up so far, of links (bodies, sites, the world)
+    /// and of joints: a made-up name (of an unnamed element, a fixed joint, a chain link) is
+    /// made unique against them when it is made.
+    taken: [HashSet<String>; 2],
     /// Chain links.
     hidden: Vec<usize>,
     /// The top-level body with the free joint.
@@ -91,8 +92,7 @@ pub(super) fn read<'a>(
         origin: vec![None],
         frames: HashMap::new(),
         joint_names: HashMap::new(),
-        made_links: Vec::new(),
-        made_joints: Vec::new(),
+        taken: given_names(mj, top),
         hidden: Vec::new(),
         free: None,
     };
@@ -210,42 +210,30 @@ impl<'m, 'a> Walk<'m, 'a> {
         Ok(())
     }
 
-    /// The name of `el` (claimed), or `made` when it has none.
-    fn name(
-        &mut self,
-        el: El<'a>,
-        joint: bool,
-        what: &str,
-        made: String,
-    ) -> Result<(String, bool), Error> {
+    /// The name of `el` (claimed), or `made` (made unique) when it has none.
+    fn name(&mut self, el: El<'a>, joint: bool, what: &str, made: String) -> Result<String, Error> {
         match el.attribute("name") {
             Some(n) => {
                 self.claim(joint, n, el, what)?;
-                Ok((n.to_string(), false))
+                Ok(n.to_string())
             }
-            None => Ok((made, true)),
+            None => Ok(fresh(&mut self.taken[usize::from(joint)], &made)),
         }
     }
 
-    /// Adds a link (and the joint that attaches it, if any).
+    /// Adds a link and the joint that attaches it (whose name, when `made`, is made unique).
     fn push(
         &mut self,
         l: RawLink,
-        made: bool,
         origin: Option<El<'a>>,
-        j: Option<(RawJoint, bool)>,
+        (mut j, made): (RawJoint, bool),
     ) -> usize {
         if made {
-            self.made_links.push(self.links.len());
+            j.name = fresh(&mut self.taken[1], &j.name);
         }
         self.links.push(l);
         self.origin.push(origin);
-        if let Some((j, made)) = j {
-            if made {
-                self.made_joints.push(self.joints.len());
-            }
-            self.joints.push(j);
-        }
+        self.joints.push(j);
         self.links.len() - 1
     }
 
@@ -253,7 +241,7 @@ impl<'m, 'a> Walk<'m, 'a> {
     fn site(&mut self, item: Item<'a>, parent: usize, k: usize) -> Result<(), Error> {
         let mj = self.mj;
         let body = self.links[parent].name.clone();
-        let (name, made) = self.name(item.el, false, "site", format!("{body}Site_{k}"))?;
+        let name = self.name(item.el, false, "site", format!("{body}Site_{k}"))?;
         let owner = format!("site `{name}`");
         let attr = |a: &'a str| mj.classes.attr(item, a);
         let pose = match attr("fromto") {
@@ -270,7 +258,7 @@ impl<'m, 'a> Walk<'m, 'a> {
         let line = Some(mj.src.line(item.el));
         let mut j = fixed(&body, &name, pose);
         j.line = line;
-        self.push(link(name, line, None), made, Some(item.el), Some((j, true)));
+        self.push(link(name, line, None), Some(item.el), (j, true));
         Ok(())
     }
 
@@ -284,7 +272,7 @@ impl<'m, 'a> Walk<'m, 'a> {
     ) -> Result<(usize, &'a str, Vec<El<'a>>), Error> {
         let mj = self.mj;
         let parent_name = self.links[parent].name.clone();
-        let (name, made) = self.name(el, false, "body", format!("{parent_name}Bis"))?;
+        let name = self.name(el, false, "body", format!("{parent_name}Bis"))?;
         let owner = format!("body `{name}`");
         let class = match el.attribute("childclass") {
             Some(c) => mj.classes.known(&mj.src, el, c)?,
@@ -320,13 +308,13 @@ impl<'m, 'a> Walk<'m, 'a> {
             (true, true) => {
                 let mut j = fixed(&parent_name, &name, Pose::identity());
                 j.kind = RawKind::Floating;
-                self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
+                self.push(link(name, line, inertial), Some(el), (j, true))
             }
             (false, true) => {
                 let j = fixed(&parent_name, &name, pose);
-                self.push(link(name, line, inertial), made, Some(el), Some((j, true)))
+                self.push(link(name, line, inertial), Some(el), (j, true))
             }
-            (false, false) => self.chain(el, parent, pose, (name, made), inertial, hinges),
+            (false, false) => self.chain(el, parent, pose, name, inertial, hinges),
         };
         for (k, &s) in children.iter().filter(|c| c.tag() == "site").enumerate() {
             self.site(mj.classes.item(&mj.src, s, class)?, body, k)?;
@@ -344,7 +332,7 @@ impl<'m, 'a> Walk<'m, 'a> {
         el: El<'a>,
         parent: usize,
         pose: Pose<f64>,
-        (name, made): (String, bool),
+        name: String,
         inertial: Option<RawInertial>,
         hinges: Vec<Hinge<'a>>,
     ) -> usize {
@@ -364,7 +352,7 @@ impl<'m, 'a> Walk<'m, 'a> {
             let last = k + 1 == count;
             let link_name = match last {
                 true => name.clone(),
-                false => format!("{name}:{}", h.name),
+                false => fresh(&mut self.taken[0], &format!("{name}:{}", h.name)),
             };
             let mut l = link(link_name.clone(), line, None);
             if last {
@@ -387,8 +375,7 @@ impl<'m, 'a> Walk<'m, 'a> {
                 actuator: h.actuator,
             };
             let chain_link = !last;
-            let made_link = (last && made) || chain_link;
-            body = self.push(l, made_link, Some(el), Some((joint, h.made)));
+            body = self.push(l, Some(el), (joint, false));
             if chain_link {
                 self.hidden.push(body);
             }
@@ -471,7 +458,6 @@ impl<'m, 'a> Walk<'m, 'a> {
                 tree::inertia(mj.src.ctx(*el), l.line, &format!("body `{}`", l.name), raw)?;
             }
         }
-        self.unique_names();
         let hidden = self
             .hidden
             .iter()
@@ -485,32 +471,33 @@ impl<'m, 'a> Walk<'m, 'a> {
         };
         Ok((self.links, self.joints, scratch))
     }
+}
 
-    /// Renames the made-up names that collide with a given or an earlier made-up one
-    /// (`NAME_2`, `NAME_3`, ...), in the links and in the joints that name them.
-    fn unique_names(&mut self) {
-        let mut taken: HashSet<String> = self.frames.keys().cloned().collect();
-        taken.insert(WORLD.into());
-        let mut renamed: HashMap<String, String> = HashMap::new();
-        for &k in &self.made_links {
-            let name = fresh(&mut taken, &self.links[k].name);
-            if name != self.links[k].name {
-                renamed.insert(self.links[k].name.clone(), name.clone());
-                self.links[k].name = name;
+/// The names given to bodies and sites ([0], with the world's) and to joints ([1]) anywhere
+/// under the `<worldbody>` elements among `top`.
+fn given_names(mj: &Mj<'_>, top: &[El<'_>]) -> [HashSet<String>; 2] {
+    let mut names = [HashSet::from([WORLD.to_string()]), HashSet::new()];
+    let mut stack: Vec<El<'_>> = top
+        .iter()
+        .copied()
+        .filter(|e| e.tag() == "worldbody")
+        .collect();
+    while let Some(el) = stack.pop() {
+        for c in mj.src.children(el) {
+            let slot = match c.tag() {
+                "body" | "site" => 0,
+                "joint" | "freejoint" => 1,
+                _ => continue,
+            };
+            if let Some(n) = c.attribute("name") {
+                names[slot].insert(n.to_string());
             }
-        }
-        let mut taken: HashSet<String> = self.joint_names.keys().cloned().collect();
-        for &k in &self.made_joints {
-            self.joints[k].name = fresh(&mut taken, &self.joints[k].name);
-        }
-        for j in &mut self.joints {
-            for end in [&mut j.parent, &mut j.child] {
-                if let Some(new) = renamed.get(end.as_str()) {
-                    *end = new.clone();
-                }
+            if c.tag() == "body" {
+                stack.push(c);
             }
         }
     }
+    names
 }
 
 /// `base`, or `base_2`, `base_3`, ... the first not in `taken`, which it joins.
