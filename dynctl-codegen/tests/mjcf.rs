@@ -392,6 +392,8 @@ fn mjcf_is_never_read_as_urdf_nor_urdf_as_mjcf() {
         assert_eq!(Format::detect(Path::new(ext), mjcf), Format::Mjcf, "{ext}");
     }
     assert_eq!(Format::detect(Path::new("a.xml"), urdf), Format::Urdf);
+    let bom = format!("\u{feff}{mjcf}");
+    assert_eq!(Format::detect(Path::new("a.xml"), &bom), Format::Mjcf);
     let e = parse_urdf(mjcf, "a.urdf").expect_err("MJCF as URDF");
     assert!(
         e.to_string().contains("this is an MJCF (MuJoCo) file"),

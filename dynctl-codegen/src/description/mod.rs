@@ -70,9 +70,10 @@ impl Format {
 }
 
 /// The name of the root element of an XML text: the first tag after the declaration,
-/// processing instructions, comments and a doctype; `None` when there is none.
+/// processing instructions, comments and a doctype (after a byte-order mark); `None` when
+/// there is none.
 fn root_tag(text: &str) -> Option<&str> {
-    let mut rest = text.trim_start();
+    let mut rest = text.trim_start_matches('\u{feff}').trim_start();
     loop {
         let (open, close) = if rest.starts_with("<?") {
             ("<?", "?>")

@@ -21,7 +21,9 @@ pub struct ParseOptions {
     /// `JointModelFreeFlyer`: [`Root::FreeFlyer`](dynctl_runtime::Root::FreeFlyer)), its
     /// inertia the root link's with the links fixed to it (default: the root is fixed in the
     /// world). A URDF `floating` joint from a massless root link to the base makes the base
-    /// free-flying whatever this says.
+    /// free-flying whatever this says. In MJCF the root is the world, which cannot fly: a
+    /// `<freejoint/>` in the top-level body makes the base free-flying, and this option,
+    /// set, requires one.
     pub floating_base: bool,
     /// The ceilings on the description's size, document nodes and nesting depth (default:
     /// [`Limits::DEFAULT`]); a description over one is refused with
