@@ -4,8 +4,13 @@
 //! from `<inertial>` or from their geoms; hinge and slide joints (several in one body are a
 //! chain through massless bodies), a free joint at the root as the free-flying base; sites
 //! as frames; `<option gravity>`; `<equality>` constraints read and returned beside the model
-//! (the model has no place for them). Contacts, actuators, tendons, sensors, springs
-//! (`stiffness`) and visuals play no part in the rigid-body dynamics and are not read.
+//! (the model has no place for them). Contacts, actuators, tendons, sensors, passive forces
+//! (springs: `stiffness`, `springref`; gravity compensation: `gravcomp`), `mocap` and visuals
+//! play no part in the rigid-body dynamics and are not read (a mocap body is fixed where it is
+//! written). Not supported, and refused where they appear: ball joints, `<frame>`,
+//! `<composite>`, `<flexcomp>`, `<attach>`, `<replicate>`, mesh, plane, height-field and shell
+//! inertias when a body's inertia would come from them, global coordinates,
+//! `balanceinertia`, `alignfree`, `boundmass` and `boundinertia`.
 //!
 //! The coordinates are MuJoCo's `qpos`: a joint with `ref` is at its written pose when
 //! `q = ref`, and the free joint's `q` is the body's pose in the world (so the body's own `pos`
