@@ -30,7 +30,9 @@ pub struct ParseOptions {
     /// `JointModelFreeFlyer`: [`Root::FreeFlyer`](dynctl_runtime::Root::FreeFlyer)), its
     /// inertia the root link's with the links fixed to it (default: the root is fixed in the
     /// world). A URDF `floating` joint from a massless root link to the base makes the base
-    /// free-flying whatever this says.
+    /// free-flying whatever this says. In MJCF the root is the world, which cannot fly: a
+    /// `<freejoint/>` in the top-level body makes the base free-flying, and this option,
+    /// set, requires one.
     pub floating_base: bool,
     /// How sibling joints (joints with the same parent link) are ordered in the model
     /// (default: [`JointOrder::File`], the order of the description).
@@ -150,6 +152,10 @@ pub struct Parsed {
     pub model: Model,
     /// What [`ParseOptions`] let through, in document order (empty with the defaults).
     pub warnings: Vec<Warning>,
+    /// The description's equality constraints (MJCF `<equality>`), which the model, a tree,
+    /// has no place for: read and checked, for the constrained dynamics to come (empty for
+    /// URDF and YAML).
+    pub constraints: Vec<super::Constraint>,
 }
 
 /// The options of one parse and the warnings it collects (shared by the format parsers
