@@ -24,8 +24,17 @@ fn parse(body: &str) -> Result<Model, Error> {
     parse_mjcf(&format!("<mujoco model=\"t\">\n{body}\n</mujoco>"), "t.xml")
 }
 
+/// The model of `body`, massless bodies allowed: these tests read the description's geometry
+/// and inertias, not its dynamics (the massless check has its own tests).
 fn model(body: &str) -> Model {
-    parse(body).unwrap_or_else(|e| panic!("{e}"))
+    let options = ParseOptions {
+        allow_massless: true,
+        ..ParseOptions::DEFAULT
+    };
+    let text = format!("<mujoco model=\"t\">\n{body}\n</mujoco>");
+    parse_with(&text, "t.xml", Format::Mjcf, options)
+        .map(|p| p.model)
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The error of `body`, which must be of `kind` at `line` (of `t.xml`) and name every `part`.
