@@ -8,7 +8,7 @@
 set -euo pipefail
 
 # Pinned: conformance tolerances were established on these versions (PyPI wheels).
-requirements=(pin==4.1.0 example-robot-data==6.0.0)
+requirements=(pin==4.1.0 example-robot-data==6.0.0 xacro==2.1.1)
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv="$root/.venv"
@@ -18,7 +18,9 @@ ready() {
     [ -x "$py" ] && "$py" - <<'PY' >/dev/null 2>&1
 import importlib.metadata as md
 import pinocchio  # noqa: F401
+import xacro  # noqa: F401
 assert md.version("pin") == "4.1.0" and md.version("example-robot-data") == "6.0.0"
+assert md.version("xacro") == "2.1.1"
 assert any(str(f).endswith("ur5_robot.urdf") for f in md.files("example-robot-data"))
 PY
 }

@@ -71,8 +71,8 @@ pub mod sym;
 pub mod trace;
 
 pub use description::{
-    load_model, load_model_with, parse, parse_urdf, parse_with, parse_yaml, Error, ErrorKind,
-    Format, Limits, ParseOptions, Parsed, Warning,
+    load_description, load_model, load_model_with, parse, parse_urdf, parse_with, parse_yaml,
+    Error, ErrorKind, Format, Limits, Loaded, ParseOptions, Parsed, Warning, XacroOptions,
 };
 pub use dynctl_runtime::registry::{Function, Group};
 pub use dynctl_runtime::Model;

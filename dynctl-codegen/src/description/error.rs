@@ -65,6 +65,9 @@ pub enum ErrorKind {
     /// The description is larger, has more document nodes or nests deeper than
     /// [`ParseOptions::limits`](crate::ParseOptions::limits) allows.
     LimitExceeded,
+    /// xacro: an undefined property, macro, argument or block, a bad expression, an unknown or
+    /// unsupported xacro element, or xacro content read as plain URDF (without expansion).
+    Xacro,
 }
 
 /// An error reading or validating a robot description, or generating code from it.

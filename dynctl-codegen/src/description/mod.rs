@@ -1,4 +1,5 @@
-//! Robot descriptions: URDF and dynctl's YAML format, parsed and validated into a [`Model`].
+//! Robot descriptions: URDF (and xacro, expanded to URDF first) and dynctl's YAML format,
+//! parsed and validated into a [`Model`].
 //!
 //! Both formats go through the same checks: names unique, one tree with a single root, unit
 //! axes, physical masses and inertias. Moving joints are numbered depth-first over the tree
@@ -13,39 +14,49 @@ mod lines;
 mod options;
 mod tree;
 mod urdf;
+mod xacro;
 mod yaml;
 
 pub use error::{Error, ErrorKind};
 pub use limits::{Limits, MAX_BYTES, MAX_DEPTH, MAX_NODES};
 pub use options::{ParseOptions, Parsed, Warning};
+pub use xacro::XacroOptions;
 
 use options::Policy;
 
 use dynctl_runtime::Model;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The format of a description file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     /// URDF (XML).
     Urdf,
+    /// xacro: XML macros expanded to URDF, then read as URDF.
+    Xacro,
     /// dynctl's YAML format (`docs/yaml-format.md`).
     Yaml,
 }
 
 impl Format {
-    /// The format of `path` with contents `text`: by extension (`.urdf`/`.xml`,
-    /// `.yaml`/`.yml`), otherwise XML when the first non-blank character is `<`.
+    /// The format of `path` with contents `text`: xacro for a `.xacro` file or XML that
+    /// declares the xacro namespace; otherwise by extension (`.urdf`/`.xml`, `.yaml`/`.yml`),
+    /// else XML when the first non-blank character is `<`.
     pub fn detect(path: &Path, text: &str) -> Format {
         let ext = path
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
-            Some("urdf" | "xml") => Format::Urdf,
-            Some("yaml" | "yml") => Format::Yaml,
-            _ if text.trim_start().starts_with('<') => Format::Urdf,
-            _ => Format::Yaml,
+        let xml = match ext.as_deref() {
+            Some("xacro") => return Format::Xacro,
+            Some("urdf" | "xml") => true,
+            Some("yaml" | "yml") => false,
+            _ => text.trim_start().starts_with('<'),
+        };
+        match xml {
+            true if xacro::declares_namespace(text) => Format::Xacro,
+            true => Format::Urdf,
+            false => Format::Yaml,
         }
     }
 }
@@ -93,9 +104,13 @@ pub fn parse_with(
     format: Format,
     options: ParseOptions,
 ) -> Result<Parsed, Error> {
+    if format == Format::Xacro {
+        let xacro = XacroOptions::default();
+        return parse_xacro(text, file, Path::new(file), options, &xacro).map(|l| l.parsed);
+    }
     let policy = Policy::new(options);
     let model = match format {
-        Format::Urdf => urdf::parse(text, file, &policy)?,
+        Format::Urdf | Format::Xacro => urdf::parse(text, file, &policy)?,
         Format::Yaml => yaml::parse(text, file, &policy)?,
     };
     Ok(Parsed {
@@ -104,22 +119,80 @@ pub fn parse_with(
     })
 }
 
-/// Loads a robot description (URDF or YAML, chosen by [`Format::detect`]) with the default
-/// (strict) [`ParseOptions`]. Errors name the path as given.
-pub fn load_model(path: impl AsRef<Path>) -> Result<Model, Error> {
-    load_model_with(path, ParseOptions::default()).map(|p| p.model)
+/// A description loaded from a file, and every file that went into it.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// The model and the warnings.
+    pub parsed: Parsed,
+    /// The files read: the description, and for xacro each included and `load_yaml` file (a
+    /// build reruns when any of them changes).
+    pub files: Vec<PathBuf>,
 }
 
-/// Loads a robot description with `options` (see [`parse_with`]). Errors and warnings name the
-/// path as given.
-pub fn load_model_with(path: impl AsRef<Path>, options: ParseOptions) -> Result<Parsed, Error> {
+/// Expands the xacro `text` (read from `path`, named `file`) and parses the result as URDF;
+/// errors and warnings are located in the xacro source.
+fn parse_xacro(
+    text: &str,
+    file: &str,
+    path: &Path,
+    options: ParseOptions,
+    xacro: &XacroOptions,
+) -> Result<Loaded, Error> {
+    let policy = Policy::new(options);
+    let expansion = xacro::expand(text, file, path, xacro, &policy)?;
+    let model = urdf::parse(&expansion.text, file, &policy).map_err(|e| expansion.relocate(e))?;
+    let warnings = policy
+        .into_warnings()
+        .into_iter()
+        .map(|w| expansion.relocate_warning(w))
+        .collect();
+    Ok(Loaded {
+        parsed: Parsed { model, warnings },
+        files: expansion.files,
+    })
+}
+
+/// Loads the description at `path` (URDF, xacro or YAML, chosen by [`Format::detect`]),
+/// naming it `name` in errors and warnings (and the files a xacro file includes by their path
+/// relative to `name`), with `options`; a xacro file is expanded with `xacro`'s arguments and
+/// packages.
+///
+/// ```
+/// use dynctl_codegen::{load_description, ParseOptions, XacroOptions};
+/// let dir = std::env::temp_dir().join(format!("dynctl-doc-xacro-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir)?;
+/// let file = dir.join("arm.urdf.xacro");
+/// std::fs::write(&file, r#"<robot name="arm" xmlns:xacro="http://www.ros.org/wiki/xacro">
+///   <xacro:arg name="mass" default="1"/>
+///   <xacro:property name="m" value="$(arg mass)"/>
+///   <xacro:macro name="body" params="name mass:=${m}">
+///     <link name="${name}"><inertial><mass value="${mass}"/>
+///       <inertia ixx="0.1" iyy="0.1" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+///   </xacro:macro>
+///   <link name="base"/>
+///   <xacro:body name="arm"/>
+///   <joint name="hinge" type="continuous"><parent link="base"/><child link="arm"/>
+///     <axis xyz="0 1 0"/></joint>
+/// </robot>"#)?;
+/// let xacro = XacroOptions::default().arg("mass", "2.5");
+/// let loaded = load_description(&file, "arm.urdf.xacro", ParseOptions::default(), &xacro)?;
+/// assert_eq!(loaded.parsed.model.dof(), 1);
+/// assert_eq!(loaded.files, [file.clone()]);
+/// # std::fs::remove_dir_all(&dir)?;
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn load_description(
+    path: impl AsRef<Path>,
+    name: &str,
+    options: ParseOptions,
+    xacro: &XacroOptions,
+) -> Result<Loaded, Error> {
     let path = path.as_ref();
-    let file = path.display().to_string();
     // Refuse an oversized file before reading it (`parse_with` checks the text again).
     if let Ok(meta) = std::fs::metadata(path) {
         let policy = Policy::new(options);
         let ctx = error::Ctx {
-            file: &file,
+            file: name,
             policy: &policy,
         };
         limits::check_bytes(ctx, usize::try_from(meta.len()).unwrap_or(usize::MAX))?;
@@ -127,10 +200,31 @@ pub fn load_model_with(path: impl AsRef<Path>, options: ParseOptions) -> Result<
     let text = std::fs::read_to_string(path).map_err(|e| {
         Error::new(
             ErrorKind::Io,
-            file.as_str(),
+            name,
             None,
             format!("cannot read the file: {e}"),
         )
     })?;
-    parse_with(&text, &file, Format::detect(path, &text), options)
+    match Format::detect(path, &text) {
+        Format::Xacro => parse_xacro(&text, name, path, options, xacro),
+        format => Ok(Loaded {
+            parsed: parse_with(&text, name, format, options)?,
+            files: vec![path.to_path_buf()],
+        }),
+    }
+}
+
+/// Loads a robot description (URDF, xacro or YAML, chosen by [`Format::detect`]) with the
+/// default (strict) [`ParseOptions`]. Errors name the path as given.
+pub fn load_model(path: impl AsRef<Path>) -> Result<Model, Error> {
+    load_model_with(path, ParseOptions::default()).map(|p| p.model)
+}
+
+/// Loads a robot description with `options` (see [`parse_with`]; a xacro file is expanded
+/// with its argument defaults, see [`load_description`]). Errors and warnings name the path as
+/// given.
+pub fn load_model_with(path: impl AsRef<Path>, options: ParseOptions) -> Result<Parsed, Error> {
+    let path = path.as_ref();
+    let name = path.display().to_string();
+    load_description(path, &name, options, &XacroOptions::default()).map(|l| l.parsed)
 }

@@ -54,6 +54,16 @@ impl Warning {
     pub fn detail(&self) -> &str {
         &self.detail
     }
+
+    /// The same warning at `file`, `line` (a xacro source's, for a warning about its
+    /// expansion).
+    pub(crate) fn relocated(self, file: &str, line: usize) -> Warning {
+        Warning {
+            file: file.to_string(),
+            line: Some(line),
+            detail: self.detail,
+        }
+    }
 }
 
 impl fmt::Display for Warning {

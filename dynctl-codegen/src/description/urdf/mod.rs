@@ -11,6 +11,7 @@ use super::limits::{self, Limit};
 use super::lines::LineIndex;
 use super::options::Policy;
 use super::tree::{self, RawRobot};
+use super::xacro;
 use dynctl_runtime::{Model, DEFAULT_GRAVITY};
 use roxmltree::{Document, Node, ParsingOptions};
 
@@ -89,6 +90,7 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
             ),
         ));
     }
+    refuse_xacro(xml, robot)?;
     let x_links: Vec<Node<'_, '_>> = children(robot, "link").collect();
     let x_joints: Vec<Node<'_, '_>> = children(robot, "joint").collect();
     for (tag, list) in [("link", &x_links), ("joint", &x_joints)] {
@@ -112,8 +114,26 @@ pub(crate) fn parse(text: &str, file: &str, policy: &Policy) -> Result<Model, Er
     )
 }
 
+/// Refuses a document with an element in the xacro namespace: read as plain URDF, its macros
+/// would be skipped and a smaller robot read.
+fn refuse_xacro(xml: Xml<'_>, robot: Node<'_, '_>) -> Result<(), Error> {
+    match robot.descendants().find(|n| xacro::is_xacro_element(*n)) {
+        None => Ok(()),
+        Some(n) => Err(xml.err(
+            ErrorKind::Xacro,
+            n,
+            format!(
+                "<xacro:{}> is xacro, which this URDF reader does not expand: load the file \
+                 by path (a `.xacro` file, or one that declares the xacro namespace, is \
+                 expanded) or parse it as `Format::Xacro`",
+                n.tag_name().name()
+            ),
+        )),
+    }
+}
+
 /// Parses the XML within the size, node and depth limits of the parse's options.
-fn read_document<'i>(ctx: Ctx<'_>, text: &'i str) -> Result<Document<'i>, Error> {
+pub(crate) fn read_document<'i>(ctx: Ctx<'_>, text: &'i str) -> Result<Document<'i>, Error> {
     let limits = ctx.policy.options.limits;
     limits::check_bytes(ctx, text.len())?;
     let options = ParsingOptions {
@@ -122,6 +142,14 @@ fn read_document<'i>(ctx: Ctx<'_>, text: &'i str) -> Result<Document<'i>, Error>
     };
     let doc = Document::parse_with_options(text, options).map_err(|e| match e {
         roxmltree::Error::NodesLimitReached => Limit::Nodes.exceeded(ctx, None, None),
+        roxmltree::Error::UnknownNamespace(ref prefix, pos) if prefix == "xacro" => ctx.err(
+            ErrorKind::Xacro,
+            Some(pos.row as usize),
+            format!(
+                "malformed XML: {e}: a xacro file must declare \
+                 xmlns:xacro=\"http://www.ros.org/wiki/xacro\""
+            ),
+        ),
         e => ctx.err(
             ErrorKind::Syntax,
             Some(e.pos().row as usize),
