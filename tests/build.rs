@@ -1,4 +1,4 @@
-//! Exercises the build-script API: generates the SCARA's dynamics into OUT_DIR, and three
+//! Exercises the build-script API: generates the SCARA's dynamics and a xacro arm's into OUT_DIR, and three
 //! example-robot-data manipulators (found through the Python venv of the Pinocchio tests) for
 //! the generated-code conformance test.
 use std::fmt::Write as _;
@@ -40,6 +40,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     dynctl_codegen::Builder::new("../robots/scara.urdf")
         .name("ScaraBuilt")
         .file_name("scara_built.rs")
+        .generate()?;
+    // A xacro description with an argument and a package (a rerun line for each file read).
+    dynctl_codegen::Builder::new("data/xacro/ur/urdf/ur.urdf.xacro")
+        .xacro_arg("ur_type", "ur10e")
+        .package("dynctl_ur_description", "data/xacro/ur")
+        .name("Ur10eXacro")
+        .tip("tool0")
+        .file_name("ur10e_xacro.rs")
         .generate()?;
     println!("cargo::rerun-if-changed=build.rs");
     println!("cargo::rerun-if-changed=pinocchio/reference.py");

@@ -4,7 +4,7 @@
 use crate::emit::{emit, EmitOptions, RUNTIME};
 use crate::naming::{type_name_for, valid_ident};
 use crate::trace::{self, TraceOptions};
-use crate::{load_model_with, Error, ErrorKind, Limits, Model, ParseOptions};
+use crate::{load_description, Error, ErrorKind, Limits, Model, ParseOptions, XacroOptions};
 use dynctl_runtime::registry::Group;
 use std::path::{Path, PathBuf};
 
@@ -181,7 +181,9 @@ fn set_armature(model: &mut Model, armature: &[f64], source: &str) -> Result<(),
 ///
 /// The file is written to `OUT_DIR` (or [`out_dir`](Self::out_dir)) as `<file stem>.rs`
 /// (or [`file_name`](Self::file_name)), and `cargo::rerun-if-changed` is printed for the
-/// description. Each warning about the description (see
+/// description (and for a xacro file, each file its expansion read: includes, YAML). A xacro
+/// file is expanded with the [`xacro_arg`](Self::xacro_arg)s and [`package`](Self::package)s
+/// given. Each warning about the description (see
 /// [`allow_nonphysical_inertia`](Self::allow_nonphysical_inertia)) is printed as a
 /// `cargo::warning=` line, which cargo shows when it builds the crate.
 #[derive(Clone, Debug)]
@@ -189,6 +191,7 @@ pub struct Builder {
     path: PathBuf,
     opts: Options,
     parse: ParseOptions,
+    xacro: XacroOptions,
     out_dir: Option<PathBuf>,
     file_name: Option<String>,
     emit_rerun: bool,
@@ -202,6 +205,7 @@ impl Builder {
             path: path.as_ref().to_path_buf(),
             opts: Options::default(),
             parse: ParseOptions::default(),
+            xacro: XacroOptions::default(),
             out_dir: None,
             file_name: None,
             emit_rerun: true,
@@ -289,6 +293,21 @@ impl Builder {
         self.parse.limits = limits;
         self
     }
+    /// The xacro argument `name` (`$(arg name)`), overriding the file's
+    /// `<xacro:arg name="…" default="…"/>`; see [`XacroOptions::args`].
+    pub fn xacro_arg(&mut self, name: impl Into<String>, value: impl Into<String>) -> &mut Self {
+        self.xacro.args.push((name.into(), value.into()));
+        self
+    }
+    /// The directory of package `name`, for `$(find name)` and `package://name/…` in a xacro
+    /// file (relative to the build script's working directory, the package root); see
+    /// [`XacroOptions::packages`].
+    pub fn package(&mut self, name: impl Into<String>, dir: impl AsRef<Path>) -> &mut Self {
+        self.xacro
+            .packages
+            .push((name.into(), dir.as_ref().to_path_buf()));
+        self
+    }
     /// Where to write (default: the `OUT_DIR` environment variable).
     pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
         self.out_dir = Some(dir.as_ref().to_path_buf());
@@ -310,12 +329,18 @@ impl Builder {
         if self.emit_rerun {
             println!("cargo::rerun-if-changed={}", self.path.display());
         }
-        let parsed = load_model_with(&self.path, self.parse)?;
+        let source = self.path.display().to_string();
+        let loaded = load_description(&self.path, &source, self.parse, &self.xacro)?;
+        if self.emit_rerun {
+            for f in loaded.files.iter().filter(|f| **f != self.path) {
+                println!("cargo::rerun-if-changed={}", f.display());
+            }
+        }
+        let parsed = loaded.parsed;
         for w in &parsed.warnings {
             println!("cargo::warning={w}");
         }
         let model = parsed.model;
-        let source = self.path.display().to_string();
         let generated = generate(&model, &source, &self.opts)?;
         let dir = match &self.out_dir {
             Some(d) => d.clone(),

@@ -20,7 +20,15 @@
 //! - `frames = ["left_gripper", "right_gripper"]`: also implement `FramesModel<N, F>` (pose,
 //!   Jacobian and `J̇q̇` of each frame, addressed by `FrameId` or the generated `{Name}Frame`
 //!   enum, and the fused `frames_dynamics_terms` over all of them with `M` and `n`);
-//! - `NAME = true` for an opt-in group: `regressor`, `parameters`, `derivatives`, `centroidal`.
+//! - `NAME = true` for an opt-in group: `regressor`, `parameters`, `derivatives`, `centroidal`;
+//! - `xacro_args = { ur_type = "ur5e", prefix = "left_" }`: the arguments of a xacro file
+//!   (`.xacro`, or XML declaring the xacro namespace, is expanded first);
+//! - `packages = { ur_description = "vendor/ur_description" }`: the directories (relative to
+//!   `CARGO_MANIFEST_DIR`) of the packages a xacro file names by `$(find …)` or
+//!   `package://…` (default: searched on `ROS_PACKAGE_PATH` and `AMENT_PREFIX_PATH`).
+//!
+//! Every file a xacro expansion reads (includes, YAML) is included with `include_bytes!` too,
+//! so cargo rebuilds when any of them changes.
 //!
 //! A missing file, a bad description, an unknown tip or option is a compile error at the
 //! offending literal, carrying the parser's message.
@@ -61,6 +69,10 @@ struct Args {
     groups: Vec<dynctl_codegen::Group>,
     /// `allow_nonphysical_inertia = true`, `floating_base = true`.
     parse: dynctl_codegen::ParseOptions,
+    /// `xacro_args = { NAME = "VALUE", … }`.
+    xacro_args: Vec<(String, String)>,
+    /// `packages = { NAME = "DIR", … }` (DIR relative to the manifest directory).
+    packages: Vec<(String, String)>,
 }
 
 impl Parse for Args {
@@ -90,6 +102,8 @@ impl Parse for Args {
             frames: None,
             groups: Vec::new(),
             parse: dynctl_codegen::ParseOptions::default(),
+            xacro_args: Vec::new(),
+            packages: Vec::new(),
         };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
@@ -127,6 +141,8 @@ impl Parse for Args {
                     let vals: Vec<f64> = e.elems.iter().map(number).collect::<syn::Result<_>>()?;
                     args.armature = Some((vals, span));
                 }
+                "xacro_args" => args.xacro_args.extend(pairs(input)?),
+                "packages" => args.packages.extend(pairs(input)?),
                 "frames" => {
                     let e: syn::ExprArray = input.parse()?;
                     let span = syn::spanned::Spanned::span(&e);
@@ -159,6 +175,8 @@ fn unknown_option(key: &Ident) -> syn::Error {
         "frames",
         "allow_nonphysical_inertia",
         "floating_base",
+        "xacro_args",
+        "packages",
     ];
     known.extend(dynctl_codegen::Group::ALL.iter().filter_map(|g| g.option()));
     syn::Error::new(
@@ -168,6 +186,34 @@ fn unknown_option(key: &Ident) -> syn::Error {
             known.join(", ")
         ),
     )
+}
+
+/// `{ NAME = "VALUE", … }`: a value is a string, number or boolean literal.
+fn pairs(input: ParseStream) -> syn::Result<Vec<(String, String)>> {
+    let content;
+    syn::braced!(content in input);
+    let mut out = Vec::new();
+    while !content.is_empty() {
+        let name: Ident = content.parse()?;
+        content.parse::<Token![=]>()?;
+        let value = match content.parse::<Lit>()? {
+            Lit::Str(s) => s.value(),
+            Lit::Int(i) => i.base10_digits().to_string(),
+            Lit::Float(f) => f.base10_digits().to_string(),
+            Lit::Bool(b) => b.value.to_string(),
+            other => {
+                return Err(syn::Error::new_spanned(
+                    other,
+                    "expected a string, number or boolean",
+                ))
+            }
+        };
+        out.push((name.to_string(), value));
+        if !content.is_empty() {
+            content.parse::<Token![,]>()?;
+        }
+    }
+    Ok(out)
 }
 
 /// A string literal.
@@ -210,11 +256,21 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
         .map(PathBuf::from)
         .unwrap_or_default();
     let path: PathBuf = dir.join(Path::new(&rel));
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| syn::Error::new(args.path.span(), format!("{rel}: cannot read: {e}")))?;
-    let format = dynctl_codegen::Format::detect(&path, &text);
-    let parsed = dynctl_codegen::parse_with(&text, &rel, format, args.parse)
+    if let Err(e) = std::fs::metadata(&path) {
+        let detail = format!("{rel}: cannot read: {e}");
+        return Err(syn::Error::new(args.path.span(), detail));
+    }
+    let xacro = dynctl_codegen::XacroOptions {
+        args: args.xacro_args.clone(),
+        packages: args
+            .packages
+            .iter()
+            .map(|(name, d)| (name.clone(), dir.join(d)))
+            .collect(),
+    };
+    let loaded = dynctl_codegen::load_description(&path, &rel, args.parse, &xacro)
         .map_err(|e| syn::Error::new(args.path.span(), e.to_string()))?;
+    let parsed = loaded.parsed;
     let warnings = warnings_at(args.path.span(), &parsed.warnings);
     let model = parsed.model;
     let name = args.name.as_ref().map(Ident::to_string);
@@ -262,11 +318,15 @@ fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
         }
         _ => proc_macro2::TokenStream::new(),
     };
-    let abs = path.to_string_lossy().into_owned();
+    // Every file read: cargo rebuilds when one changes.
+    let files = loaded.files.iter().map(|f| {
+        let abs = f.to_string_lossy().into_owned();
+        quote! { const _: &[u8] = include_bytes!(#abs); }
+    });
     Ok(quote! {
         #runtime_alias
         #code
-        const _: &[u8] = include_bytes!(#abs);
+        #(#files)*
         #warnings
     })
 }

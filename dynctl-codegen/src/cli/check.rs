@@ -2,7 +2,7 @@
 //! `check --all DIR`: one line per description found under a directory.
 
 use super::triage;
-use dynctl_codegen::{load_model_with, Model};
+use dynctl_codegen::Model;
 use dynctl_runtime::{JointKind, Root};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -10,7 +10,8 @@ use std::path::PathBuf;
 /// Arguments of `check`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: `.urdf`/`.xml` or `.yaml`/`.yml` (otherwise by content).
+    /// The robot description: `.urdf`/`.xml`, `.xacro` (or XML declaring the xacro
+    /// namespace) or `.yaml`/`.yml` (otherwise by content).
     #[arg(required_unless_present = "all", conflicts_with = "all")]
     pub robot: Option<PathBuf>,
     /// Check every `.urdf`, `.yaml` and `.yml` file under this directory (recursively) and
@@ -33,7 +34,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let Some(robot) = &args.robot else {
         return Err("give a description or --all DIR".into());
     };
-    let parsed = load_model_with(robot, options)?;
+    let parsed = args.parse.load(robot)?;
     super::print_warnings(&parsed.warnings);
     super::print_out(&report(&parsed.model))?;
     Ok(())

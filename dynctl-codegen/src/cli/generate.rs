@@ -2,13 +2,14 @@
 //! [--frame LINK]… [--centroidal] [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
-use dynctl_codegen::{generate, load_model_with, Group, Options};
+use dynctl_codegen::{generate, Group, Options};
 use std::path::PathBuf;
 
 /// Arguments of `generate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: `.urdf`/`.xml` or `.yaml`/`.yml` (otherwise by content).
+    /// The robot description: `.urdf`/`.xml`, `.xacro` (or XML declaring the xacro
+    /// namespace) or `.yaml`/`.yml` (otherwise by content).
     pub robot: PathBuf,
     /// The tip frame (a link name); default: the model's default tip.
     #[arg(long)]
@@ -87,8 +88,7 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
 
 /// Generates and prints or writes the code.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = args.parse.options();
-    let parsed = load_model_with(&args.robot, options)?;
+    let parsed = args.parse.load(&args.robot)?;
     super::print_warnings(&parsed.warnings);
     let model = parsed.model;
     let opts = Options {

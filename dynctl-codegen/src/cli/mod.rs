@@ -28,8 +28,9 @@ pub enum Command {
     Generate(generate::Args),
 }
 
-/// The description-parsing flags every subcommand takes ([`ParseOptions`](dynctl_codegen::ParseOptions)).
-#[derive(Debug, Clone, Copy, clap::Args)]
+/// The description-parsing flags every subcommand takes ([`ParseOptions`](dynctl_codegen::ParseOptions),
+/// and [`XacroOptions`](dynctl_codegen::XacroOptions) for a xacro file).
+#[derive(Debug, Clone, clap::Args)]
 pub struct ParseArgs {
     /// Accept inertias that are not positive semi-definite or break the triangle inequality,
     /// as written, with a warning (M may then be indefinite).
@@ -44,6 +45,25 @@ pub struct ParseArgs {
     /// them (default: bytes=67108864, nodes=1000000, depth=64).
     #[arg(long, value_name = "LIMITS", value_parser = parse_limits)]
     pub limits: Option<dynctl_codegen::Limits>,
+    /// A xacro argument, `NAME=VALUE` (repeat for several): `$(arg NAME)` in a xacro file,
+    /// overriding its `<xacro:arg name="NAME" default="…"/>`.
+    #[arg(long = "xacro-arg", value_name = "NAME=VALUE", value_parser = parse_pair)]
+    pub xacro_args: Vec<(String, String)>,
+    /// A package's directory, `NAME=DIR` (repeat for several): `$(find NAME)` and
+    /// `package://NAME/…` in a xacro file (default: searched on ROS_PACKAGE_PATH and
+    /// AMENT_PREFIX_PATH).
+    #[arg(long = "package", value_name = "NAME=DIR", value_parser = parse_pair)]
+    pub packages: Vec<(String, String)>,
+}
+
+/// Parses `NAME=VALUE` (`--xacro-arg`, `--package`).
+fn parse_pair(text: &str) -> Result<(String, String), String> {
+    match text.split_once('=') {
+        Some((name, value)) if !name.trim().is_empty() => {
+            Ok((name.trim().to_string(), value.to_string()))
+        }
+        _ => Err(format!("`{text}`: expected NAME=VALUE")),
+    }
 }
 
 /// Parses `--limits`: comma-separated `bytes=N`, `nodes=N`, `depth=N`, the rest the defaults.
@@ -72,6 +92,29 @@ impl ParseArgs {
             floating_base: self.floating_base,
             limits: self.limits.unwrap_or_default(),
         }
+    }
+
+    /// The xacro arguments and packages these flags give.
+    pub fn xacro(&self) -> dynctl_codegen::XacroOptions {
+        dynctl_codegen::XacroOptions {
+            args: self.xacro_args.clone(),
+            packages: self
+                .packages
+                .iter()
+                .map(|(name, dir)| (name.clone(), dir.into()))
+                .collect(),
+        }
+    }
+
+    /// Loads the description at `path` with these flags (a xacro file expanded with the
+    /// `--xacro-arg` and `--package` values).
+    pub fn load(
+        &self,
+        path: &std::path::Path,
+    ) -> Result<dynctl_codegen::Parsed, dynctl_codegen::Error> {
+        let name = path.display().to_string();
+        dynctl_codegen::load_description(path, &name, self.options(), &self.xacro())
+            .map(|l| l.parsed)
     }
 }
 

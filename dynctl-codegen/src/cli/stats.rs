@@ -1,13 +1,13 @@
 //! `dynctl-codegen stats ROBOT [--tip LINK] [--json] [--regressor] [--centroidal]
 //! [--frame LINK]…`: operation counts of every traced function.
 
-use dynctl_codegen::{load_model_with, stats, Group};
+use dynctl_codegen::{stats, Group};
 use std::path::PathBuf;
 
 /// Arguments of `stats`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: `.urdf`/`.xml` or `.yaml`/`.yml`.
+    /// The robot description: `.urdf`/`.xml`, `.xacro` or `.yaml`/`.yml`.
     pub robot: PathBuf,
     /// The tip frame (a link name); the model's default tip when omitted.
     #[arg(long)]
@@ -37,8 +37,7 @@ pub struct Args {
 
 /// Traces the model and prints the operation counts on stdout.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = args.parse.options();
-    let parsed = load_model_with(&args.robot, options)?;
+    let parsed = args.parse.load(&args.robot)?;
     super::print_warnings(&parsed.warnings);
     let model = parsed.model;
     let tip =
