@@ -48,6 +48,10 @@ const CASES: &[Case] = &[
         args: &[],
     },
     Case {
+        file: "tests/data/xacro/find.urdf.xacro",
+        args: &[],
+    },
+    Case {
         file: "tests/data/xacro/ur/urdf/ur.urdf.xacro",
         args: &[],
     },
@@ -157,4 +161,60 @@ fn expansion_equals_xacros_on_the_corpus() {
         assert!(theirs.dof() > 0, "{what}: an empty robot");
         assert_same(&loaded.parsed.model, &theirs, &what);
     }
+}
+
+/// The `.urdf` files under `dir`, recursively.
+fn urdf_files(dir: &std::path::Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
+        let path = entry.expect("a directory entry").path();
+        if path.is_dir() {
+            urdf_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "urdf") {
+            out.push(path);
+        }
+    }
+}
+
+/// example-robot-data's URDF files (many declare the xacro namespace, so loading them goes
+/// through the expansion): each reads the same through the expansion as without it, model or
+/// error.
+#[test]
+fn example_robot_data_reads_the_same_through_the_expansion() {
+    use dynctl_codegen::{parse_with, Format};
+    let python = python().unwrap_or_else(|e| panic!("{e}"));
+    let out = Command::new(&python)
+        .arg(workspace_path("tests/pinocchio/reference.py"))
+        .args(["--resolve", "erd:ur_description/urdf/ur5_robot.urdf"])
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", python.display()));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let ur5 = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
+    let robots = ur5
+        .ancestors()
+        .nth(3)
+        .expect("robots/ur_description/urdf/ur5_robot.urdf");
+    let mut files = Vec::new();
+    urdf_files(robots, &mut files);
+    let mut declaring = 0;
+    for file in &files {
+        let text = std::fs::read_to_string(file).expect("a readable URDF");
+        let name = file.display().to_string();
+        declaring += usize::from(Format::detect(file, &text) == Format::Xacro);
+        let plain = parse_with(&text, &name, Format::Urdf, ParseOptions::default());
+        let expanded = parse_with(&text, &name, Format::Xacro, ParseOptions::default());
+        match (plain, expanded) {
+            (Ok(a), Ok(b)) => assert_same(&b.model, &a.model, &name),
+            (Err(a), Err(b)) => assert_eq!(a, b, "{name}"),
+            (a, b) => panic!("{name}: plain {a:?}, expanded {b:?}"),
+        }
+    }
+    assert!(
+        files.len() > 40 && declaring > 10,
+        "{} files, {declaring}",
+        files.len()
+    );
 }
