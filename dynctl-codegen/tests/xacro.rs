@@ -282,3 +282,123 @@ fn files_read_are_reported() {
         ["main.urdf.xacro", "arm.xacro", "wrist.xacro", "wrist.yaml"]
     );
 }
+
+/// Expands the xacro `body` (inside a `<robot>` declaring the namespace) with `options`.
+fn expand_text(body: &str, options: ParseOptions) -> Result<Model, Error> {
+    let text = format!(
+        "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n{body}\n</robot>"
+    );
+    parse_with(&text, "inline.urdf.xacro", Format::Xacro, options).map(|p| p.model)
+}
+
+#[test]
+fn runaway_expansions_stop_with_an_error() {
+    let strict = ParseOptions::default();
+    // A macro calling itself without end: an error, not a stack overflow.
+    let e = expand_text(
+        "<xacro:macro name=\"m\" params=\"\"><a><xacro:m/></a></xacro:macro><xacro:m/>",
+        strict,
+    )
+    .unwrap_err();
+    assert!(e.detail().contains("nests deeper than"), "{e}");
+    // Each of 40 macros calls the next twice: 2^40 calls, stopped by the node limit.
+    let mut body =
+        String::from("<xacro:macro name=\"m40\" params=\"\"><link name=\"x\"/></xacro:macro>");
+    for k in 0..40 {
+        body.push_str(&format!(
+            "<xacro:macro name=\"m{k}\" params=\"\"><xacro:m{n}/><xacro:m{n}/></xacro:macro>",
+            n = k + 1
+        ));
+    }
+    body.push_str("<xacro:m0/>");
+    let e = expand_text(&body, strict).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::LimitExceeded, "{e}");
+    // A text that doubles 40 times: stopped by the byte limit.
+    let mut body = String::from("<xacro:property name=\"p0\" value=\"abcd\"/>");
+    for k in 1..=40 {
+        body.push_str(&format!(
+            "<xacro:property name=\"p{k}\" value=\"${{p{j}}}${{p{j}}}\"/>",
+            j = k - 1
+        ));
+    }
+    body.push_str("<link name=\"${p40}\"/>");
+    let limits = dynctl_codegen::Limits {
+        max_bytes: 1 << 20,
+        ..dynctl_codegen::Limits::DEFAULT
+    };
+    let tight = ParseOptions {
+        limits,
+        ..ParseOptions::default()
+    };
+    let e = expand_text(&body, tight).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::LimitExceeded, "{e}");
+    // Properties defined through one another 1000 deep, and in a circle.
+    let mut body = String::from("<xacro:property name=\"q0\" value=\"1\"/>");
+    for k in 1..1000 {
+        body.push_str(&format!(
+            "<xacro:property name=\"q{k}\" value=\"${{q{} + 1}}\"/>",
+            k - 1
+        ));
+    }
+    body.push_str("<link name=\"l${q999}\"/>");
+    let e = expand_text(&body, strict).unwrap_err();
+    assert!(e.detail().contains("deeper than 100"), "{e}");
+    let e = expand_text(
+        "<xacro:property name=\"a\" value=\"${b}\"/><xacro:property name=\"b\" value=\"${a}\"/>\
+         <link name=\"${a}\"/>",
+        strict,
+    )
+    .unwrap_err();
+    assert!(
+        e.detail()
+            .contains("circular property definition: a -> b -> a"),
+        "{e}"
+    );
+}
+
+#[test]
+fn block_and_scope_semantics_follow_xacro() {
+    // A `*` block keeps its element, a `**` block gives its children; a property set with
+    // scope="parent" inside a macro is seen by the caller; a macro body sees the caller's
+    // properties (xacro's dynamic scope); an `xacro:attribute` sets its parent's attribute.
+    let m = expand_text(
+        r#"<xacro:macro name="j" params="n *o **c">
+             <xacro:property name="made" value="${n}_done" scope="parent"/>
+             <joint name="${n}"><xacro:insert_block name="o"/><xacro:insert_block name="c"/></joint>
+           </xacro:macro>
+           <link name="base"/><link name="tip"/>
+           <xacro:property name="t" value="continuous"/>
+           <xacro:j n="hinge">
+             <origin xyz="0 0 ${len('abc')}"/>
+             <body><parent link="base"/><child link="tip"/>
+               <xacro:attribute name="type" value="${t}"/><axis xyz="1 0 0"/></body>
+           </xacro:j>
+           <link name="${made}"/>"#,
+        ParseOptions::default(),
+    );
+    // The attribute set in the `**` block's element does not reach the joint (it is dropped
+    // with the block's own element), so the joint has no type: xacro's behaviour too.
+    let e = m.unwrap_err();
+    assert!(e.detail().contains("type"), "{e}");
+    let m = expand_text(
+        r#"<xacro:macro name="j" params="n *o **c">
+             <xacro:property name="made" value="${n}_done" scope="parent"/>
+             <joint name="${n}"><xacro:attribute name="type" value="${t}"/>
+               <xacro:insert_block name="o"/><xacro:insert_block name="c"/></joint>
+           </xacro:macro>
+           <link name="base"/><link name="tip"/>
+           <xacro:property name="t" value="continuous"/>
+           <xacro:j n="hinge">
+             <origin xyz="0 0 ${len('abc')}"/>
+             <body><parent link="base"/><child link="tip"/><axis xyz="1 0 0"/></body>
+           </xacro:j>
+           <link name="${made}"/><joint name="f" type="fixed"><parent link="tip"/>
+             <child link="hinge_done"/></joint>"#,
+        ParseOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(m.dof(), 1);
+    assert_eq!(m.joints[0].name, "hinge");
+    assert!((m.joints[0].placement.trans.0[2] - 3.0).abs() < 1e-15);
+    assert!(m.frames.iter().any(|f| f.name == "hinge_done"));
+}

@@ -14,9 +14,14 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::rc::Rc;
 
-/// How deep macro calls may nest (each level recurses through the walk; real descriptions
-/// nest a handful, and a recursive macro without an end stops here with a message).
-pub(super) const MAX_MACRO_DEPTH: usize = 64;
+/// How deep elements and macro calls may nest in the expansion, together (the walk recurses
+/// once per level, within a test thread's 2 MiB stack; real descriptions nest a few dozen
+/// levels, and a recursive macro without an end stops here with a message).
+pub(super) const MAX_EXPANSION_DEPTH: usize = 200;
+
+/// How deep property definitions may refer to one another when they are evaluated (each level
+/// recurses through the evaluator).
+pub(super) const MAX_PROPERTY_DEPTH: usize = 100;
 
 /// A file being expanded: its path as read and as messages name it.
 pub(super) struct Frame {
@@ -43,6 +48,9 @@ pub(super) struct Expander<'a> {
     /// Nodes visited and bytes of text produced (bounded by the limits).
     work: usize,
     bytes: usize,
+    /// The nesting of elements and macro calls being expanded (an error leaves it as it is:
+    /// the expansion ends there).
+    depth: usize,
 }
 
 impl<'a> Expander<'a> {
@@ -67,6 +75,7 @@ impl<'a> Expander<'a> {
             pending: None,
             work: 0,
             bytes: 0,
+            depth: 0,
         }
     }
 
@@ -109,6 +118,19 @@ impl<'a> Expander<'a> {
         self.check_len(self.bytes, origin)
     }
 
+    /// One level deeper (an element or a macro call); an error past [`MAX_EXPANSION_DEPTH`].
+    fn enter(&mut self, origin: &Origin) -> Result<(), Error> {
+        self.depth += 1;
+        if self.depth > MAX_EXPANSION_DEPTH {
+            let msg = format!(
+                "the expansion nests deeper than {MAX_EXPANSION_DEPTH} elements and macro calls \
+                 (a recursive macro without an end?)"
+            );
+            return Err(self.err(origin, ErrorKind::Xacro, msg));
+        }
+        Ok(())
+    }
+
     /// Expands the document's root element.
     pub(super) fn root(&mut self, root: &Elem) -> Result<Elem, Error> {
         let macros = MacroTable::root();
@@ -124,6 +146,7 @@ impl<'a> Expander<'a> {
         macros: &Macros,
         scope: &Scope,
     ) -> Result<Elem, Error> {
+        self.enter(&e.origin)?;
         let mut attrs = Vec::with_capacity(e.attrs.len());
         for a in e.attrs.iter().filter(|a| !a.xacro) {
             let value = self.eval_str(&a.value, scope, &e.origin)?;
@@ -143,6 +166,7 @@ impl<'a> Expander<'a> {
             &mut children,
             &e.origin,
         )?;
+        self.depth -= 1;
         Ok(Elem {
             xacro: false,
             name,
@@ -496,11 +520,7 @@ impl<'a> Expander<'a> {
             );
             return Err(self.err(&e.origin, ErrorKind::Xacro, msg));
         };
-        if self.calls.len() >= MAX_MACRO_DEPTH {
-            let msg =
-                format!("macro calls nest deeper than {MAX_MACRO_DEPTH} (a recursive macro?)");
-            return Err(self.err(&e.origin, ErrorKind::Xacro, msg));
-        }
+        self.enter(&e.origin)?;
         let local = Table::child(scope);
         let local_macros = MacroTable::child(macros);
         let mut unset: Vec<&Param> = m.params.iter().collect();
@@ -552,6 +572,7 @@ impl<'a> Expander<'a> {
             &m.body.origin,
         );
         self.calls.pop();
+        self.depth -= 1;
         result
     }
 

@@ -4,6 +4,7 @@
 //! `AMENT_PREFIX_PATH`.
 
 use super::expand::{Expander, Frame};
+use std::io::Read as _;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
@@ -53,8 +54,19 @@ impl Expander<'_> {
                 ));
             }
         }
-        let text = std::fs::read_to_string(path)
+        // Read at most one byte past the limit: a device or a growing file cannot make the
+        // read endless.
+        let mut text = String::new();
+        let limit = u64::try_from(max).unwrap_or(u64::MAX).saturating_add(1);
+        std::fs::File::open(path)
+            .and_then(|f| f.take(limit).read_to_string(&mut text))
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        if text.len() > max {
+            return Err(format!(
+                "{} has more than {max} bytes, the limit (`max_bytes`)",
+                path.display()
+            ));
+        }
         self.files.push(path.to_path_buf());
         Ok(text)
     }

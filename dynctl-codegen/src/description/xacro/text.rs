@@ -4,7 +4,7 @@
 
 use super::doc::Origin;
 use super::eval::{eval, Env};
-use super::expand::Expander;
+use super::expand::{Expander, MAX_PROPERTY_DEPTH};
 use super::expr::parse;
 use super::scope::{Scope, Slot};
 use super::value::Value;
@@ -82,6 +82,12 @@ impl Env for Names<'_, '_> {
             Slot::Value(v) => Ok(Some(v)),
             Slot::Block(_) => Err(format!("`{name}` is a block, not a value")),
             Slot::Lazy(text, origin) => {
+                if self.x.resolving.len() >= MAX_PROPERTY_DEPTH {
+                    return Err(format!(
+                        "property definitions refer to one another deeper than \
+                         {MAX_PROPERTY_DEPTH} levels"
+                    ));
+                }
                 if self.x.resolving.iter().any(|n| n == name) {
                     let chain = self.x.resolving.join(" -> ");
                     return Err(format!("circular property definition: {chain} -> {name}"));
