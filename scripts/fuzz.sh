@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzing: each libFuzzer target of fuzz/ for DYNCTL_FUZZ_SECONDS seconds (default 10; 0
-# skips), over a corpus seeded from robots/. Targets: DYNCTL_FUZZ_TARGETS (default "urdf yaml
-# pipeline").
+# skips), over a corpus seeded from robots/ (and tests/data/xacro/ for xacro). Targets:
+# DYNCTL_FUZZ_TARGETS (default "urdf xacro yaml pipeline").
 #
 # The smoke needs no cargo-fuzz: it builds the targets the way `cargo fuzz build --dev -s none`
 # does (libfuzzer-sys, SanitizerCoverage passes, `--cfg fuzzing`, an explicit `--target` so
@@ -33,7 +33,7 @@ case_secs="${DYNCTL_FUZZ_CASE_SECONDS:-60}"
 declare -A scaling_small=([urdf]=1000 [yaml]=250)
 SCALING_RATIO=8
 SCALING_TIMEOUT=600
-targets="${DYNCTL_FUZZ_TARGETS:-urdf yaml pipeline}"
+targets="${DYNCTL_FUZZ_TARGETS:-urdf xacro yaml pipeline}"
 if [ "$secs" = 0 ]; then
   echo "fuzz: skipped (DYNCTL_FUZZ_SECONDS=0)"
   exit 0
@@ -44,7 +44,8 @@ if cargo +nightly --version >/dev/null 2>&1; then
 fi
 host="$(rustc "${toolchain[@]}" -vV | sed -n 's/^host: //p')"
 # Seed corpora from the shipped descriptions; the pipeline target's first byte is the format.
-for t in urdf yaml pipeline; do mkdir -p "fuzz/corpus/$t"; done
+for t in urdf xacro yaml pipeline; do mkdir -p "fuzz/corpus/$t"; done
+find tests/data/xacro -name '*.xacro' -exec cp {} fuzz/corpus/xacro/ \;
 for f in robots/*.urdf; do
   cp "$f" fuzz/corpus/urdf/
   { printf U; cat "$f"; } >"fuzz/corpus/pipeline/$(basename "$f")"

@@ -2,6 +2,8 @@
 //!
 //! - [`urdf`], [`yaml`]: any text either parses into a model that validates or gives an error
 //!   with a message; never a panic.
+//! - [`xacro`]: the same through the xacro expansion (includes resolve against the working
+//!   directory; each file read is bounded by the byte limit).
 //! - [`pipeline`]: the first byte picks the format (`U`: URDF, anything else: YAML); every
 //!   accepted description with 1 to [`MAX_DOF`] joints traces, and every traced function's
 //!   interpreted graph equals the generic algorithm on `f64` at random states to [`TOL`]
@@ -11,7 +13,7 @@
 
 use dynctl_codegen::emit::{emit, EmitOptions};
 use dynctl_codegen::sym::InputValues;
-use dynctl_codegen::{parse_urdf, parse_yaml, trace, Model};
+use dynctl_codegen::{parse_urdf, parse_with, parse_yaml, trace, Format, Model, ParseOptions};
 use dynctl_runtime::registry::{Context, Dims, Function, InputKind, Inputs, Method};
 use dynctl_runtime::Dynamic;
 use dynctl_test_rng::Rng;
@@ -37,6 +39,14 @@ pub fn urdf(data: &[u8]) {
 pub fn yaml(data: &[u8]) {
     if let Ok(text) = std::str::from_utf8(data) {
         check_parse(parse_yaml(text, "fuzz.yaml"));
+    }
+}
+
+/// Expands `data` as xacro and parses the result as URDF; an error must carry a message.
+pub fn xacro(data: &[u8]) {
+    if let Ok(text) = std::str::from_utf8(data) {
+        let parsed = parse_with(text, "fuzz.urdf.xacro", Format::Xacro, ParseOptions::default());
+        check_parse(parsed.map(|p| p.model));
     }
 }
 

@@ -1,8 +1,13 @@
 //! `xacro.load_yaml(file)`: a YAML document as a xacro value (mappings as dictionaries with
-//! attribute access, sequences as lists, scalars as Python's YAML loader types them).
+//! attribute access, sequences as lists, scalars as Python's YAML loader types them), with
+//! xacro's unit tags (`!degrees 90`, `!millimeters 12.5`: an expression times the unit, in
+//! radians or metres).
 
-use super::value::Value;
+use super::eval::{eval, Env};
+use super::expr;
+use super::value::{float_repr, Value};
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+use std::borrow::Cow;
 use std::fmt;
 use std::rc::Rc;
 
@@ -67,6 +72,76 @@ impl<'de> Visitor<'de> for YamlVisitor {
     }
 }
 
+/// xacro's YAML unit tags and what each multiplies its value by.
+const UNITS: &[(&str, f64)] = &[
+    ("!radians", 1.0),
+    ("!degrees", std::f64::consts::PI / 180.0),
+    ("!meters", 1.0),
+    ("!millimeters", 0.001),
+    ("!foot", 0.3048),
+    ("!inches", 0.0254),
+];
+
+/// The names a unit tag's expression sees: the global constants and functions only.
+struct Globals;
+
+impl Env for Globals {
+    fn property(&mut self, _: &str) -> Result<Option<Value>, String> {
+        Ok(None)
+    }
+    fn load_yaml(&mut self, _: &str) -> Result<Value, String> {
+        Err("load_yaml() in a YAML unit tag".into())
+    }
+    fn arg(&mut self, _: &str) -> Result<Value, String> {
+        Err("arg() in a YAML unit tag".into())
+    }
+    fn max_len(&self) -> usize {
+        1 << 10
+    }
+}
+
+/// `text` with each unit-tagged scalar (up to the end of its line, a `,`, `]`, `}` or `#`)
+/// replaced by its value in the base unit.
+fn apply_units(text: &str) -> Result<Cow<'_, str>, String> {
+    let tagged = |s: &str| {
+        UNITS
+            .iter()
+            .filter_map(|&(tag, f)| {
+                let k = s.find(tag)?;
+                let next = s[k + tag.len()..].chars().next();
+                next.is_some_and(char::is_whitespace).then_some((k, tag, f))
+            })
+            .min_by_key(|&(k, _, _)| k)
+    };
+    if tagged(text).is_none() {
+        return Ok(Cow::Borrowed(text));
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some((k, tag, factor)) = tagged(rest) {
+        out.push_str(&rest[..k]);
+        let after = &rest[k + tag.len()..];
+        let end = after
+            .find([',', ']', '}', '#', '\n', '\r'])
+            .unwrap_or(after.len());
+        let source = after[..end].trim();
+        let value = expr::parse(source)
+            .and_then(|e| eval(&e, &mut Globals))
+            .and_then(|v| {
+                v.as_f64()
+                    .ok_or_else(|| format!("a {} where a number was expected", v.type_name()))
+            })
+            .map_err(|e| format!("`{tag} {source}`: {e}"))?;
+        // Blanks around the number keep a following comment a comment.
+        out.push(' ');
+        out.push_str(&float_repr(value * factor));
+        out.push(' ');
+        rest = &after[end..];
+    }
+    out.push_str(rest);
+    Ok(Cow::Owned(out))
+}
+
 /// Parses `text` (at most `max_nodes` nodes, `max_depth` deep, `max_bytes` long).
 pub(super) fn parse(
     text: &str,
@@ -83,7 +158,8 @@ pub(super) fn parse(
     budget.max_reader_input_bytes = Some(max_bytes);
     let mut options = serde_saphyr::Options::default();
     options.budget = Some(budget);
-    serde_saphyr::from_str_with_options::<Yaml>(text, options)
+    let text = apply_units(text)?;
+    serde_saphyr::from_str_with_options::<Yaml>(&text, options)
         .map(|y| y.0)
         .map_err(|e| {
             use serde_saphyr::MessageFormatter;
@@ -113,5 +189,25 @@ mod tests {
             ]))
         );
         assert_eq!(d[1].1, Value::None);
+    }
+
+    #[test]
+    fn unit_tags_convert_to_radians_and_metres() {
+        let v = parse(
+            "a: !degrees 90\nb: [!millimeters 2 * 5, !inches 1]\nc: !radians pi / 4 # rad\n",
+            100,
+            10,
+            1000,
+        )
+        .unwrap();
+        let Value::Dict(d) = v else { panic!("{v:?}") };
+        assert_eq!(d[0].1, Value::Float(std::f64::consts::FRAC_PI_2));
+        let Value::List(b) = &d[1].1 else { panic!() };
+        assert_eq!(b[0], Value::Float(0.01));
+        assert_eq!(b[1], Value::Float(0.0254));
+        assert_eq!(d[2].1, Value::Float(std::f64::consts::FRAC_PI_4));
+        assert!(parse("a: !degrees x\n", 100, 10, 1000)
+            .unwrap_err()
+            .contains("!degrees x"));
     }
 }
