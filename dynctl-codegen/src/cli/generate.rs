@@ -1,5 +1,5 @@
 //! `dynctl-codegen generate ROBOT [--tip LINK] [--name TypeName] [--gravity X,Y,Z]
-//! [--frame LINK]… [--centroidal] [-o FILE]`:
+//! [--frame LINK]… [--centroidal] [--xacro-arg NAME=VALUE]… [--package NAME=DIR]… [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
 use dynctl_codegen::{generate, Group, Options};

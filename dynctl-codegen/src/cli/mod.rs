@@ -19,7 +19,7 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Parse and validate a robot description (URDF or YAML) and print its joints, links and
+    /// Parse and validate a robot description (URDF, xacro or YAML) and print its joints, links and
     /// tip frames; with `--all DIR`, one line for each description under DIR.
     Check(check::Args),
     /// Trace the dynamics functions of a robot and print their operation counts.
