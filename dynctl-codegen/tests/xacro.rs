@@ -204,6 +204,8 @@ fn packages_resolve_through_the_map_package_urls_and_ros_package_path() {
     let by_find = load("find.urdf.xacro", &packages()).unwrap();
     let by_url = load("package_url.urdf.xacro", &packages()).unwrap();
     assert_eq!(format!("{by_find:?}"), format!("{by_url:?}"));
+    let by_dirname = load("dirname.urdf.xacro", &packages()).unwrap();
+    assert_eq!(format!("{by_find:?}"), format!("{by_dirname:?}"));
     assert_eq!(by_find.dof(), 1);
     let e = load("find.urdf.xacro", &XacroOptions::default()).unwrap_err();
     assert!(e.detail().contains("unknown package `dynctl_parts`"), "{e}");
