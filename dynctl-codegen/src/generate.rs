@@ -4,7 +4,9 @@
 use crate::emit::{emit, EmitOptions, RUNTIME};
 use crate::naming::{type_name_for, valid_ident};
 use crate::trace::{self, TraceOptions};
-use crate::{load_description, Error, ErrorKind, Limits, Model, ParseOptions, XacroOptions};
+use crate::{
+    load_description, Error, ErrorKind, JointOrder, Limits, Model, ParseOptions, XacroOptions,
+};
 use dynctl_runtime::registry::Group;
 use std::path::{Path, PathBuf};
 
@@ -281,10 +283,23 @@ impl Builder {
         self.parse.allow_nonphysical_inertia = on;
         self
     }
+    /// Whether to accept a model in which some joint's motion moves no mass or inertia, so M is
+    /// singular (default: no, the description is refused), for kinematics only; see
+    /// [`ParseOptions::allow_massless`].
+    pub fn allow_massless(&mut self, on: bool) -> &mut Self {
+        self.parse.allow_massless = on;
+        self
+    }
     /// Whether the description's root link is a free-flying base (default: no, unless a URDF
     /// `floating` joint makes it one); see [`ParseOptions::floating_base`].
     pub fn floating_base(&mut self, on: bool) -> &mut Self {
         self.parse.floating_base = on;
+        self
+    }
+    /// The order of sibling joints (default: [`JointOrder::File`], the description's;
+    /// [`JointOrder::Pinocchio`] orders them by name, as Pinocchio does).
+    pub fn joint_order(&mut self, order: JointOrder) -> &mut Self {
+        self.parse.joint_order = order;
         self
     }
     /// The ceilings on the description's size, document nodes and nesting depth (default:

@@ -368,7 +368,8 @@ fn block_and_scope_semantics_follow_xacro() {
              <xacro:property name="made" value="${n}_done" scope="parent"/>
              <joint name="${n}"><xacro:insert_block name="o"/><xacro:insert_block name="c"/></joint>
            </xacro:macro>
-           <link name="base"/><link name="tip"/>
+           <link name="base"/><link name="tip"><inertial><mass value="1"/>
+             <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
            <xacro:property name="t" value="continuous"/>
            <xacro:j n="hinge">
              <origin xyz="0 0 ${len('abc')}"/>
@@ -388,7 +389,8 @@ fn block_and_scope_semantics_follow_xacro() {
              <joint name="${n}"><xacro:attribute name="type" value="${t}"/>
                <xacro:insert_block name="o"/><xacro:insert_block name="c"/></joint>
            </xacro:macro>
-           <link name="base"/><link name="tip"/>
+           <link name="base"/><link name="tip"><inertial><mass value="1"/>
+             <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
            <xacro:property name="t" value="continuous"/>
            <xacro:j n="hinge">
              <origin xyz="0 0 ${len('abc')}"/>

@@ -1,7 +1,7 @@
 //! The bodies of dynctl's fuzz targets (`fuzz_targets/`), run by `scripts/fuzz.sh`.
 //!
-//! - [`urdf`], [`yaml`]: any text either parses into a model that validates or gives an error
-//!   with a message; never a panic.
+//! - [`urdf`], [`mjcf`], [`yaml`]: any text either parses into a model that validates or gives
+//!   an error with a message; never a panic.
 //! - [`xacro`]: the same through the xacro expansion (includes resolve against the working
 //!   directory; each file read is bounded by the byte limit).
 //! - [`pipeline`]: the first byte picks the format (`U`: URDF, anything else: YAML); every
@@ -13,7 +13,9 @@
 
 use dynctl_codegen::emit::{emit, EmitOptions};
 use dynctl_codegen::sym::InputValues;
-use dynctl_codegen::{parse_urdf, parse_with, parse_yaml, trace, Format, Model, ParseOptions};
+use dynctl_codegen::{
+    parse_mjcf, parse_urdf, parse_with, parse_yaml, trace, Format, Model, ParseOptions,
+};
 use dynctl_runtime::registry::{Context, Dims, Function, InputKind, Inputs, Method};
 use dynctl_runtime::Dynamic;
 use dynctl_test_rng::Rng;
@@ -35,6 +37,15 @@ pub fn urdf(data: &[u8]) {
     }
 }
 
+/// Parses `data` as MJCF; an error must carry a message. (`<include file>` names resolve
+/// against the working directory: a name the mutations make is almost never a file, and one
+/// that is one is read within the parse's limits like any other.)
+pub fn mjcf(data: &[u8]) {
+    if let Ok(text) = std::str::from_utf8(data) {
+        check_parse(parse_mjcf(text, "fuzz.xml"));
+    }
+}
+
 /// Parses `data` as dynctl YAML; an error must carry a message.
 pub fn yaml(data: &[u8]) {
     if let Ok(text) = std::str::from_utf8(data) {
@@ -45,7 +56,12 @@ pub fn yaml(data: &[u8]) {
 /// Expands `data` as xacro and parses the result as URDF; an error must carry a message.
 pub fn xacro(data: &[u8]) {
     if let Ok(text) = std::str::from_utf8(data) {
-        let parsed = parse_with(text, "fuzz.urdf.xacro", Format::Xacro, ParseOptions::default());
+        let parsed = parse_with(
+            text,
+            "fuzz.urdf.xacro",
+            Format::Xacro,
+            ParseOptions::default(),
+        );
         check_parse(parsed.map(|p| p.model));
     }
 }

@@ -8,8 +8,9 @@ use std::path::PathBuf;
 /// Arguments of `generate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: `.urdf`/`.xml`, `.xacro` (or XML declaring the xacro
-    /// namespace) or `.yaml`/`.yml` (otherwise by content).
+    /// The robot description: URDF, xacro or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the
+    /// root element is `<mujoco>`, xacro when it declares the xacro namespace; `.xacro`) or
+    /// `.yaml`/`.yml` (otherwise by content).
     pub robot: PathBuf,
     /// The tip frame (a link name); default: the model's default tip.
     #[arg(long)]

@@ -7,7 +7,9 @@ use std::path::PathBuf;
 /// Arguments of `stats`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: `.urdf`/`.xml`, `.xacro` or `.yaml`/`.yml`.
+    /// The robot description: URDF, xacro or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the
+    /// root element is `<mujoco>`, xacro when it declares the xacro namespace; `.xacro`) or
+    /// `.yaml`/`.yml` (otherwise by content).
     pub robot: PathBuf,
     /// The tip frame (a link name); the model's default tip when omitted.
     #[arg(long)]

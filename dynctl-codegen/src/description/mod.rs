@@ -1,17 +1,21 @@
-//! Robot descriptions: URDF (and xacro, expanded to URDF first) and dynctl's YAML format,
-//! parsed and validated into a [`Model`].
+//! Robot descriptions: URDF (and xacro, expanded to URDF first), MJCF (MuJoCo's XML) and
+//! dynctl's YAML format, parsed and validated into a [`Model`].
 //!
-//! Both formats go through the same checks: names unique, one tree with a single root, unit
-//! axes, physical masses and inertias. Moving joints are numbered depth-first over the tree
-//! (children in document order); fixed joints are merged into their parent body with their
-//! inertias lumped exactly, and every link stays addressable as a [`Frame`](dynctl_runtime::Frame).
+//! Every format goes through the same checks: names unique, one tree with a single root, unit
+//! axes, physical masses and inertias, and no motion that moves no mass. Moving joints are
+//! numbered depth-first over the tree (children in document order, or by joint name as
+//! Pinocchio orders them: [`JointOrder`]); fixed joints are merged into their parent body with
+//! their inertias lumped exactly, and every link stays addressable as a [`Frame`](dynctl_runtime::Frame).
 //! Mimic relations are read into [`Joint::mimic`](dynctl_runtime::Joint::mimic) but not
 //! enforced: mimic joints remain independent coordinates.
 
 mod error;
 mod limits;
 mod lines;
+mod mjcf;
 mod options;
+mod singular;
+mod suggest;
 mod tree;
 mod urdf;
 mod xacro;
@@ -19,7 +23,8 @@ mod yaml;
 
 pub use error::{Error, ErrorKind};
 pub use limits::{Limits, MAX_BYTES, MAX_DEPTH, MAX_NODES};
-pub use options::{ParseOptions, Parsed, Warning};
+pub use mjcf::{Constraint, ConstraintKind};
+pub use options::{JointOrder, ParseOptions, Parsed, Warning};
 pub use xacro::XacroOptions;
 
 use options::Policy;
@@ -34,14 +39,26 @@ pub enum Format {
     Urdf,
     /// xacro: XML macros expanded to URDF, then read as URDF.
     Xacro,
+    /// MJCF, MuJoCo's XML (root element `<mujoco>`).
+    Mjcf,
     /// dynctl's YAML format (`docs/yaml-format.md`).
     Yaml,
 }
 
 impl Format {
-    /// The format of `path` with contents `text`: xacro for a `.xacro` file or XML that
-    /// declares the xacro namespace; otherwise by extension (`.urdf`/`.xml`, `.yaml`/`.yml`),
-    /// else XML when the first non-blank character is `<`.
+    /// The format of `path` with contents `text`. XML (a `.urdf`, `.xml` or `.mjcf` file, or
+    /// any text whose first non-blank character is `<`) is MJCF when its root element is
+    /// `<mujoco>`, xacro when it declares the xacro namespace, and URDF otherwise, whatever the
+    /// extension says (so an MJCF file is never read as URDF, nor a URDF file as MJCF); a
+    /// `.xacro` file is xacro; `.yaml`/`.yml` and other text are YAML.
+    ///
+    /// ```
+    /// use dynctl_codegen::Format;
+    /// use std::path::Path;
+    /// let mjcf = "<?xml version=\"1.0\"?>\n<!-- a model -->\n<mujoco model=\"m\"/>";
+    /// assert_eq!(Format::detect(Path::new("robot.urdf"), mjcf), Format::Mjcf);
+    /// assert_eq!(Format::detect(Path::new("robot.xml"), "<robot name=\"r\"/>"), Format::Urdf);
+    /// ```
     pub fn detect(path: &Path, text: &str) -> Format {
         let ext = path
             .extension()
@@ -49,22 +66,55 @@ impl Format {
             .map(str::to_ascii_lowercase);
         let xml = match ext.as_deref() {
             Some("xacro") => return Format::Xacro,
-            Some("urdf" | "xml") => true,
+            Some("urdf" | "xml" | "mjcf") => true,
             Some("yaml" | "yml") => false,
             _ => text.trim_start().starts_with('<'),
         };
-        match xml {
-            true if xacro::declares_namespace(text) => Format::Xacro,
-            true => Format::Urdf,
-            false => Format::Yaml,
+        match (xml, root_tag(text)) {
+            (true, Some("mujoco")) => Format::Mjcf,
+            (true, _) if xacro::declares_namespace(text) => Format::Xacro,
+            (true, _) => Format::Urdf,
+            (false, _) => Format::Yaml,
         }
     }
+}
+
+/// The name of the root element of an XML text: the first tag after the declaration,
+/// processing instructions, comments and a doctype (after a byte-order mark); `None` when
+/// there is none.
+fn root_tag(text: &str) -> Option<&str> {
+    let mut rest = text.trim_start_matches('\u{feff}').trim_start();
+    loop {
+        let (open, close) = if rest.starts_with("<?") {
+            ("<?", "?>")
+        } else if rest.starts_with("<!--") {
+            ("<!--", "-->")
+        } else if rest.starts_with("<!") {
+            ("<!", ">")
+        } else {
+            break;
+        };
+        let end = rest[open.len()..].find(close)? + open.len() + close.len();
+        rest = rest[end..].trim_start();
+    }
+    let name = rest.strip_prefix('<')?;
+    let len = name
+        .find(|c: char| c.is_whitespace() || c == '>' || c == '/')
+        .unwrap_or(name.len());
+    Some(&name[..len])
 }
 
 /// Parses a URDF document with the default (strict) [`ParseOptions`]. `file` is the name used
 /// in error messages.
 pub fn parse_urdf(text: &str, file: &str) -> Result<Model, Error> {
     urdf::parse(text, file, &Policy::default())
+}
+
+/// Parses an MJCF (MuJoCo XML) document with the default (strict) [`ParseOptions`]. `file`
+/// is the name used in error messages, and its directory is where `<include file>` names are
+/// resolved. The equality constraints are left out: [`parse_with`] returns them.
+pub fn parse_mjcf(text: &str, file: &str) -> Result<Model, Error> {
+    mjcf::parse(text, file, &Policy::default()).map(|(model, _)| model)
 }
 
 /// Parses a dynctl YAML description with the default (strict) [`ParseOptions`]. `file` is the
@@ -109,13 +159,15 @@ pub fn parse_with(
         return parse_xacro(text, file, Path::new(file), options, &xacro).map(|l| l.parsed);
     }
     let policy = Policy::new(options);
-    let model = match format {
-        Format::Urdf | Format::Xacro => urdf::parse(text, file, &policy)?,
-        Format::Yaml => yaml::parse(text, file, &policy)?,
+    let (model, constraints) = match format {
+        Format::Urdf | Format::Xacro => (urdf::parse(text, file, &policy)?, Vec::new()),
+        Format::Mjcf => mjcf::parse(text, file, &policy)?,
+        Format::Yaml => (yaml::parse(text, file, &policy)?, Vec::new()),
     };
     Ok(Parsed {
         model,
         warnings: policy.into_warnings(),
+        constraints,
     })
 }
 
@@ -147,12 +199,16 @@ fn parse_xacro(
         .map(|w| expansion.relocate_warning(w))
         .collect();
     Ok(Loaded {
-        parsed: Parsed { model, warnings },
+        parsed: Parsed {
+            model,
+            warnings,
+            constraints: Vec::new(),
+        },
         files: expansion.files,
     })
 }
 
-/// Loads the description at `path` (URDF, xacro or YAML, chosen by [`Format::detect`]),
+/// Loads the description at `path` (URDF, xacro, MJCF or YAML, chosen by [`Format::detect`]),
 /// naming it `name` in errors and warnings (and the files a xacro file includes by their path
 /// relative to `name`), with `options`; a xacro file is expanded with `xacro`'s arguments and
 /// packages.
@@ -214,8 +270,8 @@ pub fn load_description(
     }
 }
 
-/// Loads a robot description (URDF, xacro or YAML, chosen by [`Format::detect`]) with the
-/// default (strict) [`ParseOptions`]. Errors name the path as given.
+/// Loads a robot description (URDF, xacro, MJCF or YAML, chosen by [`Format::detect`]) with
+/// the default (strict) [`ParseOptions`]. Errors name the path as given.
 pub fn load_model(path: impl AsRef<Path>) -> Result<Model, Error> {
     load_model_with(path, ParseOptions::default()).map(|p| p.model)
 }
