@@ -2,7 +2,7 @@
 //! `check --all DIR`: one line per description found under a directory.
 
 use super::triage;
-use dynctl_codegen::{load_model_with, Constraint, Model};
+use dynctl_codegen::{Constraint, Model};
 use dynctl_runtime::{JointKind, Root};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -10,8 +10,9 @@ use std::path::PathBuf;
 /// Arguments of `check`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: URDF or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the root
-    /// element is `<mujoco>`) or `.yaml`/`.yml` (otherwise by content).
+    /// The robot description: URDF, xacro or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the
+    /// root element is `<mujoco>`, xacro when it declares the xacro namespace; `.xacro`) or
+    /// `.yaml`/`.yml` (otherwise by content).
     #[arg(required_unless_present = "all", conflicts_with = "all")]
     pub robot: Option<PathBuf>,
     /// Check every `.urdf`, `.yaml` and `.yml` file (and `.xml` URDF) under this directory
@@ -36,7 +37,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let Some(robot) = &args.robot else {
         return Err("give a description or --all DIR".into());
     };
-    let parsed = load_model_with(robot, options)?;
+    let parsed = args.parse.load(robot)?;
     super::print_warnings(&parsed.warnings);
     let mut out = report(&parsed.model);
     out.push_str(&constraints(&parsed.constraints));

@@ -1,15 +1,16 @@
 //! `dynctl-codegen generate ROBOT [--tip LINK] [--name TypeName] [--gravity X,Y,Z]
-//! [--frame LINK]… [--centroidal] [-o FILE]`:
+//! [--frame LINK]… [--centroidal] [--xacro-arg NAME=VALUE]… [--package NAME=DIR]… [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
-use dynctl_codegen::{generate, load_model_with, Group, Options};
+use dynctl_codegen::{generate, Group, Options};
 use std::path::PathBuf;
 
 /// Arguments of `generate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The robot description: URDF or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the root
-    /// element is `<mujoco>`) or `.yaml`/`.yml` (otherwise by content).
+    /// The robot description: URDF, xacro or MJCF (`.urdf`, `.xml`, `.mjcf`: MJCF when the
+    /// root element is `<mujoco>`, xacro when it declares the xacro namespace; `.xacro`) or
+    /// `.yaml`/`.yml` (otherwise by content).
     pub robot: PathBuf,
     /// The tip frame (a link name); default: the model's default tip.
     #[arg(long)]
@@ -88,8 +89,7 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
 
 /// Generates and prints or writes the code.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = args.parse.options();
-    let parsed = load_model_with(&args.robot, options)?;
+    let parsed = args.parse.load(&args.robot)?;
     super::print_warnings(&parsed.warnings);
     let model = parsed.model;
     let opts = Options {
