@@ -156,7 +156,8 @@ fn fixed_chain_from_the_root_merges_into_the_base() {
   <link name="world"/>
   <link name="pedestal"><inertial><mass value="50"/>
     <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="arm"/>
+  <link name="arm"><inertial><mass value="2"/>
+    <inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
   <joint name="bolt" type="fixed"><parent link="world"/><child link="pedestal"/>
     <origin xyz="0 0 0.5"/></joint>
   <joint name="j" type="prismatic"><parent link="pedestal"/><child link="arm"/>
@@ -234,6 +235,63 @@ fn tree_joints_are_depth_first_in_document_order() {
     assert_eq!(m.joints[4].limits.map(|l| l.upper), Some(f64::INFINITY));
     assert_eq!(m.joints[3].limits.map(|l| l.upper), Some(0.1));
     assert!(m.joints[0].limits.is_some());
+}
+
+/// `JointOrder::Pinocchio` orders each link's child joints by name, fixed ones included (as
+/// urdfdom does): the torso's children are `j_head` (fixed, carrying `j_camera`), `j_left`,
+/// `j_right`; parents still come before children. The CLI takes it as `--joint-order`.
+#[test]
+fn pinocchio_joint_order_sorts_siblings_by_joint_name() {
+    use dynctl_codegen::{load_model_with, JointOrder, ParseOptions};
+    let options = ParseOptions {
+        joint_order: JointOrder::Pinocchio,
+        ..ParseOptions::DEFAULT
+    };
+    let m = load_model_with(fixture("tree.urdf"), options)
+        .unwrap()
+        .model;
+    let names: Vec<_> = m.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["j_torso", "j_camera", "j_left", "j_left_hand", "j_right"]
+    );
+    assert_eq!(
+        m.parents().collect::<Vec<_>>(),
+        [None, Some(0), Some(0), Some(2), Some(0)]
+    );
+    // The same bodies, inertias and placements, in the new order.
+    let file = load("tree.urdf");
+    for j in &m.joints {
+        let f = file.joints.iter().find(|f| f.name == j.name).unwrap();
+        assert_eq!(
+            (j.inertia, j.placement, j.axis),
+            (f.inertia, f.placement, f.axis)
+        );
+    }
+    assert_eq!(JointOrder::default(), JointOrder::File);
+
+    let run = |order: &str| {
+        Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+            .arg("check")
+            .arg(fixture("tree.urdf"))
+            .args(["--joint-order", order])
+            .output()
+            .expect("run dynctl-codegen")
+    };
+    let out = run("pinocchio");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let order: Vec<&str> = stdout
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(1).filter(|n| n.starts_with("j_")))
+        .collect();
+    assert_eq!(order, names, "{stdout}");
+    let out = run("pinochio");
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("unknown joint order `pinochio` (expected file or pinocchio)"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -422,9 +480,13 @@ fn expect_err(
     }
 }
 
-/// A URDF with two links `a` and `b`, and `joint` (a `<joint>` element) starting on line 4.
+/// Link `b` of [`urdf_with`]: a body with mass, so the joint moving it moves mass.
+const LINK_B: &str = r#"<link name="b"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>"#;
+
+/// A URDF with two links `a` and `b` (with mass), and `joint` (a `<joint>` element) starting
+/// on line 4.
 fn urdf_with(joint: &str) -> String {
-    format!("<robot name=\"t\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n  {joint}\n</robot>\n")
+    format!("<robot name=\"t\">\n  <link name=\"a\"/>\n  {LINK_B}\n  {joint}\n</robot>\n")
 }
 
 const J_OK: &str = r#"<joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>"#;
@@ -650,6 +712,51 @@ fn error_unsupported_joint_types() {
         ErrorKind::UnsupportedJoint,
         Some(4),
         &["joint `j`", "unknown joint type `hinge`"],
+    );
+}
+
+/// A misspelt joint type names the nearest type and every valid one; a word near none gets
+/// the list alone.
+#[test]
+fn error_misspelt_joint_type_names_the_nearest() {
+    let valid = "expected one of revolute, continuous, prismatic, fixed, floating";
+    for (typo, meant) in [
+        ("revolut", "revolute"),
+        ("Revolute", "revolute"),
+        ("contineous", "continuous"),
+        ("prismatc", "prismatic"),
+        ("fixd", "fixed"),
+    ] {
+        let e =
+            parse_urdf(&urdf_with(&J_OK.replace("revolute", typo)), "robots/t.urdf").unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::UnsupportedJoint);
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "robots/t.urdf:4: joint `j`: unknown joint type `{typo}` (did you mean \
+                 `{meant}`?); {valid}"
+            )
+        );
+    }
+    let e = parse_urdf(
+        &urdf_with(&J_OK.replace("revolute", "hinge")),
+        "robots/t.urdf",
+    )
+    .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        format!("robots/t.urdf:4: joint `j`: unknown joint type `hinge`; {valid}")
+    );
+    let e = parse_yaml(
+        &YAML_OK.replace("type: revolute", "type: revolut"),
+        "t.yaml",
+    )
+    .unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::UnsupportedJoint);
+    assert_eq!(
+        e.to_string(),
+        "t.yaml:5: joint `j1`: field `type`: unknown joint type `revolut` (did you mean \
+         `revolute`?); expected one of revolute, prismatic"
     );
 }
 
@@ -936,9 +1043,14 @@ joints:
     theta: 0.0
 ";
 
+/// [`YAML_OK`] with mass on its link (without, the joint would move no mass: refused).
+fn yaml_with_mass(text: &str) -> String {
+    format!("{text}    link: {{mass: 1, com: [-0.05, 0, 0], inertia: {{ixx: 0.01, iyy: 0.01, izz: 0.01}}}}\n")
+}
+
 #[test]
 fn yaml_ok_baseline() {
-    let m = parse_yaml(YAML_OK, "t.yaml").expect("valid");
+    let m = parse_yaml(&yaml_with_mass(YAML_OK), "t.yaml").expect("valid");
     assert_eq!(
         (m.dof(), m.base.as_str(), m.joints[0].body.as_str()),
         (1, "base", "link1")
@@ -1103,7 +1215,7 @@ fn yaml_joint_may_be_named_like_the_tip_joint() {
         let text = YAML_OK
             .replace("convention: dh", &format!("convention: {conv}"))
             .replace("name: j1", "name: tool_fixed");
-        let m = parse_yaml(&text, "t.yaml").expect("valid");
+        let m = parse_yaml(&yaml_with_mass(&text), "t.yaml").expect("valid");
         assert_eq!(m.joints[0].name, "tool_fixed");
         assert_eq!(m.frames.last().map(|f| f.name.as_str()), Some("tool"));
     }
@@ -1503,4 +1615,41 @@ fn cli_output_into_a_closed_pipe_ends_quietly() {
         assert!(out.status.success(), "{args:?}: {stderr}");
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
     }
+}
+
+#[test]
+fn cli_check_stats_and_generate_read_mjcf() {
+    let run = |args: &[&str], file: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
+            .arg(args[0])
+            .arg(fixture(file))
+            .args(&args[1..])
+            .output()
+            .expect("run dynctl-codegen");
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert!(
+            out.status.success(),
+            "{args:?} {file}: {stdout}{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        stdout
+    };
+    let check = run(&["check"], "mjcf_closed_chain.xml");
+    assert!(
+        check.contains("robot: closed_chain\n") && check.contains("dof: 2\n"),
+        "{check}"
+    );
+    assert!(
+        check.contains("equality constraints (read, not part of the model's dynamics):\n")
+            && check.contains("connect `loop`: body `left` to `right`, anchor [0.0, 0.0, -1.0]"),
+        "{check}"
+    );
+    assert!(check.contains("left_tip"), "the site is a frame: {check}");
+    let stats = run(&["stats", "--frame", "tool"], "mjcf_included.xml");
+    assert!(
+        stats_row(&stats, "frame_pose", Some("tool")).is_some(),
+        "{stats}"
+    );
+    let code = run(&["generate", "--tip", "tool"], "mjcf_included.xml");
+    assert!(code.contains("impl") && code.contains("shoulder"), "{code}");
 }

@@ -27,6 +27,11 @@ pub enum ErrorKind {
     Identification,
     /// A batch call (`<function>_batch`) whose slices hold different numbers of states.
     Batch,
+    /// Constraints or a constrained-dynamics problem that cannot be set up or solved: invalid
+    /// Baumgarte gains, proximal settings or restitution, a constraint frame a model does not
+    /// have, a constraint set whose rows are not `K`, a singular Delassus matrix without
+    /// damping, constraints that cannot be satisfied (`constraints`).
+    Constraint,
 }
 
 /// An error of the runtime: its [`ErrorKind`] and a human-readable message naming what is

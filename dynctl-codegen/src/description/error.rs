@@ -38,6 +38,9 @@ pub enum ErrorKind {
     /// A rotational inertia that is not positive semi-definite or breaks the triangle
     /// inequality.
     InvalidInertia,
+    /// A motion that moves no mass or inertia (a joint whose links are massless): M(q) is
+    /// singular ([`ParseOptions::allow_massless`](crate::ParseOptions::allow_massless)).
+    Massless,
     /// A joint type dynctl does not model (floating, planar, spherical, unknown).
     UnsupportedJoint,
     /// The assembled model failed [`Model::validate`](dynctl_runtime::Model::validate).
@@ -65,6 +68,9 @@ pub enum ErrorKind {
     /// The description is larger, has more document nodes or nests deeper than
     /// [`ParseOptions::limits`](crate::ParseOptions::limits) allows.
     LimitExceeded,
+    /// xacro: an undefined property, macro, argument or block, a bad expression, an unknown or
+    /// unsupported xacro element, or xacro content read as plain URDF (without expansion).
+    Xacro,
 }
 
 /// An error reading or validating a robot description, or generating code from it.
