@@ -20,12 +20,14 @@ export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
 CARGO_BUILD_TARGET="${CARGO_BUILD_TARGET:-$(rustc -vV | sed -n 's/^host: //p')}"
 export CARGO_BUILD_TARGET
 step cargo fmt --all -- --check
-step cargo test --workspace
+# `dynctl-tests/parallel`: the `_batch_par` tests (rayon) run too.
+step cargo test --workspace --features dynctl-tests/parallel
 # Built for x86-64-v3, generated code's `fma(..)` and the runtime's primitives are FMA
-# instructions (one rounding): generated still equals generic to 1e-12.
+# instructions (one rounding): generated still equals generic to 1e-12, and lanes (AVX
+# registers, FMA) still equal the scalar calls bit for bit.
 if bash scripts/has-x86-64-v3.sh; then
   RUSTFLAGS="-C target-cpu=x86-64-v3" \
-    step cargo test -p dynctl-runtime --lib -p dynctl-tests --test generated
+    step cargo test -p dynctl-runtime --lib -p dynctl-tests --test generated --test lanes
 fi
 # The runtime (and so generated code) builds without std.
 step cargo build -q -p dynctl-runtime --no-default-features
@@ -35,7 +37,7 @@ if cargo tree -q -p dynctl-codegen --no-default-features -e normal | grep -E '^.
   echo "test.sh: dynctl-codegen --no-default-features depends on syn or prettyplease" >&2
   exit 1
 fi
-step cargo clippy --workspace --all-targets -- -D warnings
+step cargo clippy --workspace --all-targets --features dynctl-tests/parallel -- -D warnings
 # Fuzz smoke: every cargo-fuzz target for DYNCTL_FUZZ_SECONDS (default 10 s; 0 skips) from a
 # debug, sanitizer-free build; skipped with a message without nightly or cargo-fuzz.
 step bash scripts/fuzz.sh

@@ -192,7 +192,9 @@ where
 }
 
 /// A generated floating model with frames (`tests/build.rs`) against Pinocchio: the dynamics,
-/// and each of its `F` frames' pose, Jacobian and `J̇v` in the world.
+/// and each of its `F` frames' pose, Jacobian and `J̇v` in the world. Called by the models
+/// `tests/build.rs` generates, which exist only where the venv has example-robot-data.
+#[allow(dead_code)]
 pub(super) fn check_generated<const NQ: usize, const NV: usize, const F: usize, R>(
     (label, urdf): (&'static str, &'static str),
     robot: &R,
