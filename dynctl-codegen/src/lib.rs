@@ -71,9 +71,9 @@ pub mod sym;
 pub mod trace;
 
 pub use description::{
-    load_description, load_model, load_model_with, parse, parse_mjcf, parse_urdf, parse_with,
-    parse_yaml, Constraint, ConstraintKind, Error, ErrorKind, Format, JointOrder, Limits, Loaded,
-    ParseOptions, Parsed, Warning, XacroOptions,
+    is_xacro_macro_library, load_description, load_model, load_model_with, parse, parse_mjcf,
+    parse_urdf, parse_with, parse_yaml, Constraint, ConstraintKind, Error, ErrorKind, Format,
+    JointOrder, Limits, Loaded, ParseOptions, Parsed, Warning, XacroOptions,
 };
 pub use dynctl_runtime::registry::{Function, Group};
 pub use dynctl_runtime::Model;

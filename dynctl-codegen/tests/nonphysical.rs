@@ -21,8 +21,11 @@ fn fixture(name: &str) -> PathBuf {
 }
 
 fn cli(args: &[&str]) -> (Option<i32>, String, String) {
+    // No package search path from the environment: a xacro file's unknown package is refused.
     let out = Command::new(env!("CARGO_BIN_EXE_dynctl-codegen"))
         .args(args)
+        .env_remove("ROS_PACKAGE_PATH")
+        .env_remove("AMENT_PREFIX_PATH")
         .output()
         .expect("run dynctl-codegen");
     (
@@ -138,18 +141,22 @@ fn cli_flag_prints_the_warning_and_generates() {
 fn check_all_triages_a_directory() {
     let dir = fixture("");
     let dir = dir.to_str().unwrap();
-    let files = std::fs::read_dir(dir)
-        .unwrap()
-        .filter(|e| {
-            let p = e.as_ref().unwrap().path();
-            matches!(
-                p.extension().and_then(|e| e.to_str()),
-                Some("urdf" | "yaml")
-            )
-        })
-        .count();
     let (code, stdout, stderr) = cli(&["check", "--all", dir]);
     assert_eq!(code, Some(0), "{stderr}");
+    // One line per .urdf, .yaml and MJCF .xml (every .xml fixture is MJCF), subdirectories
+    // included, then the summary.
+    let mut files = 0;
+    let mut pending = vec![fixture("")];
+    while let Some(d) = pending.pop() {
+        for entry in std::fs::read_dir(d).unwrap() {
+            let p = entry.unwrap().path();
+            match p.extension().and_then(|e| e.to_str()) {
+                _ if p.is_dir() => pending.push(p),
+                Some("urdf" | "yaml" | "xml") => files += 1,
+                _ => {}
+            }
+        }
+    }
     let lines: Vec<&str> = stdout.lines().collect();
     assert_eq!(lines.len(), files + 1, "{stdout}");
     let line = |name: &str| {
@@ -172,8 +179,24 @@ fn check_all_triages_a_directory() {
         line("two_link.urdf").contains("accepted  dof 2  tip "),
         "{stdout}"
     );
-    let summary = format!("{} of {files} descriptions accepted, 2 refused", files - 2);
-    assert_eq!(lines[files], summary);
+    // MJCF: a model with includes is read whole; an include fragment alone is refused.
+    assert!(
+        line("mjcf_included.xml ").contains("accepted  dof 2  tip tool (4 frames)"),
+        "{stdout}"
+    );
+    assert!(
+        line("mjcf_parts/forearm.xml").contains("refused   <body>: not an element of <mujoco>"),
+        "{stdout}"
+    );
+    assert!(
+        line("mjcf_bad_include.xml").contains("refused   joint `socket`: type `ball`"),
+        "{stdout}"
+    );
+    assert_eq!(
+        lines[files],
+        "10 of 15 descriptions accepted, 5 refused (URDF 4 of 6, YAML 3 of 3, MJCF 3 of 6 \
+         accepted)"
+    );
 
     let (code, stdout, _) = cli(&["check", "--all", dir, "--allow-nonphysical-inertia"]);
     assert_eq!(code, Some(0));
@@ -183,10 +206,74 @@ fn check_all_triages_a_directory() {
         np.contains("accepted  dof 2") && np.contains("1 warning(s)"),
         "{np}"
     );
-    assert!(stdout.ends_with("1 refused\n"), "{stdout}");
+    assert!(
+        stdout.ends_with(
+            "11 of 15 descriptions accepted, 4 refused (URDF 5 of 6, YAML 3 of 3, MJCF 3 of 6 \
+             accepted)\n"
+        ),
+        "{stdout}"
+    );
 }
 
-/// `check --all` lists what it skipped and why (a xacro file, an MJCF and an SDF `.xml`),
+/// `check --all` over xacro files: each expanded with its arguments' defaults; one that needs
+/// a package it cannot find, or an argument without a default, is refused naming it (with
+/// the chain of macro calls on the same line); a macro library (`ur_macro.xacro`, even though
+/// its include names a package not found) is skipped as no robot.
+#[test]
+fn check_all_expands_xacro_and_skips_macro_libraries() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/xacro");
+    let (code, stdout, stderr) = cli(&["check", "--all", dir.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let line = |name: &str| {
+        let l = stdout.lines().find(|l| l.starts_with(&format!("{name} ")));
+        let l = l.unwrap_or_else(|| panic!("no line for {name} in {stdout}"));
+        l[name.len()..].trim_start().to_string()
+    };
+    assert_eq!(
+        line("macros.urdf.xacro"),
+        "accepted  dof 3  tip arm_tool (5 frames)  moving mass 1.259 kg"
+    );
+    assert_eq!(
+        line("args.urdf.xacro"),
+        "accepted  dof 1  tip first (2 frames)  moving mass 3 kg"
+    );
+    let library = "skipped   xacro macro library (macros only, no robot)";
+    for lib in [
+        "errors/lib.xacro",
+        "ur/urdf/ur_macro.xacro",
+        "ur/urdf/inc/ur_common.xacro",
+    ] {
+        assert_eq!(line(lib), library);
+    }
+    let arg = line("errors/undefined_arg.urdf.xacro");
+    assert!(
+        arg.starts_with("refused   xacro: undefined argument `$(arg base_name)`"),
+        "{arg}"
+    );
+    let package = line("ur/urdf/ur.urdf.xacro");
+    assert!(
+        package.starts_with("refused   xacro: unknown package `dynctl_ur_description`"),
+        "{package}"
+    );
+    let in_macro = line("dirname.urdf.xacro");
+    assert!(
+        in_macro.starts_with("refused   xacro: unknown package `dynctl_parts`")
+            && in_macro.contains("; in macro `wrist` called at "),
+        "{in_macro}"
+    );
+    let summary = stdout.lines().last().unwrap();
+    assert_eq!(
+        summary,
+        "2 of 22 descriptions accepted, 20 refused (YAML 0 of 7, xacro 2 of 15 accepted); \
+         5 skipped (5 xacro macro library)"
+    );
+    // Each file on one line: no message spills onto the next.
+    let files = stdout.lines().count() - 1;
+    assert_eq!(files, 22 + 5, "{stdout}");
+}
+
+/// `check --all` checks MJCF `.xml` and xacro files, lists what it skipped and why (a xacro
+/// macro library, an SDF `.xml`),
 /// checks an `.xml` whose root is `<robot>` as URDF, leaves other XML (`package.xml`) out,
 /// prints the moving mass rounded, and on a free-flying base names no tip.
 #[test]
@@ -195,6 +282,8 @@ fn check_all_says_what_it_skipped_and_names_no_tip_on_a_floating_base() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("urdf")).unwrap();
     let two_link = std::fs::read_to_string(fixture("two_link.urdf")).unwrap();
+    // The xacro namespace: declared by the floating URDF too (expanded, counted as URDF).
+    let ns = "xmlns:xacro=\"http://www.ros.org/wiki/xacro\"";
     // Three links of 0.1 kg: a sum with round-off (0.30000000000000004).
     let tenth = r#"<inertial><mass value="0.1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>"#;
     let lumped = format!(
@@ -208,24 +297,41 @@ fn check_all_says_what_it_skipped_and_names_no_tip_on_a_floating_base() {
          <origin xyz=\"0.2 0 0\"/></joint></robot>"
     );
     let floating = format!(
-        "<robot name=\"f\"><link name=\"world\"/><link name=\"trunk\">{tenth}</link>\
+        "<robot name=\"f\" {ns}><link name=\"world\"/><link name=\"trunk\">{tenth}</link>\
          <link name=\"leg\">{tenth}</link>\
          <joint name=\"root\" type=\"floating\"><parent link=\"world\"/><child link=\"trunk\"/></joint>\
          <joint name=\"hip\" type=\"revolute\"><parent link=\"trunk\"/><child link=\"leg\"/>\
          <origin xyz=\"0 0 -0.1\"/><axis xyz=\"0 1 0\"/>\
          <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint></robot>"
     );
+    // A xacro macro library, a robot that includes it and calls its macro, and one that needs
+    // an argument nobody gives.
+    let library = format!(
+        "<robot {ns}><xacro:property name=\"m\" value=\"0.1\"/>\
+         <xacro:macro name=\"body\" params=\"name\"><link name=\"${{name}}\">\
+         <inertial><mass value=\"${{m}}\"/><inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\" \
+         ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link></xacro:macro></robot>"
+    );
+    let robot = format!(
+        "<robot name=\"x\" {ns}><xacro:include filename=\"arm_macro.xacro\"/>\
+         <link name=\"base\"/><xacro:body name=\"a\"/>\
+         <joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/>\
+         <axis xyz=\"0 1 0\"/></joint></robot>"
+    );
+    let needs_arg = format!("<robot name=\"n\" {ns}><link name=\"$(arg base)\"/></robot>");
     let files = [
         ("urdf/arm.urdf", two_link.as_str()),
-        (
-            "urdf/arm.urdf.xacro",
-            "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\"/>",
-        ),
+        ("urdf/arm_macro.xacro", library.as_str()),
+        ("urdf/arm.urdf.xacro", robot.as_str()),
+        ("urdf/needs_arg.xacro", needs_arg.as_str()),
         ("lumped.xml", lumped.as_str()),
         ("floating.urdf", floating.as_str()),
         (
             "scene.xml",
-            "<?xml version=\"1.0\"?>\n<!-- a scene -->\n<mujoco model=\"m\"/>",
+            "<?xml version=\"1.0\"?>\n<!-- a scene -->\n<mujoco model=\"m\"><worldbody>\
+             <body name=\"b\"><joint name=\"h\" type=\"hinge\" axis=\"0 1 0\"/>\
+             <inertial pos=\"0 0 0\" mass=\"0.5\" diaginertia=\"0.01 0.01 0.01\"/></body>\
+             </worldbody></mujoco>",
         ),
         ("world.xml", "<sdf version=\"1.6\"/>"),
         (
@@ -242,14 +348,19 @@ fn check_all_says_what_it_skipped_and_names_no_tip_on_a_floating_base() {
     assert_eq!(
         lines,
         [
-            "floating.urdf        accepted  dof 1  free-flying base, nq 8 nv 7 (2 frames)  moving \
+            "floating.urdf         accepted  dof 1  free-flying base, nq 8 nv 7 (2 frames)  moving \
              mass 0.2 kg",
-            "lumped.xml           accepted  dof 1  tip c (4 frames)  moving mass 0.3 kg",
-            "scene.xml            skipped   MJCF",
-            "urdf/arm.urdf        accepted  dof 2  tip tool (4 frames)  moving mass 3 kg",
-            "urdf/arm.urdf.xacro  skipped   xacro, not expanded by check --all yet",
-            "world.xml            skipped   SDF, not read by dynctl",
-            "3 of 3 descriptions accepted, 0 refused; 3 skipped (1 xacro, 1 MJCF, 1 SDF)",
+            "lumped.xml            accepted  dof 1  tip c (4 frames)  moving mass 0.3 kg",
+            "scene.xml             accepted  dof 1  tip b (2 frames)  moving mass 0.5 kg",
+            "urdf/arm.urdf         accepted  dof 2  tip tool (4 frames)  moving mass 3 kg",
+            "urdf/arm.urdf.xacro   accepted  dof 1  tip a (2 frames)  moving mass 0.1 kg",
+            "urdf/arm_macro.xacro  skipped   xacro macro library (macros only, no robot)",
+            "urdf/needs_arg.xacro  refused   xacro: undefined argument `$(arg base)`: declare it \
+             with <xacro:arg name=\"base\" default=\"…\"/> or pass it (`--xacro-arg base=VALUE`, \
+             `Builder::xacro_arg`, `xacro_args = { base = \"…\" }`)",
+            "world.xml             skipped   SDF, not read by dynctl",
+            "5 of 6 descriptions accepted, 1 refused (URDF 3 of 3, MJCF 1 of 1, xacro 1 of 2 \
+             accepted); 2 skipped (1 xacro macro library, 1 SDF)",
         ],
         "{stdout}"
     );

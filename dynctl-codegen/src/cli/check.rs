@@ -15,10 +15,12 @@ pub struct Args {
     /// `.yaml`/`.yml` (otherwise by content).
     #[arg(required_unless_present = "all", conflicts_with = "all")]
     pub robot: Option<PathBuf>,
-    /// Check every `.urdf`, `.yaml` and `.yml` file (and `.xml` URDF) under this directory
-    /// (recursively) and print one line each: DOF, default tip (fixed base) or nq, nv
-    /// (free-flying base), frame count, total mass, accepted or refused and why; `.xacro` and
-    /// MJCF or SDF files are listed as skipped, with why.
+    /// Check every description under this directory (recursively: `.urdf`, `.yaml`, `.yml`
+    /// and `.xacro` files, `.xml` and `.mjcf` files whose root is `<robot>` or `<mujoco>`;
+    /// xacro expanded with its arguments' defaults) and print one line each: DOF, default tip
+    /// (fixed base) or nq, nv (free-flying base), frame count, total mass, accepted or refused
+    /// and why (for xacro, the argument or package missing); xacro macro libraries and SDF
+    /// files are listed as skipped, with why. The summary counts each format.
     #[arg(long, value_name = "DIR")]
     pub all: Option<PathBuf>,
     /// How the description is read.

@@ -25,7 +25,7 @@ pub use error::{Error, ErrorKind};
 pub use limits::{Limits, MAX_BYTES, MAX_DEPTH, MAX_NODES};
 pub use mjcf::{Constraint, ConstraintKind};
 pub use options::{JointOrder, ParseOptions, Parsed, Warning};
-pub use xacro::XacroOptions;
+pub use xacro::{is_macro_library as is_xacro_macro_library, XacroOptions};
 
 use options::Policy;
 

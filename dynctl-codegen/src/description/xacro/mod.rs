@@ -97,6 +97,38 @@ impl Expansion {
     }
 }
 
+/// Whether the xacro `text` is a macro library: every element under its root is a definition
+/// (`xacro:macro`, `xacro:property`, `xacro:arg`, `xacro:include`) and at least one is a
+/// macro, so that it expands to a robot without links (other files include it and call its
+/// macros). Decided on the file's own text, before expansion, so a library whose includes name
+/// packages not installed is still one; a text that is no well-formed XML is not.
+///
+/// ```
+/// use dynctl_codegen::is_xacro_macro_library;
+/// let ns = "xmlns:xacro=\"http://www.ros.org/wiki/xacro\"";
+/// let lib = format!("<robot {ns}><xacro:macro name=\"m\" params=\"\"><link name=\"a\"/></xacro:macro></robot>");
+/// assert!(is_xacro_macro_library(&lib));
+/// let robot = format!("<robot {ns}><xacro:macro name=\"m\" params=\"\"/><link name=\"a\"/></robot>");
+/// assert!(!is_xacro_macro_library(&robot));
+/// ```
+pub fn is_macro_library(text: &str) -> bool {
+    let Ok(doc) = roxmltree::Document::parse(text) else {
+        return false;
+    };
+    let mut macros = 0;
+    for child in doc.root_element().children().filter(|n| n.is_element()) {
+        if !is_xacro_element(child) {
+            return false;
+        }
+        match child.tag_name().name() {
+            "macro" => macros += 1,
+            "property" | "arg" | "include" => {}
+            _ => return false,
+        }
+    }
+    macros > 0
+}
+
 /// Whether the XML `text` declares the xacro namespace (then it is expanded before it is
 /// read as URDF).
 pub(crate) fn declares_namespace(text: &str) -> bool {

@@ -59,7 +59,7 @@ impl<'a> Walk<'_, 'a> {
                     ErrorKind::UnsupportedJoint,
                     el,
                     format!(
-                        "{owner}: type `ball` is not supported yet (dynctl models hinge and slide                          joints, and a free joint at the root)"
+                        "{owner}: type `ball` is not supported yet (dynctl models hinge and slide joints, and a free joint at the root)"
                     ),
                 ))
             }
