@@ -270,6 +270,28 @@ fn check_all_expands_xacro_and_skips_macro_libraries() {
     // Each file on one line: no message spills onto the next.
     let files = stdout.lines().count() - 1;
     assert_eq!(files, 22 + 5, "{stdout}");
+    // `--package` reaches every file: the three robots that use `dynctl_parts` now load.
+    let parts = dir.join("packages/dynctl_parts");
+    let package = format!("dynctl_parts={}", parts.display());
+    let (code, stdout, stderr) = cli(&[
+        "check",
+        "--all",
+        dir.to_str().unwrap(),
+        "--package",
+        &package,
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    for robot in [
+        "find.urdf.xacro ",
+        "package_url.urdf.xacro ",
+        "nested/main.urdf.xacro ",
+    ] {
+        let l = stdout.lines().find(|l| l.starts_with(robot));
+        assert!(
+            l.is_some_and(|l| l.contains("accepted  dof")),
+            "{robot}: {stdout}"
+        );
+    }
 }
 
 /// `check --all` checks MJCF `.xml` and xacro files, lists what it skipped and why (a xacro

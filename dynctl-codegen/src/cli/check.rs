@@ -17,7 +17,7 @@ pub struct Args {
     pub robot: Option<PathBuf>,
     /// Check every description under this directory (recursively: `.urdf`, `.yaml`, `.yml`
     /// and `.xacro` files, `.xml` and `.mjcf` files whose root is `<robot>` or `<mujoco>`;
-    /// xacro expanded with its arguments' defaults) and print one line each: DOF, default tip
+    /// xacro expanded with `--xacro-arg`, `--package` and its arguments' defaults) and print one line each: DOF, default tip
     /// (fixed base) or nq, nv (free-flying base), frame count, total mass, accepted or refused
     /// and why (for xacro, the argument or package missing); xacro macro libraries and SDF
     /// files are listed as skipped, with why. The summary counts each format.
@@ -31,9 +31,8 @@ pub struct Args {
 /// Loads the description (or every one under `--all`) and prints the report on stdout;
 /// warnings go to stderr.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = args.parse.options();
     if let Some(dir) = &args.all {
-        super::print_out(&triage::report(dir, options)?)?;
+        super::print_out(&triage::report(dir, &args.parse)?)?;
         return Ok(());
     }
     let Some(robot) = &args.robot else {

@@ -2,7 +2,8 @@
 //! robots can be triaged in one command.
 
 use super::check::{significant, MASS_DIGITS};
-use dynctl_codegen::{is_xacro_macro_library, load_model_with, Format, Model, ParseOptions};
+use super::ParseArgs;
+use dynctl_codegen::{is_xacro_macro_library, Format, Model};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -177,10 +178,10 @@ fn accepted_line(m: &Model) -> String {
 
 /// One line per file (path relative to `dir`): `accepted  dof N  tip T (F frames)  moving mass
 /// M kg` (with the count of warnings when `options` let something through), `refused   WHY`
-/// (for a xacro file also an argument without a default or a package that cannot be found:
-/// the error names it) or `skipped   WHY` (a xacro macro library, SDF), then a summary line:
+/// (for a xacro file, expanded with the `--xacro-arg` and `--package` values, also an argument
+/// without a default or a package that cannot be found: the error names it) or `skipped   WHY` (a xacro macro library, SDF), then a summary line:
 /// how many were accepted and refused, per format, and how many skipped, per reason.
-pub fn report(dir: &Path, options: ParseOptions) -> Result<String, Box<dyn std::error::Error>> {
+pub fn report(dir: &Path, parse: &ParseArgs) -> Result<String, Box<dyn std::error::Error>> {
     let files = descriptions(dir).map_err(|e| format!("{}: cannot list: {e}", dir.display()))?;
     if files.is_empty() {
         return Err(format!(
@@ -205,7 +206,7 @@ pub fn report(dir: &Path, options: ParseOptions) -> Result<String, Box<dyn std::
                 let _ = writeln!(out, "skipped   {}", why.why());
             }
             Found::Check(file, format) => {
-                let (line, ok) = checked_line(file, options);
+                let (line, ok) = checked_line(file, parse);
                 checked.push((*format, ok));
                 let _ = writeln!(out, "{line}");
             }
@@ -216,8 +217,8 @@ pub fn report(dir: &Path, options: ParseOptions) -> Result<String, Box<dyn std::
 }
 
 /// The line of a file checked (after its name), and whether it was accepted.
-fn checked_line(file: &Path, options: ParseOptions) -> (String, bool) {
-    match load_model_with(file, options) {
+fn checked_line(file: &Path, parse: &ParseArgs) -> (String, bool) {
+    match parse.load(file) {
         Ok(parsed) => {
             let mut line = accepted_line(&parsed.model);
             if !parsed.warnings.is_empty() {
