@@ -263,9 +263,11 @@ mod tests {
         assert_eq!(F64x4::from_f64(2.0), F64x4::splat(2.0));
         let mut m = x;
         m *= y;
-        m += z;
-        m -= z;
         assert_eq!(m, x * y);
+        m += z;
+        assert_eq!(m, x * y + z);
+        m -= x;
+        assert_eq!(m, x * y + z - x);
     }
 
     #[test]
