@@ -571,3 +571,26 @@ fn a_nonphysical_inertia_is_refused_or_accepted_with_one_warning_naming_the_body
         parsed.warnings[0]
     );
 }
+
+/// Loaded as the macro and the Builder load it (a display name that is not the path, as a
+/// manifest-relative name is not rustc's working directory): the includes are still read next
+/// to the file, errors name them relative to the display name, and every file read is listed
+/// (the macro includes each with `include_bytes!`, the Builder prints a rerun line for each).
+#[test]
+fn includes_resolve_next_to_the_file_whatever_it_is_called() {
+    use dynctl_codegen::{load_description, XacroOptions};
+    let xacro = XacroOptions::default();
+    let path = fixture("mjcf_included.xml");
+    let loaded = load_description(&path, "robots/arm.xml", ParseOptions::DEFAULT, &xacro)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.parsed.model.dof(), 2);
+    assert_eq!(loaded.files[0], path);
+    assert!(loaded.files.len() > 1, "{:?}", loaded.files);
+    assert!(loaded.files[1..]
+        .iter()
+        .all(|f| f.starts_with(fixture("")) && f.exists()));
+    let bad = fixture("mjcf_bad_include.xml");
+    let e = load_description(&bad, "robots/bad.xml", ParseOptions::DEFAULT, &xacro)
+        .expect_err("ball joint");
+    assert_eq!(e.file(), "robots/mjcf_parts/ball.xml", "{e}");
+}

@@ -263,6 +263,21 @@ pub fn load_description(
     })?;
     match Format::detect(path, &text) {
         Format::Xacro => parse_xacro(&text, name, path, options, xacro),
+        Format::Mjcf => {
+            // Includes are read next to the file, whatever name errors give it.
+            let policy = Policy::new(options);
+            let dir = path.parent().unwrap_or(Path::new(""));
+            let (model, constraints, included) = mjcf::parse_from(&text, name, dir, &policy)?;
+            let parsed = Parsed {
+                model,
+                warnings: policy.into_warnings(),
+                constraints,
+            };
+            let files = std::iter::once(path.to_path_buf())
+                .chain(included)
+                .collect();
+            Ok(Loaded { parsed, files })
+        }
         format => Ok(Loaded {
             parsed: parse_with(&text, name, format, options)?,
             files: vec![path.to_path_buf()],

@@ -35,6 +35,7 @@ use defaults::{Classes, Val};
 use dynctl_runtime::spatial::Mat3;
 use dynctl_runtime::{Model, DEFAULT_GRAVITY};
 use source::{El, Sources};
+use std::path::{Path, PathBuf};
 
 /// The children of `<mujoco>` dynctl reads or knows to play no part in the dynamics; any other
 /// is refused (MuJoCo refuses unknown elements too).
@@ -137,6 +138,18 @@ pub(crate) fn parse(
     file: &str,
     policy: &Policy,
 ) -> Result<(Model, Vec<Constraint>), Error> {
+    let dir = Path::new(file).parent().unwrap_or(Path::new(""));
+    parse_from(text, file, dir, policy).map(|(model, constraints, _)| (model, constraints))
+}
+
+/// [`parse`] with the includes read from `dir` (the main file's directory, where `file` is the
+/// name errors give it), and the paths of the included files read.
+pub(crate) fn parse_from(
+    text: &str,
+    file: &str,
+    dir: &Path,
+    policy: &Policy,
+) -> Result<(Model, Vec<Constraint>, Vec<PathBuf>), Error> {
     let ctx = super::error::Ctx { file, policy };
     let main = read_document(ctx, text)?;
     if main.root_element().tag_name().name() == "robot" {
@@ -147,7 +160,7 @@ pub(crate) fn parse(
              file, or `Format::Urdf`)",
         ));
     }
-    let included = source::collect_includes(&main, file, policy)?;
+    let included = source::collect_includes(&main, file, dir, policy)?;
     let parsed: Vec<roxmltree::Document<'_>> = included
         .files
         .iter()
@@ -201,7 +214,7 @@ pub(crate) fn parse(
             gravity,
         },
     )?;
-    Ok((scratch.finish(model), constraints))
+    Ok((scratch.finish(model), constraints, included.paths))
 }
 
 impl<'a> Mj<'a> {

@@ -45,6 +45,8 @@ pub(super) struct Doc<'a> {
 pub(super) struct Included {
     /// (file name in messages, text), in the order they were found.
     pub(super) files: Vec<(String, String)>,
+    /// The paths they were read from, in the same order (a build reruns when one changes).
+    pub(super) paths: Vec<PathBuf>,
     /// (including document, the include element's node index) → the included document's
     /// index in [`Sources::docs`] (the main document is 0, `files[k]` is `k + 1`).
     targets: HashMap<(usize, usize), usize>,
@@ -59,16 +61,20 @@ pub(super) struct Sources<'a> {
 
 /// Reads every file the main document includes, transitively; each may be included once
 /// (MuJoCo refuses a repeated include, and a cycle is one). `main` has been parsed already.
+/// Includes are read from `dir` (the main file's directory) and named in messages relative to
+/// `file`'s, as `file` is given.
 pub(super) fn collect_includes(
     main: &Document<'_>,
     file: &str,
+    dir: &Path,
     policy: &Policy,
 ) -> Result<Included, Error> {
-    let dir = Path::new(file)
+    let shown_dir = Path::new(file)
         .parent()
         .map(Path::to_path_buf)
         .unwrap_or_default();
     let mut included = Included {
+        paths: Vec::new(),
         files: Vec::new(),
         targets: HashMap::new(),
     };
@@ -86,7 +92,7 @@ pub(super) fn collect_includes(
         };
         pending.push((src, list));
         let path = dir.join(&name);
-        let shown = path.display().to_string();
+        let shown = shown_dir.join(&name).display().to_string();
         let at =
             |detail: String| Error::new(ErrorKind::Schema, including.clone(), Some(line), detail);
         if let Some((first, first_line)) = seen.get(&path) {
@@ -116,6 +122,7 @@ pub(super) fn collect_includes(
         let nested = include_elements(&doc, &shown, policy)?;
         drop(doc);
         included.files.push((shown, text));
+        included.paths.push(path);
         let index = included.files.len();
         included.targets.insert((src, node), index);
         pending.push((index, nested));
