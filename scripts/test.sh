@@ -27,7 +27,9 @@ step cargo test --workspace --features dynctl-tests/parallel
 # registers, FMA) still equal the scalar calls bit for bit.
 if bash scripts/has-x86-64-v3.sh; then
   RUSTFLAGS="-C target-cpu=x86-64-v3" \
-    step cargo test -p dynctl-runtime --lib -p dynctl-tests --test generated --test lanes
+    step cargo test -p dynctl-runtime --lib
+  RUSTFLAGS="-C target-cpu=x86-64-v3" \
+    step cargo test -p dynctl-tests --test it -- generated:: lanes::
 fi
 # The runtime (and so generated code) builds without std.
 step cargo build -q -p dynctl-runtime --no-default-features

@@ -17,9 +17,10 @@ use std::fmt;
 use std::ops::{Deref, DerefMut};
 use std::path::{Path, PathBuf};
 
+use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{FloatingModel, Model};
-use dynctl_test_dispatch::FloatingArguments;
+use dynctl_runtime::{FloatingModel, GenericFloatingModel, Model};
+use dynctl_test_dispatch::{Arguments, FloatingArguments};
 
 /// The tests' seeded generator ([`dynctl_test_rng::Rng`], whose methods it has through
 /// `Deref`) with one more draw that needs dynctl's types: [`configuration`](Self::configuration).
@@ -36,6 +37,18 @@ impl Rng {
     /// the model gives finite ones, otherwise uniform in `[−π, π]` (rad or m).
     pub fn configuration(&mut self, model: &Model) -> Vec<f64> {
         configuration(&mut self.0, model)
+    }
+
+    /// Random arguments of a fixed-base `model` for the registry's dispatchers: the
+    /// configuration of [`configuration`](Self::configuration), then standard-normal `q̇`, `q̈`
+    /// and `τ`, drawn in that order.
+    pub fn arguments<const N: usize>(&mut self, model: &Model) -> Arguments<f64, N> {
+        Arguments {
+            q: SVector::from_column_slice(&self.configuration(model)),
+            qd: SVector::from_column_slice(&self.normal_vec(N)),
+            qdd: SVector::from_column_slice(&self.normal_vec(N)),
+            tau: SVector::from_column_slice(&self.normal_vec(N)),
+        }
     }
 
     /// A random state of a floating-base `model`: the configuration of
@@ -68,6 +81,24 @@ impl DerefMut for Rng {
     fn deref_mut(&mut self) -> &mut Self::Target {
         &mut self.0
     }
+}
+
+/// The run-time model of the description `file` (relative to the workspace root) on a
+/// free-flying base (`ParseOptions::floating_base`), as `GenericFloatingModel<NQ, NV>`.
+///
+/// # Panics
+/// When the file does not load or its sizes are not `NQ`, `NV`, naming the file.
+pub fn floating_model<const NQ: usize, const NV: usize>(
+    file: &str,
+) -> GenericFloatingModel<NQ, NV> {
+    let options = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::DEFAULT
+    };
+    let model = load_model_with(workspace_path(file), options)
+        .unwrap_or_else(|e| panic!("{file}: {e}"))
+        .model;
+    GenericFloatingModel::new(model).unwrap_or_else(|e| panic!("{file}: {e}"))
 }
 
 /// A random configuration of `model` drawn from `rng` (see [`Rng::configuration`]).

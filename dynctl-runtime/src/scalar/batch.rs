@@ -9,11 +9,16 @@
 //! allocates; slices of different lengths are an [`ErrorKind::Batch`] error naming them.
 
 use crate::nalgebra::{IsometryMatrix3, Rotation3, SMatrix, Translation3, Vector3};
-use crate::scalar::lanes::{F32x8, F64x4, F64x8, Lanes};
+#[cfg(not(target_feature = "avx512f"))]
+use crate::scalar::lanes::F64x4;
+#[cfg(target_feature = "avx512f")]
+use crate::scalar::lanes::F64x8;
+use crate::scalar::lanes::{F32x8, Lanes};
 use crate::{DynamicsTerms, Error, ErrorKind, FramesDynamicsTerms, Real};
 
-/// A scalar whose states a batch call packs into lanes: `f64` (into [`F64x8`] where the target
-/// has AVX-512, [`F64x4`] elsewhere) and `f32` (into [`F32x8`]).
+/// A scalar whose states a batch call packs into lanes: `f64` (into
+/// [`F64x8`](crate::F64x8) where the target has AVX-512, [`F64x4`](crate::F64x4) elsewhere)
+/// and `f32` (into [`F32x8`]).
 pub trait BatchScalar: Real + Send + Sync {
     /// The lane scalar that carries [`Lanes::LANES`] states of `Self` at once.
     type Lanes: Lanes<Self> + Send + Sync;
@@ -29,9 +34,6 @@ impl BatchScalar for f64 {
 impl BatchScalar for f32 {
     type Lanes = F32x8;
 }
-
-// Keeps `F64x8` named on targets where `f64` packs into `F64x4` (and vice versa).
-const _: [usize; 2] = [<F64x4 as Lanes<f64>>::LANES, <F64x8 as Lanes<f64>>::LANES];
 
 /// A result type of a model function, read out of a lane result one state at a time.
 pub trait Lanewise<S: BatchScalar>: Sized {

@@ -52,10 +52,11 @@ pub trait Lanes<S: Real>: Real {
 }
 
 /// Declares a lane type over a `wide` vector: its operators, [`Real`] and [`Lanes`].
-/// `$kernel` gives the sines and cosines of one vector, `$one` of one lane.
+/// `$kernel` gives the sines and cosines of one vector inside [`Real::sin_cos_array`],
+/// `$sin_cos` those of [`Real::sin_cos`].
 macro_rules! lane_type {
     ($(#[$doc:meta])* $name:ident($wide:ty, $scalar:ty, $lanes:literal),
-     kernel = $kernel:expr, one = $one:expr) => {
+     kernel = $kernel:expr, sin_cos = $sin_cos:expr) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default, PartialEq)]
         #[repr(transparent)]
@@ -122,12 +123,7 @@ macro_rules! lane_type {
             }
             #[inline(always)]
             fn sin_cos(self) -> (Self, Self) {
-                let x = self.to_array();
-                let (mut s, mut c) = ([0.0; $lanes], [0.0; $lanes]);
-                for k in 0..$lanes {
-                    (s[k], c[k]) = $one(x[k]);
-                }
-                ($name::new(s), $name::new(c))
+                $sin_cos(self)
             }
             #[inline(always)]
             fn mul_add(self, a: Self, b: Self) -> Self {
@@ -187,6 +183,18 @@ fn kernel_f64<const L: usize, V: Into<[f64; L]> + From<[f64; L]>>(x: V) -> (V, V
     (V::from(s), V::from(c))
 }
 
+/// The library `sin_cos` of `f64` on each lane (what `f64`'s [`Real::sin_cos`] computes), so
+/// each lane's bits are the scalar call's.
+#[inline(always)]
+fn per_lane_f64<const L: usize, V: Into<[f64; L]> + From<[f64; L]>>(x: V) -> (V, V) {
+    let x: [f64; L] = x.into();
+    let (mut s, mut c) = ([0.0; L], [0.0; L]);
+    for k in 0..L {
+        (s[k], c[k]) = <f64 as Real>::sin_cos(x[k]);
+    }
+    (V::from(s), V::from(c))
+}
+
 impl From<F64x4> for [f64; 4] {
     #[inline(always)]
     fn from(x: F64x4) -> Self {
@@ -206,7 +214,7 @@ lane_type! {
     /// result of state `k` (see the [module documentation](self)).
     F64x4(wide::f64x4, f64, 4),
     kernel = kernel_f64::<4, F64x4>,
-    one = <f64 as Real>::sin_cos
+    sin_cos = per_lane_f64::<4, F64x4>
 }
 
 lane_type! {
@@ -214,21 +222,22 @@ lane_type! {
     /// of every result is, bit for bit, the `f64` result of state `k`.
     F64x8(wide::f64x8, f64, 8),
     kernel = kernel_f64::<8, F64x8>,
-    one = <f64 as Real>::sin_cos
+    sin_cos = per_lane_f64::<8, F64x8>
 }
 
 lane_type! {
     /// Eight `f32` lanes (one AVX register), with `wide`'s vectorised `sin_cos`: agrees with the
     /// `f32` call on each state to `f32` precision.
     F32x8(wide::f32x8, f32, 8),
-    kernel = |x: F32x8| {
-        let (s, c) = x.0.sin_cos();
-        (F32x8(s), F32x8(c))
-    },
-    one = |x: f32| {
-        let (s, c) = F32x8::splat(x).0.sin_cos();
-        (s.to_array()[0], c.to_array()[0])
-    }
+    kernel = sin_cos_f32x8,
+    sin_cos = sin_cos_f32x8
+}
+
+/// `wide`'s vectorised sine and cosine of every lane, for both of [`F32x8`]'s entry points.
+#[inline(always)]
+fn sin_cos_f32x8(x: F32x8) -> (F32x8, F32x8) {
+    let (s, c) = x.0.sin_cos();
+    (F32x8(s), F32x8(c))
 }
 
 #[cfg(test)]

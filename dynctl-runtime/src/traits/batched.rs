@@ -94,3 +94,56 @@ macro_rules! batched {
 }
 
 pub(crate) use batched;
+
+#[cfg(test)]
+mod tests {
+    use crate::registry::Function;
+
+    /// The trait files that declare model functions in `batched!` rows. A trait file added
+    /// without being listed here leaves its functions unfound, and the test below fails.
+    const TRAIT_SOURCES: [(&str, &str); 6] = [
+        ("robot.rs", include_str!("robot.rs")),
+        ("floating.rs", include_str!("floating.rs")),
+        ("frames.rs", include_str!("frames.rs")),
+        ("centroidal.rs", include_str!("centroidal.rs")),
+        ("regressor.rs", include_str!("regressor.rs")),
+        ("derivatives.rs", include_str!("derivatives.rs")),
+    ];
+
+    /// Every `fn a, b, c(` row of the trait files: `(file, a, b, c)`.
+    fn rows() -> Vec<(&'static str, String, String, String)> {
+        let mut rows = Vec::new();
+        for (file, text) in TRAIT_SOURCES {
+            for line in text.lines().map(str::trim) {
+                let Some(head) = line.strip_prefix("fn ").and_then(|l| l.split('(').next()) else {
+                    continue;
+                };
+                let names: Vec<String> = head.split(',').map(|n| n.trim().into()).collect();
+                if let [a, b, c] = &names[..] {
+                    rows.push((file, a.clone(), b.clone(), c.clone()));
+                }
+            }
+        }
+        rows
+    }
+
+    /// The batch names typed in each row are the function's name with `_batch` and
+    /// `_batch_par`, and every registry function is declared in a row.
+    #[test]
+    fn every_function_has_its_batch_forms_by_name() {
+        let rows = rows();
+        assert!(rows.len() >= Function::ALL.len(), "{} rows", rows.len());
+        for (file, name, batch, par) in &rows {
+            assert_eq!(*batch, format!("{name}_batch"), "{file}: row of {name}");
+            assert_eq!(*par, format!("{name}_batch_par"), "{file}: row of {name}");
+        }
+        for f in Function::ALL {
+            assert!(
+                rows.iter().any(|(_, name, _, _)| name == f.name()),
+                "{}: in no batched! row of {:?}",
+                f.name(),
+                TRAIT_SOURCES.map(|(file, _)| file)
+            );
+        }
+    }
+}

@@ -1,0 +1,470 @@
+//! Physics of the constrained dynamics (`dynctl_runtime::constraints`) at seeded random states:
+//! the constraint acceleration vanishes at `constraint_dynamics`' solution (checked against a
+//! finite difference of the constraint velocity along the motion, so the 3D classical and 6D
+//! spatial conventions are checked too), `contact_inverse_dynamics` is its inverse, an impulse
+//! leaves the constraint velocity at `−e` times its value, Baumgarte keeps a simulated
+//! four-bar closed, and bad input gives a clear error.
+
+use dynctl_runtime::constraints::{
+    constraint_dynamics, constraint_frame, contact_inverse_dynamics, impulse_dynamics, Actuation,
+    Baumgarte, ConstraintSet, ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
+};
+use dynctl_runtime::nalgebra::{SVector, Vector3, Vector6};
+use dynctl_runtime::{ErrorKind, FloatingFramesModel, FloatingModel, FrameId, FramesModel};
+use dynctl_runtime::{GenericFloatingFramesModel, GenericFramesModel, GenericModel};
+use dynctl_tests::{floating_model, rel_err, workspace_path, Rng};
+
+use ContactType::{Contact3D, Contact6D};
+use ReferenceFrame::{Local, LocalWorldAligned};
+
+/// Seed and number of the random states.
+const SEED: u64 = 20261225;
+const COUNT: usize = 20;
+/// Agreement of two computations of the same quantity, relative to its norm.
+const TOL: f64 = 1e-9;
+/// Agreement of a forward–inverse–forward round trip (two solves of the KKT system).
+const ROUND_TRIP: f64 = 1e-8;
+/// Norm below which [`rel_err`] becomes an absolute error.
+const FLOOR: f64 = 1e-6;
+/// Step of the central differences (s) and their agreement relative to `1 + ‖q̈‖∞` (their
+/// error is O(h²)).
+const FD_STEP: f64 = 1e-6;
+const FD_TOL: f64 = 1e-8;
+
+type Solo = GenericFloatingFramesModel<19, 18, 4>;
+const FEET: [&str; 4] = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"];
+
+fn solo() -> Solo {
+    floating_model::<19, 18>("robots/solo12.urdf")
+        .with_frames(FEET)
+        .expect("Solo12 with its feet")
+}
+
+fn four_bar() -> GenericFramesModel<3, 2> {
+    let model =
+        dynctl_codegen::load_model(workspace_path("robots/four_bar.urdf")).expect("four-bar");
+    GenericModel::<3>::new(model, None)
+        .and_then(|m| m.with_frames(["coupler_tip", "rocker_tip"]))
+        .expect("the four-bar with its tips")
+}
+
+/// Every foot of `robot` held to the world by `kind` in `reference`.
+fn feet<const K: usize>(
+    robot: &Solo,
+    kind: ContactType,
+    reference: ReferenceFrame,
+) -> ConstraintSet<4, K> {
+    let names = robot.frame_names();
+    let per_foot = K / kind.dimension();
+    let set = FEET[..per_foot].iter().map(|f| {
+        let frame = constraint_frame(names, f).expect("a foot");
+        RigidConstraintModel::to_world(kind, frame, reference)
+    });
+    ConstraintSet::new(set).expect("K rows")
+}
+
+/// The loop closure of the four-bar, with Baumgarte `gains`.
+fn closure(reference: ReferenceFrame, gains: Option<Baumgarte>) -> ConstraintSet<2, 3> {
+    let [tip1, tip2] = FrameId::<2>::all();
+    let c = RigidConstraintModel::between(Contact3D, tip1, tip2, reference);
+    ConstraintSet::new([match gains {
+        Some(g) => c.with_baumgarte(g),
+        None => c,
+    }])
+    .expect("3 rows")
+}
+
+/// Damping for the planar loop, whose out-of-plane row is redundant.
+fn proximal() -> ProximalSettings {
+    ProximalSettings::new(1e-8, 100, 1e-12).expect("valid settings")
+}
+
+/// A random floating state with the base unactuated: `(q, v, τ)`.
+fn floating_state(
+    rng: &mut Rng,
+    robot: &Solo,
+) -> (SVector<f64, 19>, SVector<f64, 18>, SVector<f64, 18>) {
+    let x = rng.floating_arguments(robot);
+    let mut tau = x.tau * 5.0;
+    tau.fixed_rows_mut::<6>(0).fill(0.0);
+    (x.q, x.v, tau)
+}
+
+/// The constraint velocity of each foot at `(q, v)`, as the constraint defines it: 3D the
+/// point's velocity, 6D the twist, in `reference` axes.
+fn foot_velocities(
+    robot: &Solo,
+    q: &SVector<f64, 19>,
+    v: &SVector<f64, 18>,
+    reference: ReferenceFrame,
+) -> [Vector6<f64>; 4] {
+    FrameId::<4>::all().map(|f| {
+        let twist: Vector6<f64> = robot.frame_jacobian(f, q) * v;
+        let r = robot.frame_pose(f, q).rotation;
+        match reference {
+            Local => {
+                let (l, a) = (
+                    r.inverse() * twist.fixed_rows::<3>(0),
+                    r.inverse() * twist.fixed_rows::<3>(3),
+                );
+                Vector6::new(l.x, l.y, l.z, a.x, a.y, a.z)
+            }
+            LocalWorldAligned => twist,
+        }
+    })
+}
+
+/// `d/dt` of the feet's constraint velocities along the motion with acceleration `qdd`, by
+/// central differences; for 3D rows this is the classical acceleration only in world axes (in
+/// local axes it differs by `ω × v`, which vanishes with the velocity at a held contact),
+/// so the caller starts from a state where the feet are at rest.
+fn foot_rates(
+    robot: &Solo,
+    q: &SVector<f64, 19>,
+    v: &SVector<f64, 18>,
+    qdd: &SVector<f64, 18>,
+    reference: ReferenceFrame,
+) -> [Vector6<f64>; 4] {
+    let h = FD_STEP;
+    let at = |s: f64| {
+        let qs = robot.integrate(q, &(v * s + qdd * (0.5 * s * s)), 1.0);
+        foot_velocities(robot, &qs, &(v + qdd * s), reference)
+    };
+    let (plus, minus) = (at(h), at(-h));
+    core::array::from_fn(|k| (plus[k] - minus[k]) / (2.0 * h))
+}
+
+/// A velocity that keeps the four feet at rest: `v` projected on the null space of `Jc`.
+fn resting_velocity(robot: &Solo, q: &SVector<f64, 19>, v: &SVector<f64, 18>) -> SVector<f64, 18> {
+    let set = feet::<12>(robot, Contact3D, LocalWorldAligned);
+    let jc = set
+        .kinematics(&robot.frames_dynamics_terms(q, v), v)
+        .jacobian;
+    let jjt = (jc * jc.transpose())
+        .cholesky()
+        .expect("four independent feet");
+    v - jc.transpose() * jjt.solve(&(jc * v))
+}
+
+#[test]
+fn constraint_acceleration_vanishes_at_the_solution() {
+    let robot = solo();
+    let mut rng = Rng::new(SEED);
+    let settings = ProximalSettings::default();
+    for _ in 0..COUNT {
+        let (q, v, tau) = floating_state(&mut rng, &robot);
+        let v = resting_velocity(&robot, &q, &v);
+        let terms = robot.frames_dynamics_terms(&q, &v);
+        for reference in [Local, LocalWorldAligned] {
+            // Four point feet.
+            let set = feet::<12>(&robot, Contact3D, reference);
+            let out = constraint_dynamics(&terms, &v, &tau, &set, &settings).expect("solvable");
+            let kin = set.kinematics(&terms, &v);
+            let residual = kin.jacobian * out.qdd + kin.drift;
+            assert!(
+                residual.amax() < 1e-9,
+                "Jc q̈ + γ = {residual} ({reference:?})"
+            );
+            let rates = foot_rates(&robot, &q, &v, &out.qdd, reference);
+            let tol = FD_TOL * (1.0 + out.qdd.amax());
+            for (k, rate) in rates.iter().enumerate() {
+                assert!(
+                    rate.fixed_rows::<3>(0).amax() < tol,
+                    "foot {k}: d/dt v = {rate} ({reference:?})"
+                );
+            }
+            // Two surface feet: the whole twist is held.
+            let set = feet::<12>(&robot, Contact6D, reference);
+            let out = constraint_dynamics(&terms, &v, &tau, &set, &settings).expect("solvable");
+            let rates = foot_rates(&robot, &q, &v, &out.qdd, reference);
+            let tol = FD_TOL * (1.0 + out.qdd.amax());
+            for (k, rate) in rates[..2].iter().enumerate() {
+                assert!(
+                    rate.amax() < tol,
+                    "foot {k}: d/dt twist = {rate} ({reference:?})"
+                );
+            }
+            // The other feet are free: their rate is not held at zero.
+            assert!(rates[2].amax() > 1e-3, "a free foot's rate {}", rates[2]);
+        }
+    }
+}
+
+/// `M q̈ + n = τ + Jcᵀ λ` to [`TOL`].
+fn assert_balanced(
+    robot: &Solo,
+    q: &SVector<f64, 19>,
+    v: &SVector<f64, 18>,
+    qdd: &SVector<f64, 18>,
+    tau: &SVector<f64, 18>,
+    jc_t_lambda: &SVector<f64, 18>,
+) {
+    let lhs = robot.inverse_dynamics(q, v, qdd);
+    let rhs = tau + jc_t_lambda;
+    assert!(
+        rel_err(lhs.as_slice(), rhs.as_slice(), FLOOR) < TOL,
+        "M q̈ + n = {lhs}, τ + Jcᵀλ = {rhs}"
+    );
+}
+
+#[test]
+fn contact_inverse_dynamics_inverts_constraint_dynamics() {
+    let robot = solo();
+    let mut rng = Rng::new(SEED + 1);
+    let settings = ProximalSettings::default();
+    for _ in 0..COUNT {
+        let (q, v, tau) = floating_state(&mut rng, &robot);
+        let terms = robot.frames_dynamics_terms(&q, &v);
+        for reference in [Local, LocalWorldAligned] {
+            // Four feet (K = 12 > 6): λ is not determined by q̈ alone; the least effort is.
+            let set = feet::<12>(&robot, Contact3D, reference);
+            let fd = constraint_dynamics(&terms, &v, &tau, &set, &settings).expect("solvable");
+            let id = contact_inverse_dynamics(&terms, &v, &fd.qdd, &set, Actuation::UnactuatedBase)
+                .expect("feasible");
+            let jc = set.kinematics(&terms, &v).jacobian;
+            assert_balanced(
+                &robot,
+                &q,
+                &v,
+                &fd.qdd,
+                &id.tau,
+                &(jc.transpose() * id.lambda),
+            );
+            assert!(id.tau.fixed_rows::<6>(0).amax() == 0.0 && id.constraint_error.amax() < 1e-9);
+            assert!(
+                id.tau.norm() <= tau.norm() * (1.0 + 1e-12),
+                "least effort: {} > {}",
+                id.tau.norm(),
+                tau.norm()
+            );
+            // Its τ gives back the same q̈ and λ.
+            let back = constraint_dynamics(&terms, &v, &id.tau, &set, &settings).expect("solvable");
+            // (to ROUND_TRIP: Solo's light legs make q̈ reach 1e4 here, and the four feet's
+            // KKT system loses digits)
+            assert!(rel_err(back.qdd.as_slice(), fd.qdd.as_slice(), FLOOR) < ROUND_TRIP);
+            assert!(rel_err(back.lambda.as_slice(), id.lambda.as_slice(), FLOOR) < ROUND_TRIP);
+            // One surface foot (K = 6): the base rows determine λ, so both sides agree. (Two
+            // point feet would not: squeezing along the line between them moves no base.)
+            let set = feet::<6>(&robot, Contact6D, reference);
+            let fd = constraint_dynamics(&terms, &v, &tau, &set, &settings).expect("solvable");
+            let id = contact_inverse_dynamics(&terms, &v, &fd.qdd, &set, Actuation::UnactuatedBase)
+                .expect("feasible");
+            assert!(
+                rel_err(id.lambda.as_slice(), fd.lambda.as_slice(), FLOOR) < TOL,
+                "λ {} vs {}",
+                id.lambda,
+                fd.lambda
+            );
+            assert!(
+                rel_err(id.tau.as_slice(), tau.as_slice(), FLOOR) < TOL,
+                "τ {} vs {tau}",
+                id.tau
+            );
+        }
+    }
+}
+
+#[test]
+fn impulse_leaves_the_restituted_velocity() {
+    let robot = solo();
+    let mut rng = Rng::new(SEED + 2);
+    for _ in 0..COUNT {
+        let (q, v, _) = floating_state(&mut rng, &robot);
+        let terms = robot.frames_dynamics_terms(&q, &v);
+        for e in [0.0, 0.4, 1.0] {
+            let set = feet::<12>(&robot, Contact3D, Local);
+            let jump = impulse_dynamics(&terms, &v, &set, e, &ProximalSettings::default())
+                .expect("solvable");
+            let kin = set.kinematics(&terms, &v);
+            let after = kin.jacobian * jump.v_after;
+            let miss = (after + kin.velocity * e).amax();
+            assert!(
+                miss < TOL * kin.velocity.amax(),
+                "Jc v⁺ = {after}, −e Jc v = {}",
+                kin.velocity * -e
+            );
+            // M (v⁺ − v) = Jcᵀ Λ, and the momentum jump is the impulse's (no joint acts).
+            let m = robot.mass_matrix(&q);
+            let lhs = m * (jump.v_after - v);
+            let rhs = kin.jacobian.transpose() * jump.impulse;
+            assert!(rel_err(lhs.as_slice(), rhs.as_slice(), FLOOR) < TOL);
+            // A plastic impact dissipates energy, an elastic one keeps it.
+            let energy = |x: &SVector<f64, 18>| 0.5 * x.dot(&(m * x));
+            let (before, after) = (energy(&v), energy(&jump.v_after));
+            if e == 1.0 {
+                assert!(
+                    (after - before).abs() < 1e-9 * before,
+                    "{after} vs {before}"
+                );
+            } else {
+                assert!(after < before, "{after} ≥ {before} at e = {e}");
+            }
+        }
+    }
+}
+
+/// The four-bar's closure error `|p_coupler − p_rocker|` at `q`.
+fn gap(robot: &GenericFramesModel<3, 2>, q: &SVector<f64, 3>) -> f64 {
+    let [a, b] = FrameId::<2>::all().map(|f| robot.frame_pose(f, q).translation.vector);
+    (a - b).norm()
+}
+
+/// A closed configuration of the four-bar with the crank at `crank` (Newton on the closure).
+fn closed(robot: &GenericFramesModel<3, 2>, crank: f64) -> SVector<f64, 3> {
+    // Near the closed branch with the coupler and rocker up (z > 0).
+    let mut q = SVector::<f64, 3>::new(crank, -2.0, -2.1);
+    let [tip1, tip2] = FrameId::<2>::all();
+    for _ in 0..50 {
+        let d: Vector3<f64> = robot.frame_pose(tip1, &q).translation.vector
+            - robot.frame_pose(tip2, &q).translation.vector;
+        let j = robot.frame_jacobian(tip1, &q) - robot.frame_jacobian(tip2, &q);
+        // The x and z rows, in the coupler and rocker angles.
+        let a = dynctl_runtime::nalgebra::Matrix2::new(j[(0, 1)], j[(0, 2)], j[(2, 1)], j[(2, 2)]);
+        let step = a.try_inverse().expect("a regular closure")
+            * dynctl_runtime::nalgebra::Vector2::new(d.x, d.z);
+        q[1] -= step[0];
+        q[2] -= step[1];
+    }
+    assert!(gap(robot, &q) < 1e-12, "the loop closes");
+    q
+}
+
+/// The largest closure error along 2 s of motion under gravity from a closed rest state
+/// (semi-implicit Euler, 1 ms steps).
+fn simulated_drift(gains: Option<Baumgarte>) -> f64 {
+    let robot = four_bar();
+    let set = closure(Local, gains);
+    let (mut q, mut v) = (closed(&robot, 0.7), SVector::<f64, 3>::zeros());
+    let dt = 1e-3;
+    let mut worst: f64 = 0.0;
+    for _ in 0..2000 {
+        let terms = robot.frames_dynamics_terms(&q, &v);
+        let out = constraint_dynamics(&terms, &v, &SVector::zeros(), &set, &proximal())
+            .expect("the loop moves");
+        v += out.qdd * dt;
+        q += v * dt;
+        worst = worst.max(gap(&robot, &q));
+    }
+    worst
+}
+
+/// Closure drift allowed with Baumgarte along the simulated motion (m): measured 1.6e-4 (the
+/// semi-implicit Euler step's error, which the correction keeps from accumulating), against
+/// 1.3e-2 without.
+const BAUMGARTE_DRIFT: f64 = 2.5e-4;
+
+#[test]
+fn baumgarte_keeps_the_four_bar_closed() {
+    // Critically damped at 100 rad/s (Kd = 2 √Kp).
+    let gains = Baumgarte::new(1e4, 200.0).expect("valid gains");
+    let with = simulated_drift(Some(gains));
+    let without = simulated_drift(None);
+    println!(
+        "four-bar closure drift over 2 s: {with:.2e} m with Baumgarte, {without:.2e} m without"
+    );
+    assert!(with < BAUMGARTE_DRIFT, "drift {with} m with Baumgarte");
+    assert!(
+        without > 10.0 * with,
+        "Baumgarte should matter: {without} vs {with}"
+    );
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    let robot = solo();
+    let constraint = |e: dynctl_runtime::Error| {
+        assert_eq!(e.kind(), ErrorKind::Constraint, "{e}");
+        e.to_string()
+    };
+    let e = constraint(constraint_frame(robot.frame_names(), "FL_HAND").unwrap_err());
+    assert!(e.contains("`FL_HAND`") && e.contains("FR_FOOT"), "{e}");
+    let foot = FrameId::<4>::new(0).expect("a frame");
+    let point = RigidConstraintModel::to_world(Contact3D, foot, Local);
+    let e = constraint(ConstraintSet::<4, 6>::new([point]).unwrap_err());
+    assert!(e.contains("3 rows") && e.contains("K = 6"), "{e}");
+    for (kp, kd) in [(-1.0, 0.0), (0.0, f64::NAN), (f64::INFINITY, 1.0)] {
+        constraint(Baumgarte::new(kp, kd).unwrap_err());
+    }
+    let pulls = point.with_baumgarte(Baumgarte::new(10.0, 1.0).expect("valid"));
+    let e = constraint(ConstraintSet::<4, 3>::new([pulls]).unwrap_err());
+    assert!(e.contains("anchored_at"), "{e}");
+    constraint(ProximalSettings::new(f64::NAN, 10, 1e-12).unwrap_err());
+    constraint(ProximalSettings::new(1e-8, 10, 0.0).unwrap_err());
+
+    let mut rng = Rng::new(SEED + 3);
+    let (q, v, tau) = floating_state(&mut rng, &robot);
+    let terms = robot.frames_dynamics_terms(&q, &v);
+    // The same foot held twice: D is singular; damped, the force splits evenly.
+    let twice = ConstraintSet::<4, 6>::new([point, point]).expect("6 rows");
+    let e = constraint(
+        constraint_dynamics(&terms, &v, &tau, &twice, &ProximalSettings::default()).unwrap_err(),
+    );
+    assert!(e.contains("singular") && e.contains("mu > 0"), "{e}");
+    let damped = constraint_dynamics(&terms, &v, &tau, &twice, &proximal()).expect("damped");
+    let (l1, l2) = (
+        damped.lambda.fixed_rows::<3>(0),
+        damped.lambda.fixed_rows::<3>(3),
+    );
+    assert!(
+        (l1 - l2).amax() < 1e-6 * l1.amax() && l1.amax() > 0.0,
+        "{l1} vs {l2}"
+    );
+    // A non-finite state is an error, not a NaN.
+    let mut bad = v;
+    bad[7] = f64::NAN;
+    let nan_terms = robot.frames_dynamics_terms(&q, &bad);
+    constraint(constraint_dynamics(&nan_terms, &bad, &tau, &twice, &proximal()).unwrap_err());
+    let set = feet::<12>(&robot, Contact3D, Local);
+    constraint(
+        constraint_dynamics(&nan_terms, &bad, &tau, &set, &ProximalSettings::default())
+            .unwrap_err(),
+    );
+    constraint(impulse_dynamics(&terms, &v, &set, 1.5, &ProximalSettings::default()).unwrap_err());
+    // One point foot cannot produce an arbitrary base acceleration.
+    let one = feet::<3>(&robot, Contact3D, Local);
+    let qdd = SVector::<f64, 18>::from_column_slice(&rng.normal_vec(18));
+    let e = constraint(
+        contact_inverse_dynamics(&terms, &v, &qdd, &one, Actuation::UnactuatedBase).unwrap_err(),
+    );
+    assert!(e.contains("cannot produce"), "{e}");
+}
+
+#[test]
+fn redundant_and_contradictory_loops() {
+    let robot = four_bar();
+    let q = closed(&robot, 0.3);
+    let v = SVector::<f64, 3>::new(0.5, -0.2, 0.1);
+    let terms = robot.frames_dynamics_terms(&q, &v);
+    let tau = SVector::<f64, 3>::new(1.0, -0.5, 0.2);
+    // The planar loop's out-of-plane row is zero: exact fails, damped solves it.
+    let set = closure(LocalWorldAligned, None);
+    let e = constraint_dynamics(&terms, &v, &tau, &set, &ProximalSettings::default()).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Constraint);
+    let out = constraint_dynamics(&terms, &v, &tau, &set, &proximal()).expect("damped");
+    let kin = set.kinematics(&terms, &v);
+    assert!((kin.jacobian * out.qdd + kin.drift).amax() < 1e-10);
+    assert!(
+        out.lambda[1].abs() < 1e-9,
+        "no out-of-plane force: {}",
+        out.lambda
+    );
+    // Fully actuated inverse dynamics at that q̈: τ with the same q̈, least effort.
+    let id =
+        contact_inverse_dynamics(&terms, &v, &out.qdd, &set, Actuation::Full).expect("feasible");
+    let back = constraint_dynamics(&terms, &v, &id.tau, &set, &proximal()).expect("damped");
+    assert!(rel_err(back.qdd.as_slice(), out.qdd.as_slice(), FLOOR) < 1e-8);
+    assert!(id.tau.norm() <= tau.norm() * (1.0 + 1e-9));
+    // An out-of-plane offset with a Baumgarte pull cannot be closed: a clear error.
+    let [tip1, tip2] = FrameId::<2>::all();
+    let offset = dynctl_runtime::nalgebra::IsometryMatrix3::translation(0.0, 0.05, 0.0);
+    let gains = Baumgarte::new(100.0, 0.0).expect("valid");
+    let c = RigidConstraintModel::between(Contact3D, tip1, tip2, Local)
+        .with_placements(
+            offset,
+            dynctl_runtime::nalgebra::IsometryMatrix3::identity(),
+        )
+        .with_baumgarte(gains);
+    let impossible = ConstraintSet::<2, 3>::new([c]).expect("3 rows");
+    let e = constraint_dynamics(&terms, &v, &tau, &impossible, &proximal()).unwrap_err();
+    assert!(e.to_string().contains("cannot be satisfied"), "{e}");
+}

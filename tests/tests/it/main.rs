@@ -1,0 +1,14 @@
+//! The cross-crate tests, one binary: the generated models are expanded once
+//! ([`robots`]) and shared by every module; `cargo test -p dynctl-tests --test it lanes::`
+//! runs one module.
+
+mod robots;
+
+mod builder;
+mod constraints;
+mod control_panda;
+mod frames_centroidal;
+mod generated;
+mod lanes;
+mod pinocchio_conformance;
+mod xacro_conformance;

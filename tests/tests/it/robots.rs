@@ -1,0 +1,60 @@
+//! The generated models the tests share, each expanded once for the whole binary (the
+//! generator runs once per robot, and its code is compiled once): every robot in robots/
+//! through `robot_model!`, with the opt-in groups the tests exercise.
+
+use dynctl_macros::robot_model;
+
+robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
+robot_model!("../robots/planar_2r.yaml", name = Planar2rDh);
+robot_model!("../robots/puma560.yaml", name = Puma560, regressor = true);
+robot_model!(
+    "../robots/scara.urdf",
+    name = Scara,
+    regressor = true,
+    parameters = true,
+    derivatives = true,
+    frames = ["link2", "tool"],
+    centroidal = true
+);
+robot_model!(
+    "../robots/ur5.urdf",
+    name = Ur5,
+    tip = "tool0",
+    regressor = true,
+    parameters = true,
+    derivatives = true
+);
+robot_model!(
+    "../robots/panda.urdf",
+    name = Panda,
+    frames = [
+        "panda_leftfinger",
+        "panda_rightfinger",
+        "panda_hand_tcp",
+        "panda_link4",
+        "panda_link0"
+    ],
+    centroidal = true,
+    derivatives = true
+);
+// 32 joints: the long functions are split into pieces over a workspace array.
+robot_model!("../robots/quad_panda.urdf", name = QuadPanda);
+
+/// The last piece of each of QuadPanda's split functions (private items of its impl, visible in
+/// this module): this fails to compile if the emitter did not split them that far
+/// (`emit::PIECE_STATEMENTS`).
+pub const QUAD_PANDA_LAST_PIECES: [*const (); 5] = [
+    QuadPanda::mass_matrix_inverse_piece4::<f64> as *const (),
+    QuadPanda::coriolis_matrix_piece3::<f64> as *const (),
+    QuadPanda::forward_dynamics_piece2::<f64> as *const (),
+    QuadPanda::inverse_dynamics_piece1::<f64> as *const (),
+    QuadPanda::dynamics_terms_piece1::<f64> as *const (),
+];
+// A quadruped on a free-flying base (FloatingModel<19, 18>), its feet and base as frames.
+robot_model!(
+    "../robots/solo12.urdf",
+    name = Solo12,
+    floating_base = true,
+    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT", "base_link"],
+    centroidal = true
+);
