@@ -1,7 +1,8 @@
 //! Per-call timings of the constrained dynamics (`dynctl_runtime::constraints`) on Solo12's
 //! four 3D feet: `constraint_dynamics` from a state (the fused `frames_dynamics_terms` plus
 //! the solve), generated and generic model, and the solve alone given the terms; the same for
-//! `impulse_dynamics` and `contact_inverse_dynamics`.
+//! `impulse_dynamics` and `contact_inverse_dynamics`; and `constraint_dynamics_derivatives`
+//! from a state, generated and generic.
 //!
 //! `cargo bench -p dynctl-benches --bench constraints`
 
@@ -15,6 +16,7 @@ use dynctl_runtime::constraints::{
     constraint_dynamics, contact_inverse_dynamics, impulse_dynamics, Actuation, ConstraintSet,
     ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
 };
+use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase};
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::{FloatingFramesModel, FrameId, GenericFloatingModel};
 use dynctl_test_dispatch::FloatingArguments;
@@ -55,6 +57,20 @@ fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
             black_box(constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact))
         })
     });
+    let model = FloatingBase(robot);
+    group.bench_function(
+        BenchmarkId::new("constraint_dynamics_derivatives", label),
+        |b| {
+            b.iter(|| {
+                let s = &states[k];
+                k = (k + 1) % STATES;
+                let (q, v) = (black_box(&s.q), black_box(&s.v));
+                black_box(constraint_dynamics_derivatives(
+                    &model, q, v, &s.tau, &set, &exact,
+                ))
+            })
+        },
+    );
     group.finish();
 }
 

@@ -41,6 +41,7 @@ pub use control::linearization;
 pub use model::{free_flyer, friction};
 
 pub use base_parameters::BaseParameters;
+pub use constraints::constraint_dynamics_derivatives;
 pub use constraints::RigidConstraintModel;
 pub use constraints::{constraint_dynamics, contact_inverse_dynamics, impulse_dynamics};
 pub use constraints::{ConstraintSet, ContactType, ProximalSettings, ReferenceFrame};

@@ -24,7 +24,9 @@ SPEC is one JSON object:
     restitution  the impulse's restitution coefficient, or null to skip impulseDynamics
 
 Prints one JSON object: joint_names (Pinocchio's order, the free flyer left out) and states,
-COUNT objects with q, v, tau, ddq (`constraintDynamics`), lambda (`data.lambda_c`), and
+COUNT objects with q, v, tau, ddq (`constraintDynamics`), lambda (`data.lambda_c`),
+derivatives (`computeConstraintDynamicsDerivatives` after it: ddq_dq, ddq_dv, ddq_dtau,
+dlambda_dq, dlambda_dv, dlambda_dtau, each a list of rows, columns in Pinocchio's v order), and
 v_after (`impulseDynamics`'s `dq_after`) and impulse (`data.impulse_c`) unless skipped.
 Vectors have one entry per joint after the free flyer's 7 (q) or 6 (v) entries.
 """
@@ -38,6 +40,10 @@ import pinocchio as pin
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from reference import fail, joint_angles, one_dof_joints, resolve  # noqa: E402
+
+
+# The names of `computeConstraintDynamicsDerivatives`' results, in its tuple's order.
+DERIVATIVES = ["ddq_dq", "ddq_dv", "ddq_dtau", "dlambda_dq", "dlambda_dv", "dlambda_dtau"]
 
 
 def placement(values):
@@ -99,7 +105,9 @@ def main(spec):
         v, tau = rng.standard_normal(model.nv), rng.standard_normal(model.nv)
         pin.initConstraintDynamics(model, data, cms, cds)
         ddq = pin.constraintDynamics(model, data, q, v, tau, cms, cds, settings).copy()
+        derivatives = pin.computeConstraintDynamicsDerivatives(model, data, cms, cds, settings)
         state = {
+            "derivatives": dict(zip(DERIVATIVES, (np.array(d).tolist() for d in derivatives))),
             "q": q.tolist(),
             "v": v.tolist(),
             "tau": tau.tolist(),

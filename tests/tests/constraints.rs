@@ -3,13 +3,17 @@
 //! finite difference of the constraint velocity along the motion, so the 3D classical and 6D
 //! spatial conventions are checked too), `contact_inverse_dynamics` is its inverse, an impulse
 //! leaves the constraint velocity at `−e` times its value, Baumgarte keeps a simulated
-//! four-bar closed, and bad input gives a clear error.
+//! four-bar closed, bad input gives a clear error, and `constraint_dynamics_derivatives`
+//! matches central differences of `constraint_dynamics` (3D and 6D, both reference frames,
+//! Baumgarte, the free flyer's tangent space, the damped loop).
 
+use dynctl_runtime::constraints::TangentModel;
 use dynctl_runtime::constraints::{
     constraint_dynamics, constraint_frame, contact_inverse_dynamics, impulse_dynamics, Actuation,
     Baumgarte, ConstraintSet, ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
 };
-use dynctl_runtime::nalgebra::{SVector, Vector3, Vector6};
+use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FixedBase, FloatingBase};
+use dynctl_runtime::nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use dynctl_runtime::GenericFloatingModel;
 use dynctl_runtime::{ErrorKind, FloatingFramesModel, FloatingModel, FrameId, FramesModel};
 use dynctl_runtime::{GenericFloatingFramesModel, GenericFramesModel, GenericModel};
@@ -475,4 +479,169 @@ fn redundant_and_contradictory_loops() {
     let impossible = ConstraintSet::<2, 3>::new([c]).expect("3 rows");
     let e = constraint_dynamics(&terms, &v, &tau, &impossible, &proximal()).unwrap_err();
     assert!(e.to_string().contains("cannot be satisfied"), "{e}");
+}
+
+/// Step of the central differences of the derivatives, and their agreement with
+/// `constraint_dynamics_derivatives` relative to `1 + ‖∂‖∞`: O(h²) truncation plus the
+/// roundoff of the solves over `h`.
+const DERIVATIVE_STEP: f64 = 1e-5;
+const DERIVATIVE_TOL: f64 = 1e-6;
+/// The damped loop's: its proximal solve stops at a residual of `accuracy`, whose noise over
+/// the step is the differences' error.
+const DAMPED_DERIVATIVE_TOL: f64 = 1e-5;
+
+/// `max |a − b| / (1 + max |b|)`.
+fn max_rel(a: &[f64], b: &[f64]) -> f64 {
+    let diff = a
+        .iter()
+        .zip(b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+    diff / (1.0 + b.iter().fold(0.0_f64, |m, y| m.max(y.abs())))
+}
+
+/// Checks every derivative of `constraint_dynamics_derivatives` against central differences
+/// of `constraint_dynamics` (`q` moved along each tangent direction by `step(q, δ)` =
+/// `q ⊕ δ`).
+fn check_derivatives<M, const NQ: usize, const NV: usize, const F: usize, const K: usize>(
+    label: &str,
+    model: &M,
+    step: impl Fn(&SVector<f64, NQ>, &SVector<f64, NV>) -> SVector<f64, NQ>,
+    (q, v, tau): (&SVector<f64, NQ>, &SVector<f64, NV>, &SVector<f64, NV>),
+    (set, settings, tol): (&ConstraintSet<F, K>, &ProximalSettings, f64),
+) where
+    M: TangentModel<NQ, NV, F>,
+{
+    let d = constraint_dynamics_derivatives(model, q, v, tau, set, settings).expect(label);
+    let solve = |q: &SVector<f64, NQ>, v: &SVector<f64, NV>, tau: &SVector<f64, NV>| {
+        let out = constraint_dynamics(&model.terms(q, v), v, tau, set, settings).expect(label);
+        (out.qdd, out.lambda)
+    };
+    let h = DERIVATIVE_STEP;
+    let mut fd = [(); 3].map(|_| {
+        (
+            SMatrix::<f64, NV, NV>::zeros(),
+            SMatrix::<f64, K, NV>::zeros(),
+        )
+    });
+    for k in 0..NV {
+        let e = SVector::<f64, NV>::from_fn(|i, _| if i == k { h } else { 0.0 });
+        let moves = [
+            (solve(&step(q, &e), v, tau), solve(&step(q, &-e), v, tau)),
+            (solve(q, &(v + e), tau), solve(q, &(v - e), tau)),
+            (solve(q, v, &(tau + e)), solve(q, v, &(tau - e))),
+        ];
+        for ((plus, minus), (a, l)) in moves.into_iter().zip(fd.iter_mut()) {
+            a.set_column(k, &((plus.0 - minus.0) / (2.0 * h)));
+            l.set_column(k, &((plus.1 - minus.1) / (2.0 * h)));
+        }
+    }
+    let ours = [
+        (&d.ddq_dq, &d.dlambda_dq, "q"),
+        (&d.ddq_dv, &d.dlambda_dv, "v"),
+        (&d.ddq_dtau, &d.dlambda_dtau, "tau"),
+    ];
+    for ((a, l, wrt), (fa, fl)) in ours.into_iter().zip(&fd) {
+        let (ea, el) = (
+            max_rel(a.as_slice(), fa.as_slice()),
+            max_rel(l.as_slice(), fl.as_slice()),
+        );
+        assert!(
+            ea < tol,
+            "{label}: ∂q̈/∂{wrt} is off the differences by {ea:e}"
+        );
+        assert!(
+            el < tol,
+            "{label}: ∂λ/∂{wrt} is off the differences by {el:e}"
+        );
+    }
+    let out = constraint_dynamics(&model.terms(q, v), v, tau, set, settings).expect(label);
+    assert_eq!(d.dynamics.qdd, out.qdd, "{label}: the solution");
+}
+
+/// Every foot of `robot` held by `kind` in `reference` at its pose in `q` moved by 1 cm
+/// (so the Baumgarte position term pulls) with `gains`.
+fn anchored_feet<const K: usize>(
+    robot: &Solo,
+    q: &SVector<f64, 19>,
+    (kind, reference): (ContactType, ReferenceFrame),
+    gains: Baumgarte,
+) -> ConstraintSet<4, K> {
+    let off = dynctl_runtime::nalgebra::Translation3::new(0.01, -0.01, 0.005);
+    let turn = dynctl_runtime::nalgebra::Rotation3::from_euler_angles(0.02, -0.03, 0.01);
+    let frames = FrameId::<4>::all();
+    let set = frames[..K / kind.dimension()].iter().map(|&f| {
+        let at = robot.frame_pose(f, q);
+        let anchor = dynctl_runtime::nalgebra::IsometryMatrix3::from_parts(
+            at.translation * off,
+            at.rotation * turn,
+        );
+        RigidConstraintModel::to_world(kind, f, reference)
+            .anchored_at(anchor)
+            .with_baumgarte(gains)
+    });
+    ConstraintSet::new(set).expect("K rows")
+}
+
+#[test]
+fn constraint_dynamics_derivatives_match_finite_differences() {
+    let robot = solo();
+    let mut rng = Rng::new(SEED + 7);
+    let exact = ProximalSettings::default();
+    let step = |q: &SVector<f64, 19>, d: &SVector<f64, 18>| robot.integrate(q, d, 1.0);
+    let gains = Baumgarte::new(50.0, 10.0).expect("valid");
+    for _ in 0..3 {
+        let (q, v, tau) = floating_state(&mut rng, &robot);
+        let x = (&q, &v, &tau);
+        let model = FloatingBase(&robot);
+        for reference in [Local, LocalWorldAligned] {
+            let label = format!("solo12 four 3D feet {reference:?}");
+            let set = feet::<12>(&robot, Contact3D, reference);
+            check_derivatives(&label, &model, step, x, (&set, &exact, DERIVATIVE_TOL));
+            let label = format!("solo12 four 3D feet {reference:?}, Baumgarte");
+            let set = anchored_feet::<12>(&robot, &q, (Contact3D, reference), gains);
+            check_derivatives(&label, &model, step, x, (&set, &exact, DERIVATIVE_TOL));
+            let label = format!("solo12 two 6D feet {reference:?}, Baumgarte");
+            let set = anchored_feet::<12>(&robot, &q, (Contact6D, reference), gains);
+            check_derivatives(&label, &model, step, x, (&set, &exact, DERIVATIVE_TOL));
+        }
+    }
+    let arm = four_bar();
+    let damped = ProximalSettings::new(1e-8, 200, 1e-14).expect("valid settings");
+    let step = |q: &SVector<f64, 3>, d: &SVector<f64, 3>| q + d;
+    for crank in [0.3, -0.7] {
+        let q = closed(&arm, crank);
+        let v = SVector::<f64, 3>::new(0.5, -0.2, 0.1);
+        let tau = SVector::<f64, 3>::new(1.0, -0.5, 0.2);
+        let gains = Baumgarte::new(40.0, 8.0).expect("valid");
+        for (reference, gains) in [(Local, Some(gains)), (LocalWorldAligned, None)] {
+            let label = format!("four-bar {reference:?} loop at {crank}");
+            let set = closure(reference, gains);
+            let settings = (&set, &damped, DAMPED_DERIVATIVE_TOL);
+            check_derivatives(&label, &FixedBase(&arm), step, (&q, &v, &tau), settings);
+        }
+    }
+}
+
+#[test]
+fn constraint_dynamics_derivatives_refuse_what_they_cannot_differentiate() {
+    let arm = four_bar();
+    let q = closed(&arm, 0.3);
+    let (v, tau) = (SVector::<f64, 3>::new(0.5, -0.2, 0.1), SVector::zeros());
+    // The planar loop's out-of-plane row: K is singular without damping.
+    let set = closure(Local, None);
+    let exact = ProximalSettings::default();
+    let e = constraint_dynamics_derivatives(&FixedBase(&arm), &q, &v, &tau, &set, &exact);
+    let e = e.expect_err("a singular KKT matrix");
+    assert_eq!(e.kind(), ErrorKind::Constraint);
+    assert!(
+        e.to_string().contains("singular") && e.to_string().contains("mu > 0"),
+        "{e}"
+    );
+    // A non-finite state: an error, never a NaN.
+    let robot = solo();
+    let (q, mut v, tau) = floating_state(&mut Rng::new(SEED + 8), &robot);
+    v[9] = f64::INFINITY;
+    let set = feet::<12>(&robot, Contact3D, Local);
+    let e = constraint_dynamics_derivatives(&FloatingBase(&robot), &q, &v, &tau, &set, &exact);
+    assert_eq!(e.expect_err("not finite").kind(), ErrorKind::Constraint);
 }

@@ -67,6 +67,18 @@ pub fn constraint_dynamics<T: Float, const NV: usize, const F: usize, const K: u
     constraints: &ConstraintSet<F, K>,
     settings: &ProximalSettings,
 ) -> Result<ConstraintDynamics<T, NV, K>, Error> {
+    solve(terms, v, tau, constraints, settings).map(|(out, _)| out)
+}
+
+/// [`constraint_dynamics`] with the factors it used (`M`'s, `M⁻¹ Jcᵀ` and `D`), which its
+/// derivatives reuse.
+pub(crate) fn solve<T: Float, const NV: usize, const F: usize, const K: usize>(
+    terms: &FramesDynamicsTerms<T, NV, F>,
+    v: &SVector<T, NV>,
+    tau: &SVector<T, NV>,
+    constraints: &ConstraintSet<F, K>,
+    settings: &ProximalSettings,
+) -> Result<(ConstraintDynamics<T, NV, K>, Delassus<T, NV, K>), Error> {
     let kin = constraints.kinematics(terms, v);
     let delassus = Delassus::new(&terms.mass_matrix, &kin.jacobian)?;
     let free = delassus.mass.solve(&(tau - terms.nonlinear_effects));
@@ -74,11 +86,12 @@ pub fn constraint_dynamics<T: Float, const NV: usize, const F: usize, const K: u
     let (lambda, convergence) = delassus.solve(&b, settings)?;
     let qdd = free + delassus.minv_jt * lambda;
     finite(qdd.iter().chain(lambda.iter()), "constraint_dynamics")?;
-    Ok(ConstraintDynamics {
+    let out = ConstraintDynamics {
         qdd,
         lambda,
         convergence,
-    })
+    };
+    Ok((out, delassus))
 }
 
 /// Fails unless every value is finite (a non-finite state or effort).

@@ -6,8 +6,7 @@
 
 use super::model::{Anchor, ConstraintSet, ContactType, ReferenceFrame, RigidConstraintModel};
 use crate::nalgebra::{IsometryMatrix3, Matrix3, SMatrix, SVector, Vector3, Vector6};
-use crate::Real;
-use crate::{Float, FramesDynamicsTerms};
+use crate::{Dual, Float, FramesDynamicsTerms, Real};
 
 /// Angles below which `log₆`'s translation coefficient takes its Taylor series (rad): the
 /// closed form `(1 − θ sin θ / (2 (1 − cos θ))) / θ²` cancels to nothing in f64 there.
@@ -16,7 +15,7 @@ const LOG_SERIES_ANGLE: f64 = 1e-4;
 /// The constraint quantities of a [`ConstraintSet`] of `K` rows on a robot of `NV` velocity
 /// entries, each constraint's rows in its [`ReferenceFrame`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ConstraintKinematics<T: Float, const K: usize, const NV: usize> {
+pub struct ConstraintKinematics<T: Real, const K: usize, const NV: usize> {
     /// `Jc`, K×NV: the constraint velocity is `Jc v` (a 3D contact: the contact point's
     /// velocity, relative to point 2 in a loop; a 6D one: the twist `[v; ω]` at frame 1's
     /// origin, relative to frame 2's body).
@@ -34,7 +33,7 @@ pub struct ConstraintKinematics<T: Float, const K: usize, const NV: usize> {
 
 /// A contact frame's pose, Jacobian (6×NV, `[v; ω]` of its origin in world axes), twist and
 /// classical acceleration.
-struct Point<T: Float, const NV: usize> {
+struct Point<T: ConstraintScalar, const NV: usize> {
     rotation: Matrix3<T>,
     position: Vector3<T>,
     jacobian: SMatrix<T, 6, NV>,
@@ -43,24 +42,30 @@ struct Point<T: Float, const NV: usize> {
 }
 
 /// `pose` converted to `T`: rotation and translation.
-fn pose_of<T: Float>(pose: &IsometryMatrix3<f64>) -> (Matrix3<T>, Vector3<T>) {
+fn pose_of<T: ConstraintScalar>(pose: &IsometryMatrix3<f64>) -> (Matrix3<T>, Vector3<T>) {
     let r = pose.rotation.matrix().map(<T as Real>::from_f64);
     (r, pose.translation.vector.map(<T as Real>::from_f64))
 }
 
-fn lin<T: Float>(x: &Vector6<T>) -> Vector3<T> {
+/// `[x]×`, the matrix of `x × ·` (nalgebra's `cross_matrix` asks for a `Field`).
+fn skew<T: ConstraintScalar>(x: &Vector3<T>) -> Matrix3<T> {
+    let z = <T as Real>::zero();
+    Matrix3::new(z, -x.z, x.y, x.z, z, -x.x, -x.y, x.x, z)
+}
+
+fn lin<T: ConstraintScalar>(x: &Vector6<T>) -> Vector3<T> {
     x.fixed_rows::<3>(0).into_owned()
 }
 
-fn ang<T: Float>(x: &Vector6<T>) -> Vector3<T> {
+fn ang<T: ConstraintScalar>(x: &Vector6<T>) -> Vector3<T> {
     x.fixed_rows::<3>(3).into_owned()
 }
 
-fn stack<T: Float>(l: Vector3<T>, a: Vector3<T>) -> Vector6<T> {
+fn stack<T: ConstraintScalar>(l: Vector3<T>, a: Vector3<T>) -> Vector6<T> {
     Vector6::new(l.x, l.y, l.z, a.x, a.y, a.z)
 }
 
-impl<T: Float, const NV: usize> Point<T, NV> {
+impl<T: ConstraintScalar, const NV: usize> Point<T, NV> {
     /// The contact frame at `placement` in frame `k` of `terms`, at velocity `v`.
     fn of<const F: usize>(
         terms: &FramesDynamicsTerms<T, NV, F>,
@@ -74,7 +79,7 @@ impl<T: Float, const NV: usize> Point<T, NV> {
         let r = rf * to;
         let j = &terms.jacobians[k];
         let mut jacobian = *j;
-        let shift = -r.cross_matrix() * j.fixed_rows::<3>(3);
+        let shift = -skew(&r) * j.fixed_rows::<3>(3);
         let top = jacobian.fixed_rows::<3>(0) + shift;
         jacobian.fixed_rows_mut::<3>(0).copy_from(&top);
         let twist: Vector6<T> = j * v;
@@ -106,7 +111,7 @@ impl<T: Float, const NV: usize> Point<T, NV> {
     fn body_at(&self, at: &Vector3<T>) -> (SMatrix<T, 6, NV>, Vector6<T>, Vector6<T>) {
         let d = at - self.position;
         let mut j = self.jacobian;
-        let shift = -d.cross_matrix() * self.jacobian.fixed_rows::<3>(3);
+        let shift = -skew(&d) * self.jacobian.fixed_rows::<3>(3);
         let top = j.fixed_rows::<3>(0) + shift;
         j.fixed_rows_mut::<3>(0).copy_from(&top);
         let (v, w) = (lin(&self.twist), ang(&self.twist));
@@ -116,34 +121,98 @@ impl<T: Float, const NV: usize> Point<T, NV> {
     }
 }
 
+/// The scalar the constraint kinematics run on: every [`Float`] (`f64`, `f32`), and the
+/// forward-mode [`Dual`] over one, on which
+/// [`constraint_dynamics_derivatives`](super::constraint_dynamics_derivatives) runs them for
+/// their tangents. Beyond the field operations, nalgebra's products (`Zero`, `One`) and the
+/// two functions of `log₆`.
+pub trait ConstraintScalar: Real + num_traits::Zero + num_traits::One {
+    /// `√x`, for `x > 0`.
+    fn sqrt(self) -> Self;
+    /// The angle of the point `(x, y)`: `atan2(y, x)`, for `(x, y) ≠ 0`.
+    fn atan2(self, x: Self) -> Self;
+    /// Whether the value (a dual's real part) is below `bound`: the one branch of `log₆`,
+    /// between its closed form and its series.
+    fn below(self, bound: f64) -> bool;
+}
+
+impl<T: Float> ConstraintScalar for T {
+    fn sqrt(self) -> Self {
+        crate::nalgebra::ComplexField::sqrt(self)
+    }
+    fn atan2(self, x: Self) -> Self {
+        crate::nalgebra::RealField::atan2(self, x)
+    }
+    fn below(self, bound: f64) -> bool {
+        self < <T as Real>::from_f64(bound)
+    }
+}
+
+impl<T: Float> ConstraintScalar for Dual<T> {
+    // d√x = dx / (2 √x)
+    fn sqrt(self) -> Self {
+        let re = ConstraintScalar::sqrt(self.re);
+        Dual {
+            re,
+            eps: self.eps / (re + re),
+        }
+    }
+    // d atan2(y, x) = (x dy − y dx) / (x² + y²)
+    fn atan2(self, x: Self) -> Self {
+        let y = self;
+        Dual {
+            re: ConstraintScalar::atan2(y.re, x.re),
+            eps: (x.re * y.eps - y.re * x.eps) / (x.re * x.re + y.re * y.re),
+        }
+    }
+    fn below(self, bound: f64) -> bool {
+        self.re.below(bound)
+    }
+}
+
 /// `log₆` of the pose `(r, p)`: the twist `[v; ω]` whose exponential it is (Pinocchio's
-/// `log6`).
-fn log6<T: Float>(r: &Matrix3<T>, p: &Vector3<T>) -> Vector6<T> {
-    let w = crate::nalgebra::Rotation3::from_matrix_unchecked(*r).scaled_axis();
-    let theta = w.norm();
+/// `log6`), for rotation angles below π. With `a = vee(R − Rᵀ) / 2 = sin θ · axis` and
+/// `cos θ = (tr R − 1) / 2`: `ω = θ a / sin θ`, `v = p − ½ [ω]× p + c [ω]×² p`,
+/// `c = (1 − θ sin θ / (2 (1 − cos θ))) / θ²`; below [`LOG_SERIES_ANGLE`] both take their
+/// series (`θ / sin θ = 1 + sin² θ / 6`, `c = 1/12 + θ² / 720`).
+fn log6<T: ConstraintScalar>(r: &Matrix3<T>, p: &Vector3<T>) -> Vector6<T> {
     let half = <T as Real>::from_f64(0.5);
-    // V⁻¹ = I − ½ [ω]× + c [ω]×², c = (1 − θ sin θ / (2 (1 − cos θ))) / θ².
-    let c = if theta < <T as Real>::from_f64(LOG_SERIES_ANGLE) {
-        <T as Real>::from_f64(1.0 / 12.0) + theta * theta / <T as Real>::from_f64(720.0)
+    let a = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * half;
+    let sin2 = a.dot(&a);
+    let cos = (r[(0, 0)] + r[(1, 1)] + r[(2, 2)] - <T as Real>::one()) * half;
+    let small = sin2.below(LOG_SERIES_ANGLE * LOG_SERIES_ANGLE) && !cos.below(0.0);
+    let (w, c) = if small {
+        let w = a * (<T as Real>::one() + sin2 / <T as Real>::from_f64(6.0));
+        (
+            w,
+            <T as Real>::from_f64(1.0 / 12.0) + sin2 / <T as Real>::from_f64(720.0),
+        )
     } else {
-        let (s, co) = (theta.sin(), theta.cos());
-        (<T as Real>::one() - theta * s / (<T as Real>::from_f64(2.0) * (<T as Real>::one() - co)))
-            / (theta * theta)
+        let sin = sin2.sqrt();
+        let theta = sin.atan2(cos);
+        let two = <T as Real>::from_f64(2.0);
+        let c = (<T as Real>::one() - theta * sin / (two * (<T as Real>::one() - cos)))
+            / (theta * theta);
+        (a * (theta / sin), c)
     };
-    let wx = w.cross_matrix();
+    let wx = skew(&w);
     let v = p - wx * p * half + wx * wx * p * c;
     stack(v, w)
 }
 
 /// The motion cross product `a × b` of twists `[v; ω]`.
-fn motion_cross<T: Float>(a: &Vector6<T>, b: &Vector6<T>) -> Vector6<T> {
+fn motion_cross<T: ConstraintScalar>(a: &Vector6<T>, b: &Vector6<T>) -> Vector6<T> {
     let (va, wa, vb, wb) = (lin(a), ang(a), lin(b), ang(b));
     stack(wa.cross(&vb) + va.cross(&wb), wa.cross(&wb))
 }
 
 /// One constraint's rows: `Jc` (6×NV, the first `dimension` rows used), `γ`, `Jc v` and the
 /// position error `e` in the reference frame.
-struct Rows<T: Float, const NV: usize> {
+struct Rows<T: ConstraintScalar, const NV: usize> {
     jacobian: SMatrix<T, 6, NV>,
     drift: Vector6<T>,
     velocity: Vector6<T>,
@@ -151,11 +220,11 @@ struct Rows<T: Float, const NV: usize> {
 }
 
 /// `R x` on both halves of a 6-vector.
-fn rotate<T: Float>(r: &Matrix3<T>, x: &Vector6<T>) -> Vector6<T> {
+fn rotate<T: ConstraintScalar>(r: &Matrix3<T>, x: &Vector6<T>) -> Vector6<T> {
     stack(r * lin(x), r * ang(x))
 }
 
-fn rows<T: Float, const NV: usize, const F: usize>(
+fn rows<T: ConstraintScalar, const NV: usize, const F: usize>(
     c: &RigidConstraintModel<F>,
     terms: &FramesDynamicsTerms<T, NV, F>,
     v: &SVector<T, NV>,
@@ -221,7 +290,7 @@ fn rows<T: Float, const NV: usize, const F: usize>(
 impl<const F: usize, const K: usize> ConstraintSet<F, K> {
     /// The constraints' [`ConstraintKinematics`] at the state `(q, v)` of `terms` (a model's
     /// `frames_dynamics_terms(q, v)`, fixed or floating base).
-    pub fn kinematics<T: Float, const NV: usize>(
+    pub fn kinematics<T: ConstraintScalar, const NV: usize>(
         &self,
         terms: &FramesDynamicsTerms<T, NV, F>,
         v: &SVector<T, NV>,

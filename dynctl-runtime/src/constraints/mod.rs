@@ -2,7 +2,9 @@
 //! named after Pinocchio's `RigidConstraintModel` ([`RigidConstraintModel`], [`ContactType`],
 //! [`ReferenceFrame`], [`Baumgarte`]) gathered in a [`ConstraintSet`] of `K` rows, their
 //! [`ConstraintKinematics`], and the algorithms [`constraint_dynamics`] (Pinocchio's
-//! `constraintDynamics`, with [`ProximalSettings`]), [`impulse_dynamics`]
+//! `constraintDynamics`, with [`ProximalSettings`]), its derivatives
+//! [`constraint_dynamics_derivatives`] (`computeConstraintDynamicsDerivatives`, on a
+//! [`TangentModel`]: [`FixedBase`] or [`FloatingBase`]), [`impulse_dynamics`]
 //! (`impulseDynamics`) and [`contact_inverse_dynamics`].
 //!
 //! Every function takes the [`FramesDynamicsTerms`](crate::FramesDynamicsTerms) of one state,
@@ -12,6 +14,7 @@
 //! which the algorithms never see. Each is written once over the scalar (`T: Float`) and
 //! runs on the stack (`K` rows, `NV` velocity entries).
 
+mod derivatives;
 mod dynamics;
 mod impulse;
 mod inverse;
@@ -19,10 +22,12 @@ mod kinematics;
 mod model;
 mod solve;
 
+pub use derivatives::{constraint_dynamics_derivatives, ConstraintDynamicsDerivatives};
+pub use derivatives::{FixedBase, FloatingBase, TangentModel};
 pub use dynamics::{constraint_dynamics, ConstraintDynamics};
 pub use impulse::{impulse_dynamics, ImpulseDynamics};
 pub use inverse::{contact_inverse_dynamics, Actuation, ContactInverseDynamics};
-pub use kinematics::ConstraintKinematics;
+pub use kinematics::{ConstraintKinematics, ConstraintScalar};
 pub use model::{constraint_frame, Anchor, Baumgarte, ConstraintSet, ContactType};
 pub use model::{ReferenceFrame, RigidConstraintModel};
 pub use solve::{Convergence, ProximalSettings};

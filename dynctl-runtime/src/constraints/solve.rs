@@ -134,13 +134,7 @@ impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
         settings: &ProximalSettings,
     ) -> Result<(SVector<T, K>, Convergence<T>), Error> {
         let mu = <T as Real>::from_f64(settings.mu);
-        let damped = self.matrix + SMatrix::<T, K, K>::identity() * mu;
-        let chol = damped
-            .cholesky()
-            .ok_or_else(|| self.singular(settings, None))?;
-        if settings.mu == 0.0 {
-            self.check_pivots(&chol, settings)?;
-        }
+        let chol = self.damped(settings)?;
         let residual_of = |lambda: &SVector<T, K>| (self.matrix * lambda - b).amax();
         if settings.mu == 0.0 {
             let lambda = chol.solve(b);
@@ -184,6 +178,47 @@ impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
                 settings.max_iterations, settings.mu, settings.accuracy
             ),
         ))
+    }
+
+    /// The Cholesky factor of `D + μ I`; fails if it is singular (for `μ = 0`, also on a
+    /// vanishing pivot: redundant constraints).
+    pub fn damped(&self, settings: &ProximalSettings) -> Result<Cholesky<T, Const<K>>, Error> {
+        let mu = <T as Real>::from_f64(settings.mu);
+        let damped = self.matrix + SMatrix::<T, K, K>::identity() * mu;
+        let chol = damped
+            .cholesky()
+            .ok_or_else(|| self.singular(settings, None))?;
+        if settings.mu == 0.0 {
+            self.check_pivots(&chol, settings)?;
+        }
+        Ok(chol)
+    }
+
+    /// `X` with `D X = B` for the columns of `B`, by `damped` (`D + μ I`'s factor): for
+    /// `μ = 0` one solve, otherwise the proximal iterations `Xₖ₊₁ = (D + μ I)⁻¹ (B + μ Xₖ)`
+    /// from `X₀ = 0` (the minimum-norm solution, as [`solve`](Self::solve)), until
+    /// `‖D X − B‖∞ ≤ accuracy · max(1, ‖B‖∞)` or `max_iterations`: the same iterations on
+    /// the derivative's right-hand sides.
+    pub fn proximal<const C: usize>(
+        &self,
+        damped: &Cholesky<T, Const<K>>,
+        b: &SMatrix<T, K, C>,
+        settings: &ProximalSettings,
+    ) -> SMatrix<T, K, C> {
+        let mut x = damped.solve(b);
+        if settings.mu == 0.0 {
+            return x;
+        }
+        let mu = <T as Real>::from_f64(settings.mu);
+        let scale = b.amax().max(<T as Real>::one());
+        let accuracy = <T as Real>::from_f64(settings.accuracy) * scale;
+        for _ in 1..settings.max_iterations {
+            if (self.matrix * x - b).amax() <= accuracy {
+                break;
+            }
+            x = damped.solve(&(b + x * mu));
+        }
+        x
     }
 
     /// Fails on a pivot of `D`'s factor that is a vanishing fraction of its diagonal entry.

@@ -128,6 +128,26 @@ impl<T: Real> MulAssign for Dual<T> {
     }
 }
 
+// nalgebra's matrix products ask their scalar for these (the constrained dynamics'
+// derivatives run its kinematics on duals).
+impl<T: Real> num_traits::Zero for Dual<T> {
+    #[inline(always)]
+    fn zero() -> Self {
+        Dual::constant(T::zero())
+    }
+    #[inline(always)]
+    fn is_zero(&self) -> bool {
+        self.re == T::zero() && self.eps == T::zero()
+    }
+}
+
+impl<T: Real> num_traits::One for Dual<T> {
+    #[inline(always)]
+    fn one() -> Self {
+        Dual::constant(T::one())
+    }
+}
+
 impl<T: Real> Real for Dual<T> {
     #[inline(always)]
     fn zero() -> Self {

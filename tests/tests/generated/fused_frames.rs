@@ -165,3 +165,60 @@ fn fused_frames_terms_equal_the_separate_functions_solo12() {
         assert_close("solo12: generic", pair(fused, default));
     }
 }
+
+/// `constraint_dynamics_derivatives` (its frames terms on dual numbers) on the generated
+/// Solo12 equals the generic model's: four 3D feet, both reference frames.
+#[test]
+fn constraint_dynamics_derivatives_generated_equal_generic_solo12() {
+    use dynctl_runtime::constraints::{constraint_dynamics_derivatives, ConstraintSet};
+    use dynctl_runtime::constraints::{ContactType, FloatingBase, ProximalSettings};
+    use dynctl_runtime::constraints::{ReferenceFrame, RigidConstraintModel};
+    let floating = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(workspace_path("robots/solo12.urdf"), floating)
+        .unwrap()
+        .model;
+    let generic = GenericFloatingModel::<19, 18>::new(model)
+        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
+        .unwrap();
+    let exact = ProximalSettings::default();
+    let mut rng = Rng::new(24);
+    for reference in [ReferenceFrame::Local, ReferenceFrame::LocalWorldAligned] {
+        let frames = FrameId::<5>::all();
+        let feet = frames[..4]
+            .iter()
+            .map(|&f| RigidConstraintModel::to_world(ContactType::Contact3D, f, reference));
+        let set = ConstraintSet::<5, 12>::new(feet).unwrap();
+        for _ in 0..3 {
+            let u = SVector::<f64, 18>::from_fn(|_, _| rng.uniform(0.0, 1.0));
+            let q = generic.random_configuration(&u, [-1.0; 3], [1.0; 3]);
+            let [v, tau] =
+                [(); 2].map(|_| SVector::<f64, 18>::from_column_slice(&rng.normal_vec(18)));
+            let ours =
+                constraint_dynamics_derivatives(&FloatingBase(&Solo12), &q, &v, &tau, &set, &exact);
+            let theirs = constraint_dynamics_derivatives(
+                &FloatingBase(&generic),
+                &q,
+                &v,
+                &tau,
+                &set,
+                &exact,
+            );
+            let (ours, theirs) = (ours.unwrap(), theirs.unwrap());
+            let pairs = [
+                (ours.ddq_dq.as_slice(), theirs.ddq_dq.as_slice()),
+                (ours.ddq_dv.as_slice(), theirs.ddq_dv.as_slice()),
+                (ours.ddq_dtau.as_slice(), theirs.ddq_dtau.as_slice()),
+                (ours.dlambda_dq.as_slice(), theirs.dlambda_dq.as_slice()),
+                (ours.dlambda_dv.as_slice(), theirs.dlambda_dv.as_slice()),
+                (ours.dlambda_dtau.as_slice(), theirs.dlambda_dtau.as_slice()),
+            ];
+            for (k, (a, b)) in pairs.into_iter().enumerate() {
+                let e = rel_err(a, b, 1.0);
+                assert!(e < 1e-10, "{reference:?}: derivative {k} differs by {e:e}");
+            }
+        }
+    }
+}

@@ -4,18 +4,22 @@
 //! gains) and evaluates `constraintDynamics` (q̈ and `data.lambda_c`) and `impulseDynamics`
 //! (`dq_after`, `data.impulse_c`) at seeded random states; this side loads the same URDF,
 //! builds the same [`ConstraintSet`] on the generic frames model (fixed or floating base),
-//! and requires every value to agree to [`TOL`](super::TOL) relative to its norm.
+//! and requires every value to agree to [`TOL`](super::TOL) relative to its norm; the same
+//! for `computeConstraintDynamicsDerivatives` (see [`Case::pinocchio_dq`] for where its
+//! `∂/∂q` is left out).
 
 use super::floating::with_base;
 use super::record::{Conformance, Recorder};
-use super::{permutation, run_python, vec_ours};
+use super::{mat_ours, permutation, run_python, vec_ours};
 use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_runtime::constraints::{
     constraint_dynamics, impulse_dynamics, Baumgarte, ConstraintSet, ContactType, ProximalSettings,
     ReferenceFrame, RigidConstraintModel,
 };
-use dynctl_runtime::nalgebra::{IsometryMatrix3, Rotation3, SVector, Translation3};
-use dynctl_runtime::{FloatingFramesModel, FramesDynamicsTerms, FramesModel, GenericFloatingModel};
+use dynctl_runtime::constraints::{constraint_dynamics_derivatives, ConstraintDynamicsDerivatives};
+use dynctl_runtime::constraints::{FixedBase, FloatingBase, TangentModel};
+use dynctl_runtime::nalgebra::{IsometryMatrix3, Rotation3, Translation3};
+use dynctl_runtime::{FloatingFramesModel, FramesModel, GenericFloatingModel};
 use dynctl_runtime::{FloatingModel, GenericModel, RobotModel};
 use dynctl_tests::python;
 use serde::Deserialize;
@@ -82,6 +86,11 @@ struct Case {
     constraints: Vec<Spec>,
     settings: (f64, usize, f64),
     restitution: Option<f64>,
+    /// Whether Pinocchio's `ddq_dq`, `dlambda_dq` are compared: they disagree with its own
+    /// finite differences (by O(1)) for point loop closures and for world-aligned 6D
+    /// constraints with a Baumgarte `Kp` (Pinocchio 4.1), where `tests/constraints.rs` checks
+    /// ours against finite differences instead; `∂/∂v`, `∂/∂τ` are compared everywhere.
+    pinocchio_dq: bool,
 }
 
 const ORIGIN: [f64; 6] = [0.0; 6];
@@ -159,6 +168,7 @@ fn case(
         constraints,
         settings,
         restitution,
+        pinocchio_dq: true,
     }
 }
 
@@ -224,25 +234,17 @@ fn loop_cases() -> Vec<Case> {
     for (reference, name) in [(Local, "local"), (LocalWorldAligned, "world-aligned")] {
         for (kind, dim) in [(Contact6D, "6D"), (Contact3D, "3D")] {
             let label = format!("baxter {dim} loop {name}");
-            cases.push(case(
-                &label,
-                &BAXTER,
-                grippers(kind, reference),
-                EXACT,
-                None,
-            ));
+            let mut c = case(&label, &BAXTER, grippers(kind, reference), EXACT, None);
+            c.pinocchio_dq = kind == Contact6D && reference == Local;
+            cases.push(c);
         }
     }
     let gains = [(Local, (40.0, 8.0)), (LocalWorldAligned, NO_GAINS)];
     for ((reference, gains), name) in gains.into_iter().zip(["local", "world-aligned"]) {
         let label = format!("four_bar 3D loop {name}");
-        cases.push(case(
-            &label,
-            &FOUR_BAR,
-            tips(reference, gains),
-            PROXIMAL,
-            None,
-        ));
+        let mut c = case(&label, &FOUR_BAR, tips(reference, gains), PROXIMAL, None);
+        c.pinocchio_dq = false;
+        cases.push(c);
     }
     cases
 }
@@ -263,6 +265,57 @@ struct State {
     lambda: Vec<f64>,
     v_after: Option<Vec<f64>>,
     impulse: Option<Vec<f64>>,
+    derivatives: Derivatives,
+}
+
+/// `computeConstraintDynamicsDerivatives`' matrices, each a list of rows.
+#[derive(Deserialize)]
+struct Derivatives {
+    ddq_dq: Vec<Vec<f64>>,
+    ddq_dv: Vec<Vec<f64>>,
+    ddq_dtau: Vec<Vec<f64>>,
+    dlambda_dq: Vec<Vec<f64>>,
+    dlambda_dv: Vec<Vec<f64>>,
+    dlambda_dtau: Vec<Vec<f64>>,
+}
+
+/// Records our derivatives against Pinocchio's (`perm_v` puts its columns, and its rows of
+/// `ddq`, in our order).
+fn record_derivatives<const NV: usize, const K: usize>(
+    case: &Case,
+    ours: &ConstraintDynamicsDerivatives<f64, NV, K>,
+    theirs: &Derivatives,
+    perm_v: &[usize],
+    rec: &mut Recorder<'_>,
+) {
+    let mut pairs = vec![
+        ("ddq_dv", ours.ddq_dv.as_slice(), &theirs.ddq_dv, true),
+        ("ddq_dtau", ours.ddq_dtau.as_slice(), &theirs.ddq_dtau, true),
+        (
+            "dlambda_dv",
+            ours.dlambda_dv.as_slice(),
+            &theirs.dlambda_dv,
+            false,
+        ),
+        (
+            "dlambda_dtau",
+            ours.dlambda_dtau.as_slice(),
+            &theirs.dlambda_dtau,
+            false,
+        ),
+    ];
+    if case.pinocchio_dq {
+        pairs.push(("ddq_dq", ours.ddq_dq.as_slice(), &theirs.ddq_dq, true));
+        pairs.push((
+            "dlambda_dq",
+            ours.dlambda_dq.as_slice(),
+            &theirs.dlambda_dq,
+            false,
+        ));
+    }
+    for (name, ours, theirs, square) in pairs {
+        rec.record(name, ours, mat_ours(theirs, perm_v, square).as_slice());
+    }
 }
 
 /// The pose of `[x, y, z, roll, pitch, yaw]`.
@@ -323,29 +376,29 @@ fn constraint_set<const F: usize, const K: usize>(
     ConstraintSet::new(set).map_err(|e| e.to_string())
 }
 
-/// Compares one case: `terms(q, v)` are the model's frames terms at Pinocchio's state put in
-/// dynctl's order by `perm_q`, `perm_v`.
-fn compare<const NV: usize, const F: usize, const K: usize>(
+/// Compares one case on `model` at Pinocchio's states put in dynctl's order by `perm_q`,
+/// `perm_v`.
+fn compare<M, const NQ: usize, const NV: usize, const F: usize, const K: usize>(
     case: &Case,
     names: [&str; F],
-    terms: impl Fn(&[f64], &SVector<f64, NV>) -> FramesDynamicsTerms<f64, NV, F>,
+    model: &M,
     (perm_q, perm_v): (&[usize], &[usize]),
     reference: &Reference,
     rec: &mut Recorder<'_>,
-) -> Result<(), String> {
+) -> Result<(), String>
+where
+    M: TangentModel<NQ, NV, F>,
+{
     let set = constraint_set::<F, K>(case, names)?;
     let (mu, iterations, accuracy) = case.settings;
     let settings = ProximalSettings::new(mu, iterations, accuracy).map_err(|e| e.to_string())?;
     for s in &reference.states {
-        let q: Vec<f64> = {
-            let mut q = vec![0.0; s.q.len()];
-            for (k, &p) in perm_q.iter().enumerate() {
-                q[p] = s.q[k];
-            }
-            q
-        };
+        let q = vec_ours::<NQ>(&s.q, perm_q);
         let [v, tau, ddq] = [&s.v, &s.tau, &s.ddq].map(|x| vec_ours::<NV>(x, perm_v));
-        let t = terms(&q, &v);
+        let t = model.terms(&q, &v);
+        let d = constraint_dynamics_derivatives(model, &q, &v, &tau, &set, &settings)
+            .map_err(|e| e.to_string())?;
+        record_derivatives(case, &d, &s.derivatives, perm_v, rec);
         let out = constraint_dynamics(&t, &v, &tau, &set, &settings).map_err(|e| e.to_string())?;
         rec.record("qdd", out.qdd.as_slice(), ddq.as_slice());
         rec.record("lambda", out.lambda.as_slice(), &s.lambda);
@@ -408,13 +461,10 @@ fn fixed<const N: usize, const F: usize, const K: usize>(
         .and_then(|g| g.with_frames(names))
         .map_err(|e| e.to_string())?;
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
-    let terms = |q: &[f64], v: &SVector<f64, N>| {
-        robot.frames_dynamics_terms(&SVector::from_column_slice(q), v)
-    };
-    compare::<N, F, K>(
+    compare::<_, N, N, F, K>(
         case,
         robot.frame_names(),
-        terms,
+        &FixedBase(&robot),
         (&perm, &perm),
         reference,
         rec,
@@ -435,13 +485,10 @@ fn floating<const NQ: usize, const NV: usize, const F: usize, const K: usize>(
     let ours: Vec<&str> = robot.joint_names().collect();
     let perm = permutation(&ours, &reference.joint_names)?;
     let (perm_q, perm_v) = (with_base(7, &perm), with_base(6, &perm));
-    let terms = |q: &[f64], v: &SVector<f64, NV>| {
-        robot.frames_dynamics_terms(&SVector::from_column_slice(q), v)
-    };
-    compare::<NV, F, K>(
+    compare::<_, NQ, NV, F, K>(
         case,
         robot.frame_names(),
-        terms,
+        &FloatingBase(&robot),
         (&perm_q, &perm_v),
         reference,
         rec,
@@ -473,7 +520,7 @@ fn run(python: &Path, case: &Case, rec: &mut Recorder<'_>) -> Result<(), String>
 fn constrained_dynamics_agrees_with_pinocchio() {
     let python = python().unwrap_or_else(|e| panic!("{e}"));
     let mut run_all = Conformance::new(format!(
-        "constraintDynamics and impulseDynamics over {COUNT} random states (seed {SEED})"
+        "constraintDynamics, its derivatives and impulseDynamics over {COUNT} random states (seed {SEED})"
     ));
     for case in contact_cases().into_iter().chain(loop_cases()) {
         let result = run(
@@ -485,6 +532,13 @@ fn constrained_dynamics_agrees_with_pinocchio() {
     }
     run_all.verdict(|table| {
         table.worst("solo12 3D local", "impulse").is_some()
+            && table
+                .worst("solo12 3D world-aligned", "dlambda_dq")
+                .is_some()
+            && table.worst("talos 6D local", "ddq_dq").is_some()
+            && table
+                .worst("four_bar 3D loop local", "dlambda_dv")
+                .is_some()
             && table.worst("four_bar 3D loop local", "lambda").is_some()
             && table.worst("baxter 6D loop local", "qdd").is_some()
     });
