@@ -18,7 +18,7 @@ use dynctl_runtime::constraints::{
 };
 use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{FloatingFramesModel, FrameId, GenericFloatingModel};
+use dynctl_runtime::{Dual, FloatingFramesModel, FrameId, GenericFloatingModel};
 use dynctl_test_dispatch::FloatingArguments;
 use dynctl_tests::{workspace_path, Rng};
 
@@ -114,6 +114,33 @@ fn bench_solves(c: &mut Criterion, states: &[FloatingArguments<f64, 19, 18>]) {
         b.iter(|| {
             let i = next();
             black_box(set.kinematics(&terms[i], &states[i].v))
+        })
+    });
+    // One tangent direction of the derivatives: the generated terms and the kinematics on
+    // duals (constraint_dynamics_derivatives runs 2 NV of each).
+    let seed = |x: &SVector<f64, 19>| x.map(Dual::constant);
+    let dual_states: Vec<_> = states
+        .iter()
+        .map(|s| {
+            let mut q = seed(&s.q);
+            q[8].eps = 1.0;
+            (q, s.v.map(Dual::constant))
+        })
+        .collect();
+    group.bench_function("dual_frames_dynamics_terms", |b| {
+        b.iter(|| {
+            let (q, v) = &dual_states[next()];
+            black_box(Solo12.frames_dynamics_terms(black_box(q), black_box(v)))
+        })
+    });
+    let dual_terms: Vec<_> = dual_states
+        .iter()
+        .map(|(q, v)| Solo12.frames_dynamics_terms(q, v))
+        .collect();
+    group.bench_function("dual_kinematics", |b| {
+        b.iter(|| {
+            let i = next();
+            black_box(set.kinematics(&dual_terms[i], &dual_states[i].1))
         })
     });
     group.bench_function("constraint_dynamics_proximal", |b| {
