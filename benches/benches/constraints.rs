@@ -1,7 +1,8 @@
 //! Per-call timings of the constrained dynamics (`dynctl_runtime::constraints`) on Solo12's
 //! four 3D feet: `constraint_dynamics` from a state (the fused `frames_dynamics_terms` plus
 //! the solve), generated and generic model, and the solve alone given the terms; the same for
-//! `impulse_dynamics` and `contact_inverse_dynamics`.
+//! `impulse_dynamics` and `contact_inverse_dynamics`; and `constraint_dynamics_derivatives`
+//! from a state, generated and generic.
 //!
 //! `cargo bench -p dynctl-benches --bench constraints`
 
@@ -15,8 +16,9 @@ use dynctl_runtime::constraints::{
     constraint_dynamics, contact_inverse_dynamics, impulse_dynamics, Actuation, ConstraintSet,
     ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
 };
+use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{FloatingFramesModel, FrameId, GenericFloatingModel};
+use dynctl_runtime::{Dual, FloatingFramesModel, FrameId, GenericFloatingModel};
 use dynctl_test_dispatch::FloatingArguments;
 use dynctl_tests::{workspace_path, Rng};
 
@@ -55,6 +57,20 @@ fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
             black_box(constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact))
         })
     });
+    let model = FloatingBase(robot);
+    group.bench_function(
+        BenchmarkId::new("constraint_dynamics_derivatives", label),
+        |b| {
+            b.iter(|| {
+                let s = &states[k];
+                k = (k + 1) % STATES;
+                let (q, v) = (black_box(&s.q), black_box(&s.v));
+                black_box(constraint_dynamics_derivatives(
+                    &model, q, v, &s.tau, &set, &exact,
+                ))
+            })
+        },
+    );
     group.finish();
 }
 
@@ -98,6 +114,33 @@ fn bench_solves(c: &mut Criterion, states: &[FloatingArguments<f64, 19, 18>]) {
         b.iter(|| {
             let i = next();
             black_box(set.kinematics(&terms[i], &states[i].v))
+        })
+    });
+    // One tangent direction of the derivatives: the generated terms and the kinematics on
+    // duals (constraint_dynamics_derivatives runs 2 NV of each).
+    let seed = |x: &SVector<f64, 19>| x.map(Dual::constant);
+    let dual_states: Vec<_> = states
+        .iter()
+        .map(|s| {
+            let mut q = seed(&s.q);
+            q[8].eps = 1.0;
+            (q, s.v.map(Dual::constant))
+        })
+        .collect();
+    group.bench_function("dual_frames_dynamics_terms", |b| {
+        b.iter(|| {
+            let (q, v) = &dual_states[next()];
+            black_box(Solo12.frames_dynamics_terms(black_box(q), black_box(v)))
+        })
+    });
+    let dual_terms: Vec<_> = dual_states
+        .iter()
+        .map(|(q, v)| Solo12.frames_dynamics_terms(q, v))
+        .collect();
+    group.bench_function("dual_kinematics", |b| {
+        b.iter(|| {
+            let i = next();
+            black_box(set.kinematics(&dual_terms[i], &dual_states[i].1))
         })
     });
     group.bench_function("constraint_dynamics_proximal", |b| {
