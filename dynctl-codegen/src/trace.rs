@@ -21,7 +21,7 @@
 
 use crate::sym::{Graph, InputKind, InputValues, NodeId, OpCounts, Recorder, Sym};
 use crate::{Error, ErrorKind};
-use dynctl_runtime::algorithms::{model_parameters, BODY_PARAMETERS};
+use dynctl_runtime::algorithms::{model_parameters, parameter_count};
 use dynctl_runtime::model::transform::regroup_inertias;
 use dynctl_runtime::registry::{Block, Context, Dims, Function, Group, Inputs, Method};
 use dynctl_runtime::{Actuator, BaseParameters, Dynamic, Model, Real};
@@ -124,7 +124,8 @@ pub struct FunctionSet {
 /// What the regressor groups' generated code needs besides the traced functions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParameterData {
-    /// The nominal π (Pinocchio's layout per body; the physical parameters).
+    /// The nominal π (Pinocchio's layout per body, a free-flying base's body first; the
+    /// physical parameters).
     pub pi: Vec<f64>,
     /// The base parameters.
     pub base: BaseParameters,
@@ -135,7 +136,7 @@ pub struct ParameterData {
 impl ParameterData {
     /// The data of `model`.
     pub fn of(model: &Model) -> Self {
-        let mut pi = vec![0.0; BODY_PARAMETERS * model.dof()];
+        let mut pi = vec![0.0; parameter_count(model)];
         model_parameters(model, &mut pi);
         ParameterData {
             pi,
@@ -238,7 +239,8 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
             ErrorKind::InvalidModel,
             format!(
                 "model `{}` has a free-flying base: the `{}` functions are not generated for a \
-                 floating base yet (the floating model has its dynamics and frames)",
+                 floating base yet (the floating model has its dynamics, frames, centroidal, \
+                 regressor and parameter functions)",
                 model.name,
                 g.option().unwrap_or("regressor")
             ),

@@ -47,7 +47,7 @@ pub use constraints::{ConstraintSet, ContactType, ProximalSettings, ReferenceFra
 pub use control::Controller;
 pub use error::{Error, ErrorKind};
 pub use generic::{GenericBaseModel, GenericFramesModel, GenericModel};
-pub use generic::{GenericFloatingFramesModel, GenericFloatingModel};
+pub use generic::{GenericFloatingBaseModel, GenericFloatingFramesModel, GenericFloatingModel};
 pub use model::{
     Actuator, Frame, Joint, JointKind, JointLimits, Mimic, Model, Root, DEFAULT_GRAVITY,
 };
@@ -63,6 +63,7 @@ pub use traits::DerivativeModel;
 pub use traits::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
 pub use traits::{BaseRegressorModel, ParameterModel, RegressorModel};
 pub use traits::{DynamicsTerms, RobotModel};
+pub use traits::{FloatingBaseRegressorModel, FloatingParameterModel, FloatingRegressorModel};
 pub use traits::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
 pub use traits::{FrameId, FramesDynamicsTerms, FramesModel};
 pub use trajectory::{JointReference, TaskJointReference, TaskReference, Trajectory};

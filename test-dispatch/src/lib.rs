@@ -10,6 +10,7 @@
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{BaseRegressorModel, CentroidalModel, DerivativeModel, DynamicsTerms};
+use dynctl_runtime::{FloatingBaseRegressorModel, FloatingRegressorModel};
 use dynctl_runtime::{FloatingCentroidalModel, FloatingFramesModel, FrameId, Real};
 use dynctl_runtime::{FramesDynamicsTerms, FramesModel, Function, RegressorModel, RobotModel};
 
@@ -208,6 +209,25 @@ pub trait Dispatch: Copy {
     where
         T: Real,
         R: FloatingFramesModel<NQ, NV, F> + FloatingCentroidalModel<NQ, NV>;
+
+    /// The [`FloatingRegressorModel`] or [`FloatingBaseRegressorModel`] method
+    /// ([`Group::Regressor`], [`Group::BaseRegressor`] on a free-flying base); `x` holds
+    /// `[q]` and `[v, a, v_r, a_r]`.
+    fn invoke_floating_regressor<
+        T,
+        R,
+        const NQ: usize,
+        const NV: usize,
+        const P: usize,
+        const B: usize,
+    >(
+        self,
+        model: &R,
+        x: &(SVector<T, NQ>, [SVector<T, NV>; 4]),
+    ) -> Option<RegressorOutput<T, NV, P, B>>
+    where
+        T: Real,
+        R: FloatingRegressorModel<NQ, NV, P> + FloatingBaseRegressorModel<NQ, NV, B>;
 }
 
 /// A dispatcher's result for a function the caller expects it to serve: its value, or a
@@ -369,6 +389,37 @@ impl Dispatch for Function {
             _ => return None,
         }))
     }
+
+    #[inline(always)]
+    fn invoke_floating_regressor<
+        T,
+        R,
+        const NQ: usize,
+        const NV: usize,
+        const P: usize,
+        const B: usize,
+    >(
+        self,
+        model: &R,
+        x: &(SVector<T, NQ>, [SVector<T, NV>; 4]),
+    ) -> Option<RegressorOutput<T, NV, P, B>>
+    where
+        T: Real,
+        R: FloatingRegressorModel<NQ, NV, P> + FloatingBaseRegressorModel<NQ, NV, B>,
+    {
+        let (q, [v, a, v_r, a_r]) = x;
+        Some(match self {
+            Function::Regressor => RegressorOutput::Full(model.regressor(q, v, a)),
+            Function::RegressorReference => {
+                RegressorOutput::Full(model.regressor_reference(q, v, v_r, a_r))
+            }
+            Function::BaseRegressor => RegressorOutput::Base(model.base_regressor(q, v, a)),
+            Function::BaseRegressorReference => {
+                RegressorOutput::Base(model.base_regressor_reference(q, v, v_r, a_r))
+            }
+            _ => return None,
+        })
+    }
 }
 
 #[cfg(test)]
@@ -495,10 +546,9 @@ mod tests {
             ),
         };
         let name = model.frames[tip].name.clone();
-        let robot = GenericFloatingModel::<9, 8>::new(model.clone())
-            .unwrap()
-            .with_frames([name.as_str()])
-            .unwrap();
+        let generic = GenericFloatingModel::<9, 8>::new(model.clone()).unwrap();
+        let robot = generic.clone().with_frames([name.as_str()]).unwrap();
+        let base = generic.with_base_parameters::<FLOATING_ARM_BASE>().unwrap();
         let mut rng = Rng::new(1509);
         let mut q = vector::<9>(&mut rng);
         let quaternion = q.fixed_rows::<4>(3).normalize();
@@ -523,13 +573,58 @@ mod tests {
             x.a.as_slice(),
             x.tau.as_slice(),
         ];
+        let r = (x.q, [x.v, x.a, vector(&mut rng), vector(&mut rng)]);
+        let reference = [
+            InputKind::Q,
+            InputKind::Qd,
+            InputKind::Qdd,
+            InputKind::QdR,
+            InputKind::QddR,
+        ];
+        let r_vectors = [
+            r.0.as_slice(),
+            r.1[0].as_slice(),
+            r.1[1].as_slice(),
+            r.1[2].as_slice(),
+            r.1[3].as_slice(),
+        ];
+        let cx_base = Context {
+            base: base.base().independent(),
+            ..cx
+        };
+        let dims_base = dims.with_base(FLOATING_ARM_BASE);
         for f in Function::ALL {
-            let out = f.invoke_floating(&robot, frame, &x);
-            assert_eq!(out.is_some(), f.on_floating_base(), "{}", f.name());
-            if let Some(out) = out {
-                let want = evaluated(f, &cx, &dims, &Inputs::new(&kinds, &vectors));
-                assert_close(f, &out.to_vec(), &want);
-            }
+            let outs = [
+                f.invoke_floating(&robot, frame, &x).map(|o| o.to_vec()),
+                f.invoke_floating_regressor::<f64, _, 9, 8, 30, FLOATING_ARM_BASE>(&base, &r)
+                    .map(|o| o.to_vec()),
+            ];
+            let served: Vec<usize> = (0..outs.len()).filter(|&k| outs[k].is_some()).collect();
+            let expected: &[usize] = match f.spec().group {
+                _ if !f.on_floating_base() => &[],
+                Group::Robot | Group::Frames | Group::Centroidal => &[0],
+                Group::Regressor | Group::BaseRegressor => &[1],
+                // Called by name in the tests.
+                Group::Parameters => &[],
+                Group::Derivatives => unreachable!("not on a floating base"),
+            };
+            assert_eq!(served, expected, "{}", f.name());
+            let Some(got) = outs.into_iter().flatten().next() else {
+                continue;
+            };
+            let want = match served[0] {
+                0 => evaluated(f, &cx, &dims, &Inputs::new(&kinds, &vectors)),
+                _ => evaluated(
+                    f,
+                    &cx_base,
+                    &dims_base,
+                    &Inputs::new(&reference, &r_vectors),
+                ),
+            };
+            assert_close(f, &got, &want);
         }
     }
+
+    /// The base parameters of the planar arm on a free flyer (the base body's 10, 7 per joint).
+    const FLOATING_ARM_BASE: usize = 24;
 }

@@ -11,7 +11,7 @@ use dynctl_runtime::{
     ParameterModel, RegressorModel, RobotModel,
 };
 use dynctl_test_dispatch::{expect_arm, group, Arguments, Dispatch};
-use dynctl_tests::{rel_err, workspace_path, Rng};
+use dynctl_tests::{rel_err, same_combination, workspace_path, Rng};
 
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
 robot_model!("../robots/planar_2r.yaml", name = Planar2rDh);
@@ -93,30 +93,6 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
     }
 }
 
-/// Whether two base parameters' names (`ZZ2 + 0.180625·m3 − MX4`) are the same combination:
-/// the same terms, each coefficient equal to the six significant digits it is printed with up to
-/// one unit of the last (the printed rounding of two values an ulp apart can differ there).
-fn same_combination(a: &str, b: &str) -> bool {
-    let (ta, tb): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
-    ta.len() == tb.len()
-        && ta.iter().zip(&tb).all(|(x, y)| {
-            x == y
-                || match (x.split_once('·'), y.split_once('·')) {
-                    (Some((cx, nx)), Some((cy, ny))) => {
-                        let (cx, cy): (f64, f64) = (
-                            cx.parse().unwrap_or(f64::NAN),
-                            cy.parse().unwrap_or(f64::NAN),
-                        );
-                        nx == ny && (cx - cy).abs() <= PRINTED_DIGIT * cx.abs().max(cy.abs())
-                    }
-                    _ => false,
-                }
-        })
-}
-
-/// One unit of the sixth significant digit of a printed coefficient, relative (at most 1e-5,
-/// for a leading 1).
-const PRINTED_DIGIT: f64 = 1e-5;
 
 /// Compares the regressor traits of `generated` with the generic model's: every regressor
 /// function at seeded random states to 1e-12, the parameters, base parameters and their map to

@@ -14,6 +14,10 @@ pub(super) fn constants(set: &FunctionSet, name: &str, rt: &str) -> String {
         return String::new();
     };
     let (n, p, base) = (set.dof, data.pi.len(), &data.base);
+    let base_body = match set.dims.is_floating() {
+        true => " (the free-flying base's body first)",
+        false => "",
+    };
     let b = base.count();
     let list = |v: &mut dyn Iterator<Item = String>| v.collect::<Vec<_>>().join(", ");
     let pi = list(&mut data.pi.iter().map(|x| format!("{x:?}")));
@@ -45,7 +49,7 @@ pub(super) fn constants(set: &FunctionSet, name: &str, rt: &str) -> String {
         r#"
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 impl {name} {{
-    /// The nominal inertial parameters π ({p}): per body, Pinocchio's
+    /// The nominal inertial parameters π ({p}): per body{base_body}, Pinocchio's
     /// `[m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]` about the body frame
     /// origin; standard names {std_names}.
     pub const PARAMETERS: [f64; {p}] = [{pi}];
@@ -67,11 +71,12 @@ impl {name} {{
     )
 }
 
-/// The standard parameter names for the docs.
+/// The standard parameter names for the docs (the bodies from 0, the free-flying base, or 1).
 fn standard_names_doc(set: &FunctionSet) -> String {
     format!(
         "`m{{j}} MX{{j}} MY{{j}} MZ{{j}} XX{{j}} XY{{j}} YY{{j}} XZ{{j}} YZ{{j}} ZZ{{j}}` for body \
-         j = 1 … {}",
+         j = {} … {}",
+        usize::from(!set.dims.is_floating()),
         set.dof
     )
 }
@@ -80,11 +85,24 @@ fn standard_names_doc(set: &FunctionSet) -> String {
 pub(super) fn trait_items(group: Group, dims: &Dims, rt: &str) -> String {
     let (n, p, b) = (dims.dof, dims.params, dims.base);
     let na = format!("{rt}::nalgebra");
+    // P = 10 N, or 10 (N + 1) with the free-flying base's body.
+    let (bodies, p_is) = match dims.is_floating() {
+        true => (n + 1, "10 (N + 1)"),
+        false => (n, "10 N"),
+    };
+    let actuators = match dims.is_floating() {
+        true => format!(
+            "fn actuators(&self) -> impl ExactSizeIterator<Item = {rt}::Actuator> {{\n    \
+             Self::ACTUATORS.into_iter()\n}}\n"
+        ),
+        false => {
+            format!("fn actuators(&self) -> [{rt}::Actuator; {n}] {{\n    Self::ACTUATORS\n}}\n")
+        }
+    };
     match group {
         Group::Regressor => format!(
             "fn parameters(&self) -> {na}::SVector<f64, {p}> {{\n\
-             {na}::SVector::from_column_slice(&Self::PARAMETERS)\n}}\n\
-             fn actuators(&self) -> [{rt}::Actuator; {n}] {{\n    Self::ACTUATORS\n}}\n"
+             {na}::SVector::from_column_slice(&Self::PARAMETERS)\n}}\n{actuators}"
         ),
         Group::BaseRegressor => format!(
             "fn base_parameters(&self) -> {na}::SVector<f64, {b}> {{\n\
@@ -92,7 +110,7 @@ pub(super) fn trait_items(group: Group, dims: &Dims, rt: &str) -> String {
              fn base_parameter_names(&self) -> [&str; {b}] {{\n    Self::BASE_PARAMETER_NAMES\n}}\n\
              fn base_parameter_indices(&self) -> [usize; {b}] {{\n    Self::BASE_PARAMETER_INDICES\n}}\n\
              fn base_parameter_map<const P: usize>(&self) -> {na}::SMatrix<f64, {b}, P> {{\n\
-             const {{ assert!(P == {bp} * {n}, \"P must be 10 N\") }};\n\
+             const {{ assert!(P == {bp} * {bodies}, \"P must be {p_is}\") }};\n\
              let mut k = {na}::SMatrix::<f64, {b}, P>::zeros();\n\
              for &(row, col, x) in Self::BASE_PARAMETER_MAP.iter() {{\n    k[(row, col)] = x;\n}}\n\
              k\n}}\n",

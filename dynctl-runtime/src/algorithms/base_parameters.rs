@@ -13,8 +13,8 @@
 //! base parameter a standard parameter of the more proximal body plus the distal ones it
 //! absorbs, as in the classical regrouping (Gautier & Khalil).
 
-use crate::algorithms::{joint_torque_regressor, Columns, BODY_PARAMETERS};
-use crate::model::{JointKind, Model};
+use crate::algorithms::{joint_torque_regressor, parameter_count, Columns, BODY_PARAMETERS};
+use crate::model::{free_flyer, JointKind, Model};
 use crate::seeded::SplitMix;
 use crate::Dynamic;
 use alloc::format;
@@ -43,7 +43,7 @@ pub const ZERO_TOL: f64 = 1e-11;
 /// coefficient is 1 or a product of the model's lengths, far larger.
 const COEFFICIENT_ZERO: f64 = 1e-11;
 
-/// Random states stacked per parameter: `STATES_PER_PARAMETER · 10` states of N rows each,
+/// Random states stacked per parameter: `STATES_PER_PARAMETER · 10` states of NV rows each,
 /// i.e. three rows per parameter.
 const STATES_PER_PARAMETER: usize = 3;
 
@@ -55,7 +55,8 @@ const SEED: u64 = 0x0B45_E9A8_A3E7_E125;
 /// `π_b = K π` and readable names.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BaseParameters {
-    dof: usize,
+    /// P, the standard parameters (π's length).
+    params: usize,
     independent: Vec<usize>,
     /// K, B × P, row-major.
     map: Vec<f64>,
@@ -67,10 +68,11 @@ pub struct BaseParameters {
 
 impl BaseParameters {
     /// Computes the base parameters of `model` from its regressor stacked over
-    /// `3 · 10` seeded random states (see the module docs).
+    /// `3 · 10` seeded random states (see the module docs). On a free-flying base π starts
+    /// with the base body's ten parameters and the states move the base too (a random pose,
+    /// twist and acceleration).
     pub fn of(model: &Model) -> Self {
-        let n = model.dof();
-        let p = BODY_PARAMETERS * n;
+        let p = parameter_count(model);
         let w = stacked_regressor(model);
         let rows = w.len() / p.max(1);
         let split = split_columns(&w, rows, p);
@@ -88,7 +90,7 @@ impl BaseParameters {
         }
         let names = combination_names(model, &split.independent, &map);
         BaseParameters {
-            dof: n,
+            params: p,
             independent: split.independent,
             map,
             names,
@@ -109,7 +111,7 @@ impl BaseParameters {
 
     /// `K[b, k]`: how much standard parameter `k` enters base parameter `b`.
     pub fn coefficient(&self, b: usize, k: usize) -> f64 {
-        self.map[b * BODY_PARAMETERS * self.dof + k]
+        self.map[b * self.params + k]
     }
 
     /// `K`, B × P, row-major.
@@ -117,9 +119,9 @@ impl BaseParameters {
         &self.map
     }
 
-    /// `π_b = K π` (`pi` has `10 · dof` entries).
+    /// `π_b = K π` (`pi` has P entries: [`parameter_count`]).
     pub fn apply(&self, pi: &[f64]) -> Vec<f64> {
-        let p = BODY_PARAMETERS * self.dof;
+        let p = self.params;
         (0..self.count())
             .map(|b| (0..p).map(|k| self.map[b * p + k] * pi[k]).sum())
             .collect()
@@ -140,39 +142,43 @@ impl BaseParameters {
 
 /// The standard names of the parameters of `model`: per body `j` (1-based joint order)
 /// `m{j} MX{j} MY{j} MZ{j} XX{j} XY{j} YY{j} XZ{j} YZ{j} ZZ{j}` (mass, first moments `m c`,
-/// inertia about the body frame origin), in π's order.
+/// inertia about the body frame origin), in π's order; a free-flying base is body 0, first.
 pub fn standard_names(model: &Model) -> Vec<String> {
     const STEMS: [&str; BODY_PARAMETERS] =
         ["m", "MX", "MY", "MZ", "XX", "XY", "YY", "XZ", "YZ", "ZZ"];
-    (1..=model.dof())
+    let first = usize::from(!model.is_floating());
+    (first..=model.dof())
         .flat_map(|j| STEMS.iter().map(move |s| format!("{s}{j}")))
         .collect()
 }
 
-/// The regressor at the seeded random states, one column-major `(states · n) × P` block per
+/// The box the base position of the sample states is drawn in (m): the base parameters do
+/// not depend on where the base is, any box will do.
+const BASE_BOX: ([f64; 3], [f64; 3]) = ([-1.0; 3], [1.0; 3]);
+
+/// The regressor at the seeded random states, one column-major `(states · nv) × P` block per
 /// column: `w[k * rows + r]`.
 fn stacked_regressor(model: &Model) -> Vec<f64> {
-    let n = model.dof();
-    let p = BODY_PARAMETERS * n;
+    let (n, p) = (model.nv(), parameter_count(model));
     let states = STATES_PER_PARAMETER * BODY_PARAMETERS;
     let rows = states * n;
     let mut w = vec![0.0; rows * p];
     let mut rng = SplitMix(SEED);
     let mut y = vec![0.0; n * p];
     for s in 0..states {
-        let q: Vec<f64> = model
-            .joints
-            .iter()
-            .map(|j| match (j.kind, j.limits) {
-                (JointKind::Prismatic, Some(l)) if l.lower.is_finite() && l.upper > l.lower => {
-                    rng.uniform(l.lower, l.upper.min(l.lower + 2.0))
-                }
-                (JointKind::Prismatic, _) => rng.uniform(-1.0, 1.0),
-                (JointKind::Revolute, _) => {
-                    rng.uniform(-core::f64::consts::PI, core::f64::consts::PI)
-                }
-            })
-            .collect();
+        let base = model.is_floating().then(|| {
+            let u = core::array::from_fn(|_| rng.uniform(0.0, 1.0));
+            free_flyer::random_configuration(u, BASE_BOX.0, BASE_BOX.1)
+        });
+        let base = base.iter().flat_map(|b| b.iter().copied());
+        let joints = model.joints.iter().map(|j| match (j.kind, j.limits) {
+            (JointKind::Prismatic, Some(l)) if l.lower.is_finite() && l.upper > l.lower => {
+                rng.uniform(l.lower, l.upper.min(l.lower + 2.0))
+            }
+            (JointKind::Prismatic, _) => rng.uniform(-1.0, 1.0),
+            (JointKind::Revolute, _) => rng.uniform(-core::f64::consts::PI, core::f64::consts::PI),
+        });
+        let q: Vec<f64> = base.chain(joints).collect();
         let qd: Vec<f64> = (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect();
         let qdd: Vec<f64> = (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect();
         let g = model.gravity;

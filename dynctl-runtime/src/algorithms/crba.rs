@@ -33,7 +33,7 @@ pub fn crba_with<T: Real, S: Storage>(
         x_up[i] = joint.body_pose(q[off.q + i]);
         i_c[i] = inertias.inertia(model, i);
     }
-    let mut i_c0 = root::base_inertia::<T>(model);
+    let mut i_c0 = inertias.base(model);
     m.iter_mut().for_each(|x| *x = T::zero());
     for (i, joint) in model.joints.iter().enumerate().rev() {
         // I^c_λ += λXᵢ* I^c_ᵢ ᵢX_λ (into the base I^c₀ for a root of a free-flying base)

@@ -42,7 +42,10 @@ pub use derivatives::{
     mass_matrix_dot, rnea_derivatives, Elimination, InverseDynamicsDerivatives,
 };
 pub use energy::{kinetic_energy, potential_energy};
-pub use inertias::{model_parameters, Inertias, ModelInertias, Parameters, BODY_PARAMETERS};
+pub use inertias::{
+    model_parameters, parameter_bodies, parameter_count, Inertias, ModelInertias, Parameters,
+    BODY_PARAMETERS,
+};
 pub use kinematics::{body_placements, frame_jacobian, frame_jacobian_dot_qdot, frame_placement};
 pub use ltdl::{forward_dynamics_ltdl, ltdl_factor, ltdl_solve, mass_matrix_inverse};
 pub use regressor::{

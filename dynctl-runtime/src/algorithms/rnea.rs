@@ -52,7 +52,7 @@ pub fn rnea_with<T: Real, S: Storage>(
         f[i] = body_force(&inertia, motion.w[i], motion.alpha[i], motion.acc[i]);
     }
     // The free-flying base's own Newton–Euler force, the roots' forces added below.
-    let mut f_0 = match (root::base_inertia::<T>(model), motion.root) {
+    let mut f_0 = match (inertias.base(model), motion.root) {
         (Some(i_0), ParentMotion::Body(w, alpha, acc)) => Some(body_force(&i_0, w, alpha, acc)),
         _ => None,
     };

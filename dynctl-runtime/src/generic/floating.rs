@@ -70,11 +70,21 @@ impl<const NQ: usize, const NV: usize> GenericFloatingModel<NQ, NV> {
         tip: usize,
         inputs: &[&[T]],
     ) -> SMatrix<T, R, C> {
-        let cx = Context::new(&self.model, tip);
+        self.matrix_in(&Context::new(&self.model, tip), f, inputs)
+    }
+
+    /// `f`'s one result (`R × C`) at `inputs` in `cx` (a context of this model).
+    #[inline(always)]
+    pub(super) fn matrix_in<T: Real, const R: usize, const C: usize>(
+        &self,
+        cx: &Context<'_>,
+        f: Function,
+        inputs: &[&[T]],
+    ) -> SMatrix<T, R, C> {
         let mut m = SMatrix::<T, R, C>::from_element(T::zero());
         f.evaluate::<T, Bounded<NV>>(
             f.spec().methods[0],
-            &cx,
+            cx,
             &Inputs::new(f.spec().inputs, inputs),
             &mut [m.as_mut_slice()],
         );
@@ -83,7 +93,7 @@ impl<const NQ: usize, const NV: usize> GenericFloatingModel<NQ, NV> {
 }
 
 /// The base frame (frame 0 is unused by the joint-space functions).
-const NO_TIP: usize = 0;
+pub(super) const NO_TIP: usize = 0;
 
 impl<const NQ: usize, const NV: usize> FloatingModel<NQ, NV> for GenericFloatingModel<NQ, NV> {
     fn joint_names(&self) -> impl ExactSizeIterator<Item = &str> {
@@ -209,25 +219,34 @@ macro_rules! forward {
     };
 }
 
-impl<const NQ: usize, const NV: usize, const F: usize> FloatingModel<NQ, NV>
-    for GenericFloatingFramesModel<NQ, NV, F>
-{
-    fn joint_names(&self) -> impl ExactSizeIterator<Item = &str> {
-        self.generic.joint_names()
-    }
-    forward! {
-        mass_matrix(q: &SVector<T, NQ>) -> SMatrix<T, NV, NV>;
-        mass_matrix_inverse(q: &SVector<T, NQ>) -> SMatrix<T, NV, NV>;
-        coriolis_matrix(q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SMatrix<T, NV, NV>;
-        coriolis(q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV>;
-        gravity(q: &SVector<T, NQ>) -> SVector<T, NV>;
-        nonlinear_effects(q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV>;
-        inverse_dynamics(q: &SVector<T, NQ>, v: &SVector<T, NV>, a: &SVector<T, NV>)
-            -> SVector<T, NV>;
-        forward_dynamics(q: &SVector<T, NQ>, v: &SVector<T, NV>, tau: &SVector<T, NV>)
-            -> SVector<T, NV>;
-    }
+/// Implements [`FloatingModel`] for a wrapper (`$ty<NQ, NV, $k>`) of the
+/// [`GenericFloatingModel`] in its `generic` field, every method forwarded.
+macro_rules! delegate_floating_model {
+    ($ty:ident<NQ, NV, $k:ident>) => {
+        impl<const NQ: usize, const NV: usize, const $k: usize> FloatingModel<NQ, NV>
+            for $ty<NQ, NV, $k>
+        {
+            fn joint_names(&self) -> impl ExactSizeIterator<Item = &str> {
+                self.generic.joint_names()
+            }
+            forward! {
+                mass_matrix(q: &SVector<T, NQ>) -> SMatrix<T, NV, NV>;
+                mass_matrix_inverse(q: &SVector<T, NQ>) -> SMatrix<T, NV, NV>;
+                coriolis_matrix(q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SMatrix<T, NV, NV>;
+                coriolis(q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV>;
+                gravity(q: &SVector<T, NQ>) -> SVector<T, NV>;
+                nonlinear_effects(q: &SVector<T, NQ>, v: &SVector<T, NV>) -> SVector<T, NV>;
+                inverse_dynamics(q: &SVector<T, NQ>, v: &SVector<T, NV>, a: &SVector<T, NV>)
+                    -> SVector<T, NV>;
+                forward_dynamics(q: &SVector<T, NQ>, v: &SVector<T, NV>, tau: &SVector<T, NV>)
+                    -> SVector<T, NV>;
+            }
+        }
+    };
 }
+pub(super) use {delegate_floating_model, forward};
+
+delegate_floating_model!(GenericFloatingFramesModel<NQ, NV, F>);
 
 impl<const NQ: usize, const NV: usize, const F: usize> FloatingCentroidalModel<NQ, NV>
     for GenericFloatingFramesModel<NQ, NV, F>

@@ -3,6 +3,8 @@
 
 mod fixed;
 mod floating;
+mod floating_parameters;
 
 pub use fixed::{GenericBaseModel, GenericFramesModel, GenericModel};
 pub use floating::{GenericFloatingFramesModel, GenericFloatingModel};
+pub use floating_parameters::GenericFloatingBaseModel;

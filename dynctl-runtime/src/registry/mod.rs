@@ -212,6 +212,13 @@ mod tests {
         assert_eq!(args(Group::Robot, &floating), [9, 8]);
         assert_eq!(args(Group::Frames, &floating), [9, 8, 3]);
         assert_eq!(args(Group::Centroidal, &floating), [9, 8]);
+        // P = 10 (N + 1): the base body's ten parameters are π's first.
+        assert_eq!(args(Group::Regressor, &floating), [9, 8, 30]);
+        assert_eq!(args(Group::Parameters, &floating), [9, 8, 30]);
+        assert_eq!(
+            args(Group::BaseRegressor, &floating.with_base(24)),
+            [9, 8, 24]
+        );
         for g in Group::ALL {
             let floating_name = g.trait_id(&floating).name;
             let renamed = floating_name != g.trait_id(&fixed).name;

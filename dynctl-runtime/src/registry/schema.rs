@@ -113,7 +113,8 @@ pub struct Dims {
     pub nq: usize,
     /// Velocity entries NV: N, or N + 6 on a free-flying base ([`Model::nv`]).
     pub nv: usize,
-    /// Inertial parameters P = 10 N.
+    /// Inertial parameters P = 10 N, or 10 (N + 1) with a free-flying base's own ten
+    /// ([`parameter_count`](algorithms::parameter_count)).
     pub params: usize,
     /// Base parameters B (0 until they are computed: [`Dims::with_base`]).
     pub base: usize,
@@ -142,7 +143,7 @@ impl Dims {
             dof: model.dof(),
             nq: model.nq(),
             nv: model.nv(),
-            params: algorithms::BODY_PARAMETERS * model.dof(),
+            params: algorithms::parameter_count(model),
             base: 0,
             frames: 0,
         }
@@ -175,7 +176,7 @@ pub enum Dim {
     /// The velocity entries NV (N for a fixed base): the size of `M`, `C`, `τ` and the
     /// Jacobians' columns.
     Nv,
-    /// The inertial parameters P = 10 N.
+    /// The inertial parameters P (10 N, or 10 (N + 1) on a free-flying base).
     Params,
     /// The base parameters B.
     Base,
@@ -361,10 +362,10 @@ impl Group {
     }
 
     /// Whether the group can be generated for a model on a free-flying base: the
-    /// [`Group::Robot`] functions (as [`FloatingModel`](crate::FloatingModel)), the frames and the
-    /// centroidal functions.
+    /// [`Group::Robot`] functions (as [`FloatingModel`](crate::FloatingModel)), the frames, the
+    /// centroidal functions, the regressors and the run-time-parameter functions.
     pub fn supports_floating_base(self) -> bool {
-        matches!(self, Group::Robot | Group::Frames | Group::Centroidal)
+        !matches!(self, Group::Derivatives)
     }
 
     /// The trait the group's functions form for a model of `dims`: its name and which sizes
@@ -372,7 +373,11 @@ impl Group {
     /// trait: on a free-flying base ([`Dims::is_floating`]) the [`Group::Robot`] functions form
     /// [`FloatingModel`](crate::FloatingModel) (NQ, NV), the frames
     /// [`FloatingFramesModel`](crate::FloatingFramesModel) (NQ, NV, F) and the centroidal ones
-    /// [`FloatingCentroidalModel`](crate::FloatingCentroidalModel) (NQ, NV), never `RobotModel`.
+    /// [`FloatingCentroidalModel`](crate::FloatingCentroidalModel) (NQ, NV), the regressors
+    /// [`FloatingRegressorModel`](crate::FloatingRegressorModel) (NQ, NV, P) and
+    /// [`FloatingBaseRegressorModel`](crate::FloatingBaseRegressorModel) (NQ, NV, B), the
+    /// parameter functions [`FloatingParameterModel`](crate::FloatingParameterModel) (NQ, NV,
+    /// P), never `RobotModel`.
     ///
     /// ```
     /// use dynctl_runtime::registry::{Dim, Dims, Group};
@@ -386,6 +391,13 @@ impl Group {
             Group::Robot if dims.is_floating() => ("FloatingModel", &[Nq, Nv]),
             Group::Frames if dims.is_floating() => ("FloatingFramesModel", &[Nq, Nv, Frames]),
             Group::Centroidal if dims.is_floating() => ("FloatingCentroidalModel", &[Nq, Nv]),
+            Group::Regressor if dims.is_floating() => ("FloatingRegressorModel", &[Nq, Nv, Params]),
+            Group::BaseRegressor if dims.is_floating() => {
+                ("FloatingBaseRegressorModel", &[Nq, Nv, Base])
+            }
+            Group::Parameters if dims.is_floating() => {
+                ("FloatingParameterModel", &[Nq, Nv, Params])
+            }
             Group::Robot => ("RobotModel", &[Dof]),
             Group::Regressor => ("RegressorModel", &[Dof, Params]),
             Group::BaseRegressor => ("BaseRegressorModel", &[Dof, Base]),

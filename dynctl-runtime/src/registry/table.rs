@@ -65,8 +65,8 @@ const fn in_group(
     }
 }
 
-const REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Params);
-const BASE_REGRESSOR: Value = Value::Matrix(Dim::Dof, Dim::Base);
+const REGRESSOR: Value = Value::Matrix(Dim::Nv, Dim::Params);
+const BASE_REGRESSOR: Value = Value::Matrix(Dim::Nv, Dim::Base);
 
 functions! {
     /// [`RobotModel::forward_kinematics`](crate::RobotModel::forward_kinematics).
