@@ -53,6 +53,8 @@ JointModelFreeFlyer())`) and prints
     joint_names, joint_kinds, gravity   as above, the free flyer left out
     base_parameters   the base body's Inertia.toDynamicParameters() (10: root link and its
                       fixed children lumped)
+    parameters        Inertia.toDynamicParameters() of the base body and every joint's body,
+                      concatenated (10 (n + 1), the regressor's columns)
     states            COUNT objects, each with
         q             base position uniform in [-1, 1]^3, orientation uniform (a normalised
                       standard normal quaternion, x y z w), then one angle per joint as above
@@ -60,6 +62,8 @@ JointModelFreeFlyer())`) and prints
         v, a, tau     standard normal (6 + n; the base twist in the base frame)
         mass_matrix, coriolis_matrix, gravity_torque, rnea, aba   as above, (6 + n)
         nonlinear_effects  nonLinearEffects(q, v)
+        regressor     computeJointTorqueRegressor(q, v, a) ((6 + n) x 10 (n + 1), row-major:
+                      the free flyer's body first, then per joint as above)
         com, com_jacobian, centroidal_matrix, centroidal_bias   as above, in the world
         frames        per frame of FRAMES: translation, rotation, jacobian (6 x (6 + n)) and
                       jdot_qdot in the world (LOCAL_WORLD_ALIGNED), as above
@@ -217,6 +221,7 @@ def floating_main(path, seed, count, frames):
                 "nonlinear_effects": pin.nonLinearEffects(model, data, q, v).tolist(),
                 "rnea": pin.rnea(model, data, q, v, a).tolist(),
                 "aba": None if singular else pin.aba(model, data, q, v, tau).tolist(),
+                "regressor": rows(pin.computeJointTorqueRegressor(model, data, q, v, a)),
                 **centroidal_values(model, data, q, v),
                 "frames": [frame_values(model, data, q, v, name) for name in frames],
             }
@@ -228,6 +233,9 @@ def floating_main(path, seed, count, frames):
             "joint_kinds": kinds,
             "gravity": model.gravity.linear.tolist(),
             "base_parameters": model.inertias[1].toDynamicParameters().tolist(),
+            "parameters": np.concatenate(
+                [inertia.toDynamicParameters() for inertia in model.inertias[1:]]
+            ).tolist(),
             "states": states,
         },
         sys.stdout,

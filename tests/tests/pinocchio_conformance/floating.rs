@@ -9,16 +9,25 @@
 //! inertia the parser keeps (the root link with its fixed children lumped) included, against
 //! Pinocchio's `model.inertias[1]`.
 //!
+//! The regressor on the free flyer (the runtime's `joint_torque_regressor`, which the generic
+//! and generated floating models evaluate) against `computeJointTorqueRegressor`, the base
+//! body's ten columns first, and the nominal π against `toDynamicParameters` of
+//! `model.inertias[1..]`; `Y π` and `Y_b π_b` (the base regressor of `BaseParameters::of`)
+//! against Pinocchio's `rnea`.
+//!
 //! The generated floating model of ANYmal B (`tests/build.rs`, through `Builder`) is compared
 //! the same way, with its four feet as frames.
 
 use super::record::{Centroidal, Conformance, FrameValues, Recorder, RefCentroidal};
 use super::{mat_ours, permutation, run_python, vec_ours, RefFrame, FLOOR, TOL};
 use dynctl_codegen::{load_model_with, ParseOptions};
+use dynctl_runtime::algorithms::{
+    joint_torque_regressor, model_parameters, parameter_count, Columns, BODY_PARAMETERS,
+};
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::{
-    FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel,
-    Model, Root,
+    BaseParameters, Dynamic, FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId,
+    GenericFloatingModel, Model, Root,
 };
 use dynctl_tests::{python, rel_err, WorstTable};
 use serde::Deserialize;
@@ -55,6 +64,7 @@ struct FloatingReference {
     joint_names: Vec<String>,
     gravity: [f64; 3],
     base_parameters: Vec<f64>,
+    parameters: Vec<f64>,
     states: Vec<FloatingState>,
 }
 
@@ -70,6 +80,7 @@ struct FloatingState {
     nonlinear_effects: Vec<f64>,
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
+    regressor: Vec<Vec<f64>>,
     #[serde(flatten)]
     centroidal: RefCentroidal,
     frames: Vec<RefFrame>,
@@ -128,7 +139,74 @@ fn compare<const NQ: usize, const NV: usize>(
 ) -> Result<(), String> {
     let robot = GenericFloatingModel::<NQ, NV>::new(model).map_err(|e| e.to_string())?;
     let (perm_q, perm_v) = compare_dynamics(label, &robot, reference, table)?;
+    compare_regressor(label, robot.model(), (&perm_q, &perm_v), reference, table);
     compare_frames::<NQ, NV>(label, &robot, &perm_q, &perm_v, reference, table)
+}
+
+/// The regressor `Y` and π against Pinocchio's (its column block `b` of body `b`, the base
+/// body 0 and joint `j` body `j + 1`, in dynctl's order), `Y π` and the base regressor's
+/// `Y_b π_b` against Pinocchio's `τ`.
+fn compare_regressor(
+    label: &str,
+    model: &Model,
+    (perm_q, perm_v): (&[usize], &[usize]),
+    reference: &FloatingReference,
+    table: &mut WorstTable,
+) {
+    let (nv, p) = (model.nv(), parameter_count(model));
+    // Pinocchio's body b is ours at 0 (the base) or 1 + perm (joint b − 1; perm_v[6 + j] − 6
+    // is joint j's index among ours).
+    let body = |b: usize| if b == 0 { 0 } else { perm_v[5 + b] - 5 };
+    let col = |k: usize| BODY_PARAMETERS * body(k / BODY_PARAMETERS) + k % BODY_PARAMETERS;
+    let mut pi = vec![0.0; p];
+    model_parameters(model, &mut pi);
+    let mut pi_ref = vec![0.0; p];
+    for (k, x) in reference.parameters.iter().enumerate() {
+        pi_ref[col(k)] = *x;
+    }
+    let mut rec = Recorder::new(table, label);
+    rec.record("pi", &pi, &pi_ref);
+    let base = BaseParameters::of(model);
+    let pi_b = base.apply(&pi);
+    let (mut y, mut y_b) = (vec![0.0; nv * p], vec![0.0; nv * base.count()]);
+    for s in &reference.states {
+        let (q, v, a) = (ours(&s.q, perm_q), ours(&s.v, perm_v), ours(&s.a, perm_v));
+        let g = model.gravity;
+        joint_torque_regressor::<f64, Dynamic>(model, &q, &v, &a, g, Columns::All, &mut y);
+        let only = Columns::Only(base.independent());
+        joint_torque_regressor::<f64, Dynamic>(model, &q, &v, &a, g, only, &mut y_b);
+        let mut y_ref = vec![0.0; nv * p];
+        for (r, row) in s.regressor.iter().enumerate() {
+            for (k, x) in row.iter().enumerate() {
+                y_ref[col(k) * nv + perm_v[r]] = *x;
+            }
+        }
+        rec.record("Y", &y, &y_ref);
+        let tau = ours(&s.rnea, perm_v);
+        rec.record("Y pi", &times(&y, &pi, nv), &tau);
+        rec.record("Yb pib", &times(&y_b, &pi_b, nv), &tau);
+    }
+}
+
+/// A Pinocchio-ordered vector in dynctl's order (`perm`'s length).
+fn ours(x: &[f64], perm: &[usize]) -> Vec<f64> {
+    let mut out = vec![0.0; perm.len()];
+    for (k, &p) in perm.iter().enumerate() {
+        out[p] = x[k];
+    }
+    out
+}
+
+/// `Y x` for the column-major `rows × x.len()` matrix `y`.
+fn times(y: &[f64], x: &[f64], rows: usize) -> Vec<f64> {
+    (0..rows)
+        .map(|r| {
+            x.iter()
+                .enumerate()
+                .map(|(k, xk)| y[k * rows + r] * xk)
+                .sum()
+        })
+        .collect()
 }
 
 /// `M`, `M⁻¹`, `C`, `g`, `n`, `τ`, `q̈` and the centroidal quantities of `robot` against
@@ -274,7 +352,10 @@ fn generic_floating_model_agrees_with_pinocchio() {
         });
         run.outcome(case.label, result);
     }
-    run.verdict(|table| table.worst("erd/talos_reduced", "qdd").is_some());
+    run.verdict(|table| {
+        let regressor = table.worst("erd/solo12", "Yb pib").is_some();
+        regressor && table.worst("erd/talos_reduced", "qdd").is_some()
+    });
 }
 
 #[test]
