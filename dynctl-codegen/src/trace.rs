@@ -225,27 +225,11 @@ pub fn trace(model: &Model, tip: usize) -> Result<FunctionSet, Error> {
     trace_with(model, tip, TraceOptions::default())
 }
 
-/// Traces the functions of `options.groups` of `model` for the tip frame `tip`; fails as
-/// [`trace`] does, and with [`ErrorKind::InvalidModel`] for a group without a floating form on
-/// a model with a free-flying base.
+/// Traces the functions of `options.groups` of `model` for the tip frame `tip` (on a
+/// free-flying base their floating forms, [`Function::on_floating_base`]); fails as [`trace`]
+/// does.
 pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<FunctionSet, Error> {
     check(model, tip)?;
-    if let Some(g) = options
-        .groups
-        .iter()
-        .find(|g| model.is_floating() && !g.supports_floating_base())
-    {
-        return Err(Error::in_memory(
-            ErrorKind::InvalidModel,
-            format!(
-                "model `{}` has a free-flying base: the `{}` functions are not generated for a \
-                 floating base yet (the floating model has its dynamics, frames, centroidal, \
-                 regressor and parameter functions)",
-                model.name,
-                g.option().unwrap_or("regressor")
-            ),
-        ));
-    }
     for &frame in &options.frames {
         check(model, frame)?;
     }

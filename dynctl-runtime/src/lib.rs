@@ -60,6 +60,7 @@ pub use sim::{Record, Simulator};
 pub use storage::{Bounded, BoundedArray, BoundedSquare, Dynamic, Fixed, SquareArray, Storage};
 pub use traits::CentroidalModel;
 pub use traits::DerivativeModel;
+pub use traits::FloatingDerivativeModel;
 pub use traits::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
 pub use traits::{BaseRegressorModel, ParameterModel, RegressorModel};
 pub use traits::{DynamicsTerms, RobotModel};

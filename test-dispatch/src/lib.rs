@@ -10,7 +10,7 @@
 use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{BaseRegressorModel, CentroidalModel, DerivativeModel, DynamicsTerms};
-use dynctl_runtime::{FloatingBaseRegressorModel, FloatingRegressorModel};
+use dynctl_runtime::{FloatingBaseRegressorModel, FloatingDerivativeModel, FloatingRegressorModel};
 use dynctl_runtime::{FloatingCentroidalModel, FloatingFramesModel, FrameId, Real};
 use dynctl_runtime::{FramesDynamicsTerms, FramesModel, Function, RegressorModel, RobotModel};
 
@@ -19,6 +19,17 @@ pub fn group(group: Group) -> impl Iterator<Item = Function> {
     Function::ALL
         .into_iter()
         .filter(move |f| f.spec().group == group)
+}
+
+/// The functions [`Dispatch::invoke_floating`] serves, in [`Function::ALL`] order: those on a
+/// floating base ([`Function::on_floating_base`]) of the floating model's own traits
+/// (`FloatingModel`, `FloatingFramesModel`, `FloatingCentroidalModel`; the opt-in groups have
+/// their own dispatchers).
+pub fn floating_model_functions() -> impl Iterator<Item = Function> {
+    let own = [Group::Robot, Group::Frames, Group::Centroidal];
+    Function::ALL
+        .into_iter()
+        .filter(move |f| f.on_floating_base() && own.contains(&f.spec().group))
 }
 
 /// The numeric arguments of [`Dispatch::invoke`]: the joint-space vectors of a fixed-base model.
@@ -210,6 +221,16 @@ pub trait Dispatch: Copy {
         T: Real,
         R: FloatingFramesModel<NQ, NV, F> + FloatingCentroidalModel<NQ, NV>;
 
+    /// The [`FloatingDerivativeModel`] method ([`Group::Derivatives`] on a free-flying base).
+    fn invoke_floating_derivatives<T, R, const NQ: usize, const NV: usize>(
+        self,
+        model: &R,
+        x: &FloatingArguments<T, NQ, NV>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Real,
+        R: FloatingDerivativeModel<NQ, NV>;
+
     /// The [`FloatingRegressorModel`] or [`FloatingBaseRegressorModel`] method
     /// ([`Group::Regressor`], [`Group::BaseRegressor`] on a free-flying base); `x` holds
     /// `[q]` and `[v, a, v_r, a_r]`.
@@ -388,6 +409,32 @@ impl Dispatch for Function {
             }
             _ => return None,
         }))
+    }
+
+    #[inline(always)]
+    fn invoke_floating_derivatives<T, R, const NQ: usize, const NV: usize>(
+        self,
+        model: &R,
+        x: &FloatingArguments<T, NQ, NV>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Real,
+        R: FloatingDerivativeModel<NQ, NV>,
+    {
+        let (q, v) = (&x.q, &x.v);
+        Some(match self {
+            Function::InverseDynamicsDerivatives => {
+                let (a, b) = model.inverse_dynamics_derivatives(q, v, &x.a);
+                Output::Pair(a, b)
+            }
+            Function::ForwardDynamicsDerivatives => {
+                let (a, b, c) = model.forward_dynamics_derivatives(q, v, &x.tau);
+                Output::Triple(a, b, c)
+            }
+            Function::MassMatrixDot => Output::Square(model.mass_matrix_dot(q, v)),
+            Function::GravityDerivative => Output::Square(model.gravity_derivative(q)),
+            _ => return None,
+        })
     }
 
     #[inline(always)]
@@ -598,28 +645,30 @@ mod tests {
                 f.invoke_floating(&robot, frame, &x).map(|o| o.to_vec()),
                 f.invoke_floating_regressor::<f64, _, 9, 8, 30, FLOATING_ARM_BASE>(&base, &r)
                     .map(|o| o.to_vec()),
+                f.invoke_floating_derivatives(robot.generic(), &x)
+                    .map(|o| o.to_vec()),
             ];
             let served: Vec<usize> = (0..outs.len()).filter(|&k| outs[k].is_some()).collect();
             let expected: &[usize] = match f.spec().group {
                 _ if !f.on_floating_base() => &[],
                 Group::Robot | Group::Frames | Group::Centroidal => &[0],
                 Group::Regressor | Group::BaseRegressor => &[1],
+                Group::Derivatives => &[2],
                 // Called by name in the tests.
                 Group::Parameters => &[],
-                Group::Derivatives => unreachable!("not on a floating base"),
             };
             assert_eq!(served, expected, "{}", f.name());
             let Some(got) = outs.into_iter().flatten().next() else {
                 continue;
             };
             let want = match served[0] {
-                0 => evaluated(f, &cx, &dims, &Inputs::new(&kinds, &vectors)),
-                _ => evaluated(
+                1 => evaluated(
                     f,
                     &cx_base,
                     &dims_base,
                     &Inputs::new(&reference, &r_vectors),
                 ),
+                _ => evaluated(f, &cx, &dims, &Inputs::new(&kinds, &vectors)),
             };
             assert_close(f, &got, &want);
         }

@@ -64,6 +64,9 @@ JointModelFreeFlyer())`) and prints
         nonlinear_effects  nonLinearEffects(q, v)
         regressor     computeJointTorqueRegressor(q, v, a) ((6 + n) x 10 (n + 1), row-major:
                       the free flyer's body first, then per joint as above)
+        dtau_dq, dtau_dv, dqdd_dq, dqdd_dv, dqdd_dtau, dg_dq
+                      as above at (q, v, a) and (q, v, tau), (6 + n) x (6 + n), in the free
+                      flyer's tangent space (the ABA ones null when M is numerically singular)
         com, com_jacobian, centroidal_matrix, centroidal_bias   as above, in the world
         frames        per frame of FRAMES: translation, rotation, jacobian (6 x (6 + n)) and
                       jdot_qdot in the world (LOCAL_WORLD_ALIGNED), as above
@@ -209,6 +212,11 @@ def floating_main(path, seed, count, frames):
         m = pin.crba(model, data, q)
         m = np.triu(m) + np.triu(m, 1).T
         singular = np.linalg.cond(m) > 1e12
+        dtau = [x.copy() for x in pin.computeRNEADerivatives(model, data, q, v, a)]
+        dqdd = [None] * 3
+        if not singular:
+            dqdd = [rows(x.copy()) for x in pin.computeABADerivatives(model, data, q, v, tau)]
+        dg = pin.computeGeneralizedGravityDerivatives(model, data, q).copy()
         states.append(
             {
                 "q": np.concatenate([q[:7], theta]).tolist(),
@@ -222,6 +230,12 @@ def floating_main(path, seed, count, frames):
                 "rnea": pin.rnea(model, data, q, v, a).tolist(),
                 "aba": None if singular else pin.aba(model, data, q, v, tau).tolist(),
                 "regressor": rows(pin.computeJointTorqueRegressor(model, data, q, v, a)),
+                "dtau_dq": rows(dtau[0]),
+                "dtau_dv": rows(dtau[1]),
+                "dqdd_dq": dqdd[0],
+                "dqdd_dv": dqdd[1],
+                "dqdd_dtau": dqdd[2],
+                "dg_dq": rows(dg),
                 **centroidal_values(model, data, q, v),
                 "frames": [frame_values(model, data, q, v, name) for name in frames],
             }

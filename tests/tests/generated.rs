@@ -7,10 +7,10 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
-    FrameId, FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel,
-    ParameterModel, RegressorModel, RobotModel,
+    FrameId, FramesModel, GenericBaseModel, GenericFloatingModel, GenericModel, ParameterModel,
+    RegressorModel, RobotModel,
 };
-use dynctl_test_dispatch::{expect_arm, group, Arguments, Dispatch};
+use dynctl_test_dispatch::{expect_arm, floating_model_functions, group, Arguments, Dispatch};
 use dynctl_tests::{rel_err, same_combination, workspace_path, Rng};
 
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
@@ -92,7 +92,6 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
         }
     }
 }
-
 
 /// Compares the regressor traits of `generated` with the generic model's: every regressor
 /// function at seeded random states to 1e-12, the parameters, base parameters and their map to
@@ -394,7 +393,7 @@ fn solo12_floating_base() {
         let args = rng.floating_arguments(&generic);
         // The dynamics, centroidal and frame functions and the fused terms over all frames
         // (the same for every `frame`), for each frame.
-        for f in Function::ALL.into_iter().filter(|f| f.on_floating_base()) {
+        for f in floating_model_functions() {
             for frame in FrameId::<5>::all() {
                 let a = expect_arm(f, f.invoke_floating(&Solo12, frame, &args));
                 let b = expect_arm(f, f.invoke_floating(&generic, frame, &args));

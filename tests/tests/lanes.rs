@@ -10,11 +10,12 @@ use dynctl_runtime::nalgebra::{SMatrix, SVector};
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, ErrorKind, F32x8, F64x4, F64x8,
-    FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId, FramesModel, Function,
+    FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId, FramesModel,
     GenericBaseModel, GenericFloatingModel, GenericModel, Lanes, ParameterModel, Real,
     RegressorModel, RobotModel,
 };
-use dynctl_test_dispatch::{expect_arm, group, Arguments, FloatingArguments};
+use dynctl_test_dispatch::{expect_arm, floating_model_functions, group};
+use dynctl_test_dispatch::{Arguments, FloatingArguments};
 use dynctl_test_dispatch::{Dispatch, FramesOutput};
 use dynctl_tests::{rel_err, workspace_path, Rng};
 
@@ -227,7 +228,7 @@ fn floating_lanes_equal_scalar<L, const NQ: usize, const NV: usize, const F: usi
         a: pv(field(&|x| x.a.as_slice().to_vec())),
         tau: pv(field(&|x| x.tau.as_slice().to_vec())),
     };
-    for f in Function::ALL.into_iter().filter(|f| f.on_floating_base()) {
+    for f in floating_model_functions() {
         for frame in FrameId::<F>::all() {
             let out: FramesOutput<L, NV, F> =
                 expect_arm(f, f.invoke_floating(robot, frame, &packed));

@@ -26,8 +26,20 @@
 //! pass works in the frame of each subtree's root body at its current `q`, where that body's
 //! axis and inertia are the model's constants (one dense rotation fewer per body than the base
 //! frame). Matrices are written column-major, n×n.
+//!
+//! A free-flying base is one more joint at the root, its six axes `S₀ₖ` the base frame's unit
+//! twists (Pinocchio's tangent `q ⊕ ε eₖ` turns the whole robot about `S₀ₖ`), its parent the
+//! world at rest in the gravity field: `δv₀ₖ = 0`, `γ₀ₖ = a_g × S₀ₖ` with `a_g = (0, −Rᵀ g)`.
+//! The whole tree is one subtree, so the pass works in the base frame (the base body's inertia
+//! and axes constant there). The base axes all move with each of them (`∂S₀ᵣ/∂q₀ₖ = S₀ₖ × S₀ᵣ`),
+//! which cancels `Sₖ ×* Fᶜ` in the base block: `∂τ₀ᵣ/∂q₀ₖ = S₀ᵣ · Iᶜ₀ γ₀ₖ`. The base axes
+//! being one joint, `v₀` enters the joints' `δv` but no `δv₀ₖ`, so in `∂/∂v` the base's
+//! `2 δv₀ₖ` becomes `v₀ × S₀ₖ`: `∂τ₀ᵣ/∂v₀ₖ = S₀ᵣ · (Iᶜ₀ (v₀ × S₀ₖ) + Bᶜ₀ S₀ₖ)`. Between the base
+//! and a joint the formulas above hold with the base as the ancestor (and that `2 δv₀ₖ`).
+//! Matrices are then nv×nv.
 
 use super::at;
+use super::root::{self, Offsets};
 use crate::model::Model;
 use crate::spatial::{Force, Inertia, Motion, Pose, Vec3};
 use crate::{Real, Storage};
@@ -70,15 +82,49 @@ impl<T: Real> Composite<T> {
     }
 }
 
-/// The forward pass at `(q, q̇, q̈)` with base acceleration `a0`: every body's [`BodyTerms`]
+/// The root's motion for [`forward_pass`]: a fixed base (its acceleration `a₀ = (0, −g)`; each
+/// root body's frame is its subtree's), or a free-flying base in its own frame, the frame of
+/// the whole tree: its velocity `v₀`, acceleration `a₀`, the gravity field's acceleration
+/// `a_g = (0, −Rᵀ g)` in its frame, and its own [`Composite`] terms.
+#[derive(Clone, Copy)]
+enum RootMotion<T> {
+    Fixed(Motion<T>),
+    Floating([Motion<T>; 3], Composite<T>),
+}
+
+impl<T: Real> RootMotion<T> {
+    /// The root motion of `model` at `(q, v, a)` with gravity `gravity` (world).
+    fn of(model: &Model, [q, qd, qdd]: [&[T]; 3], gravity: [T; 3]) -> Self {
+        let g_0 = |r: Option<crate::spatial::Mat3<T>>| Motion {
+            ang: Vec3::zero(),
+            lin: -r.map_or(Vec3(gravity), |r| r.tr_mul(Vec3(gravity))),
+        };
+        let Some(inertia) = root::base_inertia::<T>(model) else {
+            return RootMotion::Fixed(g_0(None));
+        };
+        // v₀ = v[0..6] ;  a₀ = (0, −Rᵀ g) + a[0..6] (both in the base frame)
+        let (v, a_g) = (root::base_motion(qd), g_0(Some(root::base_rotation(q))));
+        let a = a_g + root::base_motion(qdd);
+        let h = inertia.mul_motion(v);
+        let own = Composite {
+            i: inertia,
+            rate: inertia.rate(v),
+            h,
+            f: inertia.mul_motion(a) + v.cross_force(h),
+        };
+        RootMotion::Floating([v, a, a_g], own)
+    }
+}
+
+/// The forward pass at `(q, q̇, q̈)` from the `root`'s motion: every body's [`BodyTerms`]
 /// and its own (not yet summed) [`Composite`] terms.
 fn forward_pass<T: Real, S: Storage>(
     model: &Model,
     x: [&[T]; 3],
-    a0: Motion<T>,
+    root: RootMotion<T>,
 ) -> (S::Array<BodyTerms<T>>, S::Array<Composite<T>>) {
     let [q, qd, qdd] = x;
-    let n = model.dof();
+    let (n, off) = (model.dof(), Offsets::of(model));
     let mut pose = S::filled(n, Pose::identity());
     let mut motion = S::filled(n, (Motion::zero(), Motion::zero()));
     let zero = BodyTerms {
@@ -91,20 +137,24 @@ fn forward_pass<T: Real, S: Storage>(
     for (i, joint) in model.joints.iter().enumerate() {
         // ʳMᵢ = ʳM_λ ∘ λMᵢ(qᵢ) in the frame of the subtree's root body r (ʳMᵣ = 1), where the
         // base's (v, a) = (0, a₀) is (0, ʳX₀ a₀)
-        let (o_m, (v_p, a_p)) = match joint.parent {
-            Some(p) => (pose[p].compose(&joint.body_pose(q[i])), motion[p]),
-            None => {
-                let a_r = joint.body_pose(q[i]).inv_act_motion(a0);
+        // (on a free-flying base, the base frame for all: ⁰Mᵢ, from the base's (v₀, a₀))
+        let q_i = q[off.q + i];
+        let (o_m, (v_p, a_p)) = match (joint.parent, root) {
+            (Some(p), _) => (pose[p].compose(&joint.body_pose(q_i)), motion[p]),
+            (None, RootMotion::Fixed(a0)) => {
+                let a_r = joint.body_pose(q_i).inv_act_motion(a0);
                 (Pose::identity(), (Motion::zero(), a_r))
             }
+            (None, RootMotion::Floating([v0, a0, _], _)) => (joint.body_pose(q_i), (v0, a0)),
         };
         // Sᵢ = ⁰Xᵢ S ;  δvᵢ = v_λ × Sᵢ ;  γᵢ = a_λ × Sᵢ + v_λ × δvᵢ
         let s = o_m.act_motion(joint.motion_subspace());
         let dv = v_p.cross_motion(s);
         let gamma = a_p.cross_motion(s) + v_p.cross_motion(dv);
         // vᵢ = v_λ + Sᵢ q̇ᵢ ;  aᵢ = a_λ + Sᵢ q̈ᵢ + δvᵢ q̇ᵢ
-        let v = v_p + s.scale(qd[i]);
-        let a = a_p + s.scale(qdd[i]) + dv.scale(qd[i]);
+        let (qd_i, qdd_i) = (qd[off.v + i], qdd[off.v + i]);
+        let v = v_p + s.scale(qd_i);
+        let a = a_p + s.scale(qdd_i) + dv.scale(qd_i);
         // Iᵢ = ⁰Xᵢ* I ⁱX₀ ;  hᵢ = Iᵢ vᵢ ;  fᵢ = Iᵢ aᵢ + vᵢ ×* hᵢ ;  İᵢ = vᵢ ×* Iᵢ − Iᵢ vᵢ×
         let inertia = o_m.act_inertia(&Inertia::from_f64(&joint.inertia));
         let h = inertia.mul_motion(v);
@@ -120,8 +170,9 @@ fn forward_pass<T: Real, S: Storage>(
 }
 
 /// `∂τ/∂q` and `∂τ/∂q̇` of inverse dynamics at `(q, q̇, q̈)` with gravity `gravity`, by the
-/// recursion of the module docs, into `dq` and `dqd` (n×n each). The same as
-/// [`rnea_derivatives`](super::rnea_derivatives), by one forward and one backward pass.
+/// recursion of the module docs, into `dq` and `dqd` (n×n each, nv×nv on a free-flying base).
+/// The same as [`rnea_derivatives`](super::rnea_derivatives), by one forward and one backward
+/// pass.
 pub fn rnea_derivatives_analytical<T: Real, S: Storage>(
     model: &Model,
     x: [&[T]; 3],
@@ -129,12 +180,20 @@ pub fn rnea_derivatives_analytical<T: Real, S: Storage>(
     dq: &mut [T],
     dqd: &mut [T],
 ) {
-    let n = model.dof();
-    let a0 = Motion {
-        ang: Vec3::zero(),
-        lin: -Vec3(gravity),
+    let (nv, off) = (model.nv(), Offsets::of(model).v);
+    let root = RootMotion::of(model, x, gravity);
+    let (terms, mut c) = forward_pass::<T, S>(model, x, root);
+    // the free-flying base's subtree sums, and its axes' terms (δv₀ₖ = 0, γ₀ₖ = a_g × S₀ₖ)
+    let (mut c_0, v_0, a_g) = match root {
+        RootMotion::Floating([v_0, _, a_g], own) => (Some(own), v_0, a_g),
+        RootMotion::Fixed(_) => (None, Motion::zero(), Motion::zero()),
     };
-    let (terms, mut c) = forward_pass::<T, S>(model, x, a0);
+    // S₀ₖ, γ₀ₖ = a_g × S₀ₖ and v₀ × S₀ₖ (what `2 δv` is for the base axes in ∂/∂v: the base's
+    // axes are one joint, so v₀ enters the joints' δv, not its own)
+    let base_axis = |k: usize| {
+        let s = root::base_axis::<T>(k);
+        (s, a_g.cross_motion(s), v_0.cross_motion(s))
+    };
     // entries off one branch (neither joint supports the other) are structurally zero
     dq.iter_mut()
         .chain(dqd.iter_mut())
@@ -149,26 +208,52 @@ pub fn rnea_derivatives_analytical<T: Real, S: Storage>(
         // F₁ = Iᶜⱼ Sⱼ ;  F₂ = Bᶜⱼᵀ Sⱼ = İᶜⱼ Sⱼ − Sⱼ ×* Hᶜⱼ
         let f1 = cj.i.mul_motion(s);
         let f2 = cj.rate.mul_motion(s) - s.cross_force(cj.h);
-        dq[at(n, j, j)] = s.dot(u);
-        dqd[at(n, j, j)] = s.dot(w);
+        let jj = off + j;
+        dq[at(nv, jj, jj)] = s.dot(u);
+        dqd[at(nv, jj, jj)] = s.dot(w);
         let mut k = joint.parent;
         while let Some(a) = k {
-            let t = terms[a];
+            let (t, aa) = (terms[a], off + a);
             // ∂τₖ/∂qⱼ = Sₖ · uⱼ ;  ∂τₖ/∂q̇ⱼ = Sₖ · wⱼ
-            dq[at(n, a, j)] = t.s.dot(u);
-            dqd[at(n, a, j)] = t.s.dot(w);
+            dq[at(nv, aa, jj)] = t.s.dot(u);
+            dqd[at(nv, aa, jj)] = t.s.dot(w);
             // ∂τⱼ/∂qₖ = F₁ · γₖ + F₂ · δvₖ ;  ∂τⱼ/∂q̇ₖ = 2 F₁ · δvₖ + F₂ · Sₖ
-            dq[at(n, j, a)] = t.gamma.dot(f1) + t.dv.dot(f2);
-            dqd[at(n, j, a)] = t.dv.dot(f1) * two + t.s.dot(f2);
+            dq[at(nv, jj, aa)] = t.gamma.dot(f1) + t.dv.dot(f2);
+            dqd[at(nv, jj, aa)] = t.dv.dot(f1) * two + t.s.dot(f2);
             k = model.joints[a].parent;
         }
-        if let Some(p) = joint.parent {
-            // Iᶜ_λ += Iᶜⱼ, İᶜ_λ += İᶜⱼ, Hᶜ_λ += Hᶜⱼ, Fᶜ_λ += Fᶜⱼ
-            let cp = &mut c[p];
+        if c_0.is_some() {
+            // the base as the ancestor: ∂τ₀/∂qⱼ = S₀ᵀ uⱼ, ∂τ₀/∂q̇ⱼ = S₀ᵀ wⱼ ;
+            // ∂τⱼ/∂q₀ₖ = F₁ · γ₀ₖ, ∂τⱼ/∂v₀ₖ = F₁ · (v₀ × S₀ₖ) + F₂ · S₀ₖ
+            let (col_q, col_v) = (root::base_components(u), root::base_components(w));
+            for r in 0..6 {
+                let (s_r, gamma_r, v_s) = base_axis(r);
+                (dq[at(nv, r, jj)], dqd[at(nv, r, jj)]) = (col_q[r], col_v[r]);
+                dq[at(nv, jj, r)] = gamma_r.dot(f1);
+                dqd[at(nv, jj, r)] = v_s.dot(f1) + s_r.dot(f2);
+            }
+        }
+        // Iᶜ_λ += Iᶜⱼ, İᶜ_λ += İᶜⱼ, Hᶜ_λ += Hᶜⱼ, Fᶜ_λ += Fᶜⱼ (λ the base for a root of a
+        // free-flying base)
+        let cp = match joint.parent {
+            Some(p) => Some(&mut c[p]),
+            None => c_0.as_mut(),
+        };
+        if let Some(cp) = cp {
             cp.i += cj.i;
             cp.rate += cj.rate;
             cp.h += cj.h;
             cp.f += cj.f;
+        }
+    }
+    if let Some(c_0) = c_0 {
+        // ∂τ₀/∂q₀ₖ = S₀ᵀ Iᶜ₀ γ₀ₖ ;  ∂τ₀/∂v₀ₖ = S₀ᵀ (Iᶜ₀ (v₀ × S₀ₖ) + Bᶜ₀ S₀ₖ)
+        for k in 0..6 {
+            let (s_k, gamma_k, v_s) = base_axis(k);
+            let col_q = root::base_components(c_0.i.mul_motion(gamma_k));
+            let col_v = root::base_components(c_0.i.mul_motion(v_s) + c_0.coriolis(s_k));
+            dq[at(nv, 0, k)..at(nv, 6, k)].copy_from_slice(&col_q);
+            dqd[at(nv, 0, k)..at(nv, 6, k)].copy_from_slice(&col_v);
         }
     }
 }
@@ -180,7 +265,7 @@ pub fn gravity_derivative_analytical<T: Real, S: Storage>(
     gravity: [T; 3],
     out: &mut [T],
 ) {
-    let n = model.dof();
+    let n = model.nv();
     let zero = S::filled(n, T::zero());
     let mut dqd = S::square(n, T::zero());
     let x = [q, zero.as_ref(), zero.as_ref()];

@@ -9,8 +9,12 @@
 //!
 //! Coordinates are this crate's: for a revolute or continuous joint its angle, for a prismatic
 //! joint its displacement — the tangent space of Pinocchio's `computeRNEADerivatives` /
-//! `computeABADerivatives`. Matrices are written column-major, n×n.
+//! `computeABADerivatives`. On a free-flying base `∂/∂q` is in the free flyer's tangent space
+//! (`d/dε f(q ⊕ ε δ)`, the base increment in the base frame: the dual configuration is seeded
+//! with [`configuration_tangent`]) and the matrices are nv×nv. Matrices are written
+//! column-major, n×n.
 
+use super::root::configuration_tangent;
 use super::{aba, at, crba, ltdl_factor, ltdl_solve, mass_matrix_inverse_aba, rnea};
 use crate::model::Model;
 use crate::scalar::dual::Dual;
@@ -25,25 +29,69 @@ fn constants<T: Real, S: Storage>(x: &[T]) -> S::Array<Dual<T>> {
     d
 }
 
-/// The Jacobian of `f` (n outputs) with respect to input `wrt` of `inputs`, one dual pass per
-/// column: column `k` of `out` (n × len(inputs[wrt]), column-major) is `∂f/∂inputs[wrt][k]`.
+/// What a [`jacobian`] differentiates by.
+#[derive(Clone, Copy)]
+enum Wrt<'a> {
+    /// The coordinates of one input vector (its index).
+    Input(usize),
+    /// The configuration `q` (input 0) of a free-flying model, in its tangent space: column
+    /// `k` along the unit velocity `e_k` ([`configuration_tangent`]).
+    Tangent(&'a Model),
+}
+
+impl<'a> Wrt<'a> {
+    /// The configuration of `model` (input 0): its coordinates for a fixed base, its tangent
+    /// space on a free-flying one.
+    fn configuration(model: &'a Model) -> Self {
+        match model.is_floating() {
+            true => Wrt::Tangent(model),
+            false => Wrt::Input(0),
+        }
+    }
+}
+
+/// The Jacobian of `f` (n outputs) with respect to `wrt`, one dual pass per column: column `k`
+/// of `out` (n × the columns, column-major) is `∂f/∂inputs[wrt][k]` (or along the k-th tangent
+/// direction of the configuration).
 fn jacobian<T: Real, S: Storage, const K: usize>(
     inputs: [&[T]; K],
-    wrt: usize,
+    wrt: Wrt<'_>,
     out: &mut [T],
     mut f: impl FnMut([&[Dual<T>]; K], &mut [Dual<T>]),
 ) {
-    let cols = inputs[wrt].len();
+    let (input, cols) = match wrt {
+        Wrt::Input(j) => (j, inputs[j].len()),
+        Wrt::Tangent(model) => (0, model.nv()),
+    };
     let rows = out.len().checked_div(cols).unwrap_or(0);
     let mut x: [S::Array<Dual<T>>; K] = core::array::from_fn(|j| constants::<T, S>(inputs[j]));
     let mut y = S::filled(rows, Dual::constant(T::zero()));
+    // direction k on, or (`on` false) off again
+    let seed = |x: &mut [Dual<T>], k: usize, on: bool| match wrt {
+        Wrt::Input(_) => x[k].eps = if on { T::one() } else { T::zero() },
+        Wrt::Tangent(model) => seed_tangent::<T, S>(model, inputs[0], on.then_some(k), x),
+    };
     for k in 0..cols {
-        x[wrt][k].eps = T::one();
+        seed(x[input].as_mut(), k, true);
         f(core::array::from_fn(|j| x[j].as_ref()), y.as_mut());
-        x[wrt][k].eps = T::zero();
+        seed(x[input].as_mut(), k, false);
         for (r, e) in y.as_ref().iter().enumerate() {
             out[at(rows, r, k)] = e.eps;
         }
+    }
+}
+
+/// Sets the tangents of the dual configuration `x` of `model` (at `q`) to
+/// [`configuration_tangent`] along the unit velocity `e_k` (`k = Some`), or to zero.
+fn seed_tangent<T: Real, S: Storage>(model: &Model, q: &[T], k: Option<usize>, x: &mut [Dual<T>]) {
+    let mut delta = S::filled(model.nv(), T::zero());
+    let mut t = S::filled(model.nq(), T::zero());
+    if let Some(k) = k {
+        delta.as_mut()[k] = T::one();
+        configuration_tangent(model, q, delta.as_ref(), t.as_mut());
+    }
+    for (x, &t) in x.iter_mut().zip(t.as_ref()) {
+        x.eps = t;
     }
 }
 
@@ -57,7 +105,7 @@ pub fn rnea_derivatives<T: Real, S: Storage>(
     dqd: &mut [T],
 ) {
     let g = gravity.map(Dual::constant);
-    for (wrt, out) in [(0, dq), (1, dqd)] {
+    for (wrt, out) in [(Wrt::configuration(model), dq), (Wrt::Input(1), dqd)] {
         jacobian::<T, S, 3>(x, wrt, out, |[q, qd, qdd], tau| {
             rnea::<Dual<T>, S>(model, q, qd, qdd, g, tau)
         });
@@ -72,17 +120,26 @@ pub fn gravity_derivative<T: Real, S: Storage>(
     out: &mut [T],
 ) {
     let g = gravity.map(Dual::constant);
-    jacobian::<T, S, 1>([q], 0, out, |[q], tau| {
-        let zero = S::filled(q.len(), Dual::constant(T::zero()));
+    jacobian::<T, S, 1>([q], Wrt::configuration(model), out, |[q], tau| {
+        let zero = S::filled(model.nv(), Dual::constant(T::zero()));
         rnea::<Dual<T>, S>(model, q, zero.as_ref(), zero.as_ref(), g, tau)
     });
 }
 
-/// `Ṁ(q, q̇)`: the derivative of [`crba`]'s `M` along `q̇`, one dual pass (n×n, symmetric).
+/// `Ṁ(q, q̇)`: the derivative of [`crba`]'s `M` along `q̇` (on a free-flying base along
+/// `q ⊕ v dt`), one dual pass (n×n, symmetric).
 pub fn mass_matrix_dot<T: Real, S: Storage>(model: &Model, q: &[T], qd: &[T], out: &mut [T]) {
-    let n = model.dof();
+    let n = model.nv();
     let mut x = constants::<T, S>(q);
-    for (x, &v) in x.as_mut().iter_mut().zip(qd) {
+    let mut tangent = S::filled(model.nq(), T::zero());
+    let tangent = match model.is_floating() {
+        true => {
+            configuration_tangent(model, q, qd, tangent.as_mut());
+            tangent.as_ref()
+        }
+        false => qd,
+    };
+    for (x, &v) in x.as_mut().iter_mut().zip(tangent) {
         x.eps = v;
     }
     let mut m = S::square(n, Dual::constant(T::zero()));
@@ -123,7 +180,7 @@ pub fn forward_dynamics_derivatives<T: Real, S: Storage>(
     (dtau, elimination): (InverseDynamicsDerivatives<T>, Elimination),
 ) {
     let [q, qd, tau] = x;
-    let n = model.dof();
+    let n = model.nv();
     let [dq, dqd, minv] = out;
     let mut h = S::square(n, T::zero());
     let h = h.as_mut();
@@ -183,7 +240,7 @@ pub fn forward_dynamics_derivatives_aba<T: Real, S: Storage>(
 ) {
     let g = gravity.map(Dual::constant);
     let [dq, dqd, minv] = out;
-    for (wrt, out) in [(0, dq), (1, dqd)] {
+    for (wrt, out) in [(Wrt::configuration(model), dq), (Wrt::Input(1), dqd)] {
         jacobian::<T, S, 3>(x, wrt, out, |[q, qd, tau], qdd| {
             aba::<Dual<T>, S>(model, q, qd, tau, g, qdd)
         });

@@ -53,6 +53,7 @@ pub use regressor::{
     Columns,
 };
 pub use rnea::{rnea, rnea_with};
+pub use root::configuration_tangent;
 
 /// Column-major index of entry `(row, col)` of a matrix with `rows` rows.
 #[inline(always)]

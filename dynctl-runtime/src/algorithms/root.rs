@@ -91,6 +91,41 @@ pub(crate) fn base_components<T: Real>(f: Force<T>) -> [T; 6] {
     [l[0], l[1], l[2], n[0], n[1], n[2]]
 }
 
+/// The tangent `d/dε (q ⊕ ε δ)` at `ε = 0` of the configuration `q` (nq entries) along the
+/// velocity-space direction `δ` (nv entries), into `out` (nq): for a fixed base `δ` itself;
+/// on a free-flying base (Pinocchio's `integrate`, `q ⊕ δ = M(q) exp₆(δ)`, the increment in the
+/// base frame) the base position moves by `R δ_lin`, the quaternion by `½ quat ⊗ (δ_ang, 0)`
+/// and the joints by `δ[6..]`.
+///
+/// Seeding the `eps` of a [`Dual`](crate::Dual) configuration with it differentiates any
+/// function of `q` along `δ` in the tangent space (Pinocchio's convention for `∂/∂q`): the
+/// algorithms' rotation is a polynomial of the quaternion that is exact on unit quaternions, and
+/// the tangent stays on the unit sphere to first order.
+#[inline(always)]
+pub fn configuration_tangent<T: Real>(model: &Model, q: &[T], delta: &[T], out: &mut [T]) {
+    let off = Offsets::of(model);
+    for i in 0..model.dof() {
+        out[off.q + i] = delta[off.v + i];
+    }
+    if !model.is_floating() {
+        return;
+    }
+    // ṗ = R δ_lin
+    let r = base_rotation(q);
+    let p = r * Vec3([delta[0], delta[1], delta[2]]);
+    out[..3].copy_from_slice(&p.0);
+    // quat' = ½ quat ⊗ (ω, 0) = ½ (w ω + u × ω, −u · ω)
+    let (u, w, omega) = (
+        Vec3([q[3], q[4], q[5]]),
+        q[6],
+        Vec3([delta[3], delta[4], delta[5]]),
+    );
+    let half = T::from_f64(0.5);
+    let vec = (omega.scale(w) + u.cross(omega)).scale(half);
+    out[3..6].copy_from_slice(&vec.0);
+    out[6] = -(u.dot(omega) * half);
+}
+
 /// The parent of velocity index `k` in the tree the factorisations see: the joints' parent
 /// array, with a free-flying base expanded into a chain of six virtual nodes `0 → 1 → … → 5`
 /// under which the root joints hang (so `LᵀDL` keeps the floating-base sparsity).

@@ -3,6 +3,7 @@
 
 mod fixed;
 mod floating;
+mod floating_derivatives;
 mod floating_parameters;
 
 pub use fixed::{GenericBaseModel, GenericFramesModel, GenericModel};

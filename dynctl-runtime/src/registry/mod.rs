@@ -74,11 +74,11 @@ impl Function {
     }
 
     /// Whether the function is a method of the floating-base traits
-    /// ([`FloatingModel`](crate::FloatingModel), [`FloatingFramesModel`](crate::FloatingFramesModel)),
-    /// so generated for a model on a free-flying base: the dynamics and the frames, not the
-    /// single-tip kinematics of [`RobotModel`](crate::RobotModel) (a floating model's frames are the
-    /// [`Group::Frames`] ones) nor the groups without a floating form
-    /// ([`Group::supports_floating_base`]).
+    /// ([`FloatingModel`](crate::FloatingModel), [`FloatingFramesModel`](crate::FloatingFramesModel)
+    /// and the floating forms of the opt-in groups, [`Group::trait_id`]), so generated for a
+    /// model on a free-flying base: every function but the single-tip kinematics of
+    /// [`RobotModel`](crate::RobotModel) (a floating model's frames are the [`Group::Frames`]
+    /// ones).
     pub fn on_floating_base(self) -> bool {
         let tip = [
             Function::ForwardKinematics,
@@ -86,7 +86,7 @@ impl Function {
             Function::JacobianDotQdot,
             Function::DynamicsTerms,
         ];
-        self.spec().group.supports_floating_base() && !tip.contains(&self)
+        !tip.contains(&self)
     }
 
     /// Whether the function is evaluated once per frame of [`Dims::frames`], each frame
@@ -219,10 +219,12 @@ mod tests {
             args(Group::BaseRegressor, &floating.with_base(24)),
             [9, 8, 24]
         );
+        assert_eq!(args(Group::Derivatives, &floating), [9, 8]);
+        // Every group has its floating form.
         for g in Group::ALL {
             let floating_name = g.trait_id(&floating).name;
-            let renamed = floating_name != g.trait_id(&fixed).name;
-            assert_eq!(renamed, g.supports_floating_base(), "{g:?}");
+            assert_ne!(floating_name, g.trait_id(&fixed).name, "{g:?}");
+            assert!(floating_name.starts_with("Floating"), "{g:?}");
         }
     }
 }

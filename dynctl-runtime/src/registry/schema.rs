@@ -361,13 +361,6 @@ impl Group {
         Self::ALL.into_iter().find(|g| g.option() == Some(name))
     }
 
-    /// Whether the group can be generated for a model on a free-flying base: the
-    /// [`Group::Robot`] functions (as [`FloatingModel`](crate::FloatingModel)), the frames, the
-    /// centroidal functions, the regressors and the run-time-parameter functions.
-    pub fn supports_floating_base(self) -> bool {
-        !matches!(self, Group::Derivatives)
-    }
-
     /// The trait the group's functions form for a model of `dims`: its name and which sizes
     /// are its const generic arguments (the emitter prints the path). The root chooses the
     /// trait: on a free-flying base ([`Dims::is_floating`]) the [`Group::Robot`] functions form
@@ -377,7 +370,8 @@ impl Group {
     /// [`FloatingRegressorModel`](crate::FloatingRegressorModel) (NQ, NV, P) and
     /// [`FloatingBaseRegressorModel`](crate::FloatingBaseRegressorModel) (NQ, NV, B), the
     /// parameter functions [`FloatingParameterModel`](crate::FloatingParameterModel) (NQ, NV,
-    /// P), never `RobotModel`.
+    /// P) and the derivatives [`FloatingDerivativeModel`](crate::FloatingDerivativeModel) (NQ,
+    /// NV), never `RobotModel`.
     ///
     /// ```
     /// use dynctl_runtime::registry::{Dim, Dims, Group};
@@ -398,6 +392,7 @@ impl Group {
             Group::Parameters if dims.is_floating() => {
                 ("FloatingParameterModel", &[Nq, Nv, Params])
             }
+            Group::Derivatives if dims.is_floating() => ("FloatingDerivativeModel", &[Nq, Nv]),
             Group::Robot => ("RobotModel", &[Dof]),
             Group::Regressor => ("RegressorModel", &[Dof, Params]),
             Group::BaseRegressor => ("BaseRegressorModel", &[Dof, Base]),

@@ -6,6 +6,7 @@ mod centroidal;
 mod contract;
 mod derivatives;
 mod floating;
+mod floating_derivatives;
 mod floating_parameters;
 mod frames;
 mod regressor;
@@ -15,6 +16,7 @@ pub use centroidal::CentroidalModel;
 pub use contract::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
 pub use derivatives::DerivativeModel;
 pub use floating::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
+pub use floating_derivatives::FloatingDerivativeModel;
 pub use floating_parameters::{
     FloatingBaseRegressorModel, FloatingParameterModel, FloatingRegressorModel,
 };

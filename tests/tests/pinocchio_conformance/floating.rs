@@ -13,7 +13,9 @@
 //! and generated floating models evaluate) against `computeJointTorqueRegressor`, the base
 //! body's ten columns first, and the nominal π against `toDynamicParameters` of
 //! `model.inertias[1..]`; `Y π` and `Y_b π_b` (the base regressor of `BaseParameters::of`)
-//! against Pinocchio's `rnea`.
+//! against Pinocchio's `rnea`. The derivatives `∂τ/∂(q, v)`, `∂q̈/∂(q, v, τ)`, `∂g/∂q` (the
+//! tangent space of the free flyer) against `computeRNEADerivatives`, `computeABADerivatives`,
+//! `computeGeneralizedGravityDerivatives`, and `Ṁ` against `C + Cᵀ` with Pinocchio's `C`.
 //!
 //! The generated floating model of ANYmal B (`tests/build.rs`, through `Builder`) is compared
 //! the same way, with its four feet as frames.
@@ -24,10 +26,10 @@ use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_runtime::algorithms::{
     joint_torque_regressor, model_parameters, parameter_count, Columns, BODY_PARAMETERS,
 };
-use dynctl_runtime::nalgebra::SVector;
+use dynctl_runtime::nalgebra::{SMatrix, SVector};
 use dynctl_runtime::{
-    BaseParameters, Dynamic, FloatingCentroidalModel, FloatingFramesModel, FloatingModel, FrameId,
-    GenericFloatingModel, Model, Root,
+    BaseParameters, Dynamic, FloatingCentroidalModel, FloatingDerivativeModel, FloatingFramesModel,
+    FloatingModel, FrameId, GenericFloatingModel, Model, Root,
 };
 use dynctl_tests::{python, rel_err, WorstTable};
 use serde::Deserialize;
@@ -81,6 +83,12 @@ struct FloatingState {
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
     regressor: Vec<Vec<f64>>,
+    dtau_dq: Vec<Vec<f64>>,
+    dtau_dv: Vec<Vec<f64>>,
+    dqdd_dq: Option<Vec<Vec<f64>>>,
+    dqdd_dv: Option<Vec<Vec<f64>>>,
+    dqdd_dtau: Option<Vec<Vec<f64>>>,
+    dg_dq: Vec<Vec<f64>>,
     #[serde(flatten)]
     centroidal: RefCentroidal,
     frames: Vec<RefFrame>,
@@ -140,6 +148,7 @@ fn compare<const NQ: usize, const NV: usize>(
     let robot = GenericFloatingModel::<NQ, NV>::new(model).map_err(|e| e.to_string())?;
     let (perm_q, perm_v) = compare_dynamics(label, &robot, reference, table)?;
     compare_regressor(label, robot.model(), (&perm_q, &perm_v), reference, table);
+    compare_derivatives(label, &robot, (&perm_q, &perm_v), reference, table);
     compare_frames::<NQ, NV>(label, &robot, &perm_q, &perm_v, reference, table)
 }
 
@@ -185,6 +194,44 @@ fn compare_regressor(
         let tau = ours(&s.rnea, perm_v);
         rec.record("Y pi", &times(&y, &pi, nv), &tau);
         rec.record("Yb pib", &times(&y_b, &pi_b, nv), &tau);
+    }
+}
+
+/// The derivatives (the generic model's `FloatingDerivativeModel`, in the tangent space)
+/// against Pinocchio's `computeRNEADerivatives`, `computeABADerivatives` and
+/// `computeGeneralizedGravityDerivatives` on the free flyer, and `Ṁ` against `C + Cᵀ` with
+/// Pinocchio's `C`.
+fn compare_derivatives<const NQ: usize, const NV: usize, R: FloatingDerivativeModel<NQ, NV>>(
+    label: &str,
+    robot: &R,
+    (perm_q, perm_v): (&[usize], &[usize]),
+    reference: &FloatingReference,
+    table: &mut WorstTable,
+) {
+    let mut out = Recorder::new(table, label);
+    let mut rec = |quantity: &str, ours: &SMatrix<f64, NV, NV>, theirs: &[Vec<f64>]| {
+        let theirs = mat_ours(theirs, perm_v, true);
+        out.record(quantity, ours.as_slice(), theirs.as_slice());
+    };
+    for s in &reference.states {
+        let q = vec_ours::<NQ>(&s.q, perm_q);
+        let [v, a, tau] = [&s.v, &s.a, &s.tau].map(|x| vec_ours::<NV>(x, perm_v));
+        let (dq, dv) = robot.inverse_dynamics_derivatives(&q, &v, &a);
+        rec("dtau_dq", &dq, &s.dtau_dq);
+        rec("dtau_dv", &dv, &s.dtau_dv);
+        rec("dg_dq", &robot.gravity_derivative(&q), &s.dg_dq);
+        // C + Cᵀ with Pinocchio's C, in Pinocchio's order.
+        let c = &s.coriolis_matrix;
+        let c_ct: Vec<Vec<f64>> = (0..NV)
+            .map(|i| (0..NV).map(|j| c[i][j] + c[j][i]).collect())
+            .collect();
+        rec("Mdot", &robot.mass_matrix_dot(&q, &v), &c_ct);
+        if let (Some(x), Some(y), Some(z)) = (&s.dqdd_dq, &s.dqdd_dv, &s.dqdd_dtau) {
+            let (dq, dv, minv) = robot.forward_dynamics_derivatives(&q, &v, &tau);
+            rec("dqdd_dq", &dq, x);
+            rec("dqdd_dv", &dv, y);
+            rec("dqdd_dtau", &minv, z);
+        }
     }
 }
 
@@ -354,7 +401,8 @@ fn generic_floating_model_agrees_with_pinocchio() {
     }
     run.verdict(|table| {
         let regressor = table.worst("erd/solo12", "Yb pib").is_some();
-        regressor && table.worst("erd/talos_reduced", "qdd").is_some()
+        let derivatives = table.worst("erd/anymal_b", "dqdd_dq").is_some();
+        regressor && derivatives && table.worst("erd/talos_reduced", "qdd").is_some()
     });
 }
 
