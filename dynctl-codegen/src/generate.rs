@@ -82,8 +82,7 @@ pub fn generate(model: &Model, source: &str, opts: &Options) -> Result<Generated
         None => type_name_for(&model.name),
     };
     let trace_opts = TraceOptions::with_groups(&opts.groups, frames);
-    // The tip is a frame of the model: tracing fails only when the model does not validate or
-    // has a group without a floating form.
+    // The tip is a frame of the model: tracing fails only when the model does not validate.
     let set = trace::trace_with(&model, tip, trace_opts).map_err(|e| e.in_file(source))?;
     let code = emit(
         &set,

@@ -15,7 +15,7 @@ use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     F64x4, FloatingBaseRegressorModel, FloatingDerivativeModel, FloatingModel,
     FloatingParameterModel, FloatingRegressorModel, GenericFloatingBaseModel, GenericFloatingModel,
-    Lanes,
+    Lanes, Real,
 };
 use dynctl_test_dispatch::{expect_arm, group, Dispatch, FloatingArguments};
 use dynctl_tests::{rel_err, same_combination, workspace_path, Rng};
@@ -193,6 +193,18 @@ fn pack<L: Lanes<f64>, const R: usize>(states: &[SVector<f64, R>]) -> SVector<L,
     SVector::from_fn(|i, _| L::from_fn(|k| states[k][i]))
 }
 
+/// The dispatcher's arguments of a state `(q, [v, a, τ, _])`.
+fn arguments<T: Real>(
+    (q, [v, a, tau, _]): &(SVector<T, NQ>, [SVector<T, NV>; 4]),
+) -> FloatingArguments<T, NQ, NV> {
+    FloatingArguments {
+        q: *q,
+        v: *v,
+        a: *a,
+        tau: *tau,
+    }
+}
+
 /// Asserts that lane `k` of `lanes` is bit for bit `scalars[k]`, for every lane.
 fn assert_lanes_equal<L: Lanes<f64>>(what: &str, lanes: &[L], scalars: &[Vec<f64>]) {
     for (k, scalar) in scalars.iter().enumerate() {
@@ -234,13 +246,6 @@ where
             &xs.iter().map(one).collect::<Vec<_>>(),
         );
     }
-    let arguments =
-        |(q, [v, a, tau, _]): &(SVector<_, NQ>, [SVector<_, NV>; 4])| FloatingArguments {
-            q: *q,
-            v: *v,
-            a: *a,
-            tau: *tau,
-        };
     let packed_arguments = arguments(&packed);
     for f in group(Group::Derivatives) {
         let lanes = expect_arm(f, f.invoke_floating_derivatives(robot, &packed_arguments));

@@ -10,8 +10,9 @@
 //! outputs' n become `model.nv()` = n + 6 (base linear and angular velocity in the base frame,
 //! joints), and frame quantities are in the world (`docs/floating-base.md`). [`rnea`], [`crba`],
 //! [`coriolis_matrix`], [`aba`], the `LᵀDL` functions, both `M⁻¹`, the frame kinematics, the
-//! centroidal functions and the energies support it; the derivatives and regressors are
-//! fixed-base only so far. Every algorithm is one forward and/or one backward loop over
+//! centroidal functions, the energies, the regressors (π then has the base body's ten
+//! parameters first: [`parameter_count`]) and the derivatives (`∂/∂q` in the free flyer's
+//! tangent space: [`configuration_tangent`]) support it. Every algorithm is one forward and/or one backward loop over
 //! the parent array, named as in Featherstone's *Rigid Body Dynamics Algorithms*.
 
 mod aba;
