@@ -341,10 +341,16 @@ fn builder_takes_floating_base() {
     let floating = std::fs::read_to_string(b.floating_base(true).generate().unwrap()).unwrap();
     assert!(floating.contains("impl ::dynctl_runtime::FloatingModel<9, 8> for Walker"));
     assert!(!floating.contains("RobotModel<"));
-    // The opt-in groups without a floating form are refused, naming the group.
-    let e = b.regressor(true).generate().unwrap_err().to_string();
-    assert!(
-        e.contains("free-flying base") && e.contains("`regressor`"),
-        "{e}"
-    );
+    // The opt-in groups keep their flags and generate their floating forms (P = 10 (2 + 1)).
+    let all = b.regressor(true).parameters(true).derivatives(true);
+    let groups = std::fs::read_to_string(all.generate().unwrap()).unwrap();
+    for implemented in [
+        "FloatingRegressorModel<9, 8, 30> for Walker",
+        "FloatingBaseRegressorModel<9, 8, ",
+        "FloatingParameterModel<9, 8, 30> for Walker",
+        "FloatingDerivativeModel<9, 8> for Walker",
+    ] {
+        assert!(groups.contains(implemented), "no `{implemented}`");
+    }
+    assert!(!groups.contains("RobotModel<") && !groups.contains("dynctl_runtime::RegressorModel<"));
 }

@@ -2,7 +2,8 @@
 //! floating model's dynamics and frames, traced on the regrouped model, and the centroidal
 //! functions, on the model as described) equals the generic
 //! algorithms on the model as described, at seeded random states with unit quaternions; the
-//! sines and cosines are of the joint entries `q[7..]` only.
+//! sines and cosines are of the joint entries `q[7..]` only; the regressor and derivative groups
+//! trace their floating forms.
 
 mod sym_support;
 
@@ -58,15 +59,28 @@ fn solo12_traced_equals_generic() {
 }
 
 #[test]
-fn opt_in_groups_without_a_floating_form_are_refused() {
+fn opt_in_groups_trace_their_floating_forms() {
+    // The regressors and the derivatives (∂/∂q in the free flyer's tangent space) of Solo12,
+    // traced (regrouped, every method, the cheapest kept) = the generic algorithms.
     let model = solo12();
     let options = TraceOptions {
-        groups: vec![Group::Robot, Group::Regressor],
+        groups: vec![
+            Group::Robot,
+            Group::Regressor,
+            Group::BaseRegressor,
+            Group::Derivatives,
+        ],
         ..TraceOptions::default()
     };
-    let e = trace_with(&model, 0, options).unwrap_err().to_string();
-    assert!(
-        e.contains("free-flying base") && e.contains("`regressor`"),
-        "{e}"
+    let set = trace_with(&model, 0, options).unwrap();
+    assert_eq!(
+        (set.dims.params, set.dims.base),
+        (130, 94),
+        "P = 10 (12 + 1), B"
     );
+    let worst = check_against_numeric(&model, &set, 16, 2, DERIVATIVES_TOL);
+    eprintln!("solo12 (floating, regressors and derivatives): worst relative error {worst:e}");
 }
+
+/// The derivatives' traced and numeric evaluations round differently (long sums).
+const DERIVATIVES_TOL: f64 = 1e-10;
