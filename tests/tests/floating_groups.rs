@@ -193,6 +193,12 @@ fn pack<L: Lanes<f64>, const R: usize>(states: &[SVector<f64, R>]) -> SVector<L,
     SVector::from_fn(|i, _| L::from_fn(|k| states[k][i]))
 }
 
+/// A state `(q, [v, a, v_r, a_r])` (or `[v, a, τ, _]`).
+type State<T> = (SVector<T, NQ>, [SVector<T, NV>; 4]);
+
+/// A parameter function's values at a state and a π.
+type PerState<'a> = dyn Fn(&State<f64>, &SVector<f64, P>) -> Vec<f64> + 'a;
+
 /// The dispatcher's arguments of a state `(q, [v, a, τ, _])`.
 fn arguments<T: Real>(
     (q, [v, a, tau, _]): &(SVector<T, NQ>, [SVector<T, NV>; 4]),
@@ -263,11 +269,8 @@ where
     let pi = pack::<L, P>(&pis);
     let (q, [v, a, ..]) = &packed;
     let m: SMatrix<L, NV, NV> = robot.mass_matrix_with(q, &pi);
-    let scalars = |f: &dyn Fn(
-        &(SVector<f64, NQ>, [SVector<f64, NV>; 4]),
-        &SVector<f64, P>,
-    ) -> Vec<f64>|
-     -> Vec<Vec<f64>> { xs.iter().zip(&pis).map(|(x, pi)| f(x, pi)).collect() };
+    let scalars =
+        |f: &PerState| -> Vec<Vec<f64>> { xs.iter().zip(&pis).map(|(x, pi)| f(x, pi)).collect() };
     assert_lanes_equal(
         "mass_matrix_with",
         m.as_slice(),
