@@ -53,6 +53,8 @@ JointModelFreeFlyer())`) and prints
     joint_names, joint_kinds, gravity   as above, the free flyer left out
     base_parameters   the base body's Inertia.toDynamicParameters() (10: root link and its
                       fixed children lumped)
+    parameters        Inertia.toDynamicParameters() of the base body and every joint's body,
+                      concatenated (10 (n + 1), the regressor's columns)
     states            COUNT objects, each with
         q             base position uniform in [-1, 1]^3, orientation uniform (a normalised
                       standard normal quaternion, x y z w), then one angle per joint as above
@@ -60,6 +62,11 @@ JointModelFreeFlyer())`) and prints
         v, a, tau     standard normal (6 + n; the base twist in the base frame)
         mass_matrix, coriolis_matrix, gravity_torque, rnea, aba   as above, (6 + n)
         nonlinear_effects  nonLinearEffects(q, v)
+        regressor     computeJointTorqueRegressor(q, v, a) ((6 + n) x 10 (n + 1), row-major:
+                      the free flyer's body first, then per joint as above)
+        dtau_dq, dtau_dv, dqdd_dq, dqdd_dv, dqdd_dtau, dg_dq
+                      as above at (q, v, a) and (q, v, tau), (6 + n) x (6 + n), in the free
+                      flyer's tangent space (the ABA ones null when M is numerically singular)
         com, com_jacobian, centroidal_matrix, centroidal_bias   as above, in the world
         frames        per frame of FRAMES: translation, rotation, jacobian (6 x (6 + n)) and
                       jdot_qdot in the world (LOCAL_WORLD_ALIGNED), as above
@@ -205,6 +212,11 @@ def floating_main(path, seed, count, frames):
         m = pin.crba(model, data, q)
         m = np.triu(m) + np.triu(m, 1).T
         singular = np.linalg.cond(m) > 1e12
+        dtau = [x.copy() for x in pin.computeRNEADerivatives(model, data, q, v, a)]
+        dqdd = [None] * 3
+        if not singular:
+            dqdd = [rows(x.copy()) for x in pin.computeABADerivatives(model, data, q, v, tau)]
+        dg = pin.computeGeneralizedGravityDerivatives(model, data, q).copy()
         states.append(
             {
                 "q": np.concatenate([q[:7], theta]).tolist(),
@@ -217,6 +229,13 @@ def floating_main(path, seed, count, frames):
                 "nonlinear_effects": pin.nonLinearEffects(model, data, q, v).tolist(),
                 "rnea": pin.rnea(model, data, q, v, a).tolist(),
                 "aba": None if singular else pin.aba(model, data, q, v, tau).tolist(),
+                "regressor": rows(pin.computeJointTorqueRegressor(model, data, q, v, a)),
+                "dtau_dq": rows(dtau[0]),
+                "dtau_dv": rows(dtau[1]),
+                "dqdd_dq": dqdd[0],
+                "dqdd_dv": dqdd[1],
+                "dqdd_dtau": dqdd[2],
+                "dg_dq": rows(dg),
                 **centroidal_values(model, data, q, v),
                 "frames": [frame_values(model, data, q, v, name) for name in frames],
             }
@@ -228,6 +247,9 @@ def floating_main(path, seed, count, frames):
             "joint_kinds": kinds,
             "gravity": model.gravity.linear.tolist(),
             "base_parameters": model.inertias[1].toDynamicParameters().tolist(),
+            "parameters": np.concatenate(
+                [inertia.toDynamicParameters() for inertia in model.inertias[1:]]
+            ).tolist(),
             "states": states,
         },
         sys.stdout,

@@ -10,8 +10,9 @@
 //! outputs' n become `model.nv()` = n + 6 (base linear and angular velocity in the base frame,
 //! joints), and frame quantities are in the world (`docs/floating-base.md`). [`rnea`], [`crba`],
 //! [`coriolis_matrix`], [`aba`], the `LᵀDL` functions, both `M⁻¹`, the frame kinematics, the
-//! centroidal functions and the energies support it; the derivatives and regressors are
-//! fixed-base only so far. Every algorithm is one forward and/or one backward loop over
+//! centroidal functions, the energies, the regressors (π then has the base body's ten
+//! parameters first: [`parameter_count`]) and the derivatives (`∂/∂q` in the free flyer's
+//! tangent space: [`configuration_tangent`]) support it. Every algorithm is one forward and/or one backward loop over
 //! the parent array, named as in Featherstone's *Rigid Body Dynamics Algorithms*.
 
 mod aba;
@@ -42,7 +43,10 @@ pub use derivatives::{
     mass_matrix_dot, rnea_derivatives, Elimination, InverseDynamicsDerivatives,
 };
 pub use energy::{kinetic_energy, potential_energy};
-pub use inertias::{model_parameters, Inertias, ModelInertias, Parameters, BODY_PARAMETERS};
+pub use inertias::{
+    model_parameters, parameter_bodies, parameter_count, Inertias, ModelInertias, Parameters,
+    BODY_PARAMETERS,
+};
 pub use kinematics::{body_placements, frame_jacobian, frame_jacobian_dot_qdot, frame_placement};
 pub use ltdl::{forward_dynamics_ltdl, ltdl_factor, ltdl_solve, mass_matrix_inverse};
 pub use regressor::{
@@ -50,6 +54,7 @@ pub use regressor::{
     Columns,
 };
 pub use rnea::{rnea, rnea_with};
+pub use root::configuration_tangent;
 
 /// Column-major index of entry `(row, col)` of a matrix with `rows` rows.
 #[inline(always)]

@@ -21,6 +21,8 @@ mod control_sliding;
 mod control_task;
 mod control_trajectory;
 mod floating_base;
+mod floating_derivatives;
+mod floating_parameters;
 mod free_flyer;
 mod friction;
 #[cfg(feature = "identification")]

@@ -7,11 +7,11 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
-    FrameId, FramesModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
-    RobotModel,
+    FrameId, FramesModel, GenericBaseModel, GenericFloatingModel, GenericModel, ParameterModel,
+    RegressorModel, RobotModel,
 };
-use dynctl_test_dispatch::{expect_arm, group, Arguments, Dispatch};
-use dynctl_tests::{floating_model, rel_err, workspace_path, Rng};
+use dynctl_test_dispatch::{expect_arm, floating_model_functions, group, Arguments, Dispatch};
+use dynctl_tests::{floating_model, rel_err, same_combination, workspace_path, Rng};
 
 const TOL: f64 = 1e-12;
 
@@ -48,31 +48,6 @@ fn compare<const N: usize, R: RobotModel<N>>(generated: &R, file: &str, tip: &st
         }
     }
 }
-
-/// Whether two base parameters' names (`ZZ2 + 0.180625·m3 − MX4`) are the same combination:
-/// the same terms, each coefficient equal to the six significant digits it is printed with up to
-/// one unit of the last (the printed rounding of two values an ulp apart can differ there).
-fn same_combination(a: &str, b: &str) -> bool {
-    let (ta, tb): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
-    ta.len() == tb.len()
-        && ta.iter().zip(&tb).all(|(x, y)| {
-            x == y
-                || match (x.split_once('·'), y.split_once('·')) {
-                    (Some((cx, nx)), Some((cy, ny))) => {
-                        let (cx, cy): (f64, f64) = (
-                            cx.parse().unwrap_or(f64::NAN),
-                            cy.parse().unwrap_or(f64::NAN),
-                        );
-                        nx == ny && (cx - cy).abs() <= PRINTED_DIGIT * cx.abs().max(cy.abs())
-                    }
-                    _ => false,
-                }
-        })
-}
-
-/// One unit of the sixth significant digit of a printed coefficient, relative (at most 1e-5,
-/// for a leading 1).
-const PRINTED_DIGIT: f64 = 1e-5;
 
 /// Compares the regressor traits of `generated` with the generic model's: every regressor
 /// function at seeded random states to 1e-12, the parameters, base parameters and their map to
@@ -347,7 +322,7 @@ fn solo12_floating_base() {
         let args = rng.floating_arguments(&generic);
         // The dynamics, centroidal and frame functions and the fused terms over all frames
         // (the same for every `frame`), for each frame.
-        for f in Function::ALL.into_iter().filter(|f| f.on_floating_base()) {
+        for f in floating_model_functions() {
             for frame in FrameId::<5>::all() {
                 let a = expect_arm(f, f.invoke_floating(&Solo12, frame, &args));
                 let b = expect_arm(f, f.invoke_floating(&generic, frame, &args));

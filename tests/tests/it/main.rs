@@ -6,6 +6,7 @@ mod robots;
 
 mod builder;
 mod constraints;
+mod floating_groups;
 mod control_panda;
 mod frames_centroidal;
 mod generated;
