@@ -25,4 +25,5 @@ pub use inverse::{contact_inverse_dynamics, Actuation, ContactInverseDynamics};
 pub use kinematics::ConstraintKinematics;
 pub use model::{constraint_frame, Anchor, Baumgarte, ConstraintSet, ContactType};
 pub use model::{ReferenceFrame, RigidConstraintModel};
+pub(crate) use solve::Delassus;
 pub use solve::{Convergence, ProximalSettings};

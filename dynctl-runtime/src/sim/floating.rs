@@ -1,10 +1,22 @@
-//! [`FloatingSimulator`]: the fixed-step simulation of a robot on a free-flying base (no
-//! contacts), its configuration moved on the free flyer's manifold.
+//! [`FloatingSimulator`]: the fixed-step simulation of a robot on a free-flying base, its
+//! configuration moved on the free flyer's manifold, free or in contact with a plane
+//! ([`Contacts`]).
 
 use super::{integration_step, Chart, Integrator, STEP_ROUNDING};
+use super::{ContactRecord, ContactReport, Contacts};
 use crate::nalgebra::{SVector, Vector3};
-use crate::{Error, ErrorKind, FloatingModel};
+use crate::{Error, ErrorKind, FloatingFramesModel, FloatingModel};
 use alloc::vec::Vec;
+
+/// The result of [`FloatingSimulator::run_with_contacts`]: the states and, for each, what the
+/// contacts did over the step from it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactRun<const NQ: usize, const NV: usize> {
+    /// One sample per step, the initial and the final state included.
+    pub samples: Vec<FloatingSample<NQ, NV>>,
+    /// The contact reports of each sample (the final one's as if a step followed).
+    pub contacts: ContactRecord,
+}
 
 /// One sample of a [`FloatingSimulator::run`]: the time and the state.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -91,6 +103,97 @@ impl<P: FloatingModel<NQ, NV>, const NQ: usize, const NV: usize> FloatingSimulat
         integration_step(self.integrator, (t, self.dt), (q, v), a1, stage, chart)
     }
 
+    /// One step of length [`dt`](Self::dt) from `(q, v)` at time `t` in contact:
+    /// `v⁺` by [`Contacts::velocity_step`] under `effort(t, q, v)` (evaluated once, at the
+    /// step's start; the [`Integrator`] is not used: both contact models have their own
+    /// scheme), then `q⁺ = q ⊕ h v⁺`. Each contact's [`ContactReport`] is written to
+    /// `reports`, one per contact. Allocation-free. Fails for a step `dt ≤ 0`, a `reports` of the wrong length or
+    /// a state that is not finite after the step.
+    pub fn step_with_contacts<const F: usize, const K: usize>(
+        &self,
+        contacts: &Contacts<F, K>,
+        t: f64,
+        (q, v): (&SVector<f64, NQ>, &SVector<f64, NV>),
+        effort: impl FnOnce(f64, &SVector<f64, NQ>, &SVector<f64, NV>) -> SVector<f64, NV>,
+        reports: &mut [ContactReport],
+    ) -> Result<(SVector<f64, NQ>, SVector<f64, NV>), Error>
+    where
+        P: FloatingFramesModel<NQ, NV, F>,
+    {
+        let (plant, h) = (&self.plant, self.dt);
+        check_step(h)?;
+        if reports.len() != contacts.len() {
+            let msg = alloc::format!(
+                "step_with_contacts: {} reports for {} contacts",
+                reports.len(),
+                contacts.len()
+            );
+            return Err(Error::new(ErrorKind::Sim, msg));
+        }
+        let terms = plant.frames_dynamics_terms(q, v);
+        let v1 = contacts.velocity_step(&terms, v, &effort(t, q, v), h, reports)?;
+        let next = (plant.integrate(q, &v1, h), v1);
+        if next.0.iter().chain(next.1.iter()).all(|x| x.is_finite()) {
+            Ok(next)
+        } else {
+            let msg = alloc::format!(
+                "contact simulation: the state is not finite after the step at t = {t} s (a \
+                 non-finite effort or initial state)"
+            );
+            Err(Error::new(ErrorKind::Sim, msg))
+        }
+    }
+
+    /// Simulates `duration` seconds from `(q0, v0)` at `t = 0` in contact under
+    /// `effort(t, q, v)` ([`step_with_contacts`](Self::step_with_contacts) step after step):
+    /// one sample per step, the initial and the final state included, each with its contact
+    /// reports. Fails as [`run`](Self::run) and `step_with_contacts` do.
+    pub fn run_with_contacts<const F: usize, const K: usize>(
+        &self,
+        contacts: &Contacts<F, K>,
+        (q0, v0): (&SVector<f64, NQ>, &SVector<f64, NV>),
+        duration: f64,
+        mut effort: impl FnMut(f64, &SVector<f64, NQ>, &SVector<f64, NV>) -> SVector<f64, NV>,
+    ) -> Result<ContactRun<NQ, NV>, Error>
+    where
+        P: FloatingFramesModel<NQ, NV, F>,
+    {
+        let steps = self.check_run(q0, duration)?;
+        let mut samples = Vec::with_capacity(steps + 1);
+        let mut record = ContactRecord::new(contacts.names());
+        record.reports = alloc::vec![ContactReport::default(); (steps + 1) * contacts.len()];
+        let (mut q, mut v) = (*q0, *v0);
+        for (k, reports) in record.reports.chunks_mut(contacts.len()).enumerate() {
+            let t = k as f64 * self.dt;
+            samples.push(FloatingSample { t, q, v });
+            let next = self.step_with_contacts(contacts, t, (&q, &v), &mut effort, reports)?;
+            if k < steps {
+                (q, v) = next;
+            }
+        }
+        Ok(ContactRun {
+            samples,
+            contacts: record,
+        })
+    }
+
+    /// Checks the step, the duration and the initial quaternion; the number of steps.
+    fn check_run(&self, q0: &SVector<f64, NQ>, duration: f64) -> Result<usize, Error> {
+        let h = self.dt;
+        check_step(h)?;
+        if !(duration.is_finite() && duration >= 0.0) {
+            let msg = alloc::format!(
+                "simulation duration must be finite and non-negative, got {duration}"
+            );
+            return Err(Error::new(ErrorKind::Sim, msg));
+        }
+        if NQ >= crate::free_flyer::NQ {
+            let base = q0.fixed_rows::<{ crate::free_flyer::NQ }>(0).into_owned();
+            crate::free_flyer::check_quaternion(&base)?;
+        }
+        Ok(libm::ceil(duration / h - STEP_ROUNDING).max(0.0) as usize)
+    }
+
     /// Simulates `duration` seconds from `(q0, v0)` at `t = 0` under `effort(t, q, v)`: one
     /// sample per step, the initial and the final state included. Fails for a non-positive
     /// step, a negative or non-finite duration, or an initial base quaternion that is zero or
@@ -102,22 +205,7 @@ impl<P: FloatingModel<NQ, NV>, const NQ: usize, const NV: usize> FloatingSimulat
         duration: f64,
         mut effort: impl FnMut(f64, &SVector<f64, NQ>, &SVector<f64, NV>) -> SVector<f64, NV>,
     ) -> Result<Vec<FloatingSample<NQ, NV>>, Error> {
-        let h = self.dt;
-        if !(h.is_finite() && h > 0.0) {
-            let msg = alloc::format!("simulation step must be positive, got {h}");
-            return Err(Error::new(ErrorKind::Sim, msg));
-        }
-        if !(duration.is_finite() && duration >= 0.0) {
-            let msg = alloc::format!(
-                "simulation duration must be finite and non-negative, got {duration}"
-            );
-            return Err(Error::new(ErrorKind::Sim, msg));
-        }
-        if NQ >= crate::free_flyer::NQ {
-            let base = q0.fixed_rows::<{ crate::free_flyer::NQ }>(0).into_owned();
-            crate::free_flyer::check_quaternion(&base)?;
-        }
-        let steps = libm::ceil(duration / h - STEP_ROUNDING).max(0.0) as usize;
+        let (h, steps) = (self.dt, self.check_run(q0, duration)?);
         let mut out = Vec::with_capacity(steps + 1);
         let (mut q, mut v) = (*q0, *v0);
         for k in 0..=steps {
@@ -128,6 +216,16 @@ impl<P: FloatingModel<NQ, NV>, const NQ: usize, const NV: usize> FloatingSimulat
             }
         }
         Ok(out)
+    }
+}
+
+/// Fails unless the step `h` is finite and positive.
+fn check_step(h: f64) -> Result<(), Error> {
+    if h.is_finite() && h > 0.0 {
+        Ok(())
+    } else {
+        let msg = alloc::format!("simulation step must be positive, got {h}");
+        Err(Error::new(ErrorKind::Sim, msg))
     }
 }
 

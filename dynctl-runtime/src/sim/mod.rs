@@ -26,6 +26,7 @@
 //! assert!(rec.max_error(0..2) < 0.06 && rec.final_error(0..2) < 1e-3);
 //! ```
 
+mod contact;
 mod floating;
 mod interaction;
 mod payload;
@@ -33,10 +34,13 @@ mod payload;
 pub mod plot;
 mod record;
 
-pub use floating::{FloatingSample, FloatingSimulator};
+pub use contact::{CompliantContact, ContactModel, ContactReport, Contacts, Plane, RigidContact};
+pub use contact::{CONTACT_DAMPING_RATIO, CONTACT_FREQUENCY, DEFAULT_FRICTION, SLIP_VELOCITY};
+pub use contact::{RIGID_ITERATIONS, RIGID_STABILISATION, RIGID_TOLERANCE};
+pub use floating::{ContactRun, FloatingSample, FloatingSimulator};
 pub use interaction::{AtFrame, CompliantWall, Environment, Push, Site, Tip};
 pub use payload::PayloadExt;
-pub use record::Record;
+pub use record::{ContactRecord, Record};
 
 use crate::control::{task_error, Controller, JointReference, TaskJointReference, TaskReference};
 use crate::model::friction::{Coulomb, JointFriction};

@@ -1,6 +1,6 @@
 //! The time series of a simulation run.
 
-use super::TrackingReference;
+use super::{ContactReport, TrackingReference};
 use crate::nalgebra::{IsometryMatrix3, SVector, Vector3};
 use alloc::string::String;
 use alloc::vec::Vec;
@@ -36,6 +36,9 @@ pub struct Record<const N: usize> {
     /// ([`Simulator::run_with_environment`](super::Simulator::run_with_environment)); else
     /// empty.
     pub wrench: Vec<SVector<f64, 6>>,
+    /// The contact reports at each sample, for runs with contacts
+    /// ([`Simulator::run_with_contacts`](super::Simulator::run_with_contacts)); else empty.
+    pub contacts: ContactRecord,
 }
 
 impl<const N: usize> Record<N> {
@@ -211,5 +214,63 @@ impl<const N: usize> Record<N> {
             std::fs::create_dir_all(dir)?;
         }
         std::fs::write(path, self.to_csv())
+    }
+}
+
+/// The contact reports of a run with [`Contacts`](super::Contacts): one row of
+/// [`contacts`](Self::contacts) reports per sample, in the contacts' order.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct ContactRecord {
+    /// The contact frames' names.
+    pub names: Vec<String>,
+    /// The reports, sample after sample ([`at`](Self::at)).
+    pub reports: Vec<ContactReport>,
+}
+
+impl ContactRecord {
+    /// An empty record of the contacts called `names`.
+    pub fn new(names: &[String]) -> Self {
+        ContactRecord {
+            names: names.to_vec(),
+            reports: Vec::new(),
+        }
+    }
+
+    /// The number of contacts.
+    pub fn contacts(&self) -> usize {
+        self.names.len()
+    }
+
+    /// The number of samples.
+    pub fn len(&self) -> usize {
+        self.reports.len().checked_div(self.contacts()).unwrap_or(0)
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.reports.is_empty()
+    }
+
+    /// The reports of sample `k`, one per contact.
+    pub fn at(&self, k: usize) -> &[ContactReport] {
+        let c = self.contacts();
+        &self.reports[k * c..(k + 1) * c]
+    }
+
+    /// The largest penetration over samples and contacts (m).
+    pub fn max_penetration(&self) -> f64 {
+        self.reports
+            .iter()
+            .map(|r| r.penetration)
+            .fold(0.0, f64::max)
+    }
+
+    /// The smallest normal force over samples and contacts (N; ≥ 0 for a plane that never
+    /// pulls).
+    pub fn min_normal_force(&self) -> f64 {
+        self.reports
+            .iter()
+            .map(|r| r.normal_force)
+            .fold(f64::INFINITY, f64::min)
     }
 }
