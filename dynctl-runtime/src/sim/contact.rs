@@ -17,8 +17,9 @@
 //!   impulse) and `b_n = β |φ|/h` for a penetration (Baumgarte's stabilisation, `β`
 //!   [`RIGID_STABILISATION`]). The impulses are solved by projected Gauss–Seidel on the
 //!   Delassus matrix `Jc M⁻¹ Jcᵀ` of [`constraints`](crate::constraints) (contact by contact:
-//!   the normal impulse projected on `Λ_n ≥ 0`, the tangential one solved on its 2×2 block
-//!   and projected on the disc), until no impulse changes by more than the tolerance.
+//!   the normal impulse projected on `Λ_n ≥ 0`, the tangential one stepped by its 2×2
+//!   block's largest eigenvalue and projected on the disc, so a sliding contact's impulse
+//!   opposes its slip), until no impulse changes by more than the tolerance.
 //!
 //! Every contact is a 3D point constraint ([`ContactType::Contact3D`]) of its frame's origin
 //! with the world, its kinematics those of [`ConstraintSet::kinematics`]; `K` is three times
@@ -27,7 +28,7 @@
 use super::{CompliantWall, Environment};
 use crate::constraints::RigidConstraintModel;
 use crate::constraints::{ConstraintSet, ContactType, Delassus, ReferenceFrame};
-use crate::nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Unit, Vector2, Vector3, Vector6};
+use crate::nalgebra::{Matrix3, SMatrix, SVector, Unit, Vector2, Vector3, Vector6};
 use crate::{Error, ErrorKind, FramesDynamicsTerms};
 use alloc::format;
 use alloc::string::String;
@@ -45,9 +46,10 @@ pub const CONTACT_DAMPING_RATIO: f64 = 1.0;
 pub const DEFAULT_FRICTION: f64 = 0.8;
 /// The default regularisation velocity `v_s` of the compliant friction (m/s): below it the
 /// friction is viscous, `μ f_n / v_s` per m/s, so a contact loaded inside the cone
-/// (`‖f_t‖ = r μ f_n`, `r < 1`) creeps at `r v_s`: at most 1 mm/s. (Stiff, hence integrated
-/// implicitly: the viscous time constant of a foot is far below a millisecond.)
-pub const SLIP_VELOCITY: f64 = 1e-3;
+/// (`‖f_t‖ = r μ f_n`, `r < 1`) creeps at `r v_s`, at most 1 cm/s. Smaller values make the
+/// viscous branch stiffer still and a light foot chatter between the viscous and the Coulomb
+/// regime (Solo12 at `v_s` = 1–3 mm/s with a 1 ms step); [`RigidContact`] sticks exactly.
+pub const SLIP_VELOCITY: f64 = 1e-2;
 /// Baumgarte's `β` of the rigid model: the fraction of a penetration removed per step (a
 /// fifth: a drift corrected within a few steps without an impulse that throws the body off).
 pub const RIGID_STABILISATION: f64 = 0.2;
@@ -556,12 +558,16 @@ fn gauss_seidel<const K: usize>(
             let ln = (old.z - (u[n] - target[n]) / dnn).max(0.0);
             let mut lt = Vector2::zeros();
             if rigid.friction > 0.0 && ln > 0.0 {
-                // The tangential velocity with the new normal impulse, then its 2×2 solve.
-                let ut = Vector2::new(u[t], u[t + 1])
-                    + Vector2::new(d[(t, n)], d[(t + 1, n)]) * (ln - old.z);
-                let dtt = Matrix2::new(d[(t, t)], d[(t, t + 1)], d[(t + 1, t)], d[(t + 1, t + 1)]);
-                let guess = Vector2::new(old.x, old.y)
-                    - dtt.try_inverse().map_or(Vector2::zeros(), |inv| inv * ut);
+                // The tangential velocity with the new normal impulse, then an isotropic step
+                // (the 2×2 block's largest eigenvalue) so that a projected impulse opposes the
+                // slip: Coulomb's maximal dissipation.
+                let (a, b, c) = (d[(t, t)], d[(t, t + 1)], d[(t + 1, t + 1)]);
+                let ut = Vector2::new(
+                    u[t] + d[(t, n)] * (ln - old.z),
+                    u[t + 1] + d[(t + 1, n)] * (ln - old.z),
+                );
+                let step = 0.5 * (a + c) + (0.25 * (a - c) * (a - c) + b * b).sqrt();
+                let guess = Vector2::new(old.x, old.y) - ut / step.max(f64::MIN_POSITIVE);
                 let radius = rigid.friction * ln;
                 lt = if guess.norm() > radius {
                     guess * (radius / guess.norm())

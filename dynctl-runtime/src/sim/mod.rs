@@ -27,6 +27,7 @@
 //! ```
 
 mod contact;
+mod contact_run;
 mod floating;
 mod interaction;
 mod payload;
@@ -317,6 +318,44 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         self.advance(t, q, qd, tau, &mut |_, _, _| *tau)
     }
 
+    /// The number of steps of a run of `duration` seconds and the steps between controller
+    /// samples (`None`: continuous); fails for a non-positive step, a negative or non-finite
+    /// duration, or a control period that is not a whole number of steps.
+    fn schedule(&self, duration: f64) -> Result<(usize, Option<usize>), Error> {
+        let h = self.dt;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::new(
+                ErrorKind::Sim,
+                alloc::format!("simulation step must be positive, got {h}"),
+            ));
+        }
+        if !(duration.is_finite() && duration >= 0.0) {
+            return Err(Error::new(
+                ErrorKind::Sim,
+                alloc::format!(
+                    "simulation duration must be finite and non-negative, got {duration}"
+                ),
+            ));
+        }
+        let every = match self.control {
+            ControlMode::Continuous => None,
+            ControlMode::ZeroOrderHold { period } => {
+                let k = libm::round(period / h);
+                if !(k >= 1.0 && (k * h - period).abs() <= STEP_ROUNDING * period) {
+                    return Err(Error::new(
+                        ErrorKind::Sim,
+                        alloc::format!(
+                            "control period {period} s is not a whole number of {h} s steps"
+                        ),
+                    ));
+                }
+                Some(k as usize)
+            }
+        };
+        let steps = libm::ceil(duration / h - STEP_ROUNDING).max(0.0) as usize;
+        Ok((steps, every))
+    }
+
     /// Simulates `duration` seconds from `(q0, qd0)` at `t = 0`, the controller tracking
     /// `reference(t)`. See [`run_with_disturbance`](Self::run_with_disturbance).
     pub fn run<C, F>(
@@ -366,36 +405,7 @@ impl<P: RobotModel<N>, const N: usize> Simulator<P, N> {
         W: FnMut(f64, &SVector<f64, N>, &SVector<f64, N>) -> SVector<f64, N>,
     {
         let h = self.dt;
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Error::new(
-                ErrorKind::Sim,
-                alloc::format!("simulation step must be positive, got {h}"),
-            ));
-        }
-        if !(duration.is_finite() && duration >= 0.0) {
-            return Err(Error::new(
-                ErrorKind::Sim,
-                alloc::format!(
-                    "simulation duration must be finite and non-negative, got {duration}"
-                ),
-            ));
-        }
-        let every = match self.control {
-            ControlMode::Continuous => None,
-            ControlMode::ZeroOrderHold { period } => {
-                let k = libm::round(period / h);
-                if !(k >= 1.0 && (k * h - period).abs() <= STEP_ROUNDING * period) {
-                    return Err(Error::new(
-                        ErrorKind::Sim,
-                        alloc::format!(
-                            "control period {period} s is not a whole number of {h} s steps"
-                        ),
-                    ));
-                }
-                Some(k as usize)
-            }
-        };
-        let steps = libm::ceil(duration / h - STEP_ROUNDING).max(0.0) as usize;
+        let (steps, every) = self.schedule(duration)?;
         let mut rec = Record::new(<C::Reference as TrackingReference<N>>::ERROR_LEN);
         rec.joint_names = self
             .plant
