@@ -145,6 +145,43 @@ fn frictionless_rigid_drop_does_not_gain_energy() {
 /// (ζ = 0.5 on four contacts; measured 3e-13).
 const SETTLED: f64 = 1e-6;
 
+/// The smallest impulse the ground applies to the box over a step, `m Δv_z + m g h` (N·s),
+/// along a flat drop at `speed` (m/s) onto `model`.
+fn least_ground_impulse(mass: f64, model: CompliantContact, speed: f64) -> f64 {
+    let sim = FloatingSimulator::new(cuboid(mass), DT);
+    let q0 = pose(
+        Vector3::new(0.0, 0.0, HALF_HEIGHT + 0.001),
+        UnitQuaternion::identity(),
+    );
+    let v0 = SVector::from([0.0, 0.0, -speed, 0.0, 0.0, 0.0]);
+    let contacts = corners(ContactModel::Compliant(model));
+    let run = sim
+        .run_with_contacts(&contacts, (&q0, &v0), 0.3, |_, _, _| SVector::zeros())
+        .expect("a drop");
+    run.samples
+        .windows(2)
+        .map(|w| mass * (w[1].v[2] - w[0].v[2]) + mass * G * DT)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// A fast drop onto an overdamped floor: the linearly implicit damping would pull the box
+/// back as it leaves, unless the separating contacts are released.
+#[test]
+fn compliant_ground_never_pulls_a_leaving_body() {
+    let mass = 2.0;
+    let soft = CompliantContact::for_mass(Plane::ground(), mass).expect("defaults");
+    for damping in [soft.wall.damping, 10.0 * soft.wall.damping] {
+        let wall = CompliantWall::new(Vector3::zeros(), Vector3::z(), soft.wall.stiffness, damping)
+            .expect("a wall");
+        let model = CompliantContact::new(wall, 0.0, soft.slip_velocity).expect("valid");
+        let pull = least_ground_impulse(mass, model, 3.0);
+        assert!(
+            pull >= -1e-12,
+            "c = {damping} N·s/m: the ground pulled with {pull} N·s"
+        );
+    }
+}
+
 #[test]
 fn compliant_drop_settles_to_the_static_penetration() {
     for mass in [2.0, 100.0] {
@@ -321,8 +358,11 @@ fn solo12_dropped_from_10_cm_comes_to_rest_on_its_feet() {
 }
 
 /// At rest the contact force balances gravity and the controller's effort to this accuracy
-/// (N·m).
-const BALANCE: f64 = 1e-3;
+/// (N·m, against |g| ≈ 30 N·m), the joints still to this (rad/s): the rigid contact settles;
+/// the compliant one creeps at up to the regularisation velocity (1 cm/s at the tip), so its
+/// balance holds up to the creep's `M q̈ + C q̇`.
+const RIGID_BALANCE: (f64, f64) = (1e-3, 1e-3);
+const COMPLIANT_BALANCE: (f64, f64) = (1e-2, 1e-2);
 
 #[test]
 fn planar_arm_pressing_on_a_table_is_balanced_by_the_contact_force() {
@@ -333,7 +373,11 @@ fn planar_arm_pressing_on_a_table_is_balanced_by_the_contact_force() {
     let gains = PdGains::critically_damped(5.0).expect("gains");
     let reference = JointReference::hold(SVector::from([-0.6, 0.0]));
     let mass = 5.0;
-    for model in [compliant(table, mass), rigid(table, 1.0)] {
+    let models = [
+        (compliant(table, mass), COMPLIANT_BALANCE),
+        (rigid(table, 1.0), RIGID_BALANCE),
+    ];
+    for (model, (balance, still)) in models {
         let contacts = Contacts::<1, 3>::new(arm.frame_names(), &["tip"], model).expect("tip");
         let mut law = PdGravity::new(arm.clone(), gains);
         let sim = Simulator::new(arm.clone(), DT);
@@ -352,7 +396,7 @@ fn planar_arm_pressing_on_a_table_is_balanced_by_the_contact_force() {
         let j = arm.frame_jacobian(arm.frame_id("tip").expect("tip"), &q);
         let residual = tau + j.fixed_rows::<3>(0).transpose() * f - arm.gravity(&q);
         assert!(
-            residual.amax() < BALANCE && rec.qd[k].amax() < 1e-3,
+            residual.amax() < balance && rec.qd[k].amax() < still,
             "{model:?}: τ + Jᵀ f − g = {residual:?} at q̇ = {:?}",
             rec.qd[k]
         );

@@ -58,6 +58,9 @@ pub const RIGID_ITERATIONS: usize = 100;
 /// The default tolerance of the projected Gauss–Seidel: it stops when no impulse changed by
 /// more than this fraction of the largest one (or 1e-12 N·s) in a sweep.
 pub const RIGID_TOLERANCE: f64 = 1e-10;
+/// The most contact points of one [`Contacts`]: the compliant step keeps the released ones
+/// in a 64-bit mask.
+pub const MAX_CONTACTS: usize = 64;
 /// Impulses below this (N·s) count as zero in the stopping rule.
 const IMPULSE_FLOOR: f64 = 1e-12;
 
@@ -315,8 +318,8 @@ pub struct Contacts<const F: usize, const K: usize> {
 impl<const F: usize, const K: usize> Contacts<F, K> {
     /// The frames called `contact_frames` among the robot's `frame_names` (its
     /// `frame_names()`) in contact under `model`; fails for an unknown name (naming it and the
-    /// frames there are), a frame listed twice, no frame at all, or `K` not three times the
-    /// number of frames.
+    /// frames there are), a frame listed twice, no frame or more than [`MAX_CONTACTS`], or
+    /// `K` not three times the number of frames.
     ///
     /// ```
     /// use dynctl_runtime::sim::{CompliantContact, ContactModel, Contacts, Plane};
@@ -333,8 +336,11 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
         contact_frames: &[&str],
         model: ContactModel,
     ) -> Result<Self, Error> {
-        if contact_frames.is_empty() {
-            return Err(sim_error(String::from("contacts: no contact frame given")));
+        if contact_frames.is_empty() || contact_frames.len() > MAX_CONTACTS {
+            return Err(sim_error(format!(
+                "contacts: {} contact frames given, between 1 and {MAX_CONTACTS} are supported",
+                contact_frames.len()
+            )));
         }
         let mut frames = Vec::with_capacity(contact_frames.len());
         for name in contact_frames {
@@ -401,7 +407,7 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
         reports: &mut [ContactReport],
     ) -> SVector<f64, NV> {
         match &self.model {
-            ContactModel::Compliant(c) => self.compliant(c, terms, v, None, reports).0,
+            ContactModel::Compliant(c) => self.compliant(c, terms, v, (None, 0), reports).0,
             ContactModel::Rigid(_) => SVector::zeros(),
         }
     }
@@ -410,14 +416,16 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
     /// linearly implicit terms of [`velocity_step`](Self::velocity_step): `Jcᵀ f̃` with the
     /// spring's explicit change `f̃ = f − h k u_n n` and `Jcᵀ G Jc` with the contacts' velocity
     /// gains `G = (c + h k) n nᵀ + ∂f_t/∂u_t` (zero for a contact without normal force).
+    /// Contacts in the bit mask `released` (see [`velocity_step`](Self::velocity_step)) exert
+    /// nothing.
     fn compliant<const NV: usize>(
         &self,
         c: &CompliantContact,
         terms: &FramesDynamicsTerms<f64, NV, F>,
         v: &SVector<f64, NV>,
-        h: Option<f64>,
+        (h, released): (Option<f64>, u64),
         reports: &mut [ContactReport],
-    ) -> (SVector<f64, NV>, SMatrix<f64, NV, NV>) {
+    ) -> (SVector<f64, NV>, SMatrix<f64, NV, NV>, SMatrix<f64, K, NV>) {
         let kin = self.set.kinematics(terms, v);
         let n = c.wall.normal.into_inner();
         let mut f = SVector::<f64, K>::zeros();
@@ -426,7 +434,11 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
             let pose = &terms.poses[frame];
             let u = kin.velocity.fixed_rows::<3>(3 * i).into_owned();
             let twist = Vector6::new(u.x, u.y, u.z, 0.0, 0.0, 0.0);
-            let normal_force = c.wall.wrench(0.0, pose, &twist).fixed_rows::<3>(0).dot(&n);
+            let normal_force = if released & (1 << i) == 0 {
+                c.wall.wrench(0.0, pose, &twist).fixed_rows::<3>(0).dot(&n)
+            } else {
+                0.0
+            };
             let slip = u - n * u.dot(&n);
             let speed = slip.norm();
             let viscous = c.friction * normal_force / speed.max(c.slip_velocity);
@@ -457,7 +469,62 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
             }
             f.fixed_rows_mut::<3>(3 * i).copy_from(&force);
         }
-        (kin.jacobian.transpose() * f, gain)
+        (kin.jacobian.transpose() * f, gain, kin.jacobian)
+    }
+
+    /// The contacts (a bit mask) outside `released` whose linearly implicit normal force over
+    /// the step to `v⁺`, the wall's force at the step's end `k (δ − h u_n⁺) − c u_n⁺`, would
+    /// pull although they push at its start.
+    fn pulling<const NV: usize>(
+        &self,
+        c: &CompliantContact,
+        terms: &FramesDynamicsTerms<f64, NV, F>,
+        (jc, v, after): (&SMatrix<f64, K, NV>, &SVector<f64, NV>, &SVector<f64, NV>),
+        h: f64,
+        released: u64,
+    ) -> u64 {
+        let n = c.wall.normal.into_inner();
+        let (k, damping) = (c.wall.stiffness, c.wall.damping);
+        let (u, u1) = (jc * v, jc * after);
+        let mut pulling = 0;
+        for (i, &frame) in self.frames.iter().enumerate() {
+            let delta = c.wall.penetration(&terms.poses[frame].translation.vector);
+            let normal = |u: &SVector<f64, K>| u.fixed_rows::<3>(3 * i).dot(&n);
+            let pushes = delta > 0.0 && k * delta - damping * normal(&u) > 0.0;
+            let end = k * (delta - h * normal(&u1)) - damping * normal(&u1);
+            if released & (1 << i) == 0 && pushes && end < 0.0 {
+                pulling |= 1 << i;
+            }
+        }
+        pulling
+    }
+
+    /// The compliant model's step of [`velocity_step`](Self::velocity_step): the linearly
+    /// implicit solve, repeated with the contacts whose force over the step would pull
+    /// released (they exert nothing this step) until none pulls: at most one solve more than
+    /// there are contacts.
+    fn compliant_step<const NV: usize>(
+        &self,
+        c: &CompliantContact,
+        terms: &FramesDynamicsTerms<f64, NV, F>,
+        (v, tau): (&SVector<f64, NV>, &SVector<f64, NV>),
+        h: f64,
+        reports: &mut [ContactReport],
+    ) -> Result<SVector<f64, NV>, Error> {
+        let mut released = 0;
+        loop {
+            let (force, gain, jc) = self.compliant(c, terms, v, (Some(h), released), reports);
+            let m = terms.mass_matrix + gain * h;
+            let dv = m
+                .cholesky()
+                .map(|chol| chol.solve(&((tau + force - terms.nonlinear_effects) * h)));
+            let after = finite_velocity(v + dv.unwrap_or(SVector::repeat(f64::NAN)))?;
+            let pulling = self.pulling(c, terms, (&jc, v, &after), h, released);
+            if pulling == 0 {
+                return Ok(after);
+            }
+            released |= pulling;
+        }
     }
 
     /// One step's velocity `v⁺` after `h` seconds from the state of `terms` (at velocity `v`)
@@ -468,7 +535,9 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
     /// damping, the spring's change over the step and the viscous friction are stiff for a
     /// light foot): `(M + h Jcᵀ G Jc) (v⁺ − v) = h (τ − n + Jcᵀ f̃)` with the terms of
     /// [`compliant_effort`](Self::compliant_effort)'s force linearised in `v⁺`, stable for any
-    /// damping; the caller then moves `q` by `h v⁺` (semi-implicit Euler). Allocation-free.
+    /// damping; a contact whose force over the step would pull (separating faster than the
+    /// spring extends) is released for the step and the solve repeated, so the plane never
+    /// pulls; the caller then moves `q` by `h v⁺` (semi-implicit Euler). Allocation-free.
     /// Fails if `M` is not positive definite or the result is not finite.
     pub fn velocity_step<const NV: usize>(
         &self,
@@ -481,12 +550,7 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
         let rigid = match &self.model {
             ContactModel::Rigid(r) => *r,
             ContactModel::Compliant(c) => {
-                let (force, gain) = self.compliant(c, terms, v, Some(h), reports);
-                let m = terms.mass_matrix + gain * h;
-                let dv = m
-                    .cholesky()
-                    .map(|chol| chol.solve(&((tau + force - terms.nonlinear_effects) * h)));
-                return finite_velocity(v + dv.unwrap_or(SVector::repeat(f64::NAN)));
+                return self.compliant_step(c, terms, (v, tau), h, reports)
             }
         };
         let kin = self.set.kinematics(terms, v);

@@ -37,7 +37,7 @@ mod record;
 
 pub use contact::{CompliantContact, ContactModel, ContactReport, Contacts, Plane, RigidContact};
 pub use contact::{CONTACT_DAMPING_RATIO, CONTACT_FREQUENCY, DEFAULT_FRICTION, SLIP_VELOCITY};
-pub use contact::{RIGID_ITERATIONS, RIGID_STABILISATION, RIGID_TOLERANCE};
+pub use contact::{MAX_CONTACTS, RIGID_ITERATIONS, RIGID_STABILISATION, RIGID_TOLERANCE};
 pub use floating::{ContactRun, FloatingSample, FloatingSimulator};
 pub use interaction::{AtFrame, CompliantWall, Environment, Push, Site, Tip};
 pub use payload::PayloadExt;
