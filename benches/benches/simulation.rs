@@ -15,7 +15,7 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::sim::{CompliantContact, ContactModel, ContactReport, Contacts};
 use dynctl_runtime::sim::{FloatingSimulator, Plane, RigidContact};
 use dynctl_runtime::GenericFloatingModel;
-use dynctl_runtime::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
+use dynctl_runtime::{FloatingCentroidalModel, FloatingFramesModel};
 use dynctl_tests::workspace_path;
 
 robot_model!(
