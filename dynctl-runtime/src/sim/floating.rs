@@ -34,7 +34,8 @@ pub struct FloatingSample<const NQ: usize, const NV: usize> {
 /// [`integrate`](FloatingModel::integrate) (`q ⊕ v dt`: the SE(3) exponential for the base, so
 /// the quaternion stays unit), the RK4 stages combined in the tangent space. The effort
 /// `τ[0..6]` is a wrench on the base (zero for a robot floating freely; gravity, as the plant's
-/// model sets it, still acts).
+/// model sets it, still acts). On the ground, or against any plane:
+/// [`run_with_contacts`](Self::run_with_contacts) with [`Contacts`].
 ///
 /// ```
 /// use dynctl_runtime::model::{body_inertia, rpy_matrix, Root};
@@ -148,6 +149,31 @@ impl<P: FloatingModel<NQ, NV>, const NQ: usize, const NV: usize> FloatingSimulat
     /// `effort(t, q, v)` ([`step_with_contacts`](Self::step_with_contacts) step after step):
     /// one sample per step, the initial and the final state included, each with its contact
     /// reports. Fails as [`run`](Self::run) and `step_with_contacts` do.
+    ///
+    /// ```
+    /// use dynctl_runtime::model::{body_inertia, rpy_matrix, Root};
+    /// use dynctl_runtime::nalgebra::SVector;
+    /// use dynctl_runtime::sim::{ContactModel, Contacts, FloatingSimulator, Plane, RigidContact};
+    /// use dynctl_runtime::{FloatingFramesModel, FloatingModel, GenericFloatingModel};
+    ///
+    /// // The planar arm on a free-flying base, its tip touching the ground 0.2 m below it.
+    /// let mut model = dynctl_runtime::model::examples::planar_2r();
+    /// let inertia = body_inertia(2.0, [0.0; 3], rpy_matrix([0.0; 3]), [0.1, 0.1, 0.1, 0.0, 0.0, 0.0]);
+    /// model.root = Root::FreeFlyer { inertia };
+    /// let robot = GenericFloatingModel::<9, 8>::new(model)?.with_frames(["tip"])?;
+    /// let ground = Plane::new([0.0, 0.0, -0.2].into(), [0.0, 0.0, 1.0].into())?;
+    /// let model = ContactModel::Rigid(RigidContact::new(ground, 0.8)?);
+    /// let tip = Contacts::<1, 3>::new(robot.frame_names(), &["tip"], model)?;
+    /// let sim = FloatingSimulator::new(robot.clone(), 1e-3);
+    /// let run = sim.run_with_contacts(&tip, (&robot.neutral(), &SVector::zeros()), 0.5, |_, _, _| {
+    ///     SVector::zeros()
+    /// })?;
+    /// // The tip lands and stays on the ground (within the tens of micrometres a step's
+    /// // rotation carries it past the plane, removed by the next steps); it pushes, never pulls.
+    /// assert!(run.contacts.max_penetration() < 1e-4 && run.contacts.min_normal_force() >= 0.0);
+    /// assert!(run.contacts.at(run.samples.len() - 1)[0].normal_force > 0.0);
+    /// # Ok::<(), dynctl_runtime::Error>(())
+    /// ```
     pub fn run_with_contacts<const F: usize, const K: usize>(
         &self,
         contacts: &Contacts<F, K>,
