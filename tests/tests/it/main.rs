@@ -10,6 +10,7 @@ mod floating_groups;
 mod control_panda;
 mod frames_centroidal;
 mod generated;
+mod ground_contact;
 mod lanes;
 mod pinocchio_conformance;
 mod xacro_conformance;
