@@ -1,7 +1,7 @@
 //! The contact steps run without allocating (a real-time path):
 //! `FloatingSimulator::step_with_contacts` and `Simulator::step_with_contacts` under the
-//! compliant and the rigid model, in contact, under a counting global allocator. One test in
-//! this binary, so no other test allocates meanwhile.
+//! compliant and the rigid model, in contact, under the counting global allocator
+//! (`alloc_support`).
 
 use crate::alloc_support;
 use alloc_support::allocations;
