@@ -3,7 +3,7 @@
 # alternating in short windows, and the README's tables from that one run.
 #
 #   scripts/bench-paired.sh [--no-pinocchio] [--target-cpu CPU | --portable] [--rounds R]
-#                           [--window-ms MS] [--robots ur5,xarm7,panda]
+#                           [--window-ms MS] [--robots ur5,xarm7,panda,solo12,talos]
 #
 # 1. builds bench-table and the `paired` bench (release; Rust for x86-64-v3 when the CPU has
 #    it, like scripts/bench.sh; `--target-cpu`/`--portable` as there, target/bench-LEVEL);
@@ -51,7 +51,8 @@ export CARGO_TARGET_DIR="$TARGET"
 echo "bench-paired.sh: Rust built with $RUST_TARGET, in $TARGET" >&2
 
 cargo build --release -p dynctl-benches --bin bench-table
-export DYNCTL_BENCH_TALOS=1 # the paired bench generates TALOS (benches/build.rs)
+# TALOS (45k generated lines) is generated and compiled only when asked for (benches/build.rs).
+if [[ " ${BENCH_ARGS[*]} " == *talos* ]]; then export DYNCTL_BENCH_TALOS=1; fi
 cargo bench -p dynctl-benches --bench paired --no-run
 
 PIN_DIR="$ROOT/target/pinocchio-bench"

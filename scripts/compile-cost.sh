@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The compile-cost table: for each robot, generation time and size of the generated file, and
 # the debug and release compile time of a crate holding only that file (dependencies prebuilt).
-# Usage: scripts/compile-cost.sh [--cpu-time] [--regressor] [--derivatives] [--floating-base] [ROBOT[:TIP] ...]
+# Usage: scripts/compile-cost.sh [--cpu-time] [--regressor] [--derivatives] [--floating-base] [--batch] [ROBOT[:TIP] ...]
 #   (--cpu-time: generation and builds in CPU seconds, user + sys of the process and its
 #   children, rather than wall time: on a machine loaded by other builds wall time measures the
 #   load; serial chains of N joints for the rows of larger N: scripts/chain-urdf.sh N)
@@ -9,7 +9,10 @@
 #   regressor traits: RegressorModel, BaseRegressorModel; --derivatives the DerivativeModel trait;
 #   --floating-base loads the robots on a free-flying base and instantiates FloatingModel, e.g.
 #   `scripts/compile-cost.sh --floating-base robots/solo12.urdf TALOS.urdf` with TALOS from
-#   `.venv/bin/python tests/pinocchio/reference.py --resolve erd:talos_data/robots/talos_reduced.urdf`)
+#   `.venv/bin/python tests/pinocchio/reference.py --resolve erd:talos_data/robots/talos_reduced.urdf`;
+#   --batch also calls each instantiated function of a fixed-base robot through its `_batch` form,
+#   so the build compiles its lane instantiation too: the cost of naming lanes, against the same
+#   crate without it, whose generated file is the same)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -17,9 +20,11 @@ regressor=""
 derivatives=""
 floating=""
 cpu=""
+batch=""
 while [ "${1:-}" = "--regressor" ] || [ "${1:-}" = "--derivatives" ] \
-    || [ "${1:-}" = "--floating-base" ] || [ "${1:-}" = "--cpu-time" ]; do
+    || [ "${1:-}" = "--floating-base" ] || [ "${1:-}" = "--cpu-time" ] || [ "${1:-}" = "--batch" ]; do
   case "$1" in
+    --batch) batch=1 ;;
     --cpu-time) cpu=1 ;;
     --regressor) regressor="--regressor" ;;
     --derivatives) derivatives="--derivatives" ;;
@@ -131,6 +136,68 @@ pub fn run_derivatives(x: &[f64]) -> f64 {
         + Robot.gravity_derivative(&q).sum()
 }
 RS
+fi
+if [ -n "$batch" ]; then
+  [ -z "$floating" ] || { echo "compile-cost.sh: --batch is for fixed-base robots" >&2; exit 2; }
+  cat >> "$work/src/lib.rs" <<'RS'
+
+/// The functions of `all` (and of the opted-in groups) once more through their `_batch` forms,
+/// on a pack of states and a scalar tail: their lane instantiations are compiled too.
+pub fn run_batch(x: &[f64]) -> f64 {
+    const N: usize = Robot::DOF;
+    /// One pack of lanes and a tail of one state.
+    const STATES: usize = 9;
+    let q = vec![SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]); STATES];
+    let r = Robot;
+    let mut s = 0.0;
+    let mut v = vec![SVector::<f64, N>::zeros(); STATES];
+    let mut m = vec![dynctl_runtime::nalgebra::SMatrix::<f64, N, N>::zeros(); STATES];
+    let mut j = vec![dynctl_runtime::nalgebra::SMatrix::<f64, 6, N>::zeros(); STATES];
+    let mut p = vec![dynctl_runtime::nalgebra::IsometryMatrix3::identity(); STATES];
+    let mut terms = vec![r.dynamics_terms(&q[0], &q[0]); STATES];
+    let ok = [
+        r.forward_kinematics_batch(&q, &mut p),
+        r.jacobian_batch(&q, &mut j),
+        r.jacobian_dot_qdot_batch(&q, &q, &mut v),
+        r.mass_matrix_batch(&q, &mut m),
+        r.mass_matrix_inverse_batch(&q, &mut m),
+        r.coriolis_matrix_batch(&q, &q, &mut m),
+        r.coriolis_batch(&q, &q, &mut v),
+        r.gravity_batch(&q, &mut v),
+        r.nonlinear_effects_batch(&q, &q, &mut v),
+        r.inverse_dynamics_batch(&q, &q, &q, &mut v),
+        r.forward_dynamics_batch(&q, &q, &q, &mut v),
+        r.dynamics_terms_batch(&q, &q, &mut terms),
+    ];
+    s += ok.iter().filter(|o| o.is_ok()).count() as f64;
+    s + v[0].sum() + m[0].sum() + j[0].sum() + p[0].translation.vector.sum()
+        + terms[0].mass_matrix.sum()
+}
+RS
+  if [ -n "$derivatives" ]; then
+    cat >> "$work/src/lib.rs" <<'RS'
+
+/// The derivative functions once more through their `_batch` forms.
+pub fn run_derivatives_batch(x: &[f64]) -> f64 {
+    use dynctl_runtime::nalgebra::SMatrix;
+    use dynctl_runtime::DerivativeModel;
+    const N: usize = Robot::DOF;
+    const STATES: usize = 9;
+    let q = vec![SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]); STATES];
+    let z = SMatrix::<f64, N, N>::zeros;
+    let (mut d2, mut d3, mut m) = (vec![(z(), z()); STATES], vec![(z(), z(), z()); STATES], vec![z(); STATES]);
+    let mut g = vec![z(); STATES];
+    let ok = [
+        Robot.inverse_dynamics_derivatives_batch(&q, &q, &q, &mut d2),
+        Robot.forward_dynamics_derivatives_batch(&q, &q, &q, &mut d3),
+        Robot.mass_matrix_dot_batch(&q, &q, &mut m),
+        Robot.gravity_derivative_batch(&q, &mut g),
+    ];
+    ok.iter().filter(|o| o.is_ok()).count() as f64 + d2[0].0.sum() + d3[0].2.sum() + m[0].sum()
+        + g[0].sum()
+}
+RS
+  fi
 fi
 # clock VAR: sets VAR to the seconds so far, wall or (--cpu-time) the CPU time of this shell's
 # finished children (`times` must run in this shell: a subshell counts only its own).

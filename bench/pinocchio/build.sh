@@ -204,13 +204,14 @@ if [[ $PAIRED -eq 1 ]]; then
   if compile_object "$HERE/cg_generate.cpp" "$OUT_DIR/cg_generate.o" -O1; then
     jobs_+=($!) cg_changed=1
   fi
-  if compile_object "$HERE/paired.cpp" "$OUT_DIR/paired.o" -O3 \
-       -DHARNESS_CXXFLAGS="\"${BASE_FLAGS[*]}\""; then jobs_+=($!); fi
+  # -fopenmp: Pinocchio's own batching (rneaInParallel / abaInParallel over a ModelPool).
+  if compile_object "$HERE/paired.cpp" "$OUT_DIR/paired.o" -O3 -fopenmp \
+       -DHARNESS_CXXFLAGS="\"${BASE_FLAGS[*]} -fopenmp\""; then jobs_+=($!); fi
   ok=1
   for j in "${jobs_[@]}"; do wait "$j" || ok=0; done
   [[ $ok -eq 1 ]] || { grep -m 20 -E 'error' "$log" >&2; die "compiling harness-paired failed (see $log)"; }
   if [[ $objects_changed -eq 1 || ! -x "$bin" ]]; then
-    g++ "$OUT_DIR/paired.o" "$OUT_DIR/cg_generate.o" -o "$bin" "${LINK[@]}" -lurdfdom_model \
+    g++ -fopenmp "$OUT_DIR/paired.o" "$OUT_DIR/cg_generate.o" -o "$bin" "${LINK[@]}" -lurdfdom_model \
       -lconsole_bridge -lboost_filesystem -lboost_serialization -lcppad_lib -ldl >> "$log" 2>&1 \
       || { tail -n 20 "$log" >&2; die "linking harness-paired failed (see $log)"; }
     if [[ $cg_changed -eq 1 ]]; then rm -rf "$OUT_DIR/cg"; fi  # an older generator's libraries

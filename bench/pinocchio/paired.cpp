@@ -3,7 +3,7 @@
 // (which times the generated and generic Rust columns in the windows between).
 //
 //   harness-paired URDF TIP --cache DIR [--cg-flags "FLAG ..."] [--states S] [--seed K]
-//                  [--generate-only] [--floating-base] [--no-cg]
+//                  [--threads T] [--generate-only] [--floating-base] [--no-cg]
 //
 // Start-up (never timed): loads URDF (mimic joints as independent joints, like dynctl; with
 // --floating-base on a JointModelFreeFlyer root joint, like dynctl's --floating-base), draws S
@@ -20,8 +20,12 @@
 //                                   sub-batches, in this thread's CPU time
 //   quit
 //
-// COLUMN is `pinocchio` (the `pin` wheel's compiled library, as a user links it) or
-// `pinocchio_cg`; FUNCTION is dynctl's name (inverse_dynamics, mass_matrix, forward_dynamics,
+// COLUMN is `pinocchio` (the `pin` wheel's compiled library, as a user links it),
+// `pinocchio_cg`, or `pinocchio_par`: Pinocchio's own batching, `rneaInParallel` /
+// `abaInParallel` over a `ModelPool` on T OpenMP threads (default 2), one call = all S states
+// (the columns of nq × S and nv × S matrices), timed in wall-clock time (the thread's CPU clock
+// would count one thread of T) and answered per state; `-` for the functions it lacks (it has
+// τ and q̈ only); FUNCTION is dynctl's name (inverse_dynamics, mass_matrix, forward_dynamics,
 // mass_matrix_inverse, jacobian) or rnea_derivatives / aba_derivatives. A CG call is what
 // Pinocchio's CodeGen*::evalFunction does: pack the inputs, the library's forward-zero function,
 // unpack the outputs (upper triangles for M and M⁻¹, row-major blocks for the derivatives).
@@ -33,9 +37,12 @@
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/parallel/aba.hpp>
+#include <pinocchio/algorithm/parallel/rnea.hpp>
 #include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/pool.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
 #include <cppad/cg.hpp>
@@ -80,6 +87,13 @@ constexpr double CALIBRATION_NS = 0.5e6;
 double thread_cpu_ns() {
   timespec ts{};
   ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+}
+
+// The timer of the threaded column: wall-clock time (the threads' CPU would add up).
+double wall_ns() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
   return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
 }
 
@@ -148,6 +162,34 @@ struct Bench {
   std::vector<State> states;
   CgFunction cg[FN_COUNT];
   Outputs out[FN_COUNT];  // where each function's call leaves its outputs
+  // Pinocchio's own batching: the pool (one Model and Data per thread) and every state as a
+  // column of q, v, a, tau; results into `batch_out`.
+  std::unique_ptr<pin::ModelPool> pool;
+  std::size_t threads = 2;
+  MatrixXd batch_q, batch_v, batch_a, batch_tau, batch_out;
+
+  void make_pool(std::size_t t) {
+    threads = t;
+    pool = std::make_unique<pin::ModelPool>(model, t);
+    const Eigen::Index n = Eigen::Index(states.size());
+    batch_q.resize(model.nq, n);
+    batch_v.resize(model.nv, n);
+    batch_a.resize(model.nv, n);
+    batch_tau.resize(model.nv, n);
+    batch_out.resize(model.nv, n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const State& s = states[std::size_t(k)];
+      batch_q.col(k) = s.q, batch_v.col(k) = s.v, batch_a.col(k) = s.a, batch_tau.col(k) = s.tau;
+    }
+  }
+
+  // One batched call over every state; false for a function Pinocchio does not batch.
+  static bool batched(Fn f) { return f == Fn::Tau || f == Fn::Qdd; }
+  void parallel(Fn f) {
+    if (f == Fn::Tau) pin::rneaInParallel(threads, *pool, batch_q, batch_v, batch_a, batch_out);
+    else pin::abaInParallel(threads, *pool, batch_q, batch_v, batch_tau, batch_out);
+    do_not_optimize(batch_out);
+  }
 
   void plain(Fn f, const State& s) {
     switch (f) {
@@ -331,30 +373,32 @@ struct Column {
 };
 
 template <typename Body>
-double run(long n, int n_states, Body&& body) {
-  const double t0 = thread_cpu_ns();
+double run(long n, int n_states, double (*clock)(), Body&& body) {
+  const double t0 = clock();
   int k = 0;
   for (long i = 0; i < n; ++i) {
     body(k);
     if (++k == n_states) k = 0;
   }
-  return thread_cpu_ns() - t0;
+  return clock() - t0;
 }
 
+// `clock`: the thread's CPU time, or wall time for the threaded column.
 template <typename Body>
-double window(Column& col, double ms, int sub, int n_states, Body&& body) {
+double window(Column& col, double ms, int sub, int n_states, Body&& body,
+              double (*clock)() = thread_cpu_ns) {
   const double target_ns = ms * 1e6 / sub;
   if (col.n == 0) {
     long n = 16;
-    double t = run(n, n_states, body);
+    double t = run(n, n_states, clock, body);
     while (t < CALIBRATION_NS && n < (1L << 40)) {
       n *= 4;
-      t = run(n, n_states, body);
+      t = run(n, n_states, clock, body);
     }
     col.n = std::max(1L, static_cast<long>(n * target_ns / t));
   }
   std::vector<double> per_call;
-  for (int i = 0; i < sub; ++i) per_call.push_back(run(col.n, n_states, body) / col.n);
+  for (int i = 0; i < sub; ++i) per_call.push_back(run(col.n, n_states, clock, body) / col.n);
   std::sort(per_call.begin(), per_call.end());
   const std::size_t m = per_call.size();
   return (m % 2) ? per_call[m / 2] : 0.5 * (per_call[m / 2 - 1] + per_call[m / 2]);
@@ -381,8 +425,16 @@ bool serve_one(Bench& b, std::map<std::string, Column>& cols, const std::string&
   } else if (column == "pinocchio_cg") {
     if (!b.cg[int(fn)].fun) fail("no CppADCodeGen library of '" + f + "' (--no-cg?)");
     t = window(col, ms, sub, ns, [&](int k) { b.generated(fn, b.states[k]); });
+  } else if (column == "pinocchio_par") {
+    if (!Bench::batched(fn)) {
+      std::printf("-\n");
+      std::fflush(stdout);
+      return true;
+    }
+    // Calls of `ns` states each; the window is sized in calls, answered per state.
+    t = window(col, ms, sub, 1, [&](int) { b.parallel(fn); }, wall_ns) / ns;
   } else {
-    fail("unknown column '" + column + "' (pinocchio, pinocchio_cg)");
+    fail("unknown column '" + column + "' (pinocchio, pinocchio_cg, pinocchio_par)");
   }
   std::printf("%.6g\n", t);
   std::fflush(stdout);
@@ -394,6 +446,7 @@ struct Options {
   std::string urdf, tip, cache;
   std::string cg_flags = "-O3 -march=native";
   int n_states = 256;
+  int threads = 2;
   std::uint64_t seed = 42;
   bool generate_only = false;
   bool floating_base = false;
@@ -413,6 +466,7 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--cg-flags") o.cg_flags = value();
     else if (a == "--states") o.n_states = std::atoi(value().c_str());
     else if (a == "--seed") o.seed = std::strtoull(value().c_str(), nullptr, 10);
+    else if (a == "--threads") o.threads = std::atoi(value().c_str());
     else if (a == "--generate-only") o.generate_only = true;
     else if (a == "--floating-base") o.floating_base = true;
     else if (a == "--no-cg") o.no_cg = true;
@@ -421,8 +475,9 @@ Options parse_args(int argc, char** argv) {
   }
   if (pos.size() != 2 || o.cache.empty())
     fail("usage: harness-paired URDF TIP --cache DIR [--cg-flags FLAGS] [--states S] "
-         "[--seed K] [--generate-only] [--floating-base] [--no-cg]");
+         "[--seed K] [--threads T] [--generate-only] [--floating-base] [--no-cg]");
   if (o.n_states <= 0) fail("--states must be positive");
+  if (o.threads <= 0) fail("--threads must be positive");
   if (split_flags(o.cg_flags).empty()) fail("--cg-flags is empty");
   o.urdf = pos[0];
   o.tip = pos[1];
@@ -437,7 +492,8 @@ std::string ready_json(const Bench& b, const Options& o, const Generation& g,
     << ", \"nv\": " << b.model.nv << ", \"pinocchio_version\": \"" << PINOCCHIO_VERSION
     << "\", \"cxxflags\": \"" << HARNESS_CXXFLAGS << "\", \"cg_flags\": \"" << o.cg_flags
     << "\", \"generated_now\": " << (g.generated_now ? "true" : "false")
-    << ", \"states\": " << b.states.size() << ", \"libraries\": {";
+    << ", \"states\": " << b.states.size() << ", \"threads\": " << b.threads
+    << ", \"libraries\": {";
   for (std::size_t i = 0; i < g.libs.size(); ++i)
     j << (i ? ", " : "") << "\"" << g.libs[i].function << "\": {\"tape_s\": " << g.libs[i].tape_s
       << ", \"build_s\": " << g.libs[i].build_s << "}";
@@ -491,6 +547,7 @@ int main(int argc, char** argv) {
   if (opt.generate_only) return 0;
 
   b.size_outputs();
+  b.make_pool(std::size_t(opt.threads));
   std::map<std::string, Column> cols;
   for (std::string line; std::getline(std::cin, line);)
     if (!serve_one(b, cols, line)) break;

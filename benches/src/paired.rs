@@ -29,6 +29,42 @@ const RUST_ROWS: [(&str, &str); 7] = [
     ("aba_derivatives", "∂q̈/∂(q, q̇, τ)"),
 ];
 
+/// The rows of the batch table (issue 26's functions; a floating base has the first four).
+const BATCH_ROWS: [(&str, &str); 7] = [
+    ("inverse_dynamics", "τ"),
+    ("mass_matrix", "M"),
+    ("forward_dynamics", "q̈"),
+    ("mass_matrix_inverse", "M⁻¹"),
+    ("rnea_derivatives", "∂τ"),
+    ("aba_derivatives", "∂q̈"),
+    ("base_regressor", "Y_b"),
+];
+
+/// The batch table's columns (ns per state), in order.
+const BATCH_COLUMNS: [&str; 7] = [
+    "generated",
+    "lanes_f64",
+    "lanes_f32",
+    "lanes_threads",
+    "pinocchio",
+    "pinocchio_cg",
+    "pinocchio_par",
+];
+
+/// Issue 26's targets: `f64` lanes ≥ this × one-by-one generated calls on every row.
+const LANES_TARGET: f64 = 2.5;
+/// … lanes on the threads ≥ this × lanes on one thread.
+const THREADS_TARGET: f64 = 1.8;
+/// … `f32` lanes (twice as many) ≥ this × `f64` lanes.
+const F32_TARGET: f64 = 1.6;
+/// … ∂τ per state in `f64` lanes ≥ this × Pinocchio's analytical derivatives (xArm7, Panda).
+const DTAU_TARGET: f64 = 10.0;
+/// The robots the ∂τ target names.
+const DTAU_ROBOTS: [&str; 2] = ["xarm7", "panda"];
+/// Peak arithmetic operations per cycle and lane: two FMA pipes, each FMA two operations (the
+/// traced counts count a fused multiply-add as its mul and its add).
+const PEAK_OPS_PER_LANE: f64 = 2.0 * 2.0;
+
 /// The target: generated ≥ this many times faster than Pinocchio + CppADCodeGen on these rows.
 const CG_TARGET: f64 = 2.0;
 const CG_TARGET_ROWS: [&str; 4] = [
@@ -107,6 +143,159 @@ fn speed_table(o: &mut String, robots: &[Value]) {
                 ratio_cell(rat(2)),
                 ratio_cell(rat(3)),
             );
+        }
+    }
+}
+
+/// `slow / fast` per round for a row (the speed-up of column `fast` over `slow`).
+fn speedup(robot: &Value, row: &str, slow: &str, fast: &str) -> Option<(f64, f64, f64)> {
+    ratio_stats(&values(robot, row, slow)?, &values(robot, row, fast)?)
+}
+
+/// The batch table: ns per state of each column (median over rounds) and the speed-ups the
+/// targets name (median and interquartile range of the per-round ratios).
+fn batch_table(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | function | generated | f64 lanes | f32 lanes | f64 lanes + threads \
+         | Pinocchio | Pinocchio + CG | Pinocchio parallel | lanes / generated | f32 / f64 lanes \
+         | threads / lanes | Pinocchio / f64 lanes |"
+    );
+    let _ = writeln!(
+        o,
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        for (row, symbol) in BATCH_ROWS {
+            let med: Vec<Option<f64>> = BATCH_COLUMNS
+                .iter()
+                .map(|c| values(robot, row, c).and_then(|v| quantile(&v, 0.5)))
+                .collect();
+            if med.iter().all(Option::is_none) {
+                continue;
+            }
+            let cells: Vec<String> = med.into_iter().map(ns).collect();
+            let _ = writeln!(
+                o,
+                "| {name} | {symbol} | {} | {} | {} | {} | {} |",
+                cells.join(" | "),
+                ratio_cell(speedup(robot, row, "generated", "lanes_f64")),
+                ratio_cell(speedup(robot, row, "lanes_f64", "lanes_f32")),
+                ratio_cell(speedup(robot, row, "lanes_f64", "lanes_threads")),
+                ratio_cell(speedup(robot, row, "pinocchio", "lanes_f64")),
+            );
+        }
+    }
+}
+
+/// Arithmetic operations per cycle of the one-thread columns: the traced operations of a row
+/// (`machine.ops`) over its ns per state times the measured clock (`machine.clock_ghz`), and
+/// the share of the peak ([`PEAK_OPS_PER_LANE`] × lanes).
+fn ops_table(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | function | operations | clock GHz | generated ops/cycle | f64 lanes ops/cycle \
+         | f32 lanes ops/cycle |"
+    );
+    let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|");
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        let m = &robot["machine"];
+        let Some(ghz) = m["clock_ghz"].as_f64() else {
+            continue;
+        };
+        let lanes = |k: &str| m["lanes"][k].as_f64().unwrap_or(1.0);
+        let columns = [
+            ("generated", 1.0),
+            ("lanes_f64", lanes("f64")),
+            ("lanes_f32", lanes("f32")),
+        ];
+        for (row, symbol) in BATCH_ROWS {
+            let Some(ops) = m["ops"][row].as_f64() else {
+                continue;
+            };
+            let cells: Vec<String> = columns
+                .iter()
+                .map(|&(c, lanes)| {
+                    values(robot, row, c)
+                        .and_then(|v| quantile(&v, 0.5))
+                        .map_or("–".into(), |ns| {
+                            let per_cycle = ops / (ns * ghz);
+                            let peak = PEAK_OPS_PER_LANE * lanes;
+                            format!(
+                                "{per_cycle:.2} ({:.0} % of {peak:.0})",
+                                100.0 * per_cycle / peak
+                            )
+                        })
+                })
+                .collect();
+            let _ = writeln!(
+                o,
+                "| {name} | {symbol} | {ops:.0} | {ghz:.2} | {} |",
+                cells.join(" | ")
+            );
+        }
+    }
+}
+
+/// The lowest per-round-median ratio `slow / fast` over `rows` of a robot, and its row.
+fn lowest(robot: &Value, rows: &[&str], slow: &str, fast: &str) -> Option<(f64, String)> {
+    rows.iter()
+        .filter_map(|row| Some((speedup(robot, row, slow, fast)?.0, row.to_string())))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+/// Issue 26's four targets, per robot: met or not, at the lowest ratio.
+fn batch_targets(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | target | result | lowest ratio (median of rounds) |"
+    );
+    let _ = writeln!(o, "|---|---|---|---:|");
+    let rows: Vec<&str> = BATCH_ROWS.iter().map(|r| r.0).collect();
+    let targets: [(&str, f64, &[&str], &str, &str); 3] = [
+        (
+            "f64 lanes ≥ 2.5× generated, every function",
+            LANES_TARGET,
+            &rows,
+            "generated",
+            "lanes_f64",
+        ),
+        (
+            "lanes + threads ≥ 1.8× lanes",
+            THREADS_TARGET,
+            &rows,
+            "lanes_f64",
+            "lanes_threads",
+        ),
+        (
+            "f32 lanes ≥ 1.6× f64 lanes",
+            F32_TARGET,
+            &rows,
+            "lanes_f64",
+            "lanes_f32",
+        ),
+    ];
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        let dtau = DTAU_ROBOTS.contains(&name).then_some((
+            "∂τ per state ≥ 10× Pinocchio analytical",
+            DTAU_TARGET,
+            &["rnea_derivatives"][..],
+            "pinocchio",
+            "lanes_f64",
+        ));
+        for (what, target, rows, slow, fast) in targets.iter().copied().chain(dtau) {
+            let Some((worst, row)) = lowest(robot, rows, slow, fast) else {
+                continue;
+            };
+            let verdict = if worst >= target {
+                "**met**"
+            } else {
+                "**not met**"
+            };
+            let _ = writeln!(o, "| {name} | {what} | {verdict} | {worst:.2}× ({row}) |");
         }
     }
 }
@@ -195,6 +384,21 @@ pub fn report(doc: &Value) -> String {
     speed_table(&mut o, &robots);
     o.push('\n');
     targets(&mut o, &robots);
+    let _ = writeln!(
+        o,
+        "\nMany states per call: ns per state, {} states per batch call; the thread columns in \
+         wall-clock time; ratios: median (interquartile range) of the per-round speed-ups.\n",
+        s["batch"]
+    );
+    batch_table(&mut o, &robots);
+    o.push('\n');
+    batch_targets(&mut o, &robots);
+    let _ = writeln!(
+        o,
+        "\nArithmetic operations per cycle (traced add, mul, div, neg per state; an FMA is two; \
+         peak {PEAK_OPS_PER_LANE} per lane and cycle: two FMA pipes):\n"
+    );
+    ops_table(&mut o, &robots);
     o.push('\n');
     generation_table(&mut o, &robots);
     let load = &doc["load_average"];
@@ -228,6 +432,41 @@ mod tests {
         let generated = [10.0, 10.0, 30.0, 10.0];
         let other = [20.0, 20.0, 60.0, 20.0];
         assert_eq!(ratio_stats(&other, &generated), Some((2.0, 2.0, 2.0)));
+    }
+
+    #[test]
+    fn batch_targets_use_the_lowest_per_round_speed_up() {
+        let doc = serde_json::json!({
+            "settings": {"rounds": 2, "warmup": 0, "window_ms": 10.0, "sub": 5, "states": 64,
+                         "batch": 256},
+            "robots": [{"robot": "panda", "rows": {
+                "inverse_dynamics": {"generated": [30.0, 60.0], "lanes_f64": [10.0, 20.0],
+                                     "lanes_f32": [5.0, 10.0], "lanes_threads": [5.0, 10.0]},
+                "rnea_derivatives": {"generated": [40.0, 40.0], "lanes_f64": [20.0, 20.0],
+                                     "lanes_f32": [10.0, 10.0], "lanes_threads": [10.0, 10.0],
+                                     "pinocchio": [100.0, 100.0]}
+            }, "machine": {"ops": {"inverse_dynamics": 800}, "clock_ghz": 2.0,
+                           "lanes": {"f64": 4, "f32": 8}}}]
+        });
+        let r = report(&doc);
+        // τ 3× (met), ∂τ 2× (not met): the lowest decides.
+        assert!(
+            r.contains("| panda | f64 lanes ≥ 2.5× generated, every function | **not met** | 2.00× (rnea_derivatives) |"),
+            "{r}"
+        );
+        assert!(
+            r.contains(
+                "| panda | lanes + threads ≥ 1.8× lanes | **met** | 2.00× (inverse_dynamics) |"
+            ),
+            "{r}"
+        );
+        assert!(
+            r.contains("| panda | ∂τ per state ≥ 10× Pinocchio analytical | **not met** | 5.00× (rnea_derivatives) |"),
+            "{r}"
+        );
+        // f64 lanes: 800 operations per state in 15 ns (the median) at 2 GHz, 26.67 per cycle
+        // against 4 lanes × 4.
+        assert!(r.contains("| 26.67 (167 % of 16) |"), "{r}");
     }
 
     #[test]
