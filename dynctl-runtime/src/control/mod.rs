@@ -58,6 +58,15 @@
 //! ([`JointFriction`](crate::model::friction::JointFriction), e.g. the description's actuators): at
 //! the measured velocity, except [`PdFeedforward`], which stays a feed-forward (`q̇_d`).
 //!
+//! Floating-base robots in contact: the [`WholeBodyController`]s take a [`WholeBodyState`]
+//! (the frames' and centre of mass's terms at `(q, v)`) and a [`WholeBodyReference`] (centre
+//! of mass, base orientation, posture, one [`FootTask`] per frame) and return a
+//! [`WholeBodyCommand`] (`τ`, the planned `q̈`, the feet's forces):
+//! [`ContactInverseDynamicsControl`] (the tasks' least squares under the stance, then
+//! `contact_inverse_dynamics`; no cones, no limits, allocation-free) and, with the `wbc`
+//! feature, `WholeBodyQp` (a second-order cone program over `(q̈, λ, τ)` with friction cones,
+//! unilateral normal forces and torque limits, solved by Clarabel).
+//!
 //! [`Saturated`] wraps any controller with symmetric torque limits and tells it when the
 //! output saturated (anti-windup for the integral laws); a non-finite command becomes zero
 //! effort, and the wrapper records it. [`PdGains`] and [`PidGains`] build critically damped
@@ -68,6 +77,7 @@
 mod adaptive;
 mod backstepping;
 mod compensated;
+mod contact_inverse;
 mod gains;
 mod hybrid;
 mod impedance;
@@ -83,9 +93,13 @@ mod sliding;
 mod task;
 mod task_ct;
 mod tv_lqr;
+mod whole_body;
+#[cfg(feature = "wbc")]
+mod whole_body_qp;
 
 pub use adaptive::{AdaptiveGains, SlotineLi};
 pub use backstepping::{Backstepping, DualLoopGains, TaskBackstepping, VelocityPosture};
+pub use contact_inverse::ContactInverseDynamicsControl;
 pub use gains::{PdGains, PidGains};
 pub use hybrid::{HybridForceMotion, HybridGains, HybridReference};
 pub use impedance::{Admittance, ForceFeedback, JointImpedance, TaskImpedance};
@@ -99,6 +113,10 @@ pub use sliding::{SlidingMode, SlidingModeBound, SlidingModeGains};
 pub use task::{orientation_error, task_error, NullSpacePosture, TaskPdGravity, TaskPidGravity};
 pub use task_ct::{AtDesiredState, AtMeasuredState, TaskComputedTorque};
 pub use tv_lqr::{finite_horizon_lqr, time_varying_lqr, TimeVaryingLqr};
+pub use whole_body::{ComReference, FootTask, TaskGains, TaskWeights, WholeBodyCommand};
+pub use whole_body::{WholeBodyController, WholeBodyGains, WholeBodyReference, WholeBodyState};
+#[cfg(feature = "wbc")]
+pub use whole_body_qp::{QpReport, WholeBodyQp, WholeBodyQpSettings};
 
 pub use crate::trajectory::{JointReference, TaskJointReference, TaskReference};
 
