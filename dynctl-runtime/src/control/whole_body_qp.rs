@@ -106,7 +106,7 @@ impl<const NV: usize> WholeBodyQpSettings<NV> {
 pub struct QpReport {
     /// Interior-point iterations.
     pub iterations: u32,
-    /// The solver's own time for the solve (s; excludes building the data).
+    /// The wall-clock time of Clarabel's solve (s; excludes building and loading the data).
     pub solve_time: f64,
     /// Clarabel's status (`Solved` or `AlmostSolved` for a command).
     pub status: SolverStatus,
@@ -127,9 +127,10 @@ pub struct QpReport {
 /// Clarabel (cones natively, no linearisation). Every frame of the model is a possible point
 /// foot on flat ground (normal `z`); which ones stand is the reference's [`FootTask`]s,
 /// switched per step. The problem's sparsity is fixed at construction and each step
-/// overwrites its values (Clarabel's data update, presolve off), so the only allocations
-/// per step are those inside Clarabel's solve (see the `allocation_free_wbc` test: its
-/// solve allocates a few buffers per call; everything else here is preallocated).
+/// overwrites its values (Clarabel's data update, presolve off): building and loading a
+/// step's data allocates nothing, and the only allocation per step is inside Clarabel 0.10's
+/// interior-point solve (measured: one per call, two on the first; the
+/// `allocation_free_wbc` test).
 ///
 /// An infeasible problem (torque limits below what the stance needs, or with
 /// [`hard_com`](WholeBodyQpSettings::hard_com) a cone too narrow for the requested
@@ -566,11 +567,13 @@ impl<const NQ: usize, const NV: usize, const F: usize> WholeBodyController<NQ, N
         reference: &WholeBodyReference<NQ, F>,
     ) -> Result<WholeBodyCommand<NV, F>, Error> {
         self.load(state, reference)?;
+        let clock = std::time::Instant::now();
         self.solver.solve();
+        let solve_time = clock.elapsed().as_secs_f64();
         let solution = &self.solver.solution;
         self.report = QpReport {
             iterations: solution.iterations,
-            solve_time: solution.solve_time,
+            solve_time,
             status: solution.status,
         };
         let l = &self.layout;
