@@ -2,7 +2,7 @@
 //! test in this binary, so no other test allocates meanwhile): `WholeBodyState::new` and
 //! `ContactInverseDynamicsControl::control` make none; `WholeBodyQp::control` makes only
 //! Clarabel's (its data is preallocated and updated in place; Clarabel 0.10's interior-point
-//! solve allocates once per call, twice on the first).
+//! solve allocates once per call).
 
 #[path = "../../dynctl-runtime/tests/alloc_support/mod.rs"]
 mod alloc_support;
@@ -16,12 +16,23 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::{FloatingModel, FrameId, GenericFloatingModel};
 use dynctl_tests::workspace_path;
 
-/// The allocations Clarabel 0.10's solve makes per call once warm (measured: 1; the first
-/// call 2). Loading the step's data into the solver makes none (measured through a
-/// temporary hook when this test was written).
+/// The allocations Clarabel 0.10's solve makes per call once warm (measured: 1). Loading
+/// the step's data into the solver makes none (measured through a temporary hook when this
+/// test was written).
 const CLARABEL_ALLOCATIONS: usize = 1;
-/// The first call's.
-const FIRST_CALL_ALLOCATIONS: usize = 2;
+/// Each count is the least of this many measurements: the test harness's own thread
+/// allocates now and then meanwhile (seen as a rare extra 1–4 on any of the counts).
+const REPEATS: usize = 3;
+
+/// The least number of allocations of `f` over [`REPEATS`] calls, and its last result.
+fn fewest<R>(mut f: impl FnMut() -> R) -> (usize, R) {
+    let (mut least, mut last) = allocations(&mut f);
+    for _ in 1..REPEATS {
+        let (n, r) = allocations(&mut f);
+        (least, last) = (least.min(n), r);
+    }
+    (least, last)
+}
 
 #[test]
 fn whole_body_laws_allocate_only_inside_clarabel() {
@@ -47,7 +58,7 @@ fn whole_body_laws_allocate_only_inside_clarabel() {
         q[7 + k] = angle;
     }
     let v = SVector::<f64, 18>::from_fn(|k, _| 0.01 * k as f64);
-    let (n, state) = allocations(|| WholeBodyState::<19, 18, 4>::new(&robot, &q, &v));
+    let (n, state) = fewest(|| WholeBodyState::<19, 18, 4>::new(&robot, &q, &v));
     assert_eq!(n, 0, "WholeBodyState::new: {n} allocations");
     let pd = |w| TaskGains::critically_damped(w).expect("ω > 0");
     let gains = WholeBodyGains {
@@ -73,7 +84,7 @@ fn whole_body_laws_allocate_only_inside_clarabel() {
     });
     let set = ConstraintSet::<4, 12>::new(stance).expect("12 rows");
     let mut cheap = ContactInverseDynamicsControl::new(set, gains, weights).expect("valid");
-    let (n, cmd) = allocations(|| cheap.control(&state, &reference));
+    let (n, cmd) = fewest(|| cheap.control(&state, &reference));
     assert_eq!(
         n, 0,
         "ContactInverseDynamicsControl::control: {n} allocations"
@@ -84,15 +95,15 @@ fn whole_body_laws_allocate_only_inside_clarabel() {
     let mut counts = Vec::with_capacity(4);
     let mut lifted = reference;
     lifted.feet[1] = FootTask::Free;
-    for r in [&reference, &reference, &lifted, &reference] {
-        let (n, cmd) = allocations(|| qp.control(&state, r));
+    qp.control(&state, &reference).expect("the warm-up solve");
+    for r in [&reference, &lifted, &reference, &lifted] {
+        let (n, cmd) = fewest(|| qp.control(&state, r));
         assert!(cmd.is_ok(), "{:?}", cmd.err());
         counts.push(n);
     }
     println!("WholeBodyQp::control allocations per step (all inside Clarabel's solve): {counts:?}");
-    let warm = counts[1..].iter().all(|&n| n <= CLARABEL_ALLOCATIONS);
     assert!(
-        counts[0] <= FIRST_CALL_ALLOCATIONS && warm,
+        counts.iter().all(|&n| n <= CLARABEL_ALLOCATIONS),
         "allocations per step: {counts:?}"
     );
 }

@@ -129,7 +129,7 @@ pub struct QpReport {
 /// switched per step. The problem's sparsity is fixed at construction and each step
 /// overwrites its values (Clarabel's data update, presolve off): building and loading a
 /// step's data allocates nothing, and the only allocation per step is inside Clarabel 0.10's
-/// interior-point solve (measured: one per call, two on the first; the
+/// interior-point solve (measured: one per call once warm; the
 /// `allocation_free_wbc` test).
 ///
 /// An infeasible problem (torque limits below what the stance needs, or with
