@@ -111,7 +111,7 @@ fn erd_models(out_dir: &Path) -> Result<String, String> {
             .file_name(&file)
             .generate()
             .map_err(|e| e.to_string())?;
-        let _ = writeln!(code, "include!(concat!(env!(\"OUT_DIR\"), \"/{file}\"));");
+        code.push_str(&included_model(&file));
         let _ = writeln!(
             arms,
             "        {label:?} => compare_robot::<{{ {name}::DOF }}, _>(label, &{name}, reference, table)\n            .and_then(|()| compare_derivatives::<{{ {name}::DOF }}, _>(label, &{name}, reference, table)),"
@@ -150,8 +150,17 @@ fn erd_floating(python: &Path, root: &Path, out_dir: &Path) -> Result<String, St
         .generate()
         .map_err(|e| e.to_string())?;
     Ok(format!(
-        "include!(concat!(env!(\"OUT_DIR\"), \"/{file}\"));\n\
-         fn check_floating_generated(python: &std::path::Path, table: &mut WorstTable) -> Result<(), String> {{\n    \
-         floating::check_generated::<{{ {name}::NQ }}, {{ {name}::NV }}, 4, _>(({label:?}, {erd:?}), &{name}, python, table)\n}}\n"
+        "{}fn check_floating_generated(python: &std::path::Path, table: &mut WorstTable) -> Result<(), String> {{\n    \
+         floating::check_generated::<{{ {name}::NQ }}, {{ {name}::NV }}, 4, _>(({label:?}, {erd:?}), &{name}, python, table)\n}}\n",
+        included_model(&file)
     ))
+}
+
+/// The code that includes the generated model `file` as a user's crate would, in a module of
+/// its own whose unread public constants are allowed (the test reads some of them).
+fn included_model(file: &str) -> String {
+    let module = file.trim_end_matches(".rs");
+    format!(
+        "#[allow(dead_code)]\nmod {module} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{file}\"));\n}}\nuse {module}::*;\n"
+    )
 }

@@ -108,8 +108,14 @@ mod tests {
         ("centroidal.rs", include_str!("centroidal.rs")),
         ("regressor.rs", include_str!("regressor.rs")),
         ("derivatives.rs", include_str!("derivatives.rs")),
-        ("floating_parameters.rs", include_str!("floating_parameters.rs")),
-        ("floating_derivatives.rs", include_str!("floating_derivatives.rs")),
+        (
+            "floating_parameters.rs",
+            include_str!("floating_parameters.rs"),
+        ),
+        (
+            "floating_derivatives.rs",
+            include_str!("floating_derivatives.rs"),
+        ),
     ];
 
     /// Every `fn a, b, c(` row of the trait files: `(file, a, b, c)`.

@@ -9,8 +9,8 @@ mod tree_support;
 
 mod algorithms;
 mod allocation_free;
-mod allocation_free_contacts;
 mod allocation_free_constraints;
+mod allocation_free_contacts;
 mod allocation_free_interaction;
 mod control_adaptive;
 mod control_friction;

@@ -3,14 +3,19 @@
 //! runs one module.
 
 mod robots;
+// The runtime tests' counting allocator (per thread), for the allocation-free tests here.
+#[path = "../../../dynctl-runtime/tests/it/alloc_support/mod.rs"]
+mod alloc_support;
 
+mod allocation_free_wbc;
 mod builder;
 mod constraints;
-mod floating_groups;
 mod control_panda;
+mod floating_groups;
 mod frames_centroidal;
 mod generated;
 mod ground_contact;
 mod lanes;
 mod pinocchio_conformance;
+mod whole_body;
 mod xacro_conformance;

@@ -166,15 +166,8 @@ fn constraint_dynamics_derivatives_generated_equal_generic_solo12() {
     use dynctl_runtime::constraints::{constraint_dynamics_derivatives, ConstraintSet};
     use dynctl_runtime::constraints::{ContactType, FloatingBase, ProximalSettings};
     use dynctl_runtime::constraints::{ReferenceFrame, RigidConstraintModel};
-    let floating = ParseOptions {
-        floating_base: true,
-        ..ParseOptions::default()
-    };
-    let model = load_model_with(workspace_path("robots/solo12.urdf"), floating)
-        .unwrap()
-        .model;
-    let generic = GenericFloatingModel::<19, 18>::new(model)
-        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
+    let generic = floating_model::<19, 18>("robots/solo12.urdf")
+        .with_frames(Solo12::FRAME_NAMES)
         .unwrap();
     let exact = ProximalSettings::default();
     let mut rng = Rng::new(24);

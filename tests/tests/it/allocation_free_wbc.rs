@@ -1,12 +1,10 @@
-//! The whole-body laws' allocations per control step, under a counting global allocator (one
-//! test in this binary, so no other test allocates meanwhile): `WholeBodyState::new` and
+//! The whole-body laws' allocations per control step, under the counting global allocator
+//! (`alloc_support`, per thread): `WholeBodyState::new` and
 //! `ContactInverseDynamicsControl::control` make none; `WholeBodyQp::control` makes only
 //! Clarabel's (its data is preallocated and updated in place; Clarabel 0.10's interior-point
 //! solve allocates once per call).
 
-#[path = "../../dynctl-runtime/tests/alloc_support/mod.rs"]
-mod alloc_support;
-use alloc_support::allocations;
+use crate::alloc_support::allocations;
 use dynctl_runtime::constraints::RigidConstraintModel;
 use dynctl_runtime::constraints::{ConstraintSet, ContactType, ReferenceFrame};
 use dynctl_runtime::control::{ComReference, ContactInverseDynamicsControl, FootTask, TaskGains};
@@ -20,20 +18,6 @@ use dynctl_tests::workspace_path;
 /// the step's data into the solver makes none (measured through a temporary hook when this
 /// test was written).
 const CLARABEL_ALLOCATIONS: usize = 1;
-/// Each count is the least of this many measurements: the test harness's own thread
-/// allocates now and then meanwhile (seen as a rare extra 1–4 on any of the counts).
-const REPEATS: usize = 3;
-
-/// The least number of allocations of `f` over [`REPEATS`] calls, and its last result.
-fn fewest<R>(mut f: impl FnMut() -> R) -> (usize, R) {
-    let (mut least, mut last) = allocations(&mut f);
-    for _ in 1..REPEATS {
-        let (n, r) = allocations(&mut f);
-        (least, last) = (least.min(n), r);
-    }
-    (least, last)
-}
-
 #[test]
 fn whole_body_laws_allocate_only_inside_clarabel() {
     assert_eq!(allocations(|| Vec::<u8>::with_capacity(8)).0, 1);
@@ -58,7 +42,7 @@ fn whole_body_laws_allocate_only_inside_clarabel() {
         q[7 + k] = angle;
     }
     let v = SVector::<f64, 18>::from_fn(|k, _| 0.01 * k as f64);
-    let (n, state) = fewest(|| WholeBodyState::<19, 18, 4>::new(&robot, &q, &v));
+    let (n, state) = allocations(|| WholeBodyState::<19, 18, 4>::new(&robot, &q, &v));
     assert_eq!(n, 0, "WholeBodyState::new: {n} allocations");
     let pd = |w| TaskGains::critically_damped(w).expect("ω > 0");
     let gains = WholeBodyGains {
@@ -84,7 +68,7 @@ fn whole_body_laws_allocate_only_inside_clarabel() {
     });
     let set = ConstraintSet::<4, 12>::new(stance).expect("12 rows");
     let mut cheap = ContactInverseDynamicsControl::new(set, gains, weights).expect("valid");
-    let (n, cmd) = fewest(|| cheap.control(&state, &reference));
+    let (n, cmd) = allocations(|| cheap.control(&state, &reference));
     assert_eq!(
         n, 0,
         "ContactInverseDynamicsControl::control: {n} allocations"
@@ -97,7 +81,7 @@ fn whole_body_laws_allocate_only_inside_clarabel() {
     lifted.feet[1] = FootTask::Free;
     qp.control(&state, &reference).expect("the warm-up solve");
     for r in [&reference, &lifted, &reference, &lifted] {
-        let (n, cmd) = fewest(|| qp.control(&state, r));
+        let (n, cmd) = allocations(|| qp.control(&state, r));
         assert!(cmd.is_ok(), "{:?}", cmd.err());
         counts.push(n);
     }
