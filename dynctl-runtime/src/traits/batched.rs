@@ -118,17 +118,23 @@ mod tests {
         ),
     ];
 
-    /// Every `fn a, b, c(` row of the trait files: `(file, a, b, c)`.
+    /// Every `fn a, b, c(` row of the trait files (rustfmt may break a row over lines):
+    /// `(file, a, b, c)`.
     fn rows() -> Vec<(&'static str, String, String, String)> {
+        let is_name = |n: &str| {
+            !n.is_empty()
+                && n.bytes()
+                    .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_')
+        };
         let mut rows = Vec::new();
         for (file, text) in TRAIT_SOURCES {
-            for line in text.lines().map(str::trim) {
-                let Some(head) = line.strip_prefix("fn ").and_then(|l| l.split('(').next()) else {
-                    continue;
-                };
+            for item in text.split("fn ").skip(1) {
+                let head = item.split('(').next().unwrap_or_default();
                 let names: Vec<String> = head.split(',').map(|n| n.trim().into()).collect();
                 if let [a, b, c] = &names[..] {
-                    rows.push((file, a.clone(), b.clone(), c.clone()));
+                    if [a, b, c].iter().all(|n| is_name(n)) {
+                        rows.push((file, a.clone(), b.clone(), c.clone()));
+                    }
                 }
             }
         }
