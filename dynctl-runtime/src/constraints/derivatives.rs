@@ -1,4 +1,4 @@
-//! [`constraint_dynamics_derivatives`]: `∂q̈` and `∂λ` of [`constraint_dynamics`] with respect
+//! [`constraint_dynamics_derivatives`]: `∂q̈` and `∂λ` of [`constraint_dynamics`](super::constraint_dynamics) with respect
 //! to `q`, `v` and `τ`, Pinocchio's `computeConstraintDynamicsDerivatives`, by implicit
 //! differentiation of the constrained dynamics' KKT system, whose partials come from the same
 //! frames terms and constraint kinematics evaluated on [`Dual`] numbers.
@@ -107,7 +107,7 @@ where
 /// base, the base's velocity in its own frame, as Pinocchio's `integrate`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConstraintDynamicsDerivatives<T: Float, const NV: usize, const K: usize> {
-    /// The solution (as [`constraint_dynamics`] returns it).
+    /// The solution (as [`constraint_dynamics`](super::constraint_dynamics) returns it).
     pub dynamics: ConstraintDynamics<T, NV, K>,
     /// `∂q̈/∂q`, NV×NV (Pinocchio's `ddq_dq`).
     pub ddq_dq: SMatrix<T, NV, NV>,
@@ -160,7 +160,7 @@ where
     (r1, r2)
 }
 
-/// `∂q̈` and `∂λ` of [`constraint_dynamics`] at the state `(q, v)` under the efforts `tau`
+/// `∂q̈` and `∂λ` of [`constraint_dynamics`](super::constraint_dynamics) at the state `(q, v)` under the efforts `tau`
 /// and the `constraints`, with respect to `q` (in the tangent space: column `k` is
 /// `d/dε` at `q ⊕ ε eₖ`), `v` and `τ` — Pinocchio's `computeConstraintDynamicsDerivatives`,
 /// with the same conventions (`λ` the forces on the robot, `M q̈ + n = τ + Jcᵀ λ`).
@@ -179,7 +179,7 @@ where
 /// constraints' rank is constant. It agrees with Pinocchio's, which differentiates the
 /// same solution. Allocation-free (on the stack: mind `NV` for large robots).
 ///
-/// Fails as [`constraint_dynamics`] does (a singular Delassus matrix with `mu = 0` is an
+/// Fails as [`constraint_dynamics`](super::constraint_dynamics) does (a singular Delassus matrix with `mu = 0` is an
 /// error naming the dependent row, never a NaN), or if a derivative is not finite.
 ///
 /// ```

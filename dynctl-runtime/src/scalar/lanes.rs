@@ -1,37 +1,4 @@
-//! Lane scalars: several `f64` or `f32` values that every [`Real`] operation acts on at once,
-//! one SIMD register wide, so that the same (generated or generic) code evaluates one state per
-//! lane: a `SVector<F64x4, N>` holds four configurations, lane `k` of every entry being state
-//! `k` (structure of arrays).
-//!
-//! | type | lanes | register | where it is native |
-//! |---|---|---|---|
-//! | [`F64x4`] | 4 × `f64` | 256 bits | AVX (x86-64-v3), two SSE2 or NEON halves elsewhere |
-//! | [`F64x8`] | 8 × `f64` | 512 bits | AVX-512 (x86-64-v4), two [`F64x4`] elsewhere |
-//! | [`F32x8`] | 8 × `f32` | 256 bits | AVX, two halves elsewhere |
-//!
-//! The arithmetic is the `wide` crate's (stable Rust, `no_std`, an explicit instruction per
-//! operation where the target has it and a portable fallback where it has not). The `f64`
-//! lane types compute each lane exactly as `f64` computes it: the four field operations are
-//! IEEE operations, [`Real::mul_add`] is one FMA exactly where `f64`'s is (the target has FMA),
-//! [`Real::sin_cos_array`] runs `f64`'s own vectorised kernel on the lanes and
-//! [`Real::sin_cos`] the library `sin_cos` per lane, so lane `k` of a lane call is bit for bit
-//! the `f64` call on state `k`. [`F32x8`] takes `wide`'s vectorised `sin_cos` (a few ulp of
-//! `f32`), so it agrees with the `f32` call to `f32` precision, not bit for bit.
-//!
-//! ```
-//! use dynctl_runtime::nalgebra::SVector;
-//! use dynctl_runtime::{F64x4, GenericModel, Lanes, RobotModel};
-//!
-//! let arm = GenericModel::<2>::new(dynctl_runtime::model::examples::planar_2r(), None)?;
-//! // Four configurations, one per lane.
-//! let q = SVector::<F64x4, 2>::from_fn(|j, _| F64x4::from_fn(|k| 0.3 * k as f64 - 0.2 * j as f64));
-//! let g = arm.gravity(&q);
-//! for k in 0..F64x4::LANES {
-//!     let one = arm.gravity(&q.map(|x| x.lane(k)));
-//!     assert_eq!(g.map(|x| x.lane(k)), one);
-//! }
-//! # Ok::<(), dynctl_runtime::Error>(())
-//! ```
+//! Lane scalars ([`Lanes`]): `F64x4`, `F64x8`, `F32x8`.
 
 use core::fmt;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
@@ -40,6 +7,41 @@ use crate::scalar::trig;
 use crate::Real;
 
 /// A [`Real`] made of `LANES` values of the scalar `S`, each operation acting on every lane.
+///
+/// Lane scalars: several `f64` or `f32` values that every [`Real`] operation acts on at once,
+/// one SIMD register wide, so that the same (generated or generic) code evaluates one state per
+/// lane: a `SVector<F64x4, N>` holds four configurations, lane `k` of every entry being state
+/// `k` (structure of arrays).
+///
+/// | type | lanes | register | where it is native |
+/// |---|---|---|---|
+/// | [`F64x4`] | 4 × `f64` | 256 bits | AVX (x86-64-v3), two SSE2 or NEON halves elsewhere |
+/// | [`F64x8`] | 8 × `f64` | 512 bits | AVX-512 (x86-64-v4), two [`F64x4`] elsewhere |
+/// | [`F32x8`] | 8 × `f32` | 256 bits | AVX, two halves elsewhere |
+///
+/// The arithmetic is the `wide` crate's (stable Rust, `no_std`, an explicit instruction per
+/// operation where the target has it and a portable fallback where it has not). The `f64`
+/// lane types compute each lane exactly as `f64` computes it: the four field operations are
+/// IEEE operations, [`Real::mul_add`] is one FMA exactly where `f64`'s is (the target has FMA),
+/// [`Real::sin_cos_array`] runs `f64`'s own vectorised kernel on the lanes and
+/// [`Real::sin_cos`] the library `sin_cos` per lane, so lane `k` of a lane call is bit for bit
+/// the `f64` call on state `k`. [`F32x8`] takes `wide`'s vectorised `sin_cos` (a few ulp of
+/// `f32`), so it agrees with the `f32` call to `f32` precision, not bit for bit.
+///
+/// ```
+/// use dynctl_runtime::nalgebra::SVector;
+/// use dynctl_runtime::{F64x4, GenericModel, Lanes, RobotModel};
+///
+/// let arm = GenericModel::<2>::new(dynctl_runtime::model::examples::planar_2r(), None)?;
+/// // Four configurations, one per lane.
+/// let q = SVector::<F64x4, 2>::from_fn(|j, _| F64x4::from_fn(|k| 0.3 * k as f64 - 0.2 * j as f64));
+/// let g = arm.gravity(&q);
+/// for k in 0..F64x4::LANES {
+///     let one = arm.gravity(&q.map(|x| x.lane(k)));
+///     assert_eq!(g.map(|x| x.lane(k)), one);
+/// }
+/// # Ok::<(), dynctl_runtime::Error>(())
+/// ```
 pub trait Lanes<S: Real>: Real {
     /// The number of lanes.
     const LANES: usize;
@@ -211,7 +213,7 @@ impl From<F64x8> for [f64; 8] {
 
 lane_type! {
     /// Four `f64` lanes (one AVX register): lane `k` of every result is, bit for bit, the `f64`
-    /// result of state `k` (see the [module documentation](self)).
+    /// result of state `k` (see [`Lanes`]).
     F64x4(wide::f64x4, f64, 4),
     kernel = kernel_f64::<4, F64x4>,
     sin_cos = per_lane_f64::<4, F64x4>

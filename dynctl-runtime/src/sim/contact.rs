@@ -1,29 +1,5 @@
 //! Contacts of listed frames of a robot with a plane (the ground, a slope, a table): the
 //! [`Contacts`] of a simulator, under one of two [`ContactModel`]s.
-//!
-//! - [`CompliantContact`]: a [`CompliantWall`] on each contact point (the linear
-//!   spring–damper `f_n = max(0, k δ + c δ̇)`, unilateral) with regularised Coulomb friction
-//!   `f_t = −μ f_n v_t / max(‖v_t‖, v_s)`: viscous below the regularisation velocity `v_s`,
-//!   Coulomb above it. The contact force enters the dynamics as `Jcᵀ f`, integrated linearly
-//!   implicitly in it ([`Contacts::velocity_step`]): an explicit integrator would need a step
-//!   below `2 m_foot / c`, a fraction of a millisecond for a light foot.
-//! - [`RigidContact`]: Moreau–Jean velocity-level time stepping (the scheme of Stewart and
-//!   Trinkle's and Anitescu's time-stepping methods, with the Coulomb cone itself rather
-//!   than its polyhedral or convexified form): over one step `h`,
-//!   `M (v⁺ − v) = h (τ − n) + Jcᵀ Λ`, per contact the normal impulse `Λ_n ≥ 0`
-//!   complementary to the normal velocity `u_n⁺ ≥ b_n`, the tangential impulse in the disc
-//!   `‖Λ_t‖ ≤ μ Λ_n` opposing the slip, then `q⁺ = q ⊕ h v⁺`. `b_n = −φ/h` for a gap `φ > 0`
-//!   (the point may reach the plane within the step, not cross it: a touchdown is a plastic
-//!   impulse) and `b_n = β |φ|/h` for a penetration (Baumgarte's stabilisation, `β`
-//!   [`RIGID_STABILISATION`]). The impulses are solved by projected Gauss–Seidel on the
-//!   Delassus matrix `Jc M⁻¹ Jcᵀ` of [`constraints`](crate::constraints) (contact by contact:
-//!   the normal impulse projected on `Λ_n ≥ 0`, the tangential one stepped by its 2×2
-//!   block's largest eigenvalue and projected on the disc, so a sliding contact's impulse
-//!   opposes its slip), until no impulse changes by more than the tolerance.
-//!
-//! Every contact is a 3D point constraint ([`ContactType::Contact3D`]) of its frame's origin
-//! with the world, its kinematics those of [`ConstraintSet::kinematics`]; `K` is three times
-//! the number of contacts. Nothing here allocates after [`Contacts::new`].
 
 use super::{CompliantWall, Environment};
 use crate::constraints::RigidConstraintModel;
@@ -140,7 +116,7 @@ fn check_friction(mu: f64) -> Result<(), Error> {
 
 /// The compliant contact model: a [`CompliantWall`] for the normal force (stiffness `k`,
 /// damping `c`) and regularised Coulomb friction (coefficient `μ`, regularisation velocity
-/// `v_s`); see the [module](self).
+/// `v_s`); see [`ContactModel`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CompliantContact {
     /// The plane and its normal spring–damper.
@@ -220,7 +196,7 @@ impl CompliantContact {
 }
 
 /// The rigid contact model: a plane, the friction coefficient `μ` and the projected
-/// Gauss–Seidel's iterations and tolerance; see the [module](self).
+/// Gauss–Seidel's iterations and tolerance; see [`ContactModel`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RigidContact {
     /// The plane.
@@ -260,7 +236,31 @@ impl RigidContact {
     }
 }
 
-/// How the contacts are resolved.
+/// How the contacts are resolved: one of two models.
+///
+/// - [`CompliantContact`]: a [`CompliantWall`] on each contact point (the linear
+///   spring–damper `f_n = max(0, k δ + c δ̇)`, unilateral) with regularised Coulomb friction
+///   `f_t = −μ f_n v_t / max(‖v_t‖, v_s)`: viscous below the regularisation velocity `v_s`,
+///   Coulomb above it. The contact force enters the dynamics as `Jcᵀ f`, integrated linearly
+///   implicitly in it ([`Contacts::velocity_step`]): an explicit integrator would need a step
+///   below `2 m_foot / c`, a fraction of a millisecond for a light foot.
+/// - [`RigidContact`]: Moreau–Jean velocity-level time stepping (the scheme of Stewart and
+///   Trinkle's and Anitescu's time-stepping methods, with the Coulomb cone itself rather
+///   than its polyhedral or convexified form): over one step `h`,
+///   `M (v⁺ − v) = h (τ − n) + Jcᵀ Λ`, per contact the normal impulse `Λ_n ≥ 0`
+///   complementary to the normal velocity `u_n⁺ ≥ b_n`, the tangential impulse in the disc
+///   `‖Λ_t‖ ≤ μ Λ_n` opposing the slip, then `q⁺ = q ⊕ h v⁺`. `b_n = −φ/h` for a gap `φ > 0`
+///   (the point may reach the plane within the step, not cross it: a touchdown is a plastic
+///   impulse) and `b_n = β |φ|/h` for a penetration (Baumgarte's stabilisation, `β`
+///   [`RIGID_STABILISATION`]). The impulses are solved by projected Gauss–Seidel on the
+///   Delassus matrix `Jc M⁻¹ Jcᵀ` of [`constraints`](crate::constraints) (contact by contact:
+///   the normal impulse projected on `Λ_n ≥ 0`, the tangential one stepped by its 2×2
+///   block's largest eigenvalue and projected on the disc, so a sliding contact's impulse
+///   opposes its slip), until no impulse changes by more than the tolerance.
+///
+/// Every contact is a 3D point constraint ([`ContactType::Contact3D`]) of its frame's origin
+/// with the world, its kinematics those of [`ConstraintSet::kinematics`]; `K` is three times
+/// the number of contacts. Neither model allocates after [`Contacts::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ContactModel {
     /// Spring–damper normal force and regularised friction.
@@ -531,7 +531,7 @@ impl<const F: usize, const K: usize> Contacts<F, K> {
     /// under the efforts `tau`; each contact's report written to `reports[i]` when there is
     /// one (the compliant model's at the step's start; the rigid model's impulse over `h` as a
     /// mean force, its slip after the step). The rigid model is the time stepping of the
-    /// [module](self). The compliant model is linearly implicit in the contact forces (its
+    /// [`ContactModel`]. The compliant model is linearly implicit in the contact forces (its
     /// damping, the spring's change over the step and the viscous friction are stiff for a
     /// light foot): `(M + h Jcᵀ G Jc) (v⁺ − v) = h (τ − n + Jcᵀ f̃)` with the terms of
     /// [`compliant_effort`](Self::compliant_effort)'s force linearised in `v⁺`, stable for any
@@ -604,7 +604,7 @@ fn finite_velocity<const NV: usize>(v: SVector<f64, NV>) -> Result<SVector<f64, 
 
 /// The impulses `Λ` (per contact `[Λ_t₁, Λ_t₂, Λ_n]`) of the rigid step: projected
 /// Gauss–Seidel on `u = u_free + D Λ` with `Λ_n ≥ 0` complementary to `u_n ≥ b_n` and
-/// `‖Λ_t‖ ≤ μ Λ_n` opposing `u_t` (see the [module](self)).
+/// `‖Λ_t‖ ≤ μ Λ_n` opposing `u_t` (see [`ContactModel`]).
 fn gauss_seidel<const K: usize>(
     d: &SMatrix<f64, K, K>,
     free: &SVector<f64, K>,
