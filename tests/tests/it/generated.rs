@@ -7,8 +7,8 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
-    FrameId, FramesModel, GenericBaseModel, GenericFloatingModel, GenericModel, ParameterModel,
-    RegressorModel, RobotModel,
+    FrameId, FramesModel, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
+    RobotModel,
 };
 use dynctl_test_dispatch::{expect_arm, floating_model_functions, group, Arguments, Dispatch};
 use dynctl_tests::{floating_model, rel_err, same_combination, workspace_path, Rng};
