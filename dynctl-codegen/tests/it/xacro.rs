@@ -2,7 +2,7 @@
 //! includes, macro expansion and the URDF checks of the expanded robot), xacro content read as
 //! plain URDF is refused (never read as a smaller robot), a plain URDF expands to itself, and
 //! packages resolve through the map, `package://` and `ROS_PACKAGE_PATH`. The comparison with
-//! PyPI's xacro is `tests/tests/xacro_conformance.rs`.
+//! PyPI's xacro is `tests/tests/it/xacro_conformance.rs`.
 
 use dynctl_codegen::{
     load_description, load_model, parse_urdf, parse_with, Error, ErrorKind, Format, Model,
