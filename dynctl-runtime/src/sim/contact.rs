@@ -630,7 +630,7 @@ fn gauss_seidel<const K: usize>(
                     u[t] + d[(t, n)] * (ln - old.z),
                     u[t + 1] + d[(t + 1, n)] * (ln - old.z),
                 );
-                let step = 0.5 * (a + c) + (0.25 * (a - c) * (a - c) + b * b).sqrt();
+                let step = 0.5 * (a + c) + libm::sqrt(0.25 * (a - c) * (a - c) + b * b);
                 let guess = Vector2::new(old.x, old.y) - ut / step.max(f64::MIN_POSITIVE);
                 let radius = rigid.friction * ln;
                 lt = if guess.norm() > radius {
