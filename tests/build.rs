@@ -157,10 +157,12 @@ fn erd_floating(python: &Path, root: &Path, out_dir: &Path) -> Result<String, St
 }
 
 /// The code that includes the generated model `file` as a user's crate would, in a module of
-/// its own whose unread public constants are allowed (the test reads some of them).
+/// its own whose unread public constants are allowed (the test reads some of them), as are
+/// the frame enum's variant names taken from the URDF (`LF_FOOT` → `LFFOOT`), which clippy
+/// flags outside a crate's exported API.
 fn included_model(file: &str) -> String {
     let module = file.trim_end_matches(".rs");
     format!(
-        "#[allow(dead_code)]\nmod {module} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{file}\"));\n}}\nuse {module}::*;\n"
+        "#[allow(dead_code, clippy::upper_case_acronyms)]\nmod {module} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{file}\"));\n}}\nuse {module}::*;\n"
     )
 }
