@@ -117,6 +117,15 @@ pub(super) fn assemble(
     a.out
 }
 
+/// `let mut VAR: SMatrix<T, ROWS, COLS> = [[z; ROWS]; COLS].into();`: the zero matrix every
+/// result is built in, its storage an array written at once. Not nalgebra's `from_element`,
+/// which fills through an iterator of `Option<T>`: on a lane scalar (`F64x4`) that loop moves
+/// each entry through the stack in overlapping unaligned halves (a store-forwarding stall per
+/// entry), slower than the function it ends.
+pub(super) fn zero_matrix(rt: &str, var: &str, rows: usize, cols: usize) -> String {
+    format!("let mut {var}: {rt}::nalgebra::SMatrix<T, {rows}, {cols}> = [[z; {rows}]; {cols}].into();\n")
+}
+
 /// Prints `let` statements for the blocks of a result.
 struct Assembler<'a> {
     g: &'a Graph,
@@ -139,17 +148,20 @@ impl Assembler<'_> {
         }
     }
 
-    /// `let mut VAR = from_element(z);` and one assignment per nonzero entry of the block at `off`
-    /// (indexed as `VAR[i]`, or `VAR[(row, col)]` when `rows_of` is given).
-    /// A local the pieces already wrote into is not declared again, and what they wrote is not
-    /// assigned again.
-    fn fill(&mut self, var: &str, ty: &str, off: usize, len: usize, rows_of: Option<usize>) {
+    /// A zero `rows`×`cols` matrix `VAR` ([`zero_matrix`]) and one assignment per nonzero entry
+    /// of the block at `off` (indexed as `VAR[i]`, or `VAR[(row, col)]` when `rows_of` is
+    /// given). A local the pieces already wrote into is not declared again, and what they wrote
+    /// is not assigned again.
+    fn fill(
+        &mut self,
+        var: &str,
+        (rows, cols): (usize, usize),
+        off: usize,
+        rows_of: Option<usize>,
+    ) {
+        let len = rows * cols;
         if !self.written.declared.contains(var) {
-            let rt = self.rt;
-            let _ = writeln!(
-                self.out,
-                "let mut {var} = {rt}::nalgebra::{ty}::from_element(z);"
-            );
+            self.out.push_str(&zero_matrix(self.rt, var, rows, cols));
         }
         let written = self.written;
         let done = |i: usize| written.outputs.get(off + i).copied().unwrap_or(false);
@@ -167,15 +179,14 @@ impl Assembler<'_> {
 
     /// An `SMatrix` from the column-major block at `off`.
     fn matrix(&mut self, var: &str, off: usize, rows: usize, cols: usize) {
-        let ty = format!("SMatrix::<T, {rows}, {cols}>");
-        self.fill(var, &ty, off, rows * cols, None);
+        self.fill(var, (rows, cols), off, None);
     }
 
     /// An `IsometryMatrix3` from the translation at `translation` and the row-major rotation
     /// at `rotation`.
     fn pose(&mut self, var: &str, translation: usize, rotation: usize) {
-        self.fill("t", "Vector3::<T>", translation, 3, None);
-        self.fill("r", "Matrix3::<T>", rotation, 9, Some(3));
+        self.fill("t", (3, 1), translation, None);
+        self.fill("r", (3, 3), rotation, Some(3));
         let rt = self.rt;
         let _ = writeln!(
             self.out,

@@ -6,6 +6,9 @@
 //! (wide float constants) and the joint-name array of a robot with many short joint names.
 //! prettyplease also breaks a line beyond its own margin (89) where rustfmt keeps an array that
 //! fits `array_width` on one line (the frame enum's `ALL` of two long variant paths).
+//! It moves a trailing method call of a statement beyond its margin to a line of its own (the
+//! zero matrices' `[[z; R]; C].into()`), where rustfmt keeps a statement within `max_width`
+//! on one line.
 //! This pass rewrites exactly those line shapes; everything else is left as printed.
 
 /// rustfmt's `max_width`.
@@ -28,7 +31,8 @@ pub(super) fn rustfmt_compatible(text: &str) -> String {
     while i < lines.len() {
         let array = one_line_array(&lines[i..])
             .or_else(|| packed_array(&lines[i..]))
-            .or_else(|| one_line_call(&lines[i..]));
+            .or_else(|| one_line_call(&lines[i..]))
+            .or_else(|| one_line_method(&lines[i..]));
         if let Some((packed, used)) = array {
             out.push_str(&packed);
             i += used;
@@ -103,6 +107,21 @@ fn one_line_call(lines: &[&str]) -> Option<(String, usize)> {
     // otherwise the arguments after the parenthesis, as many to a line as fit (short ones)
     let text = format!("{first}\n{}{close}\n", pack(&args, &inner));
     fits(&text).then_some((text, end + 1))
+}
+
+/// A statement whose last method call prettyplease moved to the next line (`… [[z; 6]; 18]`,
+/// `    .into();`) that fits [`MAX_WIDTH`] on one line, as rustfmt writes it. Returns the line and
+/// the number of lines it replaces (2).
+fn one_line_method(lines: &[&str]) -> Option<(String, usize)> {
+    let (first, second) = (*lines.first()?, *lines.get(1)?);
+    let indent = &first[..first.len() - first.trim_start().len()];
+    let call = second.strip_prefix(format!("{indent}{INDENT}.").as_str())?;
+    let name_ends = call.strip_suffix("();")?;
+    let is_name =
+        !name_ends.is_empty() && name_ends.chars().all(|c| c.is_alphanumeric() || c == '_');
+    let open = first.ends_with(['{', '(', '[', ',', ';']);
+    let line = format!("{first}.{call}\n");
+    (is_name && !open && line.len() <= MAX_WIDTH + 1).then_some((line, 2))
 }
 
 /// `elements` as lines of `inner` indentation, each `elem, ` as many as fit in [`MAX_WIDTH`]
@@ -242,6 +261,21 @@ mod tests {
         // Arguments that are themselves calls, or a `let`, are left alone.
         let nested = "        f(\n            g(x),\n        );\n";
         assert_eq!(rustfmt_compatible(nested), nested);
+    }
+
+    #[test]
+    fn a_method_call_prettyplease_moved_is_joined() {
+        let zero =
+            "        let mut v1_3: ::dynctl_runtime::nalgebra::SMatrix<T, 6, 18> = [[z; 6]; 18]";
+        let broken = format!("{zero}\n            .into();\n");
+        assert_eq!(rustfmt_compatible(&broken), format!("{zero}.into();\n"));
+        // Beyond 100 columns, or not a plain method call, it stays.
+        let long = format!(
+            "{INDENT}{INDENT}{INDENT}{zero}\n{INDENT}{INDENT}{INDENT}            .into();\n"
+        );
+        assert_eq!(rustfmt_compatible(&long), long);
+        let args = format!("{zero}\n            .map(f);\n");
+        assert_eq!(rustfmt_compatible(&args), args);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! Each cut goes where the fewest values cross it, and the pieces write the entries of the
 //! result matrices themselves (no slot, no copy afterwards).
 
-use super::assemble::{matrix_results, Written};
+use super::assemble::{matrix_results, zero_matrix, Written};
 use super::plan::Plan;
 use super::print::{expr, slot, workspace, Place, WORKSPACE_CHUNK};
 use super::sin_cos_array;
@@ -188,10 +188,7 @@ pub(super) fn print_split(
         let Some(var) = var else { continue };
         let (rows, cols) = (part.block.rows, part.block.cols);
         let ty = format!("{rt}::nalgebra::SMatrix<T, {rows}, {cols}>");
-        let _ = writeln!(
-            out,
-            "let mut {var} = {rt}::nalgebra::SMatrix::<T, {rows}, {cols}>::from_element(z);"
-        );
+        out.push_str(&zero_matrix(rt, var, rows, cols));
         args.push(format!("{var}: &mut {ty}"));
         call_args.push(format!("&mut {var}"));
         written.declared.insert(var.clone());
@@ -406,7 +403,7 @@ mod tests {
         );
         assert!(pieces.contains(&format!("out: &mut {RT}::nalgebra::SMatrix<T, 2, 2>")));
         let declared =
-            format!("let mut out = {RT}::nalgebra::SMatrix::<T, 2, 2>::from_element(z);");
+            format!("let mut out: {RT}::nalgebra::SMatrix<T, 2, 2> = [[z; 2]; 2].into();");
         assert!(out.starts_with(&declared), "{out}");
         assert!(out.contains("&mut w, &mut out);"), "{out}");
         let result = super::super::assemble::assemble(&g, &f, &places, &plan.fuse, &written, RT);

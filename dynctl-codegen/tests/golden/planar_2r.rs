@@ -64,10 +64,10 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x19 = -x18;
         let x20 = c0 + x15;
         let x21 = s0 + x18;
-        let mut t = ::dynctl_runtime::nalgebra::Vector3::<T>::from_element(z);
+        let mut t: ::dynctl_runtime::nalgebra::SMatrix<T, 3, 1> = [[z; 3]; 1].into();
         t[0] = x20;
         t[2] = x21;
-        let mut r = ::dynctl_runtime::nalgebra::Matrix3::<T>::from_element(z);
+        let mut r: ::dynctl_runtime::nalgebra::SMatrix<T, 3, 3> = [[z; 3]; 3].into();
         r[(0, 0)] = x15;
         r[(0, 1)] = x19;
         r[(1, 2)] = k(-1.0);
@@ -101,7 +101,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x19 = -x18;
         let x20 = c0 + x15;
         let x22 = -(s0 + x18);
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 2>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 6, 2> = [[z; 6]; 2].into();
         out[0] = x22;
         out[2] = x20;
         out[4] = k(-1.0);
@@ -134,7 +134,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x33 = fma(s0, x29, -(c0 * x30));
         let x36 = fma(s0, x30, c0 * x29);
         let x37 = -x36;
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 1>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 6, 1> = [[z; 6]; 1].into();
         out[0] = x33;
         out[2] = x37;
         out
@@ -156,7 +156,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x44 = fma(-c1, k(-0.5), k(0.3333333333333333));
         let x46 = k(1.3333333333333333) + fma(-c1, k(-0.5), x44);
         let x47 = fma(c1, k(0.5), k(0.3333333333333333));
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> = [[z; 2]; 2].into();
         out[0] = x46;
         out[1] = x47;
         out[2] = x47;
@@ -186,7 +186,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x104 = -(x99 * x102);
         let x107 = x102 * x47 * k(-3.0);
         let x109 = fma(-x99, x107, k(3.0));
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> = [[z; 2]; 2].into();
         out[0] = x102;
         out[1] = x104;
         out[2] = x104;
@@ -217,7 +217,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x59 = fma(s1, x52 + x52, x56);
         let x61 = fma(-s1, x25 * k(0.25), x54);
         let x62 = fma(-s1, x25 * k(0.25), x61);
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> = [[z; 2]; 2].into();
         out[0] = x62;
         out[1] = x54;
         out[2] = x59;
@@ -243,7 +243,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x63 = s1 * qd[0] * qd[0] * k(0.5);
         let x65 = x25 * x25 * k(-0.5);
         let x67 = fma(s1, x65, x63);
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 1> = [[z; 2]; 1].into();
         out[0] = x67;
         out[1] = x63;
         out
@@ -268,7 +268,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x73 = fma(c1, c0 * k(9.81), -(s1 * s0 * k(9.81)));
         let x76 = k(0.5) * x73;
         let x77 = fma(c0, k(14.715), x76);
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 1> = [[z; 2]; 1].into();
         out[0] = x77;
         out[1] = x76;
         out
@@ -297,7 +297,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x80 = fma(c1, c0 * k(9.81), -(s1 * x78));
         let x81 = k(0.5) * x80;
         let x83 = fma(c0, k(14.715), fma(s1, x65, x81));
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 1> = [[z; 2]; 1].into();
         out[0] = x83;
         out[1] = x81;
         out
@@ -331,7 +331,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x92 = fma(k(0.3333333333333333), x87, k(0.5) * x86);
         let x95 = fma(s1, x65, c1 * k(0.5) * x87);
         let x97 = x89 + x92 + x95;
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 1> = [[z; 2]; 1].into();
         out[0] = x97;
         out[1] = x92;
         out
@@ -370,7 +370,7 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x113 = fma(-x99, x111, tau[0] - x83);
         let x114 = k(1.0) / x101 * x113;
         let x117 = fma(k(3.0), x111, -(x99 * x114));
-        let mut out = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::from_element(z);
+        let mut out: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 1> = [[z; 2]; 1].into();
         out[0] = x114;
         out[1] = x117;
         out
@@ -413,10 +413,10 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
         let x80 = fma(c1, c0 * k(9.81), -(s1 * x78));
         let x81 = k(0.5) * x80;
         let x83 = fma(c0, k(14.715), fma(s1, x65, x81));
-        let mut t = ::dynctl_runtime::nalgebra::Vector3::<T>::from_element(z);
+        let mut t: ::dynctl_runtime::nalgebra::SMatrix<T, 3, 1> = [[z; 3]; 1].into();
         t[0] = x20;
         t[2] = x21;
-        let mut r = ::dynctl_runtime::nalgebra::Matrix3::<T>::from_element(z);
+        let mut r: ::dynctl_runtime::nalgebra::SMatrix<T, 3, 3> = [[z; 3]; 3].into();
         r[(0, 0)] = x15;
         r[(0, 1)] = x19;
         r[(1, 2)] = k(-1.0);
@@ -426,22 +426,22 @@ impl ::dynctl_runtime::RobotModel<2> for Planar2r {
             rotation: ::dynctl_runtime::nalgebra::Rotation3::from_matrix_unchecked(r),
             translation: t.into(),
         };
-        let mut v1 = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 2>::from_element(z);
+        let mut v1: ::dynctl_runtime::nalgebra::SMatrix<T, 6, 2> = [[z; 6]; 2].into();
         v1[0] = x22;
         v1[2] = x20;
         v1[4] = k(-1.0);
         v1[6] = x19;
         v1[8] = x15;
         v1[10] = k(-1.0);
-        let mut v2 = ::dynctl_runtime::nalgebra::SMatrix::<T, 6, 1>::from_element(z);
+        let mut v2: ::dynctl_runtime::nalgebra::SMatrix<T, 6, 1> = [[z; 6]; 1].into();
         v2[0] = x33;
         v2[2] = x37;
-        let mut v3 = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 2>::from_element(z);
+        let mut v3: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 2> = [[z; 2]; 2].into();
         v3[0] = x46;
         v3[1] = x47;
         v3[2] = x47;
         v3[3] = k(0.3333333333333333);
-        let mut v4 = ::dynctl_runtime::nalgebra::SMatrix::<T, 2, 1>::from_element(z);
+        let mut v4: ::dynctl_runtime::nalgebra::SMatrix<T, 2, 1> = [[z; 2]; 1].into();
         v4[0] = x83;
         v4[1] = x81;
         ::dynctl_runtime::DynamicsTerms {
