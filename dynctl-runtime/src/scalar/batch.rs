@@ -36,11 +36,21 @@ impl BatchScalar for f32 {
 }
 
 /// A result type of a model function, read out of a lane result one state at a time.
-pub trait Lanewise<S: BatchScalar>: Sized {
+pub trait Lanewise<S: BatchScalar>: Sized + 'static {
     /// The same result over the lane scalar.
     type Packed;
     /// The result of lane `k`.
     fn lane(packed: &Self::Packed, k: usize) -> Self;
+    /// Writes the result of lane `k` into `field(&mut out[k])`, for every `k < out.len()`
+    /// (at most [`Lanes::LANES`]). The matrices override it to write every lane in place
+    /// ([`Lanes::scatter`]: no result moved afterwards); the others pass `field` on to their
+    /// parts.
+    #[inline(always)]
+    fn scatter<T>(packed: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *field(o) = Self::lane(packed, k);
+        }
+    }
 }
 
 impl<S: BatchScalar, const R: usize, const C: usize> Lanewise<S> for SMatrix<S, R, C> {
@@ -48,6 +58,10 @@ impl<S: BatchScalar, const R: usize, const C: usize> Lanewise<S> for SMatrix<S, 
     #[inline(always)]
     fn lane(packed: &Self::Packed, k: usize) -> Self {
         packed.map(|x| x.lane(k))
+    }
+    #[inline(always)]
+    fn scatter<T>(packed: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        S::Lanes::scatter(packed.as_slice(), out, |o| field(o).as_mut_slice());
     }
 }
 
@@ -63,6 +77,17 @@ impl<S: BatchScalar> Lanewise<S> for IsometryMatrix3<S> {
             )),
         }
     }
+    #[inline(always)]
+    fn scatter<T>(packed: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        let rotation = packed.rotation.matrix();
+        // each lane of a rotation is one: its matrix is written in place, unchecked
+        <SMatrix<S, 3, 3> as Lanewise<S>>::scatter(rotation, out, |o| {
+            field(o).rotation.matrix_mut_unchecked()
+        });
+        <Vector3<S> as Lanewise<S>>::scatter(&packed.translation.vector, out, |o| {
+            &mut field(o).translation.vector
+        });
+    }
 }
 
 impl<S: BatchScalar, A: Lanewise<S>, const F: usize> Lanewise<S> for [A; F] {
@@ -71,6 +96,12 @@ impl<S: BatchScalar, A: Lanewise<S>, const F: usize> Lanewise<S> for [A; F] {
     fn lane(packed: &Self::Packed, k: usize) -> Self {
         core::array::from_fn(|f| A::lane(&packed[f], k))
     }
+    #[inline(always)]
+    fn scatter<T>(packed: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        for (f, p) in packed.iter().enumerate() {
+            A::scatter(p, out, |o| &mut field(o)[f]);
+        }
+    }
 }
 
 impl<S: BatchScalar, A: Lanewise<S>, B: Lanewise<S>> Lanewise<S> for (A, B) {
@@ -78,6 +109,11 @@ impl<S: BatchScalar, A: Lanewise<S>, B: Lanewise<S>> Lanewise<S> for (A, B) {
     #[inline(always)]
     fn lane(packed: &Self::Packed, k: usize) -> Self {
         (A::lane(&packed.0, k), B::lane(&packed.1, k))
+    }
+    #[inline(always)]
+    fn scatter<T>(packed: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        A::scatter(&packed.0, out, |o| &mut field(o).0);
+        B::scatter(&packed.1, out, |o| &mut field(o).1);
     }
 }
 
@@ -90,6 +126,12 @@ impl<S: BatchScalar, A: Lanewise<S>, B: Lanewise<S>, C: Lanewise<S>> Lanewise<S>
             B::lane(&packed.1, k),
             C::lane(&packed.2, k),
         )
+    }
+    #[inline(always)]
+    fn scatter<T>(packed: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        A::scatter(&packed.0, out, |o| &mut field(o).0);
+        B::scatter(&packed.1, out, |o| &mut field(o).1);
+        C::scatter(&packed.2, out, |o| &mut field(o).2);
     }
 }
 
@@ -105,6 +147,18 @@ impl<S: BatchScalar, const N: usize> Lanewise<S> for DynamicsTerms<S, N> {
             nonlinear_effects: Lanewise::lane(&p.nonlinear_effects, k),
         }
     }
+    #[inline(always)]
+    fn scatter<T>(p: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        Lanewise::scatter(&p.tip_pose, out, |o| &mut field(o).tip_pose);
+        Lanewise::scatter(&p.jacobian, out, |o| &mut field(o).jacobian);
+        Lanewise::scatter(&p.jacobian_dot_qdot, out, |o| {
+            &mut field(o).jacobian_dot_qdot
+        });
+        Lanewise::scatter(&p.mass_matrix, out, |o| &mut field(o).mass_matrix);
+        Lanewise::scatter(&p.nonlinear_effects, out, |o| {
+            &mut field(o).nonlinear_effects
+        });
+    }
 }
 
 impl<S: BatchScalar, const N: usize, const F: usize> Lanewise<S> for FramesDynamicsTerms<S, N, F> {
@@ -118,6 +172,18 @@ impl<S: BatchScalar, const N: usize, const F: usize> Lanewise<S> for FramesDynam
             mass_matrix: Lanewise::lane(&p.mass_matrix, k),
             nonlinear_effects: Lanewise::lane(&p.nonlinear_effects, k),
         }
+    }
+    #[inline(always)]
+    fn scatter<T>(p: &Self::Packed, out: &mut [T], field: impl Fn(&mut T) -> &mut Self) {
+        Lanewise::scatter(&p.poses, out, |o| &mut field(o).poses);
+        Lanewise::scatter(&p.jacobians, out, |o| &mut field(o).jacobians);
+        Lanewise::scatter(&p.jacobian_dot_qdots, out, |o| {
+            &mut field(o).jacobian_dot_qdots
+        });
+        Lanewise::scatter(&p.mass_matrix, out, |o| &mut field(o).mass_matrix);
+        Lanewise::scatter(&p.nonlinear_effects, out, |o| {
+            &mut field(o).nonlinear_effects
+        });
     }
 }
 
@@ -160,10 +226,7 @@ pub fn fill<S: BatchScalar, O: Lanewise<S>>(
     let full = out.len() / width * width;
     let (packs, tail) = out.split_at_mut(full);
     for (c, pack) in packs.chunks_exact_mut(width).enumerate() {
-        let packed = lanes(first + c * width);
-        for (k, o) in pack.iter_mut().enumerate() {
-            *o = O::lane(&packed, k);
-        }
+        O::scatter(&lanes(first + c * width), pack, |o| o);
     }
     for (k, o) in tail.iter_mut().enumerate() {
         *o = one(first + full + k);

@@ -51,6 +51,26 @@ pub trait Lanes<S: Real>: Real {
     fn from_fn(f: impl FnMut(usize) -> S) -> Self;
     /// Lane `k` (`k < LANES`; a larger `k` panics).
     fn lane(self, k: usize) -> S;
+    /// Unpacks lanes: lane `k` of `src[i]` into entry `i` of `dst(&mut out[k])`, for every
+    /// `i` and every `k < out.len()` (at most `LANES`; each `dst` at least as long as `src`).
+    /// With every lane asked for, `src` goes in blocks of `LANES` entries, each transposed in
+    /// registers and stored a whole vector at a time into each destination.
+    fn scatter<T>(src: &[Self], out: &mut [T], dst: impl Fn(&mut T) -> &mut [S]);
+}
+
+/// [`Lanes::scatter`] of `src` (entries `first..` of the whole) one entry at a time.
+#[inline(always)]
+fn scatter_each<S: Real, L: Lanes<S>, T>(
+    src: &[L],
+    first: usize,
+    out: &mut [T],
+    dst: &impl Fn(&mut T) -> &mut [S],
+) {
+    for (i, &x) in src.iter().enumerate() {
+        for (k, o) in out.iter_mut().enumerate() {
+            dst(o)[first + i] = x.lane(k);
+        }
+    }
 }
 
 /// Declares a lane type over a `wide` vector: its operators, [`Real`] and [`Lanes`].
@@ -157,6 +177,21 @@ macro_rules! lane_type {
             #[inline(always)]
             fn lane(self, k: usize) -> $scalar {
                 self.to_array()[k]
+            }
+            #[inline(always)]
+            fn scatter<T>(src: &[Self], out: &mut [T], dst: impl Fn(&mut T) -> &mut [$scalar]) {
+                if out.len() != $lanes {
+                    return scatter_each(src, 0, out, &dst);
+                }
+                let blocks = src.chunks_exact($lanes);
+                let done = src.len() - blocks.remainder().len();
+                for (b, block) in blocks.enumerate() {
+                    let rows = <$wide>::transpose(core::array::from_fn(|j| block[j].0));
+                    for (o, row) in out.iter_mut().zip(rows) {
+                        dst(o)[b * $lanes..][..$lanes].copy_from_slice(&row.to_array());
+                    }
+                }
+                scatter_each(&src[done..], done, out, &dst);
             }
         }
     };
@@ -279,6 +314,41 @@ mod tests {
         assert_eq!(m, x * y + z);
         m -= x;
         assert_eq!(m, x * y + z - x);
+    }
+
+    /// `scatter` writes lane `k` of entry `i` to entry `i` of output `k`: whole blocks
+    /// (transposed), the entries after the last block, and fewer outputs than lanes.
+    #[test]
+    fn scatter_unpacks_every_lane_in_place() {
+        fn check<S: Real, L: Lanes<S>>(src: &[L], outputs: usize) {
+            let mut out = vec![[S::zero(); 11]; outputs];
+            L::scatter(src, &mut out, |o| &mut o[..]);
+            for (k, o) in out.iter().enumerate() {
+                for (i, x) in src.iter().enumerate() {
+                    assert!(o[i] == x.lane(k), "entry {i} of lane {k}");
+                }
+                assert!(o[src.len()..].iter().all(|&v| v == S::zero()));
+            }
+        }
+        let wide64: Vec<F64x4> = (0..10)
+            .map(|i| F64x4::from_fn(|k| (10 * i + k + 1) as f64))
+            .collect();
+        let wide32: Vec<F32x8> = (0..11)
+            .map(|i| F32x8::from_fn(|k| (10 * i + k + 1) as f32))
+            .collect();
+        let wide64x8: Vec<F64x8> = (0..9)
+            .map(|i| F64x8::from_fn(|k| (10 * i + k + 1) as f64))
+            .collect();
+        for n in [0, 3, 4, 10] {
+            check(&wide64[..n], 4);
+            check(&wide64[..n], 3);
+        }
+        for n in [7, 8, 11] {
+            check(&wide32[..n], 8);
+            check(&wide32[..n], 5);
+        }
+        check(&wide64x8, 8);
+        check(&wide64x8, 1);
     }
 
     #[test]
