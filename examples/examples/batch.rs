@@ -6,6 +6,9 @@
 //! The lane width follows the build: 4 `f64` per AVX register, 8 with AVX-512; build with
 //! `RUSTFLAGS="-C target-cpu=native"` to let the compiler use the wider registers.
 //!
+//! The columns are timed in interleaved rounds and reported as medians, the speed-ups as the
+//! median of each round's ratio, so that a slow spell of the machine falls on a whole round.
+//!
 //! `cargo run --release -p dynctl-examples --example batch [STATES]`
 
 use std::hint::black_box;
@@ -23,8 +26,9 @@ dynctl::robot_model!(
 
 /// States per batch when none is given: enough for a few milliseconds per call.
 const DEFAULT_STATES: usize = 20_000;
-/// Timed repetitions; the fastest is reported (the least disturbed by other processes).
-const REPEATS: usize = 5;
+/// Interleaved rounds: each round times every column once, so that a slow spell of the machine
+/// (another process, a frequency change) falls on all columns of a round alike.
+const ROUNDS: usize = 15;
 
 type V = SVector<f64, 7>;
 
@@ -43,16 +47,38 @@ fn states(n: usize) -> (Vec<V>, Vec<V>, Vec<V>) {
     (v(), v(), v())
 }
 
-/// The best of `REPEATS` runs of `f`, as states per second.
-fn rate(n: usize, mut f: impl FnMut()) -> f64 {
-    let best = (0..REPEATS)
-        .map(|_| {
+/// The times of one row's columns (one by one, lanes, lanes + threads) in `ROUNDS` interleaved
+/// rounds, in seconds: `[round][column]`.
+type Rounds = [[f64; 3]; ROUNDS];
+
+/// One column: fills `out` with the results of every state.
+type Column<'a, O> = &'a dyn Fn(&mut [O]);
+
+/// Times each column once per round, the columns one after the other within a round, each
+/// writing into `out`.
+fn rounds<O>(out: &mut [O], columns: [Column<'_, O>; 3]) -> Rounds {
+    let mut seconds = [[0.0; 3]; ROUNDS];
+    for round in &mut seconds {
+        for (f, time) in columns.iter().zip(round) {
             let t = Instant::now();
-            f();
-            t.elapsed().as_secs_f64()
-        })
-        .fold(f64::INFINITY, f64::min);
-    n as f64 / best
+            f(out);
+            black_box(&mut *out);
+            *time = t.elapsed().as_secs_f64();
+        }
+    }
+    seconds
+}
+
+/// The median over the rounds of column `a`'s time over column `b`'s: how many times faster column `b`
+/// ran than column `a` in the same round.
+fn speedup(seconds: &Rounds, a: usize, b: usize) -> f64 {
+    median(seconds.map(|round| round[a] / round[b]))
+}
+
+/// The median of the rounds' values.
+fn median(mut x: [f64; ROUNDS]) -> f64 {
+    x.sort_by(f64::total_cmp);
+    x[ROUNDS / 2]
 }
 
 fn main() -> Result<(), dynctl::Error> {
@@ -83,48 +109,59 @@ fn main() -> Result<(), dynctl::Error> {
         "{:<34} {:>12} {:>12} {:>12}",
         "", "one by one", "lanes", "lanes+threads"
     );
-    let tau_one = rate(n, || {
-        for i in 0..n {
-            tau[i] = robot.inverse_dynamics(&q[i], &qd[i], &qdd[i]);
-        }
-        black_box(&tau);
-    });
-    let tau_lanes = rate(n, || {
-        robot
-            .inverse_dynamics_batch(&q, &qd, &qdd, &mut tau)
-            .unwrap()
-    });
-    let tau_par = rate(n, || {
-        robot
-            .inverse_dynamics_batch_par(&q, &qd, &qdd, &mut tau)
-            .unwrap()
-    });
-    print_row("inverse_dynamics (τ)", [tau_one, tau_lanes, tau_par]);
-    let d_one = rate(n, || {
-        for i in 0..n {
-            d[i] = robot.inverse_dynamics_derivatives(&q[i], &qd[i], &qdd[i]);
-        }
-        black_box(&d);
-    });
-    let d_lanes = rate(n, || {
-        robot
-            .inverse_dynamics_derivatives_batch(&q, &qd, &qdd, &mut d)
-            .unwrap()
-    });
-    let d_par = rate(n, || {
-        robot
-            .inverse_dynamics_derivatives_batch_par(&q, &qd, &qdd, &mut d)
-            .unwrap()
-    });
-    print_row("inverse_dynamics_derivatives (∂τ)", [d_one, d_lanes, d_par]);
+    let tau_rounds = rounds(
+        &mut tau,
+        [
+            &|out| {
+                for i in 0..n {
+                    out[i] = robot.inverse_dynamics(&q[i], &qd[i], &qdd[i]);
+                }
+            },
+            &|out| robot.inverse_dynamics_batch(&q, &qd, &qdd, out).unwrap(),
+            &|out| {
+                robot
+                    .inverse_dynamics_batch_par(&q, &qd, &qdd, out)
+                    .unwrap()
+            },
+        ],
+    );
+    print_row("inverse_dynamics (τ)", n, &tau_rounds);
+    let d_rounds = rounds(
+        &mut d,
+        [
+            &|out| {
+                for i in 0..n {
+                    out[i] = robot.inverse_dynamics_derivatives(&q[i], &qd[i], &qdd[i]);
+                }
+            },
+            &|out| {
+                robot
+                    .inverse_dynamics_derivatives_batch(&q, &qd, &qdd, out)
+                    .unwrap()
+            },
+            &|out| {
+                robot
+                    .inverse_dynamics_derivatives_batch_par(&q, &qd, &qdd, out)
+                    .unwrap()
+            },
+        ],
+    );
+    print_row("inverse_dynamics_derivatives (∂τ)", n, &d_rounds);
     Ok(())
 }
 
-fn print_row(name: &str, rates: [f64; 3]) {
-    let [one, lanes, par] = rates;
+/// One row: the median states per second of each column over the rounds, then the median
+/// per-round speed-ups of lanes and of lanes + threads over one by one, and of lanes + threads
+/// over lanes.
+fn print_row(name: &str, n: usize, seconds: &Rounds) {
+    let rate = |c: usize| n as f64 / median(seconds.map(|round| round[c]));
     println!(
-        "{name:<34} {one:>12.3e} {lanes:>12.3e} {par:>12.3e}   ({:.2}× and {:.2}× one by one)",
-        lanes / one,
-        par / one
+        "{name:<34} {:>12.3e} {:>12.3e} {:>12.3e}   ({:.2}× and {:.2}× one by one; threads {:.2}× lanes)",
+        rate(0),
+        rate(1),
+        rate(2),
+        speedup(seconds, 0, 1),
+        speedup(seconds, 0, 2),
+        speedup(seconds, 1, 2)
     );
 }
