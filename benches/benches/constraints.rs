@@ -2,7 +2,8 @@
 //! four 3D feet: `constraint_dynamics` from a state (the fused `frames_dynamics_terms` plus
 //! the solve), generated and generic model, and the solve alone given the terms; the same for
 //! `impulse_dynamics` and `contact_inverse_dynamics`; and `constraint_dynamics_derivatives`
-//! from a state, generated and generic.
+//! from a state, generated and generic, by the analytical route (`WithDerivatives`, the
+//! model's inverse-dynamics derivatives) and by the dual one (`_dual`).
 //!
 //! `cargo bench -p dynctl-benches --bench constraints`
 
@@ -16,9 +17,10 @@ use dynctl_runtime::constraints::{
     constraint_dynamics, contact_inverse_dynamics, impulse_dynamics, Actuation, ConstraintSet,
     ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
 };
-use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase};
+use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase, WithDerivatives};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{Dual, FloatingFramesModel, FrameId, GenericFloatingModel};
+use dynctl_runtime::GenericFloatingModel;
+use dynctl_runtime::{Dual, FloatingDerivativeModel, FloatingFramesModel, FrameId};
 use dynctl_test_dispatch::FloatingArguments;
 use dynctl_tests::{workspace_path, Rng};
 
@@ -26,7 +28,8 @@ robot_model!(
     "../robots/solo12.urdf",
     name = Solo12,
     floating_base = true,
-    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+    derivatives = true
 );
 
 /// Random states cycled through by each benchmark.
@@ -39,11 +42,11 @@ fn feet() -> ConstraintSet<4, 12> {
     ConstraintSet::new(feet).expect("12 rows")
 }
 
-/// `constraint_dynamics` from `(q, v, τ)` on `robot` (terms and solve).
-fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
+/// `constraint_dynamics` from `(q, v, τ)` on `robot` (terms and solve), and its derivatives
+/// by both routes (the analytical one with `derivatives`' inverse-dynamics derivatives).
+fn bench_model<R: FloatingFramesModel<19, 18, 4>, D: FloatingDerivativeModel<19, 18>>(
     c: &mut Criterion,
-    label: &str,
-    robot: &R,
+    (label, robot, derivatives): (&str, &R, &D),
     states: &[FloatingArguments<f64, 19, 18>],
 ) {
     let (set, exact) = (feet(), ProximalSettings::default());
@@ -57,9 +60,28 @@ fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
             black_box(constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact))
         })
     });
-    let model = FloatingBase(robot);
+    let analytical = WithDerivatives(FloatingBase(robot), derivatives);
     group.bench_function(
         BenchmarkId::new("constraint_dynamics_derivatives", label),
+        |b| {
+            b.iter(|| {
+                let s = &states[k];
+                k = (k + 1) % STATES;
+                let (q, v) = (black_box(&s.q), black_box(&s.v));
+                black_box(constraint_dynamics_derivatives(
+                    &analytical,
+                    q,
+                    v,
+                    &s.tau,
+                    &set,
+                    &exact,
+                ))
+            })
+        },
+    );
+    let model = FloatingBase(robot);
+    group.bench_function(
+        BenchmarkId::new("constraint_dynamics_derivatives_dual", label),
         |b| {
             b.iter(|| {
                 let s = &states[k];
@@ -193,8 +215,8 @@ fn benches(c: &mut Criterion) {
             s
         })
         .collect();
-    bench_model(c, "generated", &Solo12, &states);
-    bench_model(c, "generic", &generic, &states);
+    bench_model(c, ("generated", &Solo12, &Solo12), &states);
+    bench_model(c, ("generic", &generic, generic.generic()), &states);
     bench_solves(c, &states);
 }
 

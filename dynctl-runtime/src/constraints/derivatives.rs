@@ -3,16 +3,26 @@
 //! differentiation of the constrained dynamics' KKT system, whose partials come from the same
 //! frames terms and constraint kinematics evaluated on [`Dual`] numbers.
 
+use super::analytical;
 use super::dynamics::{finite, solve, ConstraintDynamics};
 use super::model::ConstraintSet;
 use super::solve::ProximalSettings;
 use crate::nalgebra::{SMatrix, SVector};
+use crate::{DerivativeModel, FloatingDerivativeModel};
 use crate::{Dual, Error, Float, FloatingFramesModel, FramesDynamicsTerms, FramesModel, Real};
 
 /// A frames model as [`constraint_dynamics_derivatives`] evaluates it: its frames terms at any
-/// scalar, and the tangent of its configuration space. Wrap a fixed-base
-/// [`FramesModel`] in [`FixedBase`] and a [`FloatingFramesModel`] in [`FloatingBase`].
+/// scalar, the tangent of its configuration space and, if it has them, its inverse-dynamics
+/// derivatives. Wrap a fixed-base [`FramesModel`] in [`FixedBase`] and a
+/// [`FloatingFramesModel`] in [`FloatingBase`] (the dual route), and either in
+/// [`WithDerivatives`] with a model of the same robot that has the derivatives group (a
+/// [`DerivativeModel`] or [`FloatingDerivativeModel`]: the generic model, or generated code
+/// with `derivatives = true`) for the analytical route.
 pub trait TangentModel<const NQ: usize, const NV: usize, const F: usize> {
+    /// The number of base axes, the first entries of `v`: 6 on a free-flying base, 0 on a
+    /// fixed one.
+    const BASE_AXES: usize;
+
     /// The model's `frames_dynamics_terms(q, v)`.
     fn terms<T: Real>(
         &self,
@@ -23,6 +33,20 @@ pub trait TangentModel<const NQ: usize, const NV: usize, const F: usize> {
     /// `d/dε (q ⊕ ε δ)` at `ε = 0`: the velocity of the configuration along the tangent
     /// direction `δ` (NV entries), Pinocchio's `integrate` differentiated.
     fn tangent<T: Real>(&self, q: &SVector<T, NQ>, delta: &SVector<T, NV>) -> SVector<T, NQ>;
+
+    /// `(∂τ/∂q, ∂τ/∂v)` of inverse dynamics at `(q, v, a)` (`∂/∂q` in the tangent space), if
+    /// the model has them: then [`constraint_dynamics_derivatives`] takes the analytical
+    /// route. `None` (the default) takes the dual route.
+    #[allow(clippy::type_complexity)]
+    fn inverse_dynamics_derivatives<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+        a: &SVector<T, NV>,
+    ) -> Option<(SMatrix<T, NV, NV>, SMatrix<T, NV, NV>)> {
+        let _ = (q, v, a);
+        None
+    }
 }
 
 /// A fixed-base [`FramesModel`] as a [`TangentModel`] (its tangent is `δ` itself).
@@ -34,9 +58,75 @@ pub struct FixedBase<'a, M>(pub &'a M);
 #[derive(Clone, Copy, Debug)]
 pub struct FloatingBase<'a, M>(pub &'a M);
 
+/// A [`TangentModel`] `B` ([`FixedBase`] or [`FloatingBase`]) with the inverse-dynamics
+/// derivatives of `D`, a model of the same robot with the derivatives group (for the generic
+/// frames models, their `generic()` model; for generated code with frames and
+/// `derivatives = true`, the same value): [`constraint_dynamics_derivatives`] then takes the
+/// analytical route.
+#[derive(Clone, Copy, Debug)]
+pub struct WithDerivatives<'a, B, D>(pub B, pub &'a D);
+
+impl<M, D, const N: usize, const F: usize> TangentModel<N, N, F>
+    for WithDerivatives<'_, FixedBase<'_, M>, D>
+where
+    M: FramesModel<N, F>,
+    D: DerivativeModel<N>,
+{
+    const BASE_AXES: usize = 0;
+
+    fn terms<T: Real>(&self, q: &SVector<T, N>, v: &SVector<T, N>) -> FramesDynamicsTerms<T, N, F> {
+        self.0.terms(q, v)
+    }
+
+    fn tangent<T: Real>(&self, q: &SVector<T, N>, delta: &SVector<T, N>) -> SVector<T, N> {
+        self.0.tangent(q, delta)
+    }
+
+    fn inverse_dynamics_derivatives<T: Float>(
+        &self,
+        q: &SVector<T, N>,
+        v: &SVector<T, N>,
+        a: &SVector<T, N>,
+    ) -> Option<(SMatrix<T, N, N>, SMatrix<T, N, N>)> {
+        Some(self.1.inverse_dynamics_derivatives(q, v, a))
+    }
+}
+
+impl<M, D, const NQ: usize, const NV: usize, const F: usize> TangentModel<NQ, NV, F>
+    for WithDerivatives<'_, FloatingBase<'_, M>, D>
+where
+    M: FloatingFramesModel<NQ, NV, F>,
+    D: FloatingDerivativeModel<NQ, NV>,
+{
+    const BASE_AXES: usize = 6;
+
+    fn terms<T: Real>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+    ) -> FramesDynamicsTerms<T, NV, F> {
+        self.0.terms(q, v)
+    }
+
+    fn tangent<T: Real>(&self, q: &SVector<T, NQ>, delta: &SVector<T, NV>) -> SVector<T, NQ> {
+        self.0.tangent(q, delta)
+    }
+
+    fn inverse_dynamics_derivatives<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+        a: &SVector<T, NV>,
+    ) -> Option<(SMatrix<T, NV, NV>, SMatrix<T, NV, NV>)> {
+        Some(self.1.inverse_dynamics_derivatives(q, v, a))
+    }
+}
+
 impl<M: FramesModel<N, F>, const N: usize, const F: usize> TangentModel<N, N, F>
     for FixedBase<'_, M>
 {
+    const BASE_AXES: usize = 0;
+
     fn terms<T: Real>(&self, q: &SVector<T, N>, v: &SVector<T, N>) -> FramesDynamicsTerms<T, N, F> {
         self.0.frames_dynamics_terms(q, v)
     }
@@ -51,6 +141,8 @@ impl<M, const NQ: usize, const NV: usize, const F: usize> TangentModel<NQ, NV, F
 where
     M: FloatingFramesModel<NQ, NV, F>,
 {
+    const BASE_AXES: usize = 6;
+
     fn terms<T: Real>(
         &self,
         q: &SVector<T, NQ>,
@@ -160,6 +252,43 @@ where
     (r1, r2)
 }
 
+/// The residuals' partials `(∂r₁/∂q, ∂r₂/∂q, ∂r₁/∂v, ∂r₂/∂v)` at the solution by the dual
+/// route: [`residual_tangents`] along each tangent direction (2 NV evaluations of the frames
+/// terms and the kinematics on [`Dual`]s).
+#[allow(clippy::type_complexity)]
+fn dual_partials<M, T, const NQ: usize, const NV: usize, const F: usize, const K: usize>(
+    model: &M,
+    (q, v): (&SVector<T, NQ>, &SVector<T, NV>),
+    constraints: &ConstraintSet<F, K>,
+    dynamics: &ConstraintDynamics<T, NV, K>,
+) -> (
+    SMatrix<T, NV, NV>,
+    SMatrix<T, K, NV>,
+    SMatrix<T, NV, NV>,
+    SMatrix<T, K, NV>,
+)
+where
+    M: TangentModel<NQ, NV, F>,
+    T: Float,
+{
+    let (mut r1q, mut r2q) = (SMatrix::<T, NV, NV>::zeros(), SMatrix::<T, K, NV>::zeros());
+    let (mut r1v, mut r2v) = (SMatrix::<T, NV, NV>::zeros(), SMatrix::<T, K, NV>::zeros());
+    let (q0, v0) = (seeded(q, None), seeded(v, None));
+    for k in 0..NV {
+        let e =
+            SVector::<T, NV>::from_fn(|i, _| <T as Real>::from_f64(f64::from(u8::from(i == k))));
+        let dq = model.tangent(q, &e);
+        let (r1, r2) =
+            residual_tangents(model, (&seeded(q, Some(&dq)), &v0), constraints, dynamics);
+        r1q.set_column(k, &r1);
+        r2q.set_column(k, &r2);
+        let (r1, r2) = residual_tangents(model, (&q0, &seeded(v, Some(&e))), constraints, dynamics);
+        r1v.set_column(k, &r1);
+        r2v.set_column(k, &r2);
+    }
+    (r1q, r2q, r1v, r2v)
+}
+
 /// `∂q̈` and `∂λ` of [`constraint_dynamics`](super::constraint_dynamics) at the state `(q, v)` under the efforts `tau`
 /// and the `constraints`, with respect to `q` (in the tangent space: column `k` is
 /// `d/dε` at `q ⊕ ε eₖ`), `v` and `τ` — Pinocchio's `computeConstraintDynamicsDerivatives`,
@@ -169,9 +298,19 @@ where
 /// `r₁ = M q̈ + n − τ − Jcᵀ λ` and `r₂ = Jc q̈ + γ + Kp e + Kd Jc v` (zero at the solution),
 /// `∂λ = (D + μ I)⁻¹ (Jc M⁻¹ ∂r₁ − ∂r₂)` and `∂q̈ = M⁻¹ (Jcᵀ ∂λ − ∂r₁)`, `D = Jc M⁻¹ Jcᵀ`
 /// the Delassus matrix and `μ` the damping of `settings` (`∂r/∂τ = (−I, 0)`). The partials of
-/// `r₁`, `r₂` along each tangent direction come from one evaluation of `model`'s frames terms
-/// and of [`ConstraintSet::kinematics`] on [`Dual`] numbers (2 NV evaluations): no second
-/// copy of any algorithm. For `μ = 0` this is the exact derivative. For `μ > 0` (redundant
+/// `r₁`, `r₂` along each tangent direction come by one of two routes, both exact:
+///
+/// - the analytical route, when `model` has inverse-dynamics derivatives
+///   ([`TangentModel::inverse_dynamics_derivatives`]: a model wrapped in [`WithDerivatives`]):
+///   `∂r₁ = ∂RNEA(q, v, q̈) − ∂(Jcᵀ λ)` and `∂r₂` from the frames' Jacobians (the contact
+///   forces' effort and the constraint acceleration differentiated in closed form, then the
+///   constraint kinematics on one-column [`Dual`] terms per direction), for every constraint
+///   type, reference frame, loop closure and Baumgarte gain;
+/// - otherwise the dual route: one evaluation of `model`'s frames terms and of
+///   [`ConstraintSet::kinematics`] on [`Dual`] numbers per direction (2 NV evaluations, several
+///   times slower).
+///
+/// For `μ = 0` this is the exact derivative. For `μ > 0` (redundant
 /// constraints, where `D` is singular) `∂λ` is the minimum-norm solution of
 /// `D ∂λ = Jc M⁻¹ ∂r₁ − ∂r₂`, found by the same proximal iterations as `λ` (see
 /// [`ProximalSettings`]; stopping at a residual of `accuracy` relative to the right-hand
@@ -228,36 +367,31 @@ where
     let (dynamics, delassus) = solve(&terms, v, tau, constraints, settings)?;
     let damped = delassus.damped(settings)?;
     let jm = delassus.minv_jt.transpose(); // Jc M⁻¹
-                                           // The residuals' partials, one column per tangent direction (q, then v).
-    let (mut r1q, mut r2q) = (SMatrix::<T, NV, NV>::zeros(), SMatrix::<T, K, NV>::zeros());
-    let (mut r1v, mut r2v) = (SMatrix::<T, NV, NV>::zeros(), SMatrix::<T, K, NV>::zeros());
-    let (q0, v0) = (seeded(q, None), seeded(v, None));
-    for k in 0..NV {
-        let e =
-            SVector::<T, NV>::from_fn(|i, _| <T as Real>::from_f64(f64::from(u8::from(i == k))));
-        let dq = model.tangent(q, &e);
-        let (r1, r2) =
-            residual_tangents(model, (&seeded(q, Some(&dq)), &v0), constraints, &dynamics);
-        r1q.set_column(k, &r1);
-        r2q.set_column(k, &r2);
-        let (r1, r2) =
-            residual_tangents(model, (&q0, &seeded(v, Some(&e))), constraints, &dynamics);
-        r1v.set_column(k, &r1);
-        r2v.set_column(k, &r2);
-    }
-    // ∂λ = (D + μ I)⁻¹ (Jc M⁻¹ ∂r₁ − ∂r₂) (by the proximal iterations for μ > 0), ∂q̈ =
-    // M⁻¹ Jcᵀ ∂λ − M⁻¹ ∂r₁; for τ, ∂r₁ = −I and ∂r₂ = 0.
-    let dlambda_dq = delassus.proximal(&damped, &(jm * r1q - r2q), settings);
-    let dlambda_dv = delassus.proximal(&damped, &(jm * r1v - r2v), settings);
-    let dlambda_dtau = delassus.proximal(&damped, &-jm, settings);
+    let (r1q, r2q, r1v, r2v) = match model.inverse_dynamics_derivatives(q, v, &dynamics.qdd) {
+        Some(rnea) => {
+            let x = (v, &dynamics.qdd, &dynamics.lambda);
+            analytical::residual_partials(&terms, x, constraints, rnea, M::BASE_AXES)
+        }
+        None => dual_partials(model, (q, v), constraints, &dynamics),
+    };
+    // ∂λ = (D + μ I)⁻¹ (Jc M⁻¹ ∂r₁ − ∂r₂) (by the proximal iterations for μ > 0) and
+    // ∂q̈ = M⁻¹ Jcᵀ ∂λ − M⁻¹ ∂r₁, gathered as L = D⁻¹ Jc M⁻¹ (= −∂λ/∂τ, for τ ∂r₁ = −I and
+    // ∂r₂ = 0) and G = M⁻¹ − M⁻¹ Jcᵀ L (= ∂q̈/∂τ): ∂λ = L ∂r₁ − D⁻¹ ∂r₂ and
+    // ∂q̈ = −G ∂r₁ − M⁻¹ Jcᵀ D⁻¹ ∂r₂ (one inverse of M, no solve by it per block).
+    let l = delassus.proximal(&damped, &jm, settings);
+    let g = delassus.mass.inverse() - delassus.minv_jt * l;
+    let (pq, pv) = (
+        delassus.proximal(&damped, &r2q, settings),
+        delassus.proximal(&damped, &r2v, settings),
+    );
     let out = ConstraintDynamicsDerivatives {
         dynamics,
-        ddq_dq: delassus.minv_jt * dlambda_dq - delassus.mass.solve(&r1q),
-        ddq_dv: delassus.minv_jt * dlambda_dv - delassus.mass.solve(&r1v),
-        ddq_dtau: delassus.minv_jt * dlambda_dtau + delassus.mass.inverse(),
-        dlambda_dq,
-        dlambda_dv,
-        dlambda_dtau,
+        ddq_dq: -(g * r1q) - delassus.minv_jt * pq,
+        ddq_dv: -(g * r1v) - delassus.minv_jt * pv,
+        ddq_dtau: g,
+        dlambda_dq: l * r1q - pq,
+        dlambda_dv: l * r1v - pv,
+        dlambda_dtau: -l,
     };
     let motion = [
         out.ddq_dq.as_slice(),

@@ -14,6 +14,7 @@
 //! which the algorithms never see. Each is written once over the scalar (`T: Float`) and
 //! runs on the stack (`K` rows, `NV` velocity entries).
 
+mod analytical;
 mod derivatives;
 mod dynamics;
 mod impulse;
@@ -23,7 +24,7 @@ mod model;
 mod solve;
 
 pub use derivatives::{constraint_dynamics_derivatives, ConstraintDynamicsDerivatives};
-pub use derivatives::{FixedBase, FloatingBase, TangentModel};
+pub use derivatives::{FixedBase, FloatingBase, TangentModel, WithDerivatives};
 pub use dynamics::{constraint_dynamics, ConstraintDynamics};
 pub use impulse::{impulse_dynamics, ImpulseDynamics};
 pub use inverse::{contact_inverse_dynamics, Actuation, ContactInverseDynamics};

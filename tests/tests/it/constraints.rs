@@ -13,6 +13,7 @@ use dynctl_runtime::constraints::{
     Baumgarte, ConstraintSet, ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
 };
 use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FixedBase, FloatingBase};
+use dynctl_runtime::constraints::{ConstraintDynamicsDerivatives, WithDerivatives};
 use dynctl_runtime::nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use dynctl_runtime::{ErrorKind, FloatingFramesModel, FloatingModel, FrameId, FramesModel};
 use dynctl_runtime::{GenericFloatingFramesModel, GenericFramesModel, GenericModel};
@@ -584,7 +585,8 @@ fn constraint_dynamics_derivatives_match_finite_differences() {
     for _ in 0..3 {
         let (q, v, tau) = floating_state(&mut rng, &robot);
         let x = (&q, &v, &tau);
-        let model = FloatingBase(&robot);
+        // The analytical route (the four-bar's below takes the dual one).
+        let model = WithDerivatives(FloatingBase(&robot), robot.generic());
         for reference in [Local, LocalWorldAligned] {
             let label = format!("solo12 four 3D feet {reference:?}");
             let set = feet::<12>(&robot, Contact3D, reference);
@@ -636,4 +638,123 @@ fn constraint_dynamics_derivatives_refuse_what_they_cannot_differentiate() {
     let set = feet::<12>(&robot, Contact3D, Local);
     let e = constraint_dynamics_derivatives(&FloatingBase(&robot), &q, &v, &tau, &set, &exact);
     assert_eq!(e.expect_err("not finite").kind(), ErrorKind::Constraint);
+}
+
+/// Agreement of the analytical and the dual routes of `constraint_dynamics_derivatives`
+/// relative to `1 + ‖∂‖∞` (both exact: roundoff of the solves).
+const ROUTES_TOL: f64 = 1e-9;
+
+/// The six derivatives of `a` and `b` agree to [`ROUTES_TOL`].
+fn assert_same_derivatives<const NV: usize, const K: usize>(
+    label: &str,
+    a: &ConstraintDynamicsDerivatives<f64, NV, K>,
+    b: &ConstraintDynamicsDerivatives<f64, NV, K>,
+) {
+    let pairs = [
+        (a.ddq_dq.as_slice(), b.ddq_dq.as_slice(), "∂q̈/∂q"),
+        (a.ddq_dv.as_slice(), b.ddq_dv.as_slice(), "∂q̈/∂v"),
+        (a.ddq_dtau.as_slice(), b.ddq_dtau.as_slice(), "∂q̈/∂τ"),
+        (a.dlambda_dq.as_slice(), b.dlambda_dq.as_slice(), "∂λ/∂q"),
+        (a.dlambda_dv.as_slice(), b.dlambda_dv.as_slice(), "∂λ/∂v"),
+        (
+            a.dlambda_dtau.as_slice(),
+            b.dlambda_dtau.as_slice(),
+            "∂λ/∂τ",
+        ),
+    ];
+    for (x, y, what) in pairs {
+        let e = max_rel(x, y);
+        assert!(
+            e < ROUTES_TOL,
+            "{label}: {what} of the two routes differ by {e:e}"
+        );
+    }
+    assert!(
+        b.ddq_dq.amax() > 1e-3 && b.dlambda_dq.amax() > 1e-3,
+        "{label}: trivial"
+    );
+}
+
+/// Two feet of Solo12 held to each other (a loop closure on the floating base), the contact
+/// frames offset from the feet, with Baumgarte gains.
+fn feet_loop<const K: usize>(kind: ContactType, reference: ReferenceFrame) -> ConstraintSet<4, K> {
+    let [fl, fr, hl, hr] = FrameId::<4>::all();
+    let gains = Baumgarte::new(30.0, 6.0).expect("valid");
+    let offset = |x: f64| {
+        dynctl_runtime::nalgebra::IsometryMatrix3::from_parts(
+            dynctl_runtime::nalgebra::Translation3::new(x, -0.5 * x, 0.02),
+            dynctl_runtime::nalgebra::Rotation3::from_euler_angles(0.1, x, -0.2),
+        )
+    };
+    let held = RigidConstraintModel::between(kind, fl, fr, reference)
+        .with_placements(offset(0.03), offset(-0.01))
+        .with_baumgarte(gains);
+    let rest = [hl, hr].map(|f| RigidConstraintModel::to_world(kind, f, reference));
+    let all = [held].into_iter().chain(rest).take(K / kind.dimension());
+    ConstraintSet::new(all).expect("K rows")
+}
+
+#[test]
+fn analytical_route_equals_dual_route() {
+    let robot = solo();
+    let mut rng = Rng::new(SEED + 9);
+    let exact = ProximalSettings::default();
+    let gains = Baumgarte::new(50.0, 10.0).expect("valid");
+    let (dual, analytical) = (
+        FloatingBase(&robot),
+        WithDerivatives(FloatingBase(&robot), robot.generic()),
+    );
+    for _ in 0..2 {
+        let (q, v, tau) = floating_state(&mut rng, &robot);
+        for reference in [Local, LocalWorldAligned] {
+            let sets: [(String, ConstraintSet<4, 12>); 4] = [
+                (
+                    "four 3D feet".into(),
+                    feet::<12>(&robot, Contact3D, reference),
+                ),
+                (
+                    "four 3D feet, Baumgarte".into(),
+                    anchored_feet::<12>(&robot, &q, (Contact3D, reference), gains),
+                ),
+                (
+                    "two 6D feet, Baumgarte".into(),
+                    anchored_feet::<12>(&robot, &q, (Contact6D, reference), gains),
+                ),
+                (
+                    "two 6D feet held to each other".into(),
+                    feet_loop::<12>(Contact6D, reference),
+                ),
+            ];
+            let three = feet_loop::<9>(Contact3D, reference);
+            for (name, set) in &sets {
+                let label = format!("solo12 {name} {reference:?}");
+                let a = constraint_dynamics_derivatives(&analytical, &q, &v, &tau, set, &exact);
+                let d = constraint_dynamics_derivatives(&dual, &q, &v, &tau, set, &exact);
+                assert_same_derivatives(&label, &a.expect(&label), &d.expect(&label));
+            }
+            let label = format!("solo12 three 3D feet, two held to each other {reference:?}");
+            let a = constraint_dynamics_derivatives(&analytical, &q, &v, &tau, &three, &exact);
+            let d = constraint_dynamics_derivatives(&dual, &q, &v, &tau, &three, &exact);
+            assert_same_derivatives(&label, &a.expect(&label), &d.expect(&label));
+        }
+    }
+    // A fixed base: the four-bar's damped loop.
+    let arm = four_bar();
+    let damped = ProximalSettings::new(1e-8, 200, 1e-14).expect("valid settings");
+    let (dual, analytical) = (
+        FixedBase(&arm),
+        WithDerivatives(FixedBase(&arm), arm.generic()),
+    );
+    for crank in [0.3, -0.7] {
+        let q = closed(&arm, crank);
+        let v = SVector::<f64, 3>::from_fn(|_, _| rng.uniform(-0.5, 0.5));
+        let tau = SVector::<f64, 3>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        for reference in [Local, LocalWorldAligned] {
+            let label = format!("four-bar {reference:?} loop at {crank}");
+            let set = closure(reference, Some(gains));
+            let a = constraint_dynamics_derivatives(&analytical, &q, &v, &tau, &set, &damped);
+            let d = constraint_dynamics_derivatives(&dual, &q, &v, &tau, &set, &damped);
+            assert_same_derivatives(&label, &a.expect(&label), &d.expect(&label));
+        }
+    }
 }

@@ -17,7 +17,7 @@ use dynctl_runtime::constraints::{
     ReferenceFrame, RigidConstraintModel,
 };
 use dynctl_runtime::constraints::{constraint_dynamics_derivatives, ConstraintDynamicsDerivatives};
-use dynctl_runtime::constraints::{FixedBase, FloatingBase, TangentModel};
+use dynctl_runtime::constraints::{FixedBase, FloatingBase, TangentModel, WithDerivatives};
 use dynctl_runtime::nalgebra::{IsometryMatrix3, Rotation3, Translation3};
 use dynctl_runtime::{FloatingFramesModel, FramesModel, GenericFloatingModel};
 use dynctl_runtime::{FloatingModel, GenericModel, RobotModel};
@@ -464,7 +464,7 @@ fn fixed<const N: usize, const F: usize, const K: usize>(
     compare::<_, N, N, F, K>(
         case,
         robot.frame_names(),
-        &FixedBase(&robot),
+        &WithDerivatives(FixedBase(&robot), robot.generic()),
         (&perm, &perm),
         reference,
         rec,
@@ -488,7 +488,7 @@ fn floating<const NQ: usize, const NV: usize, const F: usize, const K: usize>(
     compare::<_, NQ, NV, F, K>(
         case,
         robot.frame_names(),
-        &FloatingBase(&robot),
+        &WithDerivatives(FloatingBase(&robot), robot.generic()),
         (&perm_q, &perm_v),
         reference,
         rec,
