@@ -196,6 +196,68 @@ fn bench_solves(c: &mut Criterion, states: &[FloatingArguments<f64, 19, 18>]) {
     group.finish();
 }
 
+/// TALOS's two 6D soles (LOCAL), generic model, both routes of the derivatives: when the
+/// environment names its URDF in `DYNCTL_TALOS_URDF` (example-robot-data's
+/// `talos_reduced.urdf`), else a note.
+fn bench_talos(c: &mut Criterion) {
+    let Ok(path) = std::env::var("DYNCTL_TALOS_URDF") else {
+        eprintln!("talos_soles: skipped (set DYNCTL_TALOS_URDF to example-robot-data's talos_reduced.urdf)");
+        return;
+    };
+    let floating = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(path, floating).expect("TALOS loads").model;
+    let talos = GenericFloatingModel::<39, 38>::new(model)
+        .and_then(|g| g.with_frames(["left_sole_link", "right_sole_link"]))
+        .expect("TALOS with its soles");
+    let soles = FrameId::<2>::all()
+        .map(|f| RigidConstraintModel::to_world(ContactType::Contact6D, f, ReferenceFrame::Local));
+    let (set, exact) = (
+        ConstraintSet::<2, 12>::new(soles).expect("12 rows"),
+        ProximalSettings::default(),
+    );
+    let mut rng = Rng::new(28);
+    let states: Vec<_> = (0..STATES)
+        .map(|_| {
+            let mut s = rng.floating_arguments(&talos);
+            s.tau.fixed_rows_mut::<6>(0).fill(0.0);
+            s
+        })
+        .collect();
+    let mut group = c.benchmark_group("talos_soles");
+    let analytical = WithDerivatives(FloatingBase(&talos), talos.generic());
+    let dual = FloatingBase(&talos);
+    let mut k = 0;
+    group.bench_function("constraint_dynamics_derivatives/generic", |b| {
+        b.iter(|| {
+            let s = &states[k];
+            k = (k + 1) % STATES;
+            let (q, v) = (black_box(&s.q), black_box(&s.v));
+            black_box(constraint_dynamics_derivatives(
+                &analytical,
+                q,
+                v,
+                &s.tau,
+                &set,
+                &exact,
+            ))
+        })
+    });
+    group.bench_function("constraint_dynamics_derivatives_dual/generic", |b| {
+        b.iter(|| {
+            let s = &states[k];
+            k = (k + 1) % STATES;
+            let (q, v) = (black_box(&s.q), black_box(&s.v));
+            black_box(constraint_dynamics_derivatives(
+                &dual, q, v, &s.tau, &set, &exact,
+            ))
+        })
+    });
+    group.finish();
+}
+
 fn benches(c: &mut Criterion) {
     let floating = ParseOptions {
         floating_base: true,
@@ -218,6 +280,7 @@ fn benches(c: &mut Criterion) {
     bench_model(c, ("generated", &Solo12, &Solo12), &states);
     bench_model(c, ("generic", &generic, generic.generic()), &states);
     bench_solves(c, &states);
+    bench_talos(c);
 }
 
 fn config() -> Criterion {
