@@ -2,7 +2,8 @@
 //! four 3D feet: `constraint_dynamics` from a state (the fused `frames_dynamics_terms` plus
 //! the solve), generated and generic model, and the solve alone given the terms; the same for
 //! `impulse_dynamics` and `contact_inverse_dynamics`; and `constraint_dynamics_derivatives`
-//! from a state, generated and generic.
+//! from a state, generated and generic, by the analytical route (`WithDerivatives`, the
+//! model's inverse-dynamics derivatives) and by the dual one (`_dual`).
 //!
 //! `cargo bench -p dynctl-benches --bench constraints`
 
@@ -16,9 +17,10 @@ use dynctl_runtime::constraints::{
     constraint_dynamics, contact_inverse_dynamics, impulse_dynamics, Actuation, ConstraintSet,
     ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
 };
-use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase};
+use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase, WithDerivatives};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{Dual, FloatingFramesModel, FrameId, GenericFloatingModel};
+use dynctl_runtime::GenericFloatingModel;
+use dynctl_runtime::{Dual, FloatingDerivativeModel, FloatingFramesModel, FrameId};
 use dynctl_test_dispatch::FloatingArguments;
 use dynctl_tests::{workspace_path, Rng};
 
@@ -26,7 +28,8 @@ robot_model!(
     "../robots/solo12.urdf",
     name = Solo12,
     floating_base = true,
-    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"],
+    derivatives = true
 );
 
 /// Random states cycled through by each benchmark.
@@ -39,11 +42,11 @@ fn feet() -> ConstraintSet<4, 12> {
     ConstraintSet::new(feet).expect("12 rows")
 }
 
-/// `constraint_dynamics` from `(q, v, τ)` on `robot` (terms and solve).
-fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
+/// `constraint_dynamics` from `(q, v, τ)` on `robot` (terms and solve), and its derivatives
+/// by both routes (the analytical one with `derivatives`' inverse-dynamics derivatives).
+fn bench_model<R: FloatingFramesModel<19, 18, 4>, D: FloatingDerivativeModel<19, 18>>(
     c: &mut Criterion,
-    label: &str,
-    robot: &R,
+    (label, robot, derivatives): (&str, &R, &D),
     states: &[FloatingArguments<f64, 19, 18>],
 ) {
     let (set, exact) = (feet(), ProximalSettings::default());
@@ -57,9 +60,28 @@ fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
             black_box(constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact))
         })
     });
-    let model = FloatingBase(robot);
+    let analytical = WithDerivatives(FloatingBase(robot), derivatives);
     group.bench_function(
         BenchmarkId::new("constraint_dynamics_derivatives", label),
+        |b| {
+            b.iter(|| {
+                let s = &states[k];
+                k = (k + 1) % STATES;
+                let (q, v) = (black_box(&s.q), black_box(&s.v));
+                black_box(constraint_dynamics_derivatives(
+                    &analytical,
+                    q,
+                    v,
+                    &s.tau,
+                    &set,
+                    &exact,
+                ))
+            })
+        },
+    );
+    let model = FloatingBase(robot);
+    group.bench_function(
+        BenchmarkId::new("constraint_dynamics_derivatives_dual", label),
         |b| {
             b.iter(|| {
                 let s = &states[k];
@@ -174,6 +196,68 @@ fn bench_solves(c: &mut Criterion, states: &[FloatingArguments<f64, 19, 18>]) {
     group.finish();
 }
 
+/// TALOS's two 6D soles (LOCAL), generic model, both routes of the derivatives: when the
+/// environment names its URDF in `DYNCTL_TALOS_URDF` (example-robot-data's
+/// `talos_reduced.urdf`), else a note.
+fn bench_talos(c: &mut Criterion) {
+    let Ok(path) = std::env::var("DYNCTL_TALOS_URDF") else {
+        eprintln!("talos_soles: skipped (set DYNCTL_TALOS_URDF to example-robot-data's talos_reduced.urdf)");
+        return;
+    };
+    let floating = ParseOptions {
+        floating_base: true,
+        ..ParseOptions::default()
+    };
+    let model = load_model_with(path, floating).expect("TALOS loads").model;
+    let talos = GenericFloatingModel::<39, 38>::new(model)
+        .and_then(|g| g.with_frames(["left_sole_link", "right_sole_link"]))
+        .expect("TALOS with its soles");
+    let soles = FrameId::<2>::all()
+        .map(|f| RigidConstraintModel::to_world(ContactType::Contact6D, f, ReferenceFrame::Local));
+    let (set, exact) = (
+        ConstraintSet::<2, 12>::new(soles).expect("12 rows"),
+        ProximalSettings::default(),
+    );
+    let mut rng = Rng::new(28);
+    let states: Vec<_> = (0..STATES)
+        .map(|_| {
+            let mut s = rng.floating_arguments(&talos);
+            s.tau.fixed_rows_mut::<6>(0).fill(0.0);
+            s
+        })
+        .collect();
+    let mut group = c.benchmark_group("talos_soles");
+    let analytical = WithDerivatives(FloatingBase(&talos), talos.generic());
+    let dual = FloatingBase(&talos);
+    let mut k = 0;
+    group.bench_function("constraint_dynamics_derivatives/generic", |b| {
+        b.iter(|| {
+            let s = &states[k];
+            k = (k + 1) % STATES;
+            let (q, v) = (black_box(&s.q), black_box(&s.v));
+            black_box(constraint_dynamics_derivatives(
+                &analytical,
+                q,
+                v,
+                &s.tau,
+                &set,
+                &exact,
+            ))
+        })
+    });
+    group.bench_function("constraint_dynamics_derivatives_dual/generic", |b| {
+        b.iter(|| {
+            let s = &states[k];
+            k = (k + 1) % STATES;
+            let (q, v) = (black_box(&s.q), black_box(&s.v));
+            black_box(constraint_dynamics_derivatives(
+                &dual, q, v, &s.tau, &set, &exact,
+            ))
+        })
+    });
+    group.finish();
+}
+
 fn benches(c: &mut Criterion) {
     let floating = ParseOptions {
         floating_base: true,
@@ -193,9 +277,10 @@ fn benches(c: &mut Criterion) {
             s
         })
         .collect();
-    bench_model(c, "generated", &Solo12, &states);
-    bench_model(c, "generic", &generic, &states);
+    bench_model(c, ("generated", &Solo12, &Solo12), &states);
+    bench_model(c, ("generic", &generic, generic.generic()), &states);
     bench_solves(c, &states);
+    bench_talos(c);
 }
 
 fn config() -> Criterion {
