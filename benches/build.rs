@@ -1,4 +1,5 @@
-//! Generates TALOS (reduced, 32 joints on a free-flying base) from example-robot-data, found
+//! Generates TALOS (reduced, 32 joints on a free-flying base, with its two soles as frames for
+//! the constrained-dynamics rows) from example-robot-data, found
 //! through the Python venv of the Pinocchio tests, for the paired benchmark, when
 //! `DYNCTL_BENCH_TALOS` is set (`scripts/bench-paired.sh` sets it): its 45k generated lines
 //! would otherwise be compiled and linted by every workspace build. Without it, or without
@@ -8,6 +9,10 @@ use std::process::Command;
 
 /// The example-robot-data file of TALOS (reduced: the arms' and legs' joints, no fingers).
 const TALOS: &str = "erd:talos_data/robots/talos_reduced.urdf";
+
+/// TALOS's soles: the frames of its `FloatingFramesModel`, each held by a 6D contact in the
+/// paired benchmark's constrained-dynamics rows.
+const TALOS_SOLES: [&str; 2] = ["left_sole_link", "right_sole_link"];
 
 /// The environment variable that opts TALOS in.
 const OPT_IN: &str = "DYNCTL_BENCH_TALOS";
@@ -52,6 +57,7 @@ fn talos() -> Result<PathBuf, String> {
     dynctl_codegen::Builder::new(&urdf)
         .name("Talos")
         .floating_base(true)
+        .frames(TALOS_SOLES)
         .out_dir(out_dir)
         .file_name("talos.rs")
         .generate()

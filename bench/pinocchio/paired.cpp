@@ -4,6 +4,7 @@
 //
 //   harness-paired URDF TIP --cache DIR [--cg-flags "FLAG ..."] [--states S] [--seed K]
 //                  [--threads T] [--generate-only] [--floating-base] [--no-cg]
+//                  [--contacts KIND:REFERENCE:FRAME,FRAME,...]
 //
 // Start-up (never timed): loads URDF (mimic joints as independent joints, like dynctl; with
 // --floating-base on a JointModelFreeFlyer root joint, like dynctl's --floating-base), draws S
@@ -18,7 +19,23 @@
 //                                   (n calibrated at the first request so that a sub-batch
 //                                   takes MS/SUB ms); answers the median ns per call of the
 //                                   sub-batches, in this thread's CPU time
+//   check FUNCTION X...             one untimed call at the state X (q, v, tau: nq + 2 nv
+//                                   numbers, Pinocchio's joint order) of constraint_dynamics
+//                                   (answers q̈ then λ, data.lambda_c) or
+//                                   constraint_dynamics_derivatives (answers ∂q̈/∂q, ∂q̈/∂v,
+//                                   ∂q̈/∂τ, ∂λ/∂q, ∂λ/∂v, ∂λ/∂τ, each row-major), for the
+//                                   driver's check against dynctl before the rounds
 //   quit
+//
+// --contacts: the constraint set of the constrained-dynamics rows, one RigidConstraintModel of
+// KIND (3D = CONTACT_3D, 6D = CONTACT_6D) per FRAME with the world (joint1 = the frame's parent
+// joint, joint1_placement = the frame's placement, joint2 = 0 at the identity), in REFERENCE
+// (LOCAL or LOCAL_WORLD_ALIGNED), no Baumgarte gains (Kp = Kd = 0), and the default
+// ProximalSettings (mu = 0, one iteration: the exact solve); initConstraintDynamics once at
+// start-up (its allocation, as Data's), then `constraint_dynamics` times
+// constraintDynamics(model, data, q, v, tau, models, datas, settings) and
+// `constraint_dynamics_derivatives` times it followed by computeConstraintDynamicsDerivatives
+// (which needs it at the same state), as dynctl's constraint_dynamics_derivatives does both.
 //
 // COLUMN is `pinocchio` (the `pin` wheel's compiled library, as a user links it),
 // `pinocchio_cg`, or `pinocchio_par`: Pinocchio's own batching, `rneaInParallel` /
@@ -26,7 +43,8 @@
 // (the columns of nq × S and nv × S matrices), timed in wall-clock time (the thread's CPU clock
 // would count one thread of T) and answered per state; `-` for the functions it lacks (it has
 // τ and q̈ only); FUNCTION is dynctl's name (inverse_dynamics, mass_matrix, forward_dynamics,
-// mass_matrix_inverse, jacobian) or rnea_derivatives / aba_derivatives. A CG call is what
+// mass_matrix_inverse, jacobian, constraint_dynamics, constraint_dynamics_derivatives) or
+// rnea_derivatives / aba_derivatives. A CG call is what
 // Pinocchio's CodeGen*::evalFunction does: pack the inputs, the library's forward-zero function,
 // unpack the outputs (upper triangles for M and M⁻¹, row-major blocks for the derivatives).
 //
@@ -34,6 +52,8 @@
 
 #include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/constrained-dynamics-derivatives.hpp>
+#include <pinocchio/algorithm/constrained-dynamics.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
@@ -68,6 +88,8 @@ using Data = pin::Data;
 using VectorXd = Eigen::VectorXd;
 using MatrixXd = Eigen::MatrixXd;
 using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using ConstraintModels = PINOCCHIO_STD_VECTOR_WITH_EIGEN_ALLOCATOR(pin::RigidConstraintModel);
+using ConstraintDatas = PINOCCHIO_STD_VECTOR_WITH_EIGEN_ALLOCATOR(pin::RigidConstraintData);
 using bench::do_not_optimize;
 using bench::fail;
 using bench::State;
@@ -139,11 +161,12 @@ void unpack_blocks(const VectorXd& y, Outputs& o) {
 // ---------------------------------------------------------------------------------------------
 // The benchmark's functions, resolved from their names once per request (no string compare in
 // the timed loops).
-enum class Fn { Tau, M, Qdd, Minv, J, DTau, DQdd };
-constexpr int FN_COUNT = 7;
-const char* const FN_NAMES[FN_COUNT] = {"inverse_dynamics",    "mass_matrix", "forward_dynamics",
-                                        "mass_matrix_inverse", "jacobian",    "rnea_derivatives",
-                                        "aba_derivatives"};
+enum class Fn { Tau, M, Qdd, Minv, J, DTau, DQdd, Cd, DCd };
+constexpr int FN_COUNT = 9;
+const char* const FN_NAMES[FN_COUNT] = {
+    "inverse_dynamics", "mass_matrix",         "forward_dynamics",
+    "mass_matrix_inverse", "jacobian",         "rnea_derivatives",
+    "aba_derivatives",  "constraint_dynamics", "constraint_dynamics_derivatives"};
 
 bool parse_fn(const std::string& name, Fn& f) {
   for (int i = 0; i < FN_COUNT; ++i)
@@ -167,6 +190,40 @@ struct Bench {
   std::unique_ptr<pin::ModelPool> pool;
   std::size_t threads = 2;
   MatrixXd batch_q, batch_v, batch_a, batch_tau, batch_out;
+  // The constraint set of the constrained-dynamics rows (--contacts; empty without it).
+  ConstraintModels contacts;
+  ConstraintDatas contact_datas;
+  pin::ProximalSettings prox;  // the default: mu = 0, one iteration (the exact solve)
+
+  // --contacts KIND:REFERENCE:FRAME,...: one constraint with the world per frame.
+  void make_contacts(const std::string& spec) {
+    const auto a = spec.find(':'), b = spec.find(':', a + 1);
+    if (a == std::string::npos || b == std::string::npos)
+      fail("--contacts: expected KIND:REFERENCE:FRAME,..., got '" + spec + "'");
+    const std::string kind = spec.substr(0, a), reference = spec.substr(a + 1, b - a - 1);
+    if (kind != "3D" && kind != "6D") fail("--contacts: KIND is 3D or 6D, got '" + kind + "'");
+    if (reference != "LOCAL" && reference != "LOCAL_WORLD_ALIGNED")
+      fail("--contacts: REFERENCE is LOCAL or LOCAL_WORLD_ALIGNED, got '" + reference + "'");
+    const auto type = kind == "3D" ? pin::CONTACT_3D : pin::CONTACT_6D;
+    const auto frame = reference == "LOCAL" ? pin::LOCAL : pin::LOCAL_WORLD_ALIGNED;
+    std::istringstream names(spec.substr(b + 1));
+    for (std::string name; std::getline(names, name, ',');) {
+      if (!model.existFrame(name)) fail("--contacts: no frame '" + name + "'");
+      const pin::Frame& f = model.frames[model.getFrameId(name)];
+      contacts.emplace_back(type, model, f.parentJoint, f.placement, frame);
+      contact_datas.emplace_back(contacts.back());
+    }
+    if (contacts.empty()) fail("--contacts: no frame in '" + spec + "'");
+    pin::initConstraintDynamics(model, data, contacts, contact_datas);
+  }
+
+  // The constrained dynamics at s (and its derivatives with `derivatives`).
+  void constrained(const State& s, bool derivatives) {
+    if (contacts.empty()) fail("constraint_dynamics: no --contacts");
+    pin::constraintDynamics(model, data, s.q, s.v, s.tau, contacts, contact_datas, prox);
+    if (derivatives)
+      pin::computeConstraintDynamicsDerivatives(model, data, contacts, contact_datas, prox);
+  }
 
   void make_pool(std::size_t t) {
     threads = t;
@@ -211,6 +268,16 @@ struct Bench {
         pin::computeABADerivatives(model, data, s.q, s.v, s.tau);
         do_not_optimize(data.ddq_dq);
         break;
+      case Fn::Cd:
+        constrained(s, false);
+        do_not_optimize(data.ddq);
+        do_not_optimize(data.lambda_c);
+        break;
+      case Fn::DCd:
+        constrained(s, true);
+        do_not_optimize(data.ddq_dq);
+        do_not_optimize(data.dlambda_dq);
+        break;
     }
   }
 
@@ -221,6 +288,7 @@ struct Bench {
       case Fn::Tau: case Fn::DTau: pack(c.x, {&s.q, &s.v, &s.a}); break;
       case Fn::Qdd: case Fn::DQdd: pack(c.x, {&s.q, &s.v, &s.tau}); break;
       case Fn::M: case Fn::Minv: case Fn::J: pack(c.x, {&s.q}); break;
+      case Fn::Cd: case Fn::DCd: fail("no CppADCodeGen library of the constrained dynamics");
     }
     c.eval();
     switch (f) {
@@ -228,6 +296,7 @@ struct Bench {
       case Fn::M: case Fn::Minv: unpack_upper(c.y, o.a); break;
       case Fn::J: o.a = Eigen::Map<const MatrixXd>(c.y.data(), 6, model.nv); break;
       case Fn::DTau: case Fn::DQdd: unpack_blocks(c.y, o); break;
+      case Fn::Cd: case Fn::DCd: break;
     }
     do_not_optimize(o);
   }
@@ -255,6 +324,7 @@ Outputs plain_outputs(Bench& b, Fn f) {
     case Fn::J: o.a = b.out[int(Fn::J)].a; break;
     case Fn::DTau: o.a = d.dtau_dq; o.b = d.dtau_dv; o.c = d.M; break;
     case Fn::DQdd: o.a = d.ddq_dq; o.b = d.ddq_dv; o.c = d.Minv; break;
+    case Fn::Cd: case Fn::DCd: break;  // no CG library to check (answered by `check`)
   }
   return o;
 }
@@ -404,6 +474,40 @@ double window(Column& col, double ms, int sub, int n_states, Body&& body,
   return (m % 2) ? per_call[m / 2] : 0.5 * (per_call[m / 2 - 1] + per_call[m / 2]);
 }
 
+void print_row_major(const MatrixXd& m) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %.17g", m(i, j));
+}
+
+// `check FUNCTION X...`: one untimed constrained-dynamics call at the state X (q, v, tau), its
+// results on one line (see the header).
+void check(Bench& b, std::istringstream& in) {
+  std::string f;
+  Fn fn;
+  if (!(in >> f) || !parse_fn(f, fn) || (fn != Fn::Cd && fn != Fn::DCd))
+    fail("check: expected constraint_dynamics or constraint_dynamics_derivatives, got '" + f +
+         "'");
+  State s;
+  s.q.resize(b.model.nq);
+  s.v.resize(b.model.nv);
+  s.tau.resize(b.model.nv);
+  for (VectorXd* x : {&s.q, &s.v, &s.tau})
+    for (Eigen::Index i = 0; i < x->size(); ++i)
+      if (!(in >> (*x)[i])) fail("check: expected nq + 2 nv numbers");
+  b.constrained(s, fn == Fn::DCd);
+  const Data& d = b.data;
+  if (fn == Fn::Cd) {
+    for (const VectorXd* x : {&d.ddq, &d.lambda_c})
+      for (Eigen::Index i = 0; i < x->size(); ++i) std::printf(" %.17g", (*x)[i]);
+  } else {
+    for (const MatrixXd* m : {&d.ddq_dq, &d.ddq_dv, &d.ddq_dtau, &d.dlambda_dq, &d.dlambda_dv,
+                              &d.dlambda_dtau})
+      print_row_major(*m);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
 // One request line; returns false on `quit` or end of input.
 bool serve_one(Bench& b, std::map<std::string, Column>& cols, const std::string& line) {
   std::istringstream in(line);
@@ -413,8 +517,12 @@ bool serve_one(Bench& b, std::map<std::string, Column>& cols, const std::string&
   in >> verb;
   if (verb.empty()) return true;
   if (verb == "quit") return false;
+  if (verb == "check") {
+    check(b, in);
+    return true;
+  }
   if (verb != "window" || !(in >> column >> f >> ms >> sub) || ms <= 0 || sub <= 0)
-    fail("bad request '" + line + "' (expected: window COLUMN FUNCTION MS SUB)");
+    fail("bad request '" + line + "' (expected: window COLUMN FUNCTION MS SUB, or check)");
   Fn fn;
   if (!parse_fn(f, fn)) fail("unknown function '" + f + "'");
   const int ns = static_cast<int>(b.states.size());
@@ -443,7 +551,7 @@ bool serve_one(Bench& b, std::map<std::string, Column>& cols, const std::string&
 
 // ---------------------------------------------------------------------------------------------
 struct Options {
-  std::string urdf, tip, cache;
+  std::string urdf, tip, cache, contacts;
   std::string cg_flags = "-O3 -march=native";
   int n_states = 256;
   int threads = 2;
@@ -470,12 +578,14 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--generate-only") o.generate_only = true;
     else if (a == "--floating-base") o.floating_base = true;
     else if (a == "--no-cg") o.no_cg = true;
+    else if (a == "--contacts") o.contacts = value();
     else if (!a.empty() && a[0] == '-') fail("unknown option '" + a + "'");
     else pos.push_back(a);
   }
   if (pos.size() != 2 || o.cache.empty())
     fail("usage: harness-paired URDF TIP --cache DIR [--cg-flags FLAGS] [--states S] "
-         "[--seed K] [--threads T] [--generate-only] [--floating-base] [--no-cg]");
+         "[--seed K] [--threads T] [--generate-only] [--floating-base] [--no-cg] "
+         "[--contacts KIND:REFERENCE:FRAME,...]");
   if (o.n_states <= 0) fail("--states must be positive");
   if (o.threads <= 0) fail("--threads must be positive");
   if (split_flags(o.cg_flags).empty()) fail("--cg-flags is empty");
@@ -493,7 +603,13 @@ std::string ready_json(const Bench& b, const Options& o, const Generation& g,
     << "\", \"cxxflags\": \"" << HARNESS_CXXFLAGS << "\", \"cg_flags\": \"" << o.cg_flags
     << "\", \"generated_now\": " << (g.generated_now ? "true" : "false")
     << ", \"states\": " << b.states.size() << ", \"threads\": " << b.threads
-    << ", \"libraries\": {";
+    << ", \"contacts\": \"" << o.contacts << "\", \"joint_names\": [";
+  // The joints after the universe (and the free flyer): the driver's permutation to dynctl's
+  // order.
+  const char* sep = "";
+  for (pin::JointIndex i = 1; i < b.model.joints.size(); ++i)
+    if (b.model.joints[i].nv() == 1) j << sep << "\"" << b.model.names[i] << "\"", sep = ", ";
+  j << "], \"libraries\": {";
   for (std::size_t i = 0; i < g.libs.size(); ++i)
     j << (i ? ", " : "") << "\"" << g.libs[i].function << "\": {\"tape_s\": " << g.libs[i].tape_s
       << ", \"build_s\": " << g.libs[i].build_s << "}";
@@ -515,6 +631,7 @@ int main(int argc, char** argv) {
   b.data = Data(b.model);
   b.states = bench::draw_states(b.model, opt.n_states, opt.seed);
   b.size_outputs();
+  if (!opt.contacts.empty()) b.make_contacts(opt.contacts);
 
   ::mkdir(opt.cache.c_str(), 0755);
   Generation g;

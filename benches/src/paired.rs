@@ -74,6 +74,13 @@ const CG_TARGET_ROWS: [&str; 4] = [
     "mass_matrix_inverse",
 ];
 
+/// The constrained-dynamics rows of a floating-base robot with contacts (row, symbol, issue 27's
+/// target: generated ≥ this × Pinocchio's `constraintDynamics` / its derivatives).
+const CONSTRAINT_ROWS: [(&str, &str, f64); 2] = [
+    ("constraint_dynamics", "q̈, λ", 3.0),
+    ("constraint_dynamics_derivatives", "∂(q̈, λ)/∂(q, v, τ)", 2.0),
+];
+
 /// The q-quantile of `v` (linear interpolation between order statistics).
 pub fn quantile(v: &[f64], q: f64) -> Option<f64> {
     let mut s: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
@@ -364,6 +371,44 @@ fn targets(o: &mut String, robots: &[Value]) {
     }
 }
 
+/// The constrained dynamics of the robots that have the rows: medians, per-round ratios, the
+/// target and the check against Pinocchio at the same states (`constraint_check`).
+fn constraint_table(o: &mut String, robots: &[Value]) {
+    let _ = writeln!(
+        o,
+        "| robot | contacts | function | generated ns | generic ns | Pinocchio ns \
+         | generic / generated | Pinocchio / generated | target | vs Pinocchio (max rel. error) |"
+    );
+    let _ = writeln!(o, "|---|---|---|---:|---:|---:|---:|---:|---|---:|");
+    for robot in robots {
+        let name = robot["robot"].as_str().unwrap_or("?");
+        let contacts = robot["contacts"].as_str().unwrap_or("?");
+        for (row, symbol, target) in CONSTRAINT_ROWS {
+            let Some(generated) = values(robot, row, "generated") else {
+                continue;
+            };
+            let med = |c: &str| values(robot, row, c).and_then(|v| quantile(&v, 0.5));
+            let pin = speedup(robot, row, "pinocchio", "generated");
+            let verdict = match pin {
+                Some((m, _, _)) if m >= target => format!("≥ {target}×: **met**"),
+                Some(_) => format!("≥ {target}×: **not met**"),
+                None => "–".into(),
+            };
+            let check = robot["constraint_check"][row].as_f64();
+            let _ = writeln!(
+                o,
+                "| {name} | {contacts} | {symbol} ({row}) | {} | {} | {} | {} | {} | {verdict} | {} |",
+                ns(quantile(&generated, 0.5)),
+                ns(med("generic")),
+                ns(med("pinocchio")),
+                ratio_cell(speedup(robot, row, "generic", "generated")),
+                ratio_cell(pin),
+                check.map_or("–".into(), |e| format!("{e:.1e}")),
+            );
+        }
+    }
+}
+
 /// The whole report of one paired run.
 pub fn report(doc: &Value) -> String {
     let robots = doc["robots"].as_array().cloned().unwrap_or_default();
@@ -384,6 +429,15 @@ pub fn report(doc: &Value) -> String {
     speed_table(&mut o, &robots);
     o.push('\n');
     targets(&mut o, &robots);
+    let _ = writeln!(
+        o,
+        "\nConstrained dynamics (a contact per listed frame with the world, LOCAL_WORLD_ALIGNED, \
+         no Baumgarte term, the exact solve mu = 0); dynctl from a state (the fused \
+         frames_dynamics_terms, then the solve); Pinocchio: constraintDynamics after \
+         initConstraintDynamics at start-up, the derivatives row with \
+         computeConstraintDynamicsDerivatives after it:\n"
+    );
+    constraint_table(&mut o, &robots);
     let _ = writeln!(
         o,
         "\nMany states per call: ns per state, {} states per batch call; the thread columns in \
@@ -467,6 +521,31 @@ mod tests {
         // f64 lanes: 800 operations per state in 15 ns (the median) at 2 GHz, 26.67 per cycle
         // against 4 lanes × 4.
         assert!(r.contains("| 26.67 (167 % of 16) |"), "{r}");
+    }
+
+    #[test]
+    fn constraint_rows_show_their_target_and_check() {
+        let doc = serde_json::json!({
+            "settings": {"rounds": 2, "warmup": 0, "window_ms": 10.0, "sub": 5, "states": 64},
+            "robots": [{"robot": "solo12", "contacts": "3D:LOCAL_WORLD_ALIGNED:FL_FOOT",
+                        "constraint_check": {"constraint_dynamics": 3e-14},
+                        "rows": {
+                "constraint_dynamics": {"generated": [10.0, 20.0], "pinocchio": [40.0, 40.0]},
+                "constraint_dynamics_derivatives": {"generated": [10.0, 10.0],
+                                                    "pinocchio": [15.0, 15.0]}
+            }}, {"robot": "ur5", "rows": {}}]
+        });
+        let r = report(&doc);
+        // Per-round ratios 4× and 2×: the median 3× meets the ≥ 3× target.
+        assert!(
+            r.contains("| solo12 | 3D:LOCAL_WORLD_ALIGNED:FL_FOOT | q̈, λ (constraint_dynamics) | 15.0 | – | 40.0 | – | 3.00× (2.50–3.50) | ≥ 3×: **met** | 3.0e-14 |"),
+            "{r}"
+        );
+        assert!(
+            r.contains("| 1.50× (1.50–1.50) | ≥ 2×: **not met** | – |"),
+            "{r}"
+        );
+        assert!(!r.contains("| ur5 | ? |"), "{r}");
     }
 
     #[test]
