@@ -30,6 +30,13 @@
 //! from `dynctl_codegen::stats`) and the core clock measured on a chain of dependent integer
 //! additions (`clock_ghz`), for operations per cycle.
 //!
+//! The floating-base robots also have the constrained-dynamics rows (issue 27): Solo12's four
+//! feet as 3D point contacts, TALOS's two soles as 6D contacts, with the world, in
+//! `LOCAL_WORLD_ALIGNED`, solved exactly; dynctl's `constraint_dynamics` from a state (the fused
+//! `frames_dynamics_terms`, then the solve) and `constraint_dynamics_derivatives` against
+//! Pinocchio's `constraintDynamics` and `computeConstraintDynamicsDerivatives` (the harness's
+//! `--contacts`), after a check that both sides agree at the same states ([`Contacts`]).
+//!
 //! Writes every window's value (`FILE`, default `target/paired.json`); `bench-table --paired
 //! FILE` turns them into medians and per-round ratios. `scripts/bench-paired.sh` builds and runs
 //! everything. Without `--pinocchio`, only the Rust columns.
