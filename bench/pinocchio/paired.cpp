@@ -474,7 +474,8 @@ double window(Column& col, double ms, int sub, int n_states, Body&& body,
   return (m % 2) ? per_call[m / 2] : 0.5 * (per_call[m / 2 - 1] + per_call[m / 2]);
 }
 
-void print_row_major(const MatrixXd& m) {
+template <typename Derived>
+void print_row_major(const Eigen::MatrixBase<Derived>& m) {
   for (Eigen::Index i = 0; i < m.rows(); ++i)
     for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %.17g", m(i, j));
 }
@@ -500,9 +501,8 @@ void check(Bench& b, std::istringstream& in) {
     for (const VectorXd* x : {&d.ddq, &d.lambda_c})
       for (Eigen::Index i = 0; i < x->size(); ++i) std::printf(" %.17g", (*x)[i]);
   } else {
-    for (const MatrixXd* m : {&d.ddq_dq, &d.ddq_dv, &d.ddq_dtau, &d.dlambda_dq, &d.dlambda_dv,
-                              &d.dlambda_dtau})
-      print_row_major(*m);
+    print_row_major(d.ddq_dq), print_row_major(d.ddq_dv), print_row_major(d.ddq_dtau);
+    print_row_major(d.dlambda_dq), print_row_major(d.dlambda_dv), print_row_major(d.dlambda_dtau);
   }
   std::printf("\n");
   std::fflush(stdout);
