@@ -950,21 +950,22 @@ impl JointOrder {
 }
 
 /// `max |ours − theirs| / max(1, max |theirs|)` of a matrix with `rows` rows whose rows
-/// (`row_base`: `Some(base)` for rows in v's joint order) and columns (v's order) the harness
-/// puts in its order; `theirs` is row-major.
+/// (`row_base`) and columns (`col_base`) the harness puts in its joint order when they are
+/// `Some(base)` (v's entries, `base` of them first); `theirs` is row-major.
 fn relative_error(
     ours: &[f64],
     theirs: &[f64],
     rows: usize,
     (order, row_base): (&JointOrder, Option<usize>),
-    base: usize,
+    col_base: Option<usize>,
 ) -> f64 {
     let cols = ours.len() / rows;
     let (mut e, mut scale) = (0.0f64, 1.0f64);
     for c in 0..cols {
         for r in 0..rows {
             let tr = row_base.map_or(r, |b| order.index(b, r));
-            let t = theirs[tr * cols + order.index(base, c)];
+            let tc = col_base.map_or(c, |b| order.index(b, c));
+            let t = theirs[tr * cols + tc];
             e = e.max((ours[c * rows + r] - t).abs());
             scale = scale.max(t.abs());
         }
@@ -996,8 +997,20 @@ where
         let out = constraint_dynamics(&terms, &x.v, &x.tau, &contacts.set, &exact)
             .map_err(|e| format!("constraint_dynamics: {e}"))?;
         let theirs = harness.check("constraint_dynamics", &state, NV + K)?;
-        let e_qdd = relative_error(out.qdd.as_slice(), &theirs[..NV], NV, (&order, Some(6)), 0);
-        let e_lambda = relative_error(out.lambda.as_slice(), &theirs[NV..], K, (&order, None), 0);
+        let e_qdd = relative_error(
+            out.qdd.as_slice(),
+            &theirs[..NV],
+            NV,
+            (&order, Some(6)),
+            None,
+        );
+        let e_lambda = relative_error(
+            out.lambda.as_slice(),
+            &theirs[NV..],
+            K,
+            (&order, None),
+            None,
+        );
         cd = cd.max(e_qdd).max(e_lambda);
         let d = constraint_dynamics_derivatives(
             &FloatingBase(model),
@@ -1017,7 +1030,7 @@ where
         ];
         for (i, m) in ddq.into_iter().enumerate() {
             let t = &theirs[i * nn..(i + 1) * nn];
-            dcd = dcd.max(relative_error(m, t, NV, (&order, Some(6)), 6));
+            dcd = dcd.max(relative_error(m, t, NV, (&order, Some(6)), Some(6)));
         }
         let dlambda = [
             d.dlambda_dq.as_slice(),
@@ -1026,7 +1039,7 @@ where
         ];
         for (i, m) in dlambda.into_iter().enumerate() {
             let t = &theirs[3 * nn + i * kn..3 * nn + (i + 1) * kn];
-            dcd = dcd.max(relative_error(m, t, K, (&order, None), 6));
+            dcd = dcd.max(relative_error(m, t, K, (&order, None), Some(6)));
         }
     }
     for (row, e) in CONSTRAINT_ROWS.iter().zip([cd, dcd]) {

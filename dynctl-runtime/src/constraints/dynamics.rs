@@ -2,7 +2,7 @@
 //! `constraintDynamics`.
 
 use super::model::ConstraintSet;
-use super::solve::{Convergence, Delassus, ProximalSettings};
+use super::solve::{solve_lambda, Convergence, Delassus, ProximalSettings, Schur};
 use crate::nalgebra::SVector;
 use crate::{Error, ErrorKind, Float, FramesDynamicsTerms};
 
@@ -31,7 +31,9 @@ pub struct ConstraintDynamics<T: Float, const NV: usize, const K: usize> {
 /// ```
 ///
 /// with `Jc`, `γ` and the Baumgarte terms of [`ConstraintSet::kinematics`]: with `M`'s
-/// Cholesky factor, `q̈_free = M⁻¹ (τ − n)`, the Delassus matrix `D = Jc M⁻¹ Jcᵀ` and
+/// tree-sparse factor `M = Lᵀ D_M L` (Featherstone's LTDL, found from `M`'s zeros: a joint
+/// couples only to its ancestors), `q̈_free = M⁻¹ (τ − n)`, the Delassus matrix
+/// `D = Jc M⁻¹ Jcᵀ = (L⁻ᵀ Jcᵀ)ᵀ D_M⁻¹ (L⁻ᵀ Jcᵀ)` and
 /// `D λ = −γ − Kp e − Kd Jc v − Jc q̈_free` solved by `settings` (exactly for `mu = 0`, by
 /// proximal iterations otherwise), then `q̈ = q̈_free + M⁻¹ Jcᵀ λ`. Allocation-free.
 ///
@@ -67,7 +69,7 @@ pub fn constraint_dynamics<T: Float, const NV: usize, const F: usize, const K: u
     constraints: &ConstraintSet<F, K>,
     settings: &ProximalSettings,
 ) -> Result<ConstraintDynamics<T, NV, K>, Error> {
-    solve(terms, v, tau, constraints, settings).map(|(out, _)| out)
+    forward(terms, v, tau, constraints, settings).map(|(out, _)| out)
 }
 
 /// [`constraint_dynamics`] with the factors it used (`M`'s, `M⁻¹ Jcᵀ` and `D`), which its
@@ -79,19 +81,35 @@ pub(crate) fn solve<T: Float, const NV: usize, const F: usize, const K: usize>(
     constraints: &ConstraintSet<F, K>,
     settings: &ProximalSettings,
 ) -> Result<(ConstraintDynamics<T, NV, K>, Delassus<T, NV, K>), Error> {
+    forward(terms, v, tau, constraints, settings).map(|(out, s)| (out, s.into_delassus()))
+}
+
+/// [`constraint_dynamics`] with its [`Schur`] factors: with `u = D_M⁻¹ L⁻ᵀ (τ − n)`,
+/// `Jc q̈_free = Xᵀ u` and `q̈ = L⁻¹ (u + Z λ)` (`X = L⁻ᵀ Jcᵀ`, `Z = D_M⁻¹ X`): two sparse
+/// triangular solves, no `M⁻¹ Jcᵀ`.
+fn forward<T: Float, const NV: usize, const F: usize, const K: usize>(
+    terms: &FramesDynamicsTerms<T, NV, F>,
+    v: &SVector<T, NV>,
+    tau: &SVector<T, NV>,
+    constraints: &ConstraintSet<F, K>,
+    settings: &ProximalSettings,
+) -> Result<(ConstraintDynamics<T, NV, K>, Schur<T, NV, K>), Error> {
     let kin = constraints.kinematics(terms, v);
-    let delassus = Delassus::new(&terms.mass_matrix, &kin.jacobian)?;
-    let free = delassus.mass.solve(&(tau - terms.nonlinear_effects));
-    let b = kin.correction - kin.drift - kin.jacobian * free;
-    let (lambda, convergence) = delassus.solve(&b, settings)?;
-    let qdd = free + delassus.minv_jt * lambda;
+    let schur = Schur::new(&terms.mass_matrix, &kin.jacobian)?;
+    let mut u = tau - terms.nonlinear_effects;
+    schur.mass.lt_solve(u.as_mut_slice());
+    schur.mass.d_solve(u.as_mut_slice());
+    let b = kin.correction - kin.drift - schur.lt_jt.tr_mul(&u);
+    let (lambda, convergence) = solve_lambda(&schur.matrix, &b, settings)?;
+    let mut qdd = u + schur.scaled * lambda;
+    schur.mass.l_solve(qdd.as_mut_slice());
     finite(qdd.iter().chain(lambda.iter()), "constraint_dynamics")?;
     let out = ConstraintDynamics {
         qdd,
         lambda,
         convergence,
     };
-    Ok((out, delassus))
+    Ok((out, schur))
 }
 
 /// Fails unless every value is finite (a non-finite state or effort).

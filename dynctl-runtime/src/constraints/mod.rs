@@ -16,6 +16,7 @@
 
 mod derivatives;
 mod dynamics;
+mod factor;
 mod impulse;
 mod inverse;
 mod kinematics;

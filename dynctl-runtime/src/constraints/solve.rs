@@ -1,7 +1,9 @@
-//! The linear algebra the constrained-dynamics functions share: the Cholesky factor of `M`,
-//! the Delassus matrix `D = Jc M⁻¹ Jcᵀ` and the solution of `D λ = b`, exactly (`μ = 0`) or by
-//! Pinocchio's proximal iterations for rank-deficient constraint sets. All on the stack.
+//! The linear algebra the constrained-dynamics functions share: the tree-sparse `LᵀDL` factor
+//! of `M` ([`MassFactor`]), the Delassus matrix `D = Jc M⁻¹ Jcᵀ` and the solution of `D λ = b`,
+//! exactly (`μ = 0`) or by Pinocchio's proximal iterations for rank-deficient constraint sets.
+//! All on the stack.
 
+use super::factor::MassFactor;
 use crate::nalgebra::{Cholesky, Const, SMatrix, SVector};
 use crate::Real;
 use crate::{Error, ErrorKind, Float};
@@ -100,9 +102,60 @@ pub struct Convergence<T> {
     pub residual: T,
 }
 
-/// `M`'s Cholesky factor, `M⁻¹ Jcᵀ` and the Delassus matrix `D = Jc M⁻¹ Jcᵀ`.
+/// The Schur complement of `M` in the constrained system, without `M⁻¹ Jcᵀ`: with
+/// `M = Lᵀ D_M L`, `X = L⁻ᵀ Jcᵀ` (NV×K: a row of `Jc` keeps its zeros outside its frame's
+/// ancestors), `Z = D_M⁻¹ X` and the Delassus matrix `D = Jc M⁻¹ Jcᵀ = Xᵀ Z`, so that
+/// `Jc M⁻¹ y = Xᵀ D_M⁻¹ L⁻ᵀ y` and `M⁻¹ (y + Jcᵀ λ) = L⁻¹ (D_M⁻¹ L⁻ᵀ y + Z λ)`.
+pub(crate) struct Schur<T: Float, const NV: usize, const K: usize> {
+    pub mass: MassFactor<T, NV>,
+    /// `X = L⁻ᵀ Jcᵀ`.
+    pub lt_jt: SMatrix<T, NV, K>,
+    /// `Z = D_M⁻¹ L⁻ᵀ Jcᵀ`.
+    pub scaled: SMatrix<T, NV, K>,
+    /// `D = Jc M⁻¹ Jcᵀ`, symmetrised.
+    pub matrix: SMatrix<T, K, K>,
+}
+
+impl<T: Float, const NV: usize, const K: usize> Schur<T, NV, K> {
+    /// Factors `m` and forms `D` for `jc`; fails if `m` is not positive definite.
+    #[inline]
+    pub fn new(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Result<Self, Error> {
+        let mass = MassFactor::new(m)?;
+        let mut lt_jt = jc.transpose();
+        for c in lt_jt.as_mut_slice().chunks_exact_mut(NV) {
+            mass.lt_solve(c);
+        }
+        let mut scaled = lt_jt;
+        for c in scaled.as_mut_slice().chunks_exact_mut(NV) {
+            mass.d_solve(c);
+        }
+        let matrix = lt_jt.tr_mul(&scaled);
+        let matrix = (matrix + matrix.transpose()) * <T as Real>::from_f64(0.5);
+        Ok(Schur {
+            mass,
+            lt_jt,
+            scaled,
+            matrix,
+        })
+    }
+
+    /// With `M⁻¹ Jcᵀ = L⁻¹ Z`.
+    pub fn into_delassus(self) -> Delassus<T, NV, K> {
+        let mut minv_jt = self.scaled;
+        for c in minv_jt.as_mut_slice().chunks_exact_mut(NV) {
+            self.mass.l_solve(c);
+        }
+        Delassus {
+            mass: self.mass,
+            minv_jt,
+            matrix: self.matrix,
+        }
+    }
+}
+
+/// `M`'s factor, `M⁻¹ Jcᵀ` and the Delassus matrix `D = Jc M⁻¹ Jcᵀ`.
 pub(crate) struct Delassus<T: Float, const NV: usize, const K: usize> {
-    pub mass: Cholesky<T, Const<NV>>,
+    pub mass: MassFactor<T, NV>,
     pub minv_jt: SMatrix<T, NV, K>,
     pub matrix: SMatrix<T, K, K>,
 }
@@ -110,21 +163,7 @@ pub(crate) struct Delassus<T: Float, const NV: usize, const K: usize> {
 impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
     /// Factors `m` and forms `D` for `jc`; fails if `m` is not positive definite.
     pub fn new(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Result<Self, Error> {
-        let mass = m.cholesky().ok_or_else(|| {
-            Error::new(
-                ErrorKind::Constraint,
-                "the mass matrix is not positive definite (or not finite): its Cholesky \
-                 factorisation fails",
-            )
-        })?;
-        let minv_jt = mass.solve(&jc.transpose());
-        let matrix = jc * minv_jt;
-        let matrix = (matrix + matrix.transpose()) * <T as Real>::from_f64(0.5);
-        Ok(Delassus {
-            mass,
-            minv_jt,
-            matrix,
-        })
+        Schur::new(m, jc).map(Schur::into_delassus)
     }
 
     /// `λ` with `D λ = b` by `settings` (see [`ProximalSettings`]).
@@ -133,65 +172,13 @@ impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
         b: &SVector<T, K>,
         settings: &ProximalSettings,
     ) -> Result<(SVector<T, K>, Convergence<T>), Error> {
-        let mu = <T as Real>::from_f64(settings.mu);
-        let chol = self.damped(settings)?;
-        let residual_of = |lambda: &SVector<T, K>| (self.matrix * lambda - b).amax();
-        if settings.mu == 0.0 {
-            let lambda = chol.solve(b);
-            let residual = residual_of(&lambda);
-            if !residual.is_finite() {
-                return Err(self.singular(settings, None));
-            }
-            return Ok((
-                lambda,
-                Convergence {
-                    iterations: 1,
-                    residual,
-                },
-            ));
-        }
-        let accuracy = <T as Real>::from_f64(settings.accuracy);
-        let mut lambda = SVector::<T, K>::zeros();
-        for iteration in 1..=settings.max_iterations {
-            lambda = chol.solve(&(b + lambda * mu));
-            let residual = residual_of(&lambda);
-            if !residual.is_finite() {
-                return Err(self.singular(settings, None));
-            }
-            if residual <= accuracy {
-                return Ok((
-                    lambda,
-                    Convergence {
-                        iterations: iteration,
-                        residual,
-                    },
-                ));
-            }
-        }
-        let residual = residual_of(&lambda);
-        Err(Error::new(
-            ErrorKind::Constraint,
-            format!(
-                "the constraints cannot be satisfied: after {} proximal iterations (mu = {:e}) \
-                 the constraint residual is {residual:?}, above the accuracy {:e} (contradictory \
-                 constraints, e.g. a loop that cannot close, or too few iterations)",
-                settings.max_iterations, settings.mu, settings.accuracy
-            ),
-        ))
+        solve_lambda(&self.matrix, b, settings)
     }
 
     /// The Cholesky factor of `D + μ I`; fails if it is singular (for `μ = 0`, also on a
     /// vanishing pivot: redundant constraints).
     pub fn damped(&self, settings: &ProximalSettings) -> Result<Cholesky<T, Const<K>>, Error> {
-        let mu = <T as Real>::from_f64(settings.mu);
-        let damped = self.matrix + SMatrix::<T, K, K>::identity() * mu;
-        let chol = damped
-            .cholesky()
-            .ok_or_else(|| self.singular(settings, None))?;
-        if settings.mu == 0.0 {
-            self.check_pivots(&chol, settings)?;
-        }
-        Ok(chol)
+        damped(&self.matrix, settings)
     }
 
     /// `X` with `D X = B` for the columns of `B`, by `damped` (`D + μ I`'s factor): for
@@ -220,36 +207,104 @@ impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
         }
         x
     }
+}
 
-    /// Fails on a pivot of `D`'s factor that is a vanishing fraction of its diagonal entry.
-    fn check_pivots(
-        &self,
-        chol: &Cholesky<T, Const<K>>,
-        settings: &ProximalSettings,
-    ) -> Result<(), Error> {
-        let l = chol.l_dirty();
-        let scale = (0..K).fold(<T as Real>::zero(), |m, i| m.max(self.matrix[(i, i)]));
-        let ratio = <T as Real>::from_f64(DELASSUS_PIVOT_RATIO);
-        for i in 0..K {
-            let pivot = l[(i, i)] * l[(i, i)];
-            if !(pivot > ratio * self.matrix[(i, i)] && pivot > ratio * scale) {
-                return Err(self.singular(settings, Some(i)));
-            }
+/// `λ` with `D λ = b` (`matrix` is `D`) by `settings` (see [`ProximalSettings`]).
+pub(crate) fn solve_lambda<T: Float, const K: usize>(
+    matrix: &SMatrix<T, K, K>,
+    b: &SVector<T, K>,
+    settings: &ProximalSettings,
+) -> Result<(SVector<T, K>, Convergence<T>), Error> {
+    let mu = <T as Real>::from_f64(settings.mu);
+    let chol = damped(matrix, settings)?;
+    let residual_of = |lambda: &SVector<T, K>| (matrix * lambda - b).amax();
+    if settings.mu == 0.0 {
+        let lambda = chol.solve(b);
+        let residual = residual_of(&lambda);
+        if !residual.is_finite() {
+            return Err(singular(settings, None));
         }
-        Ok(())
+        return Ok((
+            lambda,
+            Convergence {
+                iterations: 1,
+                residual,
+            },
+        ));
     }
+    let accuracy = <T as Real>::from_f64(settings.accuracy);
+    let mut lambda = SVector::<T, K>::zeros();
+    for iteration in 1..=settings.max_iterations {
+        lambda = chol.solve(&(b + lambda * mu));
+        let residual = residual_of(&lambda);
+        if !residual.is_finite() {
+            return Err(singular(settings, None));
+        }
+        if residual <= accuracy {
+            return Ok((
+                lambda,
+                Convergence {
+                    iterations: iteration,
+                    residual,
+                },
+            ));
+        }
+    }
+    let residual = residual_of(&lambda);
+    Err(Error::new(
+        ErrorKind::Constraint,
+        format!(
+            "the constraints cannot be satisfied: after {} proximal iterations (mu = {:e}) \
+             the constraint residual is {residual:?}, above the accuracy {:e} (contradictory \
+             constraints, e.g. a loop that cannot close, or too few iterations)",
+            settings.max_iterations, settings.mu, settings.accuracy
+        ),
+    ))
+}
 
-    fn singular(&self, settings: &ProximalSettings, row: Option<usize>) -> Error {
-        let at = row.map_or(String::new(), |r| {
-            format!(" (row {r} depends on the rows before it)")
-        });
-        Error::new(
-            ErrorKind::Constraint,
-            format!(
-                "the Delassus matrix Jc M⁻¹ Jcᵀ is singular{at} with mu = {:e}: the constraints \
-                 are redundant (or the state is not finite); use ProximalSettings with mu > 0",
-                settings.mu
-            ),
-        )
+/// The Cholesky factor of `D + μ I`; fails if it is singular (for `μ = 0`, also on a
+/// vanishing pivot: redundant constraints).
+fn damped<T: Float, const K: usize>(
+    matrix: &SMatrix<T, K, K>,
+    settings: &ProximalSettings,
+) -> Result<Cholesky<T, Const<K>>, Error> {
+    let mu = <T as Real>::from_f64(settings.mu);
+    let damped = matrix + SMatrix::<T, K, K>::identity() * mu;
+    let chol = damped.cholesky().ok_or_else(|| singular(settings, None))?;
+    if settings.mu == 0.0 {
+        check_pivots(matrix, &chol, settings)?;
     }
+    Ok(chol)
+}
+
+/// Fails on a pivot of `D`'s factor that is a vanishing fraction of its diagonal entry.
+fn check_pivots<T: Float, const K: usize>(
+    matrix: &SMatrix<T, K, K>,
+    chol: &Cholesky<T, Const<K>>,
+    settings: &ProximalSettings,
+) -> Result<(), Error> {
+    let l = chol.l_dirty();
+    let scale = (0..K).fold(<T as Real>::zero(), |m, i| m.max(matrix[(i, i)]));
+    let ratio = <T as Real>::from_f64(DELASSUS_PIVOT_RATIO);
+    for i in 0..K {
+        let pivot = l[(i, i)] * l[(i, i)];
+        if !(pivot > ratio * matrix[(i, i)] && pivot > ratio * scale) {
+            return Err(singular(settings, Some(i)));
+        }
+    }
+    Ok(())
+}
+
+fn singular(settings: &ProximalSettings, row: Option<usize>) -> Error {
+    let at = row.map_or(String::new(), |r| {
+        format!(" (row {r} depends on the rows before it)")
+    });
+    Error::new(
+        ErrorKind::Constraint,
+        format!(
+            "the Delassus matrix Jc M⁻¹ Jcᵀ is singular{at} with mu = {:e}: the constraints \
+             are redundant (or the state is not finite); use ProximalSettings with mu > 0",
+            settings.mu
+        ),
+    )
 }
