@@ -17,6 +17,7 @@
 mod analytical;
 mod derivatives;
 mod dynamics;
+mod factor;
 mod impulse;
 mod inverse;
 mod kinematics;
