@@ -58,6 +58,7 @@ fn talos() -> Result<PathBuf, String> {
         .name("Talos")
         .floating_base(true)
         .frames(TALOS_SOLES)
+        .derivatives(true)
         .out_dir(out_dir)
         .file_name("talos.rs")
         .generate()
