@@ -6,31 +6,22 @@
 //!
 //! `cargo bench -p dynctl-benches --bench constraints`
 
-use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use dynctl_codegen::{load_model_with, ParseOptions};
-use dynctl_macros::robot_model;
 use dynctl_runtime::constraints::{
     constraint_dynamics, contact_inverse_dynamics, impulse_dynamics, Actuation, ConstraintSet,
     ContactType, ProximalSettings, ReferenceFrame, RigidConstraintModel,
 };
 use dynctl_runtime::constraints::{constraint_dynamics_derivatives, FloatingBase};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{Dual, FloatingFramesModel, FrameId, GenericFloatingModel};
+use dynctl_runtime::{Dual, FloatingFramesModel, FrameId};
 use dynctl_test_dispatch::FloatingArguments;
-use dynctl_tests::{workspace_path, Rng};
+use dynctl_tests::Rng;
 
-robot_model!(
-    "../robots/solo12.urdf",
-    name = Solo12,
-    floating_base = true,
-    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
-);
-
-/// Random states cycled through by each benchmark.
-const STATES: usize = 64;
+#[path = "support/mod.rs"]
+mod support;
+use support::{bench_one, config, solo12_generic, Solo12, STATES};
 
 /// Each foot a 3D point contact in its local frame.
 fn feet() -> ConstraintSet<4, 12> {
@@ -39,7 +30,7 @@ fn feet() -> ConstraintSet<4, 12> {
     ConstraintSet::new(feet).expect("12 rows")
 }
 
-/// `constraint_dynamics` from `(q, v, τ)` on `robot` (terms and solve).
+/// `constraint_dynamics` from `(q, v, τ)` on `robot` (terms and solve), and its derivatives.
 fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
     c: &mut Criterion,
     label: &str,
@@ -47,74 +38,43 @@ fn bench_model<R: FloatingFramesModel<19, 18, 4>>(
     states: &[FloatingArguments<f64, 19, 18>],
 ) {
     let (set, exact) = (feet(), ProximalSettings::default());
-    let mut k = 0;
-    let mut group = c.benchmark_group("solo12_feet");
-    group.bench_function(BenchmarkId::new("constraint_dynamics", label), |b| {
-        b.iter(|| {
-            let s = &states[k];
-            k = (k + 1) % STATES;
-            let terms = robot.frames_dynamics_terms(black_box(&s.q), black_box(&s.v));
-            black_box(constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact))
-        })
+    let id = |function| ("solo12_feet", BenchmarkId::new(function, label));
+    bench_one(c, id("constraint_dynamics"), robot, states, |r: &R, s| {
+        let terms = r.frames_dynamics_terms(&s.q, &s.v);
+        constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact)
     });
     let model = FloatingBase(robot);
-    group.bench_function(
-        BenchmarkId::new("constraint_dynamics_derivatives", label),
-        |b| {
-            b.iter(|| {
-                let s = &states[k];
-                k = (k + 1) % STATES;
-                let (q, v) = (black_box(&s.q), black_box(&s.v));
-                black_box(constraint_dynamics_derivatives(
-                    &model, q, v, &s.tau, &set, &exact,
-                ))
-            })
-        },
-    );
-    group.finish();
+    let id = id("constraint_dynamics_derivatives");
+    bench_one(c, id, &model, states, |m: &FloatingBase<R>, s| {
+        constraint_dynamics_derivatives(m, &s.q, &s.v, &s.tau, &set, &exact)
+    });
 }
 
 /// The solves alone, given the terms.
 fn bench_solves(c: &mut Criterion, states: &[FloatingArguments<f64, 19, 18>]) {
     let (set, exact) = (feet(), ProximalSettings::default());
     let proximal = ProximalSettings::new(1e-8, 10, 1e-10).expect("valid");
-    let terms: Vec<_> = states
+    // Each state with its terms and its constrained q̈.
+    let solved: Vec<_> = states
         .iter()
-        .map(|s| Solo12.frames_dynamics_terms(&s.q, &s.v))
-        .collect();
-    let qdd: Vec<SVector<f64, 18>> = states
-        .iter()
-        .zip(&terms)
-        .map(|(s, t)| {
-            constraint_dynamics(t, &s.v, &s.tau, &set, &exact)
+        .map(|s| {
+            let terms = Solo12.frames_dynamics_terms(&s.q, &s.v);
+            let qdd = constraint_dynamics(&terms, &s.v, &s.tau, &set, &exact)
                 .expect("solvable")
-                .qdd
+                .qdd;
+            (s, terms, qdd)
         })
         .collect();
-    let mut group = c.benchmark_group("solo12_feet_solve");
-    let mut k = 0;
-    let mut next = || {
-        let i = k;
-        k = (k + 1) % STATES;
-        i
-    };
-    group.bench_function("constraint_dynamics", |b| {
-        b.iter(|| {
-            let i = next();
-            black_box(constraint_dynamics(
-                &terms[i],
-                &states[i].v,
-                &states[i].tau,
-                &set,
-                &exact,
-            ))
-        })
-    });
-    group.bench_function("kinematics", |b| {
-        b.iter(|| {
-            let i = next();
-            black_box(set.kinematics(&terms[i], &states[i].v))
-        })
+    let id = |function| ("solo12_feet_solve", BenchmarkId::from_parameter(function));
+    bench_one(
+        c,
+        id("constraint_dynamics"),
+        &(),
+        &solved,
+        |_, (s, t, _)| constraint_dynamics(t, &s.v, &s.tau, &set, &exact),
+    );
+    bench_one(c, id("kinematics"), &(), &solved, |_, (s, t, _)| {
+        set.kinematics(t, &s.v)
     });
     // One tangent direction of the derivatives: the generated terms and the kinematics on
     // duals (constraint_dynamics_derivatives runs 2 NV of each).
@@ -127,64 +87,32 @@ fn bench_solves(c: &mut Criterion, states: &[FloatingArguments<f64, 19, 18>]) {
             (q, s.v.map(Dual::constant))
         })
         .collect();
-    group.bench_function("dual_frames_dynamics_terms", |b| {
-        b.iter(|| {
-            let (q, v) = &dual_states[next()];
-            black_box(Solo12.frames_dynamics_terms(black_box(q), black_box(v)))
-        })
+    let id_terms = id("dual_frames_dynamics_terms");
+    bench_one(c, id_terms, &Solo12, &dual_states, |m: &Solo12, (q, v)| {
+        m.frames_dynamics_terms(q, v)
     });
     let dual_terms: Vec<_> = dual_states
         .iter()
-        .map(|(q, v)| Solo12.frames_dynamics_terms(q, v))
+        .map(|(q, v)| (Solo12.frames_dynamics_terms(q, v), *v))
         .collect();
-    group.bench_function("dual_kinematics", |b| {
-        b.iter(|| {
-            let i = next();
-            black_box(set.kinematics(&dual_terms[i], &dual_states[i].1))
-        })
+    bench_one(c, id("dual_kinematics"), &(), &dual_terms, |_, (t, v)| {
+        set.kinematics(t, v)
     });
-    group.bench_function("constraint_dynamics_proximal", |b| {
-        b.iter(|| {
-            let i = next();
-            let s = &states[i];
-            black_box(constraint_dynamics(
-                &terms[i], &s.v, &s.tau, &set, &proximal,
-            ))
-        })
+    let id_proximal = id("constraint_dynamics_proximal");
+    bench_one(c, id_proximal, &(), &solved, |_, (s, t, _)| {
+        constraint_dynamics(t, &s.v, &s.tau, &set, &proximal)
     });
-    group.bench_function("impulse_dynamics", |b| {
-        b.iter(|| {
-            let i = next();
-            black_box(impulse_dynamics(&terms[i], &states[i].v, &set, 0.0, &exact))
-        })
+    bench_one(c, id("impulse_dynamics"), &(), &solved, |_, (s, t, _)| {
+        impulse_dynamics(t, &s.v, &set, 0.0, &exact)
     });
-    group.bench_function("contact_inverse_dynamics", |b| {
-        b.iter(|| {
-            let i = next();
-            let base = Actuation::UnactuatedBase;
-            black_box(contact_inverse_dynamics(
-                &terms[i],
-                &states[i].v,
-                &qdd[i],
-                &set,
-                base,
-            ))
-        })
+    let id_inverse = id("contact_inverse_dynamics");
+    bench_one(c, id_inverse, &(), &solved, |_, (s, t, qdd)| {
+        contact_inverse_dynamics(t, &s.v, qdd, &set, Actuation::UnactuatedBase)
     });
-    group.finish();
 }
 
 fn benches(c: &mut Criterion) {
-    let floating = ParseOptions {
-        floating_base: true,
-        ..ParseOptions::default()
-    };
-    let model = load_model_with(workspace_path("robots/solo12.urdf"), floating)
-        .expect("robot description loads")
-        .model;
-    let generic = GenericFloatingModel::<19, 18>::new(model)
-        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
-        .expect("generic model");
+    let generic = solo12_generic();
     let mut rng = Rng::new(27);
     let states: Vec<_> = (0..STATES)
         .map(|_| {
@@ -198,17 +126,9 @@ fn benches(c: &mut Criterion) {
     bench_solves(c, &states);
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .measurement_time(Duration::from_millis(1000))
-        .warm_up_time(Duration::from_millis(300))
-        .sample_size(30)
-        .without_plots()
-}
-
 criterion_group! {
     name = constraints;
-    config = config();
+    config = config(Duration::from_millis(1000));
     targets = benches
 }
 criterion_main!(constraints);

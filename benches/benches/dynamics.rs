@@ -14,16 +14,16 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use dynctl_codegen::{load_model, load_model_with, ParseOptions};
+use dynctl_codegen::load_model;
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FrameId,
-    FramesModel, Function, GenericBaseModel, GenericFloatingModel, GenericModel, ParameterModel,
-    RegressorModel, RobotModel,
+    FramesModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
+    RobotModel,
 };
-use dynctl_test_dispatch::{Arguments, Dispatch, FloatingArguments};
+use dynctl_test_dispatch::{group, Arguments, Dispatch, FloatingArguments};
 use dynctl_tests::{workspace_path, Rng};
 
 robot_model!(
@@ -45,15 +45,10 @@ robot_model!(
 );
 robot_model!("../robots/xarm7.urdf", name = Xarm7, tip = "link_eef");
 robot_model!("../robots/puma560.yaml", name = Puma560);
-robot_model!(
-    "../robots/solo12.urdf",
-    name = Solo12,
-    floating_base = true,
-    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
-);
 
-/// Number of random states each benchmark cycles over.
-const STATES: usize = 64;
+#[path = "support/mod.rs"]
+mod support;
+use support::{bench_one, config, solo12_generic, Solo12, STATES};
 
 /// One random state: joint positions within the limits, normal velocities, accelerations
 /// and efforts.
@@ -71,27 +66,9 @@ fn states<const N: usize>(model: &dynctl_runtime::Model, seed: u64) -> Vec<State
         .collect()
 }
 
-/// Benchmarks `f(model, state)` under `ROBOT/IMPL/FUNCTION`, cycling over `states`.
-fn bench_one<S, M, R>(
-    c: &mut Criterion,
-    (robot, implementation, function): (&str, &str, &str),
-    model: &M,
-    states: &[S],
-    f: impl Fn(&M, &S) -> R,
-) {
-    let mut group = c.benchmark_group(robot);
-    group.bench_function(BenchmarkId::new(implementation, function), |b| {
-        let mut k = 0;
-        b.iter(|| {
-            let s = black_box(&states[k]);
-            k = if k + 1 == states.len() { 0 } else { k + 1 };
-            // The result stays where the call wrote it: black_box on a reference costs no
-            // copy of a returned matrix.
-            let r = f(black_box(model), s);
-            black_box(&r);
-        })
-    });
-    group.finish();
+/// The benchmark `ROBOT/IMPL/FUNCTION`.
+fn named<'a>(robot: &'a str, implementation: &str, function: &str) -> (&'a str, BenchmarkId) {
+    (robot, BenchmarkId::new(implementation, function))
 }
 
 /// Every registry function of `model`, plus (`fused`) the five calls `dynamics_terms`
@@ -104,17 +81,14 @@ fn bench_model<const N: usize, M: RobotModel<N>>(
     states: &[State<N>],
     fused: bool,
 ) {
-    let robot_group = Function::ALL
-        .into_iter()
-        .filter(|f| f.spec().group == Group::Robot);
-    for f in robot_group {
-        let id = (robot, implementation, f.name());
+    for f in group(Group::Robot) {
+        let id = named(robot, implementation, f.name());
         bench_one(c, id, model, states, |m: &M, s: &State<N>| f.invoke(m, s));
     }
     if fused {
         // What a controller pays without the fused call: each output through black_box so
         // that nothing is shared between the calls.
-        let id = (robot, implementation, "separate_terms");
+        let id = named(robot, implementation, "separate_terms");
         bench_one(c, id, model, states, |m: &M, s: &State<N>| {
             black_box(m.forward_kinematics(&s.q));
             black_box(m.jacobian(&s.q));
@@ -140,7 +114,7 @@ fn bench_regressors<const N: usize, const P: usize, const B: usize, M>(
         .into_iter()
         .filter(|f| matches!(f.spec().group, Group::Regressor | Group::BaseRegressor));
     for f in regressors {
-        let id = (robot, implementation, f.name());
+        let id = named(robot, implementation, f.name());
         bench_one(c, id, model, states, |m: &M, s: &State<N>| {
             f.invoke_regressor::<f64, M, N, P, B>(m, &[s.q, s.qd, s.qdd, s.qd, s.qdd])
         });
@@ -177,11 +151,11 @@ fn bench_parameters<const N: usize, const P: usize, G: ParameterModel<N, P>>(
     let model = load_model(workspace_path(file)).expect("robot description loads");
     let generic = GenericModel::<N>::new(model.clone(), Some(tip)).expect("generic model");
     let states = states::<N>(&model, seed);
-    let id = (robot, "generated", "inverse_dynamics_with");
+    let id = named(robot, "generated", "inverse_dynamics_with");
     bench_one(c, id, generated, &states, |m: &G, s: &State<N>| {
         m.inverse_dynamics_with(&s.q, &s.qd, &s.qdd, black_box(&pi))
     });
-    let id = (robot, "generic", "inverse_dynamics_with");
+    let id = named(robot, "generic", "inverse_dynamics_with");
     bench_one(
         c,
         id,
@@ -203,15 +177,12 @@ fn bench_derivatives<const N: usize, G: DerivativeModel<N>>(
     let model = load_model(workspace_path(file)).expect("robot description loads");
     let generic = GenericModel::<N>::new(model.clone(), Some(tip)).expect("generic model");
     let states = states::<N>(&model, seed);
-    let derivatives = Function::ALL
-        .into_iter()
-        .filter(|f| f.spec().group == Group::Derivatives);
-    for f in derivatives {
-        let id = (robot, "generated", f.name());
+    for f in group(Group::Derivatives) {
+        let id = named(robot, "generated", f.name());
         bench_one(c, id, generated, &states, |m: &G, s| {
             f.invoke_derivatives(m, s)
         });
-        let id = (robot, "generic", f.name());
+        let id = named(robot, "generic", f.name());
         bench_one(c, id, &generic, &states, |m: &GenericModel<N>, s| {
             f.invoke_derivatives(m, s)
         });
@@ -230,7 +201,7 @@ fn bench_frames_centroidal<const N: usize, const F: usize, M>(
 {
     let frame = FrameId::<F>::all()[0];
     for f in Function::ALL {
-        let id = (robot, implementation, f.name());
+        let id = named(robot, implementation, f.name());
         match f.spec().group {
             Group::Frames => bench_one(c, id, model, states, |m: &M, s: &State<N>| {
                 f.invoke_frames(m, black_box(frame), s)
@@ -266,11 +237,11 @@ fn bench_frames_terms<const NQ: usize, const NV: usize, const F: usize, M>(
     M: FloatingFramesModel<NQ, NV, F>,
 {
     type X<const NQ: usize, const NV: usize> = FloatingArguments<f64, NQ, NV>;
-    let id = (robot, implementation, "frames_dynamics_terms");
+    let id = named(robot, implementation, "frames_dynamics_terms");
     bench_one(c, id, model, states, |m: &M, s: &X<NQ, NV>| {
         m.frames_dynamics_terms(&s.q, &s.v)
     });
-    let id = (robot, implementation, "separate_frames_terms");
+    let id = named(robot, implementation, "separate_frames_terms");
     bench_one(c, id, model, states, |m: &M, s: &X<NQ, NV>| {
         for frame in FrameId::<F>::all() {
             black_box(m.frame_pose(frame, &s.q));
@@ -284,16 +255,7 @@ fn bench_frames_terms<const NQ: usize, const NV: usize, const F: usize, M>(
 
 /// Solo12's four feet on its free-flying base: fused vs separate, generated and generic.
 fn bench_solo12_feet(c: &mut Criterion, seed: u64) {
-    let floating = ParseOptions {
-        floating_base: true,
-        ..ParseOptions::default()
-    };
-    let model = load_model_with(workspace_path("robots/solo12.urdf"), floating)
-        .expect("robot description loads")
-        .model;
-    let generic = GenericFloatingModel::<19, 18>::new(model)
-        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
-        .expect("generic model");
+    let generic = solo12_generic();
     let mut rng = Rng::new(seed);
     let states: Vec<FloatingArguments<f64, 19, 18>> = (0..STATES)
         .map(|_| rng.floating_arguments(&generic))
@@ -328,20 +290,12 @@ fn bench_robot<const N: usize, G: RobotModel<N>>(
 fn bench_reference(c: &mut Criterion) {
     // glibc's sincos takes a cheaper path for |x| < 2.43 than beyond (range reduction): the
     // UR5's joints range over ±2π, the Panda's over about ±2.9.
-    let mut group = c.benchmark_group("reference");
     for (name, range) in [("sin_cos_pi", 3.2), ("sin_cos_2pi", 6.3)] {
         let mut rng = Rng::new(11);
         let angles: Vec<f64> = (0..STATES).map(|_| rng.uniform(-range, range)).collect();
-        group.bench_function(BenchmarkId::new("std", name), |b| {
-            let mut k = 0;
-            b.iter(|| {
-                let x = black_box(angles[k]);
-                k = if k + 1 == STATES { 0 } else { k + 1 };
-                black_box(x.sin_cos())
-            })
-        });
+        let id = ("reference", BenchmarkId::new("std", name));
+        bench_one(c, id, &(), &angles, |_, x: &f64| x.sin_cos());
     }
-    group.finish();
 }
 
 fn benches(c: &mut Criterion) {
@@ -381,17 +335,9 @@ fn benches(c: &mut Criterion) {
     );
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .measurement_time(Duration::from_millis(1000))
-        .warm_up_time(Duration::from_millis(300))
-        .sample_size(30)
-        .without_plots()
-}
-
 criterion_group! {
     name = dynamics;
-    config = config();
+    config = config(Duration::from_millis(1000));
     targets = benches
 }
 criterion_main!(dynamics);

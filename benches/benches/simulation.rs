@@ -9,21 +9,17 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use dynctl_codegen::{load_model_with, ParseOptions};
-use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::sim::{CompliantContact, ContactModel, ContactReport, Contacts};
 use dynctl_runtime::sim::{FloatingSimulator, Plane, RigidContact};
-use dynctl_runtime::GenericFloatingModel;
 use dynctl_runtime::{FloatingCentroidalModel, FloatingFramesModel};
-use dynctl_tests::workspace_path;
 
-robot_model!(
-    "../robots/solo12.urdf",
-    name = Solo12,
-    floating_base = true,
-    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
-);
+// The simulation steps one evolving state: it takes the robots and the settings, not the
+// state-cycling loop.
+#[allow(dead_code)]
+#[path = "support/mod.rs"]
+mod support;
+use support::{config, solo12_generic, Solo12};
 
 type Q = SVector<f64, 19>;
 type V = SVector<f64, 18>;
@@ -104,32 +100,15 @@ fn bench_model<R: FloatingFramesModel<19, 18, 4> + Clone>(
 }
 
 fn benches(c: &mut Criterion) {
-    let floating = ParseOptions {
-        floating_base: true,
-        ..ParseOptions::default()
-    };
-    let model = load_model_with(workspace_path("robots/solo12.urdf"), floating)
-        .expect("robot description loads")
-        .model;
-    let generic = GenericFloatingModel::<19, 18>::new(model)
-        .and_then(|g| g.with_frames(Solo12::FRAME_NAMES))
-        .expect("generic model");
+    let generic = solo12_generic();
     let mass = generic.total_mass();
     bench_model(c, "generated", &Solo12, mass);
     bench_model(c, "generic", &generic, mass);
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .measurement_time(Duration::from_millis(2000))
-        .warm_up_time(Duration::from_millis(300))
-        .sample_size(30)
-        .without_plots()
-}
-
 criterion_group! {
     name = simulation;
-    config = config();
+    config = config(Duration::from_millis(2000));
     targets = benches
 }
 criterion_main!(simulation);

@@ -11,8 +11,8 @@ use dynctl_runtime::control::{ComReference, ContactInverseDynamicsControl, FootT
 use dynctl_runtime::control::{TaskWeights, WholeBodyController, WholeBodyGains, WholeBodyQp};
 use dynctl_runtime::control::{WholeBodyQpSettings, WholeBodyReference, WholeBodyState};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{FloatingModel, FrameId, GenericFloatingModel};
-use dynctl_tests::workspace_path;
+use dynctl_runtime::{FloatingModel, FrameId};
+use dynctl_tests::floating_model;
 
 /// The allocations Clarabel 0.10's solve makes per call once warm (measured: 1). Loading
 /// the step's data into the solver makes none (measured through a temporary hook when this
@@ -21,16 +21,9 @@ const CLARABEL_ALLOCATIONS: usize = 1;
 #[test]
 fn whole_body_laws_allocate_only_inside_clarabel() {
     assert_eq!(allocations(|| Vec::<u8>::with_capacity(8)).0, 1);
-    let options = dynctl_codegen::ParseOptions {
-        floating_base: true,
-        ..Default::default()
-    };
-    let model = dynctl_codegen::load_model_with(workspace_path("robots/solo12.urdf"), options)
-        .expect("robots/solo12.urdf")
-        .model;
     let feet = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"];
-    let robot = GenericFloatingModel::<19, 18>::new(model)
-        .and_then(|m| m.with_frames(feet))
+    let robot = floating_model::<19, 18>("robots/solo12.urdf")
+        .with_frames(feet)
         .expect("Solo12");
     let mut q = robot.neutral();
     for (k, angle) in [
