@@ -262,6 +262,115 @@ pub fn expect_arm<O>(f: Function, out: Option<O>) -> O {
     })
 }
 
+/// The arms of each group's dispatcher, written once for both bases (the fixed-base and the
+/// floating-base dispatchers expand the same macro, so they stay in step): the result of
+/// function `$f` on `$m` at the state `($q, $v, $a, $tau)` (`q̇`, `q̈` on a fixed base), or
+/// `None` for a function outside the group. `joint_space!` is the part of [`Group::Robot`]
+/// on both bases (a floating model has frames instead of the tip's kinematics, `tip!`).
+macro_rules! joint_space {
+    ($f:expr, $m:expr, ($q:expr, $v:expr, $a:expr, $tau:expr)) => {
+        match $f {
+            Function::MassMatrix => Some(Output::Square($m.mass_matrix($q))),
+            Function::MassMatrixInverse => Some(Output::Square($m.mass_matrix_inverse($q))),
+            Function::CoriolisMatrix => Some(Output::Square($m.coriolis_matrix($q, $v))),
+            Function::Coriolis => Some(Output::Vector($m.coriolis($q, $v))),
+            Function::Gravity => Some(Output::Vector($m.gravity($q))),
+            Function::NonlinearEffects => Some(Output::Vector($m.nonlinear_effects($q, $v))),
+            Function::InverseDynamics => Some(Output::Vector($m.inverse_dynamics($q, $v, $a))),
+            Function::ForwardDynamics => Some(Output::Vector($m.forward_dynamics($q, $v, $tau))),
+            _ => None,
+        }
+    };
+}
+
+/// The single-tip kinematics of [`Group::Robot`] (a fixed base only; see [`joint_space!`]).
+macro_rules! tip {
+    ($f:expr, $m:expr, ($q:expr, $v:expr)) => {
+        match $f {
+            Function::ForwardKinematics => Some(Output::Pose($m.forward_kinematics($q))),
+            Function::Jacobian => Some(Output::Jacobian($m.jacobian($q))),
+            Function::JacobianDotQdot => Some(Output::Six($m.jacobian_dot_qdot($q, $v))),
+            Function::DynamicsTerms => Some(Output::Terms($m.dynamics_terms($q, $v))),
+            _ => None,
+        }
+    };
+}
+
+/// The arms of [`Group::Frames`] for `$frame` (see [`joint_space!`]).
+macro_rules! frames {
+    ($f:expr, $m:expr, $frame:expr, ($q:expr, $v:expr)) => {
+        match $f {
+            Function::FramePose => Some(FramesOutput::One(Output::Pose($m.frame_pose($frame, $q)))),
+            Function::FrameJacobian => Some(FramesOutput::One(Output::Jacobian(
+                $m.frame_jacobian($frame, $q),
+            ))),
+            Function::FrameJacobianDotQdot => Some(FramesOutput::One(Output::Six(
+                $m.frame_jacobian_dot_qdot($frame, $q, $v),
+            ))),
+            Function::FramesDynamicsTerms => {
+                Some(FramesOutput::Terms($m.frames_dynamics_terms($q, $v)))
+            }
+            _ => None,
+        }
+    };
+}
+
+/// The arms of [`Group::Centroidal`] (see [`joint_space!`]).
+macro_rules! centroidal {
+    ($f:expr, $m:expr, ($q:expr, $v:expr)) => {
+        match $f {
+            Function::CentreOfMass => Some(Output::Three($m.centre_of_mass($q))),
+            Function::CentreOfMassJacobian => {
+                Some(Output::ThreeByN($m.centre_of_mass_jacobian($q)))
+            }
+            Function::CentroidalMomentumMatrix => {
+                Some(Output::Jacobian($m.centroidal_momentum_matrix($q)))
+            }
+            Function::CentroidalMomentumBias => {
+                Some(Output::Six($m.centroidal_momentum_bias($q, $v)))
+            }
+            _ => None,
+        }
+    };
+}
+
+/// The arms of [`Group::Derivatives`] (see [`joint_space!`]).
+macro_rules! derivatives {
+    ($f:expr, $m:expr, ($q:expr, $v:expr, $a:expr, $tau:expr)) => {
+        match $f {
+            Function::InverseDynamicsDerivatives => {
+                let (a, b) = $m.inverse_dynamics_derivatives($q, $v, $a);
+                Some(Output::Pair(a, b))
+            }
+            Function::ForwardDynamicsDerivatives => {
+                let (a, b, c) = $m.forward_dynamics_derivatives($q, $v, $tau);
+                Some(Output::Triple(a, b, c))
+            }
+            Function::MassMatrixDot => Some(Output::Square($m.mass_matrix_dot($q, $v))),
+            Function::GravityDerivative => Some(Output::Square($m.gravity_derivative($q))),
+            _ => None,
+        }
+    };
+}
+
+/// The arms of [`Group::Regressor`] and [`Group::BaseRegressor`], at `q`, `v`, `a` and the
+/// reference `v_r`, `a_r` (see [`joint_space!`]).
+macro_rules! regressors {
+    ($f:expr, $m:expr, ($q:expr, $v:expr, $a:expr, $v_r:expr, $a_r:expr)) => {
+        match $f {
+            Function::Regressor => Some(RegressorOutput::Full($m.regressor($q, $v, $a))),
+            Function::RegressorReference => Some(RegressorOutput::Full(
+                $m.regressor_reference($q, $v, $v_r, $a_r),
+            )),
+            Function::BaseRegressor => Some(RegressorOutput::Base($m.base_regressor($q, $v, $a))),
+            Function::BaseRegressorReference => Some(RegressorOutput::Base(
+                $m.base_regressor_reference($q, $v, $v_r, $a_r),
+            )),
+            _ => None,
+        }
+    };
+}
+
 impl Dispatch for Function {
     #[inline(always)]
     fn invoke<T: Real, const N: usize, R: RobotModel<N>>(
@@ -269,22 +378,8 @@ impl Dispatch for Function {
         model: &R,
         x: &Arguments<T, N>,
     ) -> Option<Output<T, N>> {
-        let (q, qd) = (&x.q, &x.qd);
-        Some(match self {
-            Function::ForwardKinematics => Output::Pose(model.forward_kinematics(q)),
-            Function::Jacobian => Output::Jacobian(model.jacobian(q)),
-            Function::JacobianDotQdot => Output::Six(model.jacobian_dot_qdot(q, qd)),
-            Function::MassMatrix => Output::Square(model.mass_matrix(q)),
-            Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
-            Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, qd)),
-            Function::Coriolis => Output::Vector(model.coriolis(q, qd)),
-            Function::Gravity => Output::Vector(model.gravity(q)),
-            Function::NonlinearEffects => Output::Vector(model.nonlinear_effects(q, qd)),
-            Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, qd, &x.qdd)),
-            Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, qd, &x.tau)),
-            Function::DynamicsTerms => Output::Terms(model.dynamics_terms(q, qd)),
-            _ => return None,
-        })
+        let (q, v, a, tau) = (&x.q, &x.qd, &x.qdd, &x.tau);
+        tip!(self, model, (q, v)).or_else(|| joint_space!(self, model, (q, v, a, tau)))
     }
 
     #[inline(always)]
@@ -293,20 +388,7 @@ impl Dispatch for Function {
         model: &R,
         x: &Arguments<T, N>,
     ) -> Option<Output<T, N>> {
-        let (q, qd) = (&x.q, &x.qd);
-        Some(match self {
-            Function::InverseDynamicsDerivatives => {
-                let (a, b) = model.inverse_dynamics_derivatives(q, qd, &x.qdd);
-                Output::Pair(a, b)
-            }
-            Function::ForwardDynamicsDerivatives => {
-                let (a, b, c) = model.forward_dynamics_derivatives(q, qd, &x.tau);
-                Output::Triple(a, b, c)
-            }
-            Function::MassMatrixDot => Output::Square(model.mass_matrix_dot(q, qd)),
-            Function::GravityDerivative => Output::Square(model.gravity_derivative(q)),
-            _ => return None,
-        })
+        derivatives!(self, model, (&x.q, &x.qd, &x.qdd, &x.tau))
     }
 
     #[inline(always)]
@@ -320,17 +402,7 @@ impl Dispatch for Function {
         R: RegressorModel<N, P> + BaseRegressorModel<N, B>,
     {
         let [q, qd, qdd, qd_r, qdd_r] = x;
-        Some(match self {
-            Function::Regressor => RegressorOutput::Full(model.regressor(q, qd, qdd)),
-            Function::RegressorReference => {
-                RegressorOutput::Full(model.regressor_reference(q, qd, qd_r, qdd_r))
-            }
-            Function::BaseRegressor => RegressorOutput::Base(model.base_regressor(q, qd, qdd)),
-            Function::BaseRegressorReference => {
-                RegressorOutput::Base(model.base_regressor_reference(q, qd, qd_r, qdd_r))
-            }
-            _ => return None,
-        })
+        regressors!(self, model, (q, qd, qdd, qd_r, qdd_r))
     }
 
     #[inline(always)]
@@ -340,18 +412,7 @@ impl Dispatch for Function {
         frame: FrameId<F>,
         x: &Arguments<T, N>,
     ) -> Option<FramesOutput<T, N, F>> {
-        let (q, qd) = (&x.q, &x.qd);
-        Some(FramesOutput::One(match self {
-            Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
-            Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
-            Function::FrameJacobianDotQdot => {
-                Output::Six(model.frame_jacobian_dot_qdot(frame, q, qd))
-            }
-            Function::FramesDynamicsTerms => {
-                return Some(FramesOutput::Terms(model.frames_dynamics_terms(q, qd)))
-            }
-            _ => return None,
-        }))
+        frames!(self, model, frame, (&x.q, &x.qd))
     }
 
     #[inline(always)]
@@ -360,16 +421,7 @@ impl Dispatch for Function {
         model: &R,
         x: &Arguments<T, N>,
     ) -> Option<Output<T, N>> {
-        let (q, qd) = (&x.q, &x.qd);
-        Some(match self {
-            Function::CentreOfMass => Output::Three(model.centre_of_mass(q)),
-            Function::CentreOfMassJacobian => Output::ThreeByN(model.centre_of_mass_jacobian(q)),
-            Function::CentroidalMomentumMatrix => {
-                Output::Jacobian(model.centroidal_momentum_matrix(q))
-            }
-            Function::CentroidalMomentumBias => Output::Six(model.centroidal_momentum_bias(q, qd)),
-            _ => return None,
-        })
+        centroidal!(self, model, (&x.q, &x.qd))
     }
 
     #[inline(always)]
@@ -383,32 +435,11 @@ impl Dispatch for Function {
         T: Real,
         R: FloatingFramesModel<NQ, NV, F> + FloatingCentroidalModel<NQ, NV>,
     {
-        let (q, v) = (&x.q, &x.v);
-        Some(FramesOutput::One(match self {
-            Function::MassMatrix => Output::Square(model.mass_matrix(q)),
-            Function::MassMatrixInverse => Output::Square(model.mass_matrix_inverse(q)),
-            Function::CoriolisMatrix => Output::Square(model.coriolis_matrix(q, v)),
-            Function::Coriolis => Output::Vector(model.coriolis(q, v)),
-            Function::Gravity => Output::Vector(model.gravity(q)),
-            Function::NonlinearEffects => Output::Vector(model.nonlinear_effects(q, v)),
-            Function::InverseDynamics => Output::Vector(model.inverse_dynamics(q, v, &x.a)),
-            Function::ForwardDynamics => Output::Vector(model.forward_dynamics(q, v, &x.tau)),
-            Function::FramePose => Output::Pose(model.frame_pose(frame, q)),
-            Function::FrameJacobian => Output::Jacobian(model.frame_jacobian(frame, q)),
-            Function::FrameJacobianDotQdot => {
-                Output::Six(model.frame_jacobian_dot_qdot(frame, q, v))
-            }
-            Function::CentreOfMass => Output::Three(model.centre_of_mass(q)),
-            Function::CentreOfMassJacobian => Output::ThreeByN(model.centre_of_mass_jacobian(q)),
-            Function::CentroidalMomentumMatrix => {
-                Output::Jacobian(model.centroidal_momentum_matrix(q))
-            }
-            Function::CentroidalMomentumBias => Output::Six(model.centroidal_momentum_bias(q, v)),
-            Function::FramesDynamicsTerms => {
-                return Some(FramesOutput::Terms(model.frames_dynamics_terms(q, v)))
-            }
-            _ => return None,
-        }))
+        let (q, v, a, tau) = (&x.q, &x.v, &x.a, &x.tau);
+        let one = || {
+            joint_space!(self, model, (q, v, a, tau)).or_else(|| centroidal!(self, model, (q, v)))
+        };
+        frames!(self, model, frame, (q, v)).or_else(|| one().map(FramesOutput::One))
     }
 
     #[inline(always)]
@@ -421,20 +452,7 @@ impl Dispatch for Function {
         T: Real,
         R: FloatingDerivativeModel<NQ, NV>,
     {
-        let (q, v) = (&x.q, &x.v);
-        Some(match self {
-            Function::InverseDynamicsDerivatives => {
-                let (a, b) = model.inverse_dynamics_derivatives(q, v, &x.a);
-                Output::Pair(a, b)
-            }
-            Function::ForwardDynamicsDerivatives => {
-                let (a, b, c) = model.forward_dynamics_derivatives(q, v, &x.tau);
-                Output::Triple(a, b, c)
-            }
-            Function::MassMatrixDot => Output::Square(model.mass_matrix_dot(q, v)),
-            Function::GravityDerivative => Output::Square(model.gravity_derivative(q)),
-            _ => return None,
-        })
+        derivatives!(self, model, (&x.q, &x.v, &x.a, &x.tau))
     }
 
     #[inline(always)]
@@ -455,17 +473,7 @@ impl Dispatch for Function {
         R: FloatingRegressorModel<NQ, NV, P> + FloatingBaseRegressorModel<NQ, NV, B>,
     {
         let (q, [v, a, v_r, a_r]) = x;
-        Some(match self {
-            Function::Regressor => RegressorOutput::Full(model.regressor(q, v, a)),
-            Function::RegressorReference => {
-                RegressorOutput::Full(model.regressor_reference(q, v, v_r, a_r))
-            }
-            Function::BaseRegressor => RegressorOutput::Base(model.base_regressor(q, v, a)),
-            Function::BaseRegressorReference => {
-                RegressorOutput::Base(model.base_regressor_reference(q, v, v_r, a_r))
-            }
-            _ => return None,
-        })
+        regressors!(self, model, (q, v, a, v_r, a_r))
     }
 }
 
