@@ -25,9 +25,10 @@ use dynctl_runtime::algorithms::{
 };
 use dynctl_runtime::nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use dynctl_runtime::{
-    CentroidalModel, DerivativeModel, Dynamic, FrameId, FramesModel, GenericModel, Model,
+    CentroidalModel, DerivativeModel, Dynamic, FrameId, FramesModel, Function, GenericModel, Model,
     RobotModel,
 };
+use dynctl_test_dispatch::{expect_arm, Arguments, Dispatch};
 use dynctl_tests::{python, rel_err, workspace_path, WorstTable};
 use serde::Deserialize;
 
@@ -40,7 +41,7 @@ mod mjcf;
 /// How the tests record, report and judge the comparisons.
 mod record;
 
-use record::{Centroidal, Conformance, FrameValues, Recorder, RefCentroidal};
+use record::{Centroidal, Conformance, FrameValues, Recorder, RefCentroidal, RefDerivatives};
 
 /// Agreement required, relative to the norm of each quantity.
 const TOL: f64 = 1e-9;
@@ -179,12 +180,8 @@ struct RefState {
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
     regressor: Vec<Vec<f64>>,
-    dtau_dq: Vec<Vec<f64>>,
-    dtau_dqd: Vec<Vec<f64>>,
-    dqdd_dq: Option<Vec<Vec<f64>>>,
-    dqdd_dqd: Option<Vec<Vec<f64>>>,
-    dqdd_dtau: Option<Vec<Vec<f64>>>,
-    dg_dq: Vec<Vec<f64>>,
+    #[serde(flatten)]
+    derivatives: RefDerivatives,
     #[serde(flatten)]
     centroidal: RefCentroidal,
     /// The values of the frames asked for ([`FrameCase::frames`]).
@@ -476,29 +473,13 @@ fn compare_derivatives<const N: usize, R: DerivativeModel<N>>(
     table: &mut WorstTable,
 ) -> Result<(), String> {
     let perm = permutation(&robot.joint_names(), &reference.joint_names)?;
-    let mut out = Recorder::new(table, label);
-    let mut rec = |quantity: &str, ours: &SMatrix<f64, N, N>, theirs: &[Vec<f64>]| {
-        let theirs = mat_ours(theirs, &perm, true);
-        out.record(quantity, ours.as_slice(), theirs.as_slice());
-    };
+    let mut rec = Recorder::new(table, label);
     for s in &reference.states {
         let [q, qd, qdd, tau] = s.inputs::<N>(&perm);
-        let (dq, dqd) = robot.inverse_dynamics_derivatives(&q, &qd, &qdd);
-        rec("dtau_dq", &dq, &s.dtau_dq);
-        rec("dtau_dqd", &dqd, &s.dtau_dqd);
-        rec("dg_dq", &robot.gravity_derivative(&q), &s.dg_dq);
-        // C + Cᵀ with Pinocchio's C, in Pinocchio's order.
-        let c = &s.coriolis_matrix;
-        let c_ct: Vec<Vec<f64>> = (0..N)
-            .map(|i| (0..N).map(|j| c[i][j] + c[j][i]).collect())
-            .collect();
-        rec("Mdot", &robot.mass_matrix_dot(&q, &qd), &c_ct);
-        if let (Some(a), Some(b), Some(c)) = (&s.dqdd_dq, &s.dqdd_dqd, &s.dqdd_dtau) {
-            let (dq, dqd, minv) = robot.forward_dynamics_derivatives(&q, &qd, &tau);
-            rec("dqdd_dq", &dq, a);
-            rec("dqdd_dqd", &dqd, b);
-            rec("dqdd_dtau", &minv, c);
-        }
+        let x = Arguments { q, qd, qdd, tau };
+        let ours = |f: Function| expect_arm(f, f.invoke_derivatives(robot, &x));
+        let theirs = (&s.derivatives, s.coriolis_matrix.as_slice());
+        rec.derivatives(ours, theirs, &perm, "qd");
     }
     Ok(())
 }

@@ -20,17 +20,20 @@
 //! The generated floating model of ANYmal B (`tests/build.rs`, through `Builder`) is compared
 //! the same way, with its four feet as frames.
 
-use super::record::{Centroidal, Conformance, FrameValues, Recorder, RefCentroidal};
+use super::record::{
+    Centroidal, Conformance, FrameValues, Recorder, RefCentroidal, RefDerivatives,
+};
 use super::{mat_ours, permutation, run_python, vec_ours, RefFrame, FLOOR, TOL};
 use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_runtime::algorithms::{
     joint_torque_regressor, model_parameters, parameter_count, Columns, BODY_PARAMETERS,
 };
-use dynctl_runtime::nalgebra::{SMatrix, SVector};
+use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::{
     BaseParameters, Dynamic, FloatingCentroidalModel, FloatingDerivativeModel, FloatingFramesModel,
-    FloatingModel, FrameId, GenericFloatingModel, Model, Root,
+    FloatingModel, FrameId, Function, GenericFloatingModel, Model, Root,
 };
+use dynctl_test_dispatch::{expect_arm, Dispatch, FloatingArguments};
 use dynctl_tests::{python, rel_err, WorstTable};
 use serde::Deserialize;
 use std::path::Path;
@@ -83,12 +86,8 @@ struct FloatingState {
     rnea: Vec<f64>,
     aba: Option<Vec<f64>>,
     regressor: Vec<Vec<f64>>,
-    dtau_dq: Vec<Vec<f64>>,
-    dtau_dv: Vec<Vec<f64>>,
-    dqdd_dq: Option<Vec<Vec<f64>>>,
-    dqdd_dv: Option<Vec<Vec<f64>>>,
-    dqdd_dtau: Option<Vec<Vec<f64>>>,
-    dg_dq: Vec<Vec<f64>>,
+    #[serde(flatten)]
+    derivatives: RefDerivatives,
     #[serde(flatten)]
     centroidal: RefCentroidal,
     frames: Vec<RefFrame>,
@@ -208,30 +207,14 @@ fn compare_derivatives<const NQ: usize, const NV: usize, R: FloatingDerivativeMo
     reference: &FloatingReference,
     table: &mut WorstTable,
 ) {
-    let mut out = Recorder::new(table, label);
-    let mut rec = |quantity: &str, ours: &SMatrix<f64, NV, NV>, theirs: &[Vec<f64>]| {
-        let theirs = mat_ours(theirs, perm_v, true);
-        out.record(quantity, ours.as_slice(), theirs.as_slice());
-    };
+    let mut rec = Recorder::new(table, label);
     for s in &reference.states {
         let q = vec_ours::<NQ>(&s.q, perm_q);
         let [v, a, tau] = [&s.v, &s.a, &s.tau].map(|x| vec_ours::<NV>(x, perm_v));
-        let (dq, dv) = robot.inverse_dynamics_derivatives(&q, &v, &a);
-        rec("dtau_dq", &dq, &s.dtau_dq);
-        rec("dtau_dv", &dv, &s.dtau_dv);
-        rec("dg_dq", &robot.gravity_derivative(&q), &s.dg_dq);
-        // C + Cᵀ with Pinocchio's C, in Pinocchio's order.
-        let c = &s.coriolis_matrix;
-        let c_ct: Vec<Vec<f64>> = (0..NV)
-            .map(|i| (0..NV).map(|j| c[i][j] + c[j][i]).collect())
-            .collect();
-        rec("Mdot", &robot.mass_matrix_dot(&q, &v), &c_ct);
-        if let (Some(x), Some(y), Some(z)) = (&s.dqdd_dq, &s.dqdd_dv, &s.dqdd_dtau) {
-            let (dq, dv, minv) = robot.forward_dynamics_derivatives(&q, &v, &tau);
-            rec("dqdd_dq", &dq, x);
-            rec("dqdd_dv", &dv, y);
-            rec("dqdd_dtau", &minv, z);
-        }
+        let x = FloatingArguments { q, v, a, tau };
+        let ours = |f: Function| expect_arm(f, f.invoke_floating_derivatives(robot, &x));
+        let theirs = (&s.derivatives, s.coriolis_matrix.as_slice());
+        rec.derivatives(ours, theirs, perm_v, "v");
     }
 }
 

@@ -1,12 +1,16 @@
 //! How every conformance test compares and reports: a [`Recorder`] puts each quantity's
 //! relative error (against Pinocchio's value, [`rel_err`] with [`FLOOR`]) in the row of its
 //! robot ([`Recorder::record`]), the comparison blocks the fixed- and floating-base tests share
-//! ([`Recorder::frame`], [`Recorder::centroidal`]) record through it, and a [`Conformance`]
-//! run collects the robots that failed and ends the test with one report and one verdict.
+//! ([`Recorder::frame`], [`Recorder::centroidal`], [`Recorder::derivatives`]) record through
+//! it, and a [`Conformance`] run collects the robots that failed and ends the test with one
+//! report and one verdict.
 
 use std::collections::BTreeMap;
 
-use dynctl_runtime::nalgebra::IsometryMatrix3;
+use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix};
+use dynctl_runtime::registry::Group;
+use dynctl_runtime::Function;
+use dynctl_test_dispatch::{group, Output};
 use dynctl_tests::{rel_err, WorstTable};
 use serde::Deserialize;
 
@@ -19,6 +23,22 @@ pub(super) struct RefCentroidal {
     com_jacobian: Vec<Vec<f64>>,
     centroidal_matrix: Vec<Vec<f64>>,
     centroidal_bias: [f64; 6],
+}
+
+/// The derivatives of one state (row-major, in Pinocchio's order), as `reference.py` prints
+/// them for both bases (the velocity is `qd` on a fixed base, `v` on a free flyer):
+/// `computeRNEADerivatives`, `computeABADerivatives` (where M is regular),
+/// `computeGeneralizedGravityDerivatives`.
+#[derive(Deserialize)]
+pub(super) struct RefDerivatives {
+    dtau_dq: Vec<Vec<f64>>,
+    #[serde(alias = "dtau_dqd")]
+    dtau_dv: Vec<Vec<f64>>,
+    dqdd_dq: Option<Vec<Vec<f64>>>,
+    #[serde(alias = "dqdd_dqd")]
+    dqdd_dv: Option<Vec<Vec<f64>>>,
+    dqdd_dtau: Option<Vec<Vec<f64>>>,
+    dg_dq: Vec<Vec<f64>>,
 }
 
 /// Ours of [`RefFrame`] for one frame: its pose, Jacobian (column-major) and `J̇v`.
@@ -85,6 +105,57 @@ impl<'t> Recorder<'t> {
         let a_ref = mat_ours(&theirs.centroidal_matrix, perm, false);
         self.record("Ag", ours.matrix, a_ref.as_slice());
         self.record("dAg_v", ours.bias, &theirs.centroidal_bias);
+    }
+}
+
+impl Recorder<'_> {
+    /// Every function of [`Group::Derivatives`] at one state (`ours(f)`: the model's method
+    /// `f`, through its base's dispatcher) against Pinocchio's `theirs`, and `Ṁ` against
+    /// `C + Cᵀ` with Pinocchio's `coriolis`; `perm` puts Pinocchio's rows and columns in
+    /// dynctl's order, `velocity` names the velocity in the quantities (`dtau_d{velocity}`).
+    /// A function without a reference here fails.
+    pub fn derivatives<const NV: usize>(
+        &mut self,
+        ours: impl Fn(Function) -> Output<f64, NV>,
+        (theirs, coriolis): (&RefDerivatives, &[Vec<f64>]),
+        perm: &[usize],
+        velocity: &str,
+    ) {
+        let mut rec = |quantity: &str, ours: &SMatrix<f64, NV, NV>, theirs: &[Vec<f64>]| {
+            let theirs = mat_ours(theirs, perm, true);
+            self.record(quantity, ours.as_slice(), theirs.as_slice());
+        };
+        let (dtau_dv, dqdd_dv) = (format!("dtau_d{velocity}"), format!("dqdd_d{velocity}"));
+        let s = theirs;
+        for f in group(Group::Derivatives) {
+            let forward = (&s.dqdd_dq, &s.dqdd_dv, &s.dqdd_dtau);
+            if f == Function::ForwardDynamicsDerivatives && forward.0.is_none() {
+                continue;
+            }
+            match (f, ours(f)) {
+                (Function::InverseDynamicsDerivatives, Output::Pair(dq, dv)) => {
+                    rec("dtau_dq", &dq, &s.dtau_dq);
+                    rec(&dtau_dv, &dv, &s.dtau_dv);
+                }
+                (Function::GravityDerivative, Output::Square(dg)) => rec("dg_dq", &dg, &s.dg_dq),
+                (Function::MassMatrixDot, Output::Square(m_dot)) => {
+                    // C + Cᵀ with Pinocchio's C, in Pinocchio's order.
+                    let c = coriolis;
+                    let c_ct: Vec<Vec<f64>> = (0..NV)
+                        .map(|i| (0..NV).map(|j| c[i][j] + c[j][i]).collect())
+                        .collect();
+                    rec("Mdot", &m_dot, &c_ct);
+                }
+                (Function::ForwardDynamicsDerivatives, Output::Triple(dq, dv, minv)) => {
+                    if let (Some(x), Some(y), Some(z)) = forward {
+                        rec("dqdd_dq", &dq, x);
+                        rec(&dqdd_dv, &dv, y);
+                        rec("dqdd_dtau", &minv, z);
+                    }
+                }
+                (f, out) => panic!("{}: no Pinocchio reference for {out:?}", f.name()),
+            }
+        }
     }
 }
 
