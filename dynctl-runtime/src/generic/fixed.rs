@@ -10,8 +10,8 @@ use crate::registry::{Context, Function, Inputs, Method};
 use crate::traits::{BaseRegressorModel, ParameterModel, RegressorModel};
 use crate::traits::{DynamicsTerms, RobotModel};
 use crate::{CentroidalModel, FrameId, FramesDynamicsTerms, FramesModel};
-use crate::{DerivativeModel, Fixed, Real, Storage};
 use crate::{Error, ErrorKind};
+use crate::{Fixed, Real, Storage};
 use alloc::format;
 
 /// A model evaluated by the generic algorithms at run time (the baseline generated code is
@@ -80,7 +80,7 @@ impl<const N: usize> GenericModel<N> {
 
     /// Evaluates `f` by its first method (the registry's composition, on the stack).
     #[inline(always)]
-    fn eval<T: Real>(&self, f: Function, inputs: &[&[T]], out: &mut [&mut [T]]) {
+    pub(super) fn eval<T: Real>(&self, f: Function, inputs: &[&[T]], out: &mut [&mut [T]]) {
         let cx = Context::new(&self.model, self.tip);
         f.evaluate::<T, Fixed<N>>(
             f.spec().methods[0],
@@ -494,44 +494,6 @@ impl<const N: usize, const P: usize> ParameterModel<N, P> for GenericModel<N> {
         const { assert!(P == BODY_PARAMETERS * N, "P must be 10 N") };
         let x = [q.as_slice(), qd.as_slice(), qdd.as_slice(), pi.as_slice()];
         self.matrix(Function::InverseDynamicsWith, &x)
-    }
-}
-
-impl<const N: usize> DerivativeModel<N> for GenericModel<N> {
-    fn inverse_dynamics_derivatives<T: Real>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        qdd: &SVector<T, N>,
-    ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
-        let mut dq = SMatrix::<T, N, N>::from_element(T::zero());
-        let mut dqd = dq;
-        let x = [q.as_slice(), qd.as_slice(), qdd.as_slice()];
-        let out = &mut [dq.as_mut_slice(), dqd.as_mut_slice()];
-        self.eval(Function::InverseDynamicsDerivatives, &x, out);
-        (dq, dqd)
-    }
-
-    fn forward_dynamics_derivatives<T: Real>(
-        &self,
-        q: &SVector<T, N>,
-        qd: &SVector<T, N>,
-        tau: &SVector<T, N>,
-    ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>, SMatrix<T, N, N>) {
-        let mut dq = SMatrix::<T, N, N>::from_element(T::zero());
-        let (mut dqd, mut minv) = (dq, dq);
-        let x = [q.as_slice(), qd.as_slice(), tau.as_slice()];
-        let out = &mut [dq.as_mut_slice(), dqd.as_mut_slice(), minv.as_mut_slice()];
-        self.eval(Function::ForwardDynamicsDerivatives, &x, out);
-        (dq, dqd, minv)
-    }
-
-    fn mass_matrix_dot<T: Real>(&self, q: &SVector<T, N>, qd: &SVector<T, N>) -> SMatrix<T, N, N> {
-        self.matrix(Function::MassMatrixDot, &[q.as_slice(), qd.as_slice()])
-    }
-
-    fn gravity_derivative<T: Real>(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
-        self.matrix(Function::GravityDerivative, &[q.as_slice()])
     }
 }
 

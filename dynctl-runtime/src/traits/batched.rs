@@ -101,7 +101,7 @@ mod tests {
 
     /// The trait files that declare model functions in `batched!` rows. A trait file added
     /// without being listed here leaves its functions unfound, and the test below fails.
-    const TRAIT_SOURCES: [(&str, &str); 8] = [
+    const TRAIT_SOURCES: [(&str, &str); 7] = [
         ("robot.rs", include_str!("robot.rs")),
         ("floating.rs", include_str!("floating.rs")),
         ("frames.rs", include_str!("frames.rs")),
@@ -111,10 +111,6 @@ mod tests {
         (
             "floating_parameters.rs",
             include_str!("floating_parameters.rs"),
-        ),
-        (
-            "floating_derivatives.rs",
-            include_str!("floating_derivatives.rs"),
         ),
     ];
 

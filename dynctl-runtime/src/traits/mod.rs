@@ -6,7 +6,6 @@ mod centroidal;
 mod contract;
 mod derivatives;
 mod floating;
-mod floating_derivatives;
 mod floating_parameters;
 mod frames;
 mod regressor;
@@ -14,9 +13,8 @@ mod robot;
 
 pub use centroidal::CentroidalModel;
 pub use contract::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
-pub use derivatives::DerivativeModel;
+pub use derivatives::{DerivativeModel, FloatingDerivativeModel};
 pub use floating::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
-pub use floating_derivatives::FloatingDerivativeModel;
 pub use floating_parameters::{
     FloatingBaseRegressorModel, FloatingParameterModel, FloatingRegressorModel,
 };
