@@ -1,6 +1,10 @@
 //! Many states per call: the xArm7's inverse dynamics and its derivatives over a batch of
 //! seeded random states, one state at a time, packed into SIMD lanes (`_batch`) and packed into
-//! lanes on every core (`_batch_par`), with the states per second of each on this machine.
+//! lanes on every core (`_batch_par`), with the states per second of each on this machine; the
+//! last column runs `_batch_par` inside a rayon pool of the caller's whose threads are pinned
+//! one per CPU (Linux; `sched_setaffinity`): `_batch_par` runs on the pool it is called in, and
+//! on a virtual machine the scheduler's placement of unpinned threads can cost more than the
+//! second core gives (docs/benchmarks.md).
 //!
 //! Every batch result equals the one-state call's bit for bit (checked here before timing).
 //! The lane width follows the build: 4 `f64` per AVX register, 8 with AVX-512; build with
@@ -47,17 +51,20 @@ fn states(n: usize) -> (Vec<V>, Vec<V>, Vec<V>) {
     (v(), v(), v())
 }
 
-/// The times of one row's columns (one by one, lanes, lanes + threads) in `ROUNDS` interleaved
-/// rounds, in seconds: `[round][column]`.
-type Rounds = [[f64; 3]; ROUNDS];
+/// The columns: one by one, lanes, lanes + threads, lanes + pinned threads.
+const COLUMNS: usize = 4;
+
+/// The times of one row's columns in `ROUNDS` interleaved rounds, in seconds:
+/// `[round][column]`.
+type Rounds = [[f64; COLUMNS]; ROUNDS];
 
 /// One column: fills `out` with the results of every state.
 type Column<'a, O> = &'a dyn Fn(&mut [O]);
 
 /// Times each column once per round, the columns one after the other within a round, each
 /// writing into `out`.
-fn rounds<O>(out: &mut [O], columns: [Column<'_, O>; 3]) -> Rounds {
-    let mut seconds = [[0.0; 3]; ROUNDS];
+fn rounds<O>(out: &mut [O], columns: [Column<'_, O>; COLUMNS]) -> Rounds {
+    let mut seconds = [[0.0; COLUMNS]; ROUNDS];
     for round in &mut seconds {
         for (f, time) in columns.iter().zip(round) {
             let t = Instant::now();
@@ -79,6 +86,45 @@ fn speedup(seconds: &Rounds, a: usize, b: usize) -> f64 {
 fn median(mut x: [f64; ROUNDS]) -> f64 {
     x.sort_by(f64::total_cmp);
     x[ROUNDS / 2]
+}
+
+/// Pins the calling thread to CPU `cpu`; false where that is not possible (not Linux, or
+/// refused).
+fn pin_to_cpu(cpu: usize) -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        // SAFETY: `set` is a plain bit set that lives across the call; `sched_setaffinity` with
+        // pid 0 changes only the calling thread's affinity and reads `size_of` bytes of it.
+        unsafe {
+            let mut set: libc::cpu_set_t = std::mem::zeroed();
+            libc::CPU_SET(cpu, &mut set);
+            libc::sched_setaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &set) == 0
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    {
+        let _ = cpu;
+        false
+    }
+}
+
+/// A rayon pool of one thread per CPU, thread i pinned to CPU i, and whether every pin held.
+fn pinned_pool(threads: usize) -> (rayon::ThreadPool, bool) {
+    let pinned = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+    let count = pinned.clone();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .start_handler(move |i| {
+            if pin_to_cpu(i) {
+                count.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+            }
+        })
+        .build()
+        .expect("a thread pool of one thread per CPU");
+    // Every thread has run its start handler once the pool has run one task on each.
+    pool.broadcast(|_| ());
+    let all = pinned.load(std::sync::atomic::Ordering::SeqCst) == threads;
+    (pool, all)
 }
 
 fn main() -> Result<(), dynctl::Error> {
@@ -104,10 +150,13 @@ fn main() -> Result<(), dynctl::Error> {
 
     let lanes = <<f64 as BatchScalar>::Lanes as Lanes<f64>>::LANES;
     let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+    let (pool, pinned) = pinned_pool(threads);
+    let pins = if pinned { "pinned" } else { "NOT pinned" };
     println!("xArm7, {n} states, {lanes} f64 lanes, {threads} threads (states per second)");
+    println!("the last column's threads: {pins}");
     println!(
-        "{:<34} {:>12} {:>12} {:>12}",
-        "", "one by one", "lanes", "lanes+threads"
+        "{:<34} {:>12} {:>12} {:>12} {:>12}",
+        "", "one by one", "lanes", "lanes+threads", "+pinned"
     );
     let tau_rounds = rounds(
         &mut tau,
@@ -121,6 +170,10 @@ fn main() -> Result<(), dynctl::Error> {
             &|out| {
                 robot
                     .inverse_dynamics_batch_par(&q, &qd, &qdd, out)
+                    .unwrap()
+            },
+            &|out| {
+                pool.install(|| robot.inverse_dynamics_batch_par(&q, &qd, &qdd, out))
                     .unwrap()
             },
         ],
@@ -144,6 +197,10 @@ fn main() -> Result<(), dynctl::Error> {
                     .inverse_dynamics_derivatives_batch_par(&q, &qd, &qdd, out)
                     .unwrap()
             },
+            &|out| {
+                pool.install(|| robot.inverse_dynamics_derivatives_batch_par(&q, &qd, &qdd, out))
+                    .unwrap()
+            },
         ],
     );
     print_row("inverse_dynamics_derivatives (∂τ)", n, &d_rounds);
@@ -151,17 +208,19 @@ fn main() -> Result<(), dynctl::Error> {
 }
 
 /// One row: the median states per second of each column over the rounds, then the median
-/// per-round speed-ups of lanes and of lanes + threads over one by one, and of lanes + threads
-/// over lanes.
+/// per-round speed-ups of lanes over one by one, and of lanes + threads and lanes + pinned
+/// threads over lanes.
 fn print_row(name: &str, n: usize, seconds: &Rounds) {
     let rate = |c: usize| n as f64 / median(seconds.map(|round| round[c]));
     println!(
-        "{name:<34} {:>12.3e} {:>12.3e} {:>12.3e}   ({:.2}× and {:.2}× one by one; threads {:.2}× lanes)",
+        "{name:<34} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3e}   (lanes {:.2}× one by one; \
+         threads {:.2}×, pinned threads {:.2}× lanes)",
         rate(0),
         rate(1),
         rate(2),
+        rate(3),
         speedup(seconds, 0, 1),
-        speedup(seconds, 0, 2),
-        speedup(seconds, 1, 2)
+        speedup(seconds, 1, 2),
+        speedup(seconds, 1, 3)
     );
 }
