@@ -101,17 +101,13 @@ mod tests {
 
     /// The trait files that declare model functions in `batched!` rows. A trait file added
     /// without being listed here leaves its functions unfound, and the test below fails.
-    const TRAIT_SOURCES: [(&str, &str); 7] = [
+    const TRAIT_SOURCES: [(&str, &str); 6] = [
         ("robot.rs", include_str!("robot.rs")),
         ("floating.rs", include_str!("floating.rs")),
         ("frames.rs", include_str!("frames.rs")),
         ("centroidal.rs", include_str!("centroidal.rs")),
         ("regressor.rs", include_str!("regressor.rs")),
         ("derivatives.rs", include_str!("derivatives.rs")),
-        (
-            "floating_parameters.rs",
-            include_str!("floating_parameters.rs"),
-        ),
     ];
 
     /// Every `fn a, b, c(` row of the trait files (rustfmt may break a row over lines):

@@ -6,7 +6,6 @@ mod centroidal;
 mod contract;
 mod derivatives;
 mod floating;
-mod floating_parameters;
 mod frames;
 mod regressor;
 mod robot;
@@ -15,9 +14,9 @@ pub use centroidal::CentroidalModel;
 pub use contract::{check_generated_code_contract, GENERATED_CODE_CONTRACT};
 pub use derivatives::{DerivativeModel, FloatingDerivativeModel};
 pub use floating::{FloatingCentroidalModel, FloatingFramesModel, FloatingModel};
-pub use floating_parameters::{
-    FloatingBaseRegressorModel, FloatingParameterModel, FloatingRegressorModel,
-};
 pub use frames::{FrameId, FramesDynamicsTerms, FramesModel};
-pub use regressor::{BaseRegressorModel, ParameterModel, RegressorModel};
+pub use regressor::{
+    BaseRegressorModel, FloatingBaseRegressorModel, FloatingParameterModel, FloatingRegressorModel,
+    ParameterModel, RegressorModel,
+};
 pub use robot::{DynamicsTerms, RobotModel};
