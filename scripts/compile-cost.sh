@@ -6,7 +6,9 @@
 #   children, rather than wall time: on a machine loaded by other builds wall time measures the
 #   load; serial chains of N joints for the rows of larger N: scripts/chain-urdf.sh N)
 #   (default: UR5, Panda, PUMA 560, quad_panda; --regressor also generates and instantiates the
-#   regressor traits: RegressorModel, BaseRegressorModel; --derivatives the DerivativeModel trait;
+#   regressor traits: RegressorModel, BaseRegressorModel; --derivatives the DerivativeModel trait
+#   (with --floating-base: FloatingRegressorModel, FloatingBaseRegressorModel and
+#   FloatingDerivativeModel);
 #   --floating-base loads the robots on a free-flying base and instantiates FloatingModel, e.g.
 #   `scripts/compile-cost.sh --floating-base robots/solo12.urdf TALOS.urdf` with TALOS from
 #   `.venv/bin/python tests/pinocchio/reference.py --resolve erd:talos_data/robots/talos_reduced.urdf`;
@@ -104,7 +106,26 @@ pub fn run(x: &[f64]) -> f64 {
 }
 RS
 fi
-if [ -n "$regressor" ]; then
+if [ -n "$regressor" ] && [ -n "$floating" ]; then
+  cat >> "$work/src/lib.rs" <<'RS'
+
+/// The regressor functions once (floating base).
+pub fn run_regressors(x: &[f64]) -> f64 {
+    use dynctl_runtime::{FloatingBaseRegressorModel, FloatingRegressorModel};
+    const NQ: usize = Robot::NQ;
+    const NV: usize = Robot::NV;
+    const P: usize = Robot::PARAMETERS.len();
+    const B: usize = Robot::BASE_PARAMETERS.len();
+    let q = SVector::<f64, NQ>::from_fn(|i, _| x[i % x.len()]);
+    let v = SVector::<f64, NV>::from_fn(|i, _| x[i % x.len()]);
+    FloatingRegressorModel::<NQ, NV, P>::regressor(&Robot, &q, &v, &v).sum()
+        + FloatingRegressorModel::<NQ, NV, P>::regressor_reference(&Robot, &q, &v, &v, &v).sum()
+        + FloatingBaseRegressorModel::<NQ, NV, B>::base_regressor(&Robot, &q, &v, &v).sum()
+        + FloatingBaseRegressorModel::<NQ, NV, B>::base_regressor_reference(&Robot, &q, &v, &v, &v)
+            .sum()
+}
+RS
+elif [ -n "$regressor" ]; then
   cat >> "$work/src/lib.rs" <<'RS'
 
 /// The regressor functions once.
@@ -121,7 +142,24 @@ pub fn run_regressors(x: &[f64]) -> f64 {
 }
 RS
 fi
-if [ -n "$derivatives" ]; then
+if [ -n "$derivatives" ] && [ -n "$floating" ]; then
+  cat >> "$work/src/lib.rs" <<'RS'
+
+/// The derivative functions once (floating base, in the tangent space).
+pub fn run_derivatives(x: &[f64]) -> f64 {
+    use dynctl_runtime::FloatingDerivativeModel;
+    const NQ: usize = Robot::NQ;
+    const NV: usize = Robot::NV;
+    let q = SVector::<f64, NQ>::from_fn(|i, _| x[i % x.len()]);
+    let v = SVector::<f64, NV>::from_fn(|i, _| x[i % x.len()]);
+    let (a, b) = Robot.inverse_dynamics_derivatives(&q, &v, &v);
+    let (c, d, e) = Robot.forward_dynamics_derivatives(&q, &v, &v);
+    a.sum() + b.sum() + c.sum() + d.sum() + e.sum()
+        + Robot.mass_matrix_dot(&q, &v).sum()
+        + Robot.gravity_derivative(&q).sum()
+}
+RS
+elif [ -n "$derivatives" ]; then
   cat >> "$work/src/lib.rs" <<'RS'
 
 /// The derivative functions once.
