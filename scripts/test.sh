@@ -10,7 +10,6 @@ export DYNCTL_PYTHON="$PWD/.venv/bin/python"
 # Build settings for a from-scratch run (each can be overridden from the environment): no
 # incremental state, which a clean build would write by the gigabyte for the generated-code
 # test crates, and line tables instead of full debug info (backtraces keep file and line).
-# The compile_fail test's trybuild project inherits both (it builds the facade's dependencies).
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
 # The host as an explicit build target: cargo then builds build scripts and proc macros (the

@@ -49,10 +49,17 @@ use std::path::{Path, PathBuf};
 use syn::parse::{Parse, ParseStream};
 use syn::{Expr, ExprLit, ExprUnary, Ident, Lit, LitStr, Token, UnOp};
 
+#[cfg(test)]
+mod compile_errors;
+
 /// Expands to the generated dynamics type of a robot description (see the crate docs).
 #[proc_macro]
 pub fn robot_model(input: TokenStream) -> TokenStream {
-    match expand(syn::parse_macro_input!(input as Args)) {
+    // Paths are relative to the calling crate.
+    let dir = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_default();
+    match expand(syn::parse_macro_input!(input as Args), &dir) {
         Ok(ts) => ts.into(),
         Err(e) => e.to_compile_error().into(),
     }
@@ -273,14 +280,10 @@ fn number(e: &Expr) -> syn::Result<f64> {
     }
 }
 
-fn expand(args: Args) -> syn::Result<proc_macro2::TokenStream> {
+/// The expansion of one invocation whose paths are relative to `dir` (the calling crate's
+/// manifest directory), or the compile error at the token it is about.
+fn expand(args: Args, dir: &Path) -> syn::Result<proc_macro2::TokenStream> {
     let rel = args.path.value();
-    // DYNCTL_MANIFEST_DIR_OVERRIDE lets compile-fail tests (trybuild builds them in a scratch
-    // crate) resolve paths against the real test crate.
-    let dir = std::env::var_os("DYNCTL_MANIFEST_DIR_OVERRIDE")
-        .or_else(|| std::env::var_os("CARGO_MANIFEST_DIR"))
-        .map(PathBuf::from)
-        .unwrap_or_default();
     let path: PathBuf = dir.join(Path::new(&rel));
     if let Err(e) = std::fs::metadata(&path) {
         let detail = format!("{rel}: cannot read: {e}");

@@ -23,6 +23,13 @@ pub use dynctl_macros as __macros;
 /// Generates the closed-form dynamics type of a robot description; see
 /// [`dynctl_macros::robot_model!`] for the options. Paths are relative to the calling crate's
 /// `CARGO_MANIFEST_DIR`.
+///
+/// A missing file, a bad description or option is a compile error at the token it is about
+/// (each case's message and span: the unit tests of `dynctl-macros`, `src/compile_errors.rs`):
+///
+/// ```compile_fail
+/// dynctl::robot_model!("robots/does_not_exist.urdf");
+/// ```
 #[macro_export]
 macro_rules! robot_model {
     ($($args:tt)*) => {

@@ -1,4 +1,3 @@
 //! The facade's integration tests, one binary.
 
-mod compile_fail;
 mod readme;
