@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Fuzzing: each libFuzzer target of fuzz/ for DYNCTL_FUZZ_SECONDS seconds (default 10; 0
+# Fuzzing: each libFuzzer target of fuzz/ for DYNCTL_FUZZ_SECONDS seconds (default 6, a smoke
+# within the CI budget: every target runs 6 s, its seed corpus included; 0
 # skips), over a corpus seeded from robots/ (and, for MJCF, the MJCF test fixtures of
 # dynctl-codegen; for xacro, tests/data/xacro/). Targets: DYNCTL_FUZZ_TARGETS (default "urdf
 # xacro mjcf yaml pipeline").
@@ -26,7 +27,7 @@
 # and 2.4 s: the YAML parser is slower per joint in the debug build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-secs="${DYNCTL_FUZZ_SECONDS:-10}"
+secs="${DYNCTL_FUZZ_SECONDS:-6}"
 case_secs="${DYNCTL_FUZZ_CASE_SECONDS:-60}"
 # The scaling check: its smaller size per parser target, and the growth of CPU time it
 # accepts for 4x the joints (4x when linear, 16x when quadratic; 8 leaves room for noise); its
