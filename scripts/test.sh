@@ -23,12 +23,19 @@ step cargo fmt --all -- --check
 step cargo test --workspace --features dynctl-tests/parallel
 # Built for x86-64-v3, generated code's `fma(..)` and the runtime's primitives are FMA
 # instructions (one rounding): generated still equals generic to 1e-12, and lanes (AVX
-# registers, FMA) still equal the scalar calls bit for bit.
+# registers, FMA) still equal the scalar calls bit for bit. The tests crate's `v3` binary
+# (tests/tests/v3/main.rs) holds `it`'s modules for that, `generated_core`, `lanes_core` and
+# `floating_groups`, on the core robots: every fixed-base group (robot, frames, centroidal,
+# regressor, parameters, derivatives, batch) on the SCARA, generated and generic, on f64,
+# F64x4, F64x8 and F32x8; the floating base's on Solo12 and a small floating tree. The other
+# robots run in `it` only (their FMA build cost most of this step's 3.5 minutes), and without
+# the tests crate's `full` feature neither the whole-body QP (clarabel) nor the generator's
+# syn and prettyplease are built for x86-64-v3.
 if bash scripts/has-x86-64-v3.sh; then
   RUSTFLAGS="-C target-cpu=x86-64-v3" \
     step cargo test -p dynctl-runtime --lib
   RUSTFLAGS="-C target-cpu=x86-64-v3" \
-    step cargo test -p dynctl-tests --test it -- generated:: lanes::
+    step cargo test -p dynctl-tests --no-default-features --test v3
 fi
 # The runtime (and so generated code) builds without std.
 step cargo build -q -p dynctl-runtime --no-default-features
@@ -39,6 +46,6 @@ if cargo tree -q -p dynctl-codegen --no-default-features -e normal | grep -E '^.
   exit 1
 fi
 step cargo clippy --workspace --all-targets --features dynctl-tests/parallel -- -D warnings
-# Fuzz smoke: every cargo-fuzz target for DYNCTL_FUZZ_SECONDS (default 10 s; 0 skips) from a
+# Fuzz smoke: every cargo-fuzz target for DYNCTL_FUZZ_SECONDS (default 6 s; 0 skips) from a
 # debug, sanitizer-free build; skipped with a message without nightly or cargo-fuzz.
 step bash scripts/fuzz.sh

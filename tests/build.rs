@@ -37,6 +37,12 @@ const ERD_FLOATING: (&str, &str, &str, [&str; 4]) = (
 );
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    // Only the `it` binary (the `full` feature) includes these files; the x86-64-v3 step's
+    // `v3` binary, built without it, skips the generation (the example-robot-data models').
+    println!("cargo::rerun-if-changed=build.rs");
+    if std::env::var_os("CARGO_FEATURE_FULL").is_none() {
+        return Ok(());
+    }
     dynctl_codegen::Builder::new("../robots/scara.urdf")
         .name("ScaraBuilt")
         .file_name("scara_built.rs")
@@ -49,7 +55,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .tip("tool0")
         .file_name("ur10e_xacro.rs")
         .generate()?;
-    println!("cargo::rerun-if-changed=build.rs");
     println!("cargo::rerun-if-changed=pinocchio/reference.py");
     println!("cargo::rerun-if-env-changed=DYNCTL_PYTHON");
     let out_dir = PathBuf::from(std::env::var("OUT_DIR")?);

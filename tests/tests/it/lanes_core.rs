@@ -2,9 +2,11 @@
 //! fixed and floating base, evaluated on `F64x4` and `F64x8` lanes (one state per lane) equals
 //! the `f64` call on each state bit for bit, and on `F32x8` lanes agrees with `f64` to `f32`
 //! precision; the `_batch` API gives the scalar calls' results for every length (tails and
-//! empty batches included) and refuses slices of different lengths.
+//! empty batches included) and refuses slices of different lengths. On the core robots
+//! (`robots_core`): a module of both test binaries, `it` and the x86-64-v3 step's `v3` (the
+//! larger robots' lanes are `lanes.rs`, in `it` only).
 
-use crate::robots::{Panda, QuadPanda, Scara, Solo12, Ur5};
+use crate::robots_core::{Scara, Solo12};
 use dynctl_codegen::load_model;
 use dynctl_runtime::nalgebra::{SMatrix, SVector};
 use dynctl_runtime::registry::Group;
@@ -20,9 +22,9 @@ use dynctl_test_dispatch::{Dispatch, FramesOutput};
 use dynctl_tests::{floating_model, rel_err, workspace_path, Rng};
 
 // Lane instantiations of generated code are costly to compile (every function once more per
-// lane type): the 4-joint SCARA carries every fixed-base group on every lane type, the 32-joint
-// QuadPanda the split pieces, Solo12 the floating base; the 9-joint Panda and the UR5 run as
-// generic models.
+// lane type): the 4-joint SCARA carries every fixed-base group on every lane type, Solo12 the
+// floating base (in `lanes.rs`: the 32-joint QuadPanda the split pieces; the 9-joint Panda and
+// the UR5 run as generic models).
 
 /// `f32` lanes against `f64`: a few `f32` ulps of each result's norm, amplified by the
 /// conditioning of `M⁻¹` and the derivatives (the robots' `M` have condition numbers of
@@ -39,7 +41,7 @@ fn pack_f32<const R: usize>(states: &[SVector<f64, R>]) -> SVector<F32x8, R> {
 }
 
 /// Lane `k` of each value, as `f64`.
-fn lane<L: Lanes<S>, S: Real + Into<f64>>(values: &[L], k: usize) -> Vec<f64> {
+pub(crate) fn lane<L: Lanes<S>, S: Real + Into<f64>>(values: &[L], k: usize) -> Vec<f64> {
     values.iter().map(|v| v.lane(k).into()).collect()
 }
 
@@ -64,7 +66,7 @@ fn assert_lanes_equal<L: Lanes<f64>>(what: &str, lanes: &[L], scalars: &[Vec<f64
 }
 
 /// `L::LANES` seeded random states of `file`'s model, and the same packed.
-fn states<L: Lanes<f64>, const N: usize>(
+pub(crate) fn states<L: Lanes<f64>, const N: usize>(
     file: &str,
     seed: u64,
 ) -> (Vec<Arguments<f64, N>>, Arguments<L, N>) {
@@ -76,8 +78,11 @@ fn states<L: Lanes<f64>, const N: usize>(
 }
 
 /// Every function of the robot, frames and centroidal groups on `L` lanes against `f64`.
-fn fixed_lanes_equal_scalar<L, const N: usize, const F: usize, R>(robot: &R, file: &str, seed: u64)
-where
+pub(crate) fn fixed_lanes_equal_scalar<L, const N: usize, const F: usize, R>(
+    robot: &R,
+    file: &str,
+    seed: u64,
+) where
     L: Lanes<f64>,
     R: FramesModel<N, F> + CentroidalModel<N>,
 {
@@ -108,7 +113,7 @@ where
 }
 
 /// Every derivative function on `L` lanes against `f64`.
-fn derivative_lanes_equal_scalar<L, const N: usize, R>(robot: &R, file: &str, seed: u64)
+pub(crate) fn derivative_lanes_equal_scalar<L, const N: usize, R>(robot: &R, file: &str, seed: u64)
 where
     L: Lanes<f64>,
     R: DerivativeModel<N>,
@@ -123,7 +128,7 @@ where
 }
 
 /// The regressor groups of `robot` on `L` lanes against `f64`.
-fn regressor_lanes_equal_scalar<L, const N: usize, const P: usize, const B: usize, R>(
+pub(crate) fn regressor_lanes_equal_scalar<L, const N: usize, const P: usize, const B: usize, R>(
     robot: &R,
     file: &str,
     seed: u64,
@@ -210,18 +215,6 @@ fn generated_lanes_equal_scalar_bit_for_bit() {
     const SCARA_B: usize = Scara::BASE_PARAMETERS.len();
     regressor_lanes_equal_scalar::<F64x4, 4, 40, SCARA_B, _>(&Scara, "robots/scara.urdf", 7);
     regressor_lanes_equal_scalar::<F64x8, 4, 40, SCARA_B, _>(&Scara, "robots/scara.urdf", 8);
-    // 32 joints: M and τ are split into pieces over a workspace array.
-    let (xs, x) = states::<F64x4, 32>("robots/quad_panda.urdf", 10);
-    let m = QuadPanda.mass_matrix(&x.q);
-    let tau = QuadPanda.inverse_dynamics(&x.q, &x.qd, &x.qdd);
-    for (k, s) in xs.iter().enumerate() {
-        assert_eq!(
-            lane(m.as_slice(), k),
-            QuadPanda.mass_matrix(&s.q).as_slice()
-        );
-        let one = QuadPanda.inverse_dynamics(&s.q, &s.qd, &s.qdd);
-        assert_eq!(lane(tau.as_slice(), k), one.as_slice());
-    }
 }
 
 /// The parameter functions (called by name: they have no dispatcher) on lanes.
@@ -255,20 +248,15 @@ fn parameter_functions_on_lanes() {
 }
 
 #[test]
-fn generic_lanes_equal_scalar_bit_for_bit() {
-    let file = "robots/panda.urdf";
-    let generic = GenericModel::<9>::new(load_model(workspace_path(file)).unwrap(), None).unwrap();
-    derivative_lanes_equal_scalar::<F64x4, 9, _>(&generic, file, 11);
-    let generic = generic.with_frames(Panda::FRAME_NAMES).unwrap();
-    fixed_lanes_equal_scalar::<F64x4, 9, { Panda::FRAME_NAMES.len() }, _>(&generic, file, 12);
-    let file = "robots/ur5.urdf";
-    let generic: GenericBaseModel<6, { Ur5::BASE_PARAMETERS.len() }> =
-        GenericModel::<6>::new(load_model(workspace_path(file)).unwrap(), None)
-            .and_then(GenericModel::with_base_parameters)
-            .unwrap();
-    regressor_lanes_equal_scalar::<F64x4, 6, 60, { Ur5::BASE_PARAMETERS.len() }, _>(
-        &generic, file, 13,
-    );
+fn generic_lanes_equal_scalar_bit_for_bit_scara() {
+    let file = "robots/scara.urdf";
+    let generic = GenericModel::<4>::new(load_model(workspace_path(file)).unwrap(), None).unwrap();
+    derivative_lanes_equal_scalar::<F64x4, 4, _>(&generic, file, 17);
+    const B: usize = Scara::BASE_PARAMETERS.len();
+    let base: GenericBaseModel<4, B> = generic.clone().with_base_parameters().unwrap();
+    regressor_lanes_equal_scalar::<F64x4, 4, 40, B, _>(&base, file, 18);
+    let generic = generic.with_frames(Scara::FRAME_NAMES).unwrap();
+    fixed_lanes_equal_scalar::<F64x4, 4, { Scara::FRAME_NAMES.len() }, _>(&generic, file, 19);
 }
 
 #[test]

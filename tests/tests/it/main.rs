@@ -3,6 +3,7 @@
 //! runs one module.
 
 mod robots;
+mod robots_core;
 // The runtime tests' counting allocator (per thread), for the allocation-free tests here.
 #[path = "../../../dynctl-runtime/tests/it/alloc_support/mod.rs"]
 mod alloc_support;
@@ -14,8 +15,10 @@ mod control_panda;
 mod floating_groups;
 mod frames_centroidal;
 mod generated;
+mod generated_core;
 mod ground_contact;
 mod lanes;
+mod lanes_core;
 mod pinocchio_conformance;
 mod whole_body;
 mod xacro_conformance;

@@ -4,18 +4,13 @@
 
 use dynctl_macros::robot_model;
 
+// The SCARA and Solo12, expanded in the `robots_core` module (shared with the x86-64-v3 step's
+// binary).
+pub use crate::robots_core::*;
+
 robot_model!("../robots/planar_2r.urdf", name = Planar2r, tip = "tool");
 robot_model!("../robots/planar_2r.yaml", name = Planar2rDh);
 robot_model!("../robots/puma560.yaml", name = Puma560, regressor = true);
-robot_model!(
-    "../robots/scara.urdf",
-    name = Scara,
-    regressor = true,
-    parameters = true,
-    derivatives = true,
-    frames = ["link2", "tool"],
-    centroidal = true
-);
 robot_model!(
     "../robots/ur5.urdf",
     name = Ur5,
@@ -50,11 +45,3 @@ pub const QUAD_PANDA_LAST_PIECES: [*const (); 5] = [
     QuadPanda::inverse_dynamics_piece1::<f64> as *const (),
     QuadPanda::dynamics_terms_piece1::<f64> as *const (),
 ];
-// A quadruped on a free-flying base (FloatingModel<19, 18>), its feet and base as frames.
-robot_model!(
-    "../robots/solo12.urdf",
-    name = Solo12,
-    floating_base = true,
-    frames = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT", "base_link"],
-    centroidal = true
-);
