@@ -33,7 +33,7 @@ pub struct ConstraintDynamics<T: Float, const NV: usize, const K: usize> {
 /// with `Jc`, `γ` and the Baumgarte terms of [`ConstraintSet::kinematics`]: with `M`'s
 /// tree-sparse factor `M = Lᵀ D_M L` (Featherstone's LTDL, found from `M`'s zeros: a joint
 /// couples only to its ancestors), `q̈_free = M⁻¹ (τ − n)`, the Delassus matrix
-/// `D = Jc M⁻¹ Jcᵀ = (L⁻ᵀ Jcᵀ)ᵀ D_M⁻¹ (L⁻ᵀ Jcᵀ)` and
+/// `D = Jc M⁻¹ Jcᵀ = (Jc L⁻¹) D_M⁻¹ (Jc L⁻¹)ᵀ` and
 /// `D λ = −γ − Kp e − Kd Jc v − Jc q̈_free` solved by `settings` (exactly for `mu = 0`, by
 /// proximal iterations otherwise), then `q̈ = q̈_free + M⁻¹ Jcᵀ λ`. Allocation-free.
 ///
@@ -85,8 +85,8 @@ pub(crate) fn solve<T: Float, const NV: usize, const F: usize, const K: usize>(
 }
 
 /// [`constraint_dynamics`] with its [`Schur`] factors: with `u = D_M⁻¹ L⁻ᵀ (τ − n)`,
-/// `Jc q̈_free = Xᵀ u` and `q̈ = L⁻¹ (u + Z λ)` (`X = L⁻ᵀ Jcᵀ`, `Z = D_M⁻¹ X`): two sparse
-/// triangular solves, no `M⁻¹ Jcᵀ`.
+/// `Jc q̈_free = Y u` and `q̈ = L⁻¹ (u + D_M⁻¹ Yᵀ λ)` (`Y = Jc L⁻¹`): two sparse triangular
+/// solves, no `M⁻¹ Jcᵀ`.
 fn forward<T: Float, const NV: usize, const F: usize, const K: usize>(
     terms: &FramesDynamicsTerms<T, NV, F>,
     v: &SVector<T, NV>,
@@ -96,13 +96,10 @@ fn forward<T: Float, const NV: usize, const F: usize, const K: usize>(
 ) -> Result<(ConstraintDynamics<T, NV, K>, Schur<T, NV, K>), Error> {
     let kin = constraints.kinematics(terms, v);
     let schur = Schur::new(&terms.mass_matrix, &kin.jacobian)?;
-    let mut u = tau - terms.nonlinear_effects;
-    schur.mass.lt_solve(u.as_mut_slice());
-    schur.mass.d_solve(u.as_mut_slice());
-    let b = kin.correction - kin.drift - schur.lt_jt.tr_mul(&u);
+    let mut qdd = tau - terms.nonlinear_effects;
+    let b = kin.correction - kin.drift - schur.project(&mut qdd);
     let (lambda, convergence) = solve_lambda(&schur.matrix, &b, settings)?;
-    let mut qdd = u + schur.scaled * lambda;
-    schur.mass.l_solve(qdd.as_mut_slice());
+    schur.lift(&mut qdd, &lambda);
     finite(qdd.iter().chain(lambda.iter()), "constraint_dynamics")?;
     let out = ConstraintDynamics {
         qdd,

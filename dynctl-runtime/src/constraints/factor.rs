@@ -104,6 +104,57 @@ impl<T: Float, const NV: usize> MassFactor<T, NV> {
         }
     }
 
+    /// `1 / Dₖ`.
+    pub fn inv_d(&self, k: usize) -> T {
+        self.inv_d[k]
+    }
+
+    /// `Y ← Y L⁻¹` for the `K` rows of `Y` (K×NV, column-major: its column `k` is contiguous),
+    /// from the last column to the first, each column pushed into the columns of its row of
+    /// `L`'s nonzeros (an all-zero column skipped): `Jc L⁻¹` for a constraint Jacobian `Jc`,
+    /// the rows' `L⁻ᵀ` solves done together.
+    pub fn right_l_solve<const K: usize>(&self, y: &mut SMatrix<T, K, NV>) {
+        let zero = <T as Real>::zero();
+        let y = y.as_mut_slice();
+        for k in (1..NV).rev() {
+            let (left, right) = y.split_at_mut(k * K);
+            let y_k = &right[..K];
+            if y_k.iter().all(|x| *x == zero) {
+                continue;
+            }
+            for (i, l) in self.row(k) {
+                for (a, b) in left[i * K..][..K].iter_mut().zip(y_k) {
+                    *a -= l * *b;
+                }
+            }
+        }
+    }
+
+    /// `Y D⁻¹ Yᵀ` (K×K, exactly symmetric: its lower triangle mirrored), as the sum over the
+    /// columns `k` of `Y` of `yₖ yₖᵀ / Dₖ`, skipping each entry of `yₖ` that is zero.
+    pub fn weighted_gram<const K: usize>(&self, y: &SMatrix<T, K, NV>) -> SMatrix<T, K, K> {
+        let zero = <T as Real>::zero();
+        let mut out = SMatrix::<T, K, K>::from_element(zero);
+        let g = out.as_mut_slice();
+        for (y_k, w) in y.as_slice().chunks_exact(K).zip(self.inv_d.iter()) {
+            for (j, y_jk) in y_k.iter().enumerate() {
+                if *y_jk == zero {
+                    continue;
+                }
+                let s = *w * *y_jk;
+                for (a, b) in g[j * K..][..K].iter_mut().zip(y_k) {
+                    *a += s * *b;
+                }
+            }
+        }
+        for j in 0..K {
+            for i in j + 1..K {
+                out[(j, i)] = out[(i, j)];
+            }
+        }
+        out
+    }
+
     /// `b ← D⁻¹ b`.
     pub fn d_solve(&self, b: &mut [T]) {
         for (x, d) in b.iter_mut().zip(self.inv_d.iter()) {
@@ -211,6 +262,57 @@ mod tests {
                 assert!(f.row(k).all(|(i, _)| ancestors[i]), "row {k}");
             }
             agrees_with_cholesky(&dense_spd(&mut rng), &mut rng);
+        }
+    }
+
+    /// Rows of the test constraint Jacobians.
+    const K: usize = 9;
+
+    /// `Jc L⁻¹` and `Jc M⁻¹ Jcᵀ` by the factor's in-place routines against the dense ones:
+    /// `(Jc L⁻¹) L = Jc` with `L` rebuilt from its rows, the Gram matrix against Cholesky's
+    /// `Jc M⁻¹ Jcᵀ`, exactly symmetric.
+    fn schur_agrees(m: &SMatrix<f64, N, N>, jc: &SMatrix<f64, K, N>) {
+        let f = MassFactor::new(m).expect("positive definite");
+        let mut l = SMatrix::<f64, N, N>::identity();
+        for k in 0..N {
+            for (i, x) in f.row(k) {
+                l[(k, i)] = x;
+            }
+        }
+        let mut y = *jc;
+        f.right_l_solve(&mut y);
+        assert!((y * l - jc).amax() < 1e-12 * jc.amax().max(1.0));
+        let d = f.weighted_gram(&y);
+        let chol = m.cholesky().expect("positive definite");
+        let dense = jc * chol.solve(&jc.transpose());
+        assert!((d - dense).amax() < 1e-10 * dense.amax().max(1.0));
+        assert_eq!(d, d.transpose());
+    }
+
+    #[test]
+    fn the_schur_blocks_equal_the_dense_ones_on_trees_and_dense_matrices() {
+        let mut rng = Rng::new(29);
+        for _ in 0..20 {
+            let parent = parents(&mut rng);
+            let m = tree_spd(&mut rng, &parent);
+            // Each group of three rows a point of one node: nonzero at its ancestors only
+            // (and the node), some columns of the support exactly zero too.
+            let mut jc = SMatrix::<f64, K, N>::zeros();
+            for r in 0..K / 3 {
+                let mut i = Some(6 + rng.below(N - 6));
+                while let Some(a) = i {
+                    if rng.below(5) > 0 {
+                        for row in 3 * r..3 * r + 3 {
+                            jc[(row, a)] = rng.uniform(-1.0, 1.0);
+                        }
+                    }
+                    i = parent[a];
+                }
+            }
+            schur_agrees(&m, &jc);
+            let dense = SMatrix::<f64, K, N>::from_fn(|_, _| rng.normal());
+            schur_agrees(&m, &dense);
+            schur_agrees(&dense_spd(&mut rng), &dense);
         }
     }
 

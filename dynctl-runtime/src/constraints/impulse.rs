@@ -2,7 +2,7 @@
 
 use super::dynamics::finite;
 use super::model::ConstraintSet;
-use super::solve::{Convergence, Delassus, ProximalSettings};
+use super::solve::{solve_lambda, Convergence, ProximalSettings, Schur};
 use crate::nalgebra::SVector;
 use crate::Real;
 use crate::{Error, ErrorKind, Float, FramesDynamicsTerms};
@@ -48,10 +48,12 @@ pub fn impulse_dynamics<T: Float, const NV: usize, const F: usize, const K: usiz
         ));
     }
     let kin = constraints.kinematics(terms, v_before);
-    let delassus = Delassus::new(&terms.mass_matrix, &kin.jacobian)?;
+    let schur = Schur::new(&terms.mass_matrix, &kin.jacobian)?;
     let b = kin.velocity * -<T as Real>::from_f64(1.0 + restitution);
-    let (impulse, convergence) = delassus.solve(&b, settings)?;
-    let v_after = v_before + delassus.minv_jt * impulse;
+    let (impulse, convergence) = solve_lambda(&schur.matrix, &b, settings)?;
+    let mut v_after = SVector::zeros();
+    schur.lift(&mut v_after, &impulse);
+    v_after += v_before;
     finite(v_after.iter().chain(impulse.iter()), "impulse_dynamics")?;
     Ok(ImpulseDynamics {
         v_after,

@@ -31,12 +31,14 @@ pub struct ConstraintKinematics<T: Real, const K: usize, const NV: usize> {
     pub correction: SVector<T, K>,
 }
 
-/// A contact frame's pose, Jacobian (6×NV, `[v; ω]` of its origin in world axes), twist and
-/// classical acceleration.
-struct Point<T: ConstraintScalar, const NV: usize> {
+/// A contact frame's pose, twist and classical acceleration (world axes, at its origin), and
+/// where its Jacobian comes from: frame `frame` of the terms and the world offset from that
+/// frame's origin to the contact point (none for a fixed pose).
+struct Point<T: ConstraintScalar> {
     rotation: Matrix3<T>,
     position: Vector3<T>,
-    jacobian: SMatrix<T, 6, NV>,
+    frame: Option<usize>,
+    offset: Vector3<T>,
     twist: Vector6<T>,
     acceleration: Vector6<T>,
 }
@@ -65,9 +67,9 @@ fn stack<T: ConstraintScalar>(l: Vector3<T>, a: Vector3<T>) -> Vector6<T> {
     Vector6::new(l.x, l.y, l.z, a.x, a.y, a.z)
 }
 
-impl<T: ConstraintScalar, const NV: usize> Point<T, NV> {
+impl<T: ConstraintScalar> Point<T> {
     /// The contact frame at `placement` in frame `k` of `terms`, at velocity `v`.
-    fn of<const F: usize>(
+    fn of<const NV: usize, const F: usize>(
         terms: &FramesDynamicsTerms<T, NV, F>,
         v: &SVector<T, NV>,
         k: usize,
@@ -77,20 +79,16 @@ impl<T: ConstraintScalar, const NV: usize> Point<T, NV> {
         let rf = *pose.rotation.matrix();
         let (ro, to) = pose_of::<T>(placement);
         let r = rf * to;
-        let j = &terms.jacobians[k];
-        let mut jacobian = *j;
-        let shift = -skew(&r) * j.fixed_rows::<3>(3);
-        let top = jacobian.fixed_rows::<3>(0) + shift;
-        jacobian.fixed_rows_mut::<3>(0).copy_from(&top);
-        let twist: Vector6<T> = j * v;
+        let twist: Vector6<T> = terms.jacobians[k] * v;
         let (w, a) = (ang(&twist), &terms.jacobian_dot_qdots[k]);
         let accel = lin(a) + ang(a).cross(&r) + w.cross(&w.cross(&r));
         Point {
             rotation: rf * ro,
             position: pose.translation.vector + r,
+            frame: Some(k),
+            offset: r,
             twist: stack(lin(&twist) + w.cross(&r), w),
             acceleration: stack(accel, ang(a)),
-            jacobian,
         }
     }
 
@@ -100,24 +98,81 @@ impl<T: ConstraintScalar, const NV: usize> Point<T, NV> {
         Point {
             rotation,
             position,
-            jacobian: SMatrix::zeros(),
+            frame: None,
+            offset: Vector3::zeros(),
             twist: Vector6::zeros(),
             acceleration: Vector6::zeros(),
         }
     }
 
-    /// This body's motion seen at the point `at` (world): Jacobian, twist and spatial
-    /// acceleration of the body point there.
-    fn body_at(&self, at: &Vector3<T>) -> (SMatrix<T, 6, NV>, Vector6<T>, Vector6<T>) {
+    /// The side of the Jacobian of this body's point at `at` (world), if the body moves.
+    fn side_at(&self, at: &Vector3<T>) -> Option<Side<T>> {
+        self.frame.map(|frame| Side {
+            frame,
+            offset: self.offset + (at - self.position),
+        })
+    }
+
+    /// This body's motion seen at the point `at` (world): twist and spatial acceleration of
+    /// the body point there.
+    fn body_at(&self, at: &Vector3<T>) -> (Vector6<T>, Vector6<T>) {
         let d = at - self.position;
-        let mut j = self.jacobian;
-        let shift = -skew(&d) * self.jacobian.fixed_rows::<3>(3);
-        let top = j.fixed_rows::<3>(0) + shift;
-        j.fixed_rows_mut::<3>(0).copy_from(&top);
         let (v, w) = (lin(&self.twist), ang(&self.twist));
         let (a, alpha) = (lin(&self.acceleration), ang(&self.acceleration));
         let spatial = a - w.cross(&v) + alpha.cross(&d);
-        (j, stack(v + w.cross(&d), w), stack(spatial, alpha))
+        (stack(v + w.cross(&d), w), stack(spatial, alpha))
+    }
+}
+
+/// One side of a constraint's Jacobian: a frame of the terms and the world offset `s` from its
+/// origin to the point its linear rows are taken at, so that its column `k` is
+/// `[vₖ + ωₖ × s; ωₖ]` for the frame's column `[vₖ; ωₖ]`.
+struct Side<T: ConstraintScalar> {
+    frame: usize,
+    offset: Vector3<T>,
+}
+
+/// How one constraint's Jacobian columns are made from the frames' Jacobians: frame 1's side
+/// minus frame 2's (none for the world), the first `dimension` rows, rotated into frame 1's
+/// axes by `axes` (`R₁ᵀ`, for `Local`).
+struct Columns<T: ConstraintScalar> {
+    first: Side<T>,
+    second: Option<Side<T>>,
+    axes: Option<Matrix3<T>>,
+    dimension: usize,
+}
+
+impl<T: ConstraintScalar> Columns<T> {
+    /// Column `k` of the constraint's Jacobian (its first `dimension` entries used), or `None`
+    /// where the frames' columns are exactly zero (a joint off both frames' supports).
+    fn column<const NV: usize, const F: usize>(
+        &self,
+        terms: &FramesDynamicsTerms<T, NV, F>,
+        k: usize,
+    ) -> Option<Vector6<T>> {
+        let side = |s: &Side<T>| {
+            let j = terms.jacobians[s.frame].column(k);
+            let zero = <T as Real>::zero();
+            if j.iter().all(|x| *x == zero) {
+                return None;
+            }
+            let w = Vector3::new(j[3], j[4], j[5]);
+            Some(stack(
+                Vector3::new(j[0], j[1], j[2]) + w.cross(&s.offset),
+                w,
+            ))
+        };
+        let column = match (side(&self.first), self.second.as_ref().and_then(side)) {
+            (None, None) => return None,
+            (Some(a), None) => a,
+            (None, Some(b)) => -b,
+            (Some(a), Some(b)) => a - b,
+        };
+        Some(match (&self.axes, self.dimension) {
+            (Some(r), 3) => stack(r * lin(&column), Vector3::zeros()),
+            (Some(r), _) => rotate(r, &column),
+            (None, _) => column,
+        })
     }
 }
 
@@ -210,12 +265,11 @@ fn motion_cross<T: ConstraintScalar>(a: &Vector6<T>, b: &Vector6<T>) -> Vector6<
     stack(wa.cross(&vb) + va.cross(&wb), wa.cross(&wb))
 }
 
-/// One constraint's rows: `Jc` (6×NV, the first `dimension` rows used), `γ`, `Jc v` and the
-/// position error `e` in the reference frame.
-struct Rows<T: ConstraintScalar, const NV: usize> {
-    jacobian: SMatrix<T, 6, NV>,
+/// One constraint's rows: how its Jacobian's columns are made, `γ` and the position error `e`
+/// in the reference frame.
+struct Rows<T: ConstraintScalar> {
+    columns: Columns<T>,
     drift: Vector6<T>,
-    velocity: Vector6<T>,
     error: Vector6<T>,
 }
 
@@ -228,7 +282,7 @@ fn rows<T: ConstraintScalar, const NV: usize, const F: usize>(
     c: &RigidConstraintModel<F>,
     terms: &FramesDynamicsTerms<T, NV, F>,
     v: &SVector<T, NV>,
-) -> Rows<T, NV> {
+) -> Rows<T> {
     let (frame, placement) = c.frame();
     let p1 = Point::of(terms, v, frame.index(), &placement);
     let p2 = match c.anchor() {
@@ -236,54 +290,64 @@ fn rows<T: ConstraintScalar, const NV: usize, const F: usize>(
         Anchor::Frame(f2, placement2) => Point::of(terms, v, f2.index(), &placement2),
     };
     let r1t = p1.rotation.transpose();
+    let first = Side {
+        frame: frame.index(),
+        offset: p1.offset,
+    };
     // World-aligned rows at frame 1's origin, and the position error in frame 1's axes.
-    let (mut jacobian, mut drift, error) = match c.kind() {
+    let (second, mut drift, error) = match c.kind() {
         ContactType::Contact3D => {
-            let mut j = SMatrix::<T, 6, NV>::zeros();
-            let dj = p1.jacobian.fixed_rows::<3>(0) - p2.jacobian.fixed_rows::<3>(0);
-            j.fixed_rows_mut::<3>(0).copy_from(&dj);
             let drift = lin(&p1.acceleration) - lin(&p2.acceleration);
             let e = r1t * (p1.position - p2.position);
             (
-                j,
+                p2.side_at(&p2.position),
                 stack(drift, Vector3::zeros()),
                 stack(e, Vector3::zeros()),
             )
         }
         ContactType::Contact6D => {
-            let (j2, _, a2) = p2.body_at(&p1.position);
+            let (_, a2) = p2.body_at(&p1.position);
             let (v1, w1) = (lin(&p1.twist), ang(&p1.twist));
             let a1 = stack(lin(&p1.acceleration) - w1.cross(&v1), ang(&p1.acceleration));
             let (r12, p12) = (r1t * p2.rotation, r1t * (p2.position - p1.position));
-            (p1.jacobian - j2, a1 - a2, -log6(&r12, &p12))
+            (p2.side_at(&p1.position), a1 - a2, -log6(&r12, &p12))
         }
     };
-    let error = match c.reference() {
+    let (axes, error) = match c.reference() {
         ReferenceFrame::Local => {
-            jacobian = SMatrix::from_fn(|i, k| {
-                let (block, r) = (i / 3 * 3, i % 3);
-                (0..3).fold(<T as Real>::zero(), |s, m| {
-                    s + r1t[(r, m)] * jacobian[(block + m, k)]
-                })
-            });
             let world_drift = drift;
             drift = rotate(&r1t, &world_drift);
             if c.kind() == ContactType::Contact6D {
                 // The derivative of the twist in frame 1's moving axes.
-                let (_, v2, _) = p2.body_at(&p1.position);
+                let (v2, _) = p2.body_at(&p1.position);
                 let (rel, v2_local) = (rotate(&r1t, &(p1.twist - v2)), rotate(&r1t, &v2));
                 drift += motion_cross(&rel, &v2_local);
             }
-            error
+            (Some(r1t), error)
         }
-        ReferenceFrame::LocalWorldAligned => rotate(&p1.rotation, &error),
+        ReferenceFrame::LocalWorldAligned => (None, rotate(&p1.rotation, &error)),
     };
-    let velocity = jacobian * v;
     Rows {
-        jacobian,
+        columns: Columns {
+            first,
+            second,
+            axes,
+            dimension: c.dimension(),
+        },
         drift,
-        velocity,
         error,
+    }
+}
+
+impl<T: Real, const K: usize, const NV: usize> ConstraintKinematics<T, K, NV> {
+    /// All zero: the workspace [`ConstraintSet::kinematics_into`] writes.
+    pub fn zeros() -> Self {
+        ConstraintKinematics {
+            jacobian: SMatrix::from_element(<T as Real>::zero()),
+            drift: SVector::from_element(<T as Real>::zero()),
+            velocity: SVector::from_element(<T as Real>::zero()),
+            correction: SVector::from_element(<T as Real>::zero()),
+        }
     }
 }
 
@@ -295,26 +359,46 @@ impl<const F: usize, const K: usize> ConstraintSet<F, K> {
         terms: &FramesDynamicsTerms<T, NV, F>,
         v: &SVector<T, NV>,
     ) -> ConstraintKinematics<T, K, NV> {
-        let mut out = ConstraintKinematics {
-            jacobian: SMatrix::zeros(),
-            drift: SVector::zeros(),
-            velocity: SVector::zeros(),
-            correction: SVector::zeros(),
-        };
+        let mut out = ConstraintKinematics::zeros();
+        self.kinematics_into(terms, v, &mut out);
+        out
+    }
+
+    /// [`kinematics`](Self::kinematics) written into `out` (every entry overwritten), without
+    /// moving the K×NV Jacobian: each constraint's `Jc` is built column by column from its
+    /// frames' Jacobian columns (a column that is zero in the frames' Jacobians, a joint off
+    /// their supports, is written as zero without arithmetic), and `Jc v` is summed over the
+    /// same columns.
+    pub fn kinematics_into<T: ConstraintScalar, const NV: usize>(
+        &self,
+        terms: &FramesDynamicsTerms<T, NV, F>,
+        v: &SVector<T, NV>,
+        out: &mut ConstraintKinematics<T, K, NV>,
+    ) {
+        let zero = <T as Real>::zero();
         for (row, c) in self.with_rows() {
             let r = rows(c, terms, v);
+            let dimension = c.dimension();
+            let mut velocity = Vector6::<T>::zeros();
+            for k in 0..NV {
+                let column = r.columns.column(terms, k);
+                let target = &mut out.jacobian.as_mut_slice()[k * K + row..][..dimension];
+                match column {
+                    Some(column) => {
+                        target.copy_from_slice(&column.as_slice()[..dimension]);
+                        velocity += column * v[k];
+                    }
+                    None => target.fill(zero),
+                }
+            }
             let gains = c.baumgarte();
             let (kp, kd) = gains.map_or((0.0, 0.0), |b| (b.kp(), b.kd()));
             let (kp, kd) = (<T as Real>::from_f64(kp), <T as Real>::from_f64(kd));
-            for i in 0..c.dimension() {
-                for k in 0..NV {
-                    out.jacobian[(row + i, k)] = r.jacobian[(i, k)];
-                }
+            for i in 0..dimension {
                 out.drift[row + i] = r.drift[i];
-                out.velocity[row + i] = r.velocity[i];
-                out.correction[row + i] = -(kp * r.error[i]) - kd * r.velocity[i];
+                out.velocity[row + i] = velocity[i];
+                out.correction[row + i] = -(kp * r.error[i]) - kd * velocity[i];
             }
         }
-        out
     }
 }

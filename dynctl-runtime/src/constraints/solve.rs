@@ -103,16 +103,14 @@ pub struct Convergence<T> {
 }
 
 /// The Schur complement of `M` in the constrained system, without `M⁻¹ Jcᵀ`: with
-/// `M = Lᵀ D_M L`, `X = L⁻ᵀ Jcᵀ` (NV×K: a row of `Jc` keeps its zeros outside its frame's
-/// ancestors), `Z = D_M⁻¹ X` and the Delassus matrix `D = Jc M⁻¹ Jcᵀ = Xᵀ Z`, so that
-/// `Jc M⁻¹ y = Xᵀ D_M⁻¹ L⁻ᵀ y` and `M⁻¹ (y + Jcᵀ λ) = L⁻¹ (D_M⁻¹ L⁻ᵀ y + Z λ)`.
+/// `M = Lᵀ D_M L` and `Y = Jc L⁻¹` (K×NV, in `Jc`'s layout: a row of `Jc` keeps its zeros
+/// outside its frame's ancestors), the Delassus matrix is `D = Jc M⁻¹ Jcᵀ = Y D_M⁻¹ Yᵀ`, so
+/// that `Jc M⁻¹ y = Y D_M⁻¹ L⁻ᵀ y` and `M⁻¹ (y + Jcᵀ λ) = L⁻¹ D_M⁻¹ (L⁻ᵀ y + Yᵀ λ)`.
 pub(crate) struct Schur<T: Float, const NV: usize, const K: usize> {
     pub mass: MassFactor<T, NV>,
-    /// `X = L⁻ᵀ Jcᵀ`.
-    pub lt_jt: SMatrix<T, NV, K>,
-    /// `Z = D_M⁻¹ L⁻ᵀ Jcᵀ`.
-    pub scaled: SMatrix<T, NV, K>,
-    /// `D = Jc M⁻¹ Jcᵀ`, symmetrised.
+    /// `Y = Jc L⁻¹`.
+    pub jl: SMatrix<T, K, NV>,
+    /// `D = Jc M⁻¹ Jcᵀ` (symmetric: its lower triangle mirrored).
     pub matrix: SMatrix<T, K, K>,
 }
 
@@ -121,28 +119,34 @@ impl<T: Float, const NV: usize, const K: usize> Schur<T, NV, K> {
     #[inline]
     pub fn new(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Result<Self, Error> {
         let mass = MassFactor::new(m)?;
-        let mut lt_jt = jc.transpose();
-        for c in lt_jt.as_mut_slice().chunks_exact_mut(NV) {
-            mass.lt_solve(c);
-        }
-        let mut scaled = lt_jt;
-        for c in scaled.as_mut_slice().chunks_exact_mut(NV) {
-            mass.d_solve(c);
-        }
-        let matrix = lt_jt.tr_mul(&scaled);
-        let matrix = (matrix + matrix.transpose()) * <T as Real>::from_f64(0.5);
-        Ok(Schur {
-            mass,
-            lt_jt,
-            scaled,
-            matrix,
-        })
+        let mut jl = *jc;
+        mass.right_l_solve(&mut jl);
+        let matrix = mass.weighted_gram(&jl);
+        Ok(Schur { mass, jl, matrix })
     }
 
-    /// With `M⁻¹ Jcᵀ = L⁻¹ Z`.
+    /// `u = D_M⁻¹ L⁻ᵀ y` (in place) and `Jc M⁻¹ y = Y u`.
+    pub fn project(&self, y: &mut SVector<T, NV>) -> SVector<T, K> {
+        self.mass.lt_solve(y.as_mut_slice());
+        self.mass.d_solve(y.as_mut_slice());
+        self.jl * *y
+    }
+
+    /// `x ← L⁻¹ (x + D_M⁻¹ Yᵀ λ)`: with `x = u` of [`project`](Self::project),
+    /// `M⁻¹ (y + Jcᵀ λ)`; with `x = 0`, `M⁻¹ Jcᵀ λ`.
+    pub fn lift(&self, x: &mut SVector<T, NV>, lambda: &SVector<T, K>) {
+        let force = self.jl.tr_mul(lambda);
+        for (k, f) in force.iter().enumerate() {
+            x[k] += self.mass.inv_d(k) * *f;
+        }
+        self.mass.l_solve(x.as_mut_slice());
+    }
+
+    /// With `M⁻¹ Jcᵀ = L⁻¹ D_M⁻¹ Yᵀ`.
     pub fn into_delassus(self) -> Delassus<T, NV, K> {
-        let mut minv_jt = self.scaled;
+        let mut minv_jt = self.jl.transpose();
         for c in minv_jt.as_mut_slice().chunks_exact_mut(NV) {
+            self.mass.d_solve(c);
             self.mass.l_solve(c);
         }
         Delassus {
@@ -164,15 +168,6 @@ impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
     /// Factors `m` and forms `D` for `jc`; fails if `m` is not positive definite.
     pub fn new(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Result<Self, Error> {
         Schur::new(m, jc).map(Schur::into_delassus)
-    }
-
-    /// `λ` with `D λ = b` by `settings` (see [`ProximalSettings`]).
-    pub fn solve(
-        &self,
-        b: &SVector<T, K>,
-        settings: &ProximalSettings,
-    ) -> Result<(SVector<T, K>, Convergence<T>), Error> {
-        solve_lambda(&self.matrix, b, settings)
     }
 
     /// The Cholesky factor of `D + μ I`; fails if it is singular (for `μ = 0`, also on a

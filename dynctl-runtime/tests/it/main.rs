@@ -12,6 +12,7 @@ mod allocation_free;
 mod allocation_free_constraints;
 mod allocation_free_contacts;
 mod allocation_free_interaction;
+mod constraint_structure;
 mod control_adaptive;
 mod control_friction;
 mod control_interaction;
