@@ -74,11 +74,12 @@ fn scatter_each<S: Real, L: Lanes<S>, T>(
 }
 
 /// Declares a lane type over a `wide` vector: its operators, [`Real`] and [`Lanes`].
-/// `$kernel` gives the sines and cosines of one vector inside [`Real::sin_cos_array`],
-/// `$sin_cos` those of [`Real::sin_cos`].
+/// `$kernel` is [`Real::sin_cos_array`] (the sines and cosines of an array of `K` vectors, `K`
+/// being that method's), `$sin_cos` is [`Real::sin_cos`], `$transpose` the `LANES`×`LANES`
+/// transpose of [`Lanes::scatter`].
 macro_rules! lane_type {
     ($(#[$doc:meta])* $name:ident($wide:ty, $scalar:ty, $lanes:literal),
-     kernel = $kernel:expr, sin_cos = $sin_cos:expr) => {
+     kernel = $kernel:expr, sin_cos = $sin_cos:expr, transpose = $transpose:expr) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default, PartialEq)]
         #[repr(transparent)]
@@ -154,13 +155,7 @@ macro_rules! lane_type {
             }
             #[inline(always)]
             fn sin_cos_array<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
-                let mut s = [Self::zero(); K];
-                let mut c = [Self::zero(); K];
-                for k in 0..K {
-                    let (sk, ck) = $kernel(x[k]);
-                    (s[k], c[k]) = (sk, ck);
-                }
-                (s, c)
+                $kernel(x)
             }
         }
 
@@ -186,7 +181,7 @@ macro_rules! lane_type {
                 let blocks = src.chunks_exact($lanes);
                 let done = src.len() - blocks.remainder().len();
                 for (b, block) in blocks.enumerate() {
-                    let rows = <$wide>::transpose(core::array::from_fn(|j| block[j].0));
+                    let rows = $transpose(core::array::from_fn(|j| block[j].0));
                     for (o, row) in out.iter_mut().zip(rows) {
                         dst(o)[b * $lanes..][..$lanes].copy_from_slice(&row.to_array());
                     }
@@ -210,14 +205,6 @@ macro_rules! lane_type {
             }
         }
     };
-}
-
-/// `f64`'s sine/cosine kernel on the lanes of one vector: the same operations as the `f64`
-/// path of generated code, so the same bits.
-#[inline(always)]
-fn kernel_f64<const L: usize, V: Into<[f64; L]> + From<[f64; L]>>(x: V) -> (V, V) {
-    let (s, c) = trig::sin_cos_array_f64::<L>(x.into());
-    (V::from(s), V::from(c))
 }
 
 /// The library `sin_cos` of `f64` on each lane (what `f64`'s [`Real::sin_cos`] computes), so
@@ -246,28 +233,69 @@ impl From<F64x8> for [f64; 8] {
     }
 }
 
+/// The transpose of four `f64x4` (lane `j` of `v[i]` is lane `i` of result `j`) in 256-bit
+/// shuffles: two unpacks and a 128-bit permute per pair of rows, so that the scatter stores
+/// each row whole. (`wide`'s own goes through 128-bit halves, and its rows were then stored
+/// half by half: twice the stores.)
+#[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
+#[inline(always)]
+fn transpose_f64x4(v: [wide::f64x4; 4]) -> [wide::f64x4; 4] {
+    use safe_arch::{m256d, permute2z_m256d, unpack_hi_m256d, unpack_lo_m256d};
+    let [a, b, c, d] = v.map(|x| m256d::from_array(x.to_array()));
+    let (ab_lo, ab_hi) = (unpack_lo_m256d(a, b), unpack_hi_m256d(a, b));
+    let (cd_lo, cd_hi) = (unpack_lo_m256d(c, d), unpack_hi_m256d(c, d));
+    [
+        permute2z_m256d::<0x20>(ab_lo, cd_lo),
+        permute2z_m256d::<0x20>(ab_hi, cd_hi),
+        permute2z_m256d::<0x31>(ab_lo, cd_lo),
+        permute2z_m256d::<0x31>(ab_hi, cd_hi),
+    ]
+    .map(|x| wide::f64x4::new(x.to_array()))
+}
+
+/// `wide`'s transpose of four `f64x4` where the target has no AVX.
+#[cfg(not(all(target_arch = "x86_64", target_feature = "avx")))]
+#[inline(always)]
+fn transpose_f64x4(v: [wide::f64x4; 4]) -> [wide::f64x4; 4] {
+    wide::f64x4::transpose(v)
+}
+
 lane_type! {
     /// Four `f64` lanes (one AVX register): lane `k` of every result is, bit for bit, the `f64`
     /// result of state `k` (see [`Lanes`]).
     F64x4(wide::f64x4, f64, 4),
-    kernel = kernel_f64::<4, F64x4>,
-    sin_cos = per_lane_f64::<4, F64x4>
+    kernel = trig::sin_cos_lanes_f64::<F64x4, 4, K>,
+    sin_cos = per_lane_f64::<4, F64x4>,
+    transpose = transpose_f64x4
 }
 
 lane_type! {
     /// Eight `f64` lanes (one AVX-512 register; two AVX registers on other targets): lane `k`
     /// of every result is, bit for bit, the `f64` result of state `k`.
     F64x8(wide::f64x8, f64, 8),
-    kernel = kernel_f64::<8, F64x8>,
-    sin_cos = per_lane_f64::<8, F64x8>
+    kernel = trig::sin_cos_lanes_f64::<F64x8, 8, K>,
+    sin_cos = per_lane_f64::<8, F64x8>,
+    transpose = wide::f64x8::transpose
 }
 
 lane_type! {
     /// Eight `f32` lanes (one AVX register), with `wide`'s vectorised `sin_cos`: agrees with the
     /// `f32` call on each state to `f32` precision.
     F32x8(wide::f32x8, f32, 8),
-    kernel = sin_cos_f32x8,
-    sin_cos = sin_cos_f32x8
+    kernel = sin_cos_each_f32x8::<K>,
+    sin_cos = sin_cos_f32x8,
+    transpose = wide::f32x8::transpose
+}
+
+/// [`sin_cos_f32x8`] of each vector.
+#[inline(always)]
+fn sin_cos_each_f32x8<const K: usize>(x: [F32x8; K]) -> ([F32x8; K], [F32x8; K]) {
+    let mut s = [F32x8::zero(); K];
+    let mut c = [F32x8::zero(); K];
+    for k in 0..K {
+        (s[k], c[k]) = sin_cos_f32x8(x[k]);
+    }
+    (s, c)
 }
 
 /// `wide`'s vectorised sine and cosine of every lane, for both of [`F32x8`]'s entry points.
@@ -314,6 +342,45 @@ mod tests {
         assert_eq!(m, x * y + z);
         m -= x;
         assert_eq!(m, x * y + z - x);
+    }
+
+    /// The lane kernel gives every lane the `f64` kernel's bits, for arrays of several vectors,
+    /// with out-of-range lanes (huge, infinite, NaN) among in-range ones in the same vector, in
+    /// one vector of several, or in none.
+    #[test]
+    fn lane_sine_cosine_is_the_f64_kernel_lane_for_lane() {
+        fn check<L: Lanes<f64>, const K: usize>(x: [L; K]) {
+            let (s, c) = L::sin_cos_array(x);
+            for (k, xk) in x.iter().enumerate() {
+                for l in 0..L::LANES {
+                    let (s1, c1) = f64::sin_cos_array([xk.lane(l)]);
+                    assert_eq!(
+                        s[k].lane(l).to_bits(),
+                        s1[0].to_bits(),
+                        "sin of {k}, lane {l}"
+                    );
+                    assert_eq!(
+                        c[k].lane(l).to_bits(),
+                        c1[0].to_bits(),
+                        "cos of {k}, lane {l}"
+                    );
+                }
+            }
+        }
+        let odd = [1e7, f64::INFINITY, f64::NAN, -3e6];
+        let x = |i: usize| (i as f64 * 0.731 - 5.0) * 1.9;
+        let plain4: [F64x4; 5] = core::array::from_fn(|k| F64x4::from_fn(|l| x(4 * k + l)));
+        check(plain4);
+        let mut some4 = plain4;
+        some4[3] = F64x4::from_fn(|l| if l == 2 { odd[l] } else { x(l) });
+        check(some4);
+        check([F64x4::new(odd)]);
+        // multiples of −π/2, the first −0
+        check([F64x4::from_fn(|l| -core::f64::consts::FRAC_PI_2 * l as f64)]);
+        let mut some8: [F64x8; 3] = core::array::from_fn(|k| F64x8::from_fn(|l| x(8 * k + l)));
+        some8[0] = F64x8::from_fn(|l| if l % 3 == 1 { odd[l % 4] } else { x(l) });
+        check(some8);
+        check::<F64x4, 0>([]);
     }
 
     /// `scatter` writes lane `k` of entry `i` to entry `i` of output `k`: whole blocks

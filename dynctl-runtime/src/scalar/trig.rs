@@ -139,27 +139,14 @@ pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64;
     let mut s = [0.0; K];
     let mut c = [0.0; K];
     let mut r = [0.0; K];
-    // n = round(x · 32/π), the table entry for n mod 64, and r = x − n·π/32, |r| ≤ π/64
     each_lane::<K>(|l| {
-        let t = fma(x[l], INV_STEP, ROUND);
-        let i = (t.to_bits() & 63) as usize;
-        [s[l], c[l]] = TABLE.0[i];
-        let n = t - ROUND;
-        r[l] = fma(-n, STEP_3, fma(-n, STEP_2, fma(-n, STEP_1, x[l])));
+        let t = rounded(x[l]);
+        [s[l], c[l]] = table(t);
+        r[l] = remainder(x[l], t);
     });
     let mut sin = [0.0; K];
     let mut cos = [0.0; K];
-    each_lane::<K>(|l| {
-        let r = r[l];
-        let z = r * r;
-        // z² splits each polynomial in two halves evaluated side by side: a shorter chain.
-        let z2 = z * z;
-        let sin_r = fma(r * z, fma(z2, S3, fma(z, S2, S1)), r);
-        let cos_r_m1 = z * fma(z2, fma(z, C3, C2), fma(z, C1, -0.5));
-        // sin(a + r) = sin a + (sin a (cos r − 1) + cos a sin r), cos likewise.
-        sin[l] = s[l] + fma(s[l], cos_r_m1, c[l] * sin_r);
-        cos[l] = c[l] + fma(c[l], cos_r_m1, -(s[l] * sin_r));
-    });
+    each_lane::<K>(|l| (sin[l], cos[l]) = combine(r[l], s[l], c[l]));
     // Rare: a huge or non-finite angle gets the scalar library function, checked per group of
     // `FALLBACK_LANES` lanes (see there). `|` rather than `any`: vector compares instead of a
     // branch per element.
@@ -182,11 +169,89 @@ pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64;
     (sin, cos)
 }
 
-/// `a · b + c` through [`Real::mul_add`] (not the inherent `f64::mul_add`, which is a slow
-/// library call on targets without FMA).
+/// [`sin_cos_array_f64`] on the `L` lanes of each of the vectors `x` (a lane scalar over
+/// `f64`), lane for lane the same operations, so the same bits: each stage over all `K`
+/// vectors before the next (their chains interleaved), the table looked up lane by lane, and
+/// one range check over every lane of every vector.
 #[inline(always)]
-fn fma(a: f64, b: f64, c: f64) -> f64 {
-    Real::mul_add(a, b, c)
+pub(crate) fn sin_cos_lanes_f64<V, const L: usize, const K: usize>(x: [V; K]) -> ([V; K], [V; K])
+where
+    V: Real + Into<[f64; L]> + From<[f64; L]>,
+{
+    let mut sin = [V::zero(); K];
+    let mut cos = [V::zero(); K];
+    let mut t = [V::zero(); K];
+    for k in 0..K {
+        t[k] = rounded(x[k]);
+    }
+    let mut r = [V::zero(); K];
+    for k in 0..K {
+        r[k] = remainder(x[k], t[k]);
+    }
+    for k in 0..K {
+        let (mut s, mut c) = ([0.0; L], [0.0; L]);
+        let tk: [f64; L] = t[k].into();
+        for l in 0..L {
+            [s[l], c[l]] = table(tk[l]);
+        }
+        (sin[k], cos[k]) = combine(r[k], V::from(s), V::from(c));
+    }
+    let mut outside = false;
+    for xk in x {
+        let xk: [f64; L] = xk.into();
+        for v in xk {
+            outside |= !in_range(v);
+        }
+    }
+    if outside {
+        for k in 0..K {
+            let xk: [f64; L] = x[k].into();
+            let (mut s, mut c): ([f64; L], [f64; L]) = (sin[k].into(), cos[k].into());
+            for l in 0..L {
+                if !in_range(xk[l]) {
+                    (s[l], c[l]) = Real::sin_cos(xk[l]);
+                }
+            }
+            (sin[k], cos[k]) = (V::from(s), V::from(c));
+        }
+    }
+    (sin, cos)
+}
+
+/// `t = x · 32/π + ROUND`: `t − ROUND` is n = round(x · 32/π), and the low bits of `t` are n.
+#[inline(always)]
+fn rounded<E: Real>(x: E) -> E {
+    x.mul_add(E::from_f64(INV_STEP), E::from_f64(ROUND))
+}
+
+/// `[sin(nπ/32), cos(nπ/32)]` for n mod 64 from the low bits of `t` ([`rounded`]).
+#[inline(always)]
+fn table(t: f64) -> [f64; 2] {
+    TABLE.0[(t.to_bits() & 63) as usize]
+}
+
+/// r = x − n·π/32 (|r| ≤ π/64) in three Cody–Waite parts, n from `t` ([`rounded`]).
+#[inline(always)]
+fn remainder<E: Real>(x: E, t: E) -> E {
+    let n = t - E::from_f64(ROUND);
+    let step = |part: f64, acc: E| (-n).mul_add(E::from_f64(part), acc);
+    step(STEP_3, step(STEP_2, step(STEP_1, x)))
+}
+
+/// sin x and cos x from r ([`remainder`]) and the table's `s`, `c` ([`table`]).
+#[inline(always)]
+fn combine<E: Real>(r: E, s: E, c: E) -> (E, E) {
+    let k = E::from_f64;
+    let z = r * r;
+    // z² splits each polynomial in two halves evaluated side by side: a shorter chain.
+    let z2 = z * z;
+    let sin_r = (r * z).mul_add(z2.mul_add(k(S3), z.mul_add(k(S2), k(S1))), r);
+    let cos_r_m1 = z * z2.mul_add(z.mul_add(k(C3), k(C2)), z.mul_add(k(C1), k(-0.5)));
+    // sin(a + r) = sin a + (sin a (cos r − 1) + cos a sin r), cos likewise.
+    (
+        s + s.mul_add(cos_r_m1, c * sin_r),
+        c + c.mul_add(cos_r_m1, -(s * sin_r)),
+    )
 }
 
 /// Whether the kernel covers `x`: |x| < 2¹⁹, not NaN.
