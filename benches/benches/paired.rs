@@ -534,14 +534,19 @@ impl<S: BatchScalar, const NV: usize, const B: usize> BatchOut<S, NV, B> {
 type BatchCall<S, const NQ: usize, const NV: usize, const B: usize, M> =
     fn(&M, Function, &BatchStates<S, NQ, NV>, &mut BatchOut<S, NV, B>) -> Result<(), String>;
 
-/// Declares a [`BatchCall`] `$name`: for each listed row function, the batch method (the
-/// lanes' `_batch` or the threads' `_batch_par`), its state arguments and its output slice.
+/// Declares a base's three [`BatchCall`]s from one table of its rows: `$one` (each state's
+/// one-state call, its result written into the same output slice as the lanes write: the same
+/// memory traffic, so that the lanes' speed-up over it is like for like), `$lanes` (the
+/// `_batch` method: lanes on one thread) and `$par` (`_batch_par`: lanes on rayon's threads);
+/// each row names the function's three methods, its state arguments and its output slice.
 macro_rules! batch_calls {
-    ($(#[$doc:meta])* fn $name:ident<$(const $c:ident),+>(states: $nq:ident, $nv:ident;
-        out: $b:tt) where M: [$($bound:tt)+];
-     $($f:ident => $method:ident($($arg:ident),+) -> $out:ident;)+) => {
+    ($(#[$doc:meta])* fn $one:ident, $lanes:ident, $par:ident<$(const $c:ident),+>(
+        states: $nq:ident, $nv:ident; out: $b:tt) where M: [$($bound:tt)+];
+     $($f:ident => $scalar:ident, $batch:ident, $batch_par:ident($($arg:ident),+) -> $out:ident;)+
+    ) => {
         $(#[$doc])*
-        fn $name<S: BatchScalar, $(const $c: usize,)+ M>(
+        /// One state at a time into the outputs.
+        fn $one<S: BatchScalar, $(const $c: usize,)+ M>(
             m: &M,
             f: Function,
             x: &BatchStates<S, $nq, $nv>,
@@ -551,7 +556,48 @@ macro_rules! batch_calls {
             M: $($bound)+ + Sync,
         {
             match f {
-                $(Function::$f => m.$method($(&x.$arg,)+ &mut o.$out).map_err(|e| e.to_string()),)+
+                $(Function::$f => {
+                    for (i, out) in o.$out.iter_mut().enumerate() {
+                        *out = m.$scalar($(&x.$arg[i]),+);
+                    }
+                    Ok(())
+                })+
+                _ => Err(format!("{}: no batch column", f.name())),
+            }
+        }
+
+        $(#[$doc])*
+        /// In lanes, one thread.
+        fn $lanes<S: BatchScalar, $(const $c: usize,)+ M>(
+            m: &M,
+            f: Function,
+            x: &BatchStates<S, $nq, $nv>,
+            o: &mut BatchOut<S, $nv, $b>,
+        ) -> Result<(), String>
+        where
+            M: $($bound)+ + Sync,
+        {
+            match f {
+                $(Function::$f => m.$batch($(&x.$arg,)+ &mut o.$out).map_err(|e| e.to_string()),)+
+                _ => Err(format!("{}: no batch column", f.name())),
+            }
+        }
+
+        $(#[$doc])*
+        /// In lanes on rayon's threads.
+        fn $par<S: BatchScalar, $(const $c: usize,)+ M>(
+            m: &M,
+            f: Function,
+            x: &BatchStates<S, $nq, $nv>,
+            o: &mut BatchOut<S, $nv, $b>,
+        ) -> Result<(), String>
+        where
+            M: $($bound)+ + Sync,
+        {
+            match f {
+                $(Function::$f => {
+                    m.$batch_par($(&x.$arg,)+ &mut o.$out).map_err(|e| e.to_string())
+                })+
                 _ => Err(format!("{}: no batch column", f.name())),
             }
         }
@@ -559,51 +605,38 @@ macro_rules! batch_calls {
 }
 
 batch_calls! {
-    /// A fixed-base robot's rows in lanes, one thread.
-    fn lanes<const N, const B>(states: N, N; out: B)
+    /// A fixed-base robot's rows over a batch of states.
+    fn one_by_one, lanes, threads<const N, const B>(states: N, N; out: B)
         where M: [DerivativeModel<N> + BaseRegressorModel<N, B>];
-    InverseDynamics => inverse_dynamics_batch(q, qd, qdd) -> vector;
-    MassMatrix => mass_matrix_batch(q) -> matrix;
-    ForwardDynamics => forward_dynamics_batch(q, qd, tau) -> vector;
-    MassMatrixInverse => mass_matrix_inverse_batch(q) -> matrix;
-    Jacobian => jacobian_batch(q) -> jacobian;
-    InverseDynamicsDerivatives => inverse_dynamics_derivatives_batch(q, qd, qdd) -> pair;
-    ForwardDynamicsDerivatives => forward_dynamics_derivatives_batch(q, qd, tau) -> triple;
-    BaseRegressor => base_regressor_batch(q, qd, qdd) -> base;
+    InverseDynamics => inverse_dynamics, inverse_dynamics_batch,
+        inverse_dynamics_batch_par(q, qd, qdd) -> vector;
+    MassMatrix => mass_matrix, mass_matrix_batch, mass_matrix_batch_par(q) -> matrix;
+    ForwardDynamics => forward_dynamics, forward_dynamics_batch,
+        forward_dynamics_batch_par(q, qd, tau) -> vector;
+    MassMatrixInverse => mass_matrix_inverse, mass_matrix_inverse_batch,
+        mass_matrix_inverse_batch_par(q) -> matrix;
+    Jacobian => jacobian, jacobian_batch, jacobian_batch_par(q) -> jacobian;
+    InverseDynamicsDerivatives => inverse_dynamics_derivatives,
+        inverse_dynamics_derivatives_batch, inverse_dynamics_derivatives_batch_par(q, qd, qdd)
+        -> pair;
+    ForwardDynamicsDerivatives => forward_dynamics_derivatives,
+        forward_dynamics_derivatives_batch, forward_dynamics_derivatives_batch_par(q, qd, tau)
+        -> triple;
+    BaseRegressor => base_regressor, base_regressor_batch,
+        base_regressor_batch_par(q, qd, qdd) -> base;
 }
 
 batch_calls! {
-    /// A fixed-base robot's rows in lanes on rayon's threads.
-    fn threads<const N, const B>(states: N, N; out: B)
-        where M: [DerivativeModel<N> + BaseRegressorModel<N, B>];
-    InverseDynamics => inverse_dynamics_batch_par(q, qd, qdd) -> vector;
-    MassMatrix => mass_matrix_batch_par(q) -> matrix;
-    ForwardDynamics => forward_dynamics_batch_par(q, qd, tau) -> vector;
-    MassMatrixInverse => mass_matrix_inverse_batch_par(q) -> matrix;
-    Jacobian => jacobian_batch_par(q) -> jacobian;
-    InverseDynamicsDerivatives => inverse_dynamics_derivatives_batch_par(q, qd, qdd) -> pair;
-    ForwardDynamicsDerivatives => forward_dynamics_derivatives_batch_par(q, qd, tau) -> triple;
-    BaseRegressor => base_regressor_batch_par(q, qd, qdd) -> base;
-}
-
-batch_calls! {
-    /// A floating-base robot's rows in lanes, one thread.
-    fn floating_lanes<const NQ, const NV>(states: NQ, NV; out: 0)
-        where M: [FloatingModel<NQ, NV>];
-    InverseDynamics => inverse_dynamics_batch(q, qd, qdd) -> vector;
-    MassMatrix => mass_matrix_batch(q) -> matrix;
-    ForwardDynamics => forward_dynamics_batch(q, qd, tau) -> vector;
-    MassMatrixInverse => mass_matrix_inverse_batch(q) -> matrix;
-}
-
-batch_calls! {
-    /// A floating-base robot's rows in lanes on rayon's threads.
-    fn floating_threads<const NQ, const NV>(states: NQ, NV; out: 0)
-        where M: [FloatingModel<NQ, NV>];
-    InverseDynamics => inverse_dynamics_batch_par(q, qd, qdd) -> vector;
-    MassMatrix => mass_matrix_batch_par(q) -> matrix;
-    ForwardDynamics => forward_dynamics_batch_par(q, qd, tau) -> vector;
-    MassMatrixInverse => mass_matrix_inverse_batch_par(q) -> matrix;
+    /// A floating-base robot's rows over a batch of states.
+    fn floating_one_by_one, floating_lanes, floating_threads<const NQ, const NV>(
+        states: NQ, NV; out: 0) where M: [FloatingModel<NQ, NV>];
+    InverseDynamics => inverse_dynamics, inverse_dynamics_batch,
+        inverse_dynamics_batch_par(q, qd, qdd) -> vector;
+    MassMatrix => mass_matrix, mass_matrix_batch, mass_matrix_batch_par(q) -> matrix;
+    ForwardDynamics => forward_dynamics, forward_dynamics_batch,
+        forward_dynamics_batch_par(q, qd, tau) -> vector;
+    MassMatrixInverse => mass_matrix_inverse, mass_matrix_inverse_batch,
+        mass_matrix_inverse_batch_par(q) -> matrix;
 }
 
 /// A batch column: each window's calls are `call` over all of `x` ([`BATCH`] states), timed on
@@ -626,23 +659,27 @@ fn batch_window<'a, S: BatchScalar, const NQ: usize, const NV: usize, const B: u
     }
 }
 
-/// The three batch columns of a robot: `f64` lanes, `f32` lanes (one thread each, CPU time),
-/// `f64` lanes on threads (wall time).
+/// The four batch columns of a robot: one-state calls into the batch's outputs, `f64` lanes,
+/// `f32` lanes (one thread each, CPU time), `f64` lanes on threads (wall time).
 struct BatchColumns<'a> {
+    one_by_one: Box<RustWindow<'a>>,
     f64_lanes: Box<RustWindow<'a>>,
     f32_lanes: Box<RustWindow<'a>>,
     threads: Box<RustWindow<'a>>,
 }
 
 impl<'a> BatchColumns<'a> {
-    /// The columns over `x` by the lane calls `one` and the threaded calls `par`.
+    /// The columns over `x` by the one-state calls `each`, the lane calls `one` and the
+    /// threaded calls `par`.
     fn new<const NQ: usize, const NV: usize, const B: usize, M>(
         model: &'a M,
         x: &BatchStates<f64, NQ, NV>,
+        each: BatchCall<f64, NQ, NV, B, M>,
         one: (BatchCall<f64, NQ, NV, B, M>, BatchCall<f32, NQ, NV, B, M>),
         par: BatchCall<f64, NQ, NV, B, M>,
     ) -> Self {
         BatchColumns {
+            one_by_one: Box::new(batch_window(model, x.to::<f64>(), each, thread_cpu_ns)),
             f64_lanes: Box::new(batch_window(model, x.to::<f64>(), one.0, thread_cpu_ns)),
             f32_lanes: Box::new(batch_window(model, x.to::<f32>(), one.1, thread_cpu_ns)),
             threads: Box::new(batch_window(model, x.to::<f64>(), par, wall_ns)),
@@ -651,6 +688,7 @@ impl<'a> BatchColumns<'a> {
 
     /// Appended to a robot's columns.
     fn push(&'a self, columns: &mut Vec<(&str, Column<'a>)>) {
+        columns.push(("one_by_one", Column::Rust(&*self.one_by_one)));
         columns.push(("lanes_f64", Column::Rust(&*self.f64_lanes)));
         columns.push(("lanes_f32", Column::Rust(&*self.f32_lanes)));
         columns.push(("lanes_threads", Column::Rust(&*self.threads)));
@@ -758,7 +796,7 @@ where
         rust_window(&generic, &states),
     );
     let x = batch_states::<N>(&model, seed);
-    let batch = BatchColumns::new(generated, &x, (lanes, lanes), threads);
+    let batch = BatchColumns::new(generated, &x, one_by_one, (lanes, lanes), threads);
     let mut columns = vec![
         ("generated", Column::Rust(&gen_w)),
         ("generic", Column::Rust(&gen_c)),
@@ -1112,6 +1150,7 @@ where
     let batch = BatchColumns::new::<NQ, NV, 0, G>(
         generated,
         &x,
+        floating_one_by_one,
         (floating_lanes, floating_lanes),
         floating_threads,
     );

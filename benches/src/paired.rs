@@ -41,8 +41,9 @@ const BATCH_ROWS: [(&str, &str); 7] = [
 ];
 
 /// The batch table's columns (ns per state), in order.
-const BATCH_COLUMNS: [&str; 7] = [
+const BATCH_COLUMNS: [&str; 8] = [
     "generated",
+    "one_by_one",
     "lanes_f64",
     "lanes_f32",
     "lanes_threads",
@@ -51,6 +52,12 @@ const BATCH_COLUMNS: [&str; 7] = [
     "pinocchio_par",
 ];
 
+/// The column issue 26's lane target is read against: the one-state generated calls over the
+/// batch's states, each result written into the same output slice as the lanes write (the same
+/// memory traffic). The `generated` column times one call at a time whose result stays in
+/// cache; at 256 states a matrix result's slice no longer fits L1, so lanes over `generated`
+/// also charges the lanes for the memory traffic of the batch.
+const ONE_BY_ONE: &str = "one_by_one";
 /// Issue 26's targets: `f64` lanes ≥ this × one-by-one generated calls on every row.
 const LANES_TARGET: f64 = 2.5;
 /// … lanes on the threads ≥ this × lanes on one thread.
@@ -164,13 +171,14 @@ fn speedup(robot: &Value, row: &str, slow: &str, fast: &str) -> Option<(f64, f64
 fn batch_table(o: &mut String, robots: &[Value]) {
     let _ = writeln!(
         o,
-        "| robot | function | generated | f64 lanes | f32 lanes | f64 lanes + threads \
-         | Pinocchio | Pinocchio + CG | Pinocchio parallel | lanes / generated | f32 / f64 lanes \
-         | threads / lanes | Pinocchio / f64 lanes |"
+        "| robot | function | generated | one by one | f64 lanes | f32 lanes \
+         | f64 lanes + threads | Pinocchio | Pinocchio + CG | Pinocchio parallel \
+         | lanes / generated | lanes / one by one | f32 / f64 lanes | threads / lanes \
+         | Pinocchio / f64 lanes |"
     );
     let _ = writeln!(
         o,
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     );
     for robot in robots {
         let name = robot["robot"].as_str().unwrap_or("?");
@@ -185,9 +193,10 @@ fn batch_table(o: &mut String, robots: &[Value]) {
             let cells: Vec<String> = med.into_iter().map(ns).collect();
             let _ = writeln!(
                 o,
-                "| {name} | {symbol} | {} | {} | {} | {} | {} |",
+                "| {name} | {symbol} | {} | {} | {} | {} | {} | {} |",
                 cells.join(" | "),
                 ratio_cell(speedup(robot, row, "generated", "lanes_f64")),
+                ratio_cell(speedup(robot, row, ONE_BY_ONE, "lanes_f64")),
                 ratio_cell(speedup(robot, row, "lanes_f64", "lanes_f32")),
                 ratio_cell(speedup(robot, row, "lanes_f64", "lanes_threads")),
                 ratio_cell(speedup(robot, row, "pinocchio", "lanes_f64")),
@@ -263,10 +272,10 @@ fn batch_targets(o: &mut String, robots: &[Value]) {
     let rows: Vec<&str> = BATCH_ROWS.iter().map(|r| r.0).collect();
     let targets: [(&str, f64, &[&str], &str, &str); 3] = [
         (
-            "f64 lanes ≥ 2.5× generated, every function",
+            "f64 lanes ≥ 2.5× one by one, every function",
             LANES_TARGET,
             &rows,
-            "generated",
+            ONE_BY_ONE,
             "lanes_f64",
         ),
         (
@@ -494,9 +503,11 @@ mod tests {
             "settings": {"rounds": 2, "warmup": 0, "window_ms": 10.0, "sub": 5, "states": 64,
                          "batch": 256},
             "robots": [{"robot": "panda", "rows": {
-                "inverse_dynamics": {"generated": [30.0, 60.0], "lanes_f64": [10.0, 20.0],
+                "inverse_dynamics": {"generated": [30.0, 60.0], "one_by_one": [30.0, 60.0],
+                                     "lanes_f64": [10.0, 20.0],
                                      "lanes_f32": [5.0, 10.0], "lanes_threads": [5.0, 10.0]},
-                "rnea_derivatives": {"generated": [40.0, 40.0], "lanes_f64": [20.0, 20.0],
+                "rnea_derivatives": {"generated": [40.0, 40.0], "one_by_one": [40.0, 40.0],
+                                     "lanes_f64": [20.0, 20.0],
                                      "lanes_f32": [10.0, 10.0], "lanes_threads": [10.0, 10.0],
                                      "pinocchio": [100.0, 100.0]}
             }, "machine": {"ops": {"inverse_dynamics": 800}, "clock_ghz": 2.0,
@@ -505,7 +516,7 @@ mod tests {
         let r = report(&doc);
         // τ 3× (met), ∂τ 2× (not met): the lowest decides.
         assert!(
-            r.contains("| panda | f64 lanes ≥ 2.5× generated, every function | **not met** | 2.00× (rnea_derivatives) |"),
+            r.contains("| panda | f64 lanes ≥ 2.5× one by one, every function | **not met** | 2.00× (rnea_derivatives) |"),
             "{r}"
         );
         assert!(
