@@ -6,8 +6,9 @@
 use super::analytical;
 use super::dynamics::{finite, solve, ConstraintDynamics};
 use super::model::ConstraintSet;
+use super::solve::Delassus;
 use super::solve::ProximalSettings;
-use crate::nalgebra::{SMatrix, SVector};
+use crate::nalgebra::{Cholesky, Const, SMatrix, SVector};
 use crate::{DerivativeModel, FloatingDerivativeModel};
 use crate::{Dual, Error, Float, FloatingFramesModel, FramesDynamicsTerms, FramesModel, Real};
 
@@ -66,39 +67,52 @@ pub struct FloatingBase<'a, M>(pub &'a M);
 #[derive(Clone, Copy, Debug)]
 pub struct WithDerivatives<'a, B, D>(pub B, pub &'a D);
 
-impl<M, D, const N: usize, const F: usize> TangentModel<N, N, F>
-    for WithDerivatives<'_, FixedBase<'_, M>, D>
-where
-    M: FramesModel<N, F>,
-    D: DerivativeModel<N>,
-{
-    const BASE_AXES: usize = 0;
+/// The inverse-dynamics derivatives a [`WithDerivatives`] takes from its second model for the
+/// base `B`: a [`DerivativeModel`]'s for [`FixedBase`], a [`FloatingDerivativeModel`]'s for
+/// [`FloatingBase`] (implemented for every such model; nothing to implement by hand).
+pub trait BaseDerivatives<B, const NQ: usize, const NV: usize> {
+    /// `(∂τ/∂q, ∂τ/∂v)` of inverse dynamics at `(q, v, a)`, `∂/∂q` in the tangent space.
+    #[allow(clippy::type_complexity)]
+    fn rnea_derivatives<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+        a: &SVector<T, NV>,
+    ) -> (SMatrix<T, NV, NV>, SMatrix<T, NV, NV>);
+}
 
-    fn terms<T: Real>(&self, q: &SVector<T, N>, v: &SVector<T, N>) -> FramesDynamicsTerms<T, N, F> {
-        self.0.terms(q, v)
-    }
-
-    fn tangent<T: Real>(&self, q: &SVector<T, N>, delta: &SVector<T, N>) -> SVector<T, N> {
-        self.0.tangent(q, delta)
-    }
-
-    fn inverse_dynamics_derivatives<T: Float>(
+impl<M, D: DerivativeModel<N>, const N: usize> BaseDerivatives<FixedBase<'_, M>, N, N> for D {
+    fn rnea_derivatives<T: Float>(
         &self,
         q: &SVector<T, N>,
         v: &SVector<T, N>,
         a: &SVector<T, N>,
-    ) -> Option<(SMatrix<T, N, N>, SMatrix<T, N, N>)> {
-        Some(self.1.inverse_dynamics_derivatives(q, v, a))
+    ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
+        self.inverse_dynamics_derivatives(q, v, a)
     }
 }
 
-impl<M, D, const NQ: usize, const NV: usize, const F: usize> TangentModel<NQ, NV, F>
-    for WithDerivatives<'_, FloatingBase<'_, M>, D>
+impl<M, D, const NQ: usize, const NV: usize> BaseDerivatives<FloatingBase<'_, M>, NQ, NV> for D
 where
-    M: FloatingFramesModel<NQ, NV, F>,
     D: FloatingDerivativeModel<NQ, NV>,
 {
-    const BASE_AXES: usize = 6;
+    fn rnea_derivatives<T: Float>(
+        &self,
+        q: &SVector<T, NQ>,
+        v: &SVector<T, NV>,
+        a: &SVector<T, NV>,
+    ) -> (SMatrix<T, NV, NV>, SMatrix<T, NV, NV>) {
+        self.inverse_dynamics_derivatives(q, v, a)
+    }
+}
+
+impl<B, D, const NQ: usize, const NV: usize, const F: usize> TangentModel<NQ, NV, F>
+    for WithDerivatives<'_, B, D>
+where
+    B: TangentModel<NQ, NV, F>,
+    D: BaseDerivatives<B, NQ, NV>,
+{
+    const BASE_AXES: usize = B::BASE_AXES;
 
     fn terms<T: Real>(
         &self,
@@ -118,7 +132,7 @@ where
         v: &SVector<T, NV>,
         a: &SVector<T, NV>,
     ) -> Option<(SMatrix<T, NV, NV>, SMatrix<T, NV, NV>)> {
-        Some(self.1.inverse_dynamics_derivatives(q, v, a))
+        Some(self.1.rnea_derivatives(q, v, a))
     }
 }
 
@@ -302,9 +316,9 @@ where
 ///
 /// - the analytical route, when `model` has inverse-dynamics derivatives
 ///   ([`TangentModel::inverse_dynamics_derivatives`]: a model wrapped in [`WithDerivatives`]):
-///   `∂r₁ = ∂RNEA(q, v, q̈) − ∂(Jcᵀ λ)` and `∂r₂` from the frames' Jacobians (the contact
-///   forces' effort and the constraint acceleration differentiated in closed form, then the
-///   constraint kinematics on one-column [`Dual`] terms per direction), for every constraint
+///   `∂r₁ = ∂RNEA(q, v, q̈) − ∂(Jcᵀ λ)` and `∂r₂` in closed form from the frames' Jacobians
+///   and spatial velocities (the contact forces' effort and each constraint's acceleration
+///   and Baumgarte target, over the columns of the frames' supports), for every constraint
 ///   type, reference frame, loop closure and Baumgarte gain;
 /// - otherwise the dual route: one evaluation of `model`'s frames terms and of
 ///   [`ConstraintSet::kinematics`] on [`Dual`] numbers per direction (2 NV evaluations, several
@@ -365,34 +379,26 @@ where
 {
     let terms = model.terms(q, v);
     let (dynamics, delassus) = solve(&terms, v, tau, constraints, settings)?;
-    let damped = delassus.damped(settings)?;
-    let jm = delassus.minv_jt.transpose(); // Jc M⁻¹
     let (r1q, r2q, r1v, r2v) = match model.inverse_dynamics_derivatives(q, v, &dynamics.qdd) {
-        Some(rnea) => {
+        Some((mut r1q, r1v)) => {
+            let (mut r2q, mut r2v) = (SMatrix::zeros(), SMatrix::zeros());
             let x = (v, &dynamics.qdd, &dynamics.lambda);
-            analytical::residual_partials(&terms, x, constraints, rnea, M::BASE_AXES)
+            let out = (&mut r1q, &mut r2q, &mut r2v);
+            analytical::residual_partials(&terms, x, (constraints, M::BASE_AXES), out);
+            (r1q, r2q, r1v, r2v)
         }
         None => dual_partials(model, (q, v), constraints, &dynamics),
     };
-    // ∂λ = (D + μ I)⁻¹ (Jc M⁻¹ ∂r₁ − ∂r₂) (by the proximal iterations for μ > 0) and
-    // ∂q̈ = M⁻¹ Jcᵀ ∂λ − M⁻¹ ∂r₁, gathered as L = D⁻¹ Jc M⁻¹ (= −∂λ/∂τ, for τ ∂r₁ = −I and
-    // ∂r₂ = 0) and G = M⁻¹ − M⁻¹ Jcᵀ L (= ∂q̈/∂τ): ∂λ = L ∂r₁ − D⁻¹ ∂r₂ and
-    // ∂q̈ = −G ∂r₁ − M⁻¹ Jcᵀ D⁻¹ ∂r₂ (one inverse of M, no solve by it per block).
-    let l = delassus.proximal(&damped, &jm, settings);
-    let g = delassus.mass.inverse() - delassus.minv_jt * l;
-    let (pq, pv) = (
-        delassus.proximal(&damped, &r2q, settings),
-        delassus.proximal(&damped, &r2v, settings),
-    );
-    let out = ConstraintDynamicsDerivatives {
+    let mut out = ConstraintDynamicsDerivatives {
         dynamics,
-        ddq_dq: -(g * r1q) - delassus.minv_jt * pq,
-        ddq_dv: -(g * r1v) - delassus.minv_jt * pv,
-        ddq_dtau: g,
-        dlambda_dq: l * r1q - pq,
-        dlambda_dv: l * r1v - pv,
-        dlambda_dtau: -l,
+        ddq_dq: SMatrix::zeros(),
+        ddq_dv: SMatrix::zeros(),
+        ddq_dtau: SMatrix::zeros(),
+        dlambda_dq: SMatrix::zeros(),
+        dlambda_dv: SMatrix::zeros(),
+        dlambda_dtau: SMatrix::zeros(),
     };
+    kkt_tail(&delassus, settings, [(&r1q, &r2q), (&r1v, &r2v)], &mut out)?;
     let motion = [
         out.ddq_dq.as_slice(),
         out.ddq_dv.as_slice(),
@@ -403,7 +409,86 @@ where
         out.dlambda_dv.as_slice(),
         out.dlambda_dtau.as_slice(),
     ];
-    let all = motion.into_iter().chain(forces).flatten();
-    finite(all, "constraint_dynamics_derivatives")?;
+    // Without an early exit, so that the test of each block vectorises.
+    let all_finite = (motion.into_iter().chain(forces)).fold(true, |ok, block| {
+        block.iter().fold(ok, |ok, x| ok & x.is_finite())
+    });
+    let probe = if all_finite {
+        <T as Real>::zero()
+    } else {
+        <T as Real>::from_f64(f64::NAN)
+    };
+    finite([&probe], "constraint_dynamics_derivatives")?;
     Ok(out)
+}
+
+/// `(D + μ I)⁻¹ B` for the columns of `B` by `settings`: with `inverse` (`D⁻¹`, for `μ = 0`)
+/// one product, otherwise [`Delassus::proximal`]'s iterations.
+fn delassus_solve<T: Float, const NV: usize, const K: usize, const C: usize>(
+    delassus: &Delassus<T, NV, K>,
+    (damped, inverse): (&Cholesky<T, Const<K>>, Option<&SMatrix<T, K, K>>),
+    b: &SMatrix<T, K, C>,
+    settings: &ProximalSettings,
+) -> SMatrix<T, K, C> {
+    match inverse {
+        Some(inverse) => inverse * b,
+        None => delassus.proximal(damped, b, settings),
+    }
+}
+
+/// `D⁻¹ = L⁻ᵀ L⁻¹` from the Cholesky factor `D = L Lᵀ`: `L⁻¹` by forward substitution on the
+/// identity's columns (lower triangular), then its Gram matrix.
+fn cholesky_inverse<T: Float, const K: usize>(chol: &Cholesky<T, Const<K>>) -> SMatrix<T, K, K> {
+    let l = chol.l_dirty();
+    let mut inv = SMatrix::<T, K, K>::zeros();
+    for j in 0..K {
+        inv[(j, j)] = <T as Real>::one() / l[(j, j)];
+        for i in j + 1..K {
+            let s = (j..i).fold(<T as Real>::zero(), |s, m| s + l[(i, m)] * inv[(m, j)]);
+            inv[(i, j)] = -s / l[(i, i)];
+        }
+    }
+    let mut out = SMatrix::<T, K, K>::zeros();
+    for a in 0..K {
+        for b in 0..=a {
+            let s = (a..K).fold(<T as Real>::zero(), |s, i| s + inv[(i, a)] * inv[(i, b)]);
+            out[(a, b)] = s;
+            out[(b, a)] = s;
+        }
+    }
+    out
+}
+
+/// The implicit derivative of the KKT system from the residuals' partials `(∂r₁, ∂r₂)` along
+/// `q` and along `v`, written into `out`: with `A = (D + μ I)⁻¹ Jc M⁻¹` (`= −∂λ/∂τ`, for
+/// `∂r₁/∂τ = −I` and `∂r₂/∂τ = 0`), `G = M⁻¹ − M⁻¹ Jcᵀ A` (`= ∂q̈/∂τ`) and
+/// `P = (D + μ I)⁻¹ ∂r₂`: `∂λ = A ∂r₁ − P` and `∂q̈ = −G ∂r₁ − M⁻¹ Jcᵀ P`, each block a product
+/// into its place in `out` (one inverse of `M`, from its tree-sparse factor).
+fn kkt_tail<T: Float, const NV: usize, const K: usize>(
+    delassus: &Delassus<T, NV, K>,
+    settings: &ProximalSettings,
+    partials: [(&SMatrix<T, NV, NV>, &SMatrix<T, K, NV>); 2],
+    out: &mut ConstraintDynamicsDerivatives<T, NV, K>,
+) -> Result<(), Error> {
+    let damped = delassus.damped(settings)?;
+    let inverse = (settings.mu() == 0.0).then(|| cholesky_inverse(&damped));
+    let solver = (&damped, inverse.as_ref());
+    let (one, zero) = (<T as Real>::one(), <T as Real>::zero());
+    let minv_jt = &delassus.minv_jt;
+    let a = delassus_solve(delassus, solver, &minv_jt.transpose(), settings);
+    out.dlambda_dtau = -a;
+    out.ddq_dtau = delassus.mass.inverse();
+    out.ddq_dtau.gemm(-one, minv_jt, &a, one);
+    let g = &out.ddq_dtau;
+    let blocks = [
+        (&mut out.ddq_dq, &mut out.dlambda_dq),
+        (&mut out.ddq_dv, &mut out.dlambda_dv),
+    ];
+    for ((ddq, dlambda), (r1, r2)) in blocks.into_iter().zip(partials) {
+        *dlambda = delassus_solve(delassus, solver, r2, settings);
+        ddq.gemm(-one, g, r1, zero);
+        ddq.gemm(-one, minv_jt, dlambda, one);
+        dlambda.gemm(one, &a, r1, -one);
+    }
+    Ok(())
 }

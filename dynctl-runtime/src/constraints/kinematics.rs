@@ -175,7 +175,7 @@ impl<T: Float> ConstraintScalar for Dual<T> {
 /// `cos θ = (tr R − 1) / 2`: `ω = θ a / sin θ`, `v = p − ½ [ω]× p + c [ω]×² p`,
 /// `c = (1 − θ sin θ / (2 (1 − cos θ))) / θ²`; below [`LOG_SERIES_ANGLE`] both take their
 /// series (`θ / sin θ = 1 + sin² θ / 6`, `c = 1/12 + θ² / 720`).
-fn log6<T: ConstraintScalar>(r: &Matrix3<T>, p: &Vector3<T>) -> Vector6<T> {
+pub(super) fn log6<T: ConstraintScalar>(r: &Matrix3<T>, p: &Vector3<T>) -> Vector6<T> {
     let half = <T as Real>::from_f64(0.5);
     let a = Vector3::new(
         r[(2, 1)] - r[(1, 2)],

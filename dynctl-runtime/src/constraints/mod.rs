@@ -25,7 +25,7 @@ mod model;
 mod solve;
 
 pub use derivatives::{constraint_dynamics_derivatives, ConstraintDynamicsDerivatives};
-pub use derivatives::{FixedBase, FloatingBase, TangentModel, WithDerivatives};
+pub use derivatives::{BaseDerivatives, FixedBase, FloatingBase, TangentModel, WithDerivatives};
 pub use dynamics::{constraint_dynamics, ConstraintDynamics};
 pub use impulse::{impulse_dynamics, ImpulseDynamics};
 pub use inverse::{contact_inverse_dynamics, Actuation, ContactInverseDynamics};
