@@ -24,7 +24,9 @@
 //! on `f64` (lanes of [`<f64 as BatchScalar>::Lanes`](BatchScalar::Lanes): `F64x4` at
 //! x86-64-v3) and on `f32` (`F32x8`), the `_batch_par` methods on `f64` (lanes on rayon's
 //! threads), and in the harness Pinocchio's own batching (`pinocchio_par`: `rneaInParallel` /
-//! `abaInParallel` over a `ModelPool`, the same thread count). The threaded columns are timed in
+//! `abaInParallel` over a `ModelPool`, the same thread count); then `f64` lanes and lanes on
+//! threads again over [`LARGE_BATCH`] states (`lanes_f64_large`, `lanes_threads_large`), where
+//! two threads have enough work to pay. The threaded columns are timed in
 //! wall-clock time (a thread's CPU clock sees one thread of several), the others in the thread's
 //! CPU time. Each robot's JSON also holds the traced operation counts of its functions (`ops`,
 //! from `dynctl_codegen::stats`) and the core clock measured on a chain of dependent integer
@@ -102,6 +104,13 @@ const STATES: usize = 64;
 /// States per call of the batch columns: the Pinocchio harness's state count, all of which its
 /// batched column passes in one call (a multiple of every lane count: no scalar tail).
 const BATCH: usize = 256;
+
+/// States per call of the second pair of thread columns (`lanes_f64_large`,
+/// `lanes_threads_large`): [`BATCH`]'s states cycled to a batch where two threads can pay
+/// (≈ 0.2–5 ms of lane work per call for these robots, against some 10–30 µs of waking and
+/// joining rayon's workers; at [`BATCH`] states most rows have less lane work than that, and
+/// `_batch_par` runs them on the calling thread: `batch::MIN_PARALLEL_WORK_NS`).
+const LARGE_BATCH: usize = 8192;
 
 /// The rows: dynctl's function names (the Pinocchio harness uses the same), then Pinocchio's
 /// names of the two derivative functions ([`function`] maps them to dynctl's), then the base
@@ -492,6 +501,19 @@ struct BatchStates<S, const NQ: usize, const NV: usize> {
 }
 
 impl<const NQ: usize, const NV: usize> BatchStates<f64, NQ, NV> {
+    /// The states repeated in order to `len` of them.
+    fn cycled(&self, len: usize) -> Self {
+        fn cycle<V: Clone>(v: &[V], len: usize) -> Vec<V> {
+            v.iter().cycle().take(len).cloned().collect()
+        }
+        BatchStates {
+            q: cycle(&self.q, len),
+            qd: cycle(&self.qd, len),
+            qdd: cycle(&self.qdd, len),
+            tau: cycle(&self.tau, len),
+        }
+    }
+
     /// The same states on the scalar `S` (`f32`: rounded).
     fn to<S: BatchScalar>(&self) -> BatchStates<S, NQ, NV> {
         let cast = |v: &[SVector<f64, NV>]| v.iter().map(|x| x.map(S::from_f64)).collect();
@@ -504,7 +526,7 @@ impl<const NQ: usize, const NV: usize> BatchStates<f64, NQ, NV> {
     }
 }
 
-/// Where a batch call writes: one slice per result shape, [`BATCH`] states each.
+/// Where a batch call writes: one slice per result shape, one entry per state of the call.
 struct BatchOut<S, const NV: usize, const B: usize> {
     vector: Vec<SVector<S, NV>>,
     matrix: Vec<SMatrix<S, NV, NV>>,
@@ -515,16 +537,17 @@ struct BatchOut<S, const NV: usize, const B: usize> {
 }
 
 impl<S: BatchScalar, const NV: usize, const B: usize> BatchOut<S, NV, B> {
-    fn new() -> Self {
+    /// Outputs for `len` states.
+    fn new(len: usize) -> Self {
         let zero = S::from_f64(0.0);
         let z = || SMatrix::<S, NV, NV>::from_element(zero);
         BatchOut {
-            vector: vec![SVector::from_element(zero); BATCH],
-            matrix: vec![z(); BATCH],
-            jacobian: vec![SMatrix::from_element(zero); BATCH],
-            pair: vec![(z(), z()); BATCH],
-            triple: vec![(z(), z(), z()); BATCH],
-            base: vec![SMatrix::from_element(zero); BATCH],
+            vector: vec![SVector::from_element(zero); len],
+            matrix: vec![z(); len],
+            jacobian: vec![SMatrix::from_element(zero); len],
+            pair: vec![(z(), z()); len],
+            triple: vec![(z(), z(), z()); len],
+            base: vec![SMatrix::from_element(zero); len],
         }
     }
 }
@@ -639,33 +662,37 @@ batch_calls! {
         mass_matrix_inverse_batch_par(q) -> matrix;
 }
 
-/// A batch column: each window's calls are `call` over all of `x` ([`BATCH`] states), timed on
-/// `clock`, reported per state; `None` for a row the column has not (found by one untimed call,
-/// which also warms the outputs).
+/// A batch column: each window's calls are `call` over all of `x` ([`BATCH`] or
+/// [`LARGE_BATCH`] states), timed on `clock`, reported per state; `None` for a row the column
+/// has not (found by one untimed call, which also warms the outputs).
 fn batch_window<'a, S: BatchScalar, const NQ: usize, const NV: usize, const B: usize, M>(
     model: &'a M,
     x: BatchStates<S, NQ, NV>,
     call: BatchCall<S, NQ, NV, B, M>,
     clock: fn() -> f64,
 ) -> impl Fn(Function, &mut u64, &Settings) -> Option<f64> + 'a {
-    let out = RefCell::new(BatchOut::<S, NV, B>::new());
+    let len = x.q.len();
+    let out = RefCell::new(BatchOut::<S, NV, B>::new(len));
     move |f, n, s| {
         let mut o = out.borrow_mut();
         call(model, f, &x, &mut o).ok()?;
         let t = window_on(clock, n, s, |_| {
             let _ = black_box(call(black_box(model), f, black_box(&x), &mut o));
         });
-        Some(t / BATCH as f64)
+        Some(t / len as f64)
     }
 }
 
-/// The four batch columns of a robot: one-state calls into the batch's outputs, `f64` lanes,
-/// `f32` lanes (one thread each, CPU time), `f64` lanes on threads (wall time).
+/// The batch columns of a robot: one-state calls into the batch's outputs, `f64` lanes,
+/// `f32` lanes (one thread each, CPU time), `f64` lanes on threads (wall time), each over
+/// [`BATCH`] states; and `f64` lanes and lanes on threads again over [`LARGE_BATCH`].
 struct BatchColumns<'a> {
     one_by_one: Box<RustWindow<'a>>,
     f64_lanes: Box<RustWindow<'a>>,
     f32_lanes: Box<RustWindow<'a>>,
     threads: Box<RustWindow<'a>>,
+    f64_lanes_large: Box<RustWindow<'a>>,
+    threads_large: Box<RustWindow<'a>>,
 }
 
 impl<'a> BatchColumns<'a> {
@@ -683,6 +710,13 @@ impl<'a> BatchColumns<'a> {
             f64_lanes: Box::new(batch_window(model, x.to::<f64>(), one.0, thread_cpu_ns)),
             f32_lanes: Box::new(batch_window(model, x.to::<f32>(), one.1, thread_cpu_ns)),
             threads: Box::new(batch_window(model, x.to::<f64>(), par, wall_ns)),
+            f64_lanes_large: Box::new(batch_window(
+                model,
+                x.cycled(LARGE_BATCH),
+                one.0,
+                thread_cpu_ns,
+            )),
+            threads_large: Box::new(batch_window(model, x.cycled(LARGE_BATCH), par, wall_ns)),
         }
     }
 
@@ -692,6 +726,8 @@ impl<'a> BatchColumns<'a> {
         columns.push(("lanes_f64", Column::Rust(&*self.f64_lanes)));
         columns.push(("lanes_f32", Column::Rust(&*self.f32_lanes)));
         columns.push(("lanes_threads", Column::Rust(&*self.threads)));
+        columns.push(("lanes_f64_large", Column::Rust(&*self.f64_lanes_large)));
+        columns.push(("lanes_threads_large", Column::Rust(&*self.threads_large)));
     }
 }
 
@@ -1234,7 +1270,8 @@ fn run() -> Result<(), String> {
     }
     let doc = json!({
         "settings": {"rounds": s.rounds, "warmup": s.warmup, "window_ms": s.window_ms,
-                     "sub": s.sub, "states": STATES, "batch": BATCH, "label": s.label},
+                     "sub": s.sub, "states": STATES, "batch": BATCH,
+                     "large_batch": LARGE_BATCH, "label": s.label},
         "load_average": {"before": load_before, "after": load_average()},
         "seconds": started.elapsed().as_secs_f64(),
         "robots": robots,

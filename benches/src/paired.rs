@@ -62,6 +62,12 @@ const ONE_BY_ONE: &str = "one_by_one";
 const LANES_TARGET: f64 = 2.5;
 /// … lanes on the threads ≥ this × lanes on one thread.
 const THREADS_TARGET: f64 = 1.8;
+/// The columns of the threads target at a batch where threads can pay (the paired bench's
+/// `LARGE_BATCH` states, in the JSON's `settings.large_batch`): lanes on one thread, lanes on
+/// the threads. At the 256 states of the other columns `_batch_par` runs most rows on the
+/// calling thread (too little work to pay for waking the threads).
+const LANES_LARGE: &str = "lanes_f64_large";
+const THREADS_LARGE: &str = "lanes_threads_large";
 /// … `f32` lanes (twice as many) ≥ this × `f64` lanes.
 const F32_TARGET: f64 = 1.6;
 /// … ∂τ per state in `f64` lanes ≥ this × Pinocchio's analytical derivatives (xArm7, Panda).
@@ -174,11 +180,11 @@ fn batch_table(o: &mut String, robots: &[Value]) {
         "| robot | function | generated | one by one | f64 lanes | f32 lanes \
          | f64 lanes + threads | Pinocchio | Pinocchio + CG | Pinocchio parallel \
          | lanes / generated | lanes / one by one | f32 / f64 lanes | threads / lanes \
-         | Pinocchio / f64 lanes |"
+         | threads / lanes, large batch | Pinocchio / f64 lanes |"
     );
     let _ = writeln!(
         o,
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     );
     for robot in robots {
         let name = robot["robot"].as_str().unwrap_or("?");
@@ -193,12 +199,13 @@ fn batch_table(o: &mut String, robots: &[Value]) {
             let cells: Vec<String> = med.into_iter().map(ns).collect();
             let _ = writeln!(
                 o,
-                "| {name} | {symbol} | {} | {} | {} | {} | {} | {} |",
+                "| {name} | {symbol} | {} | {} | {} | {} | {} | {} | {} |",
                 cells.join(" | "),
                 ratio_cell(speedup(robot, row, "generated", "lanes_f64")),
                 ratio_cell(speedup(robot, row, ONE_BY_ONE, "lanes_f64")),
                 ratio_cell(speedup(robot, row, "lanes_f64", "lanes_f32")),
                 ratio_cell(speedup(robot, row, "lanes_f64", "lanes_threads")),
+                ratio_cell(speedup(robot, row, LANES_LARGE, THREADS_LARGE)),
                 ratio_cell(speedup(robot, row, "pinocchio", "lanes_f64")),
             );
         }
@@ -270,7 +277,7 @@ fn batch_targets(o: &mut String, robots: &[Value]) {
     );
     let _ = writeln!(o, "|---|---|---|---:|");
     let rows: Vec<&str> = BATCH_ROWS.iter().map(|r| r.0).collect();
-    let targets: [(&str, f64, &[&str], &str, &str); 3] = [
+    let targets: [(&str, f64, &[&str], &str, &str); 4] = [
         (
             "f64 lanes ≥ 2.5× one by one, every function",
             LANES_TARGET,
@@ -279,11 +286,18 @@ fn batch_targets(o: &mut String, robots: &[Value]) {
             "lanes_f64",
         ),
         (
-            "lanes + threads ≥ 1.8× lanes",
+            "lanes + threads ≥ 1.8× lanes (256 states)",
             THREADS_TARGET,
             &rows,
             "lanes_f64",
             "lanes_threads",
+        ),
+        (
+            "lanes + threads ≥ 1.8× lanes (large batch)",
+            THREADS_TARGET,
+            &rows,
+            LANES_LARGE,
+            THREADS_LARGE,
         ),
         (
             "f32 lanes ≥ 1.6× f64 lanes",
@@ -505,10 +519,14 @@ mod tests {
             "robots": [{"robot": "panda", "rows": {
                 "inverse_dynamics": {"generated": [30.0, 60.0], "one_by_one": [30.0, 60.0],
                                      "lanes_f64": [10.0, 20.0],
-                                     "lanes_f32": [5.0, 10.0], "lanes_threads": [5.0, 10.0]},
+                                     "lanes_f32": [5.0, 10.0], "lanes_threads": [5.0, 10.0],
+                                     "lanes_f64_large": [10.0, 20.0],
+                                     "lanes_threads_large": [6.0, 10.0]},
                 "rnea_derivatives": {"generated": [40.0, 40.0], "one_by_one": [40.0, 40.0],
                                      "lanes_f64": [20.0, 20.0],
                                      "lanes_f32": [10.0, 10.0], "lanes_threads": [10.0, 10.0],
+                                     "lanes_f64_large": [20.0, 20.0],
+                                     "lanes_threads_large": [10.0, 10.0],
                                      "pinocchio": [100.0, 100.0]}
             }, "machine": {"ops": {"inverse_dynamics": 800}, "clock_ghz": 2.0,
                            "lanes": {"f64": 4, "f32": 8}}}]
@@ -521,7 +539,14 @@ mod tests {
         );
         assert!(
             r.contains(
-                "| panda | lanes + threads ≥ 1.8× lanes | **met** | 2.00× (inverse_dynamics) |"
+                "| panda | lanes + threads ≥ 1.8× lanes (256 states) | **met** | 2.00× (inverse_dynamics) |"
+            ),
+            "{r}"
+        );
+        // Large batch: τ's rounds 10/6 and 20/10, median 1.83× (met), ∂τ 2×.
+        assert!(
+            r.contains(
+                "| panda | lanes + threads ≥ 1.8× lanes (large batch) | **met** | 1.83× (inverse_dynamics) |"
             ),
             "{r}"
         );

@@ -246,15 +246,27 @@ pub fn run<S: BatchScalar, O: Lanewise<S>>(
     Ok(())
 }
 
-/// Packs of states per thread's share at the least: below it the threads' start-up costs more
-/// than the work they share.
+/// Packs of states per task at the least: below it a task's scheduling costs more than the
+/// work it carries.
 #[cfg(feature = "parallel")]
 const MIN_PACKS_PER_TASK: usize = 8;
 /// Tasks per thread: a few, so that a thread that finishes early takes another.
 #[cfg(feature = "parallel")]
 const TASKS_PER_THREAD: usize = 4;
+/// Lane work (ns, measured on the first pack) below which a threaded batch runs on the calling
+/// thread alone. Waking rayon's sleeping workers and joining them costs some 10–30 µs on the
+/// 2-core VM of docs/benchmarks.md: at 256 states per call the threads lost to lanes alone up
+/// to ≈ 30 µs of lane work (UR5 ∂τ 19 µs 0.90×, Panda M⁻¹ 28 µs 0.90×) and gained from ≈ 40 µs
+/// (UR5 ∂q̈ 1.19×, xArm7 Y_b 44 µs 1.27×, Panda ∂τ 115 µs 1.36×). With less than this
+/// the threads cannot pay for themselves.
+#[cfg(feature = "parallel")]
+pub const MIN_PARALLEL_WORK_NS: u128 = 50_000;
 
-/// [`run`] over rayon's threads: `out` in chunks of whole packs, each filled by one task.
+/// [`run`] over rayon's threads: the first pack on the calling thread, timed; if the whole
+/// batch at that pace is less than [`MIN_PARALLEL_WORK_NS`] of work, or rayon has one thread,
+/// the rest on the calling thread too (so a small batch is never slower than [`run`] by more
+/// than one clock read), else the rest in chunks of whole packs, each filled by one task.
+/// Which thread computes a state changes no result: each state's is its own call's.
 #[cfg(feature = "parallel")]
 pub fn run_par<S: BatchScalar, O: Lanewise<S> + Send>(
     inputs: &[(&str, usize)],
@@ -262,18 +274,77 @@ pub fn run_par<S: BatchScalar, O: Lanewise<S> + Send>(
     lanes: impl Fn(usize) -> O::Packed + Sync,
     one: impl Fn(usize) -> O + Sync,
 ) -> Result<(), Error> {
-    use rayon::prelude::*;
     check_lengths(inputs, out.len())?;
-    let width = S::Lanes::LANES;
-    let tasks = rayon::current_num_threads() * TASKS_PER_THREAD;
-    let packs = out
-        .len()
-        .div_ceil(width)
-        .div_ceil(tasks)
-        .max(MIN_PACKS_PER_TASK);
-    let chunk = packs * width;
-    out.par_chunks_mut(chunk)
-        .enumerate()
-        .for_each(|(c, o)| fill(c * chunk, o, &lanes, &one));
+    fill_par(MIN_PARALLEL_WORK_NS, out, &lanes, &one);
     Ok(())
+}
+
+/// [`run_par`]'s filling of `out`, threaded when the batch holds at least `min_work_ns` of lane
+/// work.
+#[cfg(feature = "parallel")]
+fn fill_par<S: BatchScalar, O: Lanewise<S> + Send>(
+    min_work_ns: u128,
+    out: &mut [O],
+    lanes: &(impl Fn(usize) -> O::Packed + Sync),
+    one: &(impl Fn(usize) -> O + Sync),
+) {
+    use rayon::prelude::*;
+    let width = S::Lanes::LANES;
+    let threads = rayon::current_num_threads();
+    if threads < 2 || out.len() < 2 * width {
+        return fill(0, out, lanes, one);
+    }
+    let start = std::time::Instant::now();
+    let (first, rest) = out.split_at_mut(width);
+    fill(0, first, lanes, one);
+    let packs = rest.len().div_ceil(width);
+    if start.elapsed().as_nanos() * (packs as u128 + 1) < min_work_ns {
+        return fill(width, rest, lanes, one);
+    }
+    let chunk = packs
+        .div_ceil(threads * TASKS_PER_THREAD)
+        .max(MIN_PACKS_PER_TASK)
+        * width;
+    rest.par_chunks_mut(chunk)
+        .enumerate()
+        .for_each(|(c, o)| fill(width + c * chunk, o, lanes, one));
+}
+
+#[cfg(all(test, feature = "parallel"))]
+mod tests {
+    use super::*;
+    use crate::nalgebra::SVector;
+    use crate::Lanes;
+
+    /// Both ways of a threaded batch write every state's result, the pack and the tail ones:
+    /// below the work threshold on the calling thread alone, above it on more than one thread.
+    #[test]
+    fn threaded_fill_is_every_state_either_way() {
+        type L = <f64 as BatchScalar>::Lanes;
+        let value = |i: usize| SVector::<f64, 3>::from_fn(|r, _| (10 * i + r) as f64);
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        for (min_work_ns, threaded) in [(u128::MAX, false), (0, true)] {
+            for len in [0, 1, L::LANES, 2 * L::LANES + 1, 999] {
+                let seen = std::sync::Mutex::new(std::collections::HashSet::new());
+                let lanes = |i: usize| {
+                    seen.lock().unwrap().insert(std::thread::current().id());
+                    // long enough that the idle thread steals a share
+                    std::thread::sleep(std::time::Duration::from_micros(20));
+                    SVector::<L, 3>::from_fn(|r, _| L::from_fn(|k| value(i + k)[r]))
+                };
+                let mut out = vec![SVector::repeat(-1.0); len];
+                pool.install(|| fill_par(min_work_ns, &mut out, &lanes, &value));
+                for (i, o) in out.iter().enumerate() {
+                    assert_eq!(*o, value(i), "len {len}, state {i}");
+                }
+                let threads = seen.lock().unwrap().len();
+                if len == 999 {
+                    assert_eq!(threads > 1, threaded, "threads used: {threads}");
+                }
+            }
+        }
+    }
 }
