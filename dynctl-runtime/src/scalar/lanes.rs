@@ -21,11 +21,12 @@ use crate::Real;
 ///
 /// The arithmetic is the `wide` crate's (stable Rust, `no_std`, an explicit instruction per
 /// operation where the target has it and a portable fallback where it has not). The `f64`
-/// lane types compute each lane exactly as their scalar (`f64`, `f32`) computes it: the four
-/// field operations are IEEE operations, [`Real::mul_add`] is one FMA exactly where the
-/// scalar's is (the target has FMA and `std` is on), [`Real::sin_cos_array`] runs the scalar's
-/// own vectorised kernel on the lanes and [`Real::sin_cos`] the library `sin_cos` per lane, so
-/// lane `k` of a lane call is bit for bit the scalar call on state `k`.
+/// lane types compute each lane exactly as `f64` computes it: the four field operations are
+/// IEEE operations, [`Real::mul_add`] is one FMA exactly where `f64`'s is (the target has FMA),
+/// [`Real::sin_cos_array`] runs `f64`'s own vectorised kernel on the lanes and
+/// [`Real::sin_cos`] the library `sin_cos` per lane, so lane `k` of a lane call is bit for bit
+/// the `f64` call on state `k`. [`F32x8`] takes `wide`'s vectorised `sin_cos` (a few ulp of
+/// `f32`), so it agrees with the `f32` call to `f32` precision, not bit for bit.
 ///
 /// ```
 /// use dynctl_runtime::nalgebra::SVector;
@@ -206,14 +207,14 @@ macro_rules! lane_type {
     };
 }
 
-/// The scalar's own [`Real::sin_cos`] (the library's) on each lane, so each lane's bits are
-/// the scalar call's.
+/// The library `sin_cos` of `f64` on each lane (what `f64`'s [`Real::sin_cos`] computes), so
+/// each lane's bits are the scalar call's.
 #[inline(always)]
-fn per_lane<S: Real, const L: usize, V: Into<[S; L]> + From<[S; L]>>(x: V) -> (V, V) {
-    let x: [S; L] = x.into();
-    let (mut s, mut c) = ([S::zero(); L], [S::zero(); L]);
+fn per_lane_f64<const L: usize, V: Into<[f64; L]> + From<[f64; L]>>(x: V) -> (V, V) {
+    let x: [f64; L] = x.into();
+    let (mut s, mut c) = ([0.0; L], [0.0; L]);
     for k in 0..L {
-        (s[k], c[k]) = x[k].sin_cos();
+        (s[k], c[k]) = <f64 as Real>::sin_cos(x[k]);
     }
     (V::from(s), V::from(c))
 }
@@ -228,13 +229,6 @@ impl From<F64x4> for [f64; 4] {
 impl From<F64x8> for [f64; 8] {
     #[inline(always)]
     fn from(x: F64x8) -> Self {
-        x.to_array()
-    }
-}
-
-impl From<F32x8> for [f32; 8] {
-    #[inline(always)]
-    fn from(x: F32x8) -> Self {
         x.to_array()
     }
 }
@@ -270,8 +264,8 @@ lane_type! {
     /// Four `f64` lanes (one AVX register): lane `k` of every result is, bit for bit, the `f64`
     /// result of state `k` (see [`Lanes`]).
     F64x4(wide::f64x4, f64, 4),
-    kernel = trig::sin_cos_lanes::<f64, F64x4, 4, K>,
-    sin_cos = per_lane::<f64, 4, F64x4>,
+    kernel = trig::sin_cos_lanes_f64::<F64x4, 4, K>,
+    sin_cos = per_lane_f64::<4, F64x4>,
     transpose = transpose_f64x4
 }
 
@@ -279,18 +273,36 @@ lane_type! {
     /// Eight `f64` lanes (one AVX-512 register; two AVX registers on other targets): lane `k`
     /// of every result is, bit for bit, the `f64` result of state `k`.
     F64x8(wide::f64x8, f64, 8),
-    kernel = trig::sin_cos_lanes::<f64, F64x8, 8, K>,
-    sin_cos = per_lane::<f64, 8, F64x8>,
+    kernel = trig::sin_cos_lanes_f64::<F64x8, 8, K>,
+    sin_cos = per_lane_f64::<8, F64x8>,
     transpose = wide::f64x8::transpose
 }
 
 lane_type! {
-    /// Eight `f32` lanes (one AVX register): lane `k` of every result is, bit for bit, the `f32`
-    /// result of state `k` (see [`Lanes`]).
+    /// Eight `f32` lanes (one AVX register), with `wide`'s vectorised `sin_cos`: agrees with the
+    /// `f32` call on each state to `f32` precision.
     F32x8(wide::f32x8, f32, 8),
-    kernel = trig::sin_cos_lanes::<f32, F32x8, 8, K>,
-    sin_cos = per_lane::<f32, 8, F32x8>,
+    kernel = sin_cos_each_f32x8::<K>,
+    sin_cos = sin_cos_f32x8,
     transpose = wide::f32x8::transpose
+}
+
+/// [`sin_cos_f32x8`] of each vector.
+#[inline(always)]
+fn sin_cos_each_f32x8<const K: usize>(x: [F32x8; K]) -> ([F32x8; K], [F32x8; K]) {
+    let mut s = [F32x8::zero(); K];
+    let mut c = [F32x8::zero(); K];
+    for k in 0..K {
+        (s[k], c[k]) = sin_cos_f32x8(x[k]);
+    }
+    (s, c)
+}
+
+/// `wide`'s vectorised sine and cosine of every lane, for both of [`F32x8`]'s entry points.
+#[inline(always)]
+fn sin_cos_f32x8(x: F32x8) -> (F32x8, F32x8) {
+    let (s, c) = x.0.sin_cos();
+    (F32x8(s), F32x8(c))
 }
 
 #[cfg(test)]
@@ -332,24 +344,26 @@ mod tests {
         assert_eq!(m, x * y + z - x);
     }
 
-    /// The lane kernel gives every lane the scalar kernel's bits (`f64` and `f32`), for arrays
-    /// of several vectors, with out-of-range lanes (huge, infinite, NaN) among in-range ones in
-    /// the same vector, in one vector of several, or in none; so does the one-vector `sin_cos`
-    /// with the scalar's.
+    /// The lane kernel gives every lane the `f64` kernel's bits, for arrays of several vectors,
+    /// with out-of-range lanes (huge, infinite, NaN) among in-range ones in the same vector, in
+    /// one vector of several, or in none.
     #[test]
-    fn lane_sine_cosine_is_the_scalar_kernel_lane_for_lane() {
-        fn check<S: Real + Into<f64>, L: Lanes<S>, const K: usize>(x: [L; K]) {
-            let bits = |v: S| Into::<f64>::into(v).to_bits();
+    fn lane_sine_cosine_is_the_f64_kernel_lane_for_lane() {
+        fn check<L: Lanes<f64>, const K: usize>(x: [L; K]) {
             let (s, c) = L::sin_cos_array(x);
             for (k, xk) in x.iter().enumerate() {
-                let one = xk.sin_cos();
                 for l in 0..L::LANES {
-                    let (s1, c1) = S::sin_cos_array([xk.lane(l)]);
-                    assert_eq!(bits(s[k].lane(l)), bits(s1[0]), "sin of {k}, lane {l}");
-                    assert_eq!(bits(c[k].lane(l)), bits(c1[0]), "cos of {k}, lane {l}");
-                    let (s1, c1) = xk.lane(l).sin_cos();
-                    assert_eq!(bits(one.0.lane(l)), bits(s1), "sin_cos of {k}, lane {l}");
-                    assert_eq!(bits(one.1.lane(l)), bits(c1), "sin_cos of {k}, lane {l}");
+                    let (s1, c1) = f64::sin_cos_array([xk.lane(l)]);
+                    assert_eq!(
+                        s[k].lane(l).to_bits(),
+                        s1[0].to_bits(),
+                        "sin of {k}, lane {l}"
+                    );
+                    assert_eq!(
+                        c[k].lane(l).to_bits(),
+                        c1[0].to_bits(),
+                        "cos of {k}, lane {l}"
+                    );
                 }
             }
         }
@@ -366,25 +380,7 @@ mod tests {
         let mut some8: [F64x8; 3] = core::array::from_fn(|k| F64x8::from_fn(|l| x(8 * k + l)));
         some8[0] = F64x8::from_fn(|l| if l % 3 == 1 { odd[l % 4] } else { x(l) });
         check(some8);
-        check::<f64, F64x4, 0>([]);
-        // f32: its limit is 2¹⁰, so 1024 and 3e3 take the library path too.
-        let odd32 = [
-            1024.0,
-            f32::INFINITY,
-            f32::NAN,
-            -3e3,
-            1e30,
-            -f32::INFINITY,
-            0.5,
-            -0.0,
-        ];
-        let plain32: [F32x8; 7] = core::array::from_fn(|k| F32x8::from_fn(|l| x(8 * k + l) as f32));
-        check(plain32);
-        let mut some32 = plain32;
-        some32[4] = F32x8::from_fn(|l| if l == 5 { odd32[1] } else { x(l) as f32 });
-        check(some32);
-        check([F32x8::new(odd32), F32x8::from_fn(|l| 100.0 * x(l) as f32)]);
-        check([F32x8::from_fn(|l| -core::f32::consts::FRAC_PI_2 * l as f32)]);
+        check::<F64x4, 0>([]);
     }
 
     /// `scatter` writes lane `k` of entry `i` to entry `i` of output `k`: whole blocks
@@ -423,7 +419,7 @@ mod tests {
     }
 
     #[test]
-    fn f32_lanes_agree_with_f64_to_f32_precision() {
+    fn f32_lanes_agree_with_f32_to_its_precision() {
         let x = F32x8::from_fn(|k| 0.9 * k as f32 - 3.0);
         let (s, c) = F32x8::sin_cos_array([x]);
         for k in 0..8 {

@@ -53,9 +53,8 @@ pub trait Real:
         self.mul_add(a, -b)
     }
     /// The sines and cosines of every element, `(sin x, cos x)` as two arrays. Generated code
-    /// evaluates all joint angles with one call; `f64` and `f32` use a branch-free kernel that
-    /// vectorises (the lane scalars run it on their lanes), other types call
-    /// [`sin_cos`](Self::sin_cos) per element.
+    /// evaluates all joint angles with one call; `f64` uses a branch-free kernel that
+    /// vectorises, other types call [`sin_cos`](Self::sin_cos) per element.
     #[inline(always)]
     fn sin_cos_array<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
         let mut s = [Self::zero(); K];
@@ -82,7 +81,7 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn sin_cos_array<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
-        crate::scalar::trig::sin_cos_array(x)
+        crate::scalar::trig::sin_cos_array_f64(x)
     }
     #[inline(always)]
     fn zero() -> Self {
@@ -112,10 +111,6 @@ impl Real for f64 {
 }
 
 impl Real for f32 {
-    #[inline(always)]
-    fn sin_cos_array<const K: usize>(x: [Self; K]) -> ([Self; K], [Self; K]) {
-        crate::scalar::trig::sin_cos_array(x)
-    }
     #[inline(always)]
     fn mul_add(self, a: Self, b: Self) -> Self {
         #[cfg(all(feature = "std", any(target_feature = "fma", target_arch = "aarch64")))]

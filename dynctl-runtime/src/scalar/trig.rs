@@ -25,85 +25,6 @@
 
 use crate::Real;
 
-/// What the kernel needs of an element type (`f64`, `f32`): its reduction constants, the
-/// polynomials' coefficients and the table of sin(kπ/32), cos(kπ/32). The constants are the
-/// element type's own values, written as `f64` (each converts exactly through
-/// [`Real::from_f64`]), so that the stages below are written once for both and for the lane
-/// scalars over them.
-pub(crate) trait Element: Real {
-    /// 32/π, rounded to the element type.
-    const INV_STEP: f64;
-    /// π/32 in Cody–Waite parts: all but the last short enough that n·part is exact for every
-    /// n below [`LIMIT`](Self::LIMIT)·32/π, the last the rest rounded.
-    const STEP: &'static [f64];
-    /// 1.5·2^(mantissa bits): adding and subtracting it rounds to the nearest integer, and the
-    /// low bits of the sum are n in two's complement.
-    const ROUND: f64;
-    /// Below it the first two reduction products are exact.
-    const LIMIT: f64;
-    /// The coefficients of sin r (see [`S1`], [`S2`], [`S3`]), rounded to the element type.
-    const SIN: [f64; 3];
-    /// The coefficients of cos r − 1 (see [`C1`], [`C2`], [`C3`]), rounded to the element type.
-    const COS: [f64; 3];
-    /// `[sin(nπ/32), cos(nπ/32)]` for n mod 64 from the low bits of `t` ([`rounded`]).
-    fn table(t: Self) -> [Self; 2];
-    /// Whether the kernel covers `x`: |x| < [`LIMIT`](Self::LIMIT), not NaN.
-    fn in_range(x: Self) -> bool;
-}
-
-impl Element for f64 {
-    const INV_STEP: f64 = INV_STEP;
-    const STEP: &'static [f64] = &[STEP_1, STEP_2, STEP_3];
-    const ROUND: f64 = ROUND;
-    const LIMIT: f64 = LIMIT;
-    const SIN: [f64; 3] = [S1, S2, S3];
-    const COS: [f64; 3] = [C1, C2, C3];
-    #[inline(always)]
-    fn table(t: f64) -> [f64; 2] {
-        TABLE.0[(t.to_bits() & 63) as usize]
-    }
-    #[inline(always)]
-    fn in_range(x: f64) -> bool {
-        x.abs() < Self::LIMIT
-    }
-}
-
-impl Element for f32 {
-    /// 32/π rounded to `f32`.
-    const INV_STEP: f64 = 10.185_915_946_960_45;
-    /// π/32 in four parts, of 10, 10, 10 and 24 bits: n·part exact for |n| < 2¹⁴ (|x| < 2¹⁰
-    /// gives |n| < 10 431); the sum is π/32 to within 8·10⁻²⁰, so the remainder's error stays
-    /// below 10⁻¹⁵ (three parts left 3·10⁻¹⁶ per unit of n: tens of ulp next to kπ/2).
-    const STEP: &'static [f64] = &[
-        0.098_144_531_25,
-        3.024_935_722_351_074_2e-5,
-        -1.018_634_065_985_679_6e-8,
-        3.798_187_892_672_944e-12,
-    ];
-    /// 1.5·2²³.
-    const ROUND: f64 = 12_582_912.0;
-    /// 2¹⁰.
-    const LIMIT: f64 = 1024.0;
-    const SIN: [f64; 3] = [
-        -0.166_666_671_633_720_4,
-        0.008_333_333_767_950_535,
-        -0.000_198_399_939_108_639_96,
-    ];
-    const COS: [f64; 3] = [
-        0.041_666_667_908_430_1,
-        -0.001_388_888_922_519_981_9,
-        2.480_015_791_661_571_7e-5,
-    ];
-    #[inline(always)]
-    fn table(t: f32) -> [f32; 2] {
-        TABLE_F32.0[(t.to_bits() & 63) as usize]
-    }
-    #[inline(always)]
-    fn in_range(x: f32) -> bool {
-        x.abs() < Self::LIMIT as f32
-    }
-}
-
 /// 32/π, correctly rounded.
 const INV_STEP: f64 = 10.185_916_357_881_302;
 /// π/32 in three parts: the first two have 30 significant bits, so n·STEP_1 and n·STEP_2 are
@@ -194,22 +115,6 @@ static TABLE: Table = {
     t
 };
 
-/// [`TABLE`] rounded to `f32` (512 bytes): the `f64` values are correctly rounded and none is
-/// near an `f32` rounding boundary, so these are sin(kπ/32), cos(kπ/32) correctly rounded to
-/// `f32` (`table_is_correctly_rounded` checks it).
-#[repr(C, align(64))]
-struct TableF32([[f32; 2]; 64]);
-
-static TABLE_F32: TableF32 = {
-    let mut t = TableF32([[0.0; 2]; 64]);
-    let mut k = 0;
-    while k < 64 {
-        t.0[k] = [sin_k(k) as f32, sin_k(k + 16) as f32];
-        k += 1;
-    }
-    t
-};
-
 /// Runs `f` for every lane `0..K`: the even part as a loop LLVM vectorises in pairs, then the
 /// odd last lane. (LLVM leaves a loop scalar when its trip count is odd and below 16, so a plain
 /// `0..K` would not vectorise for K = 5, 7 or 9.)
@@ -223,25 +128,25 @@ fn each_lane<const K: usize>(mut f: impl FnMut(usize)) {
     }
 }
 
-/// Sines and cosines of every element of `x` (`f64` or `f32`).
+/// Sines and cosines of every element of `x`.
 ///
 /// Each stage runs over all lanes before the next, so that the chains of the lanes are
 /// interleaved and their latencies overlap. The multiply-adds are [`Real::mul_add`]: FMA
 /// instructions where the target has them (faster: docs/benchmarks.md, "The sine/cosine
 /// kernel"), bit-identical to the unfused expressions elsewhere.
 #[inline(always)]
-pub(crate) fn sin_cos_array<E: Element, const K: usize>(x: [E; K]) -> ([E; K], [E; K]) {
-    let mut s = [E::zero(); K];
-    let mut c = [E::zero(); K];
-    let mut r = [E::zero(); K];
+pub(crate) fn sin_cos_array_f64<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
+    let mut s = [0.0; K];
+    let mut c = [0.0; K];
+    let mut r = [0.0; K];
     each_lane::<K>(|l| {
-        let t = rounded::<E, E>(x[l]);
-        [s[l], c[l]] = E::table(t);
-        r[l] = remainder::<E, E>(x[l], t);
+        let t = rounded(x[l]);
+        [s[l], c[l]] = table(t);
+        r[l] = remainder(x[l], t);
     });
-    let mut sin = [E::zero(); K];
-    let mut cos = [E::zero(); K];
-    each_lane::<K>(|l| (sin[l], cos[l]) = combine::<E, E>(r[l], s[l], c[l]));
+    let mut sin = [0.0; K];
+    let mut cos = [0.0; K];
+    each_lane::<K>(|l| (sin[l], cos[l]) = combine(r[l], s[l], c[l]));
     // Rare: a huge or non-finite angle gets the scalar library function, checked per group of
     // `FALLBACK_LANES` lanes (see there). `|` rather than `any`: vector compares instead of a
     // branch per element.
@@ -250,12 +155,12 @@ pub(crate) fn sin_cos_array<E: Element, const K: usize>(x: [E; K]) -> ([E; K], [
         let lanes = first..K.min(first + FALLBACK_LANES);
         let mut outside = false;
         for l in lanes.clone() {
-            outside |= !E::in_range(x[l]);
+            outside |= !in_range(x[l]);
         }
         if outside {
             for l in lanes {
-                if !E::in_range(x[l]) {
-                    (sin[l], cos[l]) = x[l].sin_cos();
+                if !in_range(x[l]) {
+                    (sin[l], cos[l]) = Real::sin_cos(x[l]);
                 }
             }
         }
@@ -264,48 +169,47 @@ pub(crate) fn sin_cos_array<E: Element, const K: usize>(x: [E; K]) -> ([E; K], [
     (sin, cos)
 }
 
-/// [`sin_cos_array`] on the `L` lanes of each of the vectors `x` (a lane scalar over `E`),
-/// lane for lane the same operations, so the same bits: each stage over all `K` vectors before
-/// the next (their chains interleaved), the table looked up lane by lane, and one range check
-/// over every lane of every vector.
+/// [`sin_cos_array_f64`] on the `L` lanes of each of the vectors `x` (a lane scalar over
+/// `f64`), lane for lane the same operations, so the same bits: each stage over all `K`
+/// vectors before the next (their chains interleaved), the table looked up lane by lane, and
+/// one range check over every lane of every vector.
 #[inline(always)]
-pub(crate) fn sin_cos_lanes<E, V, const L: usize, const K: usize>(x: [V; K]) -> ([V; K], [V; K])
+pub(crate) fn sin_cos_lanes_f64<V, const L: usize, const K: usize>(x: [V; K]) -> ([V; K], [V; K])
 where
-    E: Element,
-    V: Real + Into<[E; L]> + From<[E; L]>,
+    V: Real + Into<[f64; L]> + From<[f64; L]>,
 {
     let mut sin = [V::zero(); K];
     let mut cos = [V::zero(); K];
     let mut t = [V::zero(); K];
     for k in 0..K {
-        t[k] = rounded::<E, V>(x[k]);
+        t[k] = rounded(x[k]);
     }
     let mut r = [V::zero(); K];
     for k in 0..K {
-        r[k] = remainder::<E, V>(x[k], t[k]);
+        r[k] = remainder(x[k], t[k]);
     }
     for k in 0..K {
-        let (mut s, mut c) = ([E::zero(); L], [E::zero(); L]);
-        let tk: [E; L] = t[k].into();
+        let (mut s, mut c) = ([0.0; L], [0.0; L]);
+        let tk: [f64; L] = t[k].into();
         for l in 0..L {
-            [s[l], c[l]] = E::table(tk[l]);
+            [s[l], c[l]] = table(tk[l]);
         }
-        (sin[k], cos[k]) = combine::<E, V>(r[k], V::from(s), V::from(c));
+        (sin[k], cos[k]) = combine(r[k], V::from(s), V::from(c));
     }
     let mut outside = false;
     for xk in x {
-        let xk: [E; L] = xk.into();
+        let xk: [f64; L] = xk.into();
         for v in xk {
-            outside |= !E::in_range(v);
+            outside |= !in_range(v);
         }
     }
     if outside {
         for k in 0..K {
-            let xk: [E; L] = x[k].into();
-            let (mut s, mut c): ([E; L], [E; L]) = (sin[k].into(), cos[k].into());
+            let xk: [f64; L] = x[k].into();
+            let (mut s, mut c): ([f64; L], [f64; L]) = (sin[k].into(), cos[k].into());
             for l in 0..L {
-                if !E::in_range(xk[l]) {
-                    (s[l], c[l]) = xk[l].sin_cos();
+                if !in_range(xk[l]) {
+                    (s[l], c[l]) = Real::sin_cos(xk[l]);
                 }
             }
             (sin[k], cos[k]) = (V::from(s), V::from(c));
@@ -315,39 +219,45 @@ where
 }
 
 /// `t = x · 32/π + ROUND`: `t − ROUND` is n = round(x · 32/π), and the low bits of `t` are n.
-/// `V` is `E` or a lane scalar over it; the constants are `E`'s.
 #[inline(always)]
-fn rounded<E: Element, V: Real>(x: V) -> V {
-    x.mul_add(V::from_f64(E::INV_STEP), V::from_f64(E::ROUND))
+fn rounded<E: Real>(x: E) -> E {
+    x.mul_add(E::from_f64(INV_STEP), E::from_f64(ROUND))
 }
 
-/// r = x − n·π/32 (|r| ≤ π/64) in [`Element::STEP`]'s Cody–Waite parts, n from `t`
-/// ([`rounded`]).
+/// `[sin(nπ/32), cos(nπ/32)]` for n mod 64 from the low bits of `t` ([`rounded`]).
 #[inline(always)]
-fn remainder<E: Element, V: Real>(x: V, t: V) -> V {
-    let n = t - V::from_f64(E::ROUND);
-    let mut r = x;
-    for &part in E::STEP {
-        r = (-n).mul_add(V::from_f64(part), r);
-    }
-    r
+fn table(t: f64) -> [f64; 2] {
+    TABLE.0[(t.to_bits() & 63) as usize]
 }
 
-/// sin x and cos x from r ([`remainder`]) and the table's `s`, `c` ([`Element::table`]).
+/// r = x − n·π/32 (|r| ≤ π/64) in three Cody–Waite parts, n from `t` ([`rounded`]).
 #[inline(always)]
-fn combine<E: Element, V: Real>(r: V, s: V, c: V) -> (V, V) {
-    let k = V::from_f64;
-    let ([s1, s2, s3], [c1, c2, c3]) = (E::SIN, E::COS);
+fn remainder<E: Real>(x: E, t: E) -> E {
+    let n = t - E::from_f64(ROUND);
+    let step = |part: f64, acc: E| (-n).mul_add(E::from_f64(part), acc);
+    step(STEP_3, step(STEP_2, step(STEP_1, x)))
+}
+
+/// sin x and cos x from r ([`remainder`]) and the table's `s`, `c` ([`table`]).
+#[inline(always)]
+fn combine<E: Real>(r: E, s: E, c: E) -> (E, E) {
+    let k = E::from_f64;
     let z = r * r;
     // z² splits each polynomial in two halves evaluated side by side: a shorter chain.
     let z2 = z * z;
-    let sin_r = (r * z).mul_add(z2.mul_add(k(s3), z.mul_add(k(s2), k(s1))), r);
-    let cos_r_m1 = z * z2.mul_add(z.mul_add(k(c3), k(c2)), z.mul_add(k(c1), k(-0.5)));
+    let sin_r = (r * z).mul_add(z2.mul_add(k(S3), z.mul_add(k(S2), k(S1))), r);
+    let cos_r_m1 = z * z2.mul_add(z.mul_add(k(C3), k(C2)), z.mul_add(k(C1), k(-0.5)));
     // sin(a + r) = sin a + (sin a (cos r − 1) + cos a sin r), cos likewise.
     (
         s + s.mul_add(cos_r_m1, c * sin_r),
         c + c.mul_add(cos_r_m1, -(s * sin_r)),
     )
+}
+
+/// Whether the kernel covers `x`: |x| < 2¹⁹, not NaN.
+#[inline(always)]
+fn in_range(x: f64) -> bool {
+    x.abs() < LIMIT
 }
 
 #[cfg(test)]
@@ -373,7 +283,7 @@ mod tests {
                 let scale = [1.0, 4.0, 100.0, 1e4][round % 4];
                 *x = (2.0 * u - 1.0) * scale;
             }
-            let (s, c) = sin_cos_array(xs);
+            let (s, c) = sin_cos_array_f64(xs);
             for k in 0..64 {
                 let (es, ec) = Real::sin_cos(xs[k]);
                 worst = worst.max((s[k] - es).abs()).max((c[k] - ec).abs());
@@ -381,7 +291,7 @@ mod tests {
         }
         assert!(worst < 4e-16, "worst absolute error {worst:e}");
         // Exact quadrant boundaries and the fallback path.
-        let (s, c) = sin_cos_array([0.0, core::f64::consts::FRAC_PI_2, 1e7, f64::NAN]);
+        let (s, c) = sin_cos_array_f64([0.0, core::f64::consts::FRAC_PI_2, 1e7, f64::NAN]);
         assert_eq!((s[0], c[0]), (0.0, 1.0));
         assert!((s[1] - 1.0).abs() < 1e-16 && c[1].abs() < 1e-16);
         assert_eq!(s[2], Real::sin_cos(1e7).0);
@@ -521,7 +431,7 @@ mod tests {
                     }
                 };
             }
-            let (s, c) = sin_cos_array(xs);
+            let (s, c) = sin_cos_array_f64(xs);
             for k in 0..16 {
                 let (es, ec) = Real::sin_cos(xs[k]);
                 worst.0 = worst.0.max(ulps(s[k], es));
@@ -545,7 +455,7 @@ mod tests {
             for (d, x) in xs.iter_mut().enumerate() {
                 *x = f64::from_bits((x0.to_bits() as i64 + d as i64 - 3) as u64);
             }
-            let (s, c) = sin_cos_array(xs);
+            let (s, c) = sin_cos_array_f64(xs);
             for d in 0..7 {
                 let (es, ec) = Real::sin_cos(xs[d]);
                 worst = worst.max(ulps(s[d], es)).max(ulps(c[d], ec));
@@ -565,7 +475,7 @@ mod tests {
         for (huge, k) in [1e7, -4e15, f64::INFINITY].into_iter().cycle().zip(0..9) {
             let mut xk = x;
             xk[k] = huge;
-            let (s, c) = sin_cos_array(xk);
+            let (s, c) = sin_cos_array_f64(xk);
             for l in 0..9 {
                 let (es, ec) = Real::sin_cos(xk[l]);
                 if xk[l].is_finite() && l == k {
@@ -593,9 +503,9 @@ mod tests {
                 x[K / 2] = f64::INFINITY;
                 x[1] = -3e6;
             }
-            let (s, c) = sin_cos_array(x);
+            let (s, c) = sin_cos_array_f64(x);
             for k in 0..K {
-                let (s1, c1) = sin_cos_array([x[k]]);
+                let (s1, c1) = sin_cos_array_f64([x[k]]);
                 assert_eq!(s[k].to_bits(), s1[0].to_bits(), "K = {K}, lane {k}");
                 assert_eq!(c[k].to_bits(), c1[0].to_bits(), "K = {K}, lane {k}");
                 if x[k].is_finite() {
@@ -606,7 +516,7 @@ mod tests {
                 }
             }
         }
-        let _ = sin_cos_array([0.0; 0]);
+        let _ = sin_cos_array_f64([0.0; 0]);
         for offset in [0.0, 0.123, 1e3] {
             check::<1>(offset);
             check::<2>(offset);
@@ -619,160 +529,6 @@ mod tests {
             check::<16>(offset);
             check::<17>(offset);
             check::<32>(offset);
-        }
-    }
-
-    /// Distance in representable `f32`s.
-    fn ulps32(a: f32, b: f32) -> u32 {
-        let key = |v: f32| {
-            let i = v.to_bits() as i32;
-            if i < 0 {
-                i32::MIN - i
-            } else {
-                i
-            }
-        };
-        (key(a) - key(b)).unsigned_abs()
-    }
-
-    #[test]
-    fn f32_kernel_is_within_two_ulp_of_the_rounded_result() {
-        // Against sin and cos of the same argument in f64 rounded to f32 (correctly rounded
-        // but for a 2⁻²⁹ chance of a double rounding): at most 2 ulp and rarely more than 1,
-        // at every scale up to LIMIT.
-        let mut state = 0x05ee_df32_u64;
-        let (mut worst, mut two) = (0u32, 0);
-        let mut xs = [0.0f32; 24];
-        let rounds = 4000;
-        for round in 0..rounds {
-            let scale = [1.0, 4.0, 100.0, 1023.0][round % 4];
-            for x in xs.iter_mut() {
-                *x = ((2.0 * uniform(&mut state) - 1.0) * scale) as f32;
-            }
-            let (s, c) = sin_cos_array(xs);
-            for k in 0..xs.len() {
-                let (es, ec) = Real::sin_cos(f64::from(xs[k]));
-                for off in [ulps32(s[k], es as f32), ulps32(c[k], ec as f32)] {
-                    worst = worst.max(off);
-                    two += usize::from(off > 1);
-                }
-            }
-        }
-        assert!(worst <= 2, "worst {worst} ulp");
-        assert!(
-            two * 1000 < 2 * rounds * xs.len(),
-            "{two} results 2 ulp off"
-        );
-    }
-
-    #[test]
-    fn f32_kernel_keeps_relative_accuracy_near_zeros() {
-        // Small arguments (S = 0, C = 1: sin x = sin r, r = x) and the f32s nearest kπ/2 with
-        // their neighbours (S or C exactly 0 there), for |k| ≤ 64.
-        let mut worst = 0;
-        let mut check = |xs: [f32; 7]| {
-            let (s, c) = sin_cos_array(xs);
-            for d in 0..7 {
-                let (es, ec) = Real::sin_cos(f64::from(xs[d]));
-                worst = worst
-                    .max(ulps32(s[d], es as f32))
-                    .max(ulps32(c[d], ec as f32));
-            }
-        };
-        for e in -140..-3 {
-            check(core::array::from_fn(|d| {
-                libm::ldexpf(1.0 + d as f32 / 7.0, e)
-            }));
-            check(core::array::from_fn(|d| {
-                -libm::ldexpf(1.0 + d as f32 / 9.0, e)
-            }));
-        }
-        for k in -64..=64 {
-            let x0 = (k as f64 * core::f64::consts::FRAC_PI_2) as f32;
-            check(core::array::from_fn(|d| {
-                f32::from_bits((x0.to_bits() as i32 + d as i32 - 3) as u32)
-            }));
-        }
-        assert!(worst <= 2, "worst {worst} ulp");
-    }
-
-    #[test]
-    fn f32_table_is_correctly_rounded() {
-        // Each f32 entry within half an f32 ulp of the double-double sin(kπ/32), cos(kπ/32).
-        let pi = Dd(core::f64::consts::PI, 1.224_646_799_147_353_2e-16);
-        for k in 0..64 {
-            let (es, ec) = sin_cos_dd(pi.mul(Dd(k as f64 / 32.0, 0.0)));
-            for (t, e) in TABLE_F32.0[k].into_iter().zip([es, ec]) {
-                if k % 16 == 0 {
-                    assert!(t == 0.0 || t.abs() == 1.0, "entry {k}: {t:e}, exact");
-                    continue;
-                }
-                let off = ((f64::from(t) - e.0) - e.1).abs();
-                let ulp = f64::from(f32::from_bits(t.abs().to_bits() + 1) - t.abs());
-                assert!(off <= 0.5 * ulp, "entry {k}: {t:e}");
-            }
-        }
-        for (k, [s, c]) in TABLE_F32.0.iter().enumerate() {
-            let [s64, c64] = TABLE.0[k];
-            assert_eq!((*s, *c), (s64 as f32, c64 as f32));
-        }
-    }
-
-    #[test]
-    fn f32_reduction_constants() {
-        // Every constant an f32; all parts of π/32 but the last of at most 10 significant
-        // bits, so n·part is exact for |n| < 2¹⁴, which |x| < LIMIT guarantees.
-        let all = [<f32 as Element>::INV_STEP, <f32 as Element>::ROUND];
-        for v in all
-            .into_iter()
-            .chain(<f32 as Element>::STEP.iter().copied())
-            .chain(<f32 as Element>::SIN)
-            .chain(<f32 as Element>::COS)
-        {
-            assert_eq!(f64::from(v as f32), v, "{v:e} is not an f32");
-        }
-        let step = <f32 as Element>::STEP;
-        for part in &step[..step.len() - 1] {
-            assert_eq!((*part as f32).to_bits() & ((1 << 14) - 1), 0, "{part:e}");
-        }
-        let sum: f64 = step.iter().sum();
-        assert!((sum - core::f64::consts::PI / 32.0).abs() < 1e-16);
-        assert_eq!(
-            <f32 as Element>::INV_STEP,
-            f64::from((32.0 / core::f64::consts::PI) as f32)
-        );
-        const { assert!(<f32 as Element>::LIMIT * <f32 as Element>::INV_STEP < 16384.0) };
-    }
-
-    #[test]
-    fn f32_fallback_gives_the_library_values() {
-        // Huge, infinite and NaN lanes among ordinary ones, each group of FALLBACK_LANES.
-        let mut x = [0.0f32; 9];
-        for (k, v) in x.iter_mut().enumerate() {
-            *v = 0.3 * k as f32 - 1.1;
-        }
-        for (k, huge) in [1024.0, -1e5, 3e38, f32::INFINITY, f32::NAN]
-            .into_iter()
-            .cycle()
-            .take(9)
-            .enumerate()
-        {
-            let mut xk = x;
-            xk[k] = huge;
-            let (s, c) = sin_cos_array(xk);
-            let (es, ec) = Real::sin_cos(huge);
-            if huge.is_finite() {
-                assert_eq!(
-                    (s[k].to_bits(), c[k].to_bits()),
-                    (es.to_bits(), ec.to_bits())
-                );
-            } else {
-                assert!(s[k].is_nan() && c[k].is_nan(), "lane {k}: NaN for {huge}");
-            }
-            for l in (0..9).filter(|&l| l != k) {
-                let (s1, c1) = sin_cos_array([xk[l]]);
-                assert_eq!((s[l], c[l]), (s1[0], c1[0]), "lane {l}");
-            }
         }
     }
 }

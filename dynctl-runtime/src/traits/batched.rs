@@ -70,7 +70,10 @@ macro_rules! batched {
         #[doc = concat!(
             "[`", stringify!($batch), "`](Self::", stringify!($batch), ") over rayon's ",
             "threads (feature `parallel`): `out` in chunks of whole packs, each thread running ",
-            "lanes. Allocates only what rayon's scheduling does.\n\n",
+            "lanes. A batch with less lane work than ",
+            "[`MIN_PARALLEL_WORK_NS`](crate::batch::MIN_PARALLEL_WORK_NS) (timed on its first ",
+            "pack) runs on the calling thread alone, where threads cannot pay. Allocates only ",
+            "what rayon's scheduling does.\n\n",
             "# Errors\n\n",
             "As [`", stringify!($batch), "`](Self::", stringify!($batch), ")."
         )]

@@ -1,7 +1,7 @@
 //! Lanes equal the scalar call: every registry function of every group, generated and generic,
 //! fixed and floating base, evaluated on `F64x4` and `F64x8` lanes (one state per lane) equals
 //! the `f64` call on each state bit for bit, and on `F32x8` lanes agrees with `f64` to `f32`
-//! precision (and with the `f32` call bit for bit); the `_batch` API gives the scalar calls' results for every length (tails and
+//! precision; the `_batch` API gives the scalar calls' results for every length (tails and
 //! empty batches included) and refuses slices of different lengths. On the core robots
 //! (`robots_core`): a module of both test binaries, `it` and the x86-64-v3 step's `v3` (the
 //! larger robots' lanes are `lanes.rs`, in `it` only).
@@ -343,17 +343,13 @@ fn batch_equals_one_state_calls() {
             assert_eq!(poses[i], Scara.forward_kinematics(&x.q));
             assert_eq!(jac[i], Scara.frame_jacobian(frame, &x.q));
         }
-        // f32 states pack into `F32x8`, whose lanes are the `f32` call's bits (the same
-        // sine/cosine kernel on the lanes).
+        // f32 states pack into `F32x8`.
         let q32: Vec<SVector<f32, 4>> = q.iter().map(|q| q.cast()).collect();
         let mut g32 = vec![SVector::zeros(); len];
         Scara.gravity_batch(&q32, &mut g32).unwrap();
         for (i, q) in q32.iter().enumerate() {
-            assert_eq!(
-                g32[i],
-                Scara.gravity(q),
-                "f32 gravity, len {len}, state {i}"
-            );
+            let e = (g32[i] - Scara.gravity(q)).norm() / Scara.gravity(q).norm().max(1.0);
+            assert!(e < 1e-5, "f32 gravity, len {len}, state {i}: {e:e}");
         }
     }
 }
