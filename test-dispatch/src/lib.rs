@@ -12,6 +12,7 @@ use dynctl_runtime::registry::Group;
 use dynctl_runtime::{BaseRegressorModel, CentroidalModel, DerivativeModel, DynamicsTerms};
 use dynctl_runtime::{FloatingBaseRegressorModel, FloatingDerivativeModel, FloatingRegressorModel};
 use dynctl_runtime::{FloatingCentroidalModel, FloatingFramesModel, FrameId, Real};
+use dynctl_runtime::{FloatingParameterModel, ParameterModel};
 use dynctl_runtime::{FramesDynamicsTerms, FramesModel, Function, RegressorModel, RobotModel};
 
 /// The functions of `group`, in [`Function::ALL`] order.
@@ -193,6 +194,18 @@ pub trait Dispatch: Copy {
         T: Real,
         R: RegressorModel<N, P> + BaseRegressorModel<N, B>;
 
+    /// The [`ParameterModel`] method ([`Group::Parameters`]) with the inertial parameters
+    /// `pi`.
+    fn invoke_parameters<T, R, const N: usize, const P: usize>(
+        self,
+        model: &R,
+        x: &Arguments<T, N>,
+        pi: &SVector<T, P>,
+    ) -> Option<Output<T, N>>
+    where
+        T: Real,
+        R: ParameterModel<N, P>;
+
     /// The [`FramesModel`] method ([`Group::Frames`]) for `frame`.
     fn invoke_frames<T: Real, const N: usize, const F: usize, R: FramesModel<N, F>>(
         self,
@@ -249,6 +262,18 @@ pub trait Dispatch: Copy {
     where
         T: Real,
         R: FloatingRegressorModel<NQ, NV, P> + FloatingBaseRegressorModel<NQ, NV, B>;
+
+    /// The [`FloatingParameterModel`] method ([`Group::Parameters`] on a free-flying base)
+    /// with the inertial parameters `pi`.
+    fn invoke_floating_parameters<T, R, const NQ: usize, const NV: usize, const P: usize>(
+        self,
+        model: &R,
+        x: &FloatingArguments<T, NQ, NV>,
+        pi: &SVector<T, P>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Real,
+        R: FloatingParameterModel<NQ, NV, P>;
 }
 
 /// A dispatcher's result for a function the caller expects it to serve: its value, or a
@@ -371,6 +396,23 @@ macro_rules! regressors {
     };
 }
 
+/// The arms of [`Group::Parameters`] with the inertial parameters `$pi` (see
+/// [`joint_space!`]).
+macro_rules! parameters {
+    ($f:expr, $m:expr, ($q:expr, $v:expr, $a:expr), $pi:expr) => {
+        match $f {
+            Function::MassMatrixWith => Some(Output::Square($m.mass_matrix_with($q, $pi))),
+            Function::NonlinearEffectsWith => {
+                Some(Output::Vector($m.nonlinear_effects_with($q, $v, $pi)))
+            }
+            Function::InverseDynamicsWith => {
+                Some(Output::Vector($m.inverse_dynamics_with($q, $v, $a, $pi)))
+            }
+            _ => None,
+        }
+    };
+}
+
 impl Dispatch for Function {
     #[inline(always)]
     fn invoke<T: Real, const N: usize, R: RobotModel<N>>(
@@ -403,6 +445,20 @@ impl Dispatch for Function {
     {
         let [q, qd, qdd, qd_r, qdd_r] = x;
         regressors!(self, model, (q, qd, qdd, qd_r, qdd_r))
+    }
+
+    #[inline(always)]
+    fn invoke_parameters<T, R, const N: usize, const P: usize>(
+        self,
+        model: &R,
+        x: &Arguments<T, N>,
+        pi: &SVector<T, P>,
+    ) -> Option<Output<T, N>>
+    where
+        T: Real,
+        R: ParameterModel<N, P>,
+    {
+        parameters!(self, model, (&x.q, &x.qd, &x.qdd), pi)
     }
 
     #[inline(always)]
@@ -475,6 +531,20 @@ impl Dispatch for Function {
         let (q, [v, a, v_r, a_r]) = x;
         regressors!(self, model, (q, v, a, v_r, a_r))
     }
+
+    #[inline(always)]
+    fn invoke_floating_parameters<T, R, const NQ: usize, const NV: usize, const P: usize>(
+        self,
+        model: &R,
+        x: &FloatingArguments<T, NQ, NV>,
+        pi: &SVector<T, P>,
+    ) -> Option<Output<T, NV>>
+    where
+        T: Real,
+        R: FloatingParameterModel<NQ, NV, P>,
+    {
+        parameters!(self, model, (&x.q, &x.v, &x.a), pi)
+    }
 }
 
 #[cfg(test)]
@@ -513,8 +583,8 @@ mod tests {
         assert!(err < 1e-12, "{}: {err:e}", f.name());
     }
 
-    /// Each dispatcher serves exactly its group (the parameter functions, called by name in
-    /// the tests, have none) and calls the method the registry's composition is.
+    /// Each dispatcher serves exactly its group and calls the method the registry's
+    /// composition is.
     #[test]
     fn each_group_is_dispatched_to_its_method() {
         let (model, tip) = arm();
@@ -531,6 +601,7 @@ mod tests {
             tau: vector(&mut rng),
         };
         let r = [x.q, x.qd, x.qdd, vector(&mut rng), vector(&mut rng)];
+        let pi = vector::<20>(&mut rng);
         let kinds = [InputKind::Q, InputKind::Qd, InputKind::Qdd, InputKind::Tau];
         let vectors = [
             x.q.as_slice(),
@@ -538,6 +609,8 @@ mod tests {
             x.qdd.as_slice(),
             x.tau.as_slice(),
         ];
+        let with_pi = [kinds.as_slice(), &[InputKind::Params]].concat();
+        let vectors_with_pi = [vectors.as_slice(), &[pi.as_slice()]].concat();
         let reference = [
             InputKind::Q,
             InputKind::Qd,
@@ -555,6 +628,7 @@ mod tests {
                     .map(|o| o.to_vec()),
                 f.invoke_frames(&frames, frame, &x).map(|o| o.to_vec()),
                 f.invoke_centroidal(&generic, &x).map(|o| o.to_vec()),
+                f.invoke_parameters(&generic, &x, &pi).map(|o| o.to_vec()),
             ];
             let served: Vec<usize> = (0..outs.len()).filter(|&k| outs[k].is_some()).collect();
             let expected: &[usize] = match group {
@@ -563,7 +637,7 @@ mod tests {
                 Group::Regressor | Group::BaseRegressor => &[2],
                 Group::Frames => &[3],
                 Group::Centroidal => &[4],
-                Group::Parameters => &[],
+                Group::Parameters => &[5],
             };
             assert_eq!(served, expected, "{}", f.name());
             let Some(got) = outs.into_iter().flatten().next() else {
@@ -581,6 +655,7 @@ mod tests {
                     let v: Vec<&[f64]> = r.iter().map(|v| v.as_slice()).collect();
                     Inputs::new(&reference, &v)
                 }
+                Group::Parameters => Inputs::new(&with_pi, &vectors_with_pi),
                 _ => Inputs::new(&kinds, &vectors),
             };
             assert_close(f, &got, &evaluated(f, &cx, &dims, &x));
@@ -628,6 +703,9 @@ mod tests {
             x.a.as_slice(),
             x.tau.as_slice(),
         ];
+        let pi = vector::<30>(&mut rng);
+        let with_pi = [kinds.as_slice(), &[InputKind::Params]].concat();
+        let vectors_with_pi = [vectors.as_slice(), &[pi.as_slice()]].concat();
         let r = (x.q, [x.v, x.a, vector(&mut rng), vector(&mut rng)]);
         let reference = [
             InputKind::Q,
@@ -655,6 +733,8 @@ mod tests {
                     .map(|o| o.to_vec()),
                 f.invoke_floating_derivatives(robot.generic(), &x)
                     .map(|o| o.to_vec()),
+                f.invoke_floating_parameters(robot.generic(), &x, &pi)
+                    .map(|o| o.to_vec()),
             ];
             let served: Vec<usize> = (0..outs.len()).filter(|&k| outs[k].is_some()).collect();
             let expected: &[usize] = match f.spec().group {
@@ -662,8 +742,7 @@ mod tests {
                 Group::Robot | Group::Frames | Group::Centroidal => &[0],
                 Group::Regressor | Group::BaseRegressor => &[1],
                 Group::Derivatives => &[2],
-                // Called by name in the tests.
-                Group::Parameters => &[],
+                Group::Parameters => &[3],
             };
             assert_eq!(served, expected, "{}", f.name());
             let Some(got) = outs.into_iter().flatten().next() else {
@@ -676,6 +755,7 @@ mod tests {
                     &dims_base,
                     &Inputs::new(&reference, &r_vectors),
                 ),
+                3 => evaluated(f, &cx, &dims, &Inputs::new(&with_pi, &vectors_with_pi)),
                 _ => evaluated(f, &cx, &dims, &Inputs::new(&kinds, &vectors)),
             };
             assert_close(f, &got, &want);

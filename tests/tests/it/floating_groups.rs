@@ -8,6 +8,7 @@
 //! equal to the `f64` call on each state bit for bit (the `tests/lanes.rs` property, here so
 //! that the robot is generated once).
 
+use crate::generated_core::check_parameter_functions;
 use dynctl_codegen::{load_model_with, ParseOptions};
 use dynctl_macros::robot_model;
 use dynctl_runtime::nalgebra::{SMatrix, SVector};
@@ -17,7 +18,7 @@ use dynctl_runtime::{
     FloatingParameterModel, FloatingRegressorModel, GenericFloatingBaseModel, GenericFloatingModel,
     Lanes, Real,
 };
-use dynctl_test_dispatch::{expect_arm, group, Dispatch, FloatingArguments};
+use dynctl_test_dispatch::{expect_arm, group, Dispatch, FloatingArguments, Output};
 use dynctl_tests::{rel_err, same_combination, workspace_path, Rng};
 
 robot_model!(
@@ -115,53 +116,19 @@ fn floating_regressors_equal_the_generic_model() {
 #[test]
 fn floating_parameter_functions_equal_the_generic_model() {
     let generic = generic();
-    let robot = FloatingTree;
     let mut rng = Rng::new(2705);
+    let nominal = SVector::<f64, P>::from_column_slice(&FloatingTree::PARAMETERS);
     for _ in 0..10 {
-        let (q, [v, a, ..]) = state(&mut rng, &generic);
-        let pi =
-            SVector::<f64, P>::from_fn(|k, _| FloatingTree::PARAMETERS[k] + 0.1 * rng.normal());
-        let pairs = [
-            (
-                robot.mass_matrix_with(&q, &pi).as_slice().to_vec(),
-                generic.mass_matrix_with(&q, &pi).as_slice().to_vec(),
-            ),
-            (
-                robot
-                    .nonlinear_effects_with(&q, &v, &pi)
-                    .as_slice()
-                    .to_vec(),
-                generic
-                    .nonlinear_effects_with(&q, &v, &pi)
-                    .as_slice()
-                    .to_vec(),
-            ),
-            (
-                robot
-                    .inverse_dynamics_with(&q, &v, &a, &pi)
-                    .as_slice()
-                    .to_vec(),
-                generic
-                    .inverse_dynamics_with(&q, &v, &a, &pi)
-                    .as_slice()
-                    .to_vec(),
-            ),
-        ];
-        for (k, (a, b)) in pairs.into_iter().enumerate() {
-            let e = rel_err(&a, &b, 1.0);
-            assert!(
-                e < TOL,
-                "{FILE}: parameter function {k}: relative error {e:e}"
-            );
-        }
-        let nominal = SVector::<f64, P>::from_column_slice(&FloatingTree::PARAMETERS);
-        let tau = robot.inverse_dynamics_with(&q, &v, &a, &nominal);
-        let e = rel_err(
-            tau.as_slice(),
-            robot.inverse_dynamics(&q, &v, &a).as_slice(),
-            1.0,
-        );
-        assert!(e < TOL, "τ(π nominal) = τ: relative error {e:e}");
+        let x = rng.floating_arguments(&generic);
+        let pi = SVector::<f64, P>::from_fn(|k, _| nominal[k] + 0.1 * rng.normal());
+        let plain = FloatingTree.inverse_dynamics(&x.q, &x.v, &x.a);
+        check_parameter_functions(FILE, (&pi, &nominal), plain.as_slice(), |f, pi| {
+            let of = |o: Option<Output<f64, NV>>| expect_arm(f, o).to_vec();
+            [
+                of(f.invoke_floating_parameters(&FloatingTree, &x, pi)),
+                of(f.invoke_floating_parameters(generic.generic(), &x, pi)),
+            ]
+        });
     }
 }
 

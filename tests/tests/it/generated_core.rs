@@ -11,10 +11,12 @@ use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::registry::Group;
 use dynctl_runtime::{
     BaseRegressorModel, CentroidalModel, DerivativeModel, FloatingFramesModel, FloatingModel,
-    FrameId, FramesModel, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
+    FrameId, FramesModel, Function, GenericBaseModel, GenericModel, ParameterModel, RegressorModel,
     RobotModel,
 };
-use dynctl_test_dispatch::{expect_arm, floating_model_functions, group, Arguments, Dispatch};
+use dynctl_test_dispatch::{
+    expect_arm, floating_model_functions, group, Arguments, Dispatch, Output,
+};
 use dynctl_tests::{floating_model, rel_err, same_combination, workspace_path, Rng};
 
 /// Generated against generic (different operation orders).
@@ -211,42 +213,43 @@ pub(crate) fn compare_parameters<const N: usize, const P: usize, R>(
         let q = SVector::<f64, N>::from_column_slice(&rng.configuration(&model));
         let mut v = || SVector::<f64, N>::from_column_slice(&rng.normal_vec(N));
         let (qd, qdd) = (v(), v());
+        let x = Arguments {
+            q,
+            qd,
+            qdd,
+            tau: SVector::zeros(),
+        };
         let pi = SVector::<f64, P>::from_fn(|k, _| nominal[k] * (1.0 + 0.01 * k as f64));
-        let pairs = [
-            (
-                generated.mass_matrix_with(&q, &pi).as_slice().to_vec(),
-                generic.mass_matrix_with(&q, &pi).as_slice().to_vec(),
-            ),
-            (
-                generated
-                    .nonlinear_effects_with(&q, &qd, &pi)
-                    .as_slice()
-                    .to_vec(),
-                generic
-                    .nonlinear_effects_with(&q, &qd, &pi)
-                    .as_slice()
-                    .to_vec(),
-            ),
-            (
-                generated
-                    .inverse_dynamics_with(&q, &qd, &qdd, &pi)
-                    .as_slice()
-                    .to_vec(),
-                generic
-                    .inverse_dynamics_with(&q, &qd, &qdd, &pi)
-                    .as_slice()
-                    .to_vec(),
-            ),
-        ];
-        for (a, b) in pairs {
-            let e = rel_err(&a, &b, 1.0);
-            assert!(e < TOL, "{file}: a function of π: relative error {e:e}");
-        }
-        let tau = generated.inverse_dynamics_with(&q, &qd, &qdd, &nominal);
         let plain = generated.inverse_dynamics(&q, &qd, &qdd);
-        let e = rel_err(tau.as_slice(), plain.as_slice(), 1.0);
-        assert!(e < TOL, "{file}: τ at its own π: relative error {e:e}");
+        check_parameter_functions(file, (&pi, &nominal), plain.as_slice(), |f, pi| {
+            let of = |o: Option<Output<f64, N>>| expect_arm(f, o).to_vec();
+            [
+                of(f.invoke_parameters(generated, &x, pi)),
+                of(f.invoke_parameters(&generic, &x, pi)),
+            ]
+        });
     }
+}
+
+/// The parameter functions at one state, on either base: each function of
+/// [`Group::Parameters`] at the parameters `pi` has the same result on the generated model as
+/// on the generic one, to [`TOL`], and the generated `τ` at its own parameters `nominal` is
+/// its plain `τ`, `tau`. `call(f, π)` is `f` with the parameters π on the generated and on the
+/// generic model (`ParameterModel` or `FloatingParameterModel`, by the dispatchers).
+pub(crate) fn check_parameter_functions<const P: usize>(
+    file: &str,
+    (pi, nominal): (&SVector<f64, P>, &SVector<f64, P>),
+    tau: &[f64],
+    call: impl Fn(Function, &SVector<f64, P>) -> [Vec<f64>; 2],
+) {
+    for f in group(Group::Parameters) {
+        let [a, b] = call(f, pi);
+        let e = rel_err(&a, &b, 1.0);
+        assert!(e < TOL, "{file}: {}: relative error {e:e}", f.name());
+    }
+    let [with_nominal, _] = call(Function::InverseDynamicsWith, nominal);
+    let e = rel_err(&with_nominal, tau, 1.0);
+    assert!(e < TOL, "{file}: τ at its own π: relative error {e:e}");
 }
 
 #[test]
