@@ -14,7 +14,9 @@
 #   `.venv/bin/python tests/pinocchio/reference.py --resolve erd:talos_data/robots/talos_reduced.urdf`;
 #   --batch also calls each instantiated function of a fixed-base robot through its `_batch` form,
 #   so the build compiles its lane instantiation too: the cost of naming lanes, against the same
-#   crate without it, whose generated file is the same)
+#   crate without it, whose generated file is the same;
+#   the functions instantiated are the ones `dynctl-codegen functions` lists for the same flags,
+#   from the registry: every trait method the generated file implements)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -52,191 +54,101 @@ dynctl-runtime = { path = "$root/dynctl-runtime" }
 
 [workspace]
 TOML
-if [ -n "$floating" ]; then
-  cat > "$work/src/lib.rs" <<'RS'
-//! Instantiates every generated function of a floating-base model at f64.
+# The functions to instantiate: the trait methods `generate` writes with the same flags, one a
+# line `TRAIT GENERICS NAME INPUTS` (`dynctl-codegen functions`, from the registry).
+# shellcheck disable=SC2086
+"$gen" functions $regressor $derivatives $floating >"$work/functions"
+[ -z "$batch" ] || [ -z "$floating" ] || { echo "compile-cost.sh: --batch is for fixed-base robots" >&2; exit 2; }
+# size NAME: the generated constant a trait's generic argument NAME is.
+size() {
+  case $1 in
+    N) echo "Robot::DOF" ;;
+    NQ | NV) if [ -n "$floating" ]; then echo "Robot::$1"; else echo "Robot::DOF"; fi ;;
+    P) echo "Robot::PARAMETERS.len()" ;;
+    B) echo "Robot::BASE_PARAMETERS.len()" ;;
+    *) echo "compile-cost.sh: no size for the generic argument $1" >&2; exit 1 ;;
+  esac
+}
+# arguments INPUTS STATE: the call's arguments from STATE, a pair: `&STATE.0` for the
+# configuration, `&STATE.1` for each velocity-like vector.
+arguments() {
+  local out="" k
+  for k in ${1//,/ }; do
+    if [ "$k" = q ]; then out+=", &$2.0"; else out+=", &$2.1"; fi
+  done
+  printf '%s' "$out"
+}
+{
+  cat <<'RS'
+//! Instantiates every generated function at f64 (the trait methods `dynctl-codegen functions`
+//! lists for the script's flags; with `--batch` their `_batch` forms too), so the build
+//! compiles all of them.
 include!("robot.rs");
-use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::FloatingModel;
+use dynctl_runtime::nalgebra::{IsometryMatrix3, SMatrix, SVector};
 
-fn all<const NQ: usize, const NV: usize, R: FloatingModel<NQ, NV>>(r: &R, x: &[f64]) -> f64 {
-    let q = SVector::<f64, NQ>::from_fn(|i, _| x[i % x.len()]);
-    let v = SVector::<f64, NV>::from_fn(|i, _| x[i % x.len()]);
-    r.mass_matrix(&q).sum()
-        + r.mass_matrix_inverse(&q).sum()
-        + r.coriolis_matrix(&q, &v).sum()
-        + r.coriolis(&q, &v).sum()
-        + r.gravity(&q).sum()
-        + r.nonlinear_effects(&q, &v).sum()
-        + r.inverse_dynamics(&q, &v, &v).sum()
-        + r.forward_dynamics(&q, &v, &v).sum()
+/// One number from a function's result, so that no call is optimised away.
+trait Total {
+    fn total(&self) -> f64;
+}
+impl<const R: usize, const C: usize> Total for SMatrix<f64, R, C> {
+    fn total(&self) -> f64 {
+        self.sum()
+    }
+}
+impl Total for IsometryMatrix3<f64> {
+    fn total(&self) -> f64 {
+        self.translation.vector.sum()
+    }
+}
+impl<const N: usize> Total for dynctl_runtime::DynamicsTerms<f64, N> {
+    fn total(&self) -> f64 {
+        self.mass_matrix.sum()
+    }
+}
+impl<A: Total, B: Total> Total for (A, B) {
+    fn total(&self) -> f64 {
+        self.0.total() + self.1.total()
+    }
+}
+impl<A: Total, B: Total, C: Total> Total for (A, B, C) {
+    fn total(&self) -> f64 {
+        self.0.total() + self.1.total() + self.2.total()
+    }
 }
 
-/// Evaluates everything once.
-pub fn run(x: &[f64]) -> f64 {
-    all::<{ Robot::NQ }, { Robot::NV }, _>(&Robot, x)
-}
-RS
-else
-cat > "$work/src/lib.rs" <<'RS'
-//! Instantiates every generated function at f64, so the build compiles all of them.
-include!("robot.rs");
-use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::RobotModel;
-
-fn all<const N: usize, R: RobotModel<N>>(r: &R, x: &[f64]) -> f64 {
-    let q = SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]);
-    r.forward_kinematics(&q).translation.vector.sum()
-        + r.jacobian(&q).sum()
-        + r.jacobian_dot_qdot(&q, &q).sum()
-        + r.mass_matrix(&q).sum()
-        + r.mass_matrix_inverse(&q).sum()
-        + r.coriolis_matrix(&q, &q).sum()
-        + r.coriolis(&q, &q).sum()
-        + r.gravity(&q).sum()
-        + r.nonlinear_effects(&q, &q).sum()
-        + r.inverse_dynamics(&q, &q, &q).sum()
-        + r.forward_dynamics(&q, &q, &q).sum()
-        + r.dynamics_terms(&q, &q).mass_matrix.sum()
-}
-
-/// Evaluates everything once.
-pub fn run(x: &[f64]) -> f64 {
-    all::<{ Robot::DOF }, _>(&Robot, x)
+/// The configuration and the velocity-like vector of a state from `x`.
+fn state(x: &[f64]) -> (SVector<f64, NQ>, SVector<f64, NV>) {
+    let q = SVector::from_fn(|i, _| x[i % x.len()]);
+    (q, SVector::from_fn(|i, _| x[i % x.len()]))
 }
 RS
-fi
-if [ -n "$regressor" ] && [ -n "$floating" ]; then
-  cat >> "$work/src/lib.rs" <<'RS'
+  [ -z "$batch" ] || printf '\n/// States in the `_batch` calls: one pack of lanes and a tail of one state.\nconst STATES: usize = 9;\n'
+  for g in $( (echo NQ; echo NV; cut -d' ' -f2 "$work/functions" | tr ',' '\n') | sort -u); do
+    value=$(size "$g")
+    echo "const $g: usize = $value;"
+  done
+  while read -r trait generics name inputs; do
+    path="dynctl_runtime::$trait::<${generics//,/, }>"
+    cat <<RS
 
-/// The regressor functions once (floating base).
-pub fn run_regressors(x: &[f64]) -> f64 {
-    use dynctl_runtime::{FloatingBaseRegressorModel, FloatingRegressorModel};
-    const NQ: usize = Robot::NQ;
-    const NV: usize = Robot::NV;
-    const P: usize = Robot::PARAMETERS.len();
-    const B: usize = Robot::BASE_PARAMETERS.len();
-    let q = SVector::<f64, NQ>::from_fn(|i, _| x[i % x.len()]);
-    let v = SVector::<f64, NV>::from_fn(|i, _| x[i % x.len()]);
-    FloatingRegressorModel::<NQ, NV, P>::regressor(&Robot, &q, &v, &v).sum()
-        + FloatingRegressorModel::<NQ, NV, P>::regressor_reference(&Robot, &q, &v, &v, &v).sum()
-        + FloatingBaseRegressorModel::<NQ, NV, B>::base_regressor(&Robot, &q, &v, &v).sum()
-        + FloatingBaseRegressorModel::<NQ, NV, B>::base_regressor_reference(&Robot, &q, &v, &v, &v)
-            .sum()
+/// \`$trait::$name\` once$([ -n "$batch" ] && echo ", then through \`${name}_batch\`").
+pub fn call_$name(x: &[f64]) -> f64 {
+    let x = state(x);
+    let one = $path::$name(&Robot$(arguments "$inputs" x));
+RS
+    if [ -n "$batch" ]; then
+      cat <<RS
+    let xs = (vec![x.0; STATES], vec![x.1; STATES]);
+    let mut out = vec![one.clone(); STATES];
+    let batch = $path::${name}_batch(&Robot$(arguments "$inputs" xs), &mut out);
+    one.total() + batch.map_or(0.0, |()| out[STATES - 1].total())
 }
 RS
-elif [ -n "$regressor" ]; then
-  cat >> "$work/src/lib.rs" <<'RS'
-
-/// The regressor functions once.
-pub fn run_regressors(x: &[f64]) -> f64 {
-    use dynctl_runtime::{BaseRegressorModel, RegressorModel};
-    const N: usize = Robot::DOF;
-    const P: usize = Robot::PARAMETERS.len();
-    const B: usize = Robot::BASE_PARAMETERS.len();
-    let q = SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]);
-    RegressorModel::<N, P>::regressor(&Robot, &q, &q, &q).sum()
-        + RegressorModel::<N, P>::regressor_reference(&Robot, &q, &q, &q, &q).sum()
-        + BaseRegressorModel::<N, B>::base_regressor(&Robot, &q, &q, &q).sum()
-        + BaseRegressorModel::<N, B>::base_regressor_reference(&Robot, &q, &q, &q, &q).sum()
-}
-RS
-fi
-if [ -n "$derivatives" ] && [ -n "$floating" ]; then
-  cat >> "$work/src/lib.rs" <<'RS'
-
-/// The derivative functions once (floating base, in the tangent space).
-pub fn run_derivatives(x: &[f64]) -> f64 {
-    use dynctl_runtime::FloatingDerivativeModel;
-    const NQ: usize = Robot::NQ;
-    const NV: usize = Robot::NV;
-    let q = SVector::<f64, NQ>::from_fn(|i, _| x[i % x.len()]);
-    let v = SVector::<f64, NV>::from_fn(|i, _| x[i % x.len()]);
-    let (a, b) = Robot.inverse_dynamics_derivatives(&q, &v, &v);
-    let (c, d, e) = Robot.forward_dynamics_derivatives(&q, &v, &v);
-    a.sum() + b.sum() + c.sum() + d.sum() + e.sum()
-        + Robot.mass_matrix_dot(&q, &v).sum()
-        + Robot.gravity_derivative(&q).sum()
-}
-RS
-elif [ -n "$derivatives" ]; then
-  cat >> "$work/src/lib.rs" <<'RS'
-
-/// The derivative functions once.
-pub fn run_derivatives(x: &[f64]) -> f64 {
-    use dynctl_runtime::DerivativeModel;
-    const N: usize = Robot::DOF;
-    let q = SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]);
-    let (a, b) = Robot.inverse_dynamics_derivatives(&q, &q, &q);
-    let (c, d, e) = Robot.forward_dynamics_derivatives(&q, &q, &q);
-    a.sum() + b.sum() + c.sum() + d.sum() + e.sum()
-        + Robot.mass_matrix_dot(&q, &q).sum()
-        + Robot.gravity_derivative(&q).sum()
-}
-RS
-fi
-if [ -n "$batch" ]; then
-  [ -z "$floating" ] || { echo "compile-cost.sh: --batch is for fixed-base robots" >&2; exit 2; }
-  cat >> "$work/src/lib.rs" <<'RS'
-
-/// The functions of `all` (and of the opted-in groups) once more through their `_batch` forms,
-/// on a pack of states and a scalar tail: their lane instantiations are compiled too.
-pub fn run_batch(x: &[f64]) -> f64 {
-    const N: usize = Robot::DOF;
-    /// One pack of lanes and a tail of one state.
-    const STATES: usize = 9;
-    let q = vec![SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]); STATES];
-    let r = Robot;
-    let mut s = 0.0;
-    let mut v = vec![SVector::<f64, N>::zeros(); STATES];
-    let mut m = vec![dynctl_runtime::nalgebra::SMatrix::<f64, N, N>::zeros(); STATES];
-    let mut j = vec![dynctl_runtime::nalgebra::SMatrix::<f64, 6, N>::zeros(); STATES];
-    let mut p = vec![dynctl_runtime::nalgebra::IsometryMatrix3::identity(); STATES];
-    let mut terms = vec![r.dynamics_terms(&q[0], &q[0]); STATES];
-    let ok = [
-        r.forward_kinematics_batch(&q, &mut p),
-        r.jacobian_batch(&q, &mut j),
-        r.jacobian_dot_qdot_batch(&q, &q, &mut v),
-        r.mass_matrix_batch(&q, &mut m),
-        r.mass_matrix_inverse_batch(&q, &mut m),
-        r.coriolis_matrix_batch(&q, &q, &mut m),
-        r.coriolis_batch(&q, &q, &mut v),
-        r.gravity_batch(&q, &mut v),
-        r.nonlinear_effects_batch(&q, &q, &mut v),
-        r.inverse_dynamics_batch(&q, &q, &q, &mut v),
-        r.forward_dynamics_batch(&q, &q, &q, &mut v),
-        r.dynamics_terms_batch(&q, &q, &mut terms),
-    ];
-    s += ok.iter().filter(|o| o.is_ok()).count() as f64;
-    s + v[0].sum() + m[0].sum() + j[0].sum() + p[0].translation.vector.sum()
-        + terms[0].mass_matrix.sum()
-}
-RS
-  if [ -n "$derivatives" ]; then
-    cat >> "$work/src/lib.rs" <<'RS'
-
-/// The derivative functions once more through their `_batch` forms.
-pub fn run_derivatives_batch(x: &[f64]) -> f64 {
-    use dynctl_runtime::nalgebra::SMatrix;
-    use dynctl_runtime::DerivativeModel;
-    const N: usize = Robot::DOF;
-    const STATES: usize = 9;
-    let q = vec![SVector::<f64, N>::from_fn(|i, _| x[i % x.len()]); STATES];
-    let z = SMatrix::<f64, N, N>::zeros;
-    let (mut d2, mut d3, mut m) = (vec![(z(), z()); STATES], vec![(z(), z(), z()); STATES], vec![z(); STATES]);
-    let mut g = vec![z(); STATES];
-    let ok = [
-        Robot.inverse_dynamics_derivatives_batch(&q, &q, &q, &mut d2),
-        Robot.forward_dynamics_derivatives_batch(&q, &q, &q, &mut d3),
-        Robot.mass_matrix_dot_batch(&q, &q, &mut m),
-        Robot.gravity_derivative_batch(&q, &mut g),
-    ];
-    ok.iter().filter(|o| o.is_ok()).count() as f64 + d2[0].0.sum() + d3[0].2.sum() + m[0].sum()
-        + g[0].sum()
-}
-RS
-  fi
-fi
+    else
+      printf '    one.total()\n}\n'
+    fi
+  done <"$work/functions"
+} >"$work/src/lib.rs"
 # clock VAR: sets VAR to the seconds so far, wall or (--cpu-time) the CPU time of this shell's
 # finished children (`times` must run in this shell: a subshell counts only its own).
 clock() {

@@ -203,6 +203,18 @@ impl TraceOptions {
             ..TraceOptions::default()
         }
     }
+
+    /// The functions these options trace, in [`Function::ALL`] order: those of
+    /// [`groups`](Self::groups), on a free-flying base (`floating`) only their floating forms
+    /// ([`Function::on_floating_base`]). A per-frame function is one entry here, traced once
+    /// per frame.
+    pub fn functions(&self, floating: bool) -> Vec<Function> {
+        Function::ALL
+            .into_iter()
+            .filter(|f| self.groups.contains(&f.spec().group))
+            .filter(|f| !floating || f.on_floating_base())
+            .collect()
+    }
 }
 
 impl Default for TraceOptions {
@@ -255,11 +267,7 @@ pub fn trace_with(model: &Model, tip: usize, options: TraceOptions) -> Result<Fu
     let dims = Dims::of(model)
         .with_base(columns.len())
         .with_frames(options.frames.len());
-    let functions: Vec<Function> = Function::ALL
-        .into_iter()
-        .filter(|f| options.groups.contains(&f.spec().group))
-        .filter(|f| !model.is_floating() || f.on_floating_base())
-        .collect();
+    let functions = options.functions(model.is_floating());
     let rec = Recorder::start();
     let inputs: BTreeMap<InputKind, Vec<Sym>> = InputKind::ALL
         .into_iter()

@@ -2,7 +2,7 @@
 //! [--frame LINK]… [--centroidal] [--xacro-arg NAME=VALUE]… [--package NAME=DIR]… [-o FILE]`:
 //! prints (or writes) the generated Rust for a description.
 
-use dynctl_codegen::{generate, Group, Options};
+use dynctl_codegen::{generate, Options};
 use std::path::PathBuf;
 
 /// Arguments of `generate`.
@@ -21,20 +21,9 @@ pub struct Args {
     /// Gravity in the base frame, m/s², as `X,Y,Z`; default: the description's.
     #[arg(long, value_parser = parse_gravity, allow_hyphen_values = true)]
     pub gravity: Option<[f64; 3]>,
-    /// Also generate the regressor traits: `RegressorModel` (Y, Slotine–Li Y_r, friction) and
-    /// `BaseRegressorModel` (base parameters).
-    #[arg(long)]
-    pub regressor: bool,
-    /// Also generate `ParameterModel` (M, n and τ with the inertial parameters π as an input).
-    #[arg(long)]
-    pub parameters: bool,
-    /// Also generate `DerivativeModel` (∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ, Ṁ and ∂g/∂q).
-    #[arg(long)]
-    pub derivatives: bool,
-    /// Also generate `CentroidalModel` (centre of mass, its Jacobian, the centroidal momentum
-    /// matrix A_G and its bias Ȧ_G q̇).
-    #[arg(long)]
-    pub centroidal: bool,
+    /// The opt-in groups.
+    #[command(flatten)]
+    pub groups: super::GroupArgs,
     /// A frame (link name) of the generated `FramesModel` (pose, Jacobian and J̇q̇ per frame);
     /// repeat for several, in `FrameId` order.
     #[arg(long = "frame", value_name = "FRAME")]
@@ -53,26 +42,6 @@ pub struct Args {
     /// Output file; stdout when absent.
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
-}
-
-impl Args {
-    /// The opt-in groups the flags ask for.
-    fn groups(&self) -> Vec<Group> {
-        let mut groups = Vec::new();
-        if self.regressor {
-            groups.push(Group::Regressor);
-        }
-        if self.parameters {
-            groups.push(Group::Parameters);
-        }
-        if self.derivatives {
-            groups.push(Group::Derivatives);
-        }
-        if self.centroidal {
-            groups.push(Group::Centroidal);
-        }
-        groups
-    }
 }
 
 fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
@@ -96,7 +65,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         tip: args.tip.clone(),
         name: args.name.clone(),
         gravity: args.gravity,
-        groups: args.groups(),
+        groups: args.groups.groups(),
         armature: args.armature.clone(),
         frames: args.frames.clone(),
         runtime: args.runtime.clone(),

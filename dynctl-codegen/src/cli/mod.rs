@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 pub mod check;
+pub mod functions;
 pub mod generate;
 pub mod stats;
 pub mod triage;
@@ -26,6 +27,42 @@ pub enum Command {
     Stats(stats::Args),
     /// Generate the closed-form Rust code of a description (stdout, or `-o FILE`).
     Generate(generate::Args),
+    /// List the trait methods `generate` writes with the same group flags, one a line:
+    /// `TRAIT GENERICS NAME INPUTS` (for scripts that call every generated function).
+    Functions(functions::Args),
+}
+
+/// The opt-in group flags of `generate` (and of `functions`, which lists what they generate).
+#[derive(Debug, Clone, clap::Args)]
+pub struct GroupArgs {
+    /// Also generate the regressor traits: `RegressorModel` (Y, Slotine–Li Y_r, friction) and
+    /// `BaseRegressorModel` (base parameters).
+    #[arg(long)]
+    pub regressor: bool,
+    /// Also generate `ParameterModel` (M, n and τ with the inertial parameters π as an input).
+    #[arg(long)]
+    pub parameters: bool,
+    /// Also generate `DerivativeModel` (∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ, Ṁ and ∂g/∂q).
+    #[arg(long)]
+    pub derivatives: bool,
+    /// Also generate `CentroidalModel` (centre of mass, its Jacobian, the centroidal momentum
+    /// matrix A_G and its bias Ȧ_G q̇).
+    #[arg(long)]
+    pub centroidal: bool,
+}
+
+impl GroupArgs {
+    /// The opt-in groups the flags ask for.
+    pub fn groups(&self) -> Vec<dynctl_codegen::Group> {
+        use dynctl_codegen::Group;
+        let flags = [
+            (self.regressor, Group::Regressor),
+            (self.parameters, Group::Parameters),
+            (self.derivatives, Group::Derivatives),
+            (self.centroidal, Group::Centroidal),
+        ];
+        flags.into_iter().filter(|f| f.0).map(|f| f.1).collect()
+    }
 }
 
 /// The description-parsing flags every subcommand takes ([`ParseOptions`](dynctl_codegen::ParseOptions),
@@ -165,5 +202,6 @@ pub fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
         Command::Check(args) => check::run(&args),
         Command::Stats(args) => stats::run(&args),
         Command::Generate(args) => generate::run(&args),
+        Command::Functions(args) => functions::run(&args),
     }
 }
