@@ -10,12 +10,13 @@ use dynctl_runtime::constraints::{
 };
 use dynctl_runtime::model::{body_inertia, rpy_matrix, Root};
 use dynctl_runtime::nalgebra::SVector;
-use dynctl_runtime::{FloatingFramesModel, FloatingModel, FrameId, GenericFloatingModel};
+use dynctl_runtime::{
+    FloatingFramesModel, FloatingModel, FrameId, GenericFloatingFramesModel, GenericFloatingModel,
+};
 
-#[test]
-fn constrained_dynamics_do_not_allocate() {
-    assert_eq!(allocations(|| Vec::<u8>::with_capacity(8)).0, 1);
-    // The planar arm on a free-flying base, its tip welded to the world.
+/// The planar 2R arm on a free-flying base (a 2 kg body at the origin), its tip the one frame:
+/// the floating model of these tests and of the contact steps' (`allocation_free_contacts`).
+pub(crate) fn floating_arm() -> GenericFloatingFramesModel<9, 8, 1> {
     let mut model = dynctl_runtime::model::examples::planar_2r();
     let inertia = body_inertia(
         2.0,
@@ -24,9 +25,16 @@ fn constrained_dynamics_do_not_allocate() {
         [0.1, 0.2, 0.3, 0.0, 0.0, 0.0],
     );
     model.root = Root::FreeFlyer { inertia };
-    let robot = GenericFloatingModel::<9, 8>::new(model)
+    GenericFloatingModel::<9, 8>::new(model)
         .and_then(|m| m.with_frames(["tip"]))
-        .expect("the floating arm");
+        .expect("the floating arm")
+}
+
+#[test]
+fn constrained_dynamics_do_not_allocate() {
+    assert_eq!(allocations(|| Vec::<u8>::with_capacity(8)).0, 1);
+    // The planar arm on a free-flying base, its tip welded to the world.
+    let robot = floating_arm();
     let tip = FrameId::<1>::new(0).expect("one frame");
     let weld = RigidConstraintModel::to_world(ContactType::Contact6D, tip, ReferenceFrame::Local);
     let set = ConstraintSet::<1, 6>::new([weld]).expect("6 rows");

@@ -4,27 +4,18 @@
 //! (`alloc_support`).
 
 use crate::alloc_support;
+use crate::allocation_free_constraints::floating_arm;
 use alloc_support::allocations;
-use dynctl_runtime::model::{body_inertia, examples, rpy_matrix, Root};
+use dynctl_runtime::model::examples;
 use dynctl_runtime::nalgebra::{SVector, Vector3};
 use dynctl_runtime::sim::{CompliantContact, ContactModel, ContactReport, Contacts};
 use dynctl_runtime::sim::{FloatingSimulator, Plane, RigidContact};
-use dynctl_runtime::{FloatingModel, GenericFloatingModel, GenericModel, Simulator};
+use dynctl_runtime::{FloatingModel, GenericModel, Simulator};
 
 #[test]
 fn contact_steps_do_not_allocate() {
     assert_eq!(allocations(|| Vec::<u8>::with_capacity(8)).0, 1);
-    let mut model = examples::planar_2r();
-    let inertia = body_inertia(
-        2.0,
-        [0.0; 3],
-        rpy_matrix([0.0; 3]),
-        [0.1, 0.2, 0.3, 0.0, 0.0, 0.0],
-    );
-    model.root = Root::FreeFlyer { inertia };
-    let floating = GenericFloatingModel::<9, 8>::new(model)
-        .and_then(|m| m.with_frames(["tip"]))
-        .expect("the floating arm");
+    let floating = floating_arm();
     let fixed = GenericModel::<2>::new(examples::planar_2r(), None)
         .and_then(|m| m.with_frames(["tip"]))
         .expect("the arm");

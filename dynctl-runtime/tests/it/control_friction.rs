@@ -4,37 +4,21 @@
 
 use crate::control_support;
 
-use control_support::planar_2r;
+use control_support::{planar_2r, plant_friction};
 use dynctl_runtime::control::{
     AdaptiveGains, ComputedTorque, Controller, PdFeedforward, PdGains, PdGravity, SlotineLi,
 };
-use dynctl_runtime::friction::{Coulomb, JointFriction};
+use dynctl_runtime::friction::JointFriction;
 use dynctl_runtime::nalgebra::{SVector, Vector2};
 use dynctl_runtime::sim::{ControlMode, Simulator};
 use dynctl_runtime::{Actuator, BaseRegressorModel, GenericModel, JointReference, Record};
-
-/// The plant's friction: viscous, Coulomb (smooth, so that the fixed-step plant does not
-/// chatter at rest) and an offset per joint.
-fn friction() -> JointFriction<2> {
-    let a = |viscous, coulomb, offset| Actuator {
-        armature: 0.0,
-        viscous,
-        coulomb,
-        offset,
-    };
-    JointFriction::new(
-        [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
-        Coulomb::Smooth { velocity: 0.05 },
-    )
-    .unwrap()
-}
 
 fn robot() -> GenericModel<2> {
     GenericModel::new(planar_2r(), Some("tip")).unwrap()
 }
 
 fn plant_sim() -> Simulator<GenericModel<2>, 2> {
-    let f = friction();
+    let f = plant_friction();
     Simulator::new(robot(), 1e-3)
         .with_friction(f.actuators, f.coulomb)
         .unwrap()
@@ -78,7 +62,7 @@ fn pd_gravity_with_compensation_removes_the_friction_offset() {
     };
     let plain = run(&mut PdGravity::new(robot(), gains));
     let compensated =
-        run(&mut PdGravity::new(robot(), gains).with_friction_compensation(friction()));
+        run(&mut PdGravity::new(robot(), gains).with_friction_compensation(plant_friction()));
     // At rest the smooth Coulomb and the viscous terms vanish: K_p e = τ_o.
     let offsets = Vector2::new(0.3, -0.15);
     let predicted = offsets.component_div(&gains.kp);
@@ -92,7 +76,7 @@ fn computed_torque_with_compensation_is_exact_again() {
     let gains = PdGains::critically_damped(8.0).unwrap();
     let plain = track(ComputedTorque::new(robot(), gains), 6.0);
     let comp = track(
-        ComputedTorque::new(robot(), gains).with_friction_compensation(friction()),
+        ComputedTorque::new(robot(), gains).with_friction_compensation(plant_friction()),
         6.0,
     );
     let (p, c) = (plain.max_error(0..2), comp.max_error(0..2));
@@ -111,7 +95,7 @@ fn pd_feedforward_with_compensation_tracks_better() {
         .unwrap();
     let plain = track(PdFeedforward::new(robot(), gains), 6.0);
     let comp = track(
-        PdFeedforward::new(robot(), gains).with_friction_compensation(friction()),
+        PdFeedforward::new(robot(), gains).with_friction_compensation(plant_friction()),
         6.0,
     );
     let (p, c) = (plain.rms_error(0..2), comp.rms_error(0..2));
@@ -135,11 +119,11 @@ fn adaptive_with_compensation_tracks_better() {
     let last = |rec: &Record<2>| rec.max_error_after(30.0, 0..2);
     let plain = last(&track(law.clone(), 40.0));
     let comp = last(&track(
-        law.clone().with_friction_compensation(friction()),
+        law.clone().with_friction_compensation(plant_friction()),
         40.0,
     ));
     // Adapting the friction from none (with the plant's Coulomb shape) also removes it.
-    let none = JointFriction::new([Actuator::default(); 2], friction().coulomb).unwrap();
+    let none = JointFriction::new([Actuator::default(); 2], plant_friction().coulomb).unwrap();
     let adapted = law
         .with_friction_adaptation(none, [20.0, 20.0, 20.0])
         .unwrap();

@@ -3,16 +3,15 @@
 
 use crate::control_support;
 
-use control_support::planar_2r;
+use control_support::{planar_2r, plant_friction};
 use dynctl_runtime::control::{SlidingMode, SlidingModeGains};
-use dynctl_runtime::friction::{Coulomb, JointFriction};
 use dynctl_runtime::nalgebra::{SVector, Vector2};
 use dynctl_runtime::sim::{ControlMode, Simulator};
 use dynctl_runtime::spatial::Inertia;
-use dynctl_runtime::{Actuator, GenericModel, JointReference, Model, Record, RobotModel};
+use dynctl_runtime::{GenericModel, JointReference, Model, Record, RobotModel};
 
 /// The stated mismatch: the controller's inertial parameters are this fraction of the
-/// plant's, and it knows nothing of the plant's friction ([`friction`]).
+/// plant's, and it knows nothing of the plant's friction ([`plant_friction`]).
 const PARAMETER_FACTOR: f64 = 0.8;
 /// The model-error bound ρ is the largest error along the desired motion times this margin
 /// (the actual motion's `q̇_r`, `q̈_r` differ from the desired by `Λe`; the test checks
@@ -20,20 +19,6 @@ const PARAMETER_FACTOR: f64 = 0.8;
 const RHO_MARGIN: f64 = 1.3;
 /// Chattering runs at the same level compare equal to this factor.
 const PLATEAU: f64 = 1.01;
-
-fn friction() -> JointFriction<2> {
-    let a = |viscous, coulomb, offset| Actuator {
-        armature: 0.0,
-        viscous,
-        coulomb,
-        offset,
-    };
-    JointFriction::new(
-        [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
-        Coulomb::Smooth { velocity: 0.05 },
-    )
-    .unwrap()
-}
 
 fn scaled(model: &Model, factor: f64) -> Model {
     let mut m = model.clone();
@@ -78,7 +63,7 @@ fn model_error(
     let side = |m: &GenericModel<2>| {
         m.mass_matrix(q) * qdd_r + m.coriolis_matrix(q, qd) * qd_r + m.gravity(q)
     };
-    side(&s.plant) + friction().effort(qd) - side(&s.model)
+    side(&s.plant) + plant_friction().effort(qd) - side(&s.model)
 }
 
 /// The inertia eigenvalue range of the planar 2R over every configuration (M depends on q₂
@@ -123,7 +108,7 @@ fn run(
     mode: ControlMode,
     t: f64,
 ) -> Record<2> {
-    let f = friction();
+    let f = plant_friction();
     let r0 = sines(0.0);
     Simulator::new(s.plant.clone(), 1e-3)
         .with_friction(f.actuators, f.coulomb)

@@ -1,10 +1,11 @@
 //! Models and helpers shared by the `control_*` tests.
 #![allow(dead_code)]
 
+use dynctl_runtime::friction::{Coulomb, JointFriction};
 use dynctl_runtime::model::{body_inertia, rpy_matrix};
 use dynctl_runtime::nalgebra::SVector;
 use dynctl_runtime::spatial::{Inertia, Pose, Vec3};
-use dynctl_runtime::{GenericModel, JointKind, Model};
+use dynctl_runtime::{Actuator, GenericModel, JointKind, Model};
 
 use crate::tree_support;
 pub use tree_support::add_frame;
@@ -13,6 +14,23 @@ use tree_support::{empty_model, push_joint};
 pub use dynctl_runtime::model::examples::planar_2r;
 
 pub use dynctl_test_rng::Rng;
+
+/// The friction of the planar 2R plant in the friction tests (`control_friction`,
+/// `control_sliding`): viscous, Coulomb (smooth, so that the fixed-step plant does not
+/// chatter at rest) and an offset per joint.
+pub fn plant_friction() -> JointFriction<2> {
+    let a = |viscous, coulomb, offset| Actuator {
+        armature: 0.0,
+        viscous,
+        coulomb,
+        offset,
+    };
+    JointFriction::new(
+        [a(0.8, 0.5, 0.3), a(0.3, 0.2, -0.15)],
+        Coulomb::Smooth { velocity: 0.05 },
+    )
+    .unwrap()
+}
 
 /// A vector with entries uniform in `[−s, s)`.
 pub fn vector<const N: usize>(rng: &mut Rng, s: f64) -> SVector<f64, N> {
