@@ -4,11 +4,12 @@
 //! frames terms and constraint kinematics evaluated on [`Dual`] numbers.
 
 use super::analytical;
+use super::cholesky::DampedFactor;
 use super::dynamics::{finite, solve, ConstraintDynamics};
 use super::model::ConstraintSet;
 use super::solve::Delassus;
 use super::solve::ProximalSettings;
-use crate::nalgebra::{Cholesky, Const, SMatrix, SVector};
+use crate::nalgebra::{SMatrix, SVector};
 use crate::{DerivativeModel, FloatingDerivativeModel};
 use crate::{Dual, Error, Float, FloatingFramesModel, FramesDynamicsTerms, FramesModel, Real};
 
@@ -426,7 +427,7 @@ where
 /// one product, otherwise [`Delassus::proximal`]'s iterations.
 fn delassus_solve<T: Float, const NV: usize, const K: usize, const C: usize>(
     delassus: &Delassus<T, NV, K>,
-    (damped, inverse): (&Cholesky<T, Const<K>>, Option<&SMatrix<T, K, K>>),
+    (damped, inverse): (&DampedFactor<T, K>, Option<&SMatrix<T, K, K>>),
     b: &SMatrix<T, K, C>,
     settings: &ProximalSettings,
 ) -> SMatrix<T, K, C> {
@@ -438,8 +439,8 @@ fn delassus_solve<T: Float, const NV: usize, const K: usize, const C: usize>(
 
 /// `D⁻¹ = L⁻ᵀ L⁻¹` from the Cholesky factor `D = L Lᵀ`: `L⁻¹` by forward substitution on the
 /// identity's columns (lower triangular), then its Gram matrix.
-fn cholesky_inverse<T: Float, const K: usize>(chol: &Cholesky<T, Const<K>>) -> SMatrix<T, K, K> {
-    let l = chol.l_dirty();
+fn cholesky_inverse<T: Float, const K: usize>(chol: &DampedFactor<T, K>) -> SMatrix<T, K, K> {
+    let l = chol.l();
     let mut inv = SMatrix::<T, K, K>::zeros();
     for j in 0..K {
         inv[(j, j)] = <T as Real>::one() / l[(j, j)];

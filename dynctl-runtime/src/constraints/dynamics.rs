@@ -1,8 +1,9 @@
 //! [`constraint_dynamics`]: the forward dynamics of a robot held by constraints, Pinocchio's
 //! `constraintDynamics`.
 
+use super::kinematics::ConstraintKinematics;
 use super::model::ConstraintSet;
-use super::solve::{solve_lambda, Convergence, Delassus, ProximalSettings, Schur};
+use super::solve::{Convergence, Delassus, ProximalSettings, Schur};
 use crate::nalgebra::SVector;
 use crate::{Error, ErrorKind, Float, FramesDynamicsTerms};
 
@@ -69,11 +70,11 @@ pub fn constraint_dynamics<T: Float, const NV: usize, const F: usize, const K: u
     constraints: &ConstraintSet<F, K>,
     settings: &ProximalSettings,
 ) -> Result<ConstraintDynamics<T, NV, K>, Error> {
-    forward(terms, v, tau, constraints, settings).map(|(out, _)| out)
+    forward(terms, (v, tau), constraints, settings, |_| ()).map(|(out, ())| out)
 }
 
-/// [`constraint_dynamics`] with the factors it used (`M`'s, `M⁻¹ Jcᵀ` and `D`), which its
-/// derivatives reuse.
+/// [`constraint_dynamics`] with the factors it used (`M`'s, `M⁻¹ Jcᵀ`, `D` and the factor of
+/// `D + μ I`), which its derivatives reuse.
 pub(crate) fn solve<T: Float, const NV: usize, const F: usize, const K: usize>(
     terms: &FramesDynamicsTerms<T, NV, F>,
     v: &SVector<T, NV>,
@@ -81,24 +82,30 @@ pub(crate) fn solve<T: Float, const NV: usize, const F: usize, const K: usize>(
     constraints: &ConstraintSet<F, K>,
     settings: &ProximalSettings,
 ) -> Result<(ConstraintDynamics<T, NV, K>, Delassus<T, NV, K>), Error> {
-    forward(terms, v, tau, constraints, settings).map(|(out, s)| (out, s.into_delassus()))
+    forward(terms, (v, tau), constraints, settings, |schur| {
+        schur.to_delassus(settings.mu())
+    })
 }
 
-/// [`constraint_dynamics`] with its [`Schur`] factors: with `u = D_M⁻¹ L⁻ᵀ (τ − n)`,
-/// `Jc q̈_free = Y u` and `q̈ = L⁻¹ (u + D_M⁻¹ Yᵀ λ)` (`Y = Jc L⁻¹`): two sparse triangular
-/// solves, no `M⁻¹ Jcᵀ`.
-fn forward<T: Float, const NV: usize, const F: usize, const K: usize>(
+/// [`constraint_dynamics`], and what `keep` makes of its [`Schur`] factors (formed in place,
+/// nothing of them moved): with
+/// `u = D_M⁻¹ L⁻ᵀ (τ − n)`, `Jc q̈_free = Y u` and `q̈ = L⁻¹ (u + D_M⁻¹ Yᵀ λ)` (`Y = Jc L⁻¹`):
+/// two sparse triangular solves, no `M⁻¹ Jcᵀ`.
+#[inline]
+fn forward<T: Float, const NV: usize, const F: usize, const K: usize, R>(
     terms: &FramesDynamicsTerms<T, NV, F>,
-    v: &SVector<T, NV>,
-    tau: &SVector<T, NV>,
+    (v, tau): (&SVector<T, NV>, &SVector<T, NV>),
     constraints: &ConstraintSet<F, K>,
     settings: &ProximalSettings,
-) -> Result<(ConstraintDynamics<T, NV, K>, Schur<T, NV, K>), Error> {
-    let kin = constraints.kinematics(terms, v);
-    let schur = Schur::new(&terms.mass_matrix, &kin.jacobian)?;
+    keep: impl FnOnce(&Schur<T, NV, K>) -> R,
+) -> Result<(ConstraintDynamics<T, NV, K>, R), Error> {
+    let mut kin = ConstraintKinematics::zeros();
+    constraints.kinematics_into(terms, v, &mut kin);
+    let mut schur = Schur::unformed(&terms.mass_matrix, &kin.jacobian);
+    schur.form()?;
     let mut qdd = tau - terms.nonlinear_effects;
     let b = kin.correction - kin.drift - schur.project(&mut qdd);
-    let (lambda, convergence) = solve_lambda(&schur.matrix, &b, settings)?;
+    let (lambda, convergence) = schur.solve_lambda(&b, settings)?;
     schur.lift(&mut qdd, &lambda);
     finite(qdd.iter().chain(lambda.iter()), "constraint_dynamics")?;
     let out = ConstraintDynamics {
@@ -106,7 +113,7 @@ fn forward<T: Float, const NV: usize, const F: usize, const K: usize>(
         lambda,
         convergence,
     };
-    Ok((out, schur))
+    Ok((out, keep(&schur)))
 }
 
 /// Fails unless every value is finite (a non-finite state or effort).

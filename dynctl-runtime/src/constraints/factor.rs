@@ -32,45 +32,62 @@ impl<T: Float, const NV: usize> MassFactor<T, NV> {
     /// Factors `m` (its upper triangle is read); fails if it is not positive definite (or not
     /// finite).
     #[inline]
+    #[cfg(test)]
     pub fn new(m: &SMatrix<T, NV, NV>) -> Result<Self, Error> {
-        let zero = <T as Real>::zero();
-        // lt[(j, i)] (j ≤ i) holds H_ij; column k's rows i < k become row k of L.
-        let mut out = MassFactor {
+        let mut out = Self::unfactored(m);
+        out.factor_in_place()?;
+        Ok(out)
+    }
+
+    /// `m` itself, to be factored in place by [`factor_in_place`](Self::factor_in_place).
+    #[inline]
+    pub fn unfactored(m: &SMatrix<T, NV, NV>) -> Self {
+        MassFactor {
             lt: *m,
-            inv_d: SVector::zeros(),
+            inv_d: SVector::from_element(<T as Real>::zero()),
             cols: [[0u16; NV]; NV],
             len: [0u16; NV],
-        };
-        let h = &mut out.lt;
+        }
+    }
+
+    /// [`new`](Self::new) in place: factors the matrix of [`unfactored`](Self::unfactored);
+    /// fails if it is not positive definite (or not finite).
+    #[inline]
+    pub fn factor_in_place(&mut self) -> Result<(), Error> {
+        let zero = <T as Real>::zero();
+        // lt[(j, i)] (j ≤ i) holds H_ij; column k's rows i < k become row k of L.
+        let h = self.lt.as_mut_slice();
         for k in (0..NV).rev() {
-            let d = h[(k, k)];
+            let d = h[k * NV + k];
             if !(d > zero && d.is_finite()) {
                 return Err(not_positive_definite());
             }
             let inv = <T as Real>::one() / d;
-            out.inv_d[k] = inv;
+            self.inv_d[k] = inv;
             // Row k's nonzeros (descending): final now, as every later row is eliminated.
-            let (cols, mut len) = (&mut out.cols[k], 0);
+            let (cols, mut len) = (&mut self.cols[k], 0);
             for i in (0..k).rev() {
-                if h[(i, k)] != zero {
+                if h[k * NV + i] != zero {
                     cols[len] = i as u16;
                     len += 1;
                 }
             }
-            out.len[k] = len as u16;
+            self.len[k] = len as u16;
+            let (head, column_k) = h.split_at_mut(k * NV);
             for (n, &i) in cols[..len].iter().enumerate() {
                 // a = H_ki / H_kk ;  H_ij −= a H_kj (j ≤ i, the nonzeros of row k) ;  L_ki = a
                 let i = usize::from(i);
-                let a = h[(i, k)] * inv;
+                let a = column_k[i] * inv;
+                let column_i = &mut head[i * NV..][..NV];
                 for &j in &cols[n..len] {
-                    let (j, h_kj) = (usize::from(j), h[(usize::from(j), k)]);
-                    h[(j, i)] -= a * h_kj;
+                    let j = usize::from(j);
+                    column_i[j] -= a * column_k[j];
                 }
-                h[(i, k)] = a;
+                column_k[i] = a;
             }
         }
-        if out.inv_d.iter().all(|x| x.is_finite()) {
-            Ok(out)
+        if self.inv_d.iter().all(|x| x.is_finite()) {
+            Ok(())
         } else {
             Err(not_positive_definite())
         }
@@ -130,11 +147,24 @@ impl<T: Float, const NV: usize> MassFactor<T, NV> {
         }
     }
 
-    /// `Y D⁻¹ Yᵀ` (K×K, exactly symmetric: its lower triangle mirrored), as the sum over the
-    /// columns `k` of `Y` of `yₖ yₖᵀ / Dₖ`, skipping each entry of `yₖ` that is zero.
+    /// `Y D⁻¹ Yᵀ` (K×K, exactly symmetric: its lower triangle mirrored).
+    #[cfg(test)]
     pub fn weighted_gram<const K: usize>(&self, y: &SMatrix<T, K, NV>) -> SMatrix<T, K, K> {
+        let mut out = SMatrix::<T, K, K>::from_element(<T as Real>::zero());
+        self.weighted_gram_into(y, &mut out);
+        out
+    }
+
+    /// [`weighted_gram`](Self::weighted_gram) written into `out`: the sum over the columns `k`
+    /// of `Y` of `yₖ yₖᵀ / Dₖ` (each entry of `yₖ` that is zero skipped; whole columns of
+    /// `K`, which vectorise without masks), its lower triangle then mirrored.
+    pub fn weighted_gram_into<const K: usize>(
+        &self,
+        y: &SMatrix<T, K, NV>,
+        out: &mut SMatrix<T, K, K>,
+    ) {
         let zero = <T as Real>::zero();
-        let mut out = SMatrix::<T, K, K>::from_element(zero);
+        out.fill(zero);
         let g = out.as_mut_slice();
         for (y_k, w) in y.as_slice().chunks_exact(K).zip(self.inv_d.iter()) {
             for (j, y_jk) in y_k.iter().enumerate() {
@@ -152,7 +182,6 @@ impl<T: Float, const NV: usize> MassFactor<T, NV> {
                 out[(j, i)] = out[(i, j)];
             }
         }
-        out
     }
 
     /// `b ← D⁻¹ b`.

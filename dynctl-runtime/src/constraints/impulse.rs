@@ -2,7 +2,7 @@
 
 use super::dynamics::finite;
 use super::model::ConstraintSet;
-use super::solve::{solve_lambda, Convergence, ProximalSettings, Schur};
+use super::solve::{Convergence, ProximalSettings, Schur};
 use crate::nalgebra::SVector;
 use crate::Real;
 use crate::{Error, ErrorKind, Float, FramesDynamicsTerms};
@@ -48,9 +48,10 @@ pub fn impulse_dynamics<T: Float, const NV: usize, const F: usize, const K: usiz
         ));
     }
     let kin = constraints.kinematics(terms, v_before);
-    let schur = Schur::new(&terms.mass_matrix, &kin.jacobian)?;
+    let mut schur = Schur::unformed(&terms.mass_matrix, &kin.jacobian);
+    schur.form()?;
     let b = kin.velocity * -<T as Real>::from_f64(1.0 + restitution);
-    let (impulse, convergence) = solve_lambda(&schur.matrix, &b, settings)?;
+    let (impulse, convergence) = schur.solve_lambda(&b, settings)?;
     let mut v_after = SVector::zeros();
     schur.lift(&mut v_after, &impulse);
     v_after += v_before;

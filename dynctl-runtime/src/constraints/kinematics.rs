@@ -142,37 +142,61 @@ struct Columns<T: ConstraintScalar> {
     dimension: usize,
 }
 
+/// Column `k` of one side: `[v + ω × s; ω]` from the frame's column `[v; ω]` (`j`, six
+/// entries) and the offset `s`.
+#[inline(always)]
+fn side_column<T: ConstraintScalar>(j: &[T], s: &Vector3<T>) -> [T; 6] {
+    let (w0, w1, w2) = (j[3], j[4], j[5]);
+    [
+        j[0] + (w1 * s.z - w2 * s.y),
+        j[1] + (w2 * s.x - w0 * s.z),
+        j[2] + (w0 * s.y - w1 * s.x),
+        w0,
+        w1,
+        w2,
+    ]
+}
+
 impl<T: ConstraintScalar> Columns<T> {
-    /// Column `k` of the constraint's Jacobian (its first `dimension` entries used), or `None`
-    /// where the frames' columns are exactly zero (a joint off both frames' supports).
-    fn column<const NV: usize, const F: usize>(
+    /// Writes the constraint's Jacobian into its `dimension` rows from `row` of `jacobian`
+    /// (K×NV, column-major) and returns its velocity `Jc v` (the first `dimension` entries
+    /// used): column by column, each frame's column read where it is nonzero (a joint off
+    /// both frames' supports written as zero without arithmetic).
+    #[inline]
+    fn write<const NV: usize, const F: usize, const K: usize>(
         &self,
         terms: &FramesDynamicsTerms<T, NV, F>,
-        k: usize,
-    ) -> Option<Vector6<T>> {
-        let side = |s: &Side<T>| {
-            let j = terms.jacobians[s.frame].column(k);
-            let zero = <T as Real>::zero();
-            if j.iter().all(|x| *x == zero) {
-                return None;
-            }
-            let w = Vector3::new(j[3], j[4], j[5]);
-            Some(stack(
-                Vector3::new(j[0], j[1], j[2]) + w.cross(&s.offset),
-                w,
-            ))
+        v: &SVector<T, NV>,
+        (jacobian, row): (&mut SMatrix<T, K, NV>, usize),
+    ) -> Vector6<T> {
+        let zero = <T as Real>::zero();
+        let side = |s: &Side<T>, k: usize| {
+            let j = &terms.jacobians[s.frame].as_slice()[6 * k..6 * k + 6];
+            (!j.iter().all(|x| *x == zero)).then(|| side_column(j, &s.offset))
         };
-        let column = match (side(&self.first), self.second.as_ref().and_then(side)) {
-            (None, None) => return None,
-            (Some(a), None) => a,
-            (None, Some(b)) => -b,
-            (Some(a), Some(b)) => a - b,
-        };
-        Some(match (&self.axes, self.dimension) {
-            (Some(r), 3) => stack(r * lin(&column), Vector3::zeros()),
-            (Some(r), _) => rotate(r, &column),
-            (None, _) => column,
-        })
+        let mut velocity = Vector6::<T>::zeros();
+        for k in 0..NV {
+            let target = &mut jacobian.as_mut_slice()[k * K + row..][..self.dimension];
+            let first = side(&self.first, k);
+            let second = self.second.as_ref().and_then(|s| side(s, k));
+            let column = match (first, second) {
+                (None, None) => {
+                    target.fill(zero);
+                    continue;
+                }
+                (Some(a), None) => Vector6::from(a),
+                (None, Some(b)) => -Vector6::from(b),
+                (Some(a), Some(b)) => Vector6::from(a) - Vector6::from(b),
+            };
+            let column = match (&self.axes, self.dimension) {
+                (Some(r), 3) => stack(r * lin(&column), Vector3::zeros()),
+                (Some(r), _) => rotate(r, &column),
+                (None, _) => column,
+            };
+            target.copy_from_slice(&column.as_slice()[..self.dimension]);
+            velocity += column * v[k];
+        }
+        velocity
     }
 }
 
@@ -375,22 +399,10 @@ impl<const F: usize, const K: usize> ConstraintSet<F, K> {
         v: &SVector<T, NV>,
         out: &mut ConstraintKinematics<T, K, NV>,
     ) {
-        let zero = <T as Real>::zero();
         for (row, c) in self.with_rows() {
             let r = rows(c, terms, v);
             let dimension = c.dimension();
-            let mut velocity = Vector6::<T>::zeros();
-            for k in 0..NV {
-                let column = r.columns.column(terms, k);
-                let target = &mut out.jacobian.as_mut_slice()[k * K + row..][..dimension];
-                match column {
-                    Some(column) => {
-                        target.copy_from_slice(&column.as_slice()[..dimension]);
-                        velocity += column * v[k];
-                    }
-                    None => target.fill(zero),
-                }
-            }
+            let velocity = r.columns.write(terms, v, (&mut out.jacobian, row));
             let gains = c.baumgarte();
             let (kp, kd) = gains.map_or((0.0, 0.0), |b| (b.kp(), b.kd()));
             let (kp, kd) = (<T as Real>::from_f64(kp), <T as Real>::from_f64(kd));

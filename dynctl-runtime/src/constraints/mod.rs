@@ -15,6 +15,7 @@
 //! runs on the stack (`K` rows, `NV` velocity entries).
 
 mod analytical;
+mod cholesky;
 mod derivatives;
 mod dynamics;
 mod factor;

@@ -3,8 +3,9 @@
 //! exactly (`μ = 0`) or by Pinocchio's proximal iterations for rank-deficient constraint sets.
 //! All on the stack.
 
+use super::cholesky::{DampedFactor, Pivot};
 use super::factor::MassFactor;
-use crate::nalgebra::{Cholesky, Const, SMatrix, SVector};
+use crate::nalgebra::{SMatrix, SVector};
 use crate::Real;
 use crate::{Error, ErrorKind, Float};
 use alloc::format;
@@ -105,24 +106,46 @@ pub struct Convergence<T> {
 /// The Schur complement of `M` in the constrained system, without `M⁻¹ Jcᵀ`: with
 /// `M = Lᵀ D_M L` and `Y = Jc L⁻¹` (K×NV, in `Jc`'s layout: a row of `Jc` keeps its zeros
 /// outside its frame's ancestors), the Delassus matrix is `D = Jc M⁻¹ Jcᵀ = Y D_M⁻¹ Yᵀ`, so
-/// that `Jc M⁻¹ y = Y D_M⁻¹ L⁻ᵀ y` and `M⁻¹ (y + Jcᵀ λ) = L⁻¹ D_M⁻¹ (L⁻ᵀ y + Yᵀ λ)`.
+/// that `Jc M⁻¹ y = Y D_M⁻¹ L⁻ᵀ y` and `M⁻¹ (y + Jcᵀ λ) = L⁻¹ D_M⁻¹ (L⁻ᵀ y + Yᵀ λ)`. A
+/// workspace: [`form`](Self::form) and [`solve_lambda`](Self::solve_lambda) write it in place,
+/// so that nothing of it is moved.
 pub(crate) struct Schur<T: Float, const NV: usize, const K: usize> {
     pub mass: MassFactor<T, NV>,
     /// `Y = Jc L⁻¹`.
     pub jl: SMatrix<T, K, NV>,
     /// `D = Jc M⁻¹ Jcᵀ` (symmetric: its lower triangle mirrored).
     pub matrix: SMatrix<T, K, K>,
+    /// The Cholesky factor of `D + μ I` of the last [`solve_lambda`](Self::solve_lambda).
+    pub factor: DampedFactor<T, K>,
 }
 
 impl<T: Float, const NV: usize, const K: usize> Schur<T, NV, K> {
-    /// Factors `m` and forms `D` for `jc`; fails if `m` is not positive definite.
+    /// `m` and `jc` unfactored, for [`form`](Self::form).
     #[inline]
+    pub fn unformed(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Self {
+        Schur {
+            mass: MassFactor::unfactored(m),
+            jl: *jc,
+            matrix: SMatrix::from_element(<T as Real>::zero()),
+            factor: DampedFactor::zeros(),
+        }
+    }
+
+    /// Factors `m` and forms `D` for `jc`; fails if `m` is not positive definite.
     pub fn new(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Result<Self, Error> {
-        let mass = MassFactor::new(m)?;
-        let mut jl = *jc;
-        mass.right_l_solve(&mut jl);
-        let matrix = mass.weighted_gram(&jl);
-        Ok(Schur { mass, jl, matrix })
+        let mut out = Self::unformed(m, jc);
+        out.form()?;
+        Ok(out)
+    }
+
+    /// [`new`](Self::new) in place, from [`unformed`](Self::unformed): `M`'s factor, then
+    /// `Y = Jc L⁻¹` over `Jc` and `D`; fails if `M` is not positive definite.
+    #[inline]
+    pub fn form(&mut self) -> Result<(), Error> {
+        self.mass.factor_in_place()?;
+        self.mass.right_l_solve(&mut self.jl);
+        self.mass.weighted_gram_into(&self.jl, &mut self.matrix);
+        Ok(())
     }
 
     /// `u = D_M⁻¹ L⁻ᵀ y` (in place) and `Jc M⁻¹ y = Y u`.
@@ -142,8 +165,20 @@ impl<T: Float, const NV: usize, const K: usize> Schur<T, NV, K> {
         self.mass.l_solve(x.as_mut_slice());
     }
 
-    /// With `M⁻¹ Jcᵀ = L⁻¹ D_M⁻¹ Yᵀ`.
-    pub fn into_delassus(self) -> Delassus<T, NV, K> {
+    /// `λ` with `D λ = b` by `settings` (see [`ProximalSettings`]), `D + μ I` factored into
+    /// [`factor`](Self::factor).
+    pub fn solve_lambda(
+        &mut self,
+        b: &SVector<T, K>,
+        settings: &ProximalSettings,
+    ) -> Result<(SVector<T, K>, Convergence<T>), Error> {
+        damped_into(&mut self.factor, &self.matrix, settings)?;
+        solve_lambda(&self.matrix, &self.factor, b, settings)
+    }
+
+    /// With `M⁻¹ Jcᵀ = L⁻¹ D_M⁻¹ Yᵀ`, and the factor of `D + μ I` for the `mu` of the
+    /// [`solve_lambda`](Self::solve_lambda) that wrote it.
+    pub fn to_delassus(&self, mu: f64) -> Delassus<T, NV, K> {
         let mut minv_jt = self.jl.transpose();
         for c in minv_jt.as_mut_slice().chunks_exact_mut(NV) {
             self.mass.d_solve(c);
@@ -153,27 +188,41 @@ impl<T: Float, const NV: usize, const K: usize> Schur<T, NV, K> {
             mass: self.mass,
             minv_jt,
             matrix: self.matrix,
+            factor: Some((mu, self.factor)),
         }
     }
 }
 
-/// `M`'s factor, `M⁻¹ Jcᵀ` and the Delassus matrix `D = Jc M⁻¹ Jcᵀ`.
+/// `M`'s factor, `M⁻¹ Jcᵀ` and the Delassus matrix `D = Jc M⁻¹ Jcᵀ`, with the factor of
+/// `D + μ I` of the forward solve (and its `μ`) when one was made.
 pub(crate) struct Delassus<T: Float, const NV: usize, const K: usize> {
     pub mass: MassFactor<T, NV>,
     pub minv_jt: SMatrix<T, NV, K>,
     pub matrix: SMatrix<T, K, K>,
+    factor: Option<(f64, DampedFactor<T, K>)>,
 }
 
 impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
     /// Factors `m` and forms `D` for `jc`; fails if `m` is not positive definite.
     pub fn new(m: &SMatrix<T, NV, NV>, jc: &SMatrix<T, K, NV>) -> Result<Self, Error> {
-        Schur::new(m, jc).map(Schur::into_delassus)
+        let schur = Schur::new(m, jc)?;
+        let mut out = schur.to_delassus(0.0);
+        out.factor = None;
+        Ok(out)
     }
 
-    /// The Cholesky factor of `D + μ I`; fails if it is singular (for `μ = 0`, also on a
-    /// vanishing pivot: redundant constraints).
-    pub fn damped(&self, settings: &ProximalSettings) -> Result<Cholesky<T, Const<K>>, Error> {
-        damped(&self.matrix, settings)
+    /// The Cholesky factor of `D + μ I`: the forward solve's when it was made for the same
+    /// `μ`, else factored here; fails if it is singular (for `μ = 0`, also on a vanishing
+    /// pivot: redundant constraints).
+    pub fn damped(&self, settings: &ProximalSettings) -> Result<DampedFactor<T, K>, Error> {
+        match self.factor {
+            Some((mu, factor)) if mu == settings.mu => Ok(factor),
+            _ => {
+                let mut factor = DampedFactor::zeros();
+                damped_into(&mut factor, &self.matrix, settings)?;
+                Ok(factor)
+            }
+        }
     }
 
     /// `X` with `D X = B` for the columns of `B`, by `damped` (`D + μ I`'s factor): for
@@ -183,7 +232,7 @@ impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
     /// the derivative's right-hand sides.
     pub fn proximal<const C: usize>(
         &self,
-        damped: &Cholesky<T, Const<K>>,
+        damped: &DampedFactor<T, K>,
         b: &SMatrix<T, K, C>,
         settings: &ProximalSettings,
     ) -> SMatrix<T, K, C> {
@@ -204,17 +253,19 @@ impl<T: Float, const NV: usize, const K: usize> Delassus<T, NV, K> {
     }
 }
 
-/// `λ` with `D λ = b` (`matrix` is `D`) by `settings` (see [`ProximalSettings`]).
-pub(crate) fn solve_lambda<T: Float, const K: usize>(
+/// `λ` with `D λ = b` (`matrix` is `D`, `factor` that of `D + μ I`) by `settings` (see
+/// [`ProximalSettings`]).
+fn solve_lambda<T: Float, const K: usize>(
     matrix: &SMatrix<T, K, K>,
+    factor: &DampedFactor<T, K>,
     b: &SVector<T, K>,
     settings: &ProximalSettings,
 ) -> Result<(SVector<T, K>, Convergence<T>), Error> {
     let mu = <T as Real>::from_f64(settings.mu);
-    let chol = damped(matrix, settings)?;
     let residual_of = |lambda: &SVector<T, K>| (matrix * lambda - b).amax();
     if settings.mu == 0.0 {
-        let lambda = chol.solve(b);
+        let mut lambda = *b;
+        factor.solve_in_place(lambda.as_mut_slice());
         let residual = residual_of(&lambda);
         if !residual.is_finite() {
             return Err(singular(settings, None));
@@ -230,7 +281,8 @@ pub(crate) fn solve_lambda<T: Float, const K: usize>(
     let accuracy = <T as Real>::from_f64(settings.accuracy);
     let mut lambda = SVector::<T, K>::zeros();
     for iteration in 1..=settings.max_iterations {
-        lambda = chol.solve(&(b + lambda * mu));
+        lambda = b + lambda * mu;
+        factor.solve_in_place(lambda.as_mut_slice());
         let residual = residual_of(&lambda);
         if !residual.is_finite() {
             return Err(singular(settings, None));
@@ -257,37 +309,26 @@ pub(crate) fn solve_lambda<T: Float, const K: usize>(
     ))
 }
 
-/// The Cholesky factor of `D + μ I`; fails if it is singular (for `μ = 0`, also on a
-/// vanishing pivot: redundant constraints).
-fn damped<T: Float, const K: usize>(
+/// `factor` ← the Cholesky factor of `D + μ I` (`matrix` is `D`); fails if it is singular
+/// (for `μ = 0`, also on a pivot that is a vanishing fraction of its diagonal entry:
+/// redundant constraints).
+fn damped_into<T: Float, const K: usize>(
+    factor: &mut DampedFactor<T, K>,
     matrix: &SMatrix<T, K, K>,
-    settings: &ProximalSettings,
-) -> Result<Cholesky<T, Const<K>>, Error> {
-    let mu = <T as Real>::from_f64(settings.mu);
-    let damped = matrix + SMatrix::<T, K, K>::identity() * mu;
-    let chol = damped.cholesky().ok_or_else(|| singular(settings, None))?;
-    if settings.mu == 0.0 {
-        check_pivots(matrix, &chol, settings)?;
-    }
-    Ok(chol)
-}
-
-/// Fails on a pivot of `D`'s factor that is a vanishing fraction of its diagonal entry.
-fn check_pivots<T: Float, const K: usize>(
-    matrix: &SMatrix<T, K, K>,
-    chol: &Cholesky<T, Const<K>>,
     settings: &ProximalSettings,
 ) -> Result<(), Error> {
-    let l = chol.l_dirty();
-    let scale = (0..K).fold(<T as Real>::zero(), |m, i| m.max(matrix[(i, i)]));
-    let ratio = <T as Real>::from_f64(DELASSUS_PIVOT_RATIO);
-    for i in 0..K {
-        let pivot = l[(i, i)] * l[(i, i)];
-        if !(pivot > ratio * matrix[(i, i)] && pivot > ratio * scale) {
-            return Err(singular(settings, Some(i)));
-        }
-    }
-    Ok(())
+    let mu = <T as Real>::from_f64(settings.mu);
+    let ratio = if settings.mu == 0.0 {
+        DELASSUS_PIVOT_RATIO
+    } else {
+        0.0
+    };
+    factor
+        .factor(matrix, mu, <T as Real>::from_f64(ratio))
+        .map_err(|pivot| match pivot {
+            Pivot::NotPositive => singular(settings, None),
+            Pivot::Dependent(row) => singular(settings, Some(row)),
+        })
 }
 
 fn singular(settings: &ProximalSettings, row: Option<usize>) -> Error {
