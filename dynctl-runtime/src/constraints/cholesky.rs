@@ -15,12 +15,10 @@ pub(crate) enum Pivot {
     Dependent(usize),
 }
 
-/// `A = L Lᵀ` with `L` lower triangular (its strict upper triangle is left as the matrix's),
-/// and `1 / Lᵢᵢ`.
+/// `A = L Lᵀ` with `L` lower triangular (its strict upper triangle is not `L`'s).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct DampedFactor<T: Float, const K: usize> {
     l: SMatrix<T, K, K>,
-    inv_diag: [T; K],
 }
 
 impl<T: Float, const K: usize> DampedFactor<T, K> {
@@ -29,7 +27,6 @@ impl<T: Float, const K: usize> DampedFactor<T, K> {
         let zero = <T as Real>::zero();
         DampedFactor {
             l: SMatrix::from_element(zero),
-            inv_diag: [zero; K],
         }
     }
 
@@ -49,13 +46,17 @@ impl<T: Float, const K: usize> DampedFactor<T, K> {
     pub fn factor(&mut self, matrix: &SMatrix<T, K, K>, mu: T, ratio: T) -> Result<(), Pivot> {
         let zero = <T as Real>::zero();
         self.l.copy_from(matrix);
+        // D + μ I first, then the pivots (as a dense factorisation of the damped matrix).
+        for j in 0..K {
+            self.l[(j, j)] += mu;
+        }
         let scale = (0..K).fold(zero, |m, i| m.max(matrix[(i, i)]));
         let mut dependent = None;
         let a = self.l.as_mut_slice();
         for j in 0..K {
             let (done, rest) = a.split_at_mut((j + 1) * K);
             let column = &mut done[j * K..];
-            let pivot = column[j] + mu;
+            let pivot = column[j];
             if !(pivot > zero && pivot.is_finite()) {
                 return Err(Pivot::NotPositive);
             }
@@ -64,11 +65,9 @@ impl<T: Float, const K: usize> DampedFactor<T, K> {
                 dependent = Some(j);
             }
             let d = ComplexField::sqrt(pivot);
-            let inv = <T as Real>::one() / d;
             column[j] = d;
-            self.inv_diag[j] = inv;
             for x in &mut column[j + 1..] {
-                *x *= inv;
+                *x /= d;
             }
             // The later columns: a[i][k] −= L[i][j] L[k][j] for i ≥ k > j, on whole columns
             // (which vectorise without masks): the rows above the diagonal, never read, take
@@ -96,7 +95,7 @@ impl<T: Float, const K: usize> DampedFactor<T, K> {
     pub fn solve_in_place(&self, b: &mut [T]) {
         let l = self.l.as_slice();
         for j in 0..K {
-            let y = b[j] * self.inv_diag[j];
+            let y = b[j] / l[j * K + j];
             b[j] = y;
             for (x, l_ij) in b[j + 1..K].iter_mut().zip(&l[j * K + j + 1..(j + 1) * K]) {
                 *x -= *l_ij * y;
@@ -108,7 +107,7 @@ impl<T: Float, const K: usize> DampedFactor<T, K> {
                 .iter()
                 .zip(&b[j + 1..K])
                 .fold(b[j], |s, (l_ij, x)| s - *l_ij * *x);
-            b[j] = s * self.inv_diag[j];
+            b[j] = s / l[j * K + j];
         }
     }
 
