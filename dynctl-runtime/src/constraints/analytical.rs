@@ -109,6 +109,7 @@ fn sub<T: Real>(a: Motion<T>, b: Motion<T>) -> Motion<T> {
 impl<T: Float, const NV: usize> FrameWalk<T, NV> {
     /// Frame `f` of `terms` at the velocity `v` and the acceleration `qdd`, `base` the number
     /// of base axes (the first columns; 6 or 0).
+    #[inline]
     fn new<const F: usize>(
         terms: &FramesDynamicsTerms<T, NV, F>,
         f: usize,
@@ -246,6 +247,23 @@ struct Held<T> {
     motion: (Motion<T>, Motion<T>),
 }
 
+/// The world side of a constraint held to the world: its anchor's pose (the identity if none),
+/// not moving.
+fn world<T: Float, const F: usize>(anchor: Anchor<F>) -> Held<T> {
+    let pose = match anchor {
+        Anchor::World(Some(pose)) => pose,
+        _ => IsometryMatrix3::identity(),
+    };
+    let t = pose.translation.vector;
+    Held {
+        rotation: Mat3::from_f64(core::array::from_fn(|i| {
+            core::array::from_fn(|k| pose.rotation.matrix()[(i, k)])
+        })),
+        point: Vec3::from_f64([t.x, t.y, t.z]),
+        motion: (Motion::zero(), Motion::zero()),
+    }
+}
+
 /// A constraint's acceleration residual `r₂ = Jc q̈ + γ + Kp e + Kd Jc v` at the solution,
 /// ready to be differentiated along each direction: in world axes (frame 1's origin for 6D),
 /// `w` is `a₁ − a₂ + Kp (c₁ − c₂) + Kd (v₁ − v₂)` for a point contact (classical
@@ -265,18 +283,19 @@ struct Rate<T> {
     /// 6D: `V₁ − V₂` and `V₂`.
     rel: Motion<T>,
     v2: Motion<T>,
+    /// Whether side 2 is a frame of the robot (a loop closure), not the still world.
+    closure: bool,
 }
 
 impl<T: Float> Rate<T> {
-    /// Constraint `c` of `terms` at the solution `x = (v, q̈)`, with the walks of its frames'
-    /// bodies (frame 2's for a loop closure), `base` the number of base axes.
-    #[allow(clippy::type_complexity)]
+    /// Constraint `c` of `terms` at the solution, from the walks of its frames' bodies (frame
+    /// 2's for a loop closure; made by the caller, where they stay: a walk is two arrays of
+    /// NV motions, not to be moved).
     fn new<const NV: usize, const F: usize>(
         terms: &FramesDynamicsTerms<T, NV, F>,
         c: &RigidConstraintModel<F>,
-        x: (&SVector<T, NV>, &SVector<T, NV>),
-        base: usize,
-    ) -> (Self, FrameWalk<T, NV>, Option<FrameWalk<T, NV>>) {
+        (walk1, walk2): (&FrameWalk<T, NV>, Option<&FrameWalk<T, NV>>),
+    ) -> Self {
         let held = |f: usize, placement: &IsometryMatrix3<f64>, walk: &FrameWalk<T, NV>| {
             let (r, t) = contact(terms, f, placement);
             Held {
@@ -286,25 +305,10 @@ impl<T: Float> Rate<T> {
             }
         };
         let (frame1, placement1) = c.frame();
-        let walk1 = FrameWalk::new(terms, frame1.index(), x, base);
-        let one = held(frame1.index(), &placement1, &walk1);
-        let mut walk2 = None;
-        let two = match c.anchor() {
-            Anchor::World(pose) => {
-                let pose = pose.unwrap_or(IsometryMatrix3::identity());
-                let t = pose.translation.vector;
-                Held {
-                    rotation: Mat3::from_f64(core::array::from_fn(|i| {
-                        core::array::from_fn(|k| pose.rotation.matrix()[(i, k)])
-                    })),
-                    point: Vec3::from_f64([t.x, t.y, t.z]),
-                    motion: (Motion::zero(), Motion::zero()),
-                }
-            }
-            Anchor::Frame(f2, placement2) => {
-                let walk = walk2.insert(FrameWalk::new(terms, f2.index(), x, base));
-                held(f2.index(), &placement2, walk)
-            }
+        let one = held(frame1.index(), &placement1, walk1);
+        let two = match (c.anchor(), walk2) {
+            (Anchor::Frame(f2, placement2), Some(walk)) => held(f2.index(), &placement2, walk),
+            (anchor, _) => world(anchor),
         };
         let (kp, kd) = c.baumgarte().map_or((0.0, 0.0), |b| (b.kp(), b.kd()));
         let gains = (<T as Real>::from_f64(kp), <T as Real>::from_f64(kd));
@@ -331,7 +335,7 @@ impl<T: Float> Rate<T> {
                 }
             }
         };
-        let rate = Rate {
+        Rate {
             kind: c.kind(),
             local,
             gains,
@@ -340,8 +344,8 @@ impl<T: Float> Rate<T> {
             w,
             rel,
             v2: vel2,
-        };
-        (rate, walk1, walk2)
+            closure: walk2.is_some(),
+        }
     }
 
     /// `∂r₂` along the direction the bodies move by `t1` and `t2` (the first `dimension`
@@ -352,7 +356,12 @@ impl<T: Float> Rate<T> {
             ContactType::Contact3D => {
                 let ((vel1, acc1), (vel2, acc2)) = (self.one.motion, self.two.motion);
                 let (dc1, dv1, da1) = point_tangent((&vel1, &acc1), t1, self.one.point);
-                let (dc2, dv2, da2) = point_tangent((&vel2, &acc2), t2, self.two.point);
+                // The world's point does not move: no tangent to add.
+                let (dc2, dv2, da2) = if self.closure {
+                    point_tangent((&vel2, &acc2), t2, self.two.point)
+                } else {
+                    (Vec3::zero(), Vec3::zero(), Vec3::zero())
+                };
                 let (kp, kd) = self.gains;
                 let dw = da1 - da2 + (dc1 - dc2).scale(kp) + (dv1 - dv2).scale(kd);
                 let d = if self.local {
@@ -446,7 +455,12 @@ fn acceleration_partials<T: Float, const NV: usize, const F: usize, const K: usi
     (r2q, r2v): (&mut SMatrix<T, K, NV>, &mut SMatrix<T, K, NV>),
 ) {
     for (row, c) in constraints.with_rows() {
-        let (rate, mut one, mut two) = Rate::new(terms, c, x, base);
+        let mut one = FrameWalk::new(terms, c.frame().0.index(), x, base);
+        let mut two = match c.anchor() {
+            Anchor::Frame(f2, _) => Some(FrameWalk::new(terms, f2.index(), x, base)),
+            Anchor::World(_) => None,
+        };
+        let rate = Rate::new(terms, c, (&one, two.as_ref()));
         let still = (BodyTangent::zero(), BodyTangent::zero());
         for k in (0..NV).rev() {
             let (t1, t2) = (one.step(k, x), two.as_mut().and_then(|w| w.step(k, x)));

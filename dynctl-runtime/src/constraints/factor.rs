@@ -173,9 +173,14 @@ impl<T: Float, const NV: usize> MassFactor<T, NV> {
         x
     }
 
-    /// `M⁻¹`.
+    /// `M⁻¹ = L⁻¹ D⁻¹ L⁻ᵀ`, the weighted Gram matrix of `L⁻¹ = I L⁻¹` ([`right_l_solve`](
+    /// Self::right_l_solve) on the identity's rows): both run along rows of the identity at
+    /// once (vectorised, no chain of dependent column solves) and skip `L⁻¹`'s zeros (a
+    /// joint's column is nonzero at its subtree's rows only); exactly symmetric.
     pub fn inverse(&self) -> SMatrix<T, NV, NV> {
-        self.solve(&SMatrix::identity())
+        let mut l_inv = SMatrix::<T, NV, NV>::identity();
+        self.right_l_solve(&mut l_inv);
+        self.weighted_gram(&l_inv)
     }
 }
 
