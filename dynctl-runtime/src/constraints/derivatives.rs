@@ -423,8 +423,7 @@ where
 }
 
 /// `X = (D + μ I)⁻¹ B` for the columns of `B` by `settings`, written into `x`: with `inverse`
-/// (`D⁻¹`, for `μ = 0`) one product over `B`'s nonzero entries ([`add_product`]), otherwise
-/// [`Delassus::proximal`]'s iterations.
+/// (`D⁻¹`, for `μ = 0`) one product, otherwise [`Delassus::proximal`]'s iterations.
 fn delassus_solve<T: Float, const NV: usize, const K: usize, const C: usize>(
     delassus: &Delassus<T, NV, K>,
     (damped, inverse): (&Cholesky<T, Const<K>>, Option<&SMatrix<T, K, K>>),
@@ -433,37 +432,8 @@ fn delassus_solve<T: Float, const NV: usize, const K: usize, const C: usize>(
     x: &mut SMatrix<T, K, C>,
 ) {
     match inverse {
-        Some(inverse) => {
-            x.fill(<T as Real>::zero());
-            add_product(x, <T as Real>::one(), inverse, b);
-        }
+        Some(inverse) => x.gemm(<T as Real>::one(), inverse, b, <T as Real>::zero()),
         None => *x = delassus.proximal(damped, b, settings),
-    }
-}
-
-/// `out += α A B` (`A` R×M, `B` M×C), column by column of `B`, skipping each entry of `B` that
-/// is exactly zero: the residuals' partials are zero where a direction moves nothing (a
-/// constraint's rows off its frames' supports, a joint's effort off its subtree and
-/// ancestors, the free flyer's translations in `τ`), which a dense product would multiply.
-/// A skipped entry would have added `0 · A`, so the result is the dense product's.
-fn add_product<T: Float, const R: usize, const M: usize, const C: usize>(
-    out: &mut SMatrix<T, R, C>,
-    alpha: T,
-    a: &SMatrix<T, R, M>,
-    b: &SMatrix<T, M, C>,
-) {
-    let zero = <T as Real>::zero();
-    let columns = out.as_mut_slice().chunks_exact_mut(R);
-    for (o, b_k) in columns.zip(b.as_slice().chunks_exact(M)) {
-        for (a_m, &x) in a.as_slice().chunks_exact(R).zip(b_k) {
-            if x == zero {
-                continue;
-            }
-            let s = alpha * x;
-            for (o, y) in o.iter_mut().zip(a_m) {
-                *o += s * *y;
-            }
-        }
     }
 }
 
@@ -517,12 +487,11 @@ fn kkt_tail<T: Float, const NV: usize, const K: usize>(
         (&mut out.ddq_dv, &mut out.dlambda_dv),
     ];
     for ((ddq, dlambda), (r1, r2)) in blocks.into_iter().zip(partials) {
-        // P = (D + μ I)⁻¹ ∂r₂ ;  ∂q̈ = −M⁻¹ Jcᵀ P − G ∂r₁ ;  ∂λ = A ∂r₁ − P
+        // P = (D + μ I)⁻¹ ∂r₂ ;  ∂q̈ = −G ∂r₁ − M⁻¹ Jcᵀ P ;  ∂λ = A ∂r₁ − P
         delassus_solve(delassus, solver, r2, settings, dlambda);
-        ddq.gemm(-one, minv_jt, dlambda, zero);
-        add_product(ddq, -one, g, r1);
-        dlambda.neg_mut();
-        add_product(dlambda, one, &a, r1);
+        ddq.gemm(-one, g, r1, zero);
+        ddq.gemm(-one, minv_jt, dlambda, one);
+        dlambda.gemm(one, &a, r1, -one);
     }
     Ok(())
 }
