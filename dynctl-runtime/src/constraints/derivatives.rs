@@ -423,17 +423,18 @@ where
     Ok(out)
 }
 
-/// `(D + μ I)⁻¹ B` for the columns of `B` by `settings`: with `inverse` (`D⁻¹`, for `μ = 0`)
-/// one product, otherwise [`Delassus::proximal`]'s iterations.
+/// `X = (D + μ I)⁻¹ B` for the columns of `B` by `settings`, written into `x`: with `inverse`
+/// (`D⁻¹`, for `μ = 0`) one product, otherwise [`Delassus::proximal`]'s iterations.
 fn delassus_solve<T: Float, const NV: usize, const K: usize, const C: usize>(
     delassus: &Delassus<T, NV, K>,
     (damped, inverse): (&DampedFactor<T, K>, Option<&SMatrix<T, K, K>>),
     b: &SMatrix<T, K, C>,
     settings: &ProximalSettings,
-) -> SMatrix<T, K, C> {
+    x: &mut SMatrix<T, K, C>,
+) {
     match inverse {
-        Some(inverse) => inverse * b,
-        None => delassus.proximal(damped, b, settings),
+        Some(inverse) => x.gemm(<T as Real>::one(), inverse, b, <T as Real>::zero()),
+        None => *x = delassus.proximal(damped, b, settings),
     }
 }
 
@@ -476,7 +477,8 @@ fn kkt_tail<T: Float, const NV: usize, const K: usize>(
     let solver = (&damped, inverse.as_ref());
     let (one, zero) = (<T as Real>::one(), <T as Real>::zero());
     let minv_jt = &delassus.minv_jt;
-    let a = delassus_solve(delassus, solver, &minv_jt.transpose(), settings);
+    let mut a = SMatrix::<T, K, NV>::zeros();
+    delassus_solve(delassus, solver, &minv_jt.transpose(), settings, &mut a);
     out.dlambda_dtau = -a;
     out.ddq_dtau = delassus.mass.inverse();
     out.ddq_dtau.gemm(-one, minv_jt, &a, one);
@@ -486,7 +488,8 @@ fn kkt_tail<T: Float, const NV: usize, const K: usize>(
         (&mut out.ddq_dv, &mut out.dlambda_dv),
     ];
     for ((ddq, dlambda), (r1, r2)) in blocks.into_iter().zip(partials) {
-        *dlambda = delassus_solve(delassus, solver, r2, settings);
+        // P = (D + μ I)⁻¹ ∂r₂ ;  ∂q̈ = −G ∂r₁ − M⁻¹ Jcᵀ P ;  ∂λ = A ∂r₁ − P
+        delassus_solve(delassus, solver, r2, settings, dlambda);
         ddq.gemm(-one, g, r1, zero);
         ddq.gemm(-one, minv_jt, dlambda, one);
         dlambda.gemm(one, &a, r1, -one);
