@@ -148,7 +148,6 @@ impl<T: Float, const NV: usize> MassFactor<T, NV> {
     }
 
     /// `Y D⁻¹ Yᵀ` (K×K, exactly symmetric: its lower triangle mirrored).
-    #[cfg(test)]
     pub fn weighted_gram<const K: usize>(&self, y: &SMatrix<T, K, NV>) -> SMatrix<T, K, K> {
         let mut out = SMatrix::<T, K, K>::from_element(<T as Real>::zero());
         self.weighted_gram_into(y, &mut out);
